@@ -1,0 +1,49 @@
+//! The native closed loop: the sampled controller and a plant, exchanging counts and setpoints every Ts.
+
+use crate::scenario::{PlantKind, Scenario};
+use agv_controller::{ControlOutput, ParamError, Pose, SampledController};
+use agv_plant::{IdealPlant, Plant};
+
+/// One logged controller sample.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Row {
+    /// What the controller computed.
+    pub control: ControlOutput,
+    /// The plant's true pose at the sample instant.
+    pub truth: Pose,
+}
+
+/// A finished run.
+#[derive(Clone, Debug)]
+pub struct Run {
+    /// The scenario as run (initial pose applied).
+    pub scenario: Scenario,
+    /// Path length (m).
+    pub path_length: f64,
+    /// Time (s) the reference takes to the goal.
+    pub duration: f64,
+    /// One row per sample, t = 0, Ts, 2 Ts, ... up to the stop time.
+    pub rows: Vec<Row>,
+}
+
+/// Runs `scenario` to its stop time.
+pub fn run(scenario: &Scenario) -> Result<Run, ParamError> {
+    let scenario = scenario.resolved()?;
+    let mut controller = SampledController::new(scenario.controller.clone())?;
+    let mut plant: Box<dyn Plant> = match scenario.plant {
+        PlantKind::Ideal => Box::new(IdealPlant::new(scenario.ideal_plant.clone())?),
+    };
+    let duration = controller.trajectory().duration();
+    let stop = scenario.stop_time.unwrap_or(duration + 5.0);
+    let ts = scenario.controller.sample_time;
+    // Samples at k Ts for k Ts <= stop (with a little slack for rounding of stop / Ts).
+    let samples = (stop / ts + 1e-9).floor() as u64 + 1;
+    let mut rows = Vec::with_capacity(samples as usize);
+    for _ in 0..samples {
+        let truth = plant.pose();
+        let control = controller.sample(plant.encoder_counts());
+        rows.push(Row { control, truth });
+        plant.step(ts, control.wheel_commands);
+    }
+    Ok(Run { path_length: controller.trajectory().path().length(), duration, scenario, rows })
+}

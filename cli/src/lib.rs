@@ -1,0 +1,11 @@
+//! The library behind the `agv` program: scenarios, the native closed loop and its outputs.
+
+pub mod closed_loop;
+pub mod output;
+pub mod plot;
+pub mod scenario;
+pub mod summary;
+
+pub use closed_loop::{run, Row, Run};
+pub use scenario::Scenario;
+pub use summary::Summary;

@@ -1,0 +1,155 @@
+//! `agv`: runs the paper's AGV scenario and writes its log, summary and plots.
+
+use agv::{output, plot, run, Scenario, Summary};
+use agv_controller::limits::LimitMode;
+use agv_controller::odometry::OdometryMethod;
+use agv_controller::Pose;
+use clap::{Parser, Subcommand, ValueEnum};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(name = "agv", version, about = "Lyapunov trajectory tracking of a differential-drive AGV")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run the closed loop (by default the paper's scenario, section 4.2) and write
+    /// trajectory.csv, summary.json and PNG plots.
+    Simulate(SimulateArgs),
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Odometry {
+    Euler,
+    Midpoint,
+    ExactArc,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Limit {
+    Clip,
+    Scale,
+}
+
+#[derive(clap::Args)]
+struct SimulateArgs {
+    /// Output folder.
+    #[arg(long, default_value = "out")]
+    out: PathBuf,
+    /// Scenario file (TOML); every field optional. Command-line options override it.
+    #[arg(long)]
+    scenario: Option<PathBuf>,
+    /// Gain k1 (1/s).
+    #[arg(long)]
+    k1: Option<f64>,
+    /// Gain k2 (1/m^2).
+    #[arg(long)]
+    k2: Option<f64>,
+    /// Gain k3 (1/s).
+    #[arg(long)]
+    k3: Option<f64>,
+    /// Reference speed v_r (m/s).
+    #[arg(long)]
+    vr: Option<f64>,
+    /// Speed limit v_max (m/s).
+    #[arg(long)]
+    v_max: Option<f64>,
+    /// Turn-rate limit w_max (rad/s).
+    #[arg(long)]
+    w_max: Option<f64>,
+    /// Initial pose of the robot and of the estimate, "x,y,theta" (m, m, rad).
+    #[arg(long, value_parser = parse_pose, allow_hyphen_values = true)]
+    initial_pose: Option<Pose>,
+    /// Odometry update rule.
+    #[arg(long, value_enum)]
+    odometry: Option<Odometry>,
+    /// How the limits are applied.
+    #[arg(long, value_enum)]
+    limit_mode: Option<Limit>,
+    /// Stop time (s); default: trajectory duration + 5 s.
+    #[arg(long)]
+    stop_time: Option<f64>,
+    /// Skip the PNG plots.
+    #[arg(long)]
+    no_plots: bool,
+}
+
+fn parse_pose(text: &str) -> Result<Pose, String> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    if parts.len() != 3 {
+        return Err(format!("expected x,y,theta, got {text:?}"));
+    }
+    let mut v = [0.0; 3];
+    for (slot, part) in v.iter_mut().zip(&parts) {
+        *slot = part.parse::<f64>().map_err(|e| format!("{part:?}: {e}"))?;
+    }
+    Ok(Pose::new(v[0], v[1], v[2]))
+}
+
+fn scenario(args: &SimulateArgs) -> Result<Scenario, String> {
+    let mut s = match &args.scenario {
+        Some(file) => {
+            let text = std::fs::read_to_string(file).map_err(|e| format!("cannot read {}: {e}", file.display()))?;
+            Scenario::from_toml(&text).map_err(|e| format!("{}: {e}", file.display()))?
+        }
+        None => Scenario::default(),
+    };
+    let c = &mut s.controller;
+    let overrides = [(&mut c.k1, args.k1), (&mut c.k2, args.k2), (&mut c.k3, args.k3), (&mut c.reference_speed, args.vr), (&mut c.v_max, args.v_max), (&mut c.w_max, args.w_max)];
+    for (slot, value) in overrides {
+        if let Some(v) = value {
+            *slot = v;
+        }
+    }
+    if let Some(o) = args.odometry {
+        c.odometry_method = match o {
+            Odometry::Euler => OdometryMethod::Euler,
+            Odometry::Midpoint => OdometryMethod::Midpoint,
+            Odometry::ExactArc => OdometryMethod::ExactArc,
+        };
+    }
+    if let Some(l) = args.limit_mode {
+        c.limit_mode = match l {
+            Limit::Clip => LimitMode::Clip,
+            Limit::Scale => LimitMode::Scale,
+        };
+    }
+    if args.initial_pose.is_some() {
+        s.initial_pose = args.initial_pose;
+    }
+    if args.stop_time.is_some() {
+        s.stop_time = args.stop_time;
+    }
+    Ok(s)
+}
+
+fn simulate(args: &SimulateArgs) -> Result<(), (u8, String)> {
+    let scenario = scenario(args).map_err(|e| (2, e))?;
+    let run = run(&scenario).map_err(|e| (2, e.to_string()))?;
+    let summary = Summary::of(&run);
+    output::write(&args.out, &run, &summary).map_err(|e| (1, format!("cannot write to {}: {e}", args.out.display())))?;
+    if !args.no_plots {
+        plot::write_all(&args.out, &run).map_err(|e| (1, format!("cannot draw plots: {e}")))?;
+    }
+    print!("{}", summary.table());
+    println!("wrote {}", args.out.display());
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match &cli.command {
+        Command::Simulate(args) => simulate(args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err((code, message)) => {
+            eprintln!("agv: error: {message}");
+            ExitCode::from(code)
+        }
+    }
+}

@@ -1,0 +1,167 @@
+//! PNG plots a reader of the paper recognises: the path, the tracking errors (Fig. 7), the wheel speeds (Fig. 8)
+//! and the estimated position (Fig. 9).
+
+use crate::closed_loop::Run;
+use plotters::prelude::*;
+use std::path::Path;
+use std::sync::Once;
+
+/// One line of a plot: legend, colour, points.
+struct Series {
+    label: &'static str,
+    color: RGBColor,
+    points: Vec<(f64, f64)>,
+}
+
+/// One panel: title, axis labels and its lines.
+struct Panel {
+    title: &'static str,
+    x_label: &'static str,
+    y_label: &'static str,
+    series: Vec<Series>,
+}
+
+const REFERENCE: RGBColor = RGBColor(120, 120, 120);
+const TRUTH: RGBColor = RGBColor(31, 119, 180);
+const ESTIMATE: RGBColor = RGBColor(214, 39, 40);
+const SECOND: RGBColor = RGBColor(44, 160, 44);
+
+fn register_font() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(|| {
+        // The font is embedded, so plots render the same on any machine, with no system fonts.
+        let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, dejavu::sans::regular());
+    });
+}
+
+/// Range of all points of a panel, padded so that flat lines still show.
+fn bounds(series: &[Series], equal_aspect: bool) -> ((f64, f64), (f64, f64)) {
+    let mut x = (f64::INFINITY, f64::NEG_INFINITY);
+    let mut y = (f64::INFINITY, f64::NEG_INFINITY);
+    for (px, py) in series.iter().flat_map(|s| s.points.iter()) {
+        x = (x.0.min(*px), x.1.max(*px));
+        y = (y.0.min(*py), y.1.max(*py));
+    }
+    if equal_aspect {
+        let half = 0.5 * (x.1 - x.0).max(y.1 - y.0);
+        let (cx, cy) = (0.5 * (x.0 + x.1), 0.5 * (y.0 + y.1));
+        x = (cx - half, cx + half);
+        y = (cy - half, cy + half);
+    }
+    let pad = |(lo, hi): (f64, f64)| {
+        let span = (hi - lo).max(1e-9 * hi.abs().max(1.0)).max(1e-12);
+        (lo - 0.05 * span, hi + 0.05 * span)
+    };
+    (pad(x), pad(y))
+}
+
+fn draw(file: &Path, size: (u32, u32), panels: &[Panel], equal_aspect: bool) -> Result<(), String> {
+    register_font();
+    let root = BitMapBackend::new(file, size).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| e.to_string())?;
+    let areas = root.split_evenly((panels.len(), 1));
+    for (panel, area) in panels.iter().zip(areas.iter()) {
+        let ((x0, x1), (y0, y1)) = bounds(&panel.series, equal_aspect);
+        let mut chart = ChartBuilder::on(area)
+            .caption(panel.title, ("sans-serif", 18))
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(70)
+            .build_cartesian_2d(x0..x1, y0..y1)
+            .map_err(|e| e.to_string())?;
+        chart
+            .configure_mesh()
+            .x_desc(panel.x_label)
+            .y_desc(panel.y_label)
+            .label_style(("sans-serif", 13))
+            .draw()
+            .map_err(|e| e.to_string())?;
+        for s in &panel.series {
+            let color = s.color;
+            chart
+                .draw_series(LineSeries::new(s.points.iter().copied(), color.stroke_width(2)))
+                .map_err(|e| e.to_string())?
+                .label(s.label)
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 13))
+            .draw()
+            .map_err(|e| e.to_string())?;
+    }
+    root.present().map_err(|e| e.to_string())
+}
+
+fn series(run: &Run, label: &'static str, color: RGBColor, f: impl Fn(&crate::Row) -> (f64, f64)) -> Series {
+    Series { label, color, points: run.rows.iter().map(f).collect() }
+}
+
+/// Writes path.png, tracking_errors.png, wheel_speeds.png and estimated_position.png into `dir`.
+pub fn write_all(dir: &Path, run: &Run) -> Result<(), String> {
+    let path = Panel {
+        title: "Path: reference, true, estimated",
+        x_label: "x (m)",
+        y_label: "y (m)",
+        series: vec![
+            series(run, "reference", REFERENCE, |r| (r.control.reference.pose.x, r.control.reference.pose.y)),
+            series(run, "true", TRUTH, |r| (r.truth.x, r.truth.y)),
+            series(run, "estimated (odometry)", ESTIMATE, |r| (r.control.estimate.x, r.control.estimate.y)),
+        ],
+    };
+    draw(&dir.join("path.png"), (800, 800), &[path], true)?;
+
+    let t = |r: &crate::Row| r.control.time;
+    let errors = [
+        ("Tangential error e1", "e1 (mm)", 1000.0, 0usize),
+        ("Lateral error e2", "e2 (mm)", 1000.0, 1),
+        ("Heading error e3", "e3 (mrad)", 1000.0, 2),
+    ]
+    .map(|(title, y_label, scale, which)| Panel {
+        title,
+        x_label: "t (s)",
+        y_label,
+        series: vec![series(run, "estimate vs reference", TRUTH, move |r| {
+            let e = &r.control.error;
+            (t(r), scale * [e.tangential, e.lateral, e.heading][which])
+        })],
+    });
+    draw(&dir.join("tracking_errors.png"), (900, 1000), &errors, false)?;
+
+    let wheels = Panel {
+        title: "Wheel angular velocity commands (eq. 4)",
+        x_label: "t (s)",
+        y_label: "rad/s",
+        series: vec![
+            series(run, "right wheel", TRUTH, |r| (t(r), r.control.wheel_commands.right)),
+            series(run, "left wheel", ESTIMATE, |r| (t(r), r.control.wheel_commands.left)),
+        ],
+    };
+    draw(&dir.join("wheel_speeds.png"), (900, 500), &[wheels], false)?;
+
+    let position = [
+        Panel {
+            title: "Estimated position x",
+            x_label: "t (s)",
+            y_label: "x (m)",
+            series: vec![
+                series(run, "reference", REFERENCE, |r| (t(r), r.control.reference.pose.x)),
+                series(run, "estimated", ESTIMATE, |r| (t(r), r.control.estimate.x)),
+                series(run, "true", SECOND, |r| (t(r), r.truth.x)),
+            ],
+        },
+        Panel {
+            title: "Estimated position y",
+            x_label: "t (s)",
+            y_label: "y (m)",
+            series: vec![
+                series(run, "reference", REFERENCE, |r| (t(r), r.control.reference.pose.y)),
+                series(run, "estimated", ESTIMATE, |r| (t(r), r.control.estimate.y)),
+                series(run, "true", SECOND, |r| (t(r), r.truth.y)),
+            ],
+        },
+    ];
+    draw(&dir.join("estimated_position.png"), (900, 800), &position, false)
+}

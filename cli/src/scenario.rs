@@ -1,0 +1,53 @@
+//! A scenario: the controller's and the plant's parameters and the run's length. Every field is optional in the
+//! TOML file; what is left out keeps the paper's values.
+
+use agv_controller::{ControllerParams, ParamError, Pose};
+use agv_plant::IdealPlantParams;
+use serde::{Deserialize, Serialize};
+
+/// Which plant the controller drives.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PlantKind {
+    /// The paper's ideal robot: no slip, wheels exactly as commanded.
+    #[default]
+    Ideal,
+}
+
+/// A whole run.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Scenario {
+    /// Stop time (s); `None`: the trajectory's duration plus 5 s.
+    pub stop_time: Option<f64>,
+    /// The robot's true start pose, also the odometry's initial estimate; `None` keeps each one's own.
+    pub initial_pose: Option<Pose>,
+    /// The plant.
+    pub plant: PlantKind,
+    /// Controller parameters.
+    pub controller: ControllerParams,
+    /// Parameters of the ideal plant.
+    pub ideal_plant: IdealPlantParams,
+}
+
+impl Scenario {
+    /// Reads a scenario from TOML text; unknown keys and wrong types are errors.
+    pub fn from_toml(text: &str) -> Result<Self, String> {
+        toml::from_str(text).map_err(|e| e.to_string())
+    }
+
+    /// Applies `initial_pose` to both the plant and the estimate, then validates everything.
+    pub fn resolved(&self) -> Result<Scenario, ParamError> {
+        let mut s = self.clone();
+        if let Some(pose) = s.initial_pose {
+            s.controller.initial_estimate = pose;
+            s.ideal_plant.initial_pose = pose;
+        }
+        s.controller.validate()?;
+        s.ideal_plant.validate().map_err(|e| ParamError::new(format!("ideal_plant.{}", e.name), e.reason))?;
+        if let Some(t) = s.stop_time {
+            agv_controller::params::positive("stop_time", t)?;
+        }
+        Ok(s)
+    }
+}

@@ -1,0 +1,198 @@
+//! The controller's parameters, their defaults (the paper's values) and their validation.
+
+use crate::kinematics::DriveGeometry;
+use crate::law::Gains;
+use crate::limits::LimitMode;
+use crate::odometry::OdometryMethod;
+use crate::path::{default_eta, Path};
+use crate::pose::Pose;
+use crate::spline::{Eta3Segment, SplineEnd};
+use crate::trajectory::Trajectory;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+use std::fmt;
+
+/// Every parameter of the sampled controller. `Default` gives the paper's values (section 4.2).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ControllerParams {
+    /// Gain k1 of eq. 10 (1/s).
+    pub k1: f64,
+    /// Gain k2 of eq. 10 (1/m^2).
+    pub k2: f64,
+    /// Gain k3 of eq. 10 (1/s).
+    pub k3: f64,
+    /// Nominal wheel radius r (m).
+    pub wheel_radius: f64,
+    /// Nominal half track b (m): distance of each drive wheel from the centre C.
+    pub half_track: f64,
+    /// Sample time Ts (s).
+    pub sample_time: f64,
+    /// Reference speed v_r (m/s).
+    pub reference_speed: f64,
+    /// Speed limit v_max (m/s).
+    pub v_max: f64,
+    /// Turn-rate limit w_max (rad/s).
+    pub w_max: f64,
+    /// Encoder counts per wheel revolution.
+    pub encoder_counts_per_rev: u32,
+    /// Start of the path A: pose, curvature (1/m), curvature derivative (1/m^2).
+    pub start: SplineEnd,
+    /// Goal of the path B.
+    pub goal: SplineEnd,
+    /// The eta^3 shaping parameters (m); `None` takes (|AB|, |AB|, 0, 0, 0, 0).
+    pub eta: Option<[f64; 6]>,
+    /// The odometry's initial estimate of the pose.
+    pub initial_estimate: Pose,
+    /// Odometry update rule.
+    pub odometry_method: OdometryMethod,
+    /// How the limits are applied.
+    pub limit_mode: LimitMode,
+}
+
+impl Default for ControllerParams {
+    fn default() -> Self {
+        let gains = Gains::default();
+        ControllerParams {
+            k1: gains.k1,
+            k2: gains.k2,
+            k3: gains.k3,
+            wheel_radius: 0.051,
+            half_track: 0.12,
+            sample_time: 0.1,
+            reference_speed: 0.05,
+            v_max: 0.2,
+            w_max: 0.785,
+            // 64 counts per motor revolution (x4) behind a 50:1 gearbox (see plant-physics notes).
+            encoder_counts_per_rev: 3200,
+            start: SplineEnd::straight(Pose::new(0.0, 0.0, 0.0)),
+            goal: SplineEnd::straight(Pose::new(1.4, 1.4, PI / 12.0)),
+            eta: None,
+            initial_estimate: Pose::new(0.0, 0.0, 0.0),
+            odometry_method: OdometryMethod::Euler,
+            limit_mode: LimitMode::Clip,
+        }
+    }
+}
+
+/// A parameter that was refused, and why.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParamError {
+    /// The parameter's name, as in the scenario file.
+    pub name: String,
+    /// What is wrong with it.
+    pub reason: String,
+}
+
+impl ParamError {
+    /// An error about parameter `name`.
+    pub fn new(name: impl Into<String>, reason: impl Into<String>) -> Self {
+        ParamError { name: name.into(), reason: reason.into() }
+    }
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "parameter `{}`: {}", self.name, self.reason)
+    }
+}
+
+impl std::error::Error for ParamError {}
+
+/// Refuses NaN and infinities.
+pub fn finite(name: &str, value: f64) -> Result<(), ParamError> {
+    if value.is_finite() {
+        Ok(())
+    } else {
+        Err(ParamError::new(name, format!("must be a finite number, got {value}")))
+    }
+}
+
+/// Refuses values that are not finite and > 0.
+pub fn positive(name: &str, value: f64) -> Result<(), ParamError> {
+    finite(name, value)?;
+    if value > 0.0 {
+        Ok(())
+    } else {
+        Err(ParamError::new(name, format!("must be > 0, got {value}")))
+    }
+}
+
+impl ControllerParams {
+    /// The gains of eq. 10.
+    pub fn gains(&self) -> Gains {
+        Gains { k1: self.k1, k2: self.k2, k3: self.k3 }
+    }
+
+    /// The nominal drive geometry.
+    pub fn geometry(&self) -> DriveGeometry {
+        DriveGeometry { wheel_radius: self.wheel_radius, half_track: self.half_track }
+    }
+
+    /// The eta parameters in use.
+    pub fn eta_or_default(&self) -> [f64; 6] {
+        self.eta.unwrap_or_else(|| default_eta(&self.start.pose(), &self.goal.pose()))
+    }
+
+    /// Checks every parameter; the first problem found is returned.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        positive("k1", self.k1)?;
+        positive("k2", self.k2)?;
+        positive("k3", self.k3)?;
+        positive("wheel_radius", self.wheel_radius)?;
+        positive("half_track", self.half_track)?;
+        positive("sample_time", self.sample_time)?;
+        positive("reference_speed", self.reference_speed)?;
+        positive("v_max", self.v_max)?;
+        positive("w_max", self.w_max)?;
+        if self.encoder_counts_per_rev == 0 {
+            return Err(ParamError::new("encoder_counts_per_rev", "must be > 0"));
+        }
+        for (end, name) in [(&self.start, "start"), (&self.goal, "goal")] {
+            finite(&format!("{name}.x"), end.x)?;
+            finite(&format!("{name}.y"), end.y)?;
+            finite(&format!("{name}.theta"), end.theta)?;
+            finite(&format!("{name}.curvature"), end.curvature)?;
+            finite(&format!("{name}.curvature_rate"), end.curvature_rate)?;
+        }
+        if self.start.pose().distance(&self.goal.pose()) < 1e-9 {
+            return Err(ParamError::new("goal", "must differ from the start position"));
+        }
+        if let Some(eta) = self.eta {
+            positive("eta1", eta[0])?;
+            positive("eta2", eta[1])?;
+            for (i, e) in eta.iter().enumerate().skip(2) {
+                finite(&format!("eta{}", i + 1), *e)?;
+            }
+        }
+        finite("initial_estimate.x", self.initial_estimate.x)?;
+        finite("initial_estimate.y", self.initial_estimate.y)?;
+        finite("initial_estimate.theta", self.initial_estimate.theta)?;
+        Ok(())
+    }
+
+    /// Validates and builds the reference trajectory.
+    pub fn trajectory(&self) -> Result<Trajectory, ParamError> {
+        self.validate()?;
+        let segment = Eta3Segment::new(self.start, self.goal, self.eta_or_default())
+            .map_err(|e| ParamError::new("eta", e.to_string()))?;
+        Ok(Trajectory::new(Path::single(segment), self.reference_speed))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid_and_bad_values_are_named() {
+        assert!(ControllerParams::default().validate().is_ok());
+        let bad = ControllerParams { wheel_radius: -0.05, ..Default::default() };
+        assert_eq!(bad.validate().unwrap_err().name, "wheel_radius");
+        let bad = ControllerParams { sample_time: f64::NAN, ..Default::default() };
+        assert_eq!(bad.validate().unwrap_err().name, "sample_time");
+        let mut bad = ControllerParams::default();
+        bad.goal = bad.start;
+        assert_eq!(bad.validate().unwrap_err().name, "goal");
+    }
+}

@@ -1,0 +1,1 @@
+//! FMI export layer (work in progress).
