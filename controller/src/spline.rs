@@ -15,8 +15,12 @@ use crate::quadrature::GaussLegendre;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
-/// Panels of the Gauss-Legendre arc-length table of one segment.
-pub const PANELS: usize = 16;
+/// Most panels of the arc-length table of one segment. Panels are split where the 10-point rule is not yet
+/// converged (near a sharp turn |p'| bends quickly), so smooth segments use few and hard ones more.
+pub const MAX_PANELS: usize = 128;
+
+/// Panels the arc-length table starts from.
+const INITIAL_PANELS: usize = 8;
 
 /// One end of a segment: pose, curvature and curvature derivative along the arc.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -79,8 +83,12 @@ pub struct Eta3Segment {
     x: [f64; 8],
     /// Polynomial coefficients of y(u), lowest power first.
     y: [f64; 8],
-    /// Arc length (m) from u = 0 to each panel boundary u = i / PANELS.
-    cumulative: [f64; PANELS + 1],
+    /// Number of panels in use.
+    panels: usize,
+    /// Panel boundaries in u, increasing from 0 to 1 (the first `panels + 1` entries are used).
+    bounds: [f64; MAX_PANELS + 1],
+    /// Arc length (m) from u = 0 to each panel boundary.
+    cumulative: [f64; MAX_PANELS + 1],
 }
 
 /// Inverse of the matrix mapping (a4..a7) to (q(1), q'(1), q''(1), q'''(1)) for q = sum a_k u^k, k = 4..7.
@@ -154,14 +162,63 @@ impl Eta3Segment {
                 a[4 + row] = inverse.iter().zip(rest.iter()).map(|(m, r)| m * r).sum();
             }
         }
-        let mut segment = Eta3Segment { x: coefficients[0], y: coefficients[1], cumulative: [0.0; PANELS + 1] };
+        let mut segment = Eta3Segment {
+            x: coefficients[0],
+            y: coefficients[1],
+            panels: 0,
+            bounds: [0.0; MAX_PANELS + 1],
+            cumulative: [0.0; MAX_PANELS + 1],
+        };
         segment.check_regular()?;
-        let gl = GaussLegendre::table();
-        for i in 0..PANELS {
-            let (a, b) = (i as f64 / PANELS as f64, (i + 1) as f64 / PANELS as f64);
-            segment.cumulative[i + 1] = segment.cumulative[i] + gl.integrate(a, b, |u| segment.speed(u));
-        }
+        segment.build_arc_length_table();
         Ok(segment)
+    }
+
+    /// Splits [0, 1] into panels on which the 10-point rule has converged to about 1e-14 of the length, then
+    /// accumulates the arc length over them.
+    fn build_arc_length_table(&mut self) {
+        let gl = GaussLegendre::table();
+        let integral = |a: f64, b: f64| gl.integrate(a, b, |u| self.speed(u));
+        let rough = integral(0.0, 1.0).max(f64::MIN_POSITIVE);
+        // Depth-first split of the initial panels; `pending` is a stack of (a, b) in reverse order of u.
+        let mut pending = [(0.0, 0.0); MAX_PANELS];
+        let mut top = 0;
+        for i in (0..INITIAL_PANELS).rev() {
+            pending[top] = (i as f64 / INITIAL_PANELS as f64, (i + 1) as f64 / INITIAL_PANELS as f64);
+            top += 1;
+        }
+        let mut bounds = [0.0; MAX_PANELS + 1];
+        let mut lengths = [0.0; MAX_PANELS];
+        let mut count = 0;
+        while top > 0 {
+            top -= 1;
+            let (a, b) = pending[top];
+            let m = 0.5 * (a + b);
+            let whole = integral(a, b);
+            let halves = integral(a, m) + integral(m, b);
+            // Room to split: the panels done, the ones pending and the two halves must fit.
+            let room = count + top + 2 <= MAX_PANELS;
+            if (whole - halves).abs() > 1e-14 * rough && room {
+                pending[top] = (m, b);
+                pending[top + 1] = (a, m);
+                top += 2;
+            } else {
+                bounds[count] = a;
+                lengths[count] = halves;
+                count += 1;
+            }
+        }
+        bounds[count] = 1.0;
+        self.panels = count;
+        self.bounds = bounds;
+        for i in 0..count {
+            self.cumulative[i + 1] = self.cumulative[i] + lengths[i];
+        }
+    }
+
+    /// Index of the panel that holds u in [0, 1].
+    fn panel_of(&self, u: f64) -> usize {
+        self.bounds[1..self.panels].partition_point(|&b| b <= u)
     }
 
     /// Refuses a segment whose speed |p'(u)| nearly vanishes (a cusp).
@@ -169,11 +226,16 @@ impl Eta3Segment {
         const SAMPLES: usize = 512;
         let chord = (self.x.iter().sum::<f64>() - self.x[0]).hypot(self.y.iter().sum::<f64>() - self.y[0]);
         let scale = chord.max(self.speed(0.0)).max(self.speed(1.0));
+        let mut previous = self.derivative(0.0, 1);
         for i in 0..=SAMPLES {
             let u = i as f64 / SAMPLES as f64;
-            if self.speed(u) <= 1e-6 * scale {
+            let d = self.derivative(u, 1);
+            // Near zero speed, or the tangent turning by more than 90 degrees between close samples: the speed
+            // passed through zero in between.
+            if d.0.hypot(d.1) <= 1e-6 * scale || d.0 * previous.0 + d.1 * previous.1 < 0.0 {
                 return Err(SplineError::Cusp { u });
             }
+            previous = d;
         }
         Ok(())
     }
@@ -234,24 +296,31 @@ impl Eta3Segment {
 
     /// Total arc length (m).
     pub fn length(&self) -> f64 {
-        self.cumulative[PANELS]
+        self.cumulative[self.panels]
     }
 
     /// Arc length (m) from u = 0 to u (u clamped to [0, 1]).
     pub fn arc_length(&self, u: f64) -> f64 {
-        let u = u.clamp(0.0, 1.0);
-        let panel = ((u * PANELS as f64) as usize).min(PANELS - 1);
-        let a = panel as f64 / PANELS as f64;
-        self.cumulative[panel] + GaussLegendre::table().integrate(a, u, |v| self.speed(v))
+        if u >= 1.0 {
+            return self.length();
+        }
+        let u = u.max(0.0);
+        let panel = self.panel_of(u);
+        self.cumulative[panel] + GaussLegendre::table().integrate(self.bounds[panel], u, |v| self.speed(v))
     }
 
     /// The parameter u at arc length s (m, clamped to [0, length]), by Newton's method safeguarded by bisection
     /// inside the panel that holds s.
     pub fn parameter_at(&self, s: f64) -> f64 {
-        let s = s.clamp(0.0, self.length());
+        if s <= 0.0 {
+            return 0.0;
+        }
+        if s >= self.length() {
+            return 1.0;
+        }
         // The panel that holds s: the last boundary not beyond it.
-        let panel = self.cumulative[1..PANELS].iter().take_while(|&&c| c <= s).count();
-        let (mut lo, mut hi) = (panel as f64 / PANELS as f64, (panel + 1) as f64 / PANELS as f64);
+        let panel = self.cumulative[1..self.panels].partition_point(|&c| c <= s);
+        let (mut lo, mut hi) = (self.bounds[panel], self.bounds[panel + 1]);
         let (s_lo, s_hi) = (self.cumulative[panel], self.cumulative[panel + 1]);
         let mut u = lo + (hi - lo) * (s - s_lo) / (s_hi - s_lo);
         for _ in 0..60 {

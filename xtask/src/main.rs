@@ -1,1 +1,53 @@
-fn main() { eprintln!("xtask: no tasks yet"); std::process::exit(2); }
+//! `cargo xtask`: project tasks that need more than cargo.
+//!
+//! - `cargo xtask test`: makes the Python venv with the pinned FMI tools (if missing), builds the FMUs, runs every
+//!   test of the workspace.
+//! - `cargo xtask fmu`: builds the release FMUs into target/fmu/.
+
+mod fmu;
+mod venv;
+
+use std::process::{Command, ExitCode};
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let result = match args.first().map(String::as_str) {
+        Some("fmu") => fmu::build(),
+        Some("test") => test(&args[1..]),
+        _ => Err("usage: cargo xtask fmu | cargo xtask test [cargo test args]".to_string()),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("xtask: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// Runs a command, failing with its name when it fails.
+pub fn run(command: &mut Command) -> Result<(), String> {
+    let status = command.status().map_err(|e| format!("cannot start {command:?}: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("{command:?} failed with {status}"))
+    }
+}
+
+/// The workspace root (the parent of xtask/).
+pub fn root() -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
+}
+
+fn test(extra: &[String]) -> Result<(), String> {
+    let python = venv::ensure()?;
+    fmu::build()?;
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    run(Command::new(cargo)
+        .current_dir(root())
+        .args(["test", "--workspace"])
+        .args(extra)
+        .env("AGV_PYTHON", python)
+        .env("AGV_FMU_DIR", root().join("target/fmu")))
+}

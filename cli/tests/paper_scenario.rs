@@ -1,0 +1,89 @@
+//! The paper's scenario (section 4.2) with its ideal robot, and what `agv simulate` writes.
+
+use agv::{output, run, Scenario, Summary};
+use std::process::Command;
+
+#[test]
+fn robot_ends_within_2_mm_and_1_mrad_of_the_goal() {
+    let run = run(&Scenario::default()).unwrap();
+    let s = Summary::of(&run);
+    assert!(s.final_goal_distance < 2e-3, "final distance to B: {} m", s.final_goal_distance);
+    assert!(s.final_goal_heading_error < 1e-3, "final heading error: {} rad", s.final_goal_heading_error);
+    // The run lasts the trajectory plus 5 s, one row per 0.1 s.
+    assert!((s.stop_time - (s.duration + 5.0)).abs() <= 0.1 + 1e-9, "{} vs {}", s.stop_time, s.duration);
+    assert_eq!(run.rows.len(), (s.stop_time / 0.1).round() as usize + 1);
+    // Ideal wheels: odometry only suffers quantisation and Euler's rule, below a few mm.
+    assert!(s.final_position_drift < 3e-3, "drift {}", s.final_position_drift);
+}
+
+#[test]
+fn csv_has_the_documented_leading_columns() {
+    let run = run(&Scenario::default()).unwrap();
+    let text = output::csv(&run);
+    let header = text.lines().next().unwrap();
+    assert!(header.starts_with("t,x_ref,y_ref,theta_ref,v_ref,w_ref,x,y,theta,x_est,y_est,theta_est,e1,e2,e3,v_cmd,w_cmd,w_right_cmd,w_left_cmd,lyapunov"));
+    let second: Vec<f64> = text.lines().nth(2).unwrap().split(',').map(|v| v.parse().unwrap()).collect();
+    assert_eq!(second[0], 0.1);
+    // w_right_cmd = (v + b w) / r (eq. 4) on every written row.
+    for line in text.lines().skip(1).step_by(37) {
+        let v: Vec<f64> = line.split(',').map(|v| v.parse().unwrap()).collect();
+        assert!((v[17] - (v[15] + 0.12 * v[16]) / 0.051).abs() < 1e-12);
+        assert!((v[18] - (v[15] - 0.12 * v[16]) / 0.051).abs() < 1e-12);
+    }
+}
+
+fn agv(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_agv")).args(args).output().unwrap()
+}
+
+#[test]
+fn simulate_writes_csv_json_and_plots() {
+    let dir = std::env::temp_dir().join(format!("agv-cli-{}", std::process::id()));
+    let out = agv(&["simulate", "--out", dir.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(stdout.contains("final distance to goal"), "{stdout}");
+    for f in ["trajectory.csv", "summary.json", "path.png", "tracking_errors.png", "wheel_speeds.png", "estimated_position.png"] {
+        let meta = std::fs::metadata(dir.join(f)).unwrap_or_else(|_| panic!("{f} missing"));
+        assert!(meta.len() > 200, "{f} is only {} bytes", meta.len());
+    }
+    let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    assert!(summary["final_goal_distance"].as_f64().unwrap() < 2e-3);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn bad_values_get_a_message_and_a_non_zero_exit() {
+    let dir = std::env::temp_dir().join(format!("agv-cli-bad-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let cases: [(&str, &str); 4] = [
+        ("[controller]\nwheel_radius = -0.05\n", "wheel_radius"),
+        ("[controller]\nsample_time = 0.0\n", "sample_time"),
+        ("[controller]\nk1 = nan\n", "k1"),
+        ("[controller]\nwheel_radios = 0.05\n", "wheel_radios"),
+    ];
+    for (i, (toml, expected)) in cases.iter().enumerate() {
+        let file = dir.join(format!("bad{i}.toml"));
+        std::fs::write(&file, toml).unwrap();
+        let out = agv(&["simulate", "--no-plots", "--out", dir.to_str().unwrap(), "--scenario", file.to_str().unwrap()]);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{toml}: {stderr}");
+        assert!(stderr.contains(expected), "{toml}: {stderr}");
+        assert!(!stderr.contains("panicked"), "{stderr}");
+    }
+    let out = agv(&["simulate", "--no-plots", "--out", dir.to_str().unwrap(), "--vr", "NaN"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("reference_speed"));
+    let out = agv(&["simulate", "--no-plots", "--out", dir.to_str().unwrap(), "--initial-pose", "0,0"]);
+    assert_eq!(out.status.code(), Some(2));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn scenario_file_overrides_only_what_it_names() {
+    let s = Scenario::from_toml("stop_time = 12.5\n[controller]\nk3 = 2.0\nodometry_method = \"exact_arc\"\n").unwrap();
+    assert_eq!(s.controller.k3, 2.0);
+    assert_eq!(s.controller.k1, 9.0);
+    let run = run(&s).unwrap();
+    assert!((run.rows.last().unwrap().control.time - 12.5).abs() < 1e-9);
+}
