@@ -34,7 +34,7 @@ impl LimitMode {
 }
 
 /// Which limit was active on a sample.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct LimitFlags {
     /// |v| was above v_max.
     pub speed: bool,

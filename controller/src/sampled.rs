@@ -11,7 +11,7 @@ use crate::trajectory::{Reference, Trajectory};
 use serde::{Deserialize, Serialize};
 
 /// Everything one sample computes, for the plant and for the log.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct ControlOutput {
     /// Sample instant t = k Ts (s).
     pub time: f64,

@@ -4,7 +4,7 @@ use crate::angle::wrap_angle;
 use crate::pose::Pose;
 
 /// The tracking error of the robot C with respect to the reference R, in the robot frame (eq. 6).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct TrackingError {
     /// e1: tangential (along-track) error (m), positive when R is ahead.
     pub tangential: f64,

@@ -4,7 +4,7 @@ use crate::path::Path;
 use crate::pose::Pose;
 
 /// The reference at one instant: pose of R and its velocities.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Reference {
     /// Reference pose (x_r, y_r, theta_r): position on the path and the path heading.
     pub pose: Pose,

@@ -1,0 +1,3 @@
+//! The models exported as FMUs: a variable table and a [`crate::Model`] impl each.
+
+pub mod controller;

@@ -1,0 +1,289 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="AgvController" guid="{e221660c-8a1e-a5e0-f7e4-1f81060f27d5}" description="Lyapunov trajectory-tracking controller of a differential-drive AGV (eta^3 path, eq. 10, odometry eq. 13)" generationTool="agv cargo xtask fmu" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="AgvController" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" canBeInstantiatedOnlyOncePerProcess="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="1/m">
+      <BaseUnit m="-1"/>
+    </Unit>
+    <Unit name="1/m2">
+      <BaseUnit m="-2"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Initialization, steps and other events (with debug logging on)"/>
+    <Category name="logStatusWarning" description="Calls answered with a warning"/>
+    <Category name="logStatusDiscard" description="Steps discarded"/>
+    <Category name="logStatusError" description="Calls refused or failed, with the reason"/>
+    <Category name="logStatusFatal" description="Unrecoverable errors"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="49.03693706141398" stepSize="0.1"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="k1" valueReference="0" causality="parameter" variability="fixed" description="Gain k1 of the control law (eq. 10): tangential error to speed">
+      <Real start="9.0" unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="k2" valueReference="1" causality="parameter" variability="fixed" description="Gain k2 of the control law (eq. 10): lateral error times vr to turn rate">
+      <Real start="4000.0" unit="1/m2"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="k3" valueReference="2" causality="parameter" variability="fixed" description="Gain k3 of the control law (eq. 10): heading error to turn rate">
+      <Real start="1.0" unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="wheelRadius" valueReference="3" causality="parameter" variability="fixed" description="Nominal wheel radius r (eq. 4, 11, 12)">
+      <Real start="0.051" unit="m"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="halfTrack" valueReference="4" causality="parameter" variability="fixed" description="Nominal half track b: distance of each drive wheel from C (eq. 4, 12)">
+      <Real start="0.12" unit="m"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="sampleTime" valueReference="5" causality="parameter" variability="fixed" description="Sample time Ts of the controller and odometry (eq. 13)">
+      <Real start="0.1" unit="s"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="referenceSpeed" valueReference="6" causality="parameter" variability="fixed" description="Constant speed vr of the reference point along the path (eq. 5)">
+      <Real start="0.05" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="vMax" valueReference="7" causality="parameter" variability="fixed" description="Limit on |v|">
+      <Real start="0.2" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="wMax" valueReference="8" causality="parameter" variability="fixed" description="Limit on |w|">
+      <Real start="0.785" unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="encoderCountsPerRev" valueReference="9" causality="parameter" variability="fixed" description="Encoder counts per wheel revolution (eq. 11, 12)">
+      <Integer start="3200"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="startX" valueReference="10" causality="parameter" variability="fixed" description="Path start A, x">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="startY" valueReference="11" causality="parameter" variability="fixed" description="Path start A, y">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="startTheta" valueReference="12" causality="parameter" variability="fixed" description="Path start A, heading">
+      <Real start="0.0" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="goalX" valueReference="13" causality="parameter" variability="fixed" description="Path goal B, x">
+      <Real start="1.4" unit="m"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="goalY" valueReference="14" causality="parameter" variability="fixed" description="Path goal B, y">
+      <Real start="1.4" unit="m"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="goalTheta" valueReference="15" causality="parameter" variability="fixed" description="Path goal B, heading">
+      <Real start="0.2617993877991494" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="eta1" valueReference="16" causality="parameter" variability="fixed" description="eta^3-spline shape: path speed |p'| at A (&gt; 0; default |AB| of the default poses)">
+      <Real start="1.979898987322333" unit="m"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="eta2" valueReference="17" causality="parameter" variability="fixed" description="eta^3-spline shape: path speed |p'| at B (&gt; 0; default |AB| of the default poses)">
+      <Real start="1.979898987322333" unit="m"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="eta3" valueReference="18" causality="parameter" variability="fixed" description="eta^3-spline shape: tangential p'' at A">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="eta4" valueReference="19" causality="parameter" variability="fixed" description="eta^3-spline shape: tangential p'' at B">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="eta5" valueReference="20" causality="parameter" variability="fixed" description="eta^3-spline shape: tangential p''' at A">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="eta6" valueReference="21" causality="parameter" variability="fixed" description="eta^3-spline shape: tangential p''' at B">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="startCurvature" valueReference="22" causality="parameter" variability="fixed" description="Path curvature at A">
+      <Real start="0.0" unit="1/m"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="goalCurvature" valueReference="23" causality="parameter" variability="fixed" description="Path curvature at B">
+      <Real start="0.0" unit="1/m"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="startCurvatureRate" valueReference="24" causality="parameter" variability="fixed" description="Path curvature derivative dkappa/ds at A">
+      <Real start="0.0" unit="1/m2"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="goalCurvatureRate" valueReference="25" causality="parameter" variability="fixed" description="Path curvature derivative dkappa/ds at B">
+      <Real start="0.0" unit="1/m2"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="initialX" valueReference="26" causality="parameter" variability="fixed" description="Initial pose estimate of the odometry, x (eq. 13)">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="initialY" valueReference="27" causality="parameter" variability="fixed" description="Initial pose estimate of the odometry, y (eq. 13)">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="initialTheta" valueReference="28" causality="parameter" variability="fixed" description="Initial pose estimate of the odometry, heading (eq. 13)">
+      <Real start="0.0" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="odometryMethod" valueReference="29" causality="parameter" variability="fixed" description="Odometry update: 0 Euler (eq. 13), 1 midpoint, 2 exact arc">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="limitMode" valueReference="30" causality="parameter" variability="fixed" description="Limits: 0 clip v and w each, 1 scale (v, w) together (keeps w/v)">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="encoderLeft" valueReference="31" causality="input" variability="discrete" description="Cumulative encoder count of the left wheel (wraps around)">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="encoderRight" valueReference="32" causality="input" variability="discrete" description="Cumulative encoder count of the right wheel (wraps around)">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="wheelSpeedRightCmd" valueReference="33" causality="output" variability="discrete" initial="calculated" description="Right wheel speed command, (v + b w) / r (eq. 4)">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="wheelSpeedLeftCmd" valueReference="34" causality="output" variability="discrete" initial="calculated" description="Left wheel speed command, (v - b w) / r (eq. 4)">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="vCmd" valueReference="35" causality="output" variability="discrete" initial="calculated" description="Speed command v after the limits (eq. 10)">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="wCmd" valueReference="36" causality="output" variability="discrete" initial="calculated" description="Turn-rate command w after the limits (eq. 10)">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="xEst" valueReference="37" causality="output" variability="discrete" initial="calculated" description="Odometry estimate x (eq. 13)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="yEst" valueReference="38" causality="output" variability="discrete" initial="calculated" description="Odometry estimate y (eq. 13)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="thetaEst" valueReference="39" causality="output" variability="discrete" initial="calculated" description="Odometry estimate of the heading, unwrapped (eq. 13)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="refX" valueReference="40" causality="output" variability="discrete" initial="calculated" description="Reference point R, x (eq. 5)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="refY" valueReference="41" causality="output" variability="discrete" initial="calculated" description="Reference point R, y (eq. 5)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="refTheta" valueReference="42" causality="output" variability="discrete" initial="calculated" description="Reference heading theta_r: the path tangent (eq. 5)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="refV" valueReference="43" causality="output" variability="discrete" initial="calculated" description="Reference speed vr; 0 once the goal is reached (eq. 5)">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="refW" valueReference="44" causality="output" variability="discrete" initial="calculated" description="Reference turn rate wr = curvature * vr (eq. 5)">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="e1" valueReference="45" causality="output" variability="discrete" initial="calculated" description="Tangential tracking error (eq. 6)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="e2" valueReference="46" causality="output" variability="discrete" initial="calculated" description="Lateral tracking error (eq. 6)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="e3" valueReference="47" causality="output" variability="discrete" initial="calculated" description="Heading tracking error, wrapped to (-pi, pi] (eq. 6)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="lyapunov" valueReference="48" causality="output" variability="discrete" initial="calculated" description="Lyapunov function V (eq. 8)">
+      <Real unit="m2"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="limitActive" valueReference="49" causality="output" variability="discrete" initial="calculated" description="True when |v| &gt; vMax or |w| &gt; wMax before the limits">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="finished" valueReference="50" causality="output" variability="discrete" initial="calculated" description="True once the reference has reached the goal">
+      <Boolean/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="34" dependencies="32 33" dependenciesKind="dependent dependent"/>
+      <Unknown index="35" dependencies="32 33" dependenciesKind="dependent dependent"/>
+      <Unknown index="36" dependencies="32 33" dependenciesKind="dependent dependent"/>
+      <Unknown index="37" dependencies="32 33" dependenciesKind="dependent dependent"/>
+      <Unknown index="38" dependencies="32 33" dependenciesKind="dependent dependent"/>
+      <Unknown index="39" dependencies="32 33" dependenciesKind="dependent dependent"/>
+      <Unknown index="40" dependencies="32 33" dependenciesKind="dependent dependent"/>
+      <Unknown index="41" dependencies="" dependenciesKind=""/>
+      <Unknown index="42" dependencies="" dependenciesKind=""/>
+      <Unknown index="43" dependencies="" dependenciesKind=""/>
+      <Unknown index="44" dependencies="" dependenciesKind=""/>
+      <Unknown index="45" dependencies="" dependenciesKind=""/>
+      <Unknown index="46" dependencies="32 33" dependenciesKind="dependent dependent"/>
+      <Unknown index="47" dependencies="32 33" dependenciesKind="dependent dependent"/>
+      <Unknown index="48" dependencies="32 33" dependenciesKind="dependent dependent"/>
+      <Unknown index="49" dependencies="32 33" dependenciesKind="dependent dependent"/>
+      <Unknown index="50" dependencies="32 33" dependenciesKind="dependent dependent"/>
+      <Unknown index="51" dependencies="" dependenciesKind=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,144 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="AgvController" instantiationToken="{e221660c-8a1e-a5e0-f7e4-1f81060f27d5}" description="Lyapunov trajectory-tracking controller of a differential-drive AGV (eta^3 path, eq. 10, odometry eq. 13)" generationTool="agv cargo xtask fmu" variableNamingConvention="flat">
+  <CoSimulation modelIdentifier="AgvController" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" hasEventMode="false" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="1/m">
+      <BaseUnit m="-1"/>
+    </Unit>
+    <Unit name="1/m2">
+      <BaseUnit m="-2"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="Float64_m" unit="m"/>
+    <Float64Type name="Float64_s" unit="s"/>
+    <Float64Type name="Float64_rad" unit="rad"/>
+    <Float64Type name="Float64_m_s" unit="m/s"/>
+    <Float64Type name="Float64_rad_s" unit="rad/s"/>
+    <Float64Type name="Float64_1_s" unit="1/s"/>
+    <Float64Type name="Float64_1_m" unit="1/m"/>
+    <Float64Type name="Float64_1_m2" unit="1/m2"/>
+    <Float64Type name="Float64_m2" unit="m2"/>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Initialization, steps and other events (with debug logging on)"/>
+    <Category name="logStatusWarning" description="Calls answered with a warning"/>
+    <Category name="logStatusDiscard" description="Steps discarded"/>
+    <Category name="logStatusError" description="Calls refused or failed, with the reason"/>
+    <Category name="logStatusFatal" description="Unrecoverable errors"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="49.03693706141398" stepSize="0.1"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="51" causality="independent" variability="continuous" description="Simulation time"/>
+    <Float64 name="k1" valueReference="0" causality="parameter" variability="fixed" start="9.0" declaredType="Float64_1_s" description="Gain k1 of the control law (eq. 10): tangential error to speed"/>
+    <Float64 name="k2" valueReference="1" causality="parameter" variability="fixed" start="4000.0" declaredType="Float64_1_m2" description="Gain k2 of the control law (eq. 10): lateral error times vr to turn rate"/>
+    <Float64 name="k3" valueReference="2" causality="parameter" variability="fixed" start="1.0" declaredType="Float64_1_s" description="Gain k3 of the control law (eq. 10): heading error to turn rate"/>
+    <Float64 name="wheelRadius" valueReference="3" causality="parameter" variability="fixed" start="0.051" declaredType="Float64_m" description="Nominal wheel radius r (eq. 4, 11, 12)"/>
+    <Float64 name="halfTrack" valueReference="4" causality="parameter" variability="fixed" start="0.12" declaredType="Float64_m" description="Nominal half track b: distance of each drive wheel from C (eq. 4, 12)"/>
+    <Float64 name="sampleTime" valueReference="5" causality="parameter" variability="fixed" start="0.1" declaredType="Float64_s" description="Sample time Ts of the controller and odometry (eq. 13)"/>
+    <Float64 name="referenceSpeed" valueReference="6" causality="parameter" variability="fixed" start="0.05" declaredType="Float64_m_s" description="Constant speed vr of the reference point along the path (eq. 5)"/>
+    <Float64 name="vMax" valueReference="7" causality="parameter" variability="fixed" start="0.2" declaredType="Float64_m_s" description="Limit on |v|"/>
+    <Float64 name="wMax" valueReference="8" causality="parameter" variability="fixed" start="0.785" declaredType="Float64_rad_s" description="Limit on |w|"/>
+    <Int32 name="encoderCountsPerRev" valueReference="9" causality="parameter" variability="fixed" start="3200" description="Encoder counts per wheel revolution (eq. 11, 12)"/>
+    <Float64 name="startX" valueReference="10" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="Path start A, x"/>
+    <Float64 name="startY" valueReference="11" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="Path start A, y"/>
+    <Float64 name="startTheta" valueReference="12" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_rad" description="Path start A, heading"/>
+    <Float64 name="goalX" valueReference="13" causality="parameter" variability="fixed" start="1.4" declaredType="Float64_m" description="Path goal B, x"/>
+    <Float64 name="goalY" valueReference="14" causality="parameter" variability="fixed" start="1.4" declaredType="Float64_m" description="Path goal B, y"/>
+    <Float64 name="goalTheta" valueReference="15" causality="parameter" variability="fixed" start="0.2617993877991494" declaredType="Float64_rad" description="Path goal B, heading"/>
+    <Float64 name="eta1" valueReference="16" causality="parameter" variability="fixed" start="1.979898987322333" declaredType="Float64_m" description="eta^3-spline shape: path speed |p'| at A (&gt; 0; default |AB| of the default poses)"/>
+    <Float64 name="eta2" valueReference="17" causality="parameter" variability="fixed" start="1.979898987322333" declaredType="Float64_m" description="eta^3-spline shape: path speed |p'| at B (&gt; 0; default |AB| of the default poses)"/>
+    <Float64 name="eta3" valueReference="18" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="eta^3-spline shape: tangential p'' at A"/>
+    <Float64 name="eta4" valueReference="19" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="eta^3-spline shape: tangential p'' at B"/>
+    <Float64 name="eta5" valueReference="20" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="eta^3-spline shape: tangential p''' at A"/>
+    <Float64 name="eta6" valueReference="21" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="eta^3-spline shape: tangential p''' at B"/>
+    <Float64 name="startCurvature" valueReference="22" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_1_m" description="Path curvature at A"/>
+    <Float64 name="goalCurvature" valueReference="23" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_1_m" description="Path curvature at B"/>
+    <Float64 name="startCurvatureRate" valueReference="24" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_1_m2" description="Path curvature derivative dkappa/ds at A"/>
+    <Float64 name="goalCurvatureRate" valueReference="25" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_1_m2" description="Path curvature derivative dkappa/ds at B"/>
+    <Float64 name="initialX" valueReference="26" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="Initial pose estimate of the odometry, x (eq. 13)"/>
+    <Float64 name="initialY" valueReference="27" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="Initial pose estimate of the odometry, y (eq. 13)"/>
+    <Float64 name="initialTheta" valueReference="28" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_rad" description="Initial pose estimate of the odometry, heading (eq. 13)"/>
+    <Int32 name="odometryMethod" valueReference="29" causality="parameter" variability="fixed" start="0" description="Odometry update: 0 Euler (eq. 13), 1 midpoint, 2 exact arc"/>
+    <Int32 name="limitMode" valueReference="30" causality="parameter" variability="fixed" start="0" description="Limits: 0 clip v and w each, 1 scale (v, w) together (keeps w/v)"/>
+    <Int32 name="encoderLeft" valueReference="31" causality="input" variability="discrete" start="0" description="Cumulative encoder count of the left wheel (wraps around)"/>
+    <Int32 name="encoderRight" valueReference="32" causality="input" variability="discrete" start="0" description="Cumulative encoder count of the right wheel (wraps around)"/>
+    <Float64 name="wheelSpeedRightCmd" valueReference="33" causality="output" variability="discrete" initial="calculated" declaredType="Float64_rad_s" description="Right wheel speed command, (v + b w) / r (eq. 4)"/>
+    <Float64 name="wheelSpeedLeftCmd" valueReference="34" causality="output" variability="discrete" initial="calculated" declaredType="Float64_rad_s" description="Left wheel speed command, (v - b w) / r (eq. 4)"/>
+    <Float64 name="vCmd" valueReference="35" causality="output" variability="discrete" initial="calculated" declaredType="Float64_m_s" description="Speed command v after the limits (eq. 10)"/>
+    <Float64 name="wCmd" valueReference="36" causality="output" variability="discrete" initial="calculated" declaredType="Float64_rad_s" description="Turn-rate command w after the limits (eq. 10)"/>
+    <Float64 name="xEst" valueReference="37" causality="output" variability="discrete" initial="calculated" declaredType="Float64_m" description="Odometry estimate x (eq. 13)"/>
+    <Float64 name="yEst" valueReference="38" causality="output" variability="discrete" initial="calculated" declaredType="Float64_m" description="Odometry estimate y (eq. 13)"/>
+    <Float64 name="thetaEst" valueReference="39" causality="output" variability="discrete" initial="calculated" declaredType="Float64_rad" description="Odometry estimate of the heading, unwrapped (eq. 13)"/>
+    <Float64 name="refX" valueReference="40" causality="output" variability="discrete" initial="calculated" declaredType="Float64_m" description="Reference point R, x (eq. 5)"/>
+    <Float64 name="refY" valueReference="41" causality="output" variability="discrete" initial="calculated" declaredType="Float64_m" description="Reference point R, y (eq. 5)"/>
+    <Float64 name="refTheta" valueReference="42" causality="output" variability="discrete" initial="calculated" declaredType="Float64_rad" description="Reference heading theta_r: the path tangent (eq. 5)"/>
+    <Float64 name="refV" valueReference="43" causality="output" variability="discrete" initial="calculated" declaredType="Float64_m_s" description="Reference speed vr; 0 once the goal is reached (eq. 5)"/>
+    <Float64 name="refW" valueReference="44" causality="output" variability="discrete" initial="calculated" declaredType="Float64_rad_s" description="Reference turn rate wr = curvature * vr (eq. 5)"/>
+    <Float64 name="e1" valueReference="45" causality="output" variability="discrete" initial="calculated" declaredType="Float64_m" description="Tangential tracking error (eq. 6)"/>
+    <Float64 name="e2" valueReference="46" causality="output" variability="discrete" initial="calculated" declaredType="Float64_m" description="Lateral tracking error (eq. 6)"/>
+    <Float64 name="e3" valueReference="47" causality="output" variability="discrete" initial="calculated" declaredType="Float64_rad" description="Heading tracking error, wrapped to (-pi, pi] (eq. 6)"/>
+    <Float64 name="lyapunov" valueReference="48" causality="output" variability="discrete" initial="calculated" declaredType="Float64_m2" description="Lyapunov function V (eq. 8)"/>
+    <Boolean name="limitActive" valueReference="49" causality="output" variability="discrete" initial="calculated" description="True when |v| &gt; vMax or |w| &gt; wMax before the limits"/>
+    <Boolean name="finished" valueReference="50" causality="output" variability="discrete" initial="calculated" description="True once the reference has reached the goal"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="33" dependencies="31 32" dependenciesKind="dependent dependent"/>
+    <Output valueReference="34" dependencies="31 32" dependenciesKind="dependent dependent"/>
+    <Output valueReference="35" dependencies="31 32" dependenciesKind="dependent dependent"/>
+    <Output valueReference="36" dependencies="31 32" dependenciesKind="dependent dependent"/>
+    <Output valueReference="37" dependencies="31 32" dependenciesKind="dependent dependent"/>
+    <Output valueReference="38" dependencies="31 32" dependenciesKind="dependent dependent"/>
+    <Output valueReference="39" dependencies="31 32" dependenciesKind="dependent dependent"/>
+    <Output valueReference="40" dependencies="" dependenciesKind=""/>
+    <Output valueReference="41" dependencies="" dependenciesKind=""/>
+    <Output valueReference="42" dependencies="" dependenciesKind=""/>
+    <Output valueReference="43" dependencies="" dependenciesKind=""/>
+    <Output valueReference="44" dependencies="" dependenciesKind=""/>
+    <Output valueReference="45" dependencies="31 32" dependenciesKind="dependent dependent"/>
+    <Output valueReference="46" dependencies="31 32" dependenciesKind="dependent dependent"/>
+    <Output valueReference="47" dependencies="31 32" dependenciesKind="dependent dependent"/>
+    <Output valueReference="48" dependencies="31 32" dependenciesKind="dependent dependent"/>
+    <Output valueReference="49" dependencies="31 32" dependenciesKind="dependent dependent"/>
+    <Output valueReference="50" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="33"/>
+    <InitialUnknown valueReference="34"/>
+    <InitialUnknown valueReference="35"/>
+    <InitialUnknown valueReference="36"/>
+    <InitialUnknown valueReference="37"/>
+    <InitialUnknown valueReference="38"/>
+    <InitialUnknown valueReference="39"/>
+    <InitialUnknown valueReference="40"/>
+    <InitialUnknown valueReference="41"/>
+    <InitialUnknown valueReference="42"/>
+    <InitialUnknown valueReference="43"/>
+    <InitialUnknown valueReference="44"/>
+    <InitialUnknown valueReference="45"/>
+    <InitialUnknown valueReference="46"/>
+    <InitialUnknown valueReference="47"/>
+    <InitialUnknown valueReference="48"/>
+    <InitialUnknown valueReference="49"/>
+    <InitialUnknown valueReference="50"/>
+  </ModelStructure>
+</fmiModelDescription>
