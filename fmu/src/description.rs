@@ -234,3 +234,34 @@ pub fn model_description(info: &ModelInfo, version: FmiVersion) -> String {
         FmiVersion::V3 => fmi3(info),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The model descriptions shipped in modelDescription/ are what the tables generate (run
+    /// `cargo xtask fmu` and commit when a table changes).
+    #[test]
+    fn shipped_model_descriptions_match_the_tables() {
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().join("modelDescription");
+        for info in [&crate::models::controller::INFO] {
+            for (version, suffix) in [(FmiVersion::V2, "fmi2"), (FmiVersion::V3, "fmi3")] {
+                let path = root.join(format!("{}.{suffix}.xml", info.name));
+                let shipped = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+                assert!(shipped == model_description(info, version), "{} differs from its table: run `cargo xtask fmu`", path.display());
+            }
+        }
+    }
+
+    #[test]
+    fn structure_lists_every_output_once_and_cites_the_paper() {
+        let info = &crate::models::controller::INFO;
+        let xml = fmi2(info);
+        let outputs = info.variables.iter().filter(|v| v.causality == Causality::Output).count();
+        assert_eq!(xml.matches("<Unknown index=").count(), 2 * outputs);
+        assert!(xml.contains("(eq. 10)") && xml.contains("(eq. 4)"));
+        assert!(fmi3(info).contains("causality=\"independent\""));
+        assert_eq!(info.token(), info.token());
+        assert!(info.token().starts_with('{') && info.token().len() == 38, "{}", info.token());
+    }
+}

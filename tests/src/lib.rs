@@ -1,1 +1,74 @@
-//! End-to-end tests live in `tests/tests/`.
+//! Shared helpers of the end-to-end tests in `tests/tests/`: where the FMUs and the pinned Python tools are,
+//! and the native closed loop they are compared with.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// The workspace root.
+pub fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
+}
+
+/// Path of a packaged FMU, `version` "2.0" or "3.0". Fails with advice when it was not built.
+pub fn fmu(version: &str, model: &str) -> PathBuf {
+    let dir = std::env::var("AGV_FMU_DIR").map(PathBuf::from).unwrap_or_else(|_| root().join("target/fmu"));
+    let path = dir.join(version).join(format!("{model}.fmu"));
+    assert!(path.exists(), "{} is missing: run the tests with `cargo xtask test` (it builds the FMUs)", path.display());
+    path
+}
+
+/// The venv's python with the pinned fmpy and libcosimpy.
+pub fn python() -> PathBuf {
+    let path = std::env::var("AGV_PYTHON").map(PathBuf::from).unwrap_or_else(|_| root().join(".venv/bin/python"));
+    assert!(path.exists(), "{} is missing: run the tests with `cargo xtask test` (it makes the venv)", path.display());
+    path
+}
+
+/// Runs a command and returns its output, printing it so that a failing test shows what the tool said.
+pub fn run(command: &mut Command) -> Output {
+    let output = command.output().unwrap_or_else(|e| panic!("cannot run {command:?}: {e}"));
+    println!("$ {command:?}\n{}{}", String::from_utf8_lossy(&output.stdout), String::from_utf8_lossy(&output.stderr));
+    output
+}
+
+/// The fmpy command line of the venv.
+pub fn fmpy(args: &[&str]) -> Output {
+    let fmpy = python().parent().unwrap().join("fmpy");
+    run(Command::new(fmpy).args(args))
+}
+
+/// Runs one of the scripts in tests/python with the venv's python; asserts that it succeeded.
+pub fn python_script(script: &str, args: &[&str]) -> String {
+    let path = root().join("tests/python").join(script);
+    let output = run(Command::new(python()).arg(path).args(args));
+    let stdout = String::from_utf8_lossy(&output.stdout).into_owned();
+    assert!(output.status.success(), "{script} failed:\n{stdout}\n{}", String::from_utf8_lossy(&output.stderr));
+    stdout
+}
+
+/// A fresh temporary folder for one test.
+pub fn temp_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("agv-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Reads a CSV written by fmpy: header names and rows of numbers (True/False as 1/0).
+pub fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let header = lines.next().unwrap().split(',').map(|h| h.trim_matches('"').to_string()).collect();
+    let rows = lines
+        .map(|l| {
+            l.split(',')
+                .map(|v| match v {
+                    "True" => 1.0,
+                    "False" => 0.0,
+                    v => v.parse().unwrap_or_else(|_| panic!("not a number: {v}")),
+                })
+                .collect()
+        })
+        .collect();
+    (header, rows)
+}

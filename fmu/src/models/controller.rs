@@ -296,7 +296,7 @@ mod tests {
         assert_eq!(by_name("wheelSpeedRightCmd"), vr::FIRST_OUTPUT);
         assert_eq!(by_name("finished") as usize, VARIABLES.len() - 1);
         let defaults = ControllerParams::default();
-        assert!((PAPER_CHORD - defaults.eta_or_default()[0]).abs() < 1e-15);
+        assert_eq!(PAPER_CHORD, defaults.eta_or_default()[0]);
     }
 
     #[test]

@@ -1,0 +1,120 @@
+//! The FMUs loaded from Rust with the `fmi` crate (rust-fmi), in a closed loop with the ideal plant: the same
+//! numbers as the native loop, to the bit; and FMU states through the crate.
+
+use agv::{run as native_run, Scenario};
+use agv_controller::kinematics::WheelSpeeds;
+use agv_fmu::models::controller::{vr, INFO};
+use agv_plant::{IdealPlant, IdealPlantParams};
+use agv_tests::fmu;
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation as _, Common as _};
+use fmi::fmi3::import::Fmi3Import;
+use fmi::fmi3::{CoSimulation as _, Common as _, Fmi3Model as _, GetSet as _};
+
+const TS: f64 = 0.1;
+
+fn output_vrs() -> [u32; 6] {
+    let v = |n| INFO.vr(n).unwrap();
+    [v("wheelSpeedRightCmd"), v("wheelSpeedLeftCmd"), v("xEst"), v("yEst"), v("thetaEst"), v("lyapunov")]
+}
+
+#[test]
+fn fmi2_closed_loop_with_the_ideal_plant_matches_native_to_the_bit() {
+    let native = native_run(&Scenario::default()).unwrap();
+    let import: Fmi2Import = fmi::import::from_path(fmu("2.0", "AgvController")).unwrap();
+    let mut c = import.instantiate_cs("controller", false, true).unwrap();
+    c.setup_experiment(None, 0.0, None).unwrap();
+    c.enter_initialization_mode().unwrap();
+    c.exit_initialization_mode().unwrap();
+    let mut plant = IdealPlant::new(IdealPlantParams::default()).unwrap();
+    let mut out = [0.0; 6];
+    for (k, row) in native.rows.iter().enumerate() {
+        let counts = plant.encoder_counts();
+        c.set_integer(&[vr::ENCODER_LEFT, vr::ENCODER_RIGHT], &[counts.left, counts.right]).unwrap();
+        c.get_real(&output_vrs(), &mut out).unwrap();
+        let n = &row.control;
+        let expected = [n.wheel_commands.right, n.wheel_commands.left, n.estimate.x, n.estimate.y, n.estimate.theta, n.lyapunov];
+        for (i, (a, b)) in out.iter().zip(expected).enumerate() {
+            assert_eq!(a.to_bits(), b.to_bits(), "sample {k}, output {i}: FMU {a} vs native {b}");
+        }
+        assert_eq!(plant.pose(), row.truth, "sample {k}: plant poses differ");
+        c.do_step(k as f64 * TS, TS, true).unwrap();
+        plant.step(TS, WheelSpeeds { right: out[0], left: out[1] });
+    }
+}
+
+#[test]
+fn fmi3_closed_loop_with_the_ideal_plant_matches_native_to_the_bit() {
+    let native = native_run(&Scenario::default()).unwrap();
+    let import: Fmi3Import = fmi::import::from_path(fmu("3.0", "AgvController")).unwrap();
+    let mut c = import.instantiate_cs("controller", false, true, false, false, &[]).unwrap();
+    c.enter_initialization_mode(None, 0.0, None).unwrap();
+    c.exit_initialization_mode().unwrap();
+    let mut plant = IdealPlant::new(IdealPlantParams::default()).unwrap();
+    let mut out = [0.0f64; 6];
+    for (k, row) in native.rows.iter().enumerate() {
+        let counts = plant.encoder_counts();
+        c.set_int32(&[vr::ENCODER_LEFT, vr::ENCODER_RIGHT], &[counts.left, counts.right]).unwrap();
+        c.get_float64(&output_vrs(), &mut out).unwrap();
+        let n = &row.control;
+        let expected = [n.wheel_commands.right, n.wheel_commands.left, n.estimate.x, n.estimate.y, n.estimate.theta, n.lyapunov];
+        for (i, (a, b)) in out.iter().zip(expected).enumerate() {
+            assert_eq!(a.to_bits(), b.to_bits(), "sample {k}, output {i}: FMU {a} vs native {b}");
+        }
+        let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);
+        c.do_step(k as f64 * TS, TS, true, &mut event, &mut terminate, &mut early, &mut last).unwrap();
+        assert!((last - (k + 1) as f64 * TS).abs() < 1e-9);
+        plant.step(TS, WheelSpeeds { right: out[0], left: out[1] });
+    }
+}
+
+/// Drives an FMI 2 controller for samples k0..k1 with the ideal plant, returning the outputs.
+fn drive(c: &mut fmi::fmi2::instance::InstanceCS, plant: &mut IdealPlant, k0: usize, k1: usize) -> Vec<[f64; 6]> {
+    let mut rows = Vec::new();
+    for k in k0..k1 {
+        let counts = plant.encoder_counts();
+        c.set_integer(&[vr::ENCODER_LEFT, vr::ENCODER_RIGHT], &[counts.left, counts.right]).unwrap();
+        let mut out = [0.0; 6];
+        c.get_real(&output_vrs(), &mut out).unwrap();
+        c.do_step(k as f64 * TS, TS, true).unwrap();
+        plant.step(TS, WheelSpeeds { right: out[0], left: out[1] });
+        rows.push(out);
+    }
+    rows
+}
+
+#[test]
+fn fmi2_state_round_trips_through_the_fmi_crate() {
+    let import: Fmi2Import = fmi::import::from_path(fmu("2.0", "AgvController")).unwrap();
+    let mut a = import.instantiate_cs("a", false, true).unwrap();
+    a.setup_experiment(None, 0.0, None).unwrap();
+    a.enter_initialization_mode().unwrap();
+    a.exit_initialization_mode().unwrap();
+    let mut plant = IdealPlant::new(IdealPlantParams::default()).unwrap();
+    drive(&mut a, &mut plant, 0, 150);
+    let state = a.get_fmu_state().unwrap();
+    let saved_plant = plant.clone();
+    let first = drive(&mut a, &mut plant, 150, 300);
+
+    // Restored in the same instance.
+    let status: Result<_, _> = a.set_fmu_state(&state).into();
+    status.unwrap();
+    let mut plant_again = saved_plant.clone();
+    assert_eq!(drive(&mut a, &mut plant_again, 150, 300), first);
+
+    // Serialized, then deserialized into a fresh instance.
+    let bytes = a.serialize_fmu_state(&state).unwrap();
+    let mut b = import.instantiate_cs("b", false, true).unwrap();
+    let restored = b.deserialize_fmu_state(&bytes).unwrap();
+    let status: Result<_, _> = b.set_fmu_state(&restored).into();
+    status.unwrap();
+    let mut plant_fresh = saved_plant.clone();
+    assert_eq!(drive(&mut b, &mut plant_fresh, 150, 300), first);
+
+    // Garbage is refused with an error, not a crash.
+    assert!(b.deserialize_fmu_state(&[0xAB; 300]).is_err());
+    let mut flipped = bytes.clone();
+    let at = flipped.len() / 3;
+    flipped.truncate(at);
+    assert!(b.deserialize_fmu_state(&flipped).is_err());
+}

@@ -1,0 +1,104 @@
+//! The FMUs judged by fmpy: validation, simulation from the command line, the native numbers through
+//! `--input-file`, FMU states, and every bad input.
+
+use agv::{run as native_run, Scenario};
+use agv_tests::{fmpy, fmu, python_script, read_csv, temp_dir};
+
+#[test]
+fn fmpy_validate_finds_no_problem() {
+    for version in ["2.0", "3.0"] {
+        let path = fmu(version, "AgvController");
+        let out = fmpy(&["validate", path.to_str().unwrap()]);
+        assert!(out.status.success(), "fmpy validate failed for FMI {version}");
+        assert!(String::from_utf8_lossy(&out.stdout).contains("No problems found"));
+    }
+}
+
+#[test]
+fn fmpy_simulate_runs_the_default_experiment() {
+    let dir = temp_dir("fmpy-simulate");
+    for version in ["2.0", "3.0"] {
+        let path = fmu(version, "AgvController");
+        let csv = dir.join(format!("out{version}.csv"));
+        let out = fmpy(&["simulate", path.to_str().unwrap(), "--output-file", csv.to_str().unwrap()]);
+        assert!(out.status.success(), "fmpy simulate failed for FMI {version}");
+        let (header, rows) = read_csv(&csv);
+        let col = |n: &str| header.iter().position(|h| h == n).unwrap();
+        let last = rows.last().unwrap();
+        // Default experiment: the trajectory (44.04 s) plus 5 s, at Ts.
+        assert!((last[0] - 49.036937).abs() < 1e-3, "stop time {}", last[0]);
+        assert_eq!(last[col("finished")], 1.0);
+        assert!((last[col("refX")] - 1.4).abs() < 1e-12 && (last[col("refY")] - 1.4).abs() < 1e-12);
+        assert!((rows[1][0] - 0.1).abs() < 1e-12, "step size {}", rows[1][0]);
+    }
+}
+
+/// The native closed loop's encoder counts fed to the FMU by fmpy give the native commands, to the bit.
+#[test]
+fn input_file_reproduces_the_native_commands_bit_for_bit() {
+    let native = native_run(&Scenario::default()).unwrap();
+    let dir = temp_dir("fmpy-input");
+    let input = dir.join("counts.csv");
+    let mut text = String::from("\"time\",\"encoderLeft\",\"encoderRight\"\n");
+    let ts = 0.1;
+    let mut left = 0;
+    let mut right = 0;
+    // Rebuild the counts the native controller saw: the plant's counts at each sample, from its increments.
+    let per_count = std::f64::consts::TAU / 3200.0;
+    for (k, row) in native.rows.iter().enumerate() {
+        left += (row.control.wheel_increments.left / per_count).round() as i32;
+        right += (row.control.wheel_increments.right / per_count).round() as i32;
+        text.push_str(&format!("{:?},{left},{right}\n", k as f64 * ts));
+    }
+    std::fs::write(&input, text).unwrap();
+    let stop = format!("{:?}", native.rows.last().unwrap().control.time + ts / 2.0);
+    for version in ["2.0", "3.0"] {
+        let output = dir.join(format!("out{version}.csv"));
+        // fmpy sets inputs before each doStep and records after it: with steps of Ts/2 the rows at k Ts + Ts/2
+        // hold the outputs of sample k, computed from the counts set at k Ts.
+        let out = fmpy(&[
+            "simulate", fmu(version, "AgvController").to_str().unwrap(), "--input-file", input.to_str().unwrap(),
+            "--output-interval", "0.05", "--stop-time", &stop, "--output-file", output.to_str().unwrap(),
+        ]);
+        assert!(out.status.success());
+        let (header, rows) = read_csv(&output);
+        let col = |n: &str| header.iter().position(|h| h == n).unwrap();
+        let mut compared = 0;
+        for (k, row) in native.rows.iter().enumerate() {
+            let Some(fmu_row) = rows.get(2 * k + 1) else { break };
+            assert!((fmu_row[0] - (k as f64 + 0.5) * ts).abs() < 1e-9, "row time {}", fmu_row[0]);
+            let c = &row.control;
+            let pairs = [
+                ("wheelSpeedRightCmd", c.wheel_commands.right),
+                ("wheelSpeedLeftCmd", c.wheel_commands.left),
+                ("vCmd", c.speed),
+                ("wCmd", c.turn_rate),
+                ("xEst", c.estimate.x),
+                ("thetaEst", c.estimate.theta),
+                ("e2", c.error.lateral),
+                ("lyapunov", c.lyapunov),
+            ];
+            for (name, value) in pairs {
+                assert_eq!(fmu_row[col(name)].to_bits(), value.to_bits(), "FMI {version}, sample {k}, {name}: {} vs native {value}", fmu_row[col(name)]);
+            }
+            compared += 1;
+        }
+        assert_eq!(compared, native.rows.len(), "FMI {version}: only {compared} samples compared");
+    }
+}
+
+#[test]
+fn fmu_state_round_trips_through_fmpy() {
+    for (version, code) in [("2.0", "2"), ("3.0", "3")] {
+        let out = python_script("state_roundtrip.py", &[fmu(version, "AgvController").to_str().unwrap(), code]);
+        assert_eq!(out.matches("ok:").count(), 5, "{out}");
+    }
+}
+
+#[test]
+fn bad_inputs_get_an_error_status_and_a_message() {
+    for (version, code) in [("2.0", "2"), ("3.0", "3")] {
+        let out = python_script("bad_inputs.py", &[fmu(version, "AgvController").to_str().unwrap(), code]);
+        assert!(out.matches("ok:").count() >= 18, "{out}");
+    }
+}
