@@ -1,0 +1,242 @@
+//! The C ABI driven directly (fmi-sys bindings on the shipped binary): NULL pointers, calls out of order,
+//! foreign pointers, and instances created, stepped and freed on different threads.
+
+use agv_fmu::models::controller::{vr, INFO};
+use agv_tests::{fmu, temp_dir};
+use fmi_sys::fmi2::*;
+use fmi_sys::fmi3::Fmi3Binding;
+use std::ffi::{c_char, CStr, CString};
+use std::io::Read;
+use std::path::PathBuf;
+use std::sync::Mutex;
+
+/// Extracts the binary of an FMU.
+fn library(version: &str) -> PathBuf {
+    let file = std::fs::File::open(fmu(version, "AgvController")).unwrap();
+    let mut archive = zip::ZipArchive::new(file).unwrap();
+    let name = if version == "2.0" { "binaries/linux64/AgvController.so" } else { "binaries/x86_64-linux/AgvController.so" };
+    let mut bytes = Vec::new();
+    archive.by_name(name).unwrap().read_to_end(&mut bytes).unwrap();
+    let path = temp_dir(&format!("cabi-{version}-{:?}", std::thread::current().id())).join("AgvController.so");
+    std::fs::write(&path, bytes).unwrap();
+    path
+}
+
+static MESSAGES: Mutex<Vec<String>> = Mutex::new(Vec::new());
+
+/// An FMI 2 logger. The FMU calls it as `logger(env, name, status, category, "%s", message)`; on x86-64 and
+/// AArch64 System V a variadic call passes these pointer arguments as a plain one does, so a six-argument
+/// function receives the message (Rust cannot define variadic functions on stable).
+unsafe extern "C" fn logger(_env: fmi2ComponentEnvironment, _name: fmi2String, _status: fmi2Status, _category: fmi2String, format: fmi2String, message: *const c_char) {
+    assert_eq!(CStr::from_ptr(format).to_str().unwrap(), "%s");
+    MESSAGES.lock().unwrap().push(CStr::from_ptr(message).to_string_lossy().into_owned());
+}
+
+fn callbacks() -> fmi2CallbackFunctions {
+    fmi2CallbackFunctions {
+        // SAFETY: see `logger`.
+        logger: Some(unsafe { std::mem::transmute::<*const (), unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>(logger as *const ()) }),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    }
+}
+
+fn last_message() -> String {
+    MESSAGES.lock().unwrap().last().cloned().unwrap_or_default()
+}
+
+struct Fmu2 {
+    lib: Fmi2Binding,
+    guid: CString,
+    callbacks: Box<fmi2CallbackFunctions>,
+}
+
+// SAFETY: the library's functions may be called from any thread (no global state); the callbacks hold only a
+// NULL environment and a thread-safe logger.
+unsafe impl Send for Fmu2 {}
+unsafe impl Sync for Fmu2 {}
+
+impl Fmu2 {
+    fn load() -> Self {
+        // SAFETY: the shipped FMU binary.
+        let lib = unsafe { Fmi2Binding::new(library("2.0")) }.unwrap();
+        Fmu2 { lib, guid: CString::new(INFO.token()).unwrap(), callbacks: Box::new(callbacks()) }
+    }
+
+    fn instantiate(&self, name: &str) -> fmi2Component {
+        let name = CString::new(name).unwrap();
+        unsafe { self.lib.fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, self.guid.as_ptr(), c"file:///tmp".as_ptr(), &*self.callbacks, 0, 0) }
+    }
+
+    fn initialized(&self, name: &str) -> fmi2Component {
+        let c = self.instantiate(name);
+        assert!(!c.is_null());
+        unsafe {
+            assert_eq!(self.lib.fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2Status_fmi2OK);
+            assert_eq!(self.lib.fmi2EnterInitializationMode(c), fmi2Status_fmi2OK);
+            assert_eq!(self.lib.fmi2ExitInitializationMode(c), fmi2Status_fmi2OK);
+        }
+        c
+    }
+}
+
+#[test]
+fn null_pointers_and_foreign_pointers_are_refused() {
+    let f = Fmu2::load();
+    unsafe {
+        let lib = &f.lib;
+        // No callbacks, or no logger: no instance (nobody could be told why).
+        assert!(lib.fmi2Instantiate(c"x".as_ptr(), fmi2Type_fmi2CoSimulation, f.guid.as_ptr(), std::ptr::null(), std::ptr::null(), 0, 0).is_null());
+        let no_logger = fmi2CallbackFunctions { logger: None, ..callbacks() };
+        assert!(lib.fmi2Instantiate(c"x".as_ptr(), fmi2Type_fmi2CoSimulation, f.guid.as_ptr(), std::ptr::null(), &no_logger, 0, 0).is_null());
+        // NULL name, NULL GUID, Model Exchange: NULL and a message.
+        assert!(lib.fmi2Instantiate(std::ptr::null(), fmi2Type_fmi2CoSimulation, f.guid.as_ptr(), std::ptr::null(), &*f.callbacks, 0, 0).is_null());
+        assert!(last_message().contains("instanceName is NULL"), "{}", last_message());
+        assert!(lib.fmi2Instantiate(c"x".as_ptr(), fmi2Type_fmi2CoSimulation, std::ptr::null(), std::ptr::null(), &*f.callbacks, 0, 0).is_null());
+        assert!(last_message().contains("does not match"), "{}", last_message());
+        assert!(lib.fmi2Instantiate(c"x".as_ptr(), fmi2Type_fmi2ModelExchange, f.guid.as_ptr(), std::ptr::null(), &*f.callbacks, 0, 0).is_null());
+        assert!(last_message().contains("Co-Simulation only"), "{}", last_message());
+
+        // NULL instance everywhere: Error, no crash.
+        let null = std::ptr::null_mut();
+        assert_eq!(lib.fmi2DoStep(null, 0.0, 0.1, 1), fmi2Status_fmi2Error);
+        assert_eq!(lib.fmi2EnterInitializationMode(null), fmi2Status_fmi2Error);
+        assert_eq!(lib.fmi2Reset(null), fmi2Status_fmi2Error);
+        lib.fmi2FreeInstance(null);
+        // A pointer that is not an instance of this library.
+        let mut not_an_instance = [0u64; 16];
+        assert_eq!(lib.fmi2Terminate(not_an_instance.as_mut_ptr() as fmi2Component), fmi2Status_fmi2Error);
+
+        let c = f.initialized("nulls");
+        let vrs = [vr::K1, vr::K2];
+        let mut values = [0.0; 2];
+        assert_eq!(lib.fmi2GetReal(c, std::ptr::null(), 2, values.as_mut_ptr()), fmi2Status_fmi2Error);
+        assert!(last_message().contains("vr is NULL"), "{}", last_message());
+        assert_eq!(lib.fmi2GetReal(c, vrs.as_ptr(), 2, std::ptr::null_mut()), fmi2Status_fmi2Error);
+        assert_eq!(lib.fmi2SetInteger(c, vrs.as_ptr(), 1, std::ptr::null()), fmi2Status_fmi2Error);
+        // Zero values with NULL arrays is fine.
+        assert_eq!(lib.fmi2GetReal(c, std::ptr::null(), 0, std::ptr::null_mut()), fmi2Status_fmi2OK);
+        assert_eq!(lib.fmi2GetFMUstate(c, std::ptr::null_mut()), fmi2Status_fmi2Error);
+        assert_eq!(lib.fmi2SetFMUstate(c, std::ptr::null_mut()), fmi2Status_fmi2Error);
+        assert_eq!(lib.fmi2SetFMUstate(c, not_an_instance.as_mut_ptr() as fmi2FMUstate), fmi2Status_fmi2Error);
+        let mut size = 0usize;
+        assert_eq!(lib.fmi2SerializedFMUstateSize(c, std::ptr::null_mut(), &mut size), fmi2Status_fmi2Error);
+        assert_eq!(lib.fmi2DeSerializeFMUstate(c, std::ptr::null(), 10, std::ptr::null_mut()), fmi2Status_fmi2Error);
+        let mut t = 0.0;
+        assert_eq!(lib.fmi2GetRealStatus(c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut t), fmi2Status_fmi2OK);
+        assert_eq!(lib.fmi2GetRealStatus(c, fmi2StatusKind_fmi2LastSuccessfulTime, std::ptr::null_mut()), fmi2Status_fmi2Error);
+        // Unsupported functions answer Error with a reason.
+        assert_eq!(lib.fmi2CancelStep(c), fmi2Status_fmi2Error);
+        assert!(last_message().contains("no step to cancel"), "{}", last_message());
+        assert_eq!(lib.fmi2GetDirectionalDerivative(c, std::ptr::null(), 0, std::ptr::null(), 0, std::ptr::null(), std::ptr::null_mut()), fmi2Status_fmi2Error);
+        // A '%' in a message reaches the logger as text, not as a format.
+        let categories = [c"log%sEvents%n".as_ptr()];
+        assert_eq!(lib.fmi2SetDebugLogging(c, 1, 1, categories.as_ptr()), fmi2Status_fmi2Error);
+        assert!(last_message().contains("log%sEvents%n"), "{}", last_message());
+        // The instance still works.
+        assert_eq!(lib.fmi2DoStep(c, 0.0, 0.1, 1), fmi2Status_fmi2OK);
+        lib.fmi2FreeInstance(c);
+    }
+}
+
+#[test]
+fn fmi3_null_pointers_are_refused() {
+    // SAFETY: the shipped FMU binary.
+    let lib = unsafe { Fmi3Binding::new(library("3.0")) }.unwrap();
+    let token = CString::new(INFO.token()).unwrap();
+    unsafe {
+        let i = lib.fmi3InstantiateCoSimulation(c"i".as_ptr(), token.as_ptr(), std::ptr::null(), false, false, false, false, std::ptr::null(), 0, std::ptr::null_mut(), None, None);
+        assert!(!i.is_null(), "a NULL logger is allowed in FMI 3");
+        assert_eq!(lib.fmi3DoStep(std::ptr::null_mut(), 0.0, 0.1, true, std::ptr::null_mut(), std::ptr::null_mut(), std::ptr::null_mut(), std::ptr::null_mut()), 3);
+        assert_eq!(lib.fmi3EnterInitializationMode(i, false, 0.0, 0.0, false, 0.0), 0);
+        assert_eq!(lib.fmi3ExitInitializationMode(i), 0);
+        // doStep with NULL out-pointers.
+        assert_eq!(lib.fmi3DoStep(i, 0.0, 0.1, true, std::ptr::null_mut(), std::ptr::null_mut(), std::ptr::null_mut(), std::ptr::null_mut()), 3);
+        let mut values = [0.0; 2];
+        assert_eq!(lib.fmi3GetFloat64(i, std::ptr::null(), 2, values.as_mut_ptr(), 2), 3);
+        let vrs = [vr::K1, vr::K2];
+        assert_eq!(lib.fmi3GetFloat64(i, vrs.as_ptr(), 2, values.as_mut_ptr(), 1), 3);
+        assert_eq!(lib.fmi3GetFloat64(i, vrs.as_ptr(), 2, values.as_mut_ptr(), 2), 0);
+        assert_eq!(values, [9.0, 4000.0]);
+        // Types the model does not have, and interfaces it does not provide.
+        let mut f32s = [0.0f32; 1];
+        assert_eq!(lib.fmi3GetFloat32(i, vrs.as_ptr(), 1, f32s.as_mut_ptr(), 1), 3);
+        assert_eq!(lib.fmi3GetFloat32(i, std::ptr::null(), 0, std::ptr::null_mut(), 0), 0);
+        assert_eq!(lib.fmi3EnterEventMode(i), 3);
+        assert!(lib.fmi3InstantiateModelExchange(c"m".as_ptr(), token.as_ptr(), std::ptr::null(), false, false, std::ptr::null_mut(), None).is_null());
+        let mut n = 0usize;
+        assert_eq!(lib.fmi3GetNumberOfVariableDependencies(i, INFO.vr("vCmd").unwrap(), &mut n), 0);
+        assert_eq!(n, 2);
+        assert_eq!(lib.fmi3GetNumberOfVariableDependencies(i, INFO.vr("refX").unwrap(), &mut n), 0);
+        assert_eq!(n, 0);
+        lib.fmi3FreeInstance(i);
+        lib.fmi3FreeInstance(std::ptr::null_mut());
+    }
+}
+
+/// A raw instance pointer that may cross threads: the FMU keeps no global state, so that is allowed.
+struct SendPtr(fmi2Component);
+unsafe impl Send for SendPtr {}
+
+#[test]
+fn instances_are_independent_across_threads() {
+    let f = std::sync::Arc::new(Fmu2::load());
+    // Created on this thread with different reference speeds.
+    let speeds = [0.03, 0.05, 0.08];
+    let instances: Vec<SendPtr> = speeds
+        .iter()
+        .map(|&speed| {
+            let c = f.instantiate("thread");
+            unsafe {
+                f.lib.fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0);
+                assert_eq!(f.lib.fmi2SetReal(c, &vr::REFERENCE_SPEED, 1, &speed), fmi2Status_fmi2OK);
+                f.lib.fmi2EnterInitializationMode(c);
+                assert_eq!(f.lib.fmi2ExitInitializationMode(c), fmi2Status_fmi2OK);
+            }
+            SendPtr(c)
+        })
+        .collect();
+    // Stepped on other threads, all at once.
+    let ref_x = INFO.vr("refX").unwrap();
+    let handles: Vec<_> = instances
+        .into_iter()
+        .map(|p| {
+            let f = f.clone();
+            std::thread::spawn(move || {
+                let p = p;
+                let c = p.0;
+                for k in 0..100 {
+                    let counts = [3 * k, 3 * k + k / 7];
+                    unsafe {
+                        f.lib.fmi2SetInteger(c, [vr::ENCODER_LEFT, vr::ENCODER_RIGHT].as_ptr(), 2, counts.as_ptr());
+                        assert_eq!(f.lib.fmi2DoStep(c, k as f64 * 0.1, 0.1, 1), fmi2Status_fmi2OK);
+                    }
+                }
+                let mut x = 0.0;
+                unsafe { f.lib.fmi2GetReal(c, &ref_x, 1, &mut x) };
+                (p, x)
+            })
+        })
+        .collect();
+    let results: Vec<(SendPtr, f64)> = handles.into_iter().map(|h| h.join().unwrap()).collect();
+    // Each reference moved at its own speed: refX at t = 10 s is the library's, to the bit.
+    for ((_, x), speed) in results.iter().zip(speeds) {
+        let params = agv_controller::ControllerParams { reference_speed: speed, ..Default::default() };
+        let expected = params.trajectory().unwrap().at(10.0).pose.x;
+        assert_eq!(*x, expected, "refX for speed {speed}");
+    }
+    assert!(results[0].1 < results[1].1 && results[1].1 < results[2].1);
+    // Freed on yet another thread.
+    let f2 = f.clone();
+    let pointers: Vec<SendPtr> = results.into_iter().map(|(p, _)| p).collect();
+    std::thread::spawn(move || {
+        let pointers = pointers;
+        for p in pointers {
+            unsafe { f2.lib.fmi2FreeInstance(p.0) };
+        }
+    })
+    .join()
+    .unwrap();
+}
