@@ -254,6 +254,14 @@ mod tests {
     }
 
     #[test]
+    fn readme_shows_the_current_variable_tables() {
+        let readme = std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().join("README.md")).unwrap();
+        for info in [&crate::models::controller::INFO] {
+            assert!(readme.contains(&markdown_table(info)), "README.md lacks the current table of {}", info.name);
+        }
+    }
+
+    #[test]
     fn structure_lists_every_output_once_and_cites_the_paper() {
         let info = &crate::models::controller::INFO;
         let xml = fmi2(info);
@@ -264,4 +272,15 @@ mod tests {
         assert_eq!(info.token(), info.token());
         assert!(info.token().starts_with('{') && info.token().len() == 38, "{}", info.token());
     }
+}
+
+/// The interface as a Markdown table, for the README (a test keeps the README's copy current).
+pub fn markdown_table(info: &ModelInfo) -> String {
+    let mut out = String::from("| name | causality | type | start | unit | description |\n| --- | --- | --- | --- | --- | --- |\n");
+    for v in info.variables {
+        let start = start_attribute(v);
+        let start = start.trim().trim_start_matches("start=").trim_matches('"');
+        let _ = writeln!(out, "| `{}` | {} | {:?} | {} | {} | {} |", v.name, causality(v), v.ty, start, v.unit, v.description.replace('|', "\\|"));
+    }
+    out
 }
