@@ -2,7 +2,8 @@
 
 use crate::scenario::{PlantKind, Scenario};
 use agv_controller::{ControlOutput, ParamError, Pose, SampledController};
-use agv_plant::{IdealPlant, Plant};
+use agv_plant::physics::GroundTruth;
+use agv_plant::{IdealPlant, PhysicsPlant, Plant};
 
 /// One logged controller sample.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -11,6 +12,8 @@ pub struct Row {
     pub control: ControlOutput,
     /// The plant's true pose at the sample instant.
     pub truth: Pose,
+    /// The physics plant's ground truth at the sample instant.
+    pub detail: Option<GroundTruth>,
 }
 
 /// A finished run.
@@ -32,6 +35,7 @@ pub fn run(scenario: &Scenario) -> Result<Run, ParamError> {
     let mut controller = SampledController::new(scenario.controller.clone())?;
     let mut plant: Box<dyn Plant> = match scenario.plant {
         PlantKind::Ideal => Box::new(IdealPlant::new(scenario.ideal_plant.clone())?),
+        PlantKind::Physics => Box::new(PhysicsPlant::new(scenario.physics_plant.clone()).map_err(|e| ParamError::new(format!("physics_plant.{}", e.name), e.reason))?),
     };
     let duration = controller.trajectory().duration();
     let stop = scenario.stop_time.unwrap_or(duration + 5.0);
@@ -42,7 +46,7 @@ pub fn run(scenario: &Scenario) -> Result<Run, ParamError> {
     for _ in 0..samples {
         let truth = plant.pose();
         let control = controller.sample(plant.encoder_counts());
-        rows.push(Row { control, truth });
+        rows.push(Row { control, truth, detail: plant.ground_truth() });
         plant.step(ts, control.wheel_commands);
     }
     Ok(Run { path_length: controller.trajectory().path().length(), duration, scenario, rows })

@@ -30,6 +30,14 @@ enum Odometry {
 }
 
 #[derive(Clone, Copy, ValueEnum)]
+enum PlantChoice {
+    /// The paper's ideal robot (no slip).
+    Ideal,
+    /// The rapier2d physics robot (default).
+    Physics,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
 enum Limit {
     Clip,
     Scale,
@@ -43,6 +51,9 @@ struct SimulateArgs {
     /// Scenario file (TOML); every field optional. Command-line options override it.
     #[arg(long)]
     scenario: Option<PathBuf>,
+    /// Plant: the physics robot (default) or the paper's ideal one.
+    #[arg(long, value_enum)]
+    plant: Option<PlantChoice>,
     /// Gain k1 (1/s).
     #[arg(long)]
     k1: Option<f64>,
@@ -116,6 +127,12 @@ fn scenario(args: &SimulateArgs) -> Result<Scenario, String> {
         c.limit_mode = match l {
             Limit::Clip => LimitMode::Clip,
             Limit::Scale => LimitMode::Scale,
+        };
+    }
+    if let Some(p) = args.plant {
+        s.plant = match p {
+            PlantChoice::Ideal => agv::scenario::PlantKind::Ideal,
+            PlantChoice::Physics => agv::scenario::PlantKind::Physics,
         };
     }
     if args.initial_pose.is_some() {

@@ -2,7 +2,7 @@
 //! TOML file; what is left out keeps the paper's values.
 
 use agv_controller::{ControllerParams, ParamError, Pose};
-use agv_plant::IdealPlantParams;
+use agv_plant::{IdealPlantParams, PhysicsParams};
 use serde::{Deserialize, Serialize};
 
 /// Which plant the controller drives.
@@ -10,8 +10,10 @@ use serde::{Deserialize, Serialize};
 #[serde(rename_all = "snake_case")]
 pub enum PlantKind {
     /// The paper's ideal robot: no slip, wheels exactly as commanded.
-    #[default]
     Ideal,
+    /// The rapier2d robot: tire slip, castor, motors, gearboxes, speed loops, encoders on the motor shafts.
+    #[default]
+    Physics,
 }
 
 /// A whole run.
@@ -28,9 +30,16 @@ pub struct Scenario {
     pub controller: ControllerParams,
     /// Parameters of the ideal plant.
     pub ideal_plant: IdealPlantParams,
+    /// Parameters of the physics plant.
+    pub physics_plant: PhysicsParams,
 }
 
 impl Scenario {
+    /// The paper's own simulation: its values and its ideal robot.
+    pub fn paper() -> Self {
+        Scenario { plant: PlantKind::Ideal, ..Default::default() }
+    }
+
     /// Reads a scenario from TOML text; unknown keys and wrong types are errors.
     pub fn from_toml(text: &str) -> Result<Self, String> {
         toml::from_str(text).map_err(|e| e.to_string())
@@ -42,9 +51,11 @@ impl Scenario {
         if let Some(pose) = s.initial_pose {
             s.controller.initial_estimate = pose;
             s.ideal_plant.initial_pose = pose;
+            s.physics_plant.initial_pose = pose;
         }
         s.controller.validate()?;
         s.ideal_plant.validate().map_err(|e| ParamError::new(format!("ideal_plant.{}", e.name), e.reason))?;
+        s.physics_plant.validate().map_err(|e| ParamError::new(format!("physics_plant.{}", e.name), e.reason))?;
         if let Some(t) = s.stop_time {
             agv_controller::params::positive("stop_time", t)?;
         }

@@ -5,7 +5,7 @@ use std::process::Command;
 
 #[test]
 fn robot_ends_within_2_mm_and_1_mrad_of_the_goal() {
-    let run = run(&Scenario::default()).unwrap();
+    let run = run(&Scenario::paper()).unwrap();
     let s = Summary::of(&run);
     assert!(s.final_goal_distance < 2e-3, "final distance to B: {} m", s.final_goal_distance);
     assert!(s.final_goal_heading_error < 1e-3, "final heading error: {} rad", s.final_goal_heading_error);
@@ -18,7 +18,7 @@ fn robot_ends_within_2_mm_and_1_mrad_of_the_goal() {
 
 #[test]
 fn csv_has_the_documented_leading_columns() {
-    let run = run(&Scenario::default()).unwrap();
+    let run = run(&Scenario::paper()).unwrap();
     let text = output::csv(&run);
     let header = text.lines().next().unwrap();
     assert!(header.starts_with("t,x_ref,y_ref,theta_ref,v_ref,w_ref,x,y,theta,x_est,y_est,theta_est,e1,e2,e3,v_cmd,w_cmd,w_right_cmd,w_left_cmd,lyapunov"));
@@ -39,7 +39,7 @@ fn agv(args: &[&str]) -> std::process::Output {
 #[test]
 fn simulate_writes_csv_json_and_plots() {
     let dir = std::env::temp_dir().join(format!("agv-cli-{}", std::process::id()));
-    let out = agv(&["simulate", "--out", dir.to_str().unwrap()]);
+    let out = agv(&["simulate", "--plant", "ideal", "--out", dir.to_str().unwrap()]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(stdout.contains("final distance to goal"), "{stdout}");
@@ -81,7 +81,7 @@ fn bad_values_get_a_message_and_a_non_zero_exit() {
 
 #[test]
 fn scenario_file_overrides_only_what_it_names() {
-    let s = Scenario::from_toml("stop_time = 12.5\n[controller]\nk3 = 2.0\nodometry_method = \"exact_arc\"\n").unwrap();
+    let s = Scenario::from_toml("stop_time = 12.5\nplant = \"ideal\"\n[controller]\nk3 = 2.0\nodometry_method = \"exact_arc\"\n").unwrap();
     assert_eq!(s.controller.k3, 2.0);
     assert_eq!(s.controller.k1, 9.0);
     let run = run(&s).unwrap();

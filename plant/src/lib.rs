@@ -1,11 +1,15 @@
 //! Plants for the AGV controller. Units are SI: m, s, rad.
 //!
 //! - [`ideal`]: the paper's robot: wheels turn exactly as commanded, no slip, encoders quantise the true angles.
+//! - [`physics`]: a rapier2d robot with tire slip, castor, motors, gearboxes, speed loops and encoders.
 
 pub mod encoder;
 pub mod ideal;
+pub mod physics;
 
 pub use ideal::{IdealPlant, IdealPlantParams};
+pub use physics::params::PhysicsParams;
+pub use physics::PhysicsPlant;
 
 use agv_controller::kinematics::WheelSpeeds;
 use agv_controller::odometry::EncoderCounts;
@@ -19,6 +23,10 @@ pub trait Plant {
     fn encoder_counts(&self) -> EncoderCounts;
     /// The true pose of the centre C (ground truth).
     fn pose(&self) -> Pose;
+    /// The physics plant's detailed ground truth (slip, currents, castor); `None` for the ideal plant.
+    fn ground_truth(&self) -> Option<physics::GroundTruth> {
+        None
+    }
 }
 
 impl Plant for IdealPlant {

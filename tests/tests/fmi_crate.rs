@@ -20,7 +20,7 @@ fn output_vrs() -> [u32; 6] {
 
 #[test]
 fn fmi2_closed_loop_with_the_ideal_plant_matches_native_to_the_bit() {
-    let native = native_run(&Scenario::default()).unwrap();
+    let native = native_run(&Scenario::paper()).unwrap();
     let import: Fmi2Import = fmi::import::from_path(fmu("2.0", "AgvController")).unwrap();
     let mut c = import.instantiate_cs("controller", false, true).unwrap();
     c.setup_experiment(None, 0.0, None).unwrap();
@@ -45,7 +45,7 @@ fn fmi2_closed_loop_with_the_ideal_plant_matches_native_to_the_bit() {
 
 #[test]
 fn fmi3_closed_loop_with_the_ideal_plant_matches_native_to_the_bit() {
-    let native = native_run(&Scenario::default()).unwrap();
+    let native = native_run(&Scenario::paper()).unwrap();
     let import: Fmi3Import = fmi::import::from_path(fmu("3.0", "AgvController")).unwrap();
     let mut c = import.instantiate_cs("controller", false, true, false, false, &[]).unwrap();
     c.enter_initialization_mode(None, 0.0, None).unwrap();

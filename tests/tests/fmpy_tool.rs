@@ -36,7 +36,7 @@ fn fmpy_simulate_runs_the_default_experiment() {
 /// The native closed loop's encoder counts fed to the FMU by fmpy give the native commands, to the bit.
 #[test]
 fn input_file_reproduces_the_native_commands_bit_for_bit() {
-    let native = native_run(&Scenario::default()).unwrap();
+    let native = native_run(&Scenario::paper()).unwrap();
     let dir = temp_dir("fmpy-input");
     let input = dir.join("counts.csv");
     let mut text = String::from("\"time\",\"encoderLeft\",\"encoderRight\"\n");

@@ -1,0 +1,109 @@
+//! One drive: wheel-speed PI loop, DC motor, gearbox and encoder on the motor shaft.
+//!
+//! Motor: L di/dt = V - R i - Ke w_m, torque Kt i, friction b w_m + tau_c sgn(w_m) (smoothed). The current is
+//! advanced with the exact zero-order-hold solution over each step (tau_e = L / R ~ 0.46 ms: explicit Euler
+//! diverges at 1 ms). Gearbox: ratio N, efficiency eta applied by the direction of power flow.
+
+use super::params::{Drive, SpeedLoop};
+use serde::{Deserialize, Serialize};
+
+/// Motor shaft speed (rad/s) below which Coulomb friction is smoothed (tanh), so that it stays finite at rest.
+const COULOMB_SMOOTHING: f64 = 0.5;
+
+/// The changing state of one drive.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct DriveState {
+    /// Armature current (A).
+    pub current: f64,
+    /// Armature voltage (V), the PI loop's output.
+    pub voltage: f64,
+    /// Wheel speed (rad/s).
+    pub wheel_speed: f64,
+    /// Wheel angle (rad), from t = 0.
+    pub wheel_angle: f64,
+    /// PI integrator (V).
+    pub integral: f64,
+}
+
+impl DriveState {
+    /// Reflected inertia at the wheel: J_wheel + N^2 J_rotor (kg m^2).
+    pub fn inertia(drive: &Drive) -> f64 {
+        drive.wheel_inertia + drive.gear_ratio * drive.gear_ratio * drive.rotor_inertia
+    }
+
+    /// Motor shaft angle (rad): the encoder's shaft.
+    pub fn motor_angle(&self, drive: &Drive) -> f64 {
+        self.wheel_angle * drive.gear_ratio
+    }
+
+    /// One PI update toward `setpoint` (rad/s) from the measured wheel speed. The PIC18F4431 measures speed by
+    /// timing encoder edges; that measurement is taken as exact here. Anti-windup: the integrator holds while
+    /// the output is saturated in the direction the error pushes.
+    pub fn update_speed_loop(&mut self, setpoint: f64, gains: &SpeedLoop) {
+        let error = setpoint - self.wheel_speed;
+        let integral = self.integral + gains.kp / gains.integral_time * error * gains.period;
+        let unclamped = gains.kp * error + integral;
+        let limit = gains.supply_voltage;
+        let saturated_same_way = (unclamped > limit && error > 0.0) || (unclamped < -limit && error < 0.0);
+        if !saturated_same_way {
+            self.integral = integral.clamp(-limit, limit);
+        }
+        self.voltage = (gains.kp * error + self.integral).clamp(-limit, limit);
+    }
+
+    /// Advances the current over `dt` with the voltage held and returns the torque the gearbox delivers to the
+    /// wheel (N m), motor friction included, for the wheel speed at the start of the step.
+    pub fn motor_torque(&mut self, drive: &Drive, dt: f64) -> f64 {
+        let motor_speed = drive.gear_ratio * self.wheel_speed;
+        let steady = (self.voltage - drive.torque_constant * motor_speed) / drive.resistance;
+        let mean_current = if drive.inductance > 0.0 {
+            let tau = drive.inductance / drive.resistance;
+            let decay = (-dt / tau).exp();
+            let mean = steady + (self.current - steady) * tau * (1.0 - decay) / dt;
+            self.current = steady + (self.current - steady) * decay;
+            mean
+        } else {
+            self.current = steady;
+            steady
+        };
+        let friction = drive.viscous_friction * motor_speed + drive.coulomb_friction * (motor_speed / COULOMB_SMOOTHING).tanh();
+        let net = drive.torque_constant * mean_current - friction;
+        // Power flows from the motor when its net torque and speed agree; back-driven the gearbox loses the
+        // other way: the wheel sees a larger resisting torque.
+        if net * motor_speed >= 0.0 {
+            drive.gear_ratio * drive.gear_efficiency * net
+        } else {
+            drive.gear_ratio * net / drive.gear_efficiency
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn exact_current_update_is_stable_at_large_steps() {
+        let drive = Drive::default();
+        let mut state = DriveState { voltage: 12.0, ..Default::default() };
+        for _ in 0..10 {
+            state.motor_torque(&drive, 1e-3);
+        }
+        // Stalled: the current settles at V / R.
+        assert!((state.current - 12.0 / drive.resistance).abs() < 1e-6, "{}", state.current);
+    }
+
+    #[test]
+    fn speed_loop_saturates_without_winding_up() {
+        let gains = SpeedLoop::default();
+        let mut state = DriveState::default();
+        for _ in 0..10_000 {
+            state.update_speed_loop(1000.0, &gains);
+        }
+        assert_eq!(state.voltage, gains.supply_voltage);
+        assert!(state.integral <= gains.supply_voltage);
+        // The setpoint drops: the output leaves saturation at once, not after unwinding a huge integral.
+        state.update_speed_loop(-1000.0, &gains);
+        assert!(state.voltage < 0.0);
+    }
+}

@@ -1,0 +1,326 @@
+//! Parameters of the physics plant, with their defaults and sources. Values marked (estimate) are engineering
+//! estimates (see `shared/design/plant-physics.md`); all are parameters so that they can be varied.
+
+use agv_controller::params::{finite, positive, ParamError};
+use agv_controller::Pose;
+use serde::{Deserialize, Serialize};
+
+/// Chassis and payload (top-down plane; x forward, y left, origin at the axle centre C).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Body {
+    /// Chassis mass (kg), without payload. 20 kg (estimate, a small AGV).
+    pub mass: f64,
+    /// Chassis yaw inertia about its centre of mass (kg m^2): a 0.4 m x 0.3 m box of 20 kg.
+    pub inertia: f64,
+    /// Chassis centre of mass x (m) ahead of the axle.
+    pub com_x: f64,
+    /// Chassis centre of mass y (m), left of the axle centre.
+    pub com_y: f64,
+    /// Payload mass (kg).
+    pub payload_mass: f64,
+    /// Payload centre of mass x (m).
+    pub payload_x: f64,
+    /// Payload centre of mass y (m).
+    pub payload_y: f64,
+    /// Payload yaw inertia about its own centre (kg m^2).
+    pub payload_inertia: f64,
+}
+
+impl Default for Body {
+    fn default() -> Self {
+        Body { mass: 20.0, inertia: 20.0 * (0.4 * 0.4 + 0.3 * 0.3) / 12.0, com_x: 0.08, com_y: 0.0, payload_mass: 0.0, payload_x: 0.08, payload_y: 0.0, payload_inertia: 0.0 }
+    }
+}
+
+/// Tire-ground friction: the slip-velocity law of Modelica PlanarMechanics' SlipBasedWheelJoint, with
+/// low-speed thresholds suited to this robot (plant-physics notes).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Tire {
+    /// Adhesion friction coefficient (peak), rubber on sealed concrete (estimate): 0.8.
+    pub mu_adhesion: f64,
+    /// Sliding friction coefficient (estimate): 0.6.
+    pub mu_slide: f64,
+    /// Smallest slip velocity (m/s) at which full adhesion is reached: 0.01.
+    pub v_adhesion_min: f64,
+    /// Smallest slip velocity (m/s) at which sliding starts: 0.03.
+    pub v_slide_min: f64,
+    /// Adhesion slip velocity as a share of the rolling speed |r w|: 0.04.
+    pub adhesion_ratio: f64,
+    /// Sliding slip velocity as a share of the rolling speed |r w|: 0.12.
+    pub slide_ratio: f64,
+}
+
+impl Default for Tire {
+    fn default() -> Self {
+        Tire { mu_adhesion: 0.8, mu_slide: 0.6, v_adhesion_min: 0.01, v_slide_min: 0.03, adhesion_ratio: 0.04, slide_ratio: 0.12 }
+    }
+}
+
+/// One drive: DC motor, gearbox, wheel (Pololu 37D 12 V 50:1 class gearmotor, datasheet-derived).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Drive {
+    /// Armature resistance R (ohm): 2.18.
+    pub resistance: f64,
+    /// Armature inductance L (H): 1 mH (estimate).
+    pub inductance: f64,
+    /// Torque constant Kt (N m/A) = back-EMF constant Ke (V s/rad): 0.011.
+    pub torque_constant: f64,
+    /// Rotor inertia (kg m^2): 2.5e-6 (estimate).
+    pub rotor_inertia: f64,
+    /// Viscous friction at the motor shaft (N m s/rad): 1e-6 (estimate).
+    pub viscous_friction: f64,
+    /// Coulomb friction at the motor shaft (N m): 5e-4 (estimate).
+    pub coulomb_friction: f64,
+    /// Gear ratio N (motor turns per wheel turn): 50.
+    pub gear_ratio: f64,
+    /// Gearbox efficiency when the motor drives the wheel: 0.84. Back-driven the loss is N / efficiency.
+    pub gear_efficiency: f64,
+    /// Wheel inertia about its axle (kg m^2): a 0.4 kg disc of r = 0.051 m.
+    pub wheel_inertia: f64,
+}
+
+impl Default for Drive {
+    fn default() -> Self {
+        Drive {
+            resistance: 2.18,
+            inductance: 1e-3,
+            torque_constant: 0.011,
+            rotor_inertia: 2.5e-6,
+            viscous_friction: 1e-6,
+            coulomb_friction: 5e-4,
+            gear_ratio: 50.0,
+            gear_efficiency: 0.84,
+            wheel_inertia: 0.5 * 0.4 * 0.051 * 0.051,
+        }
+    }
+}
+
+/// The wheel-speed PI loops of the paper's two PIC18F4431 slave controllers.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SpeedLoop {
+    /// Loop period (s): 1 ms.
+    pub period: f64,
+    /// Proportional gain (V per rad/s of wheel speed): 20, for a closed loop of about 8 ms. The notes' 5
+    /// (about 31 ms) leaves the paper's k2 = 4000 lateral loop too little phase margin: it oscillates on the
+    /// curved part of the paper's path (see README).
+    pub kp: f64,
+    /// Integral time (s): 0.286 = J / B of a 20 kg robot on one drive, cancelling the mechanical pole.
+    pub integral_time: f64,
+    /// Supply voltage (V): the PI output is limited to +-supply, with anti-windup.
+    pub supply_voltage: f64,
+}
+
+impl Default for SpeedLoop {
+    fn default() -> Self {
+        SpeedLoop { period: 1e-3, kp: 20.0, integral_time: 0.286, supply_voltage: 12.0 }
+    }
+}
+
+/// The castor: a swivelling wheel behind a vertical axis, on its own rapier body.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Castor {
+    /// Swivel axis x (m) ahead of the axle: 0.25.
+    pub swivel_x: f64,
+    /// Swivel axis y (m): 0.
+    pub swivel_y: f64,
+    /// Trail (m): horizontal distance from the swivel axis back to the wheel contact: 0.03.
+    pub trail: f64,
+    /// Castor body mass (kg): 0.3.
+    pub mass: f64,
+    /// Castor body yaw inertia about the swivel (kg m^2): 5e-4 (the smallest that is stable at 1 ms, notes).
+    pub inertia: f64,
+    /// Coulomb swivel friction torque (N m): 0.03 (estimate; Webots' Pioneer 3-DX uses 0.05).
+    pub swivel_friction: f64,
+    /// Rolling resistance coefficient: 0.02.
+    pub rolling_resistance: f64,
+    /// Initial swivel angle relative to the chassis (rad). 0: the wheel trails behind the swivel axis, as it does
+    /// in forward motion; pi: reversed.
+    pub initial_angle: f64,
+}
+
+impl Default for Castor {
+    fn default() -> Self {
+        Castor { swivel_x: 0.25, swivel_y: 0.0, trail: 0.03, mass: 0.3, inertia: 5e-4, swivel_friction: 0.03, rolling_resistance: 0.02, initial_angle: 0.0 }
+    }
+}
+
+/// A floor zone with its own friction: a circle or a convex polygon.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "snake_case")]
+pub enum ZoneShape {
+    /// Circle of `radius` (m) around (x, y).
+    Circle { x: f64, y: f64, radius: f64 },
+    /// Convex polygon through `points` (m), in order.
+    Polygon { points: Vec<[f64; 2]> },
+}
+
+/// A zone of the floor (a wet patch, a steel plate) with its own friction coefficients.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FrictionZone {
+    /// Where.
+    pub shape: ZoneShape,
+    /// Adhesion coefficient inside.
+    pub mu_adhesion: f64,
+    /// Sliding coefficient inside.
+    pub mu_slide: f64,
+}
+
+/// Everything of the physics plant.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PhysicsParams {
+    /// Physics step (s): 1 ms.
+    pub physics_step: f64,
+    /// Right wheel radius (m): 0.051 (set apart from the controller's for a calibration error).
+    pub wheel_radius_right: f64,
+    /// Left wheel radius (m): 0.051.
+    pub wheel_radius_left: f64,
+    /// Half track (m): 0.12.
+    pub half_track: f64,
+    /// Encoder counts per motor revolution (x4 decoding): 64, so 3200 per wheel revolution at 50:1.
+    pub encoder_counts_per_motor_rev: u32,
+    /// Gravity (m/s^2) for the normal loads.
+    pub gravity: f64,
+    /// Chassis and payload.
+    pub body: Body,
+    /// Tires (both drive wheels and the castor).
+    pub tire: Tire,
+    /// Both drives.
+    pub drive: Drive,
+    /// Both wheel-speed loops.
+    pub speed_loop: SpeedLoop,
+    /// Castor.
+    pub castor: Castor,
+    /// Zones of other friction; the tire's coefficients hold elsewhere.
+    pub zones: Vec<FrictionZone>,
+    /// Pose of C at t = 0.
+    pub initial_pose: Pose,
+}
+
+impl Default for PhysicsParams {
+    fn default() -> Self {
+        PhysicsParams {
+            physics_step: 1e-3,
+            wheel_radius_right: 0.051,
+            wheel_radius_left: 0.051,
+            half_track: 0.12,
+            encoder_counts_per_motor_rev: 64,
+            gravity: 9.81,
+            body: Body::default(),
+            tire: Tire::default(),
+            drive: Drive::default(),
+            speed_loop: SpeedLoop::default(),
+            castor: Castor::default(),
+            zones: Vec::new(),
+            initial_pose: Pose::default(),
+        }
+    }
+}
+
+impl PhysicsParams {
+    /// Encoder counts per wheel revolution: gear ratio times counts per motor revolution.
+    pub fn counts_per_wheel_rev(&self) -> f64 {
+        self.drive.gear_ratio * self.encoder_counts_per_motor_rev as f64
+    }
+
+    /// Checks every parameter; the first problem is returned, named as in the scenario file.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        let positives = [
+            ("physics_step", self.physics_step),
+            ("wheel_radius_right", self.wheel_radius_right),
+            ("wheel_radius_left", self.wheel_radius_left),
+            ("half_track", self.half_track),
+            ("gravity", self.gravity),
+            ("body.mass", self.body.mass),
+            ("body.inertia", self.body.inertia),
+            ("tire.mu_adhesion", self.tire.mu_adhesion),
+            ("tire.mu_slide", self.tire.mu_slide),
+            ("tire.v_adhesion_min", self.tire.v_adhesion_min),
+            ("drive.resistance", self.drive.resistance),
+            ("drive.torque_constant", self.drive.torque_constant),
+            ("drive.rotor_inertia", self.drive.rotor_inertia),
+            ("drive.gear_ratio", self.drive.gear_ratio),
+            ("drive.gear_efficiency", self.drive.gear_efficiency),
+            ("drive.wheel_inertia", self.drive.wheel_inertia),
+            ("speed_loop.period", self.speed_loop.period),
+            ("speed_loop.integral_time", self.speed_loop.integral_time),
+            ("speed_loop.supply_voltage", self.speed_loop.supply_voltage),
+            ("castor.trail", self.castor.trail),
+            ("castor.mass", self.castor.mass),
+            ("castor.inertia", self.castor.inertia),
+        ];
+        for (name, value) in positives {
+            positive(name, value)?;
+        }
+        let non_negatives = [
+            ("drive.inductance", self.drive.inductance),
+            ("drive.viscous_friction", self.drive.viscous_friction),
+            ("drive.coulomb_friction", self.drive.coulomb_friction),
+            ("speed_loop.kp", self.speed_loop.kp),
+            ("body.payload_mass", self.body.payload_mass),
+            ("body.payload_inertia", self.body.payload_inertia),
+            ("castor.swivel_friction", self.castor.swivel_friction),
+            ("castor.rolling_resistance", self.castor.rolling_resistance),
+            ("tire.adhesion_ratio", self.tire.adhesion_ratio),
+            ("tire.slide_ratio", self.tire.slide_ratio),
+        ];
+        for (name, value) in non_negatives {
+            finite(name, value)?;
+            if value < 0.0 {
+                return Err(ParamError::new(name, format!("must be >= 0, got {value}")));
+            }
+        }
+        for (name, value) in [
+            ("body.com_x", self.body.com_x),
+            ("body.com_y", self.body.com_y),
+            ("body.payload_x", self.body.payload_x),
+            ("body.payload_y", self.body.payload_y),
+            ("castor.swivel_x", self.castor.swivel_x),
+            ("castor.swivel_y", self.castor.swivel_y),
+            ("castor.initial_angle", self.castor.initial_angle),
+            ("initial_pose.x", self.initial_pose.x),
+            ("initial_pose.y", self.initial_pose.y),
+            ("initial_pose.theta", self.initial_pose.theta),
+        ] {
+            finite(name, value)?;
+        }
+        if self.drive.gear_efficiency > 1.0 {
+            return Err(ParamError::new("drive.gear_efficiency", "must be <= 1"));
+        }
+        if self.tire.v_slide_min <= self.tire.v_adhesion_min {
+            return Err(ParamError::new("tire.v_slide_min", "must be > tire.v_adhesion_min"));
+        }
+        if self.tire.slide_ratio < self.tire.adhesion_ratio {
+            return Err(ParamError::new("tire.slide_ratio", "must be >= tire.adhesion_ratio"));
+        }
+        if self.encoder_counts_per_motor_rev == 0 {
+            return Err(ParamError::new("encoder_counts_per_motor_rev", "must be > 0"));
+        }
+        if self.castor.swivel_x <= 0.0 {
+            return Err(ParamError::new("castor.swivel_x", "must be > 0: the castor stands ahead of the axle"));
+        }
+        for (i, zone) in self.zones.iter().enumerate() {
+            positive(&format!("zones[{i}].mu_adhesion"), zone.mu_adhesion)?;
+            positive(&format!("zones[{i}].mu_slide"), zone.mu_slide)?;
+            match &zone.shape {
+                ZoneShape::Circle { x, y, radius } => {
+                    finite(&format!("zones[{i}].x"), *x)?;
+                    finite(&format!("zones[{i}].y"), *y)?;
+                    positive(&format!("zones[{i}].radius"), *radius)?;
+                }
+                ZoneShape::Polygon { points } => {
+                    if points.len() < 3 || points.iter().flatten().any(|v| !v.is_finite()) {
+                        return Err(ParamError::new(format!("zones[{i}].points"), "a polygon needs at least 3 finite points"));
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+}

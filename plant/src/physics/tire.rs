@@ -1,0 +1,72 @@
+//! Tire force from slip velocity, after Modelica PlanarMechanics' SlipBasedWheelJoint: finite and smooth at
+//! standstill (no division by the rolling speed), combined slip and the friction circle by construction.
+
+use super::params::Tire;
+
+/// Friction coefficients where the wheel stands (the floor's, or a zone's).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Grip {
+    /// Adhesion (peak) coefficient.
+    pub mu_adhesion: f64,
+    /// Sliding coefficient.
+    pub mu_slide: f64,
+}
+
+/// The friction coefficient at slip speed `slip` (m/s), rolling speed `rolling` (m/s, |r w|).
+/// C1: rises as mu_a x (2 - x) to mu_a at v_adh (slope 2 mu_a / v_adh at 0, zero at v_adh), falls by a
+/// smoothstep to mu_s at v_slide, then stays at mu_s.
+pub fn friction_coefficient(tire: &Tire, grip: Grip, slip: f64, rolling: f64) -> f64 {
+    let v_adh = tire.v_adhesion_min.max(tire.adhesion_ratio * rolling);
+    let v_slide = tire.v_slide_min.max(tire.slide_ratio * rolling).max(1.5 * v_adh);
+    if slip < v_adh {
+        let x = slip / v_adh;
+        grip.mu_adhesion * x * (2.0 - x)
+    } else if slip < v_slide {
+        let x = (slip - v_adh) / (v_slide - v_adh);
+        grip.mu_adhesion + (grip.mu_slide - grip.mu_adhesion) * x * x * (3.0 - 2.0 * x)
+    } else {
+        grip.mu_slide
+    }
+}
+
+/// The secant stiffness k = mu(|s|) Fz / |s| (N per m/s) of the force F = -k s, finite at |s| = 0.
+pub fn secant_stiffness(tire: &Tire, grip: Grip, slip: f64, rolling: f64, normal_load: f64) -> f64 {
+    let v_adh = tire.v_adhesion_min.max(tire.adhesion_ratio * rolling);
+    if slip < 1e-9 * v_adh {
+        2.0 * grip.mu_adhesion * normal_load / v_adh
+    } else {
+        friction_coefficient(tire, grip, slip, rolling) * normal_load / slip
+    }
+}
+
+/// Linearly implicit force along one slip direction over a step `dt`: F = -k s_next, with the slip velocity
+/// s_next = s_pred + dt F / m_eff, so F = -k s_pred / (1 + dt k / m_eff). `s_pred` is the slip velocity the step
+/// would end with without this force, `m_eff` the effective mass that this force alone accelerates. Stable for
+/// any k dt (explicit Euler diverges once k dt / m_eff > 2: tau ~ 0.6 ms here, notes).
+pub fn implicit_force(stiffness: f64, slip_predicted: f64, dt: f64, effective_mass: f64) -> f64 {
+    -stiffness * slip_predicted / (1.0 + dt * stiffness / effective_mass)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn friction_curve_is_continuous_and_bounded() {
+        let tire = Tire::default();
+        let grip = Grip { mu_adhesion: tire.mu_adhesion, mu_slide: tire.mu_slide };
+        let mut previous = 0.0;
+        for i in 1..2000 {
+            let s = i as f64 * 1e-4;
+            let mu = friction_coefficient(&tire, grip, s, 0.05);
+            assert!((mu - previous).abs() < 0.02, "jump at {s}");
+            assert!(mu <= tire.mu_adhesion + 1e-12 && mu >= 0.0);
+            previous = mu;
+        }
+        assert_eq!(friction_coefficient(&tire, grip, 1.0, 0.05), tire.mu_slide);
+        assert!((friction_coefficient(&tire, grip, tire.v_adhesion_min, 0.0) - tire.mu_adhesion).abs() < 1e-15);
+        let k0 = secant_stiffness(&tire, grip, 0.0, 0.0, 100.0);
+        let k1 = secant_stiffness(&tire, grip, 1e-7, 0.0, 100.0);
+        assert!((k0 - k1).abs() / k0 < 1e-4, "{k0} vs {k1}");
+    }
+}
