@@ -7,6 +7,7 @@
 //! and the castor body, joined by a revolute joint whose velocity motor with bounded torque is the swivel's
 //! Coulomb friction.
 
+mod contact;
 pub mod drive;
 pub mod floor;
 pub mod params;
@@ -25,8 +26,7 @@ use floor::Floor;
 use params::PhysicsParams;
 use rapier2d_f64::prelude::*;
 use serde::{Deserialize, Serialize};
-use rapier2d_f64::prelude::nalgebra::{Matrix4, Vector4};
-use tire::{implicit_force, secant_stiffness};
+use tire::{secant_stiffness, Grip};
 pub use truth::{GroundTruth, WheelTruth};
 
 /// Rolling speed (m/s) below which the castor's rolling resistance is smoothed (tanh).
@@ -65,6 +65,8 @@ pub struct PhysicsPlant {
     com: [f64; 2],
     truth: GroundTruth,
     time: f64,
+    /// Test-rig brake holding both wheels.
+    brake: bool,
     #[serde(skip)]
     floor: Option<Floor>,
 }
@@ -129,6 +131,7 @@ impl PhysicsPlant {
             com,
             truth: GroundTruth::default(),
             time: 0.0,
+            brake: false,
             floor,
             params,
         })
@@ -165,6 +168,36 @@ impl PhysicsPlant {
         plant.params.validate().map_err(|e| e.to_string())?;
         plant.floor = Some(Floor::new(&plant.params.tire, &plant.params.zones));
         Ok(plant)
+    }
+
+    /// Test-rig brake: while on, both wheels are held still (locked), whatever the motors do.
+    pub fn set_brake(&mut self, on: bool) {
+        self.brake = on;
+        if on {
+            for drive in &mut self.drives {
+                drive.wheel_speed = 0.0;
+            }
+        }
+    }
+
+    /// Test-rig push: sets the chassis velocity (body frame, at C: forward, lateral in m/s; yaw rate in rad/s)
+    /// and the castor's to match; the wheels keep their spin.
+    pub fn set_velocity(&mut self, forward: f64, lateral: f64, turn_rate: f64) {
+        let body = &self.world.bodies[self.chassis];
+        let (s, c) = body.rotation().angle().sin_cos();
+        let origin = body.translation();
+        let com = body.center_of_mass();
+        let at_c = Vector::new(c * forward - s * lateral, s * forward + c * lateral);
+        // Rigid-body velocity of the centre of mass for that velocity of C.
+        let linvel = Vector::new(at_c.x - turn_rate * (com.y - origin.y), at_c.y + turn_rate * (com.x - origin.x));
+        let castor_point = self.world.bodies[self.castor].translation();
+        let castor_vel = Vector::new(at_c.x - turn_rate * (castor_point.y - origin.y), at_c.y + turn_rate * (castor_point.x - origin.x));
+        let body = &mut self.world.bodies[self.chassis];
+        body.set_linvel(linvel, true);
+        body.set_angvel(turn_rate, true);
+        let castor = &mut self.world.bodies[self.castor];
+        castor.set_linvel(castor_vel, true);
+        castor.set_angvel(turn_rate, true);
     }
 
     /// Replaces the held wheel-speed setpoints (rad/s).
@@ -205,87 +238,55 @@ impl PhysicsPlant {
         let drive_params = &params.drive;
         let inertia = DriveState::inertia(drive_params);
 
-        // The castor first: lateral tire force and rolling resistance at the contact, a trail behind the swivel,
-        // implicit against the castor body's own effective mass (smaller than with the chassis behind it:
-        // never overshoots).
+        // The contacts: both drive wheels on the axle, the castor a trail behind its swivel.
         let castor = &self.world.bodies[self.castor];
-        let castor_angle = castor.rotation().angle();
-        let (cs, cc) = castor_angle.sin_cos();
+        let beta = castor.rotation().angle() - angle;
+        let (sb, cb) = beta.sin_cos();
         let c = &params.castor;
-        let swivel = castor.translation();
-        let contact = Vector::new(swivel.x - c.trail * cc, swivel.y - c.trail * cs);
-        let v = castor.velocity_at_point(contact);
-        let (v_long, v_lat) = (cc * v.x + cs * v.y, -cs * v.x + cc * v.y);
-        let grip = floor.grip_at(contact.x, contact.y);
-        let castor_load = self.loads.castor;
-        let k_lat = secant_stiffness(&params.tire, grip, v_lat.abs(), v_long.abs(), castor_load);
-        let m_lat = 1.0 / (1.0 / c.mass + c.trail * c.trail / c.inertia);
-        let f_lat = implicit_force(k_lat, v_lat, dt, m_lat).clamp(-grip.mu_adhesion * castor_load, grip.mu_adhesion * castor_load);
-        let resistance = c.rolling_resistance * castor_load;
-        let k_long = if v_long.abs() > 1e-12 { resistance * (v_long.abs() / ROLLING_SMOOTHING).tanh() / v_long.abs() } else { resistance / ROLLING_SMOOTHING };
-        let f_long = implicit_force(k_long, v_long, dt, c.mass);
-        let castor_force = Vector::new(cc * f_long - cs * f_lat, cs * f_long + cc * f_lat);
-
-        // The drive wheels: backward Euler on the linearised tire forces of both wheels together, coupled
-        // through the chassis (3 DOF) and each wheel's spin: (I + dt K G) F = -K s0, where s0 is the slip
-        // velocity the step would end with without these forces and G maps forces to slip accelerations.
-        // At steady state this gives F = -k s exactly, whatever dt.
+        let castor_point = (c.swivel_x - c.trail * cb, c.swivel_y - c.trail * sb);
+        let castor_world = to_world(castor_point.0, castor_point.1);
+        let castor_velocity = to_body(castor.velocity_at_point(castor_world));
         let radii = [params.wheel_radius_right, params.wheel_radius_left];
         let sides = [-params.half_track, params.half_track];
-        let loads = [self.loads.right, self.loads.left];
-        let (mass, yaw_inertia, com) = (self.mass, self.inertia, self.com);
-        // Lever arms of the contacts from the centre of mass, and of the castor's force at the swivel.
-        let lever = |y: f64| (-com[0], y - com[1]);
-        // Rate of change of the body-frame velocity component `d` (0 x, 1 y) at lever (rx, ry) per unit force
-        // along `e` at lever (qx, qy).
-        let coupling = |(rx, ry): (f64, f64), d: usize, (qx, qy): (f64, f64), e: usize| {
-            let arm = |(x, y): (f64, f64), k: usize| if k == 0 { -y } else { x };
-            (if d == e { 1.0 / mass } else { 0.0 }) + arm((rx, ry), d) * arm((qx, qy), e) / yaw_inertia
-        };
-        let castor_body = to_body(castor_force);
-        let castor_lever = (c.swivel_x - com[0], c.swivel_y - com[1]);
+        let loads = [self.loads.right, self.loads.left, self.loads.castor];
+        let com = self.com;
+        let lever = |(x, y): (f64, f64)| (x - com[0], y - com[1]);
+        let tire = &params.tire;
+        let mut directions = [contact::Direction::default(); contact::DIRECTIONS];
         let mut torques = [0.0; 2];
-        let mut stiffness = [0.0; 4];
-        let mut s0 = [0.0; 4];
-        let mut contact_velocity = [(0.0, 0.0); 2];
-        let mut grips = [grip; 2];
+        let mut grips = [Grip { mu_adhesion: 0.0, mu_slide: 0.0 }; 3];
+        let mut wheel_velocity = [(0.0, 0.0); 2];
         for i in 0..2 {
             let (r, y) = (radii[i], sides[i]);
             let drive = &mut self.drives[i];
             torques[i] = drive.motor_torque(drive_params, dt);
             let point = to_world(0.0, y);
             let (vx, vy) = to_body(body.velocity_at_point(point));
-            contact_velocity[i] = (vx, vy);
-            grips[i] = floor.grip_at(point.x, point.y);
-            let rolling = (r * drive.wheel_speed).abs();
-            let k = secant_stiffness(&params.tire, grips[i], (vx - r * drive.wheel_speed).hypot(vy), rolling, loads[i]);
-            stiffness[2 * i] = k;
-            stiffness[2 * i + 1] = k;
-            // Known accelerations over the step: the castor's force on the chassis, the motor torque on the spin.
-            let l = lever(y);
-            let castor_effect = |d: usize| coupling(l, d, castor_lever, 0) * castor_body.0 + coupling(l, d, castor_lever, 1) * castor_body.1;
-            s0[2 * i] = vx + dt * castor_effect(0) - r * (drive.wheel_speed + dt * torques[i] / inertia);
-            s0[2 * i + 1] = vy + dt * castor_effect(1);
+            wheel_velocity[i] = (vx, vy);
+            grips[i] = tire::load_adjusted(tire, floor.grip_at(point.x, point.y), loads[i]);
+            let k = secant_stiffness(tire, grips[i], (vx - r * drive.wheel_speed).hypot(vy), (r * drive.wheel_speed).abs(), loads[i]);
+            // Without tire force the motor torque alone would spin the wheel up (a locked wheel stays still).
+            let spin = if self.brake { 0.0 } else { drive.wheel_speed + dt * torques[i] / inertia };
+            let own = if self.brake { 0.0 } else { r * r / inertia };
+            directions[2 * i] = contact::Direction { lever: lever((0.0, y)), unit: (1.0, 0.0), stiffness: k, free_slip: vx - r * spin, own_mobility: own };
+            directions[2 * i + 1] = contact::Direction { lever: lever((0.0, y)), unit: (0.0, 1.0), stiffness: k, free_slip: vy, own_mobility: 0.0 };
         }
-        let mut system = Matrix4::<f64>::identity();
-        for row in 0..4 {
-            let (j, d) = (row / 2, row % 2);
-            for col in 0..4 {
-                let (i, e) = (col / 2, col % 2);
-                let mut g = coupling(lever(sides[j]), d, lever(sides[i]), e);
-                if row == col && d == 0 {
-                    // The wheel's own spin: a force F_x decelerates it by r F_x / J, raising the slip by r^2 F_x / J.
-                    g += radii[j] * radii[j] / inertia;
-                }
-                system[(row, col)] += dt * stiffness[row] * g;
-            }
-        }
-        let rhs = Vector4::from_fn(|row, _| -stiffness[row] * s0[row]);
-        let solution = system.lu().solve(&rhs).unwrap_or(rhs);
+        let along = (cb, sb);
+        let across = (-sb, cb);
+        let v_long = castor_velocity.0 * along.0 + castor_velocity.1 * along.1;
+        let v_lat = castor_velocity.0 * across.0 + castor_velocity.1 * across.1;
+        grips[2] = tire::load_adjusted(tire, floor.grip_at(castor_world.x, castor_world.y), loads[2]);
+        let resistance = c.rolling_resistance * loads[2];
+        let k_long = if v_long.abs() > 1e-12 { resistance * (v_long.abs() / ROLLING_SMOOTHING).tanh() / v_long.abs() } else { resistance / ROLLING_SMOOTHING };
+        let k_lat = secant_stiffness(tire, grips[2], v_lat.abs(), v_long.abs(), loads[2]);
+        directions[4] = contact::Direction { lever: lever(castor_point), unit: along, stiffness: k_long, free_slip: v_long, own_mobility: 0.0 };
+        directions[5] = contact::Direction { lever: lever(castor_point), unit: across, stiffness: k_lat, free_slip: v_lat, own_mobility: c.trail * c.trail / c.inertia };
+        let f = contact::solve(&directions, contact::Chassis { mass: self.mass, inertia: self.inertia }, dt);
+
         let mut forces = [(Vector::ZERO, Vector::ZERO); 2];
         for i in 0..2 {
-            let (mut fx, mut fy) = (solution[2 * i], solution[2 * i + 1]);
             // Never beyond the friction circle of the peak coefficient.
+            let (mut fx, mut fy) = (f[2 * i], f[2 * i + 1]);
             let limit = grips[i].mu_adhesion * loads[i];
             let magnitude = fx.hypot(fy);
             if magnitude > limit {
@@ -296,11 +297,19 @@ impl PhysicsPlant {
             let drive = &mut self.drives[i];
             let previous = drive.wheel_speed;
             drive.wheel_speed += dt * (torques[i] - r * fx) / inertia;
+            if self.brake {
+                drive.wheel_speed = 0.0;
+            }
             drive.wheel_angle += 0.5 * dt * (previous + drive.wheel_speed);
             forces[i] = (Vector::new(cos * fx - sin * fy, sin * fx + cos * fy), to_world(0.0, sides[i]));
-            let (vx, vy) = contact_velocity[i];
+            let (vx, vy) = wheel_velocity[i];
             self.truth.wheels[i] = WheelTruth::new(vx, vy, r, drive, drive_params, fx, fy);
         }
+        let f_lat = f[5].clamp(-grips[2].mu_adhesion * loads[2], grips[2].mu_adhesion * loads[2]);
+        let f_long = f[4].clamp(-resistance, resistance);
+        let body_force = (f_long * along.0 + f_lat * across.0, f_long * along.1 + f_lat * across.1);
+        let castor_force = Vector::new(cos * body_force.0 - sin * body_force.1, sin * body_force.0 + cos * body_force.1);
+        let contact = castor_world;
 
         // User forces persist in rapier: clear them (and the torques that add_force_at_point adds) every step.
         let chassis = &mut self.world.bodies[self.chassis];

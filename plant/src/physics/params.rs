@@ -50,11 +50,16 @@ pub struct Tire {
     pub adhesion_ratio: f64,
     /// Sliding slip velocity as a share of the rolling speed |r w|: 0.12.
     pub slide_ratio: f64,
+    /// Load sensitivity c of the friction coefficients: mu = mu_0 (1 - c (Fz / Fz0 - 1)): 0.15 (estimate;
+    /// Pacejka's pDy2 of car tires is -0.1 to -0.2). 0 makes friction proportional to load.
+    pub load_sensitivity: f64,
+    /// Nominal load Fz0 (N) of the load sensitivity: a drive wheel's share of the 20 kg robot, 66.7 N.
+    pub nominal_load: f64,
 }
 
 impl Default for Tire {
     fn default() -> Self {
-        Tire { mu_adhesion: 0.8, mu_slide: 0.6, v_adhesion_min: 0.01, v_slide_min: 0.03, adhesion_ratio: 0.04, slide_ratio: 0.12 }
+        Tire { mu_adhesion: 0.8, mu_slide: 0.6, v_adhesion_min: 0.01, v_slide_min: 0.03, adhesion_ratio: 0.04, slide_ratio: 0.12, load_sensitivity: 0.15, nominal_load: 66.7 }
     }
 }
 
@@ -242,6 +247,7 @@ impl PhysicsParams {
             ("tire.mu_adhesion", self.tire.mu_adhesion),
             ("tire.mu_slide", self.tire.mu_slide),
             ("tire.v_adhesion_min", self.tire.v_adhesion_min),
+            ("tire.nominal_load", self.tire.nominal_load),
             ("drive.resistance", self.drive.resistance),
             ("drive.torque_constant", self.drive.torque_constant),
             ("drive.rotor_inertia", self.drive.rotor_inertia),
@@ -269,6 +275,7 @@ impl PhysicsParams {
             ("castor.rolling_resistance", self.castor.rolling_resistance),
             ("tire.adhesion_ratio", self.tire.adhesion_ratio),
             ("tire.slide_ratio", self.tire.slide_ratio),
+            ("tire.load_sensitivity", self.tire.load_sensitivity),
         ];
         for (name, value) in non_negatives {
             finite(name, value)?;

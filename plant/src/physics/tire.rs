@@ -39,6 +39,13 @@ pub fn secant_stiffness(tire: &Tire, grip: Grip, slip: f64, rolling: f64, normal
     }
 }
 
+/// The grip under `load` (N): friction falls as the load rises (tire load sensitivity, degressive as in
+/// Pacejka's load-dependent peak friction), mu = mu_0 (1 - c (Fz / Fz0 - 1)), never below 30 % of mu_0.
+pub fn load_adjusted(tire: &Tire, grip: Grip, load: f64) -> Grip {
+    let factor = (1.0 - tire.load_sensitivity * (load / tire.nominal_load - 1.0)).max(0.3);
+    Grip { mu_adhesion: grip.mu_adhesion * factor, mu_slide: grip.mu_slide * factor }
+}
+
 /// Linearly implicit force along one slip direction over a step `dt`: F = -k s_next, with the slip velocity
 /// s_next = s_pred + dt F / m_eff, so F = -k s_pred / (1 + dt k / m_eff). `s_pred` is the slip velocity the step
 /// would end with without this force, `m_eff` the effective mass that this force alone accelerates. Stable for

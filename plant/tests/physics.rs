@@ -1,0 +1,220 @@
+//! What the physics plant must show, each against an independent expectation.
+
+use agv_controller::kinematics::WheelSpeeds;
+use agv_plant::physics::params::{FrictionZone, ZoneShape};
+use agv_plant::{IdealPlant, IdealPlantParams, PhysicsParams, PhysicsPlant, Plant};
+use std::f64::consts::PI;
+
+fn grippy() -> PhysicsParams {
+    let mut p = PhysicsParams::default();
+    p.tire.mu_adhesion = 5.0;
+    p.tire.mu_slide = 4.0;
+    p
+}
+
+/// A smooth wheel-speed profile (rad/s): both wheels rise and fall as sin^2, with a turn in the middle.
+fn profile(t: f64, duration: f64) -> WheelSpeeds {
+    let envelope = (PI * (t / duration).clamp(0.0, 1.0)).sin().powi(2);
+    let turn = 0.3 * (2.0 * PI * t / duration).sin();
+    WheelSpeeds { right: envelope * (1.0 + turn), left: envelope * (1.0 - turn) }
+}
+
+#[test]
+fn no_slip_limit_matches_the_ideal_plant_to_a_few_encoder_quanta() {
+    let duration = 20.0;
+    let mut physics = PhysicsPlant::new(grippy()).unwrap();
+    let mut ideal = IdealPlant::new(IdealPlantParams::default()).unwrap();
+    let dt = 0.01;
+    for k in 0..((duration + 2.0) / dt) as usize {
+        let speeds = profile(k as f64 * dt, duration);
+        physics.step(dt, speeds);
+        ideal.step(dt, speeds);
+    }
+    let (a, b) = (physics.pose(), ideal.pose());
+    // One encoder count is 2 pi r / 3200 = 0.1 mm of wheel travel.
+    let quantum = 2.0 * PI * 0.051 / 3200.0;
+    let distance = a.distance(&b);
+    println!("after {:.3} m: {:.4} mm apart ({:.1} quanta), heading {:.4} mrad", b.x.hypot(b.y), distance * 1e3, distance / quantum, (a.theta - b.theta) * 1e3);
+    assert!(b.x.hypot(b.y) > 0.4, "the profile must travel: {b:?}");
+    assert!(distance < 5.0 * quantum, "{distance} m apart");
+    assert!((a.theta - b.theta).abs() < 5.0 * quantum / 0.24, "heading {} vs {}", a.theta, b.theta);
+    let (ca, cb) = (physics.encoder_counts(), ideal.encoder_counts());
+    assert!((ca.left - cb.left).abs() <= 3 && (ca.right - cb.right).abs() <= 3, "{ca:?} vs {cb:?}");
+}
+
+#[test]
+fn speed_loop_step_response_is_the_analytic_first_order() {
+    let mut p = PhysicsParams::default();
+    p.drive.coulomb_friction = 0.0;
+    p.castor.rolling_resistance = 0.0;
+    p.castor.swivel_friction = 0.0;
+    p.speed_loop.kp = 5.0;
+    let d = &p.drive;
+    // One drive carries the wheel, the reflected rotor and half the robot's mass (straight run).
+    let mass = p.body.mass + p.castor.mass;
+    let inertia = d.wheel_inertia + d.gear_ratio.powi(2) * d.rotor_inertia + 0.5 * mass * p.wheel_radius_right.powi(2);
+    let damping = d.gear_ratio.powi(2) * d.gear_efficiency * (d.torque_constant * d.torque_constant / d.resistance + d.viscous_friction);
+    let gain = d.gear_ratio * d.gear_efficiency * d.torque_constant / d.resistance / damping;
+    let tau_mech = inertia / damping;
+    // Pole cancellation makes the closed loop first order with tau = Ti / (Kp K).
+    p.speed_loop.integral_time = tau_mech;
+    let tau = tau_mech / (p.speed_loop.kp * gain);
+    let mut plant = PhysicsPlant::new(p).unwrap();
+    let setpoint = 0.5;
+    let dt = 1e-3;
+    let mut crossing = None;
+    for k in 1..=2000 {
+        plant.step(dt, WheelSpeeds { right: setpoint, left: setpoint });
+        let w = plant.truth().wheels[0].speed;
+        if crossing.is_none() && w >= (1.0 - (-1.0f64).exp()) * setpoint {
+            crossing = Some(k as f64 * dt);
+        }
+    }
+    let measured = crossing.expect("the wheel never reached 63 % of the setpoint");
+    let steady = plant.truth().wheels[0].speed;
+    println!("tau: measured {measured:.4} s, analytic {tau:.4} s; steady {steady:.5} of {setpoint}");
+    assert!((measured / tau - 1.0).abs() < 0.05, "time constant {measured} vs {tau}");
+    assert!((steady / setpoint - 1.0).abs() < 0.05, "steady state {steady} vs {setpoint}");
+}
+
+#[test]
+fn locked_wheels_slide_to_a_stop_at_mu_g() {
+    let p = PhysicsParams::default();
+    let mut plant = PhysicsPlant::new(p.clone()).unwrap();
+    plant.set_velocity(0.8, 0.0, 0.0);
+    plant.set_brake(true);
+    let loads = plant.normal_loads();
+    let mass = p.body.mass + p.castor.mass;
+    // Both wheels slide at mu_slide; the castor keeps rolling, with its rolling resistance.
+    let expected = (p.tire.mu_slide * (loads.left + loads.right) + p.castor.rolling_resistance * loads.castor) / mass;
+    let mut times = Vec::new();
+    let mut t = 0.0;
+    let dt = 1e-3;
+    for _ in 0..1000 {
+        plant.step(dt, WheelSpeeds::default());
+        t += dt;
+        let v = plant.truth().forward_speed;
+        for (i, mark) in [0.6, 0.3].iter().enumerate() {
+            if times.len() == i && v <= *mark {
+                times.push(t);
+            }
+        }
+    }
+    assert_eq!(times.len(), 2, "did not slow through 0.6 and 0.3 m/s");
+    let deceleration = 0.3 / (times[1] - times[0]);
+    println!("deceleration {deceleration:.4} m/s^2, expected {expected:.4} (mu_slide g = {:.4})", p.tire.mu_slide * p.gravity);
+    assert!((deceleration / expected - 1.0).abs() < 0.05, "{deceleration} vs {expected}");
+    assert!(plant.truth().forward_speed.abs() < 1e-3, "still moving: {}", plant.truth().forward_speed);
+}
+
+/// Mean |slip angle| of both wheels in a steady turn of radius `radius` at `speed`.
+fn turning_slip(params: PhysicsParams, speed: f64, radius: f64) -> (f64, f64) {
+    let b = params.half_track;
+    let r = params.wheel_radius_right;
+    let w = speed / radius;
+    let setpoints = WheelSpeeds { right: (speed + b * w) / r, left: (speed - b * w) / r };
+    let mut plant = PhysicsPlant::new(params).unwrap();
+    for _ in 0..60 {
+        plant.step(0.1, setpoints);
+    }
+    let t = plant.truth();
+    let slip = 0.5 * (t.wheels[0].slip_angle.abs() + t.wheels[1].slip_angle.abs());
+    // Achieved radius from the pose rates.
+    (slip, t.forward_speed / t.turn_rate)
+}
+
+#[test]
+fn lateral_slip_grows_with_speed_and_payload_and_a_slippery_zone_slides() {
+    let base = PhysicsParams::default();
+    let slips: Vec<f64> = [0.1, 0.3, 0.6].iter().map(|&v| turning_slip(base.clone(), v, 0.5).0).collect();
+    println!("slip angles at 0.1, 0.3, 0.6 m/s: {slips:?}");
+    assert!(slips[0] < slips[1] && slips[1] < slips[2], "{slips:?}");
+    let mut loaded = base.clone();
+    loaded.body.payload_mass = 30.0;
+    let heavy = turning_slip(loaded, 0.6, 0.5).0;
+    println!("with 30 kg payload: {heavy}");
+    assert!(heavy > slips[2], "{heavy} vs {}", slips[2]);
+    // A low-friction floor everywhere the robot goes: it cannot hold the 0.5 m radius at 0.6 m/s
+    // (0.72 m/s^2 needed, mu g = 0.49 m/s^2).
+    let mut wet = base.clone();
+    wet.zones.push(FrictionZone { shape: ZoneShape::Circle { x: 0.0, y: 0.0, radius: 50.0 }, mu_adhesion: 0.05, mu_slide: 0.04 });
+    let (wet_slip, wet_radius) = turning_slip(wet, 0.6, 0.5);
+    let (_, dry_radius) = turning_slip(base, 0.6, 0.5);
+    println!("radius dry {dry_radius:.3} m, wet {wet_radius:.3} m, wet slip angle {wet_slip:.3}");
+    assert!((dry_radius - 0.5).abs() < 0.05, "dry radius {dry_radius}");
+    assert!(wet_radius > 0.6 || wet_radius < 0.0 || wet_slip > 0.1, "wet: radius {wet_radius}, slip {wet_slip}");
+}
+
+#[test]
+fn castor_aligns_behind_its_swivel_and_flips_on_reversal() {
+    let mut p = PhysicsParams::default();
+    p.castor.initial_angle = PI / 2.0;
+    let mut plant = PhysicsPlant::new(p).unwrap();
+    let forward = WheelSpeeds { right: 2.0, left: 2.0 };
+    for _ in 0..20 {
+        plant.step(0.1, forward);
+    }
+    let aligned = plant.truth().castor_angle;
+    println!("castor after 2 s forward from 90 deg: {aligned:.4} rad");
+    assert!(aligned.abs() < 0.05, "{aligned}");
+    // Trailing straight is an unstable equilibrium when reversing: the small residual angle grows at about
+    // v / trail, then the castor swings round.
+    for _ in 0..60 {
+        plant.step(0.1, WheelSpeeds { right: -2.0, left: -2.0 });
+    }
+    let flipped = plant.truth().castor_angle;
+    println!("after 6 s backward: {flipped:.4} rad");
+    assert!(flipped.abs() > PI - 0.1, "{flipped}");
+}
+
+#[test]
+fn a_wheel_radius_mismatch_bends_a_straight_run_as_the_geometry_predicts() {
+    let mut p = grippy();
+    p.wheel_radius_right = 0.051 * 1.01;
+    let (rr, rl, b) = (p.wheel_radius_right, p.wheel_radius_left, p.half_track);
+    let mut plant = PhysicsPlant::new(p).unwrap();
+    let omega = 2.0;
+    for _ in 0..100 {
+        plant.step(0.1, WheelSpeeds { right: omega, left: omega });
+    }
+    // Both wheels at omega: w = (r_R - r_L) omega / (2 b), v = (r_R + r_L) omega / 2.
+    let predicted_rate = (rr - rl) * omega / (2.0 * b);
+    let rate = plant.truth().turn_rate;
+    let heading = plant.pose().theta;
+    println!("turn rate {rate:.6} rad/s, predicted {predicted_rate:.6}; heading after 10 s {heading:.4}");
+    assert!((rate / predicted_rate - 1.0).abs() < 0.05, "{rate} vs {predicted_rate}");
+    assert!(heading > 0.8 * predicted_rate * 10.0, "{heading}");
+}
+
+#[test]
+fn saved_plant_continues_bit_identically() {
+    let mut plant = PhysicsPlant::new(PhysicsParams::default()).unwrap();
+    for k in 0..30 {
+        plant.step(0.1, profile(k as f64 * 0.1, 6.0));
+    }
+    let bytes = plant.save();
+    let mut restored = PhysicsPlant::load(&bytes).unwrap();
+    for k in 30..60 {
+        let s = profile(k as f64 * 0.1, 6.0);
+        plant.step(0.1, s);
+        restored.step(0.1, s);
+        assert_eq!(plant.truth(), restored.truth(), "diverged at step {k}");
+    }
+    println!("state: {} bytes", bytes.len());
+    assert!(PhysicsPlant::load(&bytes[..bytes.len() / 2]).is_err());
+    assert!(PhysicsPlant::load(&[7u8; 64]).is_err());
+}
+
+#[test]
+fn invalid_parameters_are_refused_by_name() {
+    let mut p = PhysicsParams::default();
+    p.wheel_radius_left = -1.0;
+    assert_eq!(PhysicsPlant::new(p).err().unwrap().name, "wheel_radius_left");
+    let mut p = PhysicsParams::default();
+    p.physics_step = f64::NAN;
+    assert_eq!(PhysicsPlant::new(p).err().unwrap().name, "physics_step");
+    let mut p = PhysicsParams::default();
+    p.body.payload_mass = 50.0;
+    p.body.payload_x = 1.0;
+    assert_eq!(PhysicsPlant::new(p).err().unwrap().name, "body");
+}
