@@ -15,11 +15,20 @@ pub const LEADING_COLUMNS: [&str; 20] = [
 /// Columns after the leading ones.
 pub const EXTRA_COLUMNS: [&str; 4] = ["limit_active", "finished", "position_drift", "heading_drift"];
 
+/// Ground-truth columns of the physics plant (empty for the ideal plant): slip velocity (m/s), slip ratio,
+/// slip angle (rad), current (A) and voltage (V) of each wheel, castor angle (rad), lateral speed at C (m/s).
+pub const PHYSICS_COLUMNS: [&str; 12] = [
+    "slip_right", "slip_left", "slip_ratio_right", "slip_ratio_left", "slip_angle_right", "slip_angle_left",
+    "current_right", "current_left", "voltage_right", "voltage_left", "castor_angle", "lateral_speed",
+];
+
 /// The CSV text of a run, one row per sample.
 pub fn csv(run: &Run) -> String {
     let mut out = String::with_capacity(run.rows.len() * 300);
     out.push_str(&LEADING_COLUMNS.join(","));
-    for c in EXTRA_COLUMNS {
+    let physics = run.rows.first().is_some_and(|r| r.detail.is_some());
+    let extra = EXTRA_COLUMNS.iter().chain(if physics { PHYSICS_COLUMNS.iter() } else { [].iter() });
+    for c in extra {
         out.push(',');
         out.push_str(c);
     }
@@ -57,7 +66,14 @@ pub fn csv(run: &Run) -> String {
         }
         let drift = row.truth.distance(&c.estimate);
         let heading_drift = row.truth.theta - c.estimate.theta;
-        let _ = writeln!(out, ",{},{},{drift:?},{heading_drift:?}", c.limits.any() as u8, c.reference.finished as u8);
+        let _ = write!(out, ",{},{},{drift:?},{heading_drift:?}", c.limits.any() as u8, c.reference.finished as u8);
+        if let Some(t) = &row.detail {
+            let [r, l] = &t.wheels;
+            for v in [r.slip_velocity, l.slip_velocity, r.slip_ratio, l.slip_ratio, r.slip_angle, l.slip_angle, r.current, l.current, r.voltage, l.voltage, t.castor_angle, t.lateral_speed] {
+                let _ = write!(out, ",{v:?}");
+            }
+        }
+        out.push('\n');
     }
     out
 }

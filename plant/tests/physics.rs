@@ -218,3 +218,24 @@ fn invalid_parameters_are_refused_by_name() {
     p.body.payload_x = 1.0;
     assert_eq!(PhysicsPlant::new(p).err().unwrap().name, "body");
 }
+
+#[test]
+fn halving_the_physics_step_changes_a_turn_by_less_than_0_05_mm() {
+    let run = |dt: f64| {
+        let mut p = PhysicsParams::default();
+        p.physics_step = dt;
+        let mut plant = PhysicsPlant::new(p).unwrap();
+        for _ in 0..100 {
+            plant.step(0.1, WheelSpeeds { right: 1.0, left: 0.6 });
+        }
+        *plant.truth()
+    };
+    let (a, b, c) = (run(1e-3), run(0.5e-3), run(0.25e-3));
+    let (d1, d2) = (a.pose.distance(&b.pose), b.pose.distance(&c.pose));
+    println!("10 s turn: 1 ms vs 0.5 ms {:.4} mm, 0.5 vs 0.25 ms {:.4} mm; castor {:.4} {:.4} {:.4}", d1 * 1e3, d2 * 1e3, a.castor_angle, b.castor_angle, c.castor_angle);
+    assert!(d1 < 5e-5, "{d1} m");
+    assert!((a.pose.theta - b.pose.theta).abs() < 2e-4);
+    // First order: the difference halves with the step.
+    assert!(d2 < 0.7 * d1, "{d2} vs {d1}");
+    assert_eq!(a.encoders, b.encoders);
+}

@@ -129,7 +129,7 @@ impl PhysicsPlant {
             mass,
             inertia,
             com,
-            truth: GroundTruth::default(),
+            truth: GroundTruth { pose: p, castor_angle: wrap_angle(c.initial_angle), ..Default::default() },
             time: 0.0,
             brake: false,
             floor,
