@@ -1,6 +1,6 @@
 //! The native closed loop: the sampled controller and a plant, exchanging counts and setpoints every Ts.
 
-use crate::scenario::{PlantKind, Scenario};
+use crate::scenario::{Coupling, PlantKind, Scenario};
 use agv_controller::{ControlOutput, ParamError, Pose, SampledController};
 use agv_plant::physics::GroundTruth;
 use agv_plant::{IdealPlant, PhysicsPlant, Plant};
@@ -43,11 +43,21 @@ pub fn run(scenario: &Scenario) -> Result<Run, ParamError> {
     // Samples at k Ts for k Ts <= stop (with a little slack for rounding of stop / Ts).
     let samples = (stop / ts + 1e-9).floor() as u64 + 1;
     let mut rows = Vec::with_capacity(samples as usize);
+    // The counts the controller's inputs held before this point's exchange (its start values at first).
+    let mut held_counts = agv_controller::odometry::EncoderCounts::default();
     for _ in 0..samples {
         let truth = plant.pose();
-        let control = controller.sample(plant.encoder_counts());
+        let counts = plant.encoder_counts();
+        // Jacobi: the plant reads the controller's outputs before the new counts are set.
+        let stale = controller.preview(held_counts).0;
+        let control = controller.sample(counts);
+        held_counts = counts;
         rows.push(Row { control, truth, detail: plant.ground_truth() });
-        plant.step(ts, control.wheel_commands);
+        let commands = match scenario.coupling {
+            Coupling::GaussSeidel => control.wheel_commands,
+            Coupling::Jacobi => stale.wheel_commands,
+        };
+        plant.step(ts, commands);
     }
     Ok(Run { path_length: controller.trajectory().path().length(), duration, scenario, rows })
 }

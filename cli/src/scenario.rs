@@ -16,6 +16,20 @@ pub enum PlantKind {
     Physics,
 }
 
+/// How the controller's and the plant's values are exchanged at each communication point, as a co-simulation
+/// master would.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Coupling {
+    /// Gauss-Seidel: the plant's counts reach the controller, whose commands (direct feedthrough) reach the plant
+    /// at the same point. The paper's loop; the default.
+    #[default]
+    GaussSeidel,
+    /// Jacobi (libcosim's fixed-step algorithm): both read the other's outputs of the point before the exchange,
+    /// so the plant gets the commands the controller computed from the previous counts: one step of delay.
+    Jacobi,
+}
+
 /// A whole run.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -26,6 +40,8 @@ pub struct Scenario {
     pub initial_pose: Option<Pose>,
     /// The plant.
     pub plant: PlantKind,
+    /// The exchange at each communication point.
+    pub coupling: Coupling,
     /// Controller parameters.
     pub controller: ControllerParams,
     /// Parameters of the ideal plant.

@@ -24,3 +24,7 @@ compile_error!("build one FMU at a time: enable either `controller` or `plant`")
 /// The model this build exports.
 #[cfg(feature = "controller")]
 pub type Exported = models::controller::ControllerModel;
+
+/// The model this build exports.
+#[cfg(feature = "plant")]
+pub type Exported = models::plant::PlantModel;

@@ -11,7 +11,7 @@ use zip::write::SimpleFileOptions;
 
 /// The exported models: Cargo feature of agv-fmu that selects each, and its facts.
 pub fn models() -> Vec<(&'static str, &'static ModelInfo)> {
-    vec![("controller", &agv_fmu::models::controller::INFO)]
+    vec![("controller", &agv_fmu::models::controller::INFO), ("plant", &*agv_fmu::models::plant::INFO)]
 }
 
 /// Where the shipped model description of `info` for `version` lives.
@@ -66,5 +66,8 @@ pub fn build() -> Result<(), String> {
             eprintln!("xtask: wrote {}", fmu.display());
         }
     }
+    // The system structure of the closed loop, for libcosim, beside the FMI 2 FMUs it names.
+    let structure = root().join("cosim/OspSystemStructure.xml");
+    std::fs::copy(&structure, target.join("fmu/2.0/OspSystemStructure.xml")).map_err(|e| format!("{}: {e}", structure.display()))?;
     Ok(())
 }

@@ -210,8 +210,17 @@ impl PhysicsPlant {
         if !(duration > 0.0) {
             return;
         }
-        let steps = (duration / self.params.physics_step - 1e-9).ceil().max(1.0) as u64;
-        let dt = duration / steps as f64;
+        let step = self.params.physics_step;
+        let whole = (duration / step).round();
+        // A duration that is a whole number of physics steps, up to a master's rounding (libcosim sends
+        // 0.30000000000000004 - 0.2), runs exactly those steps: the physics does not depend on the master's
+        // time arithmetic. Any other duration is cut into equal steps no longer than the physics step.
+        let (steps, dt) = if whole >= 1.0 && (whole * step - duration).abs() <= 1e-9 * duration {
+            (whole as u64, step)
+        } else {
+            let steps = (duration / step - 1e-9).ceil().max(1.0) as u64;
+            (steps, duration / steps as f64)
+        };
         for _ in 0..steps {
             self.physics_step(dt);
         }

@@ -1,0 +1,350 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="AgvPlant" guid="{0368cc7f-0b85-6c61-808a-aac1d5aa5cbb}" description="Differential-drive AGV on rapier2d: tire slip, castor, DC motors, gearboxes, speed loops, encoders" generationTool="agv cargo xtask fmu" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="AgvPlant" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" canBeInstantiatedOnlyOncePerProcess="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="V">
+      <BaseUnit kg="1" m="2" s="-3" A="-1"/>
+    </Unit>
+    <Unit name="A">
+      <BaseUnit A="1"/>
+    </Unit>
+    <Unit name="Ohm">
+      <BaseUnit kg="1" m="2" s="-3" A="-2"/>
+    </Unit>
+    <Unit name="H">
+      <BaseUnit kg="1" m="2" s="-2" A="-2"/>
+    </Unit>
+    <Unit name="N.m/A">
+      <BaseUnit kg="1" m="2" s="-2" A="-1"/>
+    </Unit>
+    <Unit name="V/(rad/s)">
+      <BaseUnit kg="1" m="2" s="-2" A="-1" rad="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Initialization, steps and other events (with debug logging on)"/>
+    <Category name="logStatusWarning" description="Calls answered with a warning"/>
+    <Category name="logStatusDiscard" description="Steps discarded"/>
+    <Category name="logStatusError" description="Calls refused or failed, with the reason"/>
+    <Category name="logStatusFatal" description="Unrecoverable errors"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="10.0" stepSize="0.1"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="physicsStep" valueReference="0" causality="parameter" variability="fixed" description="Physics step; halving it changes a 10 s turn by &lt; 0.05 mm">
+      <Real start="0.001" unit="s"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="wheelRadiusRight" valueReference="1" causality="parameter" variability="fixed" description="True right wheel radius (differ from the controller's for a calibration error)">
+      <Real start="0.051" unit="m"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="wheelRadiusLeft" valueReference="2" causality="parameter" variability="fixed" description="True left wheel radius">
+      <Real start="0.051" unit="m"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="halfTrack" valueReference="3" causality="parameter" variability="fixed" description="True half track b">
+      <Real start="0.12" unit="m"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="gearRatio" valueReference="4" causality="parameter" variability="fixed" description="Gear ratio N (motor turns per wheel turn); encoderCountsPerRev of the controller = gearRatio * encoderCountsPerMotorRev">
+      <Real start="50.0"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="gearEfficiency" valueReference="5" causality="parameter" variability="fixed" description="Gearbox efficiency, motor driving (back-driven the loss is N / efficiency)">
+      <Real start="0.84"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="frictionCoefficient" valueReference="6" causality="parameter" variability="fixed" description="Tire adhesion (peak) friction coefficient on the floor">
+      <Real start="0.8"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="slidingFrictionCoefficient" valueReference="7" causality="parameter" variability="fixed" description="Tire sliding friction coefficient">
+      <Real start="0.6"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="loadSensitivity" valueReference="8" causality="parameter" variability="fixed" description="Friction load sensitivity c: mu = mu0 (1 - c (Fz / Fz0 - 1))">
+      <Real start="0.15"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="chassisMass" valueReference="9" causality="parameter" variability="fixed" description="Chassis mass without payload">
+      <Real start="20.0" unit="kg"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="chassisInertia" valueReference="10" causality="parameter" variability="fixed" description="Chassis yaw inertia about its centre of mass">
+      <Real start="0.4166666666666667" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="comX" valueReference="11" causality="parameter" variability="fixed" description="Chassis centre of mass ahead of the axle">
+      <Real start="0.08" unit="m"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="comY" valueReference="12" causality="parameter" variability="fixed" description="Chassis centre of mass left of the axle centre">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="payloadMass" valueReference="13" causality="parameter" variability="fixed" description="Payload mass">
+      <Real start="0.0" unit="kg"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="payloadX" valueReference="14" causality="parameter" variability="fixed" description="Payload centre of mass ahead of the axle">
+      <Real start="0.08" unit="m"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="payloadY" valueReference="15" causality="parameter" variability="fixed" description="Payload centre of mass left of the axle centre">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="motorResistance" valueReference="16" causality="parameter" variability="fixed" description="Armature resistance R">
+      <Real start="2.18" unit="Ohm"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="motorInductance" valueReference="17" causality="parameter" variability="fixed" description="Armature inductance L">
+      <Real start="0.001" unit="H"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="torqueConstant" valueReference="18" causality="parameter" variability="fixed" description="Motor torque constant Kt = back-EMF constant Ke">
+      <Real start="0.011" unit="N.m/A"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="rotorInertia" valueReference="19" causality="parameter" variability="fixed" description="Motor rotor inertia">
+      <Real start="2.5e-6" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="motorCoulombFriction" valueReference="20" causality="parameter" variability="fixed" description="Motor shaft Coulomb friction">
+      <Real start="0.0005" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="speedLoopPeriod" valueReference="21" causality="parameter" variability="fixed" description="Period of the wheel-speed PI loops">
+      <Real start="0.001" unit="s"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="speedLoopKp" valueReference="22" causality="parameter" variability="fixed" description="Wheel-speed PI proportional gain">
+      <Real start="20.0" unit="V/(rad/s)"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="speedLoopTi" valueReference="23" causality="parameter" variability="fixed" description="Wheel-speed PI integral time">
+      <Real start="0.286" unit="s"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="supplyVoltage" valueReference="24" causality="parameter" variability="fixed" description="Motor supply voltage: the PI output limit">
+      <Real start="12.0" unit="V"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="castorX" valueReference="25" causality="parameter" variability="fixed" description="Castor swivel axis ahead of the axle">
+      <Real start="0.25" unit="m"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="castorTrail" valueReference="26" causality="parameter" variability="fixed" description="Castor trail">
+      <Real start="0.03" unit="m"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="castorSwivelFriction" valueReference="27" causality="parameter" variability="fixed" description="Castor swivel Coulomb friction">
+      <Real start="0.03" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="castorInitialAngle" valueReference="28" causality="parameter" variability="fixed" description="Castor swivel angle at t = 0 (0 trailing, pi reversed)">
+      <Real start="0.0" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="initialX" valueReference="29" causality="parameter" variability="fixed" description="Pose of C at t = 0, x">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="initialY" valueReference="30" causality="parameter" variability="fixed" description="Pose of C at t = 0, y">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="initialTheta" valueReference="31" causality="parameter" variability="fixed" description="Pose of C at t = 0, heading">
+      <Real start="0.0" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="zoneX" valueReference="32" causality="parameter" variability="fixed" description="Centre x of a circular zone of other friction (a wet patch)">
+      <Real start="0.7" unit="m"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="zoneY" valueReference="33" causality="parameter" variability="fixed" description="Centre y of the zone">
+      <Real start="0.7" unit="m"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="zoneRadius" valueReference="34" causality="parameter" variability="fixed" description="Radius of the zone; 0: no zone">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="zoneFrictionCoefficient" valueReference="35" causality="parameter" variability="fixed" description="Adhesion coefficient inside the zone">
+      <Real start="0.2"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="zoneSlidingFrictionCoefficient" valueReference="36" causality="parameter" variability="fixed" description="Sliding coefficient inside the zone">
+      <Real start="0.15"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="encoderCountsPerMotorRev" valueReference="37" causality="parameter" variability="fixed" description="Encoder counts per motor revolution (x4 quadrature decoding)">
+      <Integer start="64"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="wheelSpeedRightCmd" valueReference="38" causality="input" variability="continuous" description="Right wheel-speed setpoint, held (eq. 4 from the controller)">
+      <Real start="0.0" unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="wheelSpeedLeftCmd" valueReference="39" causality="input" variability="continuous" description="Left wheel-speed setpoint, held">
+      <Real start="0.0" unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="encoderLeft" valueReference="40" causality="output" variability="discrete" initial="calculated" description="Cumulative left encoder count on the motor shaft (wraps around)">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="encoderRight" valueReference="41" causality="output" variability="discrete" initial="calculated" description="Cumulative right encoder count on the motor shaft (wraps around)">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="x" valueReference="42" causality="output" variability="continuous" initial="calculated" description="True x of C">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="y" valueReference="43" causality="output" variability="continuous" initial="calculated" description="True y of C">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="theta" valueReference="44" causality="output" variability="continuous" initial="calculated" description="True heading, unwrapped">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="forwardSpeed" valueReference="45" causality="output" variability="continuous" initial="calculated" description="Velocity of C along the heading">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="lateralSpeed" valueReference="46" causality="output" variability="continuous" initial="calculated" description="Velocity of C across the heading (0 without slip, eq. 1)">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="turnRate" valueReference="47" causality="output" variability="continuous" initial="calculated" description="Yaw rate">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="wheelSpeedRight" valueReference="48" causality="output" variability="continuous" initial="calculated" description="Right wheel speed">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="wheelSpeedLeft" valueReference="49" causality="output" variability="continuous" initial="calculated" description="Left wheel speed">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="slipRight" valueReference="50" causality="output" variability="continuous" initial="calculated" description="Right longitudinal slip velocity v_x - r w">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="slipLeft" valueReference="51" causality="output" variability="continuous" initial="calculated" description="Left longitudinal slip velocity v_x - r w">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="slipRatioRight" valueReference="52" causality="output" variability="continuous" initial="calculated" description="Right longitudinal slip ratio">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="slipRatioLeft" valueReference="53" causality="output" variability="continuous" initial="calculated" description="Left longitudinal slip ratio">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="slipAngleRight" valueReference="54" causality="output" variability="continuous" initial="calculated" description="Right lateral slip angle">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="slipAngleLeft" valueReference="55" causality="output" variability="continuous" initial="calculated" description="Left lateral slip angle">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="currentRight" valueReference="56" causality="output" variability="continuous" initial="calculated" description="Right motor current">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="currentLeft" valueReference="57" causality="output" variability="continuous" initial="calculated" description="Left motor current">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="voltageRight" valueReference="58" causality="output" variability="continuous" initial="calculated" description="Right motor voltage">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="voltageLeft" valueReference="59" causality="output" variability="continuous" initial="calculated" description="Left motor voltage">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="castorAngle" valueReference="60" causality="output" variability="continuous" initial="calculated" description="Castor swivel angle relative to the chassis (0 trailing)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="41" dependencies="" dependenciesKind=""/>
+      <Unknown index="42" dependencies="" dependenciesKind=""/>
+      <Unknown index="43" dependencies="" dependenciesKind=""/>
+      <Unknown index="44" dependencies="" dependenciesKind=""/>
+      <Unknown index="45" dependencies="" dependenciesKind=""/>
+      <Unknown index="46" dependencies="" dependenciesKind=""/>
+      <Unknown index="47" dependencies="" dependenciesKind=""/>
+      <Unknown index="48" dependencies="" dependenciesKind=""/>
+      <Unknown index="49" dependencies="" dependenciesKind=""/>
+      <Unknown index="50" dependencies="" dependenciesKind=""/>
+      <Unknown index="51" dependencies="" dependenciesKind=""/>
+      <Unknown index="52" dependencies="" dependenciesKind=""/>
+      <Unknown index="53" dependencies="" dependenciesKind=""/>
+      <Unknown index="54" dependencies="" dependenciesKind=""/>
+      <Unknown index="55" dependencies="" dependenciesKind=""/>
+      <Unknown index="56" dependencies="" dependenciesKind=""/>
+      <Unknown index="57" dependencies="" dependenciesKind=""/>
+      <Unknown index="58" dependencies="" dependenciesKind=""/>
+      <Unknown index="59" dependencies="" dependenciesKind=""/>
+      <Unknown index="60" dependencies="" dependenciesKind=""/>
+      <Unknown index="61" dependencies="" dependenciesKind=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,180 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="AgvPlant" instantiationToken="{0368cc7f-0b85-6c61-808a-aac1d5aa5cbb}" description="Differential-drive AGV on rapier2d: tire slip, castor, DC motors, gearboxes, speed loops, encoders" generationTool="agv cargo xtask fmu" variableNamingConvention="flat">
+  <CoSimulation modelIdentifier="AgvPlant" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" hasEventMode="false" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="V">
+      <BaseUnit kg="1" m="2" s="-3" A="-1"/>
+    </Unit>
+    <Unit name="A">
+      <BaseUnit A="1"/>
+    </Unit>
+    <Unit name="Ohm">
+      <BaseUnit kg="1" m="2" s="-3" A="-2"/>
+    </Unit>
+    <Unit name="H">
+      <BaseUnit kg="1" m="2" s="-2" A="-2"/>
+    </Unit>
+    <Unit name="N.m/A">
+      <BaseUnit kg="1" m="2" s="-2" A="-1"/>
+    </Unit>
+    <Unit name="V/(rad/s)">
+      <BaseUnit kg="1" m="2" s="-2" A="-1" rad="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="Float64_m" unit="m"/>
+    <Float64Type name="Float64_s" unit="s"/>
+    <Float64Type name="Float64_rad" unit="rad"/>
+    <Float64Type name="Float64_m_s" unit="m/s"/>
+    <Float64Type name="Float64_rad_s" unit="rad/s"/>
+    <Float64Type name="Float64_kg" unit="kg"/>
+    <Float64Type name="Float64_kgxm2" unit="kg.m2"/>
+    <Float64Type name="Float64_Nxm" unit="N.m"/>
+    <Float64Type name="Float64_V" unit="V"/>
+    <Float64Type name="Float64_A" unit="A"/>
+    <Float64Type name="Float64_Ohm" unit="Ohm"/>
+    <Float64Type name="Float64_H" unit="H"/>
+    <Float64Type name="Float64_Nxm_A" unit="N.m/A"/>
+    <Float64Type name="Float64_V__rad_s_" unit="V/(rad/s)"/>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Initialization, steps and other events (with debug logging on)"/>
+    <Category name="logStatusWarning" description="Calls answered with a warning"/>
+    <Category name="logStatusDiscard" description="Steps discarded"/>
+    <Category name="logStatusError" description="Calls refused or failed, with the reason"/>
+    <Category name="logStatusFatal" description="Unrecoverable errors"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="10.0" stepSize="0.1"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="61" causality="independent" variability="continuous" description="Simulation time"/>
+    <Float64 name="physicsStep" valueReference="0" causality="parameter" variability="fixed" start="0.001" declaredType="Float64_s" description="Physics step; halving it changes a 10 s turn by &lt; 0.05 mm"/>
+    <Float64 name="wheelRadiusRight" valueReference="1" causality="parameter" variability="fixed" start="0.051" declaredType="Float64_m" description="True right wheel radius (differ from the controller's for a calibration error)"/>
+    <Float64 name="wheelRadiusLeft" valueReference="2" causality="parameter" variability="fixed" start="0.051" declaredType="Float64_m" description="True left wheel radius"/>
+    <Float64 name="halfTrack" valueReference="3" causality="parameter" variability="fixed" start="0.12" declaredType="Float64_m" description="True half track b"/>
+    <Float64 name="gearRatio" valueReference="4" causality="parameter" variability="fixed" start="50.0" description="Gear ratio N (motor turns per wheel turn); encoderCountsPerRev of the controller = gearRatio * encoderCountsPerMotorRev"/>
+    <Float64 name="gearEfficiency" valueReference="5" causality="parameter" variability="fixed" start="0.84" description="Gearbox efficiency, motor driving (back-driven the loss is N / efficiency)"/>
+    <Float64 name="frictionCoefficient" valueReference="6" causality="parameter" variability="fixed" start="0.8" description="Tire adhesion (peak) friction coefficient on the floor"/>
+    <Float64 name="slidingFrictionCoefficient" valueReference="7" causality="parameter" variability="fixed" start="0.6" description="Tire sliding friction coefficient"/>
+    <Float64 name="loadSensitivity" valueReference="8" causality="parameter" variability="fixed" start="0.15" description="Friction load sensitivity c: mu = mu0 (1 - c (Fz / Fz0 - 1))"/>
+    <Float64 name="chassisMass" valueReference="9" causality="parameter" variability="fixed" start="20.0" declaredType="Float64_kg" description="Chassis mass without payload"/>
+    <Float64 name="chassisInertia" valueReference="10" causality="parameter" variability="fixed" start="0.4166666666666667" declaredType="Float64_kgxm2" description="Chassis yaw inertia about its centre of mass"/>
+    <Float64 name="comX" valueReference="11" causality="parameter" variability="fixed" start="0.08" declaredType="Float64_m" description="Chassis centre of mass ahead of the axle"/>
+    <Float64 name="comY" valueReference="12" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="Chassis centre of mass left of the axle centre"/>
+    <Float64 name="payloadMass" valueReference="13" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_kg" description="Payload mass"/>
+    <Float64 name="payloadX" valueReference="14" causality="parameter" variability="fixed" start="0.08" declaredType="Float64_m" description="Payload centre of mass ahead of the axle"/>
+    <Float64 name="payloadY" valueReference="15" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="Payload centre of mass left of the axle centre"/>
+    <Float64 name="motorResistance" valueReference="16" causality="parameter" variability="fixed" start="2.18" declaredType="Float64_Ohm" description="Armature resistance R"/>
+    <Float64 name="motorInductance" valueReference="17" causality="parameter" variability="fixed" start="0.001" declaredType="Float64_H" description="Armature inductance L"/>
+    <Float64 name="torqueConstant" valueReference="18" causality="parameter" variability="fixed" start="0.011" declaredType="Float64_Nxm_A" description="Motor torque constant Kt = back-EMF constant Ke"/>
+    <Float64 name="rotorInertia" valueReference="19" causality="parameter" variability="fixed" start="2.5e-6" declaredType="Float64_kgxm2" description="Motor rotor inertia"/>
+    <Float64 name="motorCoulombFriction" valueReference="20" causality="parameter" variability="fixed" start="0.0005" declaredType="Float64_Nxm" description="Motor shaft Coulomb friction"/>
+    <Float64 name="speedLoopPeriod" valueReference="21" causality="parameter" variability="fixed" start="0.001" declaredType="Float64_s" description="Period of the wheel-speed PI loops"/>
+    <Float64 name="speedLoopKp" valueReference="22" causality="parameter" variability="fixed" start="20.0" declaredType="Float64_V__rad_s_" description="Wheel-speed PI proportional gain"/>
+    <Float64 name="speedLoopTi" valueReference="23" causality="parameter" variability="fixed" start="0.286" declaredType="Float64_s" description="Wheel-speed PI integral time"/>
+    <Float64 name="supplyVoltage" valueReference="24" causality="parameter" variability="fixed" start="12.0" declaredType="Float64_V" description="Motor supply voltage: the PI output limit"/>
+    <Float64 name="castorX" valueReference="25" causality="parameter" variability="fixed" start="0.25" declaredType="Float64_m" description="Castor swivel axis ahead of the axle"/>
+    <Float64 name="castorTrail" valueReference="26" causality="parameter" variability="fixed" start="0.03" declaredType="Float64_m" description="Castor trail"/>
+    <Float64 name="castorSwivelFriction" valueReference="27" causality="parameter" variability="fixed" start="0.03" declaredType="Float64_Nxm" description="Castor swivel Coulomb friction"/>
+    <Float64 name="castorInitialAngle" valueReference="28" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_rad" description="Castor swivel angle at t = 0 (0 trailing, pi reversed)"/>
+    <Float64 name="initialX" valueReference="29" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="Pose of C at t = 0, x"/>
+    <Float64 name="initialY" valueReference="30" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="Pose of C at t = 0, y"/>
+    <Float64 name="initialTheta" valueReference="31" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_rad" description="Pose of C at t = 0, heading"/>
+    <Float64 name="zoneX" valueReference="32" causality="parameter" variability="fixed" start="0.7" declaredType="Float64_m" description="Centre x of a circular zone of other friction (a wet patch)"/>
+    <Float64 name="zoneY" valueReference="33" causality="parameter" variability="fixed" start="0.7" declaredType="Float64_m" description="Centre y of the zone"/>
+    <Float64 name="zoneRadius" valueReference="34" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="Radius of the zone; 0: no zone"/>
+    <Float64 name="zoneFrictionCoefficient" valueReference="35" causality="parameter" variability="fixed" start="0.2" description="Adhesion coefficient inside the zone"/>
+    <Float64 name="zoneSlidingFrictionCoefficient" valueReference="36" causality="parameter" variability="fixed" start="0.15" description="Sliding coefficient inside the zone"/>
+    <Int32 name="encoderCountsPerMotorRev" valueReference="37" causality="parameter" variability="fixed" start="64" description="Encoder counts per motor revolution (x4 quadrature decoding)"/>
+    <Float64 name="wheelSpeedRightCmd" valueReference="38" causality="input" variability="continuous" start="0.0" declaredType="Float64_rad_s" description="Right wheel-speed setpoint, held (eq. 4 from the controller)"/>
+    <Float64 name="wheelSpeedLeftCmd" valueReference="39" causality="input" variability="continuous" start="0.0" declaredType="Float64_rad_s" description="Left wheel-speed setpoint, held"/>
+    <Int32 name="encoderLeft" valueReference="40" causality="output" variability="discrete" initial="calculated" description="Cumulative left encoder count on the motor shaft (wraps around)"/>
+    <Int32 name="encoderRight" valueReference="41" causality="output" variability="discrete" initial="calculated" description="Cumulative right encoder count on the motor shaft (wraps around)"/>
+    <Float64 name="x" valueReference="42" causality="output" variability="continuous" initial="calculated" declaredType="Float64_m" description="True x of C"/>
+    <Float64 name="y" valueReference="43" causality="output" variability="continuous" initial="calculated" declaredType="Float64_m" description="True y of C"/>
+    <Float64 name="theta" valueReference="44" causality="output" variability="continuous" initial="calculated" declaredType="Float64_rad" description="True heading, unwrapped"/>
+    <Float64 name="forwardSpeed" valueReference="45" causality="output" variability="continuous" initial="calculated" declaredType="Float64_m_s" description="Velocity of C along the heading"/>
+    <Float64 name="lateralSpeed" valueReference="46" causality="output" variability="continuous" initial="calculated" declaredType="Float64_m_s" description="Velocity of C across the heading (0 without slip, eq. 1)"/>
+    <Float64 name="turnRate" valueReference="47" causality="output" variability="continuous" initial="calculated" declaredType="Float64_rad_s" description="Yaw rate"/>
+    <Float64 name="wheelSpeedRight" valueReference="48" causality="output" variability="continuous" initial="calculated" declaredType="Float64_rad_s" description="Right wheel speed"/>
+    <Float64 name="wheelSpeedLeft" valueReference="49" causality="output" variability="continuous" initial="calculated" declaredType="Float64_rad_s" description="Left wheel speed"/>
+    <Float64 name="slipRight" valueReference="50" causality="output" variability="continuous" initial="calculated" declaredType="Float64_m_s" description="Right longitudinal slip velocity v_x - r w"/>
+    <Float64 name="slipLeft" valueReference="51" causality="output" variability="continuous" initial="calculated" declaredType="Float64_m_s" description="Left longitudinal slip velocity v_x - r w"/>
+    <Float64 name="slipRatioRight" valueReference="52" causality="output" variability="continuous" initial="calculated" description="Right longitudinal slip ratio"/>
+    <Float64 name="slipRatioLeft" valueReference="53" causality="output" variability="continuous" initial="calculated" description="Left longitudinal slip ratio"/>
+    <Float64 name="slipAngleRight" valueReference="54" causality="output" variability="continuous" initial="calculated" declaredType="Float64_rad" description="Right lateral slip angle"/>
+    <Float64 name="slipAngleLeft" valueReference="55" causality="output" variability="continuous" initial="calculated" declaredType="Float64_rad" description="Left lateral slip angle"/>
+    <Float64 name="currentRight" valueReference="56" causality="output" variability="continuous" initial="calculated" declaredType="Float64_A" description="Right motor current"/>
+    <Float64 name="currentLeft" valueReference="57" causality="output" variability="continuous" initial="calculated" declaredType="Float64_A" description="Left motor current"/>
+    <Float64 name="voltageRight" valueReference="58" causality="output" variability="continuous" initial="calculated" declaredType="Float64_V" description="Right motor voltage"/>
+    <Float64 name="voltageLeft" valueReference="59" causality="output" variability="continuous" initial="calculated" declaredType="Float64_V" description="Left motor voltage"/>
+    <Float64 name="castorAngle" valueReference="60" causality="output" variability="continuous" initial="calculated" declaredType="Float64_rad" description="Castor swivel angle relative to the chassis (0 trailing)"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="40" dependencies="" dependenciesKind=""/>
+    <Output valueReference="41" dependencies="" dependenciesKind=""/>
+    <Output valueReference="42" dependencies="" dependenciesKind=""/>
+    <Output valueReference="43" dependencies="" dependenciesKind=""/>
+    <Output valueReference="44" dependencies="" dependenciesKind=""/>
+    <Output valueReference="45" dependencies="" dependenciesKind=""/>
+    <Output valueReference="46" dependencies="" dependenciesKind=""/>
+    <Output valueReference="47" dependencies="" dependenciesKind=""/>
+    <Output valueReference="48" dependencies="" dependenciesKind=""/>
+    <Output valueReference="49" dependencies="" dependenciesKind=""/>
+    <Output valueReference="50" dependencies="" dependenciesKind=""/>
+    <Output valueReference="51" dependencies="" dependenciesKind=""/>
+    <Output valueReference="52" dependencies="" dependenciesKind=""/>
+    <Output valueReference="53" dependencies="" dependenciesKind=""/>
+    <Output valueReference="54" dependencies="" dependenciesKind=""/>
+    <Output valueReference="55" dependencies="" dependenciesKind=""/>
+    <Output valueReference="56" dependencies="" dependenciesKind=""/>
+    <Output valueReference="57" dependencies="" dependenciesKind=""/>
+    <Output valueReference="58" dependencies="" dependenciesKind=""/>
+    <Output valueReference="59" dependencies="" dependenciesKind=""/>
+    <Output valueReference="60" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="40"/>
+    <InitialUnknown valueReference="41"/>
+    <InitialUnknown valueReference="42"/>
+    <InitialUnknown valueReference="43"/>
+    <InitialUnknown valueReference="44"/>
+    <InitialUnknown valueReference="45"/>
+    <InitialUnknown valueReference="46"/>
+    <InitialUnknown valueReference="47"/>
+    <InitialUnknown valueReference="48"/>
+    <InitialUnknown valueReference="49"/>
+    <InitialUnknown valueReference="50"/>
+    <InitialUnknown valueReference="51"/>
+    <InitialUnknown valueReference="52"/>
+    <InitialUnknown valueReference="53"/>
+    <InitialUnknown valueReference="54"/>
+    <InitialUnknown valueReference="55"/>
+    <InitialUnknown valueReference="56"/>
+    <InitialUnknown valueReference="57"/>
+    <InitialUnknown valueReference="58"/>
+    <InitialUnknown valueReference="59"/>
+    <InitialUnknown valueReference="60"/>
+  </ModelStructure>
+</fmiModelDescription>
