@@ -31,25 +31,39 @@ print("ok: wrong token refused")
 
 f = fresh()
 vr = f.vr
+model = f.md.modelName
+# Names of this model's variables for each kind of bad input.
+NAMES = {
+    "AgvController": {"integer": "encoderLeft", "real_parameter": "k1", "output": "vCmd", "invalid": [
+        ("wheelRadius", -0.05, "wheelRadius: must be > 0"),
+        ("sampleTime", 0.0, "sampleTime: must be > 0"),
+        ("eta1", 0.0, "eta1: must be > 0"),
+        ("goalX", 0.0, "must differ from the start"),
+        ("odometryMethod", 7, "odometryMethod: must be 0, 1 or 2"),
+        ("encoderCountsPerRev", 0, "encoderCountsPerRev: must be > 0"),
+    ]},
+    "AgvPlant": {"integer": "encoderCountsPerMotorRev", "real_parameter": "chassisMass", "output": "x", "invalid": [
+        ("wheelRadiusLeft", -0.05, "wheelRadiusLeft: must be > 0"),
+        ("physicsStep", 0.0, "physicsStep: must be > 0"),
+        ("frictionCoefficient", -1.0, "frictionCoefficient: must be > 0"),
+        ("zoneRadius", -1.0, "zoneRadius: must be >= 0"),
+        ("encoderCountsPerMotorRev", 0, "encoderCountsPerMotorRev: must be > 0"),
+        ("payloadX", 2.0, "would tip"),
+    ]},
+}[model]
 expect_error(f, "unknown value reference", getattr(f.fmu, set_real), [999], [1.0], keyword="unknown value reference 999")
-expect_error(f, "wrong type", getattr(f.fmu, set_real), [vr["encoderLeft"]], [1.0], keyword="not Real")
-expect_error(f, "NaN parameter", getattr(f.fmu, set_real), [vr["k1"]], [math.nan], keyword="k1 must be finite")
-expect_error(f, "setting an output", getattr(f.fmu, set_real), [vr["vCmd"]], [1.0], keyword="is an output")
+expect_error(f, "wrong type", getattr(f.fmu, set_real), [vr[NAMES["integer"]]], [1.0], keyword="not Real")
+expect_error(f, "NaN parameter", getattr(f.fmu, set_real), [vr[NAMES["real_parameter"]]], [math.nan], keyword=f"{NAMES['real_parameter']} must be finite")
+expect_error(f, "setting an output", getattr(f.fmu, set_real), [vr[NAMES["output"]]], [1.0], keyword="is an output")
 expect_error(f, "doStep before initialization", f.fmu.doStep, 0.0, 0.1, keyword="not allowed in mode Instantiated")
 expect_error(f, "exit before enter", f.fmu.exitInitializationMode, keyword="not allowed in mode Instantiated")
 
-for name, value, keyword in [
-    ("wheelRadius", -0.05, "wheelRadius: must be > 0"),
-    ("sampleTime", 0.0, "sampleTime: must be > 0"),
-    ("eta1", 0.0, "eta1: must be > 0"),
-    ("goalX", 0.0, None),
-    ("odometryMethod", 7, "odometryMethod: must be 0, 1 or 2"),
-    ("encoderCountsPerRev", 0, "encoderCountsPerRev: must be > 0"),
-]:
+for name, value, keyword in NAMES["invalid"]:
     params = {name: value}
     if name == "goalX":
         params["goalY"] = 0.0
-        keyword = "must differ from the start"
+    if name == "payloadX":
+        params["payloadMass"] = 50.0
     g = fresh(**params)
     if version == 2:
         g.call(g.fmu.enterInitializationMode)
@@ -59,7 +73,7 @@ for name, value, keyword in [
 
 h = Loaded(path, version)
 h.init()
-expect_error(h, "fixed parameter after initialization", getattr(h.fmu, set_real), [vr["k1"]], [5.0], keyword="fixed parameter")
+expect_error(h, "fixed parameter after initialization", getattr(h.fmu, set_real), [vr[NAMES["real_parameter"]]], [5.0], keyword="fixed parameter")
 h.step(0.0, 0.1)
 expect_error(h, "doStep at a wrong communication point", h.fmu.doStep, 0.5, 0.1, keyword="not the end of the last step")
 expect_error(h, "doStep with h = 0", h.fmu.doStep, 0.1, 0.0, keyword="must be > 0")

@@ -1,16 +1,25 @@
 """FMU state through fmpy: get, set, serialize, deserialize into a fresh instance; garbage bytes refused.
 Usage: state_roundtrip.py FMU VERSION"""
+import math
 import sys
 from helpers import Loaded, expect_error, fail
 
 path, version = sys.argv[1], int(sys.argv[2])
 TS = 0.1
-OUT = ["wheelSpeedRightCmd", "wheelSpeedLeftCmd", "xEst", "yEst", "thetaEst", "e1", "e2", "e3", "lyapunov"]
+probe = Loaded(path, version, "probe")
+INPUTS = [v for v in probe.md.modelVariables if v.causality == "input"]
+OUT = [v.name for v in probe.md.modelVariables if v.causality == "output" and v.type in ("Real", "Float64")]
 
 
 def counts(k):
-    # A robot turning gently: deterministic encoder counts.
-    return {"encoderLeft": 30 * k + (k * k) // 50, "encoderRight": 31 * k + (k * k) // 40}
+    """Deterministic inputs: encoder counts of a robot turning gently, or wheel-speed setpoints that vary."""
+    values = {}
+    for i, v in enumerate(INPUTS):
+        if v.type in ("Integer", "Int32"):
+            values[v.name] = (30 + i) * k + (k * k) // (50 - 10 * i)
+        else:
+            values[v.name] = 1.5 + 0.5 * math.sin(k / (7.0 + i))
+    return values
 
 
 def run(loaded, k0, k1):

@@ -64,3 +64,37 @@ fn libcosim_closed_loop_from_the_system_structure_matches_native_jacobi_to_the_b
     let (j, g) = (native.rows.last().unwrap(), gauss_seidel.rows.last().unwrap());
     println!("Jacobi vs Gauss-Seidel end: {:.3} mm apart", j.truth.distance(&g.truth) * 1e3);
 }
+
+/// Two plant instances with different floors, stepped in turn, each as it runs alone.
+#[test]
+fn plant_instances_in_one_process_stay_independent() {
+    let import: Fmi2Import = fmi::import::from_path(fmu("2.0", "AgvPlant")).unwrap();
+    let mu = plant::INFO.vr("frictionCoefficient").unwrap();
+    let mu_slide = plant::INFO.vr("slidingFrictionCoefficient").unwrap();
+    let make = |name: &str, friction: f64| {
+        let mut i = import.instantiate_cs(name, false, true).unwrap();
+        i.setup_experiment(None, 0.0, None).unwrap();
+        i.set_real(&[mu, mu_slide], &[friction, 0.8 * friction]).unwrap();
+        i.enter_initialization_mode().unwrap();
+        i.exit_initialization_mode().unwrap();
+        i.set_real(&[plant::vr::WHEEL_SPEED_RIGHT_CMD, plant::vr::WHEEL_SPEED_LEFT_CMD], &[20.0, 4.0]).unwrap();
+        i
+    };
+    let pose = |i: &mut fmi::fmi2::instance::InstanceCS| {
+        let mut p = [0.0; 3];
+        i.get_real(&[plant::INFO.vr("x").unwrap(), plant::INFO.vr("y").unwrap(), plant::INFO.vr("theta").unwrap()], &mut p).unwrap();
+        p
+    };
+    let (mut dry, mut wet) = (make("dry", 0.8), make("wet", 0.05));
+    for k in 0..30 {
+        dry.do_step(k as f64 * TS, TS, true).unwrap();
+        wet.do_step(k as f64 * TS, TS, true).unwrap();
+    }
+    let mut alone = make("alone", 0.05);
+    for k in 0..30 {
+        alone.do_step(k as f64 * TS, TS, true).unwrap();
+    }
+    let (d, w, a) = (pose(&mut dry), pose(&mut wet), pose(&mut alone));
+    assert_eq!(w, a, "the wet instance differs from the same one alone");
+    assert!((d[2] - w[2]).abs() > 0.05, "a 1 m/s turn on a wet floor should turn less: dry {d:?}, wet {w:?}");
+}

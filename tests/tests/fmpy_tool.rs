@@ -4,13 +4,41 @@
 use agv::{run as native_run, Scenario};
 use agv_tests::{fmpy, fmu, python_script, read_csv, temp_dir};
 
+const MODELS: [&str; 2] = ["AgvController", "AgvPlant"];
+
 #[test]
 fn fmpy_validate_finds_no_problem() {
+    for model in MODELS {
+        for version in ["2.0", "3.0"] {
+            let path = fmu(version, model);
+            let out = fmpy(&["validate", path.to_str().unwrap()]);
+            assert!(out.status.success(), "fmpy validate failed for {model} FMI {version}");
+            assert!(String::from_utf8_lossy(&out.stdout).contains("No problems found"));
+        }
+    }
+}
+
+/// Standalone, with constant setpoints, the plant drives a circle of radius b (wR + wL) / (wR - wL) (no slip).
+#[test]
+fn fmpy_simulate_drives_the_plant_in_a_circle() {
+    let dir = temp_dir("fmpy-plant");
     for version in ["2.0", "3.0"] {
-        let path = fmu(version, "AgvController");
-        let out = fmpy(&["validate", path.to_str().unwrap()]);
-        assert!(out.status.success(), "fmpy validate failed for FMI {version}");
-        assert!(String::from_utf8_lossy(&out.stdout).contains("No problems found"));
+        let csv = dir.join(format!("plant{version}.csv"));
+        let out = fmpy(&[
+            "simulate", fmu(version, "AgvPlant").to_str().unwrap(), "--start-values", "wheelSpeedRightCmd", "2.0", "wheelSpeedLeftCmd", "1.0",
+            "--stop-time", "60", "--output-file", csv.to_str().unwrap(),
+        ]);
+        assert!(out.status.success());
+        let (header, rows) = read_csv(&csv);
+        let col = |n: &str| header.iter().position(|h| h == n).unwrap();
+        let (x, y): (Vec<f64>, Vec<f64>) = rows.iter().skip(100).map(|r| (r[col("x")], r[col("y")])).unzip();
+        // Centre and radius of the circle from the extreme points after the start-up.
+        let (min_x, max_x) = x.iter().fold((f64::MAX, f64::MIN), |(a, b), &v| (a.min(v), b.max(v)));
+        let (min_y, max_y) = y.iter().fold((f64::MAX, f64::MIN), |(a, b), &v| (a.min(v), b.max(v)));
+        let radius = 0.25 * ((max_x - min_x) + (max_y - min_y));
+        let expected = 0.12 * (2.0 + 1.0) / (2.0 - 1.0);
+        assert!((radius / expected - 1.0).abs() < 0.02, "FMI {version}: circle radius {radius} vs {expected}");
+        assert!(rows.last().unwrap()[col("encoderRight")] > rows.last().unwrap()[col("encoderLeft")]);
     }
 }
 
@@ -89,16 +117,20 @@ fn input_file_reproduces_the_native_commands_bit_for_bit() {
 
 #[test]
 fn fmu_state_round_trips_through_fmpy() {
-    for (version, code) in [("2.0", "2"), ("3.0", "3")] {
-        let out = python_script("state_roundtrip.py", &[fmu(version, "AgvController").to_str().unwrap(), code]);
-        assert_eq!(out.matches("ok:").count(), 5, "{out}");
+    for model in MODELS {
+        for (version, code) in [("2.0", "2"), ("3.0", "3")] {
+            let out = python_script("state_roundtrip.py", &[fmu(version, model).to_str().unwrap(), code]);
+            assert_eq!(out.matches("ok:").count(), 5, "{model}: {out}");
+        }
     }
 }
 
 #[test]
 fn bad_inputs_get_an_error_status_and_a_message() {
-    for (version, code) in [("2.0", "2"), ("3.0", "3")] {
-        let out = python_script("bad_inputs.py", &[fmu(version, "AgvController").to_str().unwrap(), code]);
-        assert!(out.matches("ok:").count() >= 18, "{out}");
+    for model in MODELS {
+        for (version, code) in [("2.0", "2"), ("3.0", "3")] {
+            let out = python_script("bad_inputs.py", &[fmu(version, model).to_str().unwrap(), code]);
+            assert_eq!(out.matches("ok:").count(), 18, "{model}: {out}");
+        }
     }
 }
