@@ -3,7 +3,9 @@
 //! - `cargo xtask test`: makes the Python venv with the pinned FMI tools (if missing), builds the FMUs, runs every
 //!   test of the workspace.
 //! - `cargo xtask fmu`: builds the release FMUs into target/fmu/.
+//! - `cargo xtask bench`: runs the benchmarks and prints their table with real-time factors.
 
+mod bench;
 mod fmu;
 mod venv;
 
@@ -14,7 +16,8 @@ fn main() -> ExitCode {
     let result = match args.first().map(String::as_str) {
         Some("fmu") => fmu::build(),
         Some("test") => test(&args[1..]),
-        _ => Err("usage: cargo xtask fmu | cargo xtask test [cargo test args]".to_string()),
+        Some("bench") => bench::bench(),
+        _ => Err("usage: cargo xtask fmu | cargo xtask test [cargo test args] | cargo xtask bench".to_string()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,0 +1,39 @@
+//! `cargo xtask bench`: runs the criterion benchmarks and prints their means with real-time factors.
+
+use crate::{root, run};
+use std::process::Command;
+
+/// (criterion id, label, simulated seconds per iteration)
+const BENCHES: &[(&str, &str, f64)] = &[
+    ("physics plant step 1 ms", "one physics step (1 ms)", 1e-3),
+    ("controller sample", "one controller sample (0.1 s)", 0.1),
+    ("paper scenario 49 s/physics plant", "paper scenario, physics plant", 49.0),
+    ("paper scenario 49 s/ideal plant", "paper scenario, ideal plant", 49.0),
+];
+
+/// Mean time (s) of a benchmark from criterion's estimates.
+fn mean(id: &str) -> Result<f64, String> {
+    let path = root().join("target/criterion").join(id).join("new/estimates.json");
+    let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    // "mean":{"confidence_interval":{...},"point_estimate":123.4,...} in ns.
+    let at = text.find("\"mean\"").ok_or("no mean")?;
+    let rest = &text[at..];
+    let p = rest.find("\"point_estimate\":").ok_or("no point estimate")? + "\"point_estimate\":".len();
+    let number: String = rest[p..].chars().take_while(|c| c.is_ascii_digit() || matches!(c, '.' | 'e' | 'E' | '-' | '+')).collect();
+    number.parse::<f64>().map(|ns| ns * 1e-9).map_err(|e| e.to_string())
+}
+
+/// Runs the benchmarks (release build) and prints the table.
+pub fn bench() -> Result<(), String> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    if std::env::args().nth(2).as_deref() != Some("--table") {
+        run(Command::new(cargo).current_dir(root()).args(["bench", "-p", "agv", "--bench", "closed_loop"]))?;
+    }
+    println!("\n| benchmark | mean | real-time factor (one core) |\n| --- | --- | --- |");
+    for (id, label, simulated) in BENCHES {
+        let t = mean(id)?;
+        let shown = if t < 1e-3 { format!("{:.2} us", t * 1e6) } else { format!("{:.1} ms", t * 1e3) };
+        println!("| {label} | {shown} | {:.0}x |", simulated / t);
+    }
+    Ok(())
+}
