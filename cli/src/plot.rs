@@ -99,7 +99,7 @@ fn series(run: &Run, label: &'static str, color: RGBColor, f: impl Fn(&crate::Ro
     Series { label, color, points: run.rows.iter().map(f).collect() }
 }
 
-/// Writes path.png, tracking_errors.png, wheel_speeds.png and estimated_position.png into `dir`.
+/// Writes path.png, tracking_errors.png, wheel_speeds.png, estimated_position.png and drift.png into `dir`.
 pub fn write_all(dir: &Path, run: &Run) -> Result<(), String> {
     let path = Panel {
         title: "Path: reference, true, estimated",
@@ -163,5 +163,21 @@ pub fn write_all(dir: &Path, run: &Run) -> Result<(), String> {
             ],
         },
     ];
-    draw(&dir.join("estimated_position.png"), (900, 800), &position, false)
+    draw(&dir.join("estimated_position.png"), (900, 800), &position, false)?;
+
+    let drift = [
+        Panel {
+            title: "Odometry drift: |true - estimated position|",
+            x_label: "t (s)",
+            y_label: "mm",
+            series: vec![series(run, "position drift", ESTIMATE, |r| (t(r), 1e3 * r.truth.distance(&r.control.estimate)))],
+        },
+        Panel {
+            title: "Odometry drift: true - estimated heading",
+            x_label: "t (s)",
+            y_label: "mrad",
+            series: vec![series(run, "heading drift", ESTIMATE, |r| (t(r), 1e3 * (r.truth.theta - r.control.estimate.theta)))],
+        },
+    ];
+    draw(&dir.join("drift.png"), (900, 700), &drift, false)
 }

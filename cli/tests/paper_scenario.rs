@@ -43,7 +43,7 @@ fn simulate_writes_csv_json_and_plots() {
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(stdout.contains("final distance to goal"), "{stdout}");
-    for f in ["trajectory.csv", "summary.json", "path.png", "tracking_errors.png", "wheel_speeds.png", "estimated_position.png"] {
+    for f in ["trajectory.csv", "summary.json", "path.png", "tracking_errors.png", "wheel_speeds.png", "estimated_position.png", "drift.png"] {
         let meta = std::fs::metadata(dir.join(f)).unwrap_or_else(|_| panic!("{f} missing"));
         assert!(meta.len() > 200, "{f} is only {} bytes", meta.len());
     }
@@ -86,4 +86,15 @@ fn scenario_file_overrides_only_what_it_names() {
     assert_eq!(s.controller.k1, 9.0);
     let run = run(&s).unwrap();
     assert!((run.rows.last().unwrap().control.time - 12.5).abs() < 1e-9);
+}
+
+#[test]
+fn the_readme_scenario_example_is_valid() {
+    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../README.md")).unwrap();
+    let start = readme.find("```toml\n").expect("README has a TOML example") + 8;
+    let end = start + readme[start..].find("```").unwrap();
+    let scenario = Scenario::from_toml(&readme[start..end]).unwrap_or_else(|e| panic!("README example: {e}"));
+    scenario.resolved().unwrap();
+    assert_eq!(scenario.physics_plant.zones.len(), 1);
+    assert_eq!(scenario.physics_plant.body.payload_mass, 20.0);
 }
