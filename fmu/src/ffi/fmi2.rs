@@ -1,7 +1,7 @@
 //! FMI 2.0 Co-Simulation: the 34 common and co-simulation functions.
 #![allow(non_upper_case_globals)]
 
-use super::{code, guard, refuse, slice, slice_mut, text, with_instance, write_out, Handle, StateBox};
+use super::{code, guard, refuse, slice, slice_mut, state, text, with_instance, write_out, Handle};
 use crate::instance::{Instance, Outcome, Status};
 use crate::model::Model;
 use crate::variable::{Value, VarType};
@@ -231,18 +231,7 @@ const _: fmi2SetStringTYPE = Some(fmi2SetString);
 /// `state` writable; `*state` NULL or a state of this library.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    with_instance(c, "fmi2GetFMUstate", |inst| {
-        if state.is_null() {
-            return refuse("FMUstate pointer is NULL");
-        }
-        let bytes = inst.snapshot()?;
-        match StateBox::from_raw(*state) {
-            // The importer hands back a state to overwrite.
-            Some(existing) => existing.bytes = bytes,
-            None => *state = StateBox::into_raw(bytes),
-        }
-        Ok(())
-    })
+    with_instance(c, "fmi2GetFMUstate", |inst| state::get(inst, state))
 }
 const _: fmi2GetFMUstateTYPE = Some(fmi2GetFMUstate);
 
@@ -250,10 +239,7 @@ const _: fmi2GetFMUstateTYPE = Some(fmi2GetFMUstate);
 /// `state` a state of this library.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    with_instance(c, "fmi2SetFMUstate", |inst| match StateBox::from_raw(state) {
-        None => refuse("FMUstate is NULL or not a state of this FMU"),
-        Some(s) => inst.restore(&s.bytes),
-    })
+    with_instance(c, "fmi2SetFMUstate", |inst| state::set(inst, state))
 }
 const _: fmi2SetFMUstateTYPE = Some(fmi2SetFMUstate);
 
@@ -261,14 +247,7 @@ const _: fmi2SetFMUstateTYPE = Some(fmi2SetFMUstate);
 /// `state` writable; `*state` a state of this library or NULL.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    with_instance(c, "fmi2FreeFMUstate", |_| {
-        if state.is_null() {
-            return refuse("FMUstate pointer is NULL");
-        }
-        StateBox::free(*state);
-        *state = std::ptr::null_mut();
-        Ok(())
-    })
+    with_instance(c, "fmi2FreeFMUstate", |_| state::free(state))
 }
 const _: fmi2FreeFMUstateTYPE = Some(fmi2FreeFMUstate);
 
@@ -276,10 +255,7 @@ const _: fmi2FreeFMUstateTYPE = Some(fmi2FreeFMUstate);
 /// `size` writable.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
-    with_instance(c, "fmi2SerializedFMUstateSize", |_| match StateBox::from_raw(state) {
-        None => refuse("FMUstate is NULL or not a state of this FMU"),
-        Some(s) => write_out(size, s.bytes.len(), "size"),
-    })
+    with_instance(c, "fmi2SerializedFMUstateSize", |_| state::size(state, size))
 }
 const _: fmi2SerializedFMUstateSizeTYPE = Some(fmi2SerializedFMUstateSize);
 
@@ -287,15 +263,7 @@ const _: fmi2SerializedFMUstateSizeTYPE = Some(fmi2SerializedFMUstateSize);
 /// `bytes` writable for `size` bytes.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> fmi2Status {
-    with_instance(c, "fmi2SerializeFMUstate", |_| {
-        let Some(s) = StateBox::from_raw(state) else { return refuse("FMUstate is NULL or not a state of this FMU") };
-        if size < s.bytes.len() {
-            return refuse(format!("buffer of {size} bytes is smaller than the state's {}", s.bytes.len()));
-        }
-        let out = slice_mut(bytes as *mut u8, s.bytes.len(), "serializedState")?;
-        out.copy_from_slice(&s.bytes);
-        Ok(())
-    })
+    with_instance(c, "fmi2SerializeFMUstate", |_| state::serialize(state, bytes as *mut u8, size))
 }
 const _: fmi2SerializeFMUstateTYPE = Some(fmi2SerializeFMUstate);
 
@@ -303,18 +271,7 @@ const _: fmi2SerializeFMUstateTYPE = Some(fmi2SerializeFMUstate);
 /// `bytes` readable for `size` bytes, `state` writable.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
-    with_instance(c, "fmi2DeSerializeFMUstate", |inst| {
-        let data = slice(bytes as *const u8, size, "serializedState")?.to_vec();
-        inst.check_snapshot(&data)?;
-        if state.is_null() {
-            return refuse("FMUstate pointer is NULL");
-        }
-        match StateBox::from_raw(*state) {
-            Some(existing) => existing.bytes = data,
-            None => *state = StateBox::into_raw(data),
-        }
-        Ok(())
-    })
+    with_instance(c, "fmi2DeSerializeFMUstate", |inst| state::deserialize(inst, bytes as *const u8, size, state))
 }
 const _: fmi2DeSerializeFMUstateTYPE = Some(fmi2DeSerializeFMUstate);
 

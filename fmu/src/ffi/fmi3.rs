@@ -1,7 +1,7 @@
 //! FMI 3.0 Co-Simulation: every function of the FMI 3.0 API, so that importers resolve all symbols. Model
 //! Exchange, Scheduled Execution, clocks and event mode are answered with Error and a message.
 
-use super::{code, guard, refuse, slice, slice_mut, text, with_instance, write_out, Handle, StateBox};
+use super::{code, guard, refuse, slice, slice_mut, state, text, with_instance, write_out, Handle};
 use crate::description::time_vr;
 use crate::instance::{Instance, Outcome, Status};
 use crate::model::Model;
@@ -185,18 +185,23 @@ pub unsafe extern "C" fn fmi3GetFloat64(instance: fmi3Instance, vr: *const fmi3V
 }
 const _: fmi3GetFloat64TYPE = Some(fmi3GetFloat64);
 
+/// Gets `n_vr` values of type `ty` converted by `convert`.
+unsafe fn get<T>(instance: fmi3Instance, function: &str, vr: *const fmi3ValueReference, n_vr: usize, values: *mut T, n_values: usize, ty: VarType, convert: fn(Value) -> T) -> fmi3Status {
+    with_instance(instance, function, |inst| {
+        same_count(n_vr, n_values)?;
+        let out = slice_mut(values, n_values, "values")?;
+        for (slot, &r) in out.iter_mut().zip(slice(vr, n_vr, "valueReferences")?) {
+            *slot = convert(inst.get(r, ty)?);
+        }
+        Ok(())
+    })
+}
+
 /// # Safety
 /// Arrays as the standard requires.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3GetInt32(instance: fmi3Instance, vr: *const fmi3ValueReference, n_vr: usize, values: *mut fmi3Int32, n_values: usize) -> fmi3Status {
-    with_instance(instance, "fmi3GetInt32", |inst| {
-        same_count(n_vr, n_values)?;
-        let out = slice_mut(values, n_values, "values")?;
-        for (slot, &r) in out.iter_mut().zip(slice(vr, n_vr, "valueReferences")?) {
-            *slot = if let Value::Integer(v) = inst.get(r, VarType::Integer)? { v } else { 0 };
-        }
-        Ok(())
-    })
+    get(instance, "fmi3GetInt32", vr, n_vr, values, n_values, VarType::Integer, |v| if let Value::Integer(i) = v { i } else { 0 })
 }
 const _: fmi3GetInt32TYPE = Some(fmi3GetInt32);
 
@@ -204,14 +209,7 @@ const _: fmi3GetInt32TYPE = Some(fmi3GetInt32);
 /// Arrays as the standard requires.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3GetBoolean(instance: fmi3Instance, vr: *const fmi3ValueReference, n_vr: usize, values: *mut fmi3Boolean, n_values: usize) -> fmi3Status {
-    with_instance(instance, "fmi3GetBoolean", |inst| {
-        same_count(n_vr, n_values)?;
-        let out = slice_mut(values, n_values, "values")?;
-        for (slot, &r) in out.iter_mut().zip(slice(vr, n_vr, "valueReferences")?) {
-            *slot = matches!(inst.get(r, VarType::Boolean)?, Value::Boolean(true));
-        }
-        Ok(())
-    })
+    get(instance, "fmi3GetBoolean", vr, n_vr, values, n_values, VarType::Boolean, |v| matches!(v, Value::Boolean(true)))
 }
 const _: fmi3GetBooleanTYPE = Some(fmi3GetBoolean);
 
@@ -394,17 +392,7 @@ const _: fmi3GetVariableDependenciesTYPE = Some(fmi3GetVariableDependencies);
 /// `state` writable; `*state` NULL or a state of this library.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3GetFMUState(instance: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
-    with_instance(instance, "fmi3GetFMUState", |inst| {
-        if state.is_null() {
-            return refuse("FMUState pointer is NULL");
-        }
-        let bytes = inst.snapshot()?;
-        match StateBox::from_raw(*state) {
-            Some(existing) => existing.bytes = bytes,
-            None => *state = StateBox::into_raw(bytes),
-        }
-        Ok(())
-    })
+    with_instance(instance, "fmi3GetFMUState", |inst| state::get(inst, state))
 }
 const _: fmi3GetFMUStateTYPE = Some(fmi3GetFMUState);
 
@@ -412,25 +400,15 @@ const _: fmi3GetFMUStateTYPE = Some(fmi3GetFMUState);
 /// `state` a state of this library.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SetFMUState(instance: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
-    with_instance(instance, "fmi3SetFMUState", |inst| match StateBox::from_raw(state) {
-        None => refuse("FMUState is NULL or not a state of this FMU"),
-        Some(s) => inst.restore(&s.bytes),
-    })
+    with_instance(instance, "fmi3SetFMUState", |inst| state::set(inst, state))
 }
 const _: fmi3SetFMUStateTYPE = Some(fmi3SetFMUState);
 
 /// # Safety
-/// `state` writable.
+/// `state` writable; `*state` a state of this library or NULL.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3FreeFMUState(instance: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
-    with_instance(instance, "fmi3FreeFMUState", |_| {
-        if state.is_null() {
-            return refuse("FMUState pointer is NULL");
-        }
-        StateBox::free(*state);
-        *state = std::ptr::null_mut();
-        Ok(())
-    })
+    with_instance(instance, "fmi3FreeFMUState", |_| state::free(state))
 }
 const _: fmi3FreeFMUStateTYPE = Some(fmi3FreeFMUState);
 
@@ -438,10 +416,7 @@ const _: fmi3FreeFMUStateTYPE = Some(fmi3FreeFMUState);
 /// `size` writable.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SerializedFMUStateSize(instance: fmi3Instance, state: fmi3FMUState, size: *mut usize) -> fmi3Status {
-    with_instance(instance, "fmi3SerializedFMUStateSize", |_| match StateBox::from_raw(state) {
-        None => refuse("FMUState is NULL or not a state of this FMU"),
-        Some(s) => write_out(size, s.bytes.len(), "size"),
-    })
+    with_instance(instance, "fmi3SerializedFMUStateSize", |_| state::size(state, size))
 }
 const _: fmi3SerializedFMUStateSizeTYPE = Some(fmi3SerializedFMUStateSize);
 
@@ -449,14 +424,7 @@ const _: fmi3SerializedFMUStateSizeTYPE = Some(fmi3SerializedFMUStateSize);
 /// `bytes` writable for `size` bytes.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SerializeFMUState(instance: fmi3Instance, state: fmi3FMUState, bytes: *mut fmi3Byte, size: usize) -> fmi3Status {
-    with_instance(instance, "fmi3SerializeFMUState", |_| {
-        let Some(s) = StateBox::from_raw(state) else { return refuse("FMUState is NULL or not a state of this FMU") };
-        if size < s.bytes.len() {
-            return refuse(format!("buffer of {size} bytes is smaller than the state's {}", s.bytes.len()));
-        }
-        slice_mut(bytes, s.bytes.len(), "serializedState")?.copy_from_slice(&s.bytes);
-        Ok(())
-    })
+    with_instance(instance, "fmi3SerializeFMUState", |_| state::serialize(state, bytes as *mut u8, size))
 }
 const _: fmi3SerializeFMUStateTYPE = Some(fmi3SerializeFMUState);
 
@@ -464,18 +432,7 @@ const _: fmi3SerializeFMUStateTYPE = Some(fmi3SerializeFMUState);
 /// `bytes` readable for `size` bytes, `state` writable.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3DeserializeFMUState(instance: fmi3Instance, bytes: *const fmi3Byte, size: usize, state: *mut fmi3FMUState) -> fmi3Status {
-    with_instance(instance, "fmi3DeserializeFMUState", |inst| {
-        let data = slice(bytes, size, "serializedState")?.to_vec();
-        inst.check_snapshot(&data)?;
-        if state.is_null() {
-            return refuse("FMUState pointer is NULL");
-        }
-        match StateBox::from_raw(*state) {
-            Some(existing) => existing.bytes = data,
-            None => *state = StateBox::into_raw(data),
-        }
-        Ok(())
-    })
+    with_instance(instance, "fmi3DeserializeFMUState", |inst| state::deserialize(inst, bytes as *const u8, size, state))
 }
 const _: fmi3DeserializeFMUStateTYPE = Some(fmi3DeserializeFMUState);
 

@@ -4,6 +4,7 @@
 
 mod fmi2;
 mod fmi3;
+mod state;
 
 use crate::instance::{Instance, Outcome, Problem, Status};
 use crate::Exported;
