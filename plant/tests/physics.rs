@@ -239,3 +239,34 @@ fn halving_the_physics_step_changes_a_turn_by_less_than_0_05_mm() {
     assert!(d2 < 0.7 * d1, "{d2} vs {d1}");
     assert_eq!(a.encoders, b.encoders);
 }
+
+#[test]
+fn backlash_makes_the_encoders_count_a_reversal_the_wheels_never_made() {
+    let beta = 2f64.to_radians();
+    // Odometry minus truth along x, while moving forward (after 2 s) and then backward (after 2 s more).
+    let run = |backlash: f64| {
+        let mut p = grippy();
+        p.drive.backlash = backlash;
+        let mut plant = PhysicsPlant::new(p).unwrap();
+        let error = |plant: &PhysicsPlant| {
+            let c = plant.encoder_counts();
+            0.5 * (c.left + c.right) as f64 / 3200.0 * 2.0 * PI * 0.051 - plant.pose().x
+        };
+        for _ in 0..20 {
+            plant.step(0.1, WheelSpeeds { right: 2.0, left: 2.0 });
+        }
+        let forward = error(&plant);
+        for _ in 0..20 {
+            plant.step(0.1, WheelSpeeds { right: -2.0, left: -2.0 });
+        }
+        (forward, error(&plant))
+    };
+    let (f0, b0) = run(0.0);
+    let (f1, b1) = run(beta);
+    // The reversal moves the gap from +beta/2 to -beta/2: the motor, and its encoder, turn beta more than the
+    // wheel, which odometry takes for r beta of travel; the impact of the teeth adds a slip transient.
+    let expected = -0.051 * beta;
+    println!("reversal: rigid {:.4} mm, backlash 2 deg {:.4} mm (-r beta = {:.4} mm)", (b0 - f0) * 1e3, (b1 - f1) * 1e3, expected * 1e3);
+    assert!((b0 - f0).abs() < 0.2e-3, "rigid: {}", b0 - f0);
+    assert!(((b1 - f1) - (b0 - f0) - expected).abs() < 0.25 * expected.abs(), "{} vs {expected}", b1 - f1);
+}

@@ -59,18 +59,19 @@ static REAL_PARAMETERS: &[(Variable, &str, Setter)] = &[
     (p("zoneRadius", 0.0, "m", "Radius of the zone; 0: no zone"), "zones[0].radius", |_, _| {}),
     (p("zoneFrictionCoefficient", 0.2, "", "Adhesion coefficient inside the zone"), "zones[0].mu_adhesion", |_, _| {}),
     (p("zoneSlidingFrictionCoefficient", 0.15, "", "Sliding coefficient inside the zone"), "zones[0].mu_slide", |_, _| {}),
+    (p("gearBacklash", 0.0, "rad", "Gearbox backlash at the wheel, full width (0: rigid)"), "drive.backlash", |q, v| q.drive.backlash = v),
 ];
 
 /// Value references of the variables that are not in [`REAL_PARAMETERS`].
 #[allow(missing_docs)]
 pub mod vr {
     pub const ZONE_X: u32 = 32;
-    pub const ENCODER_COUNTS_PER_MOTOR_REV: u32 = 37;
-    pub const WHEEL_SPEED_RIGHT_CMD: u32 = 38;
-    pub const WHEEL_SPEED_LEFT_CMD: u32 = 39;
-    pub const ENCODER_LEFT: u32 = 40;
-    pub const ENCODER_RIGHT: u32 = 41;
-    pub const FIRST_REAL_OUTPUT: u32 = 42;
+    pub const ENCODER_COUNTS_PER_MOTOR_REV: u32 = 38;
+    pub const WHEEL_SPEED_RIGHT_CMD: u32 = 39;
+    pub const WHEEL_SPEED_LEFT_CMD: u32 = 40;
+    pub const ENCODER_LEFT: u32 = 41;
+    pub const ENCODER_RIGHT: u32 = 42;
+    pub const FIRST_REAL_OUTPUT: u32 = 43;
 }
 
 /// The whole table, assembled once.

@@ -2,7 +2,10 @@
 //!
 //! Motor: L di/dt = V - R i - Ke w_m, torque Kt i, friction b w_m + tau_c sgn(w_m) (smoothed). The current is
 //! advanced with the exact zero-order-hold solution over each step (tau_e = L / R ~ 0.46 ms: explicit Euler
-//! diverges at 1 ms). Gearbox: ratio N, efficiency eta applied by the direction of power flow.
+//! diverges at 1 ms). Gearbox: ratio N, efficiency eta applied by the direction of power flow, and optional
+//! backlash: inside the gap the motor side and the wheel turn freely, each with its own inertia; when the gap
+//! closes the two meet inelastically (momentum kept) and turn together until the gear's torque turns against
+//! the stop.
 
 use super::params::{Drive, SpeedLoop};
 use serde::{Deserialize, Serialize};
@@ -23,24 +26,83 @@ pub struct DriveState {
     pub wheel_angle: f64,
     /// PI integrator (V).
     pub integral: f64,
+    /// Speed of the gear's output (motor speed / N, rad/s): the wheel's speed but in the backlash gap.
+    pub gear_speed: f64,
+    /// Backlash gap (rad at the wheel): gear output angle minus wheel angle, within +-backlash / 2.
+    pub gap: f64,
+    /// The gear's teeth touch (always without backlash).
+    pub engaged: bool,
 }
 
 impl DriveState {
-    /// Reflected inertia at the wheel: J_wheel + N^2 J_rotor (kg m^2).
-    pub fn inertia(drive: &Drive) -> f64 {
-        drive.wheel_inertia + drive.gear_ratio * drive.gear_ratio * drive.rotor_inertia
+    /// Reflected rotor inertia at the wheel: N^2 J_rotor (kg m^2).
+    pub fn gear_inertia(drive: &Drive) -> f64 {
+        drive.gear_ratio * drive.gear_ratio * drive.rotor_inertia
     }
 
-    /// Motor shaft angle (rad): the encoder's shaft.
+    /// Motor shaft angle (rad): the encoder's shaft, the wheel's angle plus the backlash gap, times N.
     pub fn motor_angle(&self, drive: &Drive) -> f64 {
-        self.wheel_angle * drive.gear_ratio
+        (self.wheel_angle + self.gap) * drive.gear_ratio
+    }
+
+    /// True when the gear drives the wheel this step.
+    pub fn is_engaged(&self, drive: &Drive) -> bool {
+        drive.backlash == 0.0 || self.engaged
+    }
+
+    /// The wheel's spin inertia (kg m^2) and the torque driving it (N m) this step: with the gear engaged
+    /// J_wheel + N^2 J_rotor and the gear's torque, in the backlash gap J_wheel and nothing.
+    pub fn spin(&self, drive: &Drive, gear_torque: f64) -> (f64, f64) {
+        if self.is_engaged(drive) {
+            (drive.wheel_inertia + Self::gear_inertia(drive), gear_torque)
+        } else {
+            (drive.wheel_inertia, 0.0)
+        }
+    }
+
+    /// Advances both sides of the gear over `dt` with the gear's torque and the tire's longitudinal force `fx`
+    /// (N) at wheel radius `radius`; `braked` holds the wheel.
+    pub fn finish_step(&mut self, drive: &Drive, gear_torque: f64, fx: f64, radius: f64, dt: f64, braked: bool) {
+        let (j_wheel, j_gear) = (drive.wheel_inertia, Self::gear_inertia(drive));
+        let (wheel_before, gear_before) = (self.wheel_speed, self.gear_speed);
+        let half = 0.5 * drive.backlash;
+        if self.is_engaged(drive) {
+            self.wheel_speed += dt * (gear_torque - radius * fx) / (j_wheel + j_gear);
+            if braked {
+                self.wheel_speed = 0.0;
+            }
+            self.gear_speed = self.wheel_speed;
+            // The torque the teeth pass on: the gear's less what accelerates the rotor. It must push into the
+            // stop the gap rests against; when it turns the other way the teeth part.
+            let passed = gear_torque - j_gear * (self.gear_speed - gear_before) / dt;
+            if half > 0.0 && passed * self.gap < 0.0 {
+                self.engaged = false;
+            }
+        } else {
+            self.wheel_speed += dt * (-radius * fx) / j_wheel;
+            if braked {
+                self.wheel_speed = 0.0;
+            }
+            self.gear_speed += dt * gear_torque / j_gear;
+            self.gap += 0.5 * dt * ((gear_before + self.gear_speed) - (wheel_before + self.wheel_speed));
+            if self.gap.abs() >= half {
+                // The teeth meet: an inelastic impact that keeps the angular momentum.
+                self.gap = self.gap.clamp(-half, half);
+                let common = (j_wheel * self.wheel_speed + j_gear * self.gear_speed) / (j_wheel + j_gear);
+                self.wheel_speed = if braked { 0.0 } else { common };
+                self.gear_speed = self.wheel_speed;
+                self.engaged = true;
+            }
+        }
+        self.wheel_angle += 0.5 * dt * (wheel_before + self.wheel_speed);
     }
 
     /// One PI update toward `setpoint` (rad/s) from the measured wheel speed. The PIC18F4431 measures speed by
     /// timing encoder edges; that measurement is taken as exact here. Anti-windup: the integrator holds while
     /// the output is saturated in the direction the error pushes.
     pub fn update_speed_loop(&mut self, setpoint: f64, gains: &SpeedLoop) {
-        let error = setpoint - self.wheel_speed;
+        // The encoder sits on the motor shaft: the loop sees the gear side.
+        let error = setpoint - self.gear_speed;
         let integral = self.integral + gains.kp / gains.integral_time * error * gains.period;
         let unclamped = gains.kp * error + integral;
         let limit = gains.supply_voltage;
@@ -54,7 +116,7 @@ impl DriveState {
     /// Advances the current over `dt` with the voltage held and returns the torque the gearbox delivers to the
     /// wheel (N m), motor friction included, for the wheel speed at the start of the step.
     pub fn motor_torque(&mut self, drive: &Drive, dt: f64) -> f64 {
-        let motor_speed = drive.gear_ratio * self.wheel_speed;
+        let motor_speed = drive.gear_ratio * self.gear_speed;
         let steady = (self.voltage - drive.torque_constant * motor_speed) / drive.resistance;
         let mean_current = if drive.inductance > 0.0 {
             let tau = drive.inductance / drive.resistance;

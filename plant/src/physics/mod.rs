@@ -179,6 +179,7 @@ impl PhysicsPlant {
         if on {
             for drive in &mut self.drives {
                 drive.wheel_speed = 0.0;
+                drive.gear_speed = 0.0;
             }
         }
     }
@@ -248,7 +249,6 @@ impl PhysicsPlant {
         let to_world = |x: f64, y: f64| Vector::new(position.x + cos * x - sin * y, position.y + sin * x + cos * y);
         let to_body = |v: Vector| (cos * v.x + sin * v.y, -sin * v.x + cos * v.y);
         let drive_params = &params.drive;
-        let inertia = DriveState::inertia(drive_params);
 
         // The contacts: both drive wheels on the axle, the castor a trail behind its swivel.
         let castor = &self.world.bodies[self.castor];
@@ -279,7 +279,8 @@ impl PhysicsPlant {
             grips[i] = tire::load_adjusted(tire, floor.grip_at(point.x, point.y), loads[i]);
             let k = secant_stiffness(tire, grips[i], (vx - r * drive.wheel_speed).hypot(vy), (r * drive.wheel_speed).abs(), loads[i]);
             // Without tire force the motor torque alone would spin the wheel up (a locked wheel stays still).
-            let spin = if self.brake { 0.0 } else { drive.wheel_speed + dt * torques[i] / inertia };
+            let (inertia, driving) = drive.spin(drive_params, torques[i]);
+            let spin = if self.brake { 0.0 } else { drive.wheel_speed + dt * driving / inertia };
             let own = if self.brake { 0.0 } else { r * r / inertia };
             directions[2 * i] = contact::Direction { lever: lever((0.0, y)), unit: (1.0, 0.0), stiffness: k, free_slip: vx - r * spin, own_mobility: own };
             directions[2 * i + 1] = contact::Direction { lever: lever((0.0, y)), unit: (0.0, 1.0), stiffness: k, free_slip: vy, own_mobility: 0.0 };
@@ -308,12 +309,7 @@ impl PhysicsPlant {
             }
             let r = radii[i];
             let drive = &mut self.drives[i];
-            let previous = drive.wheel_speed;
-            drive.wheel_speed += dt * (torques[i] - r * fx) / inertia;
-            if self.brake {
-                drive.wheel_speed = 0.0;
-            }
-            drive.wheel_angle += 0.5 * dt * (previous + drive.wheel_speed);
+            drive.finish_step(drive_params, torques[i], fx, r, dt, self.brake);
             forces[i] = (Vector::new(cos * fx - sin * fy, sin * fx + cos * fy), to_world(0.0, sides[i]));
             let (vx, vy) = wheel_velocity[i];
             self.truth.wheels[i] = WheelTruth::new(vx, vy, r, drive, drive_params, fx, fy);

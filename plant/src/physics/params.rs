@@ -85,6 +85,9 @@ pub struct Drive {
     pub gear_efficiency: f64,
     /// Wheel inertia about its axle (kg m^2): a 0.4 kg disc of r = 0.051 m.
     pub wheel_inertia: f64,
+    /// Gearbox backlash (rad at the wheel, full width): 0 (rigid). 1-2 degrees is typical of such gearboxes
+    /// (estimate); 1 degree at r = 0.051 m is 0.89 mm of travel.
+    pub backlash: f64,
 }
 
 impl Default for Drive {
@@ -99,6 +102,7 @@ impl Default for Drive {
             gear_ratio: 50.0,
             gear_efficiency: 0.84,
             wheel_inertia: 0.5 * 0.4 * 0.051 * 0.051,
+            backlash: 0.0,
         }
     }
 }
@@ -268,6 +272,7 @@ impl PhysicsParams {
             ("drive.inductance", self.drive.inductance),
             ("drive.viscous_friction", self.drive.viscous_friction),
             ("drive.coulomb_friction", self.drive.coulomb_friction),
+            ("drive.backlash", self.drive.backlash),
             ("speed_loop.kp", self.speed_loop.kp),
             ("body.payload_mass", self.body.payload_mass),
             ("body.payload_inertia", self.body.payload_inertia),
