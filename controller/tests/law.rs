@@ -63,7 +63,7 @@ fn sampled_loop_converges_from_unsaturated_offsets() {
         let mut controller = SampledController::new(params.clone()).unwrap();
         // A robot that moves exactly as commanded, with the pose itself fed back (no encoder effects here).
         let mut pose = start;
-        let mut odometry_free = |c: &mut SampledController, pose: &Pose| {
+        let odometry_free = |c: &mut SampledController, pose: &Pose| {
             let mut state = c.state().clone();
             state.odometry.pose = *pose;
             c.set_state(state);
