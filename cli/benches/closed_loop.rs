@@ -14,7 +14,7 @@ fn benches(c: &mut Criterion) {
     plant.set_setpoints(setpoints);
     c.bench_function("physics plant step 1 ms", |b| b.iter(|| plant.step(black_box(1e-3), setpoints)));
 
-    let mut controller = SampledController::new(ControllerParams::default()).unwrap();
+    let controller = SampledController::new(ControllerParams::default()).unwrap();
     let counts = plant.encoder_counts();
     c.bench_function("controller sample", |b| b.iter(|| black_box(controller.preview(black_box(counts)))));
 

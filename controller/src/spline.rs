@@ -211,8 +211,8 @@ impl Eta3Segment {
         bounds[count] = 1.0;
         self.panels = count;
         self.bounds = bounds;
-        for i in 0..count {
-            self.cumulative[i + 1] = self.cumulative[i] + lengths[i];
+        for (i, length) in lengths.iter().take(count).enumerate() {
+            self.cumulative[i + 1] = self.cumulative[i] + length;
         }
     }
 

@@ -1,4 +1,5 @@
 //! What the physics plant must show, each against an independent expectation.
+#![allow(clippy::field_reassign_with_default)]
 
 use agv_controller::kinematics::WheelSpeeds;
 use agv_plant::physics::params::{FrictionZone, ZoneShape};
@@ -142,7 +143,7 @@ fn lateral_slip_grows_with_speed_and_payload_and_a_slippery_zone_slides() {
     let (_, dry_radius) = turning_slip(base, 0.6, 0.5);
     println!("radius dry {dry_radius:.3} m, wet {wet_radius:.3} m, wet slip angle {wet_slip:.3}");
     assert!((dry_radius - 0.5).abs() < 0.05, "dry radius {dry_radius}");
-    assert!(wet_radius > 0.6 || wet_radius < 0.0 || wet_slip > 0.1, "wet: radius {wet_radius}, slip {wet_slip}");
+    assert!(!(0.0..=0.6).contains(&wet_radius) || wet_slip > 0.1, "wet: radius {wet_radius}, slip {wet_slip}");
 }
 
 #[test]

@@ -211,7 +211,7 @@ impl PhysicsPlant {
 
     /// Advances by `duration` (s) in equal physics steps no longer than the physics step.
     pub fn advance(&mut self, duration: f64) {
-        if !(duration > 0.0) {
+        if duration.is_nan() || duration <= 0.0 {
             return;
         }
         let step = self.params.physics_step;
