@@ -185,7 +185,8 @@ pub unsafe extern "C" fn fmi3GetFloat64(instance: fmi3Instance, vr: *const fmi3V
 }
 const _: fmi3GetFloat64TYPE = Some(fmi3GetFloat64);
 
-/// Gets `n_vr` values of type `ty` converted by `convert`.
+/// Gets `n_vr` values of type `ty` converted by `convert` (the FMI 3 getter's arguments, passed through).
+#[allow(clippy::too_many_arguments)]
 unsafe fn get<T>(instance: fmi3Instance, function: &str, vr: *const fmi3ValueReference, n_vr: usize, values: *mut T, n_values: usize, ty: VarType, convert: fn(Value) -> T) -> fmi3Status {
     with_instance(instance, function, |inst| {
         same_count(n_vr, n_values)?;
@@ -424,7 +425,7 @@ const _: fmi3SerializedFMUStateSizeTYPE = Some(fmi3SerializedFMUStateSize);
 /// `bytes` writable for `size` bytes.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SerializeFMUState(instance: fmi3Instance, state: fmi3FMUState, bytes: *mut fmi3Byte, size: usize) -> fmi3Status {
-    with_instance(instance, "fmi3SerializeFMUState", |_| state::serialize(state, bytes as *mut u8, size))
+    with_instance(instance, "fmi3SerializeFMUState", |_| state::serialize(state, bytes, size))
 }
 const _: fmi3SerializeFMUStateTYPE = Some(fmi3SerializeFMUState);
 
@@ -432,7 +433,7 @@ const _: fmi3SerializeFMUStateTYPE = Some(fmi3SerializeFMUState);
 /// `bytes` readable for `size` bytes, `state` writable.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3DeserializeFMUState(instance: fmi3Instance, bytes: *const fmi3Byte, size: usize, state: *mut fmi3FMUState) -> fmi3Status {
-    with_instance(instance, "fmi3DeserializeFMUState", |inst| state::deserialize(inst, bytes as *const u8, size, state))
+    with_instance(instance, "fmi3DeserializeFMUState", |inst| state::deserialize(inst, bytes, size, state))
 }
 const _: fmi3DeserializeFMUStateTYPE = Some(fmi3DeserializeFMUState);
 
