@@ -1,12 +1,13 @@
 //! `cargo xtask`: project tasks that need more than cargo.
 //!
-//! - `cargo xtask test`: makes the Python venv with the pinned FMI tools (if missing), builds the FMUs, runs every
-//!   test of the workspace.
+//! - `cargo xtask test`: installs libclang-dev if it is missing (as root on Debian), makes the Python venv with
+//!   the pinned FMI tools (if missing), builds the FMUs, runs every test of the workspace.
 //! - `cargo xtask fmu`: builds the release FMUs into target/fmu/.
 //! - `cargo xtask bench`: runs the benchmarks and prints their table with real-time factors.
 
 mod bench;
 mod fmu;
+mod system;
 mod venv;
 
 use std::process::{Command, ExitCode};
@@ -14,7 +15,7 @@ use std::process::{Command, ExitCode};
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
-        Some("fmu") => fmu::build(),
+        Some("fmu") => system::ensure().and_then(|_| fmu::build()),
         Some("test") => test(&args[1..]),
         Some("bench") => bench::bench(),
         _ => Err("usage: cargo xtask fmu | cargo xtask test [cargo test args] | cargo xtask bench".to_string()),
@@ -44,6 +45,7 @@ pub fn root() -> std::path::PathBuf {
 }
 
 fn test(extra: &[String]) -> Result<(), String> {
+    system::ensure()?;
     let python = venv::ensure()?;
     fmu::build()?;
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
