@@ -13,6 +13,15 @@ use fmi::fmi3::{CoSimulation as _, Common as _, Fmi3Model as _, GetSet as _};
 
 const TS: f64 = 0.1;
 
+/// The FMU's outputs (in the order of [`output_vrs`]) equal the native sample's, to the bit.
+fn assert_native(k: usize, out: &[f64; 6], row: &agv::Row) {
+    let n = &row.control;
+    let expected = [n.wheel_commands.right, n.wheel_commands.left, n.estimate.x, n.estimate.y, n.estimate.theta, n.lyapunov];
+    for (i, (a, b)) in out.iter().zip(expected).enumerate() {
+        assert_eq!(a.to_bits(), b.to_bits(), "sample {k}, output {i}: FMU {a} vs native {b}");
+    }
+}
+
 fn output_vrs() -> [u32; 6] {
     let v = |n| INFO.vr(n).unwrap();
     [v("wheelSpeedRightCmd"), v("wheelSpeedLeftCmd"), v("xEst"), v("yEst"), v("thetaEst"), v("lyapunov")]
@@ -32,11 +41,7 @@ fn fmi2_closed_loop_with_the_ideal_plant_matches_native_to_the_bit() {
         let counts = plant.encoder_counts();
         c.set_integer(&[vr::ENCODER_LEFT, vr::ENCODER_RIGHT], &[counts.left, counts.right]).unwrap();
         c.get_real(&output_vrs(), &mut out).unwrap();
-        let n = &row.control;
-        let expected = [n.wheel_commands.right, n.wheel_commands.left, n.estimate.x, n.estimate.y, n.estimate.theta, n.lyapunov];
-        for (i, (a, b)) in out.iter().zip(expected).enumerate() {
-            assert_eq!(a.to_bits(), b.to_bits(), "sample {k}, output {i}: FMU {a} vs native {b}");
-        }
+        assert_native(k, &out, row);
         assert_eq!(plant.pose(), row.truth, "sample {k}: plant poses differ");
         c.do_step(k as f64 * TS, TS, true).unwrap();
         plant.step(TS, WheelSpeeds { right: out[0], left: out[1] });
@@ -56,11 +61,7 @@ fn fmi3_closed_loop_with_the_ideal_plant_matches_native_to_the_bit() {
         let counts = plant.encoder_counts();
         c.set_int32(&[vr::ENCODER_LEFT, vr::ENCODER_RIGHT], &[counts.left, counts.right]).unwrap();
         c.get_float64(&output_vrs(), &mut out).unwrap();
-        let n = &row.control;
-        let expected = [n.wheel_commands.right, n.wheel_commands.left, n.estimate.x, n.estimate.y, n.estimate.theta, n.lyapunov];
-        for (i, (a, b)) in out.iter().zip(expected).enumerate() {
-            assert_eq!(a.to_bits(), b.to_bits(), "sample {k}, output {i}: FMU {a} vs native {b}");
-        }
+        assert_native(k, &out, row);
         let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);
         c.do_step(k as f64 * TS, TS, true, &mut event, &mut terminate, &mut early, &mut last).unwrap();
         assert!((last - (k + 1) as f64 * TS).abs() < 1e-9);

@@ -16,68 +16,41 @@ const INSTANCE_MAGIC: u64 = 0x4147_565f_494e_5354;
 /// Marks an FMU state made by this library.
 const STATE_MAGIC: u64 = 0x4147_565f_5354_4154;
 
+/// A value handed to the importer as `void*`, marked so that a pointer that is not one of ours is refused.
+pub(crate) struct Tagged<T, const MAGIC: u64> {
+    magic: u64,
+    /// The value.
+    pub value: T,
+}
+
 /// What the importer holds as its instance pointer.
-pub(crate) struct Handle {
-    magic: u64,
-    pub instance: Instance<Exported>,
-}
-
+pub(crate) type Handle = Tagged<Instance<Exported>, INSTANCE_MAGIC>;
 /// What the importer holds as an FMU state pointer: the serialized snapshot.
-pub(crate) struct StateBox {
-    magic: u64,
-    pub bytes: Vec<u8>,
-}
+pub(crate) type StateBox = Tagged<Vec<u8>, STATE_MAGIC>;
 
-impl Handle {
-    /// Boxes a new instance and returns the pointer handed to the importer.
-    pub fn into_raw(instance: Instance<Exported>) -> *mut c_void {
-        Box::into_raw(Box::new(Handle { magic: INSTANCE_MAGIC, instance })) as *mut c_void
+impl<T, const MAGIC: u64> Tagged<T, MAGIC> {
+    /// Boxes `value` and returns the pointer handed to the importer.
+    pub fn into_raw(value: T) -> *mut c_void {
+        Box::into_raw(Box::new(Tagged::<T, MAGIC> { magic: MAGIC, value })) as *mut c_void
     }
 
-    /// The handle behind an importer's pointer, or `None` for NULL or a pointer that is not a live instance.
+    /// The value behind an importer's pointer, or `None` for NULL or a pointer that is not one of ours.
     ///
     /// # Safety
-    /// `ptr` must be NULL or point to readable memory of at least a `Handle`'s size.
-    pub unsafe fn from_raw<'a>(ptr: *mut c_void) -> Option<&'a mut Handle> {
-        let handle = (ptr as *mut Handle).as_mut()?;
-        (handle.magic == INSTANCE_MAGIC).then_some(handle)
+    /// `ptr` must be NULL or point to readable memory of at least this type's size.
+    pub unsafe fn from_raw<'a>(ptr: *mut c_void) -> Option<&'a mut Self> {
+        let tagged = (ptr as *mut Self).as_mut()?;
+        (tagged.magic == MAGIC).then_some(tagged)
     }
 
-    /// Frees an instance made by [`Handle::into_raw`].
+    /// Frees a value made by [`Tagged::into_raw`].
     ///
     /// # Safety
     /// `ptr` must come from `into_raw` and not be used again.
     pub unsafe fn free(ptr: *mut c_void) {
-        if let Some(handle) = Self::from_raw(ptr) {
-            handle.magic = 0;
-            drop(Box::from_raw(handle as *mut Handle));
-        }
-    }
-}
-
-impl StateBox {
-    /// Boxes serialized state bytes.
-    pub fn into_raw(bytes: Vec<u8>) -> *mut c_void {
-        Box::into_raw(Box::new(StateBox { magic: STATE_MAGIC, bytes })) as *mut c_void
-    }
-
-    /// The state behind a pointer, if it is one of ours.
-    ///
-    /// # Safety
-    /// `ptr` must be NULL or point to readable memory of at least a `StateBox`'s size.
-    pub unsafe fn from_raw<'a>(ptr: *mut c_void) -> Option<&'a mut StateBox> {
-        let state = (ptr as *mut StateBox).as_mut()?;
-        (state.magic == STATE_MAGIC).then_some(state)
-    }
-
-    /// Frees a state made by [`StateBox::into_raw`].
-    ///
-    /// # Safety
-    /// `ptr` must come from `into_raw` and not be used again.
-    pub unsafe fn free(ptr: *mut c_void) {
-        if let Some(state) = Self::from_raw(ptr) {
-            state.magic = 0;
-            drop(Box::from_raw(state as *mut StateBox));
+        if let Some(tagged) = Self::from_raw(ptr) {
+            tagged.magic = 0;
+            drop(Box::from_raw(tagged as *mut Self));
         }
     }
 }
@@ -111,13 +84,13 @@ pub(crate) unsafe fn with_instance(ptr: *mut c_void, function: &str, f: impl FnO
     let Some(handle) = Handle::from_raw(ptr) else {
         return code(Status::Error);
     };
-    let instance = &mut handle.instance;
+    let instance = &mut handle.value;
     let result = catch_unwind(AssertUnwindSafe(|| f(instance)));
     let outcome = match result {
         Ok(outcome) => outcome,
         Err(payload) => Err(Problem { status: Status::Error, message: format!("internal error: {}", panic_message(payload.as_ref())) }),
     };
-    match handle.instance.report(function, outcome) {
+    match handle.value.report(function, outcome) {
         Ok(()) => code(Status::Ok),
         Err(status) => code(status),
     }

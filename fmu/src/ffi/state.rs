@@ -16,7 +16,7 @@ pub(crate) unsafe fn get(inst: &mut Instance<Exported>, state: *mut *mut c_void)
     let bytes = inst.snapshot()?;
     match StateBox::from_raw(*state) {
         // The importer hands back a state to overwrite.
-        Some(existing) => existing.bytes = bytes,
+        Some(existing) => existing.value = bytes,
         None => *state = StateBox::into_raw(bytes),
     }
     Ok(())
@@ -29,7 +29,7 @@ pub(crate) unsafe fn get(inst: &mut Instance<Exported>, state: *mut *mut c_void)
 pub(crate) unsafe fn set(inst: &mut Instance<Exported>, state: *mut c_void) -> Outcome<()> {
     match StateBox::from_raw(state) {
         None => refuse("FMU state is NULL or not a state of this FMU"),
-        Some(s) => inst.restore(&s.bytes),
+        Some(s) => inst.restore(&s.value),
     }
 }
 
@@ -53,7 +53,7 @@ pub(crate) unsafe fn free(state: *mut *mut c_void) -> Outcome<()> {
 pub(crate) unsafe fn size(state: *mut c_void, size: *mut usize) -> Outcome<()> {
     match StateBox::from_raw(state) {
         None => refuse("FMU state is NULL or not a state of this FMU"),
-        Some(s) => write_out(size, s.bytes.len(), "size"),
+        Some(s) => write_out(size, s.value.len(), "size"),
     }
 }
 
@@ -63,10 +63,10 @@ pub(crate) unsafe fn size(state: *mut c_void, size: *mut usize) -> Outcome<()> {
 /// `bytes` NULL or writable for `size` bytes.
 pub(crate) unsafe fn serialize(state: *mut c_void, bytes: *mut u8, size: usize) -> Outcome<()> {
     let Some(s) = StateBox::from_raw(state) else { return refuse("FMU state is NULL or not a state of this FMU") };
-    if size < s.bytes.len() {
-        return refuse(format!("buffer of {size} bytes is smaller than the state's {}", s.bytes.len()));
+    if size < s.value.len() {
+        return refuse(format!("buffer of {size} bytes is smaller than the state's {}", s.value.len()));
     }
-    slice_mut(bytes, s.bytes.len(), "serializedState")?.copy_from_slice(&s.bytes);
+    slice_mut(bytes, s.value.len(), "serializedState")?.copy_from_slice(&s.value);
     Ok(())
 }
 
@@ -81,7 +81,7 @@ pub(crate) unsafe fn deserialize(inst: &Instance<Exported>, bytes: *const u8, si
         return refuse("FMU state pointer is NULL");
     }
     match StateBox::from_raw(*state) {
-        Some(existing) => existing.bytes = data,
+        Some(existing) => existing.value = data,
         None => *state = StateBox::into_raw(data),
     }
     Ok(())
