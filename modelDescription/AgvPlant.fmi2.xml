@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AgvPlant" guid="{fb854a9f-9a98-6684-76b3-ace3c54017cf}" description="Differential-drive AGV on rapier2d: tire slip, castor, DC motors, gearboxes, speed loops, encoders" generationTool="agv cargo xtask fmu" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AgvPlant" guid="{a32e6bdc-511b-5ebb-d747-fc4e466f6f17}" description="Differential-drive AGV on rapier2d: tire slip, castor, DC motors, gearboxes, speed loops, encoders" generationTool="agv cargo xtask fmu" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AgvPlant" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" canBeInstantiatedOnlyOncePerProcess="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -207,105 +207,108 @@
       <Real start="0.0" unit="rad"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="encoderCountsPerMotorRev" valueReference="38" causality="parameter" variability="fixed" description="Encoder counts per motor revolution (x4 quadrature decoding)">
-      <Integer start="64"/>
+    <ScalarVariable name="comHeight" valueReference="38" causality="parameter" variability="fixed" description="Height of the centre of mass, for load transfer under acceleration (0: static loads)">
+      <Real start="0.0" unit="m"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="wheelSpeedRightCmd" valueReference="39" causality="input" variability="continuous" description="Right wheel-speed setpoint, held (eq. 4 from the controller)">
-      <Real start="0.0" unit="rad/s"/>
+    <ScalarVariable name="encoderCountsPerMotorRev" valueReference="39" causality="parameter" variability="fixed" description="Encoder counts per motor revolution (x4 quadrature decoding)">
+      <Integer start="64"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="wheelSpeedLeftCmd" valueReference="40" causality="input" variability="continuous" description="Left wheel-speed setpoint, held">
+    <ScalarVariable name="wheelSpeedRightCmd" valueReference="40" causality="input" variability="continuous" description="Right wheel-speed setpoint, held (eq. 4 from the controller)">
       <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="encoderLeft" valueReference="41" causality="output" variability="discrete" initial="calculated" description="Cumulative left encoder count on the motor shaft (wraps around)">
-      <Integer/>
+    <ScalarVariable name="wheelSpeedLeftCmd" valueReference="41" causality="input" variability="continuous" description="Left wheel-speed setpoint, held">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="encoderRight" valueReference="42" causality="output" variability="discrete" initial="calculated" description="Cumulative right encoder count on the motor shaft (wraps around)">
+    <ScalarVariable name="encoderLeft" valueReference="42" causality="output" variability="discrete" initial="calculated" description="Cumulative left encoder count on the motor shaft (wraps around)">
       <Integer/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="x" valueReference="43" causality="output" variability="continuous" initial="calculated" description="True x of C">
-      <Real unit="m"/>
+    <ScalarVariable name="encoderRight" valueReference="43" causality="output" variability="discrete" initial="calculated" description="Cumulative right encoder count on the motor shaft (wraps around)">
+      <Integer/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="y" valueReference="44" causality="output" variability="continuous" initial="calculated" description="True y of C">
+    <ScalarVariable name="x" valueReference="44" causality="output" variability="continuous" initial="calculated" description="True x of C">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="theta" valueReference="45" causality="output" variability="continuous" initial="calculated" description="True heading, unwrapped">
-      <Real unit="rad"/>
+    <ScalarVariable name="y" valueReference="45" causality="output" variability="continuous" initial="calculated" description="True y of C">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="forwardSpeed" valueReference="46" causality="output" variability="continuous" initial="calculated" description="Velocity of C along the heading">
-      <Real unit="m/s"/>
+    <ScalarVariable name="theta" valueReference="46" causality="output" variability="continuous" initial="calculated" description="True heading, unwrapped">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="lateralSpeed" valueReference="47" causality="output" variability="continuous" initial="calculated" description="Velocity of C across the heading (0 without slip, eq. 1)">
+    <ScalarVariable name="forwardSpeed" valueReference="47" causality="output" variability="continuous" initial="calculated" description="Velocity of C along the heading">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="turnRate" valueReference="48" causality="output" variability="continuous" initial="calculated" description="Yaw rate">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="lateralSpeed" valueReference="48" causality="output" variability="continuous" initial="calculated" description="Velocity of C across the heading (0 without slip, eq. 1)">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="wheelSpeedRight" valueReference="49" causality="output" variability="continuous" initial="calculated" description="Right wheel speed">
+    <ScalarVariable name="turnRate" valueReference="49" causality="output" variability="continuous" initial="calculated" description="Yaw rate">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="wheelSpeedLeft" valueReference="50" causality="output" variability="continuous" initial="calculated" description="Left wheel speed">
+    <ScalarVariable name="wheelSpeedRight" valueReference="50" causality="output" variability="continuous" initial="calculated" description="Right wheel speed">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="slipRight" valueReference="51" causality="output" variability="continuous" initial="calculated" description="Right longitudinal slip velocity v_x - r w">
-      <Real unit="m/s"/>
+    <ScalarVariable name="wheelSpeedLeft" valueReference="51" causality="output" variability="continuous" initial="calculated" description="Left wheel speed">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="slipLeft" valueReference="52" causality="output" variability="continuous" initial="calculated" description="Left longitudinal slip velocity v_x - r w">
+    <ScalarVariable name="slipRight" valueReference="52" causality="output" variability="continuous" initial="calculated" description="Right longitudinal slip velocity v_x - r w">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="slipRatioRight" valueReference="53" causality="output" variability="continuous" initial="calculated" description="Right longitudinal slip ratio">
-      <Real/>
+    <ScalarVariable name="slipLeft" valueReference="53" causality="output" variability="continuous" initial="calculated" description="Left longitudinal slip velocity v_x - r w">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="slipRatioLeft" valueReference="54" causality="output" variability="continuous" initial="calculated" description="Left longitudinal slip ratio">
+    <ScalarVariable name="slipRatioRight" valueReference="54" causality="output" variability="continuous" initial="calculated" description="Right longitudinal slip ratio">
       <Real/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="slipAngleRight" valueReference="55" causality="output" variability="continuous" initial="calculated" description="Right lateral slip angle">
-      <Real unit="rad"/>
+    <ScalarVariable name="slipRatioLeft" valueReference="55" causality="output" variability="continuous" initial="calculated" description="Left longitudinal slip ratio">
+      <Real/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="slipAngleLeft" valueReference="56" causality="output" variability="continuous" initial="calculated" description="Left lateral slip angle">
+    <ScalarVariable name="slipAngleRight" valueReference="56" causality="output" variability="continuous" initial="calculated" description="Right lateral slip angle">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="currentRight" valueReference="57" causality="output" variability="continuous" initial="calculated" description="Right motor current">
-      <Real unit="A"/>
+    <ScalarVariable name="slipAngleLeft" valueReference="57" causality="output" variability="continuous" initial="calculated" description="Left lateral slip angle">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="currentLeft" valueReference="58" causality="output" variability="continuous" initial="calculated" description="Left motor current">
+    <ScalarVariable name="currentRight" valueReference="58" causality="output" variability="continuous" initial="calculated" description="Right motor current">
       <Real unit="A"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="voltageRight" valueReference="59" causality="output" variability="continuous" initial="calculated" description="Right motor voltage">
-      <Real unit="V"/>
+    <ScalarVariable name="currentLeft" valueReference="59" causality="output" variability="continuous" initial="calculated" description="Left motor current">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="voltageLeft" valueReference="60" causality="output" variability="continuous" initial="calculated" description="Left motor voltage">
+    <ScalarVariable name="voltageRight" valueReference="60" causality="output" variability="continuous" initial="calculated" description="Right motor voltage">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="castorAngle" valueReference="61" causality="output" variability="continuous" initial="calculated" description="Castor swivel angle relative to the chassis (0 trailing)">
+    <ScalarVariable name="voltageLeft" valueReference="61" causality="output" variability="continuous" initial="calculated" description="Left motor voltage">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="castorAngle" valueReference="62" causality="output" variability="continuous" initial="calculated" description="Castor swivel angle relative to the chassis (0 trailing)">
       <Real unit="rad"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="42" dependencies="" dependenciesKind=""/>
       <Unknown index="43" dependencies="" dependenciesKind=""/>
       <Unknown index="44" dependencies="" dependenciesKind=""/>
       <Unknown index="45" dependencies="" dependenciesKind=""/>
@@ -326,9 +329,9 @@
       <Unknown index="60" dependencies="" dependenciesKind=""/>
       <Unknown index="61" dependencies="" dependenciesKind=""/>
       <Unknown index="62" dependencies="" dependenciesKind=""/>
+      <Unknown index="63" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="42"/>
       <Unknown index="43"/>
       <Unknown index="44"/>
       <Unknown index="45"/>
@@ -349,6 +352,7 @@
       <Unknown index="60"/>
       <Unknown index="61"/>
       <Unknown index="62"/>
+      <Unknown index="63"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="AgvPlant" instantiationToken="{fb854a9f-9a98-6684-76b3-ace3c54017cf}" description="Differential-drive AGV on rapier2d: tire slip, castor, DC motors, gearboxes, speed loops, encoders" generationTool="agv cargo xtask fmu" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="AgvPlant" instantiationToken="{a32e6bdc-511b-5ebb-d747-fc4e466f6f17}" description="Differential-drive AGV on rapier2d: tire slip, castor, DC motors, gearboxes, speed loops, encoders" generationTool="agv cargo xtask fmu" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="AgvPlant" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" hasEventMode="false" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -70,7 +70,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="10.0" stepSize="0.1"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="62" causality="independent" variability="continuous" description="Simulation time"/>
+    <Float64 name="time" valueReference="63" causality="independent" variability="continuous" description="Simulation time"/>
     <Float64 name="physicsStep" valueReference="0" causality="parameter" variability="fixed" start="0.001" declaredType="Float64_s" description="Physics step; halving it changes a 10 s turn by &lt; 0.05 mm"/>
     <Float64 name="wheelRadiusRight" valueReference="1" causality="parameter" variability="fixed" start="0.051" declaredType="Float64_m" description="True right wheel radius (differ from the controller's for a calibration error)"/>
     <Float64 name="wheelRadiusLeft" valueReference="2" causality="parameter" variability="fixed" start="0.051" declaredType="Float64_m" description="True left wheel radius"/>
@@ -109,33 +109,33 @@
     <Float64 name="zoneFrictionCoefficient" valueReference="35" causality="parameter" variability="fixed" start="0.2" description="Adhesion coefficient inside the zone"/>
     <Float64 name="zoneSlidingFrictionCoefficient" valueReference="36" causality="parameter" variability="fixed" start="0.15" description="Sliding coefficient inside the zone"/>
     <Float64 name="gearBacklash" valueReference="37" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_rad" description="Gearbox backlash at the wheel, full width (0: rigid)"/>
-    <Int32 name="encoderCountsPerMotorRev" valueReference="38" causality="parameter" variability="fixed" start="64" description="Encoder counts per motor revolution (x4 quadrature decoding)"/>
-    <Float64 name="wheelSpeedRightCmd" valueReference="39" causality="input" variability="continuous" start="0.0" declaredType="Float64_rad_s" description="Right wheel-speed setpoint, held (eq. 4 from the controller)"/>
-    <Float64 name="wheelSpeedLeftCmd" valueReference="40" causality="input" variability="continuous" start="0.0" declaredType="Float64_rad_s" description="Left wheel-speed setpoint, held"/>
-    <Int32 name="encoderLeft" valueReference="41" causality="output" variability="discrete" initial="calculated" description="Cumulative left encoder count on the motor shaft (wraps around)"/>
-    <Int32 name="encoderRight" valueReference="42" causality="output" variability="discrete" initial="calculated" description="Cumulative right encoder count on the motor shaft (wraps around)"/>
-    <Float64 name="x" valueReference="43" causality="output" variability="continuous" initial="calculated" declaredType="Float64_m" description="True x of C"/>
-    <Float64 name="y" valueReference="44" causality="output" variability="continuous" initial="calculated" declaredType="Float64_m" description="True y of C"/>
-    <Float64 name="theta" valueReference="45" causality="output" variability="continuous" initial="calculated" declaredType="Float64_rad" description="True heading, unwrapped"/>
-    <Float64 name="forwardSpeed" valueReference="46" causality="output" variability="continuous" initial="calculated" declaredType="Float64_m_s" description="Velocity of C along the heading"/>
-    <Float64 name="lateralSpeed" valueReference="47" causality="output" variability="continuous" initial="calculated" declaredType="Float64_m_s" description="Velocity of C across the heading (0 without slip, eq. 1)"/>
-    <Float64 name="turnRate" valueReference="48" causality="output" variability="continuous" initial="calculated" declaredType="Float64_rad_s" description="Yaw rate"/>
-    <Float64 name="wheelSpeedRight" valueReference="49" causality="output" variability="continuous" initial="calculated" declaredType="Float64_rad_s" description="Right wheel speed"/>
-    <Float64 name="wheelSpeedLeft" valueReference="50" causality="output" variability="continuous" initial="calculated" declaredType="Float64_rad_s" description="Left wheel speed"/>
-    <Float64 name="slipRight" valueReference="51" causality="output" variability="continuous" initial="calculated" declaredType="Float64_m_s" description="Right longitudinal slip velocity v_x - r w"/>
-    <Float64 name="slipLeft" valueReference="52" causality="output" variability="continuous" initial="calculated" declaredType="Float64_m_s" description="Left longitudinal slip velocity v_x - r w"/>
-    <Float64 name="slipRatioRight" valueReference="53" causality="output" variability="continuous" initial="calculated" description="Right longitudinal slip ratio"/>
-    <Float64 name="slipRatioLeft" valueReference="54" causality="output" variability="continuous" initial="calculated" description="Left longitudinal slip ratio"/>
-    <Float64 name="slipAngleRight" valueReference="55" causality="output" variability="continuous" initial="calculated" declaredType="Float64_rad" description="Right lateral slip angle"/>
-    <Float64 name="slipAngleLeft" valueReference="56" causality="output" variability="continuous" initial="calculated" declaredType="Float64_rad" description="Left lateral slip angle"/>
-    <Float64 name="currentRight" valueReference="57" causality="output" variability="continuous" initial="calculated" declaredType="Float64_A" description="Right motor current"/>
-    <Float64 name="currentLeft" valueReference="58" causality="output" variability="continuous" initial="calculated" declaredType="Float64_A" description="Left motor current"/>
-    <Float64 name="voltageRight" valueReference="59" causality="output" variability="continuous" initial="calculated" declaredType="Float64_V" description="Right motor voltage"/>
-    <Float64 name="voltageLeft" valueReference="60" causality="output" variability="continuous" initial="calculated" declaredType="Float64_V" description="Left motor voltage"/>
-    <Float64 name="castorAngle" valueReference="61" causality="output" variability="continuous" initial="calculated" declaredType="Float64_rad" description="Castor swivel angle relative to the chassis (0 trailing)"/>
+    <Float64 name="comHeight" valueReference="38" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="Height of the centre of mass, for load transfer under acceleration (0: static loads)"/>
+    <Int32 name="encoderCountsPerMotorRev" valueReference="39" causality="parameter" variability="fixed" start="64" description="Encoder counts per motor revolution (x4 quadrature decoding)"/>
+    <Float64 name="wheelSpeedRightCmd" valueReference="40" causality="input" variability="continuous" start="0.0" declaredType="Float64_rad_s" description="Right wheel-speed setpoint, held (eq. 4 from the controller)"/>
+    <Float64 name="wheelSpeedLeftCmd" valueReference="41" causality="input" variability="continuous" start="0.0" declaredType="Float64_rad_s" description="Left wheel-speed setpoint, held"/>
+    <Int32 name="encoderLeft" valueReference="42" causality="output" variability="discrete" initial="calculated" description="Cumulative left encoder count on the motor shaft (wraps around)"/>
+    <Int32 name="encoderRight" valueReference="43" causality="output" variability="discrete" initial="calculated" description="Cumulative right encoder count on the motor shaft (wraps around)"/>
+    <Float64 name="x" valueReference="44" causality="output" variability="continuous" initial="calculated" declaredType="Float64_m" description="True x of C"/>
+    <Float64 name="y" valueReference="45" causality="output" variability="continuous" initial="calculated" declaredType="Float64_m" description="True y of C"/>
+    <Float64 name="theta" valueReference="46" causality="output" variability="continuous" initial="calculated" declaredType="Float64_rad" description="True heading, unwrapped"/>
+    <Float64 name="forwardSpeed" valueReference="47" causality="output" variability="continuous" initial="calculated" declaredType="Float64_m_s" description="Velocity of C along the heading"/>
+    <Float64 name="lateralSpeed" valueReference="48" causality="output" variability="continuous" initial="calculated" declaredType="Float64_m_s" description="Velocity of C across the heading (0 without slip, eq. 1)"/>
+    <Float64 name="turnRate" valueReference="49" causality="output" variability="continuous" initial="calculated" declaredType="Float64_rad_s" description="Yaw rate"/>
+    <Float64 name="wheelSpeedRight" valueReference="50" causality="output" variability="continuous" initial="calculated" declaredType="Float64_rad_s" description="Right wheel speed"/>
+    <Float64 name="wheelSpeedLeft" valueReference="51" causality="output" variability="continuous" initial="calculated" declaredType="Float64_rad_s" description="Left wheel speed"/>
+    <Float64 name="slipRight" valueReference="52" causality="output" variability="continuous" initial="calculated" declaredType="Float64_m_s" description="Right longitudinal slip velocity v_x - r w"/>
+    <Float64 name="slipLeft" valueReference="53" causality="output" variability="continuous" initial="calculated" declaredType="Float64_m_s" description="Left longitudinal slip velocity v_x - r w"/>
+    <Float64 name="slipRatioRight" valueReference="54" causality="output" variability="continuous" initial="calculated" description="Right longitudinal slip ratio"/>
+    <Float64 name="slipRatioLeft" valueReference="55" causality="output" variability="continuous" initial="calculated" description="Left longitudinal slip ratio"/>
+    <Float64 name="slipAngleRight" valueReference="56" causality="output" variability="continuous" initial="calculated" declaredType="Float64_rad" description="Right lateral slip angle"/>
+    <Float64 name="slipAngleLeft" valueReference="57" causality="output" variability="continuous" initial="calculated" declaredType="Float64_rad" description="Left lateral slip angle"/>
+    <Float64 name="currentRight" valueReference="58" causality="output" variability="continuous" initial="calculated" declaredType="Float64_A" description="Right motor current"/>
+    <Float64 name="currentLeft" valueReference="59" causality="output" variability="continuous" initial="calculated" declaredType="Float64_A" description="Left motor current"/>
+    <Float64 name="voltageRight" valueReference="60" causality="output" variability="continuous" initial="calculated" declaredType="Float64_V" description="Right motor voltage"/>
+    <Float64 name="voltageLeft" valueReference="61" causality="output" variability="continuous" initial="calculated" declaredType="Float64_V" description="Left motor voltage"/>
+    <Float64 name="castorAngle" valueReference="62" causality="output" variability="continuous" initial="calculated" declaredType="Float64_rad" description="Castor swivel angle relative to the chassis (0 trailing)"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="41" dependencies="" dependenciesKind=""/>
     <Output valueReference="42" dependencies="" dependenciesKind=""/>
     <Output valueReference="43" dependencies="" dependenciesKind=""/>
     <Output valueReference="44" dependencies="" dependenciesKind=""/>
@@ -156,7 +156,7 @@
     <Output valueReference="59" dependencies="" dependenciesKind=""/>
     <Output valueReference="60" dependencies="" dependenciesKind=""/>
     <Output valueReference="61" dependencies="" dependenciesKind=""/>
-    <InitialUnknown valueReference="41"/>
+    <Output valueReference="62" dependencies="" dependenciesKind=""/>
     <InitialUnknown valueReference="42"/>
     <InitialUnknown valueReference="43"/>
     <InitialUnknown valueReference="44"/>
@@ -177,5 +177,6 @@
     <InitialUnknown valueReference="59"/>
     <InitialUnknown valueReference="60"/>
     <InitialUnknown valueReference="61"/>
+    <InitialUnknown valueReference="62"/>
   </ModelStructure>
 </fmiModelDescription>

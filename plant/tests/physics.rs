@@ -271,3 +271,29 @@ fn backlash_makes_the_encoders_count_a_reversal_the_wheels_never_made() {
     assert!((b0 - f0).abs() < 0.2e-3, "rigid: {}", b0 - f0);
     assert!(((b1 - f1) - (b0 - f0) - expected).abs() < 0.25 * expected.abs(), "{} vs {expected}", b1 - f1);
 }
+
+#[test]
+fn load_transfers_to_the_wheels_when_accelerating_and_to_the_outer_wheel_in_a_turn() {
+    let mut p = PhysicsParams::default();
+    p.body.com_height = 0.15;
+    let mass = p.body.mass;
+    let mut plant = PhysicsPlant::new(p.clone()).unwrap();
+    let rest = plant.normal_loads();
+    // Full forward acceleration: the castor unloads by m a h / l.
+    plant.step(0.02, WheelSpeeds { right: 10.0, left: 10.0 });
+    let accelerating = plant.normal_loads();
+    let a = plant.truth().forward_speed / 0.02;
+    println!("rest {rest:?}; accelerating at about {a:.2} m/s^2: {accelerating:?}");
+    assert!(accelerating.castor < rest.castor - 0.5 * mass * a * 0.15 / 0.25, "{accelerating:?}");
+    assert!(accelerating.right > rest.right && accelerating.left > rest.left);
+    let total = |l: agv_plant::physics::NormalLoads| l.right + l.left + l.castor;
+    assert!((total(accelerating) - total(rest)).abs() < 1e-9, "the weight is the same");
+    // A steady left turn: the right (outer) wheel carries more.
+    let mut plant = PhysicsPlant::new(p).unwrap();
+    for _ in 0..30 {
+        plant.step(0.1, WheelSpeeds { right: 12.0, left: 6.0 });
+    }
+    let turning = plant.normal_loads();
+    println!("turning left at {:.3} m/s: {turning:?}", plant.truth().forward_speed);
+    assert!(turning.right > turning.left + 1.0, "{turning:?}");
+}

@@ -60,18 +60,19 @@ static REAL_PARAMETERS: &[(Variable, &str, Setter)] = &[
     (p("zoneFrictionCoefficient", 0.2, "", "Adhesion coefficient inside the zone"), "zones[0].mu_adhesion", |_, _| {}),
     (p("zoneSlidingFrictionCoefficient", 0.15, "", "Sliding coefficient inside the zone"), "zones[0].mu_slide", |_, _| {}),
     (p("gearBacklash", 0.0, "rad", "Gearbox backlash at the wheel, full width (0: rigid)"), "drive.backlash", |q, v| q.drive.backlash = v),
+    (p("comHeight", 0.0, "m", "Height of the centre of mass, for load transfer under acceleration (0: static loads)"), "body.com_height", |q, v| q.body.com_height = v),
 ];
 
 /// Value references of the variables that are not in [`REAL_PARAMETERS`].
 #[allow(missing_docs)]
 pub mod vr {
     pub const ZONE_X: u32 = 32;
-    pub const ENCODER_COUNTS_PER_MOTOR_REV: u32 = 38;
-    pub const WHEEL_SPEED_RIGHT_CMD: u32 = 39;
-    pub const WHEEL_SPEED_LEFT_CMD: u32 = 40;
-    pub const ENCODER_LEFT: u32 = 41;
-    pub const ENCODER_RIGHT: u32 = 42;
-    pub const FIRST_REAL_OUTPUT: u32 = 43;
+    pub const ENCODER_COUNTS_PER_MOTOR_REV: u32 = 39;
+    pub const WHEEL_SPEED_RIGHT_CMD: u32 = 40;
+    pub const WHEEL_SPEED_LEFT_CMD: u32 = 41;
+    pub const ENCODER_LEFT: u32 = 42;
+    pub const ENCODER_RIGHT: u32 = 43;
+    pub const FIRST_REAL_OUTPUT: u32 = 44;
 }
 
 /// The whole table, assembled once.

@@ -58,6 +58,10 @@ pub struct PhysicsPlant {
     /// Unwrapped heading of the chassis (rad).
     heading: f64,
     loads: NormalLoads,
+    /// Static normal loads, before load transfer.
+    static_loads: NormalLoads,
+    /// Velocity of the centre of mass at the end of the last step (world frame, m/s), for the load transfer.
+    com_velocity: [f64; 2],
     /// Chassis mass and yaw inertia about its centre of mass, payload included.
     mass: f64,
     inertia: f64,
@@ -129,6 +133,8 @@ impl PhysicsPlant {
             loop_elapsed: f64::INFINITY,
             heading: p.theta,
             loads,
+            static_loads: loads,
+            com_velocity: [0.0; 2],
             mass,
             inertia,
             com,
@@ -150,9 +156,34 @@ impl PhysicsPlant {
         self.time
     }
 
-    /// Static normal loads.
+    /// Normal loads of the last step: static, plus the load transfer when `body.com_height` > 0.
     pub fn normal_loads(&self) -> NormalLoads {
         self.loads
+    }
+
+    /// Moves load between the contacts by the chassis's acceleration over the last step: m a_x h / l from the
+    /// castor to the wheels when accelerating forward, m a_y h / (2 b) to the outer wheel in a turn.
+    fn transfer_load(&mut self, dt: f64) {
+        let h = self.params.body.com_height;
+        let body = &self.world.bodies[self.chassis];
+        let v = body.linvel();
+        let (s, c) = (body.rotation().sin(), body.rotation().cos());
+        let (ax_world, ay_world) = ((v.x - self.com_velocity[0]) / dt, (v.y - self.com_velocity[1]) / dt);
+        self.com_velocity = [v.x, v.y];
+        if h == 0.0 {
+            return;
+        }
+        let (ax, ay) = (c * ax_world + s * ay_world, -s * ax_world + c * ay_world);
+        let longitudinal = self.mass * ax * h / self.params.castor.swivel_x;
+        let lateral = self.mass * ay * h / (2.0 * self.params.half_track);
+        let st = self.static_loads;
+        // A contact never pulls: the loads stay >= 0.
+        self.loads = NormalLoads {
+            // Accelerating to the left (a_y > 0), the high centre of mass leans the chassis onto its right wheel.
+            right: (st.right + 0.5 * longitudinal + lateral).max(0.0),
+            left: (st.left + 0.5 * longitudinal - lateral).max(0.0),
+            castor: (st.castor - longitudinal).max(0.0),
+        };
     }
 
     /// Everything measurable about the plant now.
@@ -354,6 +385,7 @@ impl PhysicsPlant {
             right: encoder::counts(self.drives[0].motor_angle(drive_params), cpm),
             left: encoder::counts(self.drives[1].motor_angle(drive_params), cpm),
         };
+        self.transfer_load(dt);
     }
 }
 

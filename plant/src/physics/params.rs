@@ -25,11 +25,14 @@ pub struct Body {
     pub payload_y: f64,
     /// Payload yaw inertia about its own centre (kg m^2).
     pub payload_inertia: f64,
+    /// Height of the centre of mass above the floor (m), for the load transfer m a h / l under acceleration:
+    /// 0 (off) by default, so that the normal loads are the static ones.
+    pub com_height: f64,
 }
 
 impl Default for Body {
     fn default() -> Self {
-        Body { mass: 20.0, inertia: 20.0 * (0.4 * 0.4 + 0.3 * 0.3) / 12.0, com_x: 0.08, com_y: 0.0, payload_mass: 0.0, payload_x: 0.08, payload_y: 0.0, payload_inertia: 0.0 }
+        Body { mass: 20.0, inertia: 20.0 * (0.4 * 0.4 + 0.3 * 0.3) / 12.0, com_x: 0.08, com_y: 0.0, payload_mass: 0.0, payload_x: 0.08, payload_y: 0.0, payload_inertia: 0.0, com_height: 0.0 }
     }
 }
 
@@ -276,6 +279,7 @@ impl PhysicsParams {
             ("speed_loop.kp", self.speed_loop.kp),
             ("body.payload_mass", self.body.payload_mass),
             ("body.payload_inertia", self.body.payload_inertia),
+            ("body.com_height", self.body.com_height),
             ("castor.swivel_friction", self.castor.swivel_friction),
             ("castor.rolling_resistance", self.castor.rolling_resistance),
             ("tire.adhesion_ratio", self.tire.adhesion_ratio),
