@@ -10,6 +10,7 @@
 mod contact;
 pub mod drive;
 pub mod floor;
+pub mod loads;
 pub mod params;
 pub mod tire;
 mod truth;
@@ -23,6 +24,7 @@ use agv_controller::params::ParamError;
 use agv_controller::Pose;
 use drive::DriveState;
 use floor::Floor;
+pub use loads::NormalLoads;
 use params::PhysicsParams;
 use rapier2d_f64::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -31,17 +33,6 @@ pub use truth::{GroundTruth, WheelTruth};
 
 /// Rolling speed (m/s) below which the castor's rolling resistance is smoothed (tanh).
 const ROLLING_SMOOTHING: f64 = 0.005;
-
-/// Normal loads (N) from the static weight distribution over the three contacts.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct NormalLoads {
-    /// Right wheel.
-    pub right: f64,
-    /// Left wheel.
-    pub left: f64,
-    /// Castor.
-    pub castor: f64,
-}
 
 /// The whole plant; serializes completely (rapier world and own state) and continues bit-identically.
 #[derive(Serialize, Deserialize)]
@@ -85,7 +76,7 @@ impl PhysicsPlant {
         // Parallel-axis theorem: both parts' inertias about the joint centre of mass.
         let d2 = |x: f64, y: f64| (x - com[0]).powi(2) + (y - com[1]).powi(2);
         let inertia = b.inertia + b.mass * d2(b.com_x, b.com_y) + b.payload_inertia + b.payload_mass * d2(b.payload_x, b.payload_y);
-        let loads = normal_loads(&params, mass, com);
+        let loads = loads::static_loads(&params, mass, com);
         if loads.right <= 0.0 || loads.left <= 0.0 || loads.castor <= 0.0 {
             return Err(ParamError::new("body", format!("the centre of mass ({:.3}, {:.3}) m lies outside the support triangle: the robot would tip", com[0], com[1])));
         }
@@ -161,29 +152,18 @@ impl PhysicsPlant {
         self.loads
     }
 
-    /// Moves load between the contacts by the chassis's acceleration over the last step: m a_x h / l from the
-    /// castor to the wheels when accelerating forward, m a_y h / (2 b) to the outer wheel in a turn.
+    /// Updates the normal loads for the chassis's acceleration over the last step (load transfer).
     fn transfer_load(&mut self, dt: f64) {
-        let h = self.params.body.com_height;
         let body = &self.world.bodies[self.chassis];
         let v = body.linvel();
         let (s, c) = (body.rotation().sin(), body.rotation().cos());
         let (ax_world, ay_world) = ((v.x - self.com_velocity[0]) / dt, (v.y - self.com_velocity[1]) / dt);
         self.com_velocity = [v.x, v.y];
-        if h == 0.0 {
+        if self.params.body.com_height == 0.0 {
             return;
         }
-        let (ax, ay) = (c * ax_world + s * ay_world, -s * ax_world + c * ay_world);
-        let longitudinal = self.mass * ax * h / self.params.castor.swivel_x;
-        let lateral = self.mass * ay * h / (2.0 * self.params.half_track);
-        let st = self.static_loads;
-        // A contact never pulls: the loads stay >= 0.
-        self.loads = NormalLoads {
-            // Accelerating to the left (a_y > 0), the high centre of mass leans the chassis onto its right wheel.
-            right: (st.right + 0.5 * longitudinal + lateral).max(0.0),
-            left: (st.left + 0.5 * longitudinal - lateral).max(0.0),
-            castor: (st.castor - longitudinal).max(0.0),
-        };
+        let acceleration = (c * ax_world + s * ay_world, -s * ax_world + c * ay_world);
+        self.loads = loads::transferred(self.static_loads, &self.params, self.mass, acceleration);
     }
 
     /// Everything measurable about the plant now.
@@ -387,16 +367,6 @@ impl PhysicsPlant {
         };
         self.transfer_load(dt);
     }
-}
-
-/// Static weight distribution over the two wheels (at y = -+b on the axle) and the castor (at its swivel).
-fn normal_loads(params: &PhysicsParams, mass: f64, com: [f64; 2]) -> NormalLoads {
-    let weight = mass * params.gravity;
-    let castor = weight * com[0] / params.castor.swivel_x;
-    let wheels = weight - castor;
-    // Moments about the x axis; the castor's y offset shifts load between the wheels.
-    let roll = (weight * com[1] - castor * params.castor.swivel_y) / (2.0 * params.half_track);
-    NormalLoads { right: 0.5 * wheels - roll, left: 0.5 * wheels + roll, castor }
 }
 
 impl Plant for PhysicsPlant {
