@@ -255,7 +255,7 @@ mod tests {
     #[test]
     fn shipped_model_descriptions_match_the_tables() {
         let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().join("modelDescription");
-        for info in [&crate::models::controller::INFO, &*crate::models::plant::INFO] {
+        for (_, info) in crate::models::all() {
             for (version, suffix) in [(FmiVersion::V2, "fmi2"), (FmiVersion::V3, "fmi3")] {
                 let path = root.join(format!("{}.{suffix}.xml", info.name));
                 let shipped = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
@@ -267,7 +267,7 @@ mod tests {
     #[test]
     fn readme_shows_the_current_variable_tables() {
         let readme = std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().join("README.md")).unwrap();
-        for info in [&crate::models::controller::INFO, &*crate::models::plant::INFO] {
+        for (_, info) in crate::models::all() {
             assert!(readme.contains(&markdown_table(info)), "README.md lacks the current table of {}", info.name);
         }
     }

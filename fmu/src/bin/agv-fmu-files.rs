@@ -1,0 +1,34 @@
+//! `agv-fmu-files DIR`: writes every model's FMI 2 and 3 model description and documentation page into DIR,
+//! with `models.tsv` (feature, model name per line). `cargo xtask fmu` runs it after making sure libclang is
+//! there, so that xtask itself builds without it (this crate's fmi-sys runs bindgen).
+
+use agv_fmu::description::{self, FmiVersion};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+fn write_all(dir: &std::path::Path) -> std::io::Result<()> {
+    std::fs::create_dir_all(dir)?;
+    let mut manifest = String::new();
+    for (feature, info) in agv_fmu::models::all() {
+        for (version, suffix) in [(FmiVersion::V2, "fmi2"), (FmiVersion::V3, "fmi3")] {
+            std::fs::write(dir.join(format!("{}.{suffix}.xml", info.name)), description::model_description(info, version))?;
+        }
+        std::fs::write(dir.join(format!("{}.html", info.name)), description::documentation(info))?;
+        manifest.push_str(&format!("{feature}\t{}\n", info.name));
+    }
+    std::fs::write(dir.join("models.tsv"), manifest)
+}
+
+fn main() -> ExitCode {
+    let Some(dir) = std::env::args_os().nth(1).map(PathBuf::from) else {
+        eprintln!("usage: agv-fmu-files DIR");
+        return ExitCode::from(2);
+    };
+    match write_all(&dir) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("agv-fmu-files: {}: {e}", dir.display());
+            ExitCode::FAILURE
+        }
+    }
+}
