@@ -25,8 +25,28 @@ pub struct Run {
     pub path_length: f64,
     /// Time (s) the reference takes to the goal.
     pub duration: f64,
-    /// One row per sample, t = 0, Ts, 2 Ts, ... up to the stop time.
+    /// One row per sample, t = 0, Ts, 2 Ts, ... up to the stop time, or up to the sample that diverged.
     pub rows: Vec<Row>,
+    /// Why the run stopped early: a non-finite state, or the robot more than [`RUNAWAY_DISTANCE`] from the
+    /// reference. `None`: it ran to its stop time.
+    pub diverged: Option<String>,
+}
+
+/// Distance (m) between the true pose and the reference beyond which a run has run away.
+pub const RUNAWAY_DISTANCE: f64 = 10.0;
+
+/// Why `row` ends the run, if it does.
+fn divergence(row: &Row) -> Option<String> {
+    let c = &row.control;
+    let t = c.time;
+    if !row.truth.is_finite() || !c.estimate.is_finite() || !(c.wheel_commands.right.is_finite() && c.wheel_commands.left.is_finite()) {
+        return Some(format!("non-finite state at t = {t} s"));
+    }
+    if row.detail.is_some_and(|d| d.wheels.iter().any(|w| !(w.speed.is_finite() && w.current.is_finite()))) {
+        return Some(format!("non-finite wheel state at t = {t} s"));
+    }
+    let off = row.truth.distance(&c.reference.pose);
+    (off > RUNAWAY_DISTANCE).then(|| format!("ran away: {off:.1} m from the reference at t = {t} s"))
 }
 
 /// Runs `scenario` to its stop time.
@@ -52,12 +72,16 @@ pub fn run(scenario: &Scenario) -> Result<Run, ParamError> {
         let stale = controller.preview(held_counts).0;
         let control = controller.sample(counts);
         held_counts = counts;
-        rows.push(Row { control, truth, detail: plant.ground_truth() });
+        let row = Row { control, truth, detail: plant.ground_truth() };
+        rows.push(row);
+        if let Some(why) = divergence(&row) {
+            return Ok(Run { path_length: controller.trajectory().path().length(), duration, scenario, rows, diverged: Some(why) });
+        }
         let commands = match scenario.coupling {
             Coupling::GaussSeidel => control.wheel_commands,
             Coupling::Jacobi => stale.wheel_commands,
         };
         plant.step(ts, commands);
     }
-    Ok(Run { path_length: controller.trajectory().path().length(), duration, scenario, rows })
+    Ok(Run { path_length: controller.trajectory().path().length(), duration, scenario, rows, diverged: None })
 }

@@ -1,6 +1,8 @@
-//! The library behind the `agv` program: scenarios, the native closed loop and its outputs.
+//! The library behind the `agv` program: scenarios, the native closed loop and its outputs, and the
+//! slip-robustness matrix.
 
 pub mod closed_loop;
+pub mod matrix;
 pub mod output;
 pub mod plot;
 pub mod scenario;

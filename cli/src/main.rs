@@ -20,6 +20,38 @@ enum Command {
     /// Run the closed loop (by default the paper's scenario, section 4.2) and write
     /// trajectory.csv, summary.json and PNG plots.
     Simulate(SimulateArgs),
+    /// Run a slip-robustness matrix: a spec (TOML) of axes over any scenario field, pass criteria and a
+    /// boundary search; writes results.jsonl, cases.csv, summary.json, report.md and heatmaps. Run the same
+    /// command again to resume.
+    Matrix(MatrixArgs),
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Keep {
+    None,
+    Failing,
+    All,
+}
+
+#[derive(clap::Args)]
+struct MatrixArgs {
+    /// The spec (TOML); without it, the built-in default matrix (see --print-default).
+    spec: Option<PathBuf>,
+    /// Output folder.
+    #[arg(long, default_value = "matrix")]
+    out: PathBuf,
+    /// Worker threads (0: one per core).
+    #[arg(long, default_value_t = 0)]
+    jobs: usize,
+    /// Run in a folder that holds the results of another spec (its ledger's cases are reused where equal).
+    #[arg(long)]
+    force: bool,
+    /// Write the trajectories of these cases to OUT/trajectories/ID.csv.
+    #[arg(long, value_enum, default_value = "none")]
+    keep_trajectories: Keep,
+    /// Print the built-in default spec and exit.
+    #[arg(long)]
+    print_default: bool,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -154,6 +186,36 @@ fn simulate(args: &SimulateArgs) -> Result<(), (u8, String)> {
     }
     print!("{}", summary.table());
     println!("wrote {}", args.out.display());
+    match &run.diverged {
+        Some(why) => Err((1, format!("the run diverged ({why}); the files hold it up to there"))),
+        None => Ok(()),
+    }
+}
+
+fn matrix(args: &MatrixArgs) -> Result<(), (u8, String)> {
+    use agv::matrix::{run_matrix, spec::DEFAULT_SPEC, MatrixError, Options, Spec};
+    if args.print_default {
+        print!("{DEFAULT_SPEC}");
+        return Ok(());
+    }
+    let (text, origin) = match &args.spec {
+        Some(file) => (std::fs::read_to_string(file).map_err(|e| (2, format!("cannot read {}: {e}", file.display())))?, file.display().to_string()),
+        None => (DEFAULT_SPEC.to_string(), "the default spec".to_string()),
+    };
+    let spec = Spec::from_toml(&text).map_err(|e| (2, format!("{origin}: {e}")))?;
+    let keep = match args.keep_trajectories {
+        Keep::None => agv::matrix::runner::KeepTrajectories::None,
+        Keep::Failing => agv::matrix::runner::KeepTrajectories::Failing,
+        Keep::All => agv::matrix::runner::KeepTrajectories::All,
+    };
+    let options = Options { out: args.out.clone(), jobs: args.jobs, force: args.force, keep };
+    run_matrix(&spec, &text, &options).map_err(|e| match e {
+        MatrixError::Input(m) => (2, m),
+        MatrixError::Run(m) => (1, m),
+    })?;
+    let summary = std::fs::read_to_string(args.out.join("report.md")).unwrap_or_default();
+    println!("{}", summary.lines().nth(2).unwrap_or_default());
+    println!("wrote {}", args.out.display());
     Ok(())
 }
 
@@ -161,6 +223,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Simulate(args) => simulate(args),
+        Command::Matrix(args) => matrix(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

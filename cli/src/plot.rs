@@ -26,7 +26,8 @@ const TRUTH: RGBColor = RGBColor(31, 119, 180);
 const ESTIMATE: RGBColor = RGBColor(214, 39, 40);
 const SECOND: RGBColor = RGBColor(44, 160, 44);
 
-fn register_font() {
+/// Registers the embedded font once (plots render the same on any machine).
+pub(crate) fn register_font() {
     static ONCE: Once = Once::new();
     ONCE.call_once(|| {
         // The font is embedded, so plots render the same on any machine, with no system fonts.

@@ -27,7 +27,7 @@ pub struct Summary {
     pub final_abs_e2: f64,
     /// |e3| at the last sample.
     pub final_abs_e3: f64,
-    /// Distance from the true final position to the goal B.
+    /// Distance from the true final position to the goal B (the end of the path).
     pub final_goal_distance: f64,
     /// |true final heading - goal heading|, wrapped.
     pub final_goal_heading_error: f64,
@@ -47,7 +47,7 @@ impl Summary {
         let rows = &run.rows;
         let last = rows.last().expect("a run has at least one sample");
         let max = |f: &dyn Fn(&crate::Row) -> f64| rows.iter().map(f).fold(0.0, f64::max);
-        let goal = run.scenario.controller.goal.pose();
+        let goal = run.scenario.controller.path_end();
         let drift = |r: &crate::Row| r.truth.distance(&r.control.estimate);
         Summary {
             path_length: run.path_length,

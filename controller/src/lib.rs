@@ -4,6 +4,7 @@
 //! Units are SI throughout: metres, seconds, radians. Equation numbers refer to the paper.
 //!
 //! - [`spline`]: the eta^3-spline path segment (Piazzi et al., IEEE T-RO 23(5), 2007) and [`path`] of several.
+//! - [`presets`]: named paths for test matrices (the paper's, UMBmark both ways, lane change, figure eight).
 //! - [`trajectory`]: the reference point moving along the path at constant speed (eq. 5).
 //! - [`tracking`]: tracking errors in the robot frame (eq. 6) and the Lyapunov function (eq. 8).
 //! - [`law`]: the control law (eq. 10) and [`limits`] on v and w.
@@ -21,6 +22,7 @@ pub mod odometry;
 pub mod params;
 pub mod path;
 pub mod pose;
+pub mod presets;
 pub mod quadrature;
 pub mod sampled;
 pub mod spline;

@@ -6,6 +6,7 @@ use crate::limits::LimitMode;
 use crate::odometry::OdometryMethod;
 use crate::path::{default_eta, Path};
 use crate::pose::Pose;
+use crate::presets::PathPreset;
 use crate::spline::{Eta3Segment, SplineEnd};
 use crate::trajectory::Trajectory;
 use serde::{Deserialize, Serialize};
@@ -40,8 +41,13 @@ pub struct ControllerParams {
     pub start: SplineEnd,
     /// Goal of the path B.
     pub goal: SplineEnd,
-    /// The eta^3 shaping parameters (m); `None` takes (|AB|, |AB|, 0, 0, 0, 0).
+    /// The eta^3 shaping parameters (m) of the path from `start` to `goal`; `None` takes (|AB|, |AB|, 0, 0, 0, 0).
     pub eta: Option<[f64; 6]>,
+    /// A named path instead of `start` and `goal`; `None`: the path from `start` to `goal`.
+    pub path: Option<PathPreset>,
+    /// A path through these waypoints (at least two; each segment with the default eta) instead of `start`
+    /// and `goal`; empty: the path from `start` to `goal`.
+    pub waypoints: Vec<SplineEnd>,
     /// The odometry's initial estimate of the pose.
     pub initial_estimate: Pose,
     /// Odometry update rule.
@@ -68,6 +74,8 @@ impl Default for ControllerParams {
             start: SplineEnd::straight(Pose::new(0.0, 0.0, 0.0)),
             goal: SplineEnd::straight(Pose::new(1.4, 1.4, PI / 12.0)),
             eta: None,
+            path: None,
+            waypoints: Vec::new(),
             initial_estimate: Pose::new(0.0, 0.0, 0.0),
             odometry_method: OdometryMethod::Euler,
             limit_mode: LimitMode::Clip,
@@ -158,6 +166,7 @@ impl ControllerParams {
         if self.start.pose().distance(&self.goal.pose()) < 1e-9 {
             return Err(ParamError::new("goal", "must differ from the start position"));
         }
+        self.validate_waypoints()?;
         if let Some(eta) = self.eta {
             positive("eta1", eta[0])?;
             positive("eta2", eta[1])?;
@@ -171,12 +180,49 @@ impl ControllerParams {
         Ok(())
     }
 
+    /// The waypoints of the path in use: `waypoints`, the preset's, or `[start, goal]`.
+    pub fn path_waypoints(&self) -> Vec<SplineEnd> {
+        match (self.waypoints.is_empty(), self.path) {
+            (false, _) => self.waypoints.clone(),
+            (true, Some(preset)) => preset.waypoints(),
+            (true, None) => vec![self.start, self.goal],
+        }
+    }
+
+    /// The end of the path in use: where the robot should stop.
+    pub fn path_end(&self) -> Pose {
+        self.path_waypoints().last().map_or(self.goal.pose(), SplineEnd::pose)
+    }
+
+    fn validate_waypoints(&self) -> Result<(), ParamError> {
+        if self.path.is_some() && !self.waypoints.is_empty() {
+            return Err(ParamError::new("path", "set either a named path or waypoints, not both"));
+        }
+        if self.waypoints.len() == 1 {
+            return Err(ParamError::new("waypoints", "a path needs at least two waypoints, got 1"));
+        }
+        for (i, w) in self.waypoints.iter().enumerate() {
+            for (field, value) in [("x", w.x), ("y", w.y), ("theta", w.theta), ("curvature", w.curvature), ("curvature_rate", w.curvature_rate)] {
+                finite(&format!("waypoints[{i}].{field}"), value)?;
+            }
+            if i > 0 && w.pose().distance(&self.waypoints[i - 1].pose()) < 1e-9 {
+                return Err(ParamError::new(format!("waypoints[{i}]"), "must differ from the waypoint before it"));
+            }
+        }
+        Ok(())
+    }
+
     /// Validates and builds the reference trajectory.
     pub fn trajectory(&self) -> Result<Trajectory, ParamError> {
         self.validate()?;
-        let segment = Eta3Segment::new(self.start, self.goal, self.eta_or_default())
-            .map_err(|e| ParamError::new("eta", e.to_string()))?;
-        Ok(Trajectory::new(Path::single(segment), self.reference_speed))
+        let path = if self.waypoints.is_empty() && self.path.is_none() {
+            let segment = Eta3Segment::new(self.start, self.goal, self.eta_or_default()).map_err(|e| ParamError::new("eta", e.to_string()))?;
+            Path::single(segment)
+        } else {
+            let name = if self.waypoints.is_empty() { "path" } else { "waypoints" };
+            Path::through(&self.path_waypoints(), None).map_err(|e| ParamError::new(name, e.to_string()))?
+        };
+        Ok(Trajectory::new(path, self.reference_speed))
     }
 }
 

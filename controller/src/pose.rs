@@ -2,9 +2,10 @@
 
 use serde::{Deserialize, Serialize};
 
-/// A planar pose: position (m) and heading (rad, from the x axis, counter-clockwise).
+/// A planar pose: position (m) and heading (rad, from the x axis, counter-clockwise). Fields left out of a
+/// scenario file are 0.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, default)]
 pub struct Pose {
     /// x position (m).
     pub x: f64,

@@ -1,0 +1,140 @@
+//! The failure boundary: for every cell of the other axes, bisection on one key for the value at which the
+//! case starts to pass or to fail, with a check of the bracket against the grid's own cases.
+
+use super::case::Case;
+use super::design::Assignments;
+use super::keys;
+use super::ledger::Record;
+use super::runner::failed_criteria;
+use super::spec::{Boundary, Spec};
+use rayon::prelude::*;
+use serde::Serialize;
+
+/// Where the boundary of one cell lies.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case", tag = "kind")]
+pub enum Bracket {
+    /// Passing at `passing`, failing at `failing`, |passing - failing| <= tolerance.
+    Found {
+        /// The passing end.
+        passing: f64,
+        /// The failing end.
+        failing: f64,
+    },
+    /// Both ends pass.
+    AllPass,
+    /// Both ends fail.
+    AllFail,
+}
+
+/// The boundary search of one cell.
+#[derive(Clone, Debug)]
+pub struct CellBoundary {
+    /// The other axes' values of the cell.
+    pub cell: Assignments,
+    /// The result.
+    pub bracket: Bracket,
+    /// Grid cases of the cell that contradict a monotone boundary (value and pass), empty when none.
+    pub non_monotone: Vec<(f64, bool)>,
+    /// The cases the bisection ran, in order.
+    pub cases: Vec<Case>,
+}
+
+/// Evaluates a case: runs it or finds it in the ledger.
+pub type Evaluate<'a> = dyn Fn(&Case) -> Result<Record, String> + Sync + 'a;
+
+fn is_boundary_key(boundary: &Boundary, key: &str) -> bool {
+    key == boundary.axis || boundary.follow.iter().any(|(k, _)| k == key)
+}
+
+/// The cells: the distinct values of the other axes among the design's cases, in order of first appearance.
+pub fn cells(boundary: &Boundary, design: &[Case]) -> Vec<Assignments> {
+    let mut cells: Vec<Assignments> = Vec::new();
+    for case in design {
+        let cell: Assignments = case.assignments.iter().filter(|(k, _)| !is_boundary_key(boundary, k)).cloned().collect();
+        if !cells.contains(&cell) {
+            cells.push(cell);
+        }
+    }
+    if cells.is_empty() {
+        cells.push(Vec::new());
+    }
+    cells
+}
+
+fn probe(spec: &Spec, boundary: &Boundary, index: usize, cell: &Assignments, step: usize, value: f64) -> Result<Case, String> {
+    let mut assignments = cell.clone();
+    assignments.push((boundary.axis.clone(), toml::Value::Float(value)));
+    assignments.extend(boundary.follow.iter().map(|(k, f)| (k.clone(), toml::Value::Float(f * value))));
+    Case::new(format!("b{index:03}-{step:02}"), &spec.base, assignments)
+}
+
+fn search_cell(spec: &Spec, boundary: &Boundary, index: usize, cell: &Assignments, design: &[Case], evaluate: &Evaluate) -> Result<CellBoundary, String> {
+    let mut cases = Vec::new();
+    let passes = |value: f64, cases: &mut Vec<Case>| -> Result<bool, String> {
+        let case = probe(spec, boundary, index, cell, cases.len(), value)?;
+        let record = evaluate(&case)?;
+        cases.push(case);
+        Ok(failed_criteria(spec, &record).is_empty())
+    };
+    let (mut lo, mut hi) = (boundary.lo, boundary.hi);
+    let lo_passes = passes(lo, &mut cases)?;
+    let hi_passes = passes(hi, &mut cases)?;
+    let bracket = if lo_passes == hi_passes {
+        if lo_passes {
+            Bracket::AllPass
+        } else {
+            Bracket::AllFail
+        }
+    } else {
+        while hi - lo > boundary.tolerance {
+            let mid = 0.5 * (lo + hi);
+            if passes(mid, &mut cases)? == lo_passes {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        if lo_passes {
+            Bracket::Found { passing: lo, failing: hi }
+        } else {
+            Bracket::Found { passing: hi, failing: lo }
+        }
+    };
+    let non_monotone = contradictions(spec, boundary, cell, design, &bracket, evaluate)?;
+    Ok(CellBoundary { cell: cell.clone(), bracket, non_monotone, cases })
+}
+
+/// The design's cases of this cell on the searched axis that disagree with the bracket.
+fn contradictions(spec: &Spec, boundary: &Boundary, cell: &Assignments, design: &[Case], bracket: &Bracket, evaluate: &Evaluate) -> Result<Vec<(f64, bool)>, String> {
+    let mut found = Vec::new();
+    for case in design {
+        let in_cell = case.assignments.iter().filter(|(k, _)| !is_boundary_key(boundary, k)).eq(cell.iter());
+        let Some(value) = case.assignments.iter().find(|(k, _)| *k == boundary.axis).and_then(|(_, v)| keys::number(v)) else { continue };
+        if !in_cell {
+            continue;
+        }
+        let pass = failed_criteria(spec, &evaluate(case)?).is_empty();
+        let expected = match bracket {
+            Bracket::AllPass if (boundary.lo..=boundary.hi).contains(&value) => Some(true),
+            Bracket::AllFail if (boundary.lo..=boundary.hi).contains(&value) => Some(false),
+            Bracket::Found { passing, failing } => {
+                let on_passing_side = if passing > failing { value >= *passing } else { value <= *passing };
+                let on_failing_side = if passing > failing { value <= *failing } else { value >= *failing };
+                on_passing_side.then_some(true).or(on_failing_side.then_some(false))
+            }
+            _ => None,
+        };
+        if expected.is_some_and(|e| e != pass) {
+            found.push((value, pass));
+        }
+    }
+    Ok(found)
+}
+
+/// The boundary of every cell, cells in parallel (each bisection runs in order).
+pub fn search(spec: &Spec, design: &[Case], evaluate: &Evaluate) -> Result<Vec<CellBoundary>, String> {
+    let Some(boundary) = &spec.boundary else { return Ok(Vec::new()) };
+    let cells = cells(boundary, design);
+    cells.par_iter().enumerate().map(|(i, cell)| search_cell(spec, boundary, i, cell, design, evaluate)).collect()
+}
