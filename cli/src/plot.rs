@@ -2,6 +2,7 @@
 //! and the estimated position (Fig. 9).
 
 use crate::closed_loop::Run;
+use agv_controller::tracking::TrackingError;
 use plotters::prelude::*;
 use std::path::Path;
 use std::sync::Once;
@@ -124,10 +125,17 @@ pub fn write_all(dir: &Path, run: &Run) -> Result<(), String> {
         title,
         x_label: "t (s)",
         y_label,
-        series: vec![series(run, "estimate vs reference", TRUTH, move |r| {
-            let e = &r.control.error;
-            (t(r), scale * [e.tangential, e.lateral, e.heading][which])
-        })],
+        // What the controller sees (its estimate) and where the robot truly is, against the same reference.
+        series: vec![
+            series(run, "estimate vs reference (what the controller sees)", ESTIMATE, move |r| {
+                let e = &r.control.error;
+                (t(r), scale * [e.tangential, e.lateral, e.heading][which])
+            }),
+            series(run, "truth vs reference", TRUTH, move |r| {
+                let e = TrackingError::between(&r.truth, &r.control.reference.pose);
+                (t(r), scale * [e.tangential, e.lateral, e.heading][which])
+            }),
+        ],
     });
     draw(&dir.join("tracking_errors.png"), (900, 1000), &errors, false)?;
 

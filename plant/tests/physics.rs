@@ -218,6 +218,15 @@ fn invalid_parameters_are_refused_by_name() {
     p.body.payload_mass = 50.0;
     p.body.payload_x = 1.0;
     assert_eq!(PhysicsPlant::new(p).err().unwrap().name, "body");
+    // A sliding coefficient above the adhesion one (the default 0.6 against 0.12) names both fields.
+    let mut p = PhysicsParams::default();
+    p.tire.mu_adhesion = 0.12;
+    let e = PhysicsPlant::new(p).err().unwrap();
+    assert_eq!(e.name, "tire.mu_slide");
+    assert!(e.reason.contains("tire.mu_adhesion"), "{}", e.reason);
+    let mut p = PhysicsParams::default();
+    p.tire.mu_slide = 0.8;
+    assert!(PhysicsPlant::new(p).is_ok(), "equal coefficients are a flat law, allowed");
 }
 
 #[test]

@@ -46,6 +46,7 @@ NAMES = {
         ("wheelRadiusLeft", -0.05, "wheelRadiusLeft: must be > 0"),
         ("physicsStep", 0.0, "physicsStep: must be > 0"),
         ("frictionCoefficient", -1.0, "frictionCoefficient: must be > 0"),
+        ("frictionCoefficient", 0.12, "slidingFrictionCoefficient: must be <= frictionCoefficient (0.12)"),
         ("zoneRadius", -1.0, "zoneRadius: must be >= 0"),
         ("encoderCountsPerMotorRev", 0, "encoderCountsPerMotorRev: must be > 0"),
         ("payloadX", 2.0, "would tip"),
@@ -58,7 +59,7 @@ expect_error(f, "setting an output", getattr(f.fmu, set_real), [vr[NAMES["output
 expect_error(f, "doStep before initialization", f.fmu.doStep, 0.0, 0.1, keyword="not allowed in mode Instantiated")
 expect_error(f, "exit before enter", f.fmu.exitInitializationMode, keyword="not allowed in mode Instantiated")
 
-for name, value, keyword in NAMES["invalid"]:
+for name, value, keyword in NAMES["invalid"]:  # each refused at exitInitializationMode, naming the field
     params = {name: value}
     if name == "goalX":
         params["goalY"] = 0.0

@@ -54,6 +54,11 @@ fn prepare(options: &Options, spec_text: &str) -> Result<(), MatrixError> {
     std::fs::write(&recorded, spec_text).map_err(|e| MatrixError::Run(format!("{}: {e}", recorded.display())))
 }
 
+/// About how many cases the boundary search runs (for the progress bar; those in the ledger are not run).
+fn boundary_estimate(spec: &Spec, cases: &[Case]) -> usize {
+    spec.boundary.as_ref().map_or(0, |b| boundary::cells(b, cases).len() * (2 + ((b.hi - b.lo) / b.tolerance).log2().ceil() as usize))
+}
+
 /// Runs the matrix of `spec` (whose text is `spec_text`) as `options` say, and writes its report.
 pub fn run_matrix(spec: &Spec, spec_text: &str, options: &Options) -> Result<(), MatrixError> {
     let cases = plan(spec).map_err(MatrixError::Input)?;
@@ -62,7 +67,7 @@ pub fn run_matrix(spec: &Spec, spec_text: &str, options: &Options) -> Result<(),
     let known = ledger::load(&ledger_path).map_err(MatrixError::Run)?;
     let evaluator = Evaluator::new(spec, known, &ledger_path, options.keep, &options.out).map_err(MatrixError::Run)?;
     let missing = cases.iter().filter(|c| !evaluator.knows(c)).count();
-    evaluator.progress().add(missing as u64);
+    evaluator.progress().add((missing + boundary_estimate(spec, &cases)) as u64);
     eprintln!("agv matrix: {} cases, {} to run{}", cases.len(), missing, if spec.boundary.is_some() { ", then the boundary search" } else { "" });
     let pool = rayon::ThreadPoolBuilder::new().num_threads(options.jobs).build().map_err(|e| MatrixError::Run(e.to_string()))?;
     let boundary = pool.install(|| -> Result<_, String> {

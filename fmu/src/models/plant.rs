@@ -160,6 +160,11 @@ fn fmi_name(rust: &str) -> String {
         .unwrap_or_else(|| if rust == "body" { "payloadMass, payloadX, payloadY, comX, comY".into() } else { rust.to_string() })
 }
 
+/// `text` with the plant's parameter names replaced by the FMU's variable names.
+fn fmi_names_in(text: &str) -> String {
+    REAL_PARAMETERS.iter().fold(text.to_string(), |t, (v, name, _)| t.replace(name, v.name))
+}
+
 impl Model for PlantModel {
     fn info() -> &'static ModelInfo {
         &INFO
@@ -167,7 +172,7 @@ impl Model for PlantModel {
 
     fn build(values: &Values) -> Result<Self, String> {
         let q = params(values)?;
-        let plant = PhysicsPlant::new(q).map_err(|e| format!("{}: {}", fmi_name(&e.name), e.reason))?;
+        let plant = PhysicsPlant::new(q).map_err(|e| format!("{}: {}", fmi_name(&e.name), fmi_names_in(&e.reason)))?;
         Ok(PlantModel { plant })
     }
 

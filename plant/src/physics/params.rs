@@ -315,6 +315,7 @@ impl PhysicsParams {
         if self.tire.slide_ratio < self.tire.adhesion_ratio {
             return Err(ParamError::new("tire.slide_ratio", "must be >= tire.adhesion_ratio"));
         }
+        sliding_not_above_adhesion("tire.mu_slide", self.tire.mu_slide, "tire.mu_adhesion", self.tire.mu_adhesion)?;
         if self.encoder_counts_per_motor_rev == 0 {
             return Err(ParamError::new("encoder_counts_per_motor_rev", "must be > 0"));
         }
@@ -324,6 +325,7 @@ impl PhysicsParams {
         for (i, zone) in self.zones.iter().enumerate() {
             positive(&format!("zones[{i}].mu_adhesion"), zone.mu_adhesion)?;
             positive(&format!("zones[{i}].mu_slide"), zone.mu_slide)?;
+            sliding_not_above_adhesion(&format!("zones[{i}].mu_slide"), zone.mu_slide, &format!("zones[{i}].mu_adhesion"), zone.mu_adhesion)?;
             match &zone.shape {
                 ZoneShape::Circle { x, y, radius } => {
                     finite(&format!("zones[{i}].x"), *x)?;
@@ -339,4 +341,13 @@ impl PhysicsParams {
         }
         Ok(())
     }
+}
+
+/// The slip-velocity law falls from the adhesion peak to the sliding value: a sliding coefficient above the
+/// adhesion one would make the force rise past the peak.
+fn sliding_not_above_adhesion(slide_name: &str, slide: f64, adhesion_name: &str, adhesion: f64) -> Result<(), ParamError> {
+    if slide > adhesion {
+        return Err(ParamError::new(slide_name, format!("must be <= {adhesion_name} ({adhesion}), got {slide}: the tire force would rise past its peak")));
+    }
+    Ok(())
 }

@@ -1,0 +1,300 @@
+//! `agv matrix`: spec refusals, design expansion, resume after a kill, jobs-independence, the boundary search,
+//! the report and the reproduce command.
+
+use agv::matrix::boundary::{self, Bracket};
+use agv::matrix::ledger::{Record, Status};
+use agv::matrix::metrics::Metrics;
+use agv::matrix::{plan, Spec};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+
+fn agv(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_agv")).args(args).output().unwrap()
+}
+
+fn temp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("agv-matrix-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn refusal(text: &str) -> String {
+    Spec::from_toml(text).err().unwrap_or_else(|| panic!("accepted:\n{text}"))
+}
+
+#[test]
+fn bad_specs_are_refused_naming_the_axis_and_key() {
+    let cases = [
+        ("[axes]\n\"physics_plant.tire.mu_adhesio\" = { values = [0.3] }", "mu_adhesio"),
+        ("[axes]\n\"controller.k2\" = { values = [\"high\"] }", "controller.k2"),
+        ("[axes]\n\"controller.k2\" = { range = { start = 1.0, stop = 2.0, num = 0 } }", "num = 0"),
+        ("[axes]\n\"controller.k2\" = { range = { start = 1.0, stop = 1.0, num = 3 } }", "empty range"),
+        ("[axes]\n\"controller.k2\" = { values = [nan] }", "NaN"),
+        ("[axes]\n\"controller.k2\" = { values = [] }", "values is empty"),
+        ("[axes]\n\"controller.k2\" = { log_range = { start = 0.0, stop = 2.0, num = 3 } }", "log_range"),
+        ("[axes]\n\"controller.k2\" = { values = [1.0], range = { start = 1.0, stop = 2.0, num = 2 } }", "exactly one"),
+        ("[axes]\n\"nothing.here\" = { values = [1.0] }", "nothing"),
+        ("[axes]\n\"stop_time.x\" = { values = [1.0] }", "stop_time"),
+        ("[[linked]]\nkeys = [\"controller.k1\", \"controller.k2\"]\nvalues = [[1.0]]", "linked[0]"),
+        ("desing = \"full\"", "desing"),
+        ("design = \"sobol\"", "samples"),
+        ("[criteria]\nfinal_goal_distanse = 0.1", "final_goal_distanse"),
+        ("[base]\nplant = \"wooden\"", "[base]"),
+        ("[boundary]\naxis = \"controller.k9\"\nlo = 0.1\nhi = 1.0\ntolerance = 0.01", "controller.k9"),
+        ("[boundary]\naxis = \"controller.k2\"\nlo = 1.0\nhi = 0.1\ntolerance = 0.01", "lo < hi"),
+    ];
+    for (text, named) in cases {
+        let message = refusal(text);
+        assert!(message.contains(named), "{text:?}: {message:?} does not name {named:?}");
+    }
+    // Through the program: exit code 2, nothing run.
+    let dir = temp("refused");
+    let spec = dir.join("bad.toml");
+    std::fs::write(&spec, cases[0].0).unwrap();
+    let out = agv(&["matrix", spec.to_str().unwrap(), "--out", dir.join("out").to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("mu_adhesio"));
+    assert!(!dir.join("out/results.jsonl").exists());
+}
+
+#[test]
+fn designs_expand_as_specified() {
+    let grid = "[axes]\n\"controller.k1\" = { values = [1.0, 2.0] }\n\"controller.k3\" = { range = { start = 0.5, stop = 1.5, num = 3 } }\n[[linked]]\nkeys = [\"controller.wheel_radius\", \"ideal_plant.wheel_radius\"]\nvalues = [[0.05, 0.05], [0.051, 0.052]]";
+    let full = plan(&Spec::from_toml(grid).unwrap()).unwrap();
+    assert_eq!(full.len(), 12);
+    // The last axis varies fastest; linked keys move together.
+    assert_eq!(full[1].scenario.controller.wheel_radius, 0.051);
+    assert_eq!(full[1].scenario.ideal_plant.wheel_radius, 0.052);
+    assert_eq!(full[2].scenario.controller.k3, 1.0);
+    assert_eq!(full[11].scenario.controller.k1, 2.0);
+    let oat = plan(&Spec::from_toml(&format!("design = \"one_at_a_time\"\n{grid}")).unwrap()).unwrap();
+    assert_eq!(oat.len(), 1 + 2 + 3 + 2);
+    assert_eq!(oat[0].scenario, agv::Scenario::default());
+
+    let sampled = |design: &str, n: usize, seed: u64| {
+        let text = format!("design = \"{design}\"\nsamples = {n}\nseed = {seed}\n[axes]\n\"controller.k1\" = {{ range = {{ start = 0.0, stop = 1.0, num = 2 }} }}\n\"controller.k3\" = {{ range = {{ start = 0.0, stop = 1.0, num = 2 }} }}");
+        plan(&Spec::from_toml(&text).unwrap()).unwrap().iter().map(|c| (c.scenario.controller.k1, c.scenario.controller.k3)).collect::<Vec<_>>()
+    };
+    let lhs = sampled("latin_hypercube", 50, 7);
+    for axis in [0, 1] {
+        let mut strata: Vec<usize> = lhs.iter().map(|p| ((if axis == 0 { p.0 } else { p.1 }) * 50.0) as usize).collect();
+        strata.sort();
+        assert_eq!(strata, (0..50).collect::<Vec<_>>(), "each of 50 strata hit once");
+    }
+    assert_eq!(lhs, sampled("latin_hypercube", 50, 7));
+    assert_ne!(lhs, sampled("latin_hypercube", 50, 8));
+    let sobol = sampled("sobol", 64, 3);
+    for quarter in 0..4 {
+        let count = |f: &dyn Fn(&(f64, f64)) -> f64| sobol.iter().filter(|p| (f(p) * 4.0) as usize == quarter).count();
+        assert_eq!(count(&|p| p.0), 16, "Sobol balance on k1, quarter {quarter}");
+        assert_eq!(count(&|p| p.1), 16, "Sobol balance on k3, quarter {quarter}");
+    }
+    assert_eq!(sobol, sampled("sobol", 64, 3));
+    assert_ne!(sobol, sampled("sobol", 64, 4));
+}
+
+#[test]
+fn the_issue_spec_and_the_default_spec_plan() {
+    let issue = r#"
+design = "full"
+[base]
+plant = "physics"
+[axes]
+"controller.reference_speed" = { range = { start = 0.05, stop = 0.2, num = 4 } }
+[[linked]]
+keys = ["physics_plant.tire.mu_adhesion", "physics_plant.tire.mu_slide"]
+values = [[0.15, 0.11], [0.3, 0.22], [0.8, 0.6]]
+[[linked]]
+keys = ["physics_plant.body.payload_mass", "physics_plant.body.payload_y"]
+values = [[0.0, 0.0], [20.0, 0.1]]
+[criteria]
+final_goal_distance = 0.02
+max_lateral_error = 0.05
+[boundary]
+axis = "physics_plant.tire.mu_adhesion"
+follow = { "physics_plant.tire.mu_slide" = 0.75 }
+lo = 0.05
+hi = 1.0
+tolerance = 0.01
+"#;
+    let spec = Spec::from_toml(issue).unwrap();
+    let cases = plan(&spec).unwrap();
+    assert_eq!(cases.len(), 24);
+    assert_eq!(boundary::cells(spec.boundary.as_ref().unwrap(), &cases).len(), 8);
+    assert_eq!(cases[23].scenario.physics_plant.body.payload_y, 0.1);
+    let default = Spec::default_spec();
+    assert_eq!(plan(&default).unwrap().len(), 6 * 3 * 3 * 2);
+    let printed = agv(&["matrix", "--print-default"]);
+    assert_eq!(String::from_utf8_lossy(&printed.stdout), agv::matrix::spec::DEFAULT_SPEC);
+}
+
+/// A matrix of 24 short physics cases with a boundary search, refused and diverged cases among them.
+const RESUMABLE: &str = r#"
+[base]
+plant = "physics"
+stop_time = 6.0
+initial_pose = { y = 0.01 }
+[axes]
+"controller.reference_speed" = { values = [0.05, 0.1] }
+[[linked]]
+keys = ["physics_plant.tire.mu_adhesion", "physics_plant.tire.mu_slide"]
+values = [[0.2, 0.15], [0.5, 0.375], [0.8, 0.6]]
+[[linked]]
+keys = ["physics_plant.body.payload_mass", "physics_plant.body.payload_x"]
+values = [[0.0, 0.08], [20.0, 0.1], [30.0, 1.5]]
+[criteria]
+max_lateral_error = 0.011
+final_goal_distance = inf
+[boundary]
+axis = "controller.k2"
+lo = 100.0
+hi = 8000.0
+tolerance = 400.0
+"#;
+
+fn read(dir: &Path, file: &str) -> Vec<u8> {
+    std::fs::read(dir.join(file)).unwrap_or_else(|e| panic!("{}/{file}: {e}", dir.display()))
+}
+
+fn ledger_lines(dir: &Path) -> Vec<String> {
+    String::from_utf8(read(dir, "results.jsonl")).unwrap().lines().map(String::from).collect()
+}
+
+#[test]
+fn a_killed_run_resumes_to_the_same_bytes_as_one_run_whatever_the_jobs() {
+    let root = temp("resume");
+    let spec = root.join("spec.toml");
+    std::fs::write(&spec, RESUMABLE).unwrap();
+    let (whole, killed) = (root.join("whole"), root.join("killed"));
+    let out = agv(&["matrix", spec.to_str().unwrap(), "--out", whole.to_str().unwrap(), "--jobs", "2", "--keep-trajectories", "failing"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+
+    // One job, killed (SIGKILL) once the ledger holds a few cases.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_agv")).args(["matrix", spec.to_str().unwrap(), "--out", killed.to_str().unwrap(), "--jobs", "1"]).stderr(Stdio::null()).spawn().unwrap();
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
+    while std::fs::read_to_string(killed.join("results.jsonl")).map_or(0, |t| t.lines().count()) < 4 {
+        assert!(std::time::Instant::now() < deadline, "the matrix wrote no ledger lines");
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    child.kill().unwrap();
+    child.wait().unwrap();
+    let before = ledger_lines(&killed).len();
+    assert!(before < ledger_lines(&whole).len(), "killed after {before} cases: too late to test a resume");
+    // A torn last line, as a kill mid-write leaves it, is dropped.
+    let mut torn = read(&killed, "results.jsonl");
+    torn.extend_from_slice(b"{\"hash\":\"0123");
+    std::fs::write(killed.join("results.jsonl"), torn).unwrap();
+    let out = agv(&["matrix", spec.to_str().unwrap(), "--out", killed.to_str().unwrap(), "--jobs", "1"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+
+    for file in ["cases.csv", "summary.json", "report.md"] {
+        assert!(read(&whole, file) == read(&killed, file), "{file} differs between the whole run (2 jobs) and the killed and resumed one (1 job)");
+    }
+    let mut hashes: Vec<String> = ledger_lines(&killed).iter().map(|l| serde_json::from_str::<Record>(l).unwrap().hash).collect();
+    let total = hashes.len();
+    hashes.sort();
+    hashes.dedup();
+    assert_eq!(hashes.len(), total, "a case ran twice");
+    assert_eq!(total, ledger_lines(&whole).len());
+
+    // A third run finds everything in the ledger and runs nothing.
+    let out = agv(&["matrix", spec.to_str().unwrap(), "--out", killed.to_str().unwrap()]);
+    assert!(String::from_utf8_lossy(&out.stderr).contains("0 to run"));
+    assert_eq!(ledger_lines(&killed).len(), total);
+    // Another spec in the same folder is refused, unless forced.
+    let other = root.join("other.toml");
+    std::fs::write(&other, RESUMABLE.replace("stop_time = 6.0", "stop_time = 5.0")).unwrap();
+    let out = agv(&["matrix", other.to_str().unwrap(), "--out", killed.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--force"));
+
+    check_report(&whole);
+}
+
+/// The files of the resumable matrix: statuses, report sections, heatmaps, and a failing case's scenario file
+/// that `agv simulate` reproduces to the bit.
+fn check_report(dir: &Path) {
+    let csv = String::from_utf8(read(dir, "cases.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    for column in ["id", "hash", "physics_plant.tire.mu_adhesion", "controller.k2", "final_goal_distance", "max_lateral_error", "rms_lateral_error", "final_position_drift", "limit_active_share", "status", "pass", "failed_criteria"] {
+        assert!(header.contains(&column), "cases.csv lacks {column}");
+    }
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let rows: Vec<Vec<&str>> = csv.lines().skip(1).map(|l| l.split(',').collect()).collect();
+    // The 1.5 m payload offset tips the robot: refused with the message, and the matrix went on.
+    let refused: Vec<_> = rows.iter().filter(|r| r[col("status")] == "refused" && r[0].starts_with('c')).collect();
+    assert_eq!(refused.len(), 6);
+    assert!(refused.iter().all(|r| r[col("pass")] == "false" && r[col("failed_criteria")] == "refused"));
+    assert!(csv.contains("would tip"));
+    let failing = rows.iter().find(|r| r[col("status")] == "ok" && r[col("pass")] == "false" && r[0].starts_with('c')).expect("a failing ok case");
+    assert!(failing[col("failed_criteria")].contains("max_lateral_error"));
+
+    let report = String::from_utf8(read(dir, "report.md")).unwrap();
+    for section in ["## Criteria", "## Pass rate per axis value", "## Worst cases", "## Failure boundary", "## Failing cases", "## Heatmaps", "## Spec"] {
+        assert!(report.contains(section), "report.md lacks {section}");
+    }
+    let summary: serde_json::Value = serde_json::from_slice(&read(dir, "summary.json")).unwrap();
+    assert_eq!(summary["cases"], 18);
+    assert_eq!(summary["refused"], 6);
+    assert_eq!(summary["boundary"].as_array().unwrap().len(), 18, "one boundary per cell of the three axes");
+    let heatmaps: Vec<_> = std::fs::read_dir(dir).unwrap().flatten().filter(|e| e.file_name().to_string_lossy().starts_with("heatmap_")).collect();
+    assert_eq!(heatmaps.len(), 3, "one heatmap per pair of 3 axes");
+    for h in &heatmaps {
+        assert_eq!(&std::fs::read(h.path()).unwrap()[1..4], b"PNG");
+    }
+    let id = failing[0];
+    assert!(dir.join(format!("trajectories/{id}.csv")).exists(), "--keep-trajectories failing kept {id}");
+    // The reproduce command of the report gives the same metric to the bit.
+    let sim = dir.join("repro");
+    let out = Command::new(env!("CARGO_BIN_EXE_agv")).current_dir(dir).args(["simulate", "--scenario", &format!("cases/{id}.toml"), "--out", sim.to_str().unwrap(), "--no-plots"]).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let simulated: serde_json::Value = serde_json::from_slice(&read(&sim, "summary.json")).unwrap();
+    assert_eq!(simulated["final_goal_distance"].as_f64().unwrap().to_string(), failing[col("final_goal_distance")].parse::<f64>().unwrap().to_string());
+}
+
+fn template_metrics() -> Metrics {
+    let run = agv::run(&agv::Scenario { stop_time: Some(0.5), ..agv::Scenario::paper() }).unwrap();
+    Metrics::of(&run)
+}
+
+#[test]
+fn bisection_finds_a_known_threshold_and_reports_non_monotone_brackets() {
+    // On the ideal plant the last sample is at floor(stop / Ts) Ts: simulated_time <= 3 passes for stop < 3.1.
+    let text = "[base]\nplant = \"ideal\"\n[criteria]\nsimulated_time = 3.0\nfinal_goal_distance = inf\nfinal_heading_error = inf\nmax_lateral_error = inf\nfinal_position_drift = inf\n[boundary]\naxis = \"stop_time\"\nlo = 1.0\nhi = 6.0\ntolerance = 0.01";
+    let spec = Spec::from_toml(text).unwrap();
+    let cases = plan(&spec).unwrap();
+    let evaluate = |case: &agv::matrix::case::Case| Ok(agv::matrix::runner::execute(case).0);
+    let found = boundary::search(&spec, &cases, &evaluate).unwrap();
+    match found[0].bracket {
+        Bracket::Found { passing, failing } => {
+            assert!(passing < 3.1 && failing >= 3.1 - 1e-9 && failing - passing <= 0.01, "{passing} .. {failing}");
+        }
+        ref other => panic!("{other:?}"),
+    }
+    // A synthetic case law: passes below 0.3 and between 0.8 and 0.95; the grid's 0.9 contradicts the bracket.
+    let text = "[axes]\n\"controller.k1\" = { values = [0.1, 0.55, 0.9] }\n[criteria]\nsimulated_time = 1.0\n[boundary]\naxis = \"controller.k1\"\nlo = 0.05\nhi = 1.0\ntolerance = 0.01";
+    let spec = Spec::from_toml(text).unwrap();
+    let cases = plan(&spec).unwrap();
+    let template = template_metrics();
+    let evaluate = |case: &agv::matrix::case::Case| {
+        let k1 = case.scenario.controller.k1;
+        let pass = k1 < 0.3 || (0.8..0.95).contains(&k1);
+        let metrics = Metrics { simulated_time: if pass { 0.0 } else { 2.0 }, final_goal_distance: 0.0, final_heading_error: 0.0, max_lateral_error: 0.0, final_position_drift: 0.0, ..template.clone() };
+        Ok(Record::new(case.hash.clone(), case.id.clone(), Status::Ok, String::new(), Some(metrics), 0.0))
+    };
+    let found = boundary::search(&spec, &cases, &evaluate).unwrap();
+    assert!(matches!(found[0].bracket, Bracket::Found { passing, failing } if (0.28..0.3).contains(&passing) && failing >= 0.3), "{:?}", found[0].bracket);
+    assert_eq!(found[0].non_monotone, vec![(0.9, true)]);
+}
+
+#[test]
+fn a_run_that_blows_up_is_diverged_not_a_crash() {
+    let text = "[base]\nplant = \"ideal\"\ninitial_pose = { x = -0.01 }\n[base.controller]\nv_max = 1e9\n[axes]\n\"controller.k1\" = { values = [9.0, 1000.0] }";
+    let spec = Spec::from_toml(text).unwrap();
+    let cases = plan(&spec).unwrap();
+    let (calm, wild) = (agv::matrix::runner::execute(&cases[0]).0, agv::matrix::runner::execute(&cases[1]).0);
+    assert_eq!(calm.status, Status::Ok);
+    assert_eq!(wild.status, Status::Diverged, "{wild:?}");
+    assert!(wild.message.contains("ran away") || wild.message.contains("non-finite"), "{}", wild.message);
+}
