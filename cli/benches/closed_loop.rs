@@ -7,6 +7,7 @@ use agv_controller::kinematics::WheelSpeeds;
 use agv_controller::{ControllerParams, SampledController};
 use agv_plant::{PhysicsParams, PhysicsPlant, Plant};
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use rayon::prelude::*;
 
 fn benches(c: &mut Criterion) {
     let mut plant = PhysicsPlant::new(PhysicsParams::default()).unwrap();
@@ -23,6 +24,15 @@ fn benches(c: &mut Criterion) {
     group.bench_function("physics plant", |b| b.iter(|| run(black_box(&Scenario::default())).unwrap()));
     let ideal = Scenario { plant: PlantKind::Ideal, ..Default::default() };
     group.bench_function("ideal plant", |b| b.iter(|| run(black_box(&ideal)).unwrap()));
+    group.finish();
+
+    // The matrix runner: 20 paper-path physics cases over rayon's two threads (a core each here).
+    let spec = agv::matrix::Spec::from_toml("[base]\nplant = \"physics\"\n[axes]\n\"initial_pose.y\" = { range = { start = 0.0, stop = 0.01, num = 20 } }").unwrap();
+    let cases = agv::matrix::plan(&spec).unwrap();
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
+    let mut group = c.benchmark_group("matrix");
+    group.sample_size(10);
+    group.bench_function("20 physics cases 2 jobs", |b| b.iter(|| pool.install(|| cases.par_iter().map(|case| agv::matrix::runner::execute(case).0).collect::<Vec<_>>())));
     group.finish();
 }
 

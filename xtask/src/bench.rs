@@ -9,6 +9,7 @@ const BENCHES: &[(&str, &str, f64)] = &[
     ("controller sample", "one controller sample (0.1 s)", 0.1),
     ("paper scenario 49 s/physics plant", "paper scenario, physics plant", 49.0),
     ("paper scenario 49 s/ideal plant", "paper scenario, ideal plant", 49.0),
+    ("matrix/20 physics cases 2 jobs", "matrix: 20 paper-path physics cases, 2 jobs", 20.0 * 49.0),
 ];
 
 /// Mean time (s) of a benchmark from criterion's estimates.
@@ -29,7 +30,7 @@ pub fn bench() -> Result<(), String> {
     if std::env::args().nth(2).as_deref() != Some("--table") {
         run(Command::new(cargo).current_dir(root()).args(["bench", "-p", "agv", "--bench", "closed_loop"]))?;
     }
-    println!("\n| benchmark | mean | real-time factor (one core) |\n| --- | --- | --- |");
+    println!("\n| benchmark | mean | real-time factor (one core; the matrix row: both) |\n| --- | --- | --- |");
     for (id, label, simulated) in BENCHES {
         let t = mean(id)?;
         let shown = if t < 1e-3 { format!("{:.2} us", t * 1e6) } else { format!("{:.1} ms", t * 1e3) };
