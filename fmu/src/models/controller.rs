@@ -192,6 +192,9 @@ fn params(v: &Values) -> Result<ControllerParams, String> {
         start: end(vr::START_X, vr::START_Y, vr::START_THETA, vr::START_CURVATURE, vr::START_CURVATURE_RATE),
         goal: end(vr::GOAL_X, vr::GOAL_Y, vr::GOAL_THETA, vr::GOAL_CURVATURE, vr::GOAL_CURVATURE_RATE),
         eta: Some(std::array::from_fn(|i| v.real(vr::ETA1 + i as u32))),
+        // The FMU's path is the one segment from start to goal.
+        path: None,
+        waypoints: Vec::new(),
         initial_estimate: Pose::new(v.real(vr::INITIAL_X), v.real(vr::INITIAL_Y), v.real(vr::INITIAL_THETA)),
         odometry_method,
         limit_mode,
