@@ -40,14 +40,19 @@ impl Case {
         Ok(Case { hash: hash(&scenario), id, assignments, scenario })
     }
 
-    /// The value the case's scenario has at `key` (as written to cases.csv), or "" where the scenario leaves
-    /// it unset.
-    pub fn value_text(&self, key: &str) -> String {
-        if let Some((_, v)) = self.assignments.iter().find(|(k, _)| k == key) {
-            return keys::display(v);
-        }
-        let table = toml::Table::try_from(&self.scenario).unwrap_or_default();
-        keys::get(&table, key).map(keys::display).unwrap_or_default()
+    /// The values the case's scenario has at `keys` (as written to cases.csv), "" where the scenario leaves
+    /// one unset. The scenario is turned into a table once, only when a key is not among the assignments.
+    pub fn values_text(&self, keys: &[String]) -> Vec<String> {
+        let mut table: Option<toml::Table> = None;
+        keys.iter()
+            .map(|key| match self.assignments.iter().find(|(k, _)| k == key) {
+                Some((_, v)) => keys::display(v),
+                None => {
+                    let table = table.get_or_insert_with(|| toml::Table::try_from(&self.scenario).unwrap_or_default());
+                    keys::get(table, key).map(keys::display).unwrap_or_default()
+                }
+            })
+            .collect()
     }
 }
 

@@ -111,7 +111,7 @@ fn write_csv(path: &Path, spec: &Spec, rows: &[Outcome]) -> Result<(), String> {
     writer.write_record(&header).map_err(|e| e.to_string())?;
     for row in rows {
         let mut fields = vec![row.case.id.clone(), row.case.hash.clone()];
-        fields.extend(keys.iter().map(|k| row.case.value_text(k)));
+        fields.extend(row.case.values_text(&keys));
         match &row.record.metrics {
             Some(m) => fields.extend(m.values().iter().map(|(_, v)| format!("{v:?}"))),
             None => fields.extend(Metrics::names().iter().map(|_| String::new())),
@@ -128,7 +128,7 @@ fn per_axis(spec: &Spec, rows: &[Outcome]) -> Vec<AxisRate> {
         .iter()
         .map(|axis| {
             let label = |case: &Case| -> String {
-                let text = axis.keys.iter().map(|k| case.value_text(k)).collect::<Vec<_>>().join(", ");
+                let text = case.values_text(&axis.keys).join(", ");
                 match (spec.design, axis.continuous) {
                     (Design::LatinHypercube | Design::Sobol, Some(c)) => {
                         let v: f64 = text.parse().unwrap_or(f64::NAN);
