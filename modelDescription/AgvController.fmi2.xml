@@ -60,7 +60,7 @@
       <Real start="0.12" unit="m"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="sampleTime" valueReference="5" causality="parameter" variability="fixed" description="Sample time Ts of the controller and odometry (eq. 13)">
+    <ScalarVariable name="sampleTime" valueReference="5" causality="parameter" variability="fixed" description="Sample time Ts of the controller and odometry (eq. 13); samples at startTime + k Ts">
       <Real start="0.1" unit="s"/>
     </ScalarVariable>
     <!-- index 7 -->

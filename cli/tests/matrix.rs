@@ -290,7 +290,7 @@ fn bisection_finds_a_known_threshold_and_reports_non_monotone_brackets() {
 
 #[test]
 fn a_run_that_blows_up_is_diverged_not_a_crash() {
-    let text = "[base]\nplant = \"ideal\"\ninitial_pose = { x = -0.01 }\n[base.controller]\nv_max = 1e9\n[axes]\n\"controller.k1\" = { values = [9.0, 1000.0] }";
+    let text = "[base]\nplant = \"ideal\"\ninitial_pose = { x = -0.01 }\n[base.controller]\nv_max = 100.0\nw_max = 1000.0\n[axes]\n\"controller.k1\" = { values = [9.0, 1000.0] }";
     let spec = Spec::from_toml(text).unwrap();
     let cases = plan(&spec).unwrap();
     let (calm, wild) = (agv::matrix::runner::execute(&cases[0]).0, agv::matrix::runner::execute(&cases[1]).0);

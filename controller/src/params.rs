@@ -126,6 +126,38 @@ pub fn positive(name: &str, value: f64) -> Result<(), ParamError> {
     }
 }
 
+/// Refuses values outside `[min, max]` (and NaN): the ranges in which a parameter makes physical and numerical
+/// sense, so that an extreme value is refused by name rather than turning the run into NaN or a hang.
+pub fn within(name: &str, value: f64, min: f64, max: f64) -> Result<(), ParamError> {
+    finite(name, value)?;
+    if (min..=max).contains(&value) {
+        Ok(())
+    } else {
+        Err(ParamError::new(name, format!("must be in [{min}, {max}], got {value}")))
+    }
+}
+
+/// Largest |coordinate| of a pose or waypoint (m): a 1000 km floor, well inside f64 precision at the
+/// millimetre.
+pub const MAX_COORDINATE: f64 = 1e6;
+/// Largest |heading| (rad), unwrapped.
+pub const MAX_HEADING: f64 = 1e6;
+/// Largest |curvature| of a path end (1/m): a 1 mm radius.
+pub const MAX_CURVATURE: f64 = 1e3;
+/// Largest |curvature derivative| of a path end (1/m^2).
+pub const MAX_CURVATURE_RATE: f64 = 1e6;
+/// Largest |eta| of the eta^3 spline (m).
+pub const MAX_ETA: f64 = 1e7;
+
+/// Checks a path end: position, heading, curvature and its derivative in their ranges.
+pub fn validate_end(name: &str, end: &SplineEnd) -> Result<(), ParamError> {
+    within(&format!("{name}.x"), end.x, -MAX_COORDINATE, MAX_COORDINATE)?;
+    within(&format!("{name}.y"), end.y, -MAX_COORDINATE, MAX_COORDINATE)?;
+    within(&format!("{name}.theta"), end.theta, -MAX_HEADING, MAX_HEADING)?;
+    within(&format!("{name}.curvature"), end.curvature, -MAX_CURVATURE, MAX_CURVATURE)?;
+    within(&format!("{name}.curvature_rate"), end.curvature_rate, -MAX_CURVATURE_RATE, MAX_CURVATURE_RATE)
+}
+
 impl ControllerParams {
     /// The gains of eq. 10.
     pub fn gains(&self) -> Gains {
@@ -144,39 +176,40 @@ impl ControllerParams {
 
     /// Checks every parameter; the first problem found is returned.
     pub fn validate(&self) -> Result<(), ParamError> {
-        positive("k1", self.k1)?;
-        positive("k2", self.k2)?;
-        positive("k3", self.k3)?;
-        positive("wheel_radius", self.wheel_radius)?;
-        positive("half_track", self.half_track)?;
-        positive("sample_time", self.sample_time)?;
-        positive("reference_speed", self.reference_speed)?;
-        positive("v_max", self.v_max)?;
-        positive("w_max", self.w_max)?;
-        if self.encoder_counts_per_rev == 0 {
-            return Err(ParamError::new("encoder_counts_per_rev", "must be > 0"));
+        // Gains up to 1e9 (the paper's k2 is 4e3); geometry from a 1 mm to a 10 m wheel; sampling from
+        // 10 kHz to one sample in 100 s; speeds up to 100 m/s and 1000 rad/s.
+        for (name, value, min, max) in [
+            ("k1", self.k1, 1e-9, 1e9),
+            ("k2", self.k2, 1e-9, 1e9),
+            ("k3", self.k3, 1e-9, 1e9),
+            ("wheel_radius", self.wheel_radius, 1e-3, 10.0),
+            ("half_track", self.half_track, 1e-3, 10.0),
+            ("sample_time", self.sample_time, 1e-4, 100.0),
+            ("reference_speed", self.reference_speed, 1e-4, 100.0),
+            ("v_max", self.v_max, 1e-6, 100.0),
+            ("w_max", self.w_max, 1e-6, 1e3),
+        ] {
+            within(name, value, min, max)?;
         }
-        for (end, name) in [(&self.start, "start"), (&self.goal, "goal")] {
-            finite(&format!("{name}.x"), end.x)?;
-            finite(&format!("{name}.y"), end.y)?;
-            finite(&format!("{name}.theta"), end.theta)?;
-            finite(&format!("{name}.curvature"), end.curvature)?;
-            finite(&format!("{name}.curvature_rate"), end.curvature_rate)?;
+        if !(1..=1 << 24).contains(&self.encoder_counts_per_rev) {
+            return Err(ParamError::new("encoder_counts_per_rev", format!("must be in [1, {}], got {}", 1 << 24, self.encoder_counts_per_rev)));
         }
+        validate_end("start", &self.start)?;
+        validate_end("goal", &self.goal)?;
         if self.start.pose().distance(&self.goal.pose()) < 1e-9 {
             return Err(ParamError::new("goal", "must differ from the start position"));
         }
         self.validate_waypoints()?;
         if let Some(eta) = self.eta {
-            positive("eta1", eta[0])?;
-            positive("eta2", eta[1])?;
-            for (i, e) in eta.iter().enumerate().skip(2) {
-                finite(&format!("eta{}", i + 1), *e)?;
+            for (i, e) in eta.iter().enumerate() {
+                // eta1 and eta2 are the path speeds at the ends: > 0.
+                let min = if i < 2 { 1e-9 } else { -MAX_ETA };
+                within(&format!("eta[{i}]"), *e, min, MAX_ETA)?;
             }
         }
-        finite("initial_estimate.x", self.initial_estimate.x)?;
-        finite("initial_estimate.y", self.initial_estimate.y)?;
-        finite("initial_estimate.theta", self.initial_estimate.theta)?;
+        within("initial_estimate.x", self.initial_estimate.x, -MAX_COORDINATE, MAX_COORDINATE)?;
+        within("initial_estimate.y", self.initial_estimate.y, -MAX_COORDINATE, MAX_COORDINATE)?;
+        within("initial_estimate.theta", self.initial_estimate.theta, -MAX_HEADING, MAX_HEADING)?;
         Ok(())
     }
 
@@ -202,9 +235,7 @@ impl ControllerParams {
             return Err(ParamError::new("waypoints", "a path needs at least two waypoints, got 1"));
         }
         for (i, w) in self.waypoints.iter().enumerate() {
-            for (field, value) in [("x", w.x), ("y", w.y), ("theta", w.theta), ("curvature", w.curvature), ("curvature_rate", w.curvature_rate)] {
-                finite(&format!("waypoints[{i}].{field}"), value)?;
-            }
+            validate_end(&format!("waypoints[{i}]"), w)?;
             if i > 0 && w.pose().distance(&self.waypoints[i - 1].pose()) < 1e-9 {
                 return Err(ParamError::new(format!("waypoints[{i}]"), "must differ from the waypoint before it"));
             }
@@ -222,8 +253,28 @@ impl ControllerParams {
             let name = if self.waypoints.is_empty() { "path" } else { "waypoints" };
             Path::through(&self.path_waypoints(), None).map_err(|e| ParamError::new(name, e.to_string()))?
         };
-        Ok(Trajectory::new(path, self.reference_speed))
+        let trajectory = Trajectory::new(path, self.reference_speed);
+        check_finite(&trajectory)?;
+        Ok(trajectory)
     }
+}
+
+/// Refuses a path that is not finite everywhere: parameters each in range can still combine into a spline
+/// whose length or points overflow, which would otherwise surface as NaN in the middle of a run.
+fn check_finite(trajectory: &Trajectory) -> Result<(), ParamError> {
+    let duration = trajectory.duration();
+    let length = trajectory.path().length();
+    if !(duration.is_finite() && length.is_finite() && length > 0.0) {
+        return Err(ParamError::new("path", format!("its length is {length} m and its duration {duration} s: not a usable path")));
+    }
+    const PROBES: usize = 64;
+    for k in 0..=PROBES {
+        let r = trajectory.at(duration * k as f64 / PROBES as f64);
+        if !(r.pose.is_finite() && r.speed.is_finite() && r.turn_rate.is_finite()) {
+            return Err(ParamError::new("path", format!("its reference is not finite at t = {} s", duration * k as f64 / PROBES as f64)));
+        }
+    }
+    Ok(())
 }
 
 #[cfg(test)]

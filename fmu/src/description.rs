@@ -238,7 +238,7 @@ pub fn model_description(info: &ModelInfo, version: FmiVersion) -> String {
 /// The interface as a Markdown table, for the README (a test keeps the README's copy current).
 pub fn markdown_table(info: &ModelInfo) -> String {
     let mut out = String::from("| name | causality | type | start | unit | description |\n| --- | --- | --- | --- | --- | --- |\n");
-    for v in info.variables {
+    for v in &info.variables {
         let start = start_attribute(v);
         let start = start.trim().trim_start_matches("start=").trim_matches('"');
         let _ = writeln!(out, "| `{}` | {} | {:?} | {} | {} | {} |", v.name, causality(v), v.ty, start, v.unit, v.description.replace('|', "\\|"));

@@ -10,6 +10,8 @@ pub mod description;
 pub mod instance;
 pub mod model;
 pub mod models;
+pub mod naming;
+pub mod row;
 pub mod variable;
 
 #[cfg(any(feature = "controller", feature = "plant"))]

@@ -1,6 +1,8 @@
 //! The seam between a model and FMI: what a model provides, and nothing of the C ABI.
 
-use crate::variable::{Values, Variable};
+use crate::row::{Binding, Row};
+use crate::variable::Variable;
+use agv_controller::params::ParamError;
 
 /// Static facts about a model, for the model description and the checks of the FMI layer.
 #[derive(Debug)]
@@ -9,8 +11,8 @@ pub struct ModelInfo {
     pub name: &'static str,
     /// One-line description.
     pub description: &'static str,
-    /// The variable table; a variable's value reference is its index.
-    pub variables: &'static [Variable],
+    /// The variable table, made from the model's rows; a variable's value reference is its index.
+    pub variables: Vec<Variable>,
     /// Default experiment: start, stop, step size (s).
     pub default_experiment: fn() -> (f64, f64, f64),
     /// Lines of documentation for the documentation page (HTML-escaped text, one paragraph each).
@@ -18,6 +20,26 @@ pub struct ModelInfo {
 }
 
 impl ModelInfo {
+    /// The facts of model `M`: its variables come from [`Model::rows`], start values from the defaults of its
+    /// parameters and inputs.
+    pub fn new<M: Model>(description: &'static str, default_experiment: fn() -> (f64, f64, f64), documentation: &'static [&'static str]) -> Self {
+        let (name, rows) = (M::NAME, M::rows());
+        let (params, inputs) = (M::Params::default(), M::Inputs::default());
+        let vr_of = |input: &str| rows.iter().position(|r| r.name == input).unwrap_or_else(|| panic!("{name}: no variable {input} to depend on")) as u32;
+        let variables = rows
+            .iter()
+            .map(|row| {
+                let (start, depends_on) = match &row.binding {
+                    Binding::Parameter { get, .. } => (get(&params).as_number(), Vec::new()),
+                    Binding::Input { get, .. } => (get(&inputs).as_number(), Vec::new()),
+                    Binding::Output { depends_on, .. } => (0.0, depends_on.iter().map(|d| vr_of(d)).collect()),
+                };
+                Variable { name: row.name, ty: row.ty, causality: row.causality(), variability: row.variability, start, unit: row.unit, depends_on, description: row.description }
+            })
+            .collect();
+        ModelInfo { name, description, variables, default_experiment, documentation }
+    }
+
     /// The instantiation token (FMI 3) and GUID (FMI 2): a hash of the interface, so that a changed table
     /// changes the token and an old model description no longer loads the new binary.
     pub fn token(&self) -> String {
@@ -29,7 +51,7 @@ impl ModelInfo {
             }
         };
         feed(self.name.as_bytes());
-        for v in self.variables {
+        for v in &self.variables {
             feed(v.name.as_bytes());
             feed(&[v.ty as u8, v.causality as u8, v.variability as u8]);
             feed(&v.start.to_le_bytes());
@@ -52,21 +74,35 @@ impl ModelInfo {
     }
 }
 
-/// A model the FMI layer can export. Implementations know nothing of FMI: they read parameters and inputs from
-/// [`Values`], write their outputs there, step in time and save their state.
+/// A model the FMI layer can export. Implementations know nothing of FMI: they are built from their parameters,
+/// step with their inputs held, compute their outputs and save their state; their table of [`Row`]s says how
+/// each variable maps to a field.
 pub trait Model: Sized {
+    /// Model name and modelIdentifier (the shared library's name).
+    const NAME: &'static str;
+    /// The parameters; `Default` gives the start values.
+    type Params: Default + 'static;
+    /// The inputs; `Default` gives the start values.
+    type Inputs: Default + 'static;
+    /// What the model computes at a communication point.
+    type Outputs: 'static;
+
     /// The model's static facts.
     fn info() -> &'static ModelInfo;
 
-    /// Builds the model from its parameters (at the end of initialisation). Refuses invalid parameters with a
-    /// message that names the variable.
-    fn build(values: &Values) -> Result<Self, String>;
+    /// The variable table, in value-reference order.
+    fn rows() -> &'static [Row<Self::Params, Self::Inputs, Self::Outputs>];
 
-    /// Writes the outputs at `time` (s), from the inputs in `values` (direct feedthrough where the table says so).
-    fn update_outputs(&mut self, time: f64, values: &mut Values);
+    /// Builds the model (at the end of initialisation) to start at `start_time` (s). Refuses invalid
+    /// parameters, naming them by their keys.
+    fn build(params: Self::Params, start_time: f64) -> Result<Self, ParamError>;
 
-    /// Advances from `time` over `step` (s), the inputs in `values` held.
-    fn do_step(&mut self, time: f64, step: f64, values: &Values) -> Result<(), String>;
+    /// The outputs at `time` (s) for `inputs` (direct feedthrough where the table says so).
+    fn outputs(&mut self, time: f64, inputs: &Self::Inputs) -> Self::Outputs;
+
+    /// Advances from `time` over `step` (s), `inputs` held. Refuses a step it will not take before changing
+    /// anything.
+    fn do_step(&mut self, time: f64, step: f64, inputs: &Self::Inputs) -> Result<(), String>;
 
     /// The model's changing state as bytes.
     fn save(&self) -> Vec<u8>;

@@ -1,5 +1,5 @@
-//! The variable table of a model, from which the model description, the get/set dispatch and the documentation
-//! page are all made, and the store of the variables' current values.
+//! What a variable is (type, causality, variability, unit) as the model description states it, and the store of
+//! the variables' current values.
 
 use serde::{Deserialize, Serialize};
 
@@ -36,8 +36,9 @@ pub enum Variability {
     Continuous,
 }
 
-/// One row of the table. Its value reference is its index in the table.
-#[derive(Clone, Copy, Debug)]
+/// One variable as the model description and the documentation show it; made from a model's
+/// [`crate::row::Row`]s. Its value reference is its index in the table.
+#[derive(Clone, Debug)]
 pub struct Variable {
     /// Name, as users connect it.
     pub name: &'static str,
@@ -47,40 +48,14 @@ pub struct Variable {
     pub causality: Causality,
     /// Variability.
     pub variability: Variability,
-    /// Start value of parameters and inputs (Integer and Boolean stored as f64: 0/1 for Boolean).
+    /// Start value of parameters and inputs (Integer and Boolean stored as f64: 0/1 for Boolean); 0 for outputs.
     pub start: f64,
     /// SI unit of a Real (a key of [`UNITS`]), or "" for none.
     pub unit: &'static str,
     /// Value references of the inputs an output depends on directly (ModelStructure), for outputs.
-    pub depends_on: &'static [u32],
+    pub depends_on: Vec<u32>,
     /// Description, citing the paper's equations where they apply.
     pub description: &'static str,
-}
-
-impl Variable {
-    /// A Real parameter with its start value and unit.
-    pub const fn parameter(name: &'static str, start: f64, unit: &'static str, description: &'static str) -> Self {
-        Variable { name, ty: VarType::Real, causality: Causality::Parameter, variability: Variability::Fixed, start, unit, depends_on: &[], description }
-    }
-
-    /// An Integer parameter.
-    pub const fn integer_parameter(name: &'static str, start: i32, description: &'static str) -> Self {
-        Variable { name, ty: VarType::Integer, causality: Causality::Parameter, variability: Variability::Fixed, start: start as f64, unit: "", depends_on: &[], description }
-    }
-
-    /// An input.
-    pub const fn input(name: &'static str, ty: VarType, start: f64, unit: &'static str, description: &'static str) -> Self {
-        let variability = match ty {
-            VarType::Real => Variability::Continuous,
-            _ => Variability::Discrete,
-        };
-        Variable { name, ty, causality: Causality::Input, variability, start, unit, depends_on: &[], description }
-    }
-
-    /// An output, discrete (held between sample instants) or continuous.
-    pub const fn output(name: &'static str, ty: VarType, variability: Variability, unit: &'static str, depends_on: &'static [u32], description: &'static str) -> Self {
-        Variable { name, ty, causality: Causality::Output, variability, start: 0.0, unit, depends_on, description }
-    }
 }
 
 /// SI units used by the tables: name and exponents (kg, m, s, A, K, mol, cd, rad) and the display name.
@@ -120,6 +95,56 @@ pub enum Value {
     Boolean(bool),
 }
 
+impl Value {
+    /// The number of a Real; NaN for another type (the layer checks types before it stores a value).
+    pub fn real(self) -> f64 {
+        match self {
+            Value::Real(v) => v,
+            _ => f64::NAN,
+        }
+    }
+
+    /// The number of an Integer; 0 for another type.
+    pub fn integer(self) -> i32 {
+        match self {
+            Value::Integer(v) => v,
+            _ => 0,
+        }
+    }
+
+    /// The truth of a Boolean; false for another type.
+    pub fn boolean(self) -> bool {
+        matches!(self, Value::Boolean(true))
+    }
+
+    /// The FMI type of this value.
+    pub fn ty(self) -> VarType {
+        match self {
+            Value::Real(_) => VarType::Real,
+            Value::Integer(_) => VarType::Integer,
+            Value::Boolean(_) => VarType::Boolean,
+        }
+    }
+
+    /// The value of type `ty` that `number` stands for (start values are kept as f64).
+    pub fn of_type(ty: VarType, number: f64) -> Value {
+        match ty {
+            VarType::Real => Value::Real(number),
+            VarType::Integer => Value::Integer(number as i32),
+            VarType::Boolean => Value::Boolean(number != 0.0),
+        }
+    }
+
+    /// This value as the f64 that start values are kept in.
+    pub fn as_number(self) -> f64 {
+        match self {
+            Value::Real(v) => v,
+            Value::Integer(v) => v as f64,
+            Value::Boolean(b) => b as u8 as f64,
+        }
+    }
+}
+
 /// The current value of every variable, indexed by value reference.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Values(Vec<Value>);
@@ -127,40 +152,7 @@ pub struct Values(Vec<Value>);
 impl Values {
     /// Start values of a table (outputs start at 0 / false).
     pub fn start(table: &[Variable]) -> Self {
-        Values(
-            table
-                .iter()
-                .map(|v| match v.ty {
-                    VarType::Real => Value::Real(v.start),
-                    VarType::Integer => Value::Integer(v.start as i32),
-                    VarType::Boolean => Value::Boolean(v.start != 0.0),
-                })
-                .collect(),
-        )
-    }
-
-    /// The Real at `vr`. Panics on a wrong type: the models' own value references are checked by tests.
-    pub fn real(&self, vr: u32) -> f64 {
-        match self.0[vr as usize] {
-            Value::Real(v) => v,
-            other => panic!("value reference {vr} is {other:?}, not Real"),
-        }
-    }
-
-    /// The Integer at `vr`.
-    pub fn integer(&self, vr: u32) -> i32 {
-        match self.0[vr as usize] {
-            Value::Integer(v) => v,
-            other => panic!("value reference {vr} is {other:?}, not Integer"),
-        }
-    }
-
-    /// The Boolean at `vr`.
-    pub fn boolean(&self, vr: u32) -> bool {
-        match self.0[vr as usize] {
-            Value::Boolean(v) => v,
-            other => panic!("value reference {vr} is {other:?}, not Boolean"),
-        }
+        Values(table.iter().map(|v| Value::of_type(v.ty, v.start)).collect())
     }
 
     /// Stores `value` at `vr` (the caller has checked the type).

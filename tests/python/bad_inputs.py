@@ -35,20 +35,27 @@ model = f.md.modelName
 # Names of this model's variables for each kind of bad input.
 NAMES = {
     "AgvController": {"integer": "encoderLeft", "real_parameter": "k1", "output": "vCmd", "invalid": [
-        ("wheelRadius", -0.05, "wheelRadius: must be > 0"),
-        ("sampleTime", 0.0, "sampleTime: must be > 0"),
-        ("eta1", 0.0, "eta1: must be > 0"),
-        ("goalX", 0.0, "must differ from the start"),
+        ("wheelRadius", -0.05, "wheelRadius: must be in [0.001, 10]"),
+        ("sampleTime", 0.0, "sampleTime: must be in"),
+        ("sampleTime", 5e-324, "sampleTime: must be in"),
+        ("eta1", 0.0, "eta1: must be in"),
+        ("eta3", 1e308, "eta3: must be in"),
+        ("startCurvature", 1e308, "startCurvature: must be in"),
+        ("goalX", -1e308, "goalX: must be in"),
+        ("goalX", 0.0, "must differ from the start"),  # with goalY = 0
         ("odometryMethod", 7, "odometryMethod: must be 0, 1 or 2"),
-        ("encoderCountsPerRev", 0, "encoderCountsPerRev: must be > 0"),
+        ("encoderCountsPerRev", 0, "encoderCountsPerRev: must be in"),
     ]},
     "AgvPlant": {"integer": "encoderCountsPerMotorRev", "real_parameter": "chassisMass", "output": "x", "invalid": [
-        ("wheelRadiusLeft", -0.05, "wheelRadiusLeft: must be > 0"),
-        ("physicsStep", 0.0, "physicsStep: must be > 0"),
-        ("frictionCoefficient", -1.0, "frictionCoefficient: must be > 0"),
+        ("wheelRadiusLeft", -0.05, "wheelRadiusLeft: must be in"),
+        ("physicsStep", 0.0, "physicsStep: must be in"),
+        ("physicsStep", 5e-324, "physicsStep: must be in"),
+        ("chassisMass", 1e308, "chassisMass: must be in"),
+        ("motorResistance", 1e-300, "motorResistance: must be in"),
+        ("frictionCoefficient", -1.0, "frictionCoefficient: must be in"),
         ("frictionCoefficient", 0.12, "slidingFrictionCoefficient: must be <= frictionCoefficient (0.12)"),
-        ("zoneRadius", -1.0, "zoneRadius: must be >= 0"),
-        ("encoderCountsPerMotorRev", 0, "encoderCountsPerMotorRev: must be > 0"),
+        ("zoneRadius", -1.0, "zoneRadius: must be in"),
+        ("encoderCountsPerMotorRev", 0, "encoderCountsPerMotorRev: must be in"),
         ("payloadX", 2.0, "would tip"),
     ]},
 }[model]
@@ -59,9 +66,12 @@ expect_error(f, "setting an output", getattr(f.fmu, set_real), [vr[NAMES["output
 expect_error(f, "doStep before initialization", f.fmu.doStep, 0.0, 0.1, keyword="not allowed in mode Instantiated")
 expect_error(f, "exit before enter", f.fmu.exitInitializationMode, keyword="not allowed in mode Instantiated")
 
+# How many checks this script makes for this model, so that the caller sees none was skipped.
+print(f"checks: {7 + len(NAMES['invalid']) + 6 + (model == 'AgvController')}")
+
 for name, value, keyword in NAMES["invalid"]:  # each refused at exitInitializationMode, naming the field
     params = {name: value}
-    if name == "goalX":
+    if name == "goalX" and value == 0.0:
         params["goalY"] = 0.0
     if name == "payloadX":
         params["payloadMass"] = 50.0
@@ -79,6 +89,22 @@ h.step(0.0, 0.1)
 expect_error(h, "doStep at a wrong communication point", h.fmu.doStep, 0.5, 0.1, keyword="not the end of the last step")
 expect_error(h, "doStep with h = 0", h.fmu.doStep, 0.1, 0.0, keyword="must be > 0")
 expect_error(h, "doStep with h < 0", h.fmu.doStep, 0.1, -0.1, keyword="must be > 0")
+# A step the FMU will not take in reasonable time is refused at once, not run for hours.
+expect_error(h, "doStep with h = 1e300", h.fmu.doStep, 0.1, 1e300, keyword="refused")
 # After the refused calls the instance goes on normally.
 h.step(0.1, 0.1)
 print("ok: the instance steps on after refused calls")
+
+if model == "AgvController":
+    # Sampling starts at the start time, however far from 0: the reference leaves A at t = startTime.
+    late = Loaded(path, version)
+    start = 1e12
+    late.init(start=start)
+    for k in range(3):
+        late.step(start + k * 0.1, 0.1)
+    ref_x, ref_y = late.real("refX", "refY")
+    along = math.hypot(ref_x, ref_y)
+    if not abs(along - 3 * 0.1 * 0.05) < 1e-9:
+        fail(f"start time 1e12: the reference went {along} m in 3 samples, not 0.015 m")
+    print(f"ok: start time 1e12 samples from the start time ({along:.4f} m in 3 samples)")
+

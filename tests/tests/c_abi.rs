@@ -1,7 +1,7 @@
 //! The C ABI driven directly (fmi-sys bindings on the shipped binary): NULL pointers, calls out of order,
 //! foreign pointers, and instances created, stepped and freed on different threads.
 
-use agv_fmu::models::controller::{vr, INFO};
+use agv_fmu::models::controller::INFO;
 use agv_tests::{fmu, temp_dir};
 use fmi_sys::fmi2::*;
 use fmi_sys::fmi3::Fmi3Binding;
@@ -110,7 +110,7 @@ fn null_pointers_and_foreign_pointers_are_refused() {
         assert_eq!(lib.fmi2Terminate(not_an_instance.as_mut_ptr() as fmi2Component), fmi2Status_fmi2Error);
 
         let c = f.initialized("nulls");
-        let vrs = [vr::K1, vr::K2];
+        let vrs = [INFO.vr("k1").unwrap(), INFO.vr("k2").unwrap()];
         let mut values = [0.0; 2];
         assert_eq!(lib.fmi2GetReal(c, std::ptr::null(), 2, values.as_mut_ptr()), fmi2Status_fmi2Error);
         assert!(last_message().contains("vr is NULL"), "{}", last_message());
@@ -156,7 +156,7 @@ fn fmi3_null_pointers_are_refused() {
         assert_eq!(lib.fmi3DoStep(i, 0.0, 0.1, true, std::ptr::null_mut(), std::ptr::null_mut(), std::ptr::null_mut(), std::ptr::null_mut()), 3);
         let mut values = [0.0; 2];
         assert_eq!(lib.fmi3GetFloat64(i, std::ptr::null(), 2, values.as_mut_ptr(), 2), 3);
-        let vrs = [vr::K1, vr::K2];
+        let vrs = [INFO.vr("k1").unwrap(), INFO.vr("k2").unwrap()];
         assert_eq!(lib.fmi3GetFloat64(i, vrs.as_ptr(), 2, values.as_mut_ptr(), 1), 3);
         assert_eq!(lib.fmi3GetFloat64(i, vrs.as_ptr(), 2, values.as_mut_ptr(), 2), 0);
         assert_eq!(values, [9.0, 4000.0]);
@@ -191,7 +191,7 @@ fn instances_are_independent_across_threads() {
             let c = f.instantiate("thread");
             unsafe {
                 f.lib.fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0);
-                assert_eq!(f.lib.fmi2SetReal(c, &vr::REFERENCE_SPEED, 1, &speed), fmi2Status_fmi2OK);
+                assert_eq!(f.lib.fmi2SetReal(c, &INFO.vr("referenceSpeed").unwrap(), 1, &speed), fmi2Status_fmi2OK);
                 f.lib.fmi2EnterInitializationMode(c);
                 assert_eq!(f.lib.fmi2ExitInitializationMode(c), fmi2Status_fmi2OK);
             }
@@ -210,7 +210,7 @@ fn instances_are_independent_across_threads() {
                 for k in 0..100 {
                     let counts = [3 * k, 3 * k + k / 7];
                     unsafe {
-                        f.lib.fmi2SetInteger(c, [vr::ENCODER_LEFT, vr::ENCODER_RIGHT].as_ptr(), 2, counts.as_ptr());
+                        f.lib.fmi2SetInteger(c, [INFO.vr("encoderLeft").unwrap(), INFO.vr("encoderRight").unwrap()].as_ptr(), 2, counts.as_ptr());
                         assert_eq!(f.lib.fmi2DoStep(c, k as f64 * 0.1, 0.1, 1), fmi2Status_fmi2OK);
                     }
                 }

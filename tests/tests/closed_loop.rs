@@ -4,15 +4,110 @@
 
 use agv::scenario::Coupling;
 use agv::{run as native_run, Scenario};
+use agv_controller::ControlOutput;
 use agv_fmu::models::{controller, plant};
+use agv_fmu::variable::{Causality, VarType};
+use agv_fmu::ModelInfo;
+use agv_plant::physics::GroundTruth;
 use agv_tests::{fmu, python_script};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation as _, Common as _};
 
 const TS: f64 = 0.1;
 
+/// Every output of AgvController, by name, as the native run has it: written here independently of the FMU's
+/// table, so that a swapped or misbound row fails.
+fn controller_expected(c: &ControlOutput) -> Vec<(&'static str, f64)> {
+    vec![
+        ("wheelSpeedRightCmd", c.wheel_commands.right),
+        ("wheelSpeedLeftCmd", c.wheel_commands.left),
+        ("vCmd", c.speed),
+        ("wCmd", c.turn_rate),
+        ("xEst", c.estimate.x),
+        ("yEst", c.estimate.y),
+        ("thetaEst", c.estimate.theta),
+        ("refX", c.reference.pose.x),
+        ("refY", c.reference.pose.y),
+        ("refTheta", c.reference.pose.theta),
+        ("refV", c.reference.speed),
+        ("refW", c.reference.turn_rate),
+        ("e1", c.error.tangential),
+        ("e2", c.error.lateral),
+        ("e3", c.error.heading),
+        ("lyapunov", c.lyapunov),
+        ("limitActive", c.limits.any() as u8 as f64),
+        ("finished", c.reference.finished as u8 as f64),
+    ]
+}
+
+/// Every output of AgvPlant, by name, from the native run's ground truth (right wheel first in `wheels`).
+fn plant_expected(d: &GroundTruth) -> Vec<(&'static str, f64)> {
+    let [r, l] = &d.wheels;
+    vec![
+        ("encoderLeft", d.encoders.left as f64),
+        ("encoderRight", d.encoders.right as f64),
+        ("x", d.pose.x),
+        ("y", d.pose.y),
+        ("theta", d.pose.theta),
+        ("forwardSpeed", d.forward_speed),
+        ("lateralSpeed", d.lateral_speed),
+        ("turnRate", d.turn_rate),
+        ("wheelSpeedRight", r.speed),
+        ("wheelSpeedLeft", l.speed),
+        ("slipRight", r.slip_velocity),
+        ("slipLeft", l.slip_velocity),
+        ("slipRatioRight", r.slip_ratio),
+        ("slipRatioLeft", l.slip_ratio),
+        ("slipAngleRight", r.slip_angle),
+        ("slipAngleLeft", l.slip_angle),
+        ("currentRight", r.current),
+        ("currentLeft", l.current),
+        ("voltageRight", r.voltage),
+        ("voltageLeft", l.voltage),
+        ("castorAngle", d.castor_angle),
+    ]
+}
+
+/// Reads every output of an FMI 2 instance by name, as f64 (Integer and Boolean converted).
+fn outputs(i: &mut fmi::fmi2::instance::InstanceCS, info: &ModelInfo) -> Vec<(&'static str, f64)> {
+    let mut out = Vec::new();
+    for (vr, v) in info.variables.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output) {
+        let vr = [vr as u32];
+        let value = match v.ty {
+            VarType::Real => {
+                let mut x = [0.0];
+                i.get_real(&vr, &mut x).unwrap();
+                x[0]
+            }
+            VarType::Integer => {
+                let mut x = [0];
+                i.get_integer(&vr, &mut x).unwrap();
+                x[0] as f64
+            }
+            VarType::Boolean => {
+                let mut x = [0];
+                i.get_boolean(&vr, &mut x).unwrap();
+                (x[0] != 0) as u8 as f64
+            }
+        };
+        out.push((v.name, value));
+    }
+    out
+}
+
+/// The outputs read equal the expected ones, name by name and to the bit, and every output is checked.
+fn assert_outputs(k: usize, model: &str, mut read: Vec<(&'static str, f64)>, mut expected: Vec<(&'static str, f64)>) {
+    read.sort_by_key(|(n, _)| *n);
+    expected.sort_by_key(|(n, _)| *n);
+    let names = |v: &[(&str, f64)]| v.iter().map(|(n, _)| n.to_string()).collect::<Vec<_>>();
+    assert_eq!(names(&read), names(&expected), "{model}: the outputs checked are not the FMU's outputs");
+    for ((name, a), (_, b)) in read.iter().zip(&expected) {
+        assert_eq!(a.to_bits(), b.to_bits(), "sample {k}: {model}.{name} is {a} through the FMU, {b} natively");
+    }
+}
+
 #[test]
-fn fmi_crate_co_simulation_of_both_fmus_matches_native_to_the_bit() {
+fn fmi_crate_co_simulation_of_both_fmus_matches_native_to_the_bit_in_every_output() {
     let native = native_run(&Scenario::default()).unwrap();
     let c_import: Fmi2Import = fmi::import::from_path(fmu("2.0", "AgvController")).unwrap();
     let p_import: Fmi2Import = fmi::import::from_path(fmu("2.0", "AgvPlant")).unwrap();
@@ -23,22 +118,17 @@ fn fmi_crate_co_simulation_of_both_fmus_matches_native_to_the_bit() {
         i.enter_initialization_mode().unwrap();
         i.exit_initialization_mode().unwrap();
     }
-    let v = |n: &str| plant::INFO.vr(n).unwrap();
-    let pose_vrs = [v("x"), v("y"), v("theta")];
-    let commands = [controller::INFO.vr("wheelSpeedRightCmd").unwrap(), controller::INFO.vr("wheelSpeedLeftCmd").unwrap()];
+    let (cv, pv) = (|n: &str| controller::INFO.vr(n).unwrap(), |n: &str| plant::INFO.vr(n).unwrap());
     for (k, row) in native.rows.iter().enumerate() {
         // Gauss-Seidel: plant outputs -> controller inputs -> controller outputs -> plant inputs -> both step.
+        assert_outputs(k, "AgvPlant", outputs(&mut p, &plant::INFO), plant_expected(&row.detail.unwrap()));
         let mut counts = [0; 2];
-        p.get_integer(&[plant::vr::ENCODER_LEFT, plant::vr::ENCODER_RIGHT], &mut counts).unwrap();
-        let mut pose = [0.0; 3];
-        p.get_real(&pose_vrs, &mut pose).unwrap();
-        assert_eq!(pose.map(f64::to_bits), [row.truth.x, row.truth.y, row.truth.theta].map(f64::to_bits), "sample {k}: plant pose");
-        c.set_integer(&[controller::vr::ENCODER_LEFT, controller::vr::ENCODER_RIGHT], &counts).unwrap();
+        p.get_integer(&[pv("encoderLeft"), pv("encoderRight")], &mut counts).unwrap();
+        c.set_integer(&[cv("encoderLeft"), cv("encoderRight")], &counts).unwrap();
+        assert_outputs(k, "AgvController", outputs(&mut c, &controller::INFO), controller_expected(&row.control));
         let mut cmd = [0.0; 2];
-        c.get_real(&commands, &mut cmd).unwrap();
-        let w = row.control.wheel_commands;
-        assert_eq!(cmd.map(f64::to_bits), [w.right, w.left].map(f64::to_bits), "sample {k}: commands");
-        p.set_real(&[plant::vr::WHEEL_SPEED_RIGHT_CMD, plant::vr::WHEEL_SPEED_LEFT_CMD], &cmd).unwrap();
+        c.get_real(&[cv("wheelSpeedRightCmd"), cv("wheelSpeedLeftCmd")], &mut cmd).unwrap();
+        p.set_real(&[pv("wheelSpeedRightCmd"), pv("wheelSpeedLeftCmd")], &cmd).unwrap();
         let t = k as f64 * TS;
         c.do_step(t, TS, true).unwrap();
         p.do_step(t, TS, true).unwrap();
@@ -77,7 +167,7 @@ fn plant_instances_in_one_process_stay_independent() {
         i.set_real(&[mu, mu_slide], &[friction, 0.8 * friction]).unwrap();
         i.enter_initialization_mode().unwrap();
         i.exit_initialization_mode().unwrap();
-        i.set_real(&[plant::vr::WHEEL_SPEED_RIGHT_CMD, plant::vr::WHEEL_SPEED_LEFT_CMD], &[20.0, 4.0]).unwrap();
+        i.set_real(&[plant::INFO.vr("wheelSpeedRightCmd").unwrap(), plant::INFO.vr("wheelSpeedLeftCmd").unwrap()], &[20.0, 4.0]).unwrap();
         i
     };
     let pose = |i: &mut fmi::fmi2::instance::InstanceCS| {

@@ -3,7 +3,7 @@
 
 use agv::{run as native_run, Scenario};
 use agv_controller::kinematics::WheelSpeeds;
-use agv_fmu::models::controller::{vr, INFO};
+use agv_fmu::models::controller::INFO;
 use agv_plant::{IdealPlant, IdealPlantParams};
 use agv_tests::fmu;
 use fmi::fmi2::import::Fmi2Import;
@@ -39,7 +39,7 @@ fn fmi2_closed_loop_with_the_ideal_plant_matches_native_to_the_bit() {
     let mut out = [0.0; 6];
     for (k, row) in native.rows.iter().enumerate() {
         let counts = plant.encoder_counts();
-        c.set_integer(&[vr::ENCODER_LEFT, vr::ENCODER_RIGHT], &[counts.left, counts.right]).unwrap();
+        c.set_integer(&[INFO.vr("encoderLeft").unwrap(), INFO.vr("encoderRight").unwrap()], &[counts.left, counts.right]).unwrap();
         c.get_real(&output_vrs(), &mut out).unwrap();
         assert_native(k, &out, row);
         assert_eq!(plant.pose(), row.truth, "sample {k}: plant poses differ");
@@ -59,7 +59,7 @@ fn fmi3_closed_loop_with_the_ideal_plant_matches_native_to_the_bit() {
     let mut out = [0.0f64; 6];
     for (k, row) in native.rows.iter().enumerate() {
         let counts = plant.encoder_counts();
-        c.set_int32(&[vr::ENCODER_LEFT, vr::ENCODER_RIGHT], &[counts.left, counts.right]).unwrap();
+        c.set_int32(&[INFO.vr("encoderLeft").unwrap(), INFO.vr("encoderRight").unwrap()], &[counts.left, counts.right]).unwrap();
         c.get_float64(&output_vrs(), &mut out).unwrap();
         assert_native(k, &out, row);
         let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);
@@ -74,7 +74,7 @@ fn drive(c: &mut fmi::fmi2::instance::InstanceCS, plant: &mut IdealPlant, k0: us
     let mut rows = Vec::new();
     for k in k0..k1 {
         let counts = plant.encoder_counts();
-        c.set_integer(&[vr::ENCODER_LEFT, vr::ENCODER_RIGHT], &[counts.left, counts.right]).unwrap();
+        c.set_integer(&[INFO.vr("encoderLeft").unwrap(), INFO.vr("encoderRight").unwrap()], &[counts.left, counts.right]).unwrap();
         let mut out = [0.0; 6];
         c.get_real(&output_vrs(), &mut out).unwrap();
         c.do_step(k as f64 * TS, TS, true).unwrap();

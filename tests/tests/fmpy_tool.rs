@@ -130,9 +130,9 @@ fn bad_inputs_get_an_error_status_and_a_message() {
     for model in MODELS {
         for (version, code) in [("2.0", "2"), ("3.0", "3")] {
             let out = python_script("bad_inputs.py", &[fmu(version, model).to_str().unwrap(), code]);
-            // The plant has one refusal more: a sliding coefficient above the adhesion one.
-            let expected = if model == "AgvPlant" { 19 } else { 18 };
-            assert_eq!(out.matches("ok:").count(), expected, "{model}: {out}");
+            let announced: usize = out.lines().find_map(|l| l.strip_prefix("checks: ")).and_then(|n| n.parse().ok()).unwrap_or_else(|| panic!("{model}: no check count: {out}"));
+            assert!(announced > 20, "{model}: only {announced} checks announced");
+            assert_eq!(out.matches("ok:").count(), announced, "{model}: {out}");
         }
     }
 }

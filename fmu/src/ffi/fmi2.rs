@@ -59,7 +59,7 @@ pub unsafe extern "C" fn fmi2Instantiate(instance_name: fmi2String, fmu_type: fm
             Some(g) if g == expected => {}
             other => return fail(format!("GUID {other:?} does not match this binary's {expected}: the model description and binary differ")),
         }
-        Handle::into_raw(Instance::new(name, log, logging_on != 0))
+        Handle::new_instance(Instance::new(name, log, logging_on != 0, None))
     })
 }
 const _: fmi2InstantiateTYPE = Some(fmi2Instantiate);
@@ -77,14 +77,8 @@ const _: fmi2FreeInstanceTYPE = Some(fmi2FreeInstance);
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, logging_on: fmi2Boolean, n: usize, categories: *const fmi2String) -> fmi2Status {
     with_instance(c, "fmi2SetDebugLogging", |inst| {
-        for &category in slice(categories, n, "categories")? {
-            let name = text(category).unwrap_or_default();
-            if !crate::description::LOG_CATEGORIES.iter().any(|(c, _)| *c == name) {
-                return refuse(format!("unknown log category {name:?}"));
-            }
-        }
-        inst.debug_logging = logging_on != 0;
-        Ok(())
+        let names: Vec<String> = slice(categories, n, "categories")?.iter().map(|&c| text(c).unwrap_or_default()).collect();
+        inst.set_debug_logging(logging_on != 0, &names)
     })
 }
 const _: fmi2SetDebugLoggingTYPE = Some(fmi2SetDebugLogging);
@@ -125,10 +119,7 @@ const _: fmi2TerminateTYPE = Some(fmi2Terminate);
 /// `c` from fmi2Instantiate.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-    with_instance(c, "fmi2Reset", |inst| {
-        inst.reset();
-        Ok(())
-    })
+    with_instance(c, "fmi2Reset", |inst| inst.reset())
 }
 const _: fmi2ResetTYPE = Some(fmi2Reset);
 
@@ -231,7 +222,7 @@ const _: fmi2SetStringTYPE = Some(fmi2SetString);
 /// `state` writable; `*state` NULL or a state of this library.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    with_instance(c, "fmi2GetFMUstate", |inst| state::get(inst, state))
+    with_instance(c, "fmi2GetFMUstate", |live| state::get(live, state))
 }
 const _: fmi2GetFMUstateTYPE = Some(fmi2GetFMUstate);
 
@@ -239,7 +230,7 @@ const _: fmi2GetFMUstateTYPE = Some(fmi2GetFMUstate);
 /// `state` a state of this library.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    with_instance(c, "fmi2SetFMUstate", |inst| state::set(inst, state))
+    with_instance(c, "fmi2SetFMUstate", |live| state::set(live, state))
 }
 const _: fmi2SetFMUstateTYPE = Some(fmi2SetFMUstate);
 
@@ -247,7 +238,7 @@ const _: fmi2SetFMUstateTYPE = Some(fmi2SetFMUstate);
 /// `state` writable; `*state` a state of this library or NULL.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    with_instance(c, "fmi2FreeFMUstate", |_| state::free(state))
+    with_instance(c, "fmi2FreeFMUstate", |live| state::free(live, state))
 }
 const _: fmi2FreeFMUstateTYPE = Some(fmi2FreeFMUstate);
 
@@ -255,7 +246,7 @@ const _: fmi2FreeFMUstateTYPE = Some(fmi2FreeFMUstate);
 /// `size` writable.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
-    with_instance(c, "fmi2SerializedFMUstateSize", |_| state::size(state, size))
+    with_instance(c, "fmi2SerializedFMUstateSize", |live| state::size(live, state, size))
 }
 const _: fmi2SerializedFMUstateSizeTYPE = Some(fmi2SerializedFMUstateSize);
 
@@ -263,7 +254,7 @@ const _: fmi2SerializedFMUstateSizeTYPE = Some(fmi2SerializedFMUstateSize);
 /// `bytes` writable for `size` bytes.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> fmi2Status {
-    with_instance(c, "fmi2SerializeFMUstate", |_| state::serialize(state, bytes as *mut u8, size))
+    with_instance(c, "fmi2SerializeFMUstate", |live| state::serialize(live, state, bytes as *mut u8, size))
 }
 const _: fmi2SerializeFMUstateTYPE = Some(fmi2SerializeFMUstate);
 
@@ -271,7 +262,7 @@ const _: fmi2SerializeFMUstateTYPE = Some(fmi2SerializeFMUstate);
 /// `bytes` readable for `size` bytes, `state` writable.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
-    with_instance(c, "fmi2DeSerializeFMUstate", |inst| state::deserialize(inst, bytes as *const u8, size, state))
+    with_instance(c, "fmi2DeSerializeFMUstate", |live| state::deserialize(live, bytes as *const u8, size, state))
 }
 const _: fmi2DeSerializeFMUstateTYPE = Some(fmi2DeSerializeFMUstate);
 

@@ -60,7 +60,7 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
         if event_mode_used {
             return fail("event mode is not supported (hasEventMode is false)".into());
         }
-        Handle::into_raw(Instance::new(name, log, logging_on))
+        Handle::new_instance(Instance::new(name, log, logging_on, Some(time_vr(Exported::info()))))
     })
 }
 const _: fmi3InstantiateCoSimulationTYPE = Some(fmi3InstantiateCoSimulation);
@@ -104,14 +104,8 @@ const _: fmi3FreeInstanceTYPE = Some(fmi3FreeInstance);
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SetDebugLogging(instance: fmi3Instance, logging_on: fmi3Boolean, n: usize, categories: *const fmi3String) -> fmi3Status {
     with_instance(instance, "fmi3SetDebugLogging", |inst| {
-        for &category in slice(categories, n, "categories")? {
-            let name = text(category).unwrap_or_default();
-            if !crate::description::LOG_CATEGORIES.iter().any(|(c, _)| *c == name) {
-                return refuse(format!("unknown log category {name:?}"));
-            }
-        }
-        inst.debug_logging = logging_on;
-        Ok(())
+        let names: Vec<String> = slice(categories, n, "categories")?.iter().map(|&c| text(c).unwrap_or_default()).collect();
+        inst.set_debug_logging(logging_on, &names)
     })
 }
 const _: fmi3SetDebugLoggingTYPE = Some(fmi3SetDebugLogging);
@@ -147,10 +141,7 @@ const _: fmi3TerminateTYPE = Some(fmi3Terminate);
 /// `instance` from fmi3InstantiateCoSimulation.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
-    with_instance(instance, "fmi3Reset", |inst| {
-        inst.reset();
-        Ok(())
-    })
+    with_instance(instance, "fmi3Reset", |inst| inst.reset())
 }
 const _: fmi3ResetTYPE = Some(fmi3Reset);
 
@@ -171,14 +162,7 @@ pub unsafe extern "C" fn fmi3GetFloat64(instance: fmi3Instance, vr: *const fmi3V
         same_count(n_vr, n_values)?;
         let out = slice_mut(values, n_values, "values")?;
         for (slot, &r) in out.iter_mut().zip(slice(vr, n_vr, "valueReferences")?) {
-            *slot = if r == time_vr(Exported::info()) {
-                inst.time()
-            } else {
-                match inst.get(r, VarType::Real)? {
-                    Value::Real(v) => v,
-                    _ => f64::NAN,
-                }
-            };
+            *slot = inst.get(r, VarType::Real)?.real();
         }
         Ok(())
     })
@@ -219,9 +203,6 @@ unsafe fn set<T: Copy>(instance: fmi3Instance, function: &str, vr: *const fmi3Va
     with_instance(instance, function, |inst| {
         same_count(n_vr, n_values)?;
         for (&r, &v) in slice(vr, n_vr, "valueReferences")?.iter().zip(slice(values, n_values, "values")?) {
-            if r == time_vr(Exported::info()) {
-                return refuse("time is the independent variable and cannot be set");
-            }
             inst.set(r, convert(v))?;
         }
         Ok(())
@@ -365,7 +346,7 @@ const _: fmi3GetNumberOfVariableDependenciesTYPE = Some(fmi3GetNumberOfVariableD
 /// The inputs an output depends on, from the variable table.
 fn dependencies(vr: fmi3ValueReference) -> Outcome<&'static [u32]> {
     match Exported::info().variables.get(vr as usize) {
-        Some(v) if v.causality == Causality::Output => Ok(v.depends_on),
+        Some(v) if v.causality == Causality::Output => Ok(&v.depends_on),
         Some(v) => refuse(format!("{} is not an output: dependencies are given for outputs", v.name)),
         None => refuse(format!("unknown value reference {vr}")),
     }
@@ -393,7 +374,7 @@ const _: fmi3GetVariableDependenciesTYPE = Some(fmi3GetVariableDependencies);
 /// `state` writable; `*state` NULL or a state of this library.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3GetFMUState(instance: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
-    with_instance(instance, "fmi3GetFMUState", |inst| state::get(inst, state))
+    with_instance(instance, "fmi3GetFMUState", |live| state::get(live, state))
 }
 const _: fmi3GetFMUStateTYPE = Some(fmi3GetFMUState);
 
@@ -401,7 +382,7 @@ const _: fmi3GetFMUStateTYPE = Some(fmi3GetFMUState);
 /// `state` a state of this library.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SetFMUState(instance: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
-    with_instance(instance, "fmi3SetFMUState", |inst| state::set(inst, state))
+    with_instance(instance, "fmi3SetFMUState", |live| state::set(live, state))
 }
 const _: fmi3SetFMUStateTYPE = Some(fmi3SetFMUState);
 
@@ -409,7 +390,7 @@ const _: fmi3SetFMUStateTYPE = Some(fmi3SetFMUState);
 /// `state` writable; `*state` a state of this library or NULL.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3FreeFMUState(instance: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
-    with_instance(instance, "fmi3FreeFMUState", |_| state::free(state))
+    with_instance(instance, "fmi3FreeFMUState", |live| state::free(live, state))
 }
 const _: fmi3FreeFMUStateTYPE = Some(fmi3FreeFMUState);
 
@@ -417,7 +398,7 @@ const _: fmi3FreeFMUStateTYPE = Some(fmi3FreeFMUState);
 /// `size` writable.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SerializedFMUStateSize(instance: fmi3Instance, state: fmi3FMUState, size: *mut usize) -> fmi3Status {
-    with_instance(instance, "fmi3SerializedFMUStateSize", |_| state::size(state, size))
+    with_instance(instance, "fmi3SerializedFMUStateSize", |live| state::size(live, state, size))
 }
 const _: fmi3SerializedFMUStateSizeTYPE = Some(fmi3SerializedFMUStateSize);
 
@@ -425,7 +406,7 @@ const _: fmi3SerializedFMUStateSizeTYPE = Some(fmi3SerializedFMUStateSize);
 /// `bytes` writable for `size` bytes.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SerializeFMUState(instance: fmi3Instance, state: fmi3FMUState, bytes: *mut fmi3Byte, size: usize) -> fmi3Status {
-    with_instance(instance, "fmi3SerializeFMUState", |_| state::serialize(state, bytes, size))
+    with_instance(instance, "fmi3SerializeFMUState", |live| state::serialize(live, state, bytes, size))
 }
 const _: fmi3SerializeFMUStateTYPE = Some(fmi3SerializeFMUState);
 
@@ -433,7 +414,7 @@ const _: fmi3SerializeFMUStateTYPE = Some(fmi3SerializeFMUState);
 /// `bytes` readable for `size` bytes, `state` writable.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3DeserializeFMUState(instance: fmi3Instance, bytes: *const fmi3Byte, size: usize, state: *mut fmi3FMUState) -> fmi3Status {
-    with_instance(instance, "fmi3DeserializeFMUState", |inst| state::deserialize(inst, bytes, size, state))
+    with_instance(instance, "fmi3DeserializeFMUState", |live| state::deserialize(live, bytes, size, state))
 }
 const _: fmi3DeserializeFMUStateTYPE = Some(fmi3DeserializeFMUState);
 

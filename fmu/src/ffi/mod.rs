@@ -7,14 +7,29 @@ mod fmi3;
 mod state;
 
 use crate::instance::{Instance, Outcome, Problem, Status};
-use crate::Exported;
+use crate::{Exported, Model};
+use std::cell::{Cell, RefCell};
 use std::ffi::{c_char, c_void, CStr};
+use std::ops::{Deref, DerefMut};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-/// Marks a live instance, so that a stale or foreign pointer is refused rather than used (as far as it can be).
-const INSTANCE_MAGIC: u64 = 0x4147_565f_494e_5354;
-/// Marks an FMU state made by this library.
-const STATE_MAGIC: u64 = 0x4147_565f_5354_4154;
+/// FNV-1a of a model's name and a salt: each model's library marks its instances with its own tag, so that an
+/// instance of one model passed to another model's library is refused.
+const fn tag(name: &str, salt: u64) -> u64 {
+    let bytes = name.as_bytes();
+    let mut hash = 0xcbf2_9ce4_8422_2325 ^ salt;
+    let mut i = 0;
+    while i < bytes.len() {
+        hash ^= bytes[i] as u64;
+        hash = hash.wrapping_mul(0x0000_0100_0000_01b3);
+        i += 1;
+    }
+    hash
+}
+
+/// Marks a live instance of this library's model, so that a stale or foreign pointer is refused rather than
+/// used (as far as reading its first word allows).
+const INSTANCE_MAGIC: u64 = tag(Exported::NAME, 0x494e_5354);
 
 /// A value handed to the importer as `void*`, marked so that a pointer that is not one of ours is refused.
 pub(crate) struct Tagged<T, const MAGIC: u64> {
@@ -23,10 +38,46 @@ pub(crate) struct Tagged<T, const MAGIC: u64> {
     pub value: T,
 }
 
+/// An instance as the importer holds it: the instance and the FMU states it handed out, which it frees with
+/// itself if the importer does not (the standard: freeInstance frees all the memory the FMU allocated).
+pub(crate) struct Live {
+    instance: Instance<Exported>,
+    /// FMU states handed out and not freed. A state pointer is used only if it is in this list.
+    pub states: Vec<*mut Vec<u8>>,
+}
+
+impl Deref for Live {
+    type Target = Instance<Exported>;
+    fn deref(&self) -> &Instance<Exported> {
+        &self.instance
+    }
+}
+
+impl DerefMut for Live {
+    fn deref_mut(&mut self) -> &mut Instance<Exported> {
+        &mut self.instance
+    }
+}
+
+impl Drop for Live {
+    fn drop(&mut self) {
+        for state in self.states.drain(..) {
+            // SAFETY: every pointer in the list came from Box::into_raw and was removed when freed.
+            drop(unsafe { Box::from_raw(state) });
+        }
+    }
+}
+
 /// What the importer holds as its instance pointer.
-pub(crate) type Handle = Tagged<Instance<Exported>, INSTANCE_MAGIC>;
-/// What the importer holds as an FMU state pointer: the serialized snapshot.
-pub(crate) type StateBox = Tagged<Vec<u8>, STATE_MAGIC>;
+pub(crate) type Handle = Tagged<Live, INSTANCE_MAGIC>;
+
+impl Handle {
+    /// A new instance's pointer.
+    pub fn new_instance(instance: Instance<Exported>) -> *mut c_void {
+        install_panic_capture();
+        Self::into_raw(Live { instance, states: Vec::new() })
+    }
+}
 
 impl<T, const MAGIC: u64> Tagged<T, MAGIC> {
     /// Boxes `value` and returns the pointer handed to the importer.
@@ -66,6 +117,39 @@ pub(crate) fn code(status: Status) -> u32 {
     }
 }
 
+thread_local! {
+    /// True while this thread runs an FMI call: its panics are captured, not printed.
+    static CAPTURING: Cell<bool> = const { Cell::new(false) };
+    /// The message and place of the last captured panic.
+    static CAPTURED: RefCell<Option<String>> = const { RefCell::new(None) };
+}
+
+/// Installs, once, a panic hook that keeps the message of a panic inside an FMI call for the importer's logger
+/// instead of writing it to the importer's stderr. Panics elsewhere go to the hook there was before. The hook
+/// is this library's own: a cdylib carries its own standard library.
+fn install_panic_capture() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        let previous = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            if CAPTURING.with(Cell::get) {
+                let place = info.location().map(|l| format!(" at {}:{}", l.file(), l.line())).unwrap_or_default();
+                CAPTURED.with(|c| *c.borrow_mut() = Some(format!("{}{place}", panic_message(info.payload()))));
+            } else {
+                previous(info);
+            }
+        }));
+    });
+}
+
+/// Runs `f` with this thread's panics captured; a panic's message comes back as the error.
+fn capturing<R>(f: impl FnOnce() -> R) -> Result<R, String> {
+    CAPTURING.with(|c| c.set(true));
+    let result = catch_unwind(AssertUnwindSafe(f));
+    CAPTURING.with(|c| c.set(false));
+    result.map_err(|payload| CAPTURED.with(|c| c.borrow_mut().take()).unwrap_or_else(|| panic_message(payload.as_ref())))
+}
+
 /// The text of a panic payload.
 fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
     payload
@@ -75,22 +159,24 @@ fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
         .unwrap_or_else(|| "unknown panic".into())
 }
 
-/// Runs `f` on the instance behind `ptr`: NULL or foreign pointers get Error, problems are logged, a panic is
-/// caught, logged and answered with Error.
+/// Runs `f` on the instance behind `ptr`. NULL or foreign pointers get Error; problems are logged. A panic is
+/// caught and logged through the importer's logger, and leaves the instance broken: this and every later call
+/// but freeInstance answer Fatal.
 ///
 /// # Safety
 /// As [`Handle::from_raw`].
-pub(crate) unsafe fn with_instance(ptr: *mut c_void, function: &str, f: impl FnOnce(&mut Instance<Exported>) -> Outcome<()>) -> u32 {
+pub(crate) unsafe fn with_instance(ptr: *mut c_void, function: &str, f: impl FnOnce(&mut Live) -> Outcome<()>) -> u32 {
     let Some(handle) = Handle::from_raw(ptr) else {
         return code(Status::Error);
     };
-    let instance = &mut handle.value;
-    let result = catch_unwind(AssertUnwindSafe(|| f(instance)));
-    let outcome = match result {
-        Ok(outcome) => outcome,
-        Err(payload) => Err(Problem { status: Status::Error, message: format!("internal error: {}", panic_message(payload.as_ref())) }),
-    };
-    match handle.value.report(function, outcome) {
+    let live = &mut handle.value;
+    let outcome = live.usable().and_then(|()| {
+        capturing(|| f(live)).unwrap_or_else(|message| {
+            live.break_down();
+            Err(Problem { status: Status::Fatal, message: format!("internal error: {message}; the instance is unusable, only freeInstance is allowed") })
+        })
+    });
+    match live.report(function, outcome) {
         Ok(()) => code(Status::Ok),
         Err(status) => code(status),
     }
@@ -98,7 +184,7 @@ pub(crate) unsafe fn with_instance(ptr: *mut c_void, function: &str, f: impl FnO
 
 /// Catches a panic in a function that has no instance to log to, answering `fallback`.
 pub(crate) fn guard<R>(fallback: R, f: impl FnOnce() -> R) -> R {
-    catch_unwind(AssertUnwindSafe(f)).unwrap_or(fallback)
+    capturing(f).unwrap_or(fallback)
 }
 
 /// A C string as text, or None for NULL. Invalid UTF-8 is replaced, not refused.

@@ -1,47 +1,74 @@
-//! FMU state get/set/free/serialize, shared by FMI 2 and FMI 3 (both hand out states as `void*`).
+//! FMU state get/set/free/serialize, shared by FMI 2 and FMI 3 (both hand out states as `void*`). An instance
+//! keeps the list of the states it handed out: a pointer is used only if it is on that list, so a freed,
+//! foreign or garbage pointer is refused without being read, and freeInstance frees what is left.
 
-use super::{refuse, slice, slice_mut, write_out, StateBox};
-use crate::instance::{Instance, Outcome};
-use crate::Exported;
+use super::{refuse, slice, slice_mut, write_out, Live};
+use crate::instance::Outcome;
 use std::ffi::c_void;
 
-/// Takes the instance's state into `*state`, reusing the state already there if it is one of ours.
+/// The state behind `ptr` if this instance handed it out.
+fn find(live: &Live, ptr: *mut c_void) -> Option<*mut Vec<u8>> {
+    live.states.iter().copied().find(|s| *s as *mut c_void == ptr)
+}
+
+/// The bytes of a state of this instance.
+fn bytes(live: &Live, ptr: *mut c_void) -> Outcome<&Vec<u8>> {
+    match find(live, ptr) {
+        // SAFETY: on the list, so made by Box::into_raw and not freed.
+        Some(state) => Ok(unsafe { &*state }),
+        None => refuse("FMU state is NULL, freed, or not a state of this instance"),
+    }
+}
+
+/// Puts `data` into `*state`: into the state already there if it is one of ours, else into a new one.
 ///
 /// # Safety
-/// `state` NULL or writable; `*state` NULL or a state of this library.
-pub(crate) unsafe fn get(inst: &mut Instance<Exported>, state: *mut *mut c_void) -> Outcome<()> {
+/// `state` NULL or writable.
+unsafe fn store(live: &mut Live, state: *mut *mut c_void, data: Vec<u8>) -> Outcome<()> {
     if state.is_null() {
         return refuse("FMU state pointer is NULL");
     }
-    let bytes = inst.snapshot()?;
-    match StateBox::from_raw(*state) {
-        // The importer hands back a state to overwrite.
-        Some(existing) => existing.value = bytes,
-        None => *state = StateBox::into_raw(bytes),
+    if (*state).is_null() {
+        let fresh = Box::into_raw(Box::new(data));
+        live.states.push(fresh);
+        *state = fresh as *mut c_void;
+        return Ok(());
+    }
+    match find(live, *state) {
+        // SAFETY: on the list.
+        Some(existing) => *existing = data,
+        None => return refuse("*FMUState is neither NULL nor a state of this instance"),
     }
     Ok(())
 }
 
-/// Restores the instance from `state`.
+/// Takes the instance's state into `*state`.
 ///
 /// # Safety
-/// `state` NULL or a pointer of at least a state's size.
-pub(crate) unsafe fn set(inst: &mut Instance<Exported>, state: *mut c_void) -> Outcome<()> {
-    match StateBox::from_raw(state) {
-        None => refuse("FMU state is NULL or not a state of this FMU"),
-        Some(s) => inst.restore(&s.value),
-    }
+/// `state` NULL or writable.
+pub(crate) unsafe fn get(live: &mut Live, state: *mut *mut c_void) -> Outcome<()> {
+    let data = live.snapshot()?;
+    store(live, state, data)
 }
 
-/// Frees `*state` and sets it to NULL.
+/// Restores the instance from `state`.
+pub(crate) fn set(live: &mut Live, state: *mut c_void) -> Outcome<()> {
+    let data = bytes(live, state)?.clone();
+    live.restore(&data)
+}
+
+/// Frees `*state` and sets it to NULL; NULL is ignored, as the standard says.
 ///
 /// # Safety
-/// `state` NULL or writable; `*state` NULL or a state of this library.
-pub(crate) unsafe fn free(state: *mut *mut c_void) -> Outcome<()> {
-    if state.is_null() {
-        return refuse("FMU state pointer is NULL");
+/// `state` NULL or writable.
+pub(crate) unsafe fn free(live: &mut Live, state: *mut *mut c_void) -> Outcome<()> {
+    if state.is_null() || (*state).is_null() {
+        return Ok(());
     }
-    StateBox::free(*state);
+    let Some(found) = find(live, *state) else { return refuse("FMU state was freed already or is not a state of this instance") };
+    live.states.retain(|s| *s != found);
+    // SAFETY: it was on the list, and is no longer.
+    drop(Box::from_raw(found));
     *state = std::ptr::null_mut();
     Ok(())
 }
@@ -50,39 +77,29 @@ pub(crate) unsafe fn free(state: *mut *mut c_void) -> Outcome<()> {
 ///
 /// # Safety
 /// `size` NULL or writable.
-pub(crate) unsafe fn size(state: *mut c_void, size: *mut usize) -> Outcome<()> {
-    match StateBox::from_raw(state) {
-        None => refuse("FMU state is NULL or not a state of this FMU"),
-        Some(s) => write_out(size, s.value.len(), "size"),
-    }
+pub(crate) unsafe fn size(live: &Live, state: *mut c_void, size: *mut usize) -> Outcome<()> {
+    write_out(size, bytes(live, state)?.len(), "size")
 }
 
 /// Copies the serialized `state` into the importer's buffer of `size` bytes.
 ///
 /// # Safety
-/// `bytes` NULL or writable for `size` bytes.
-pub(crate) unsafe fn serialize(state: *mut c_void, bytes: *mut u8, size: usize) -> Outcome<()> {
-    let Some(s) = StateBox::from_raw(state) else { return refuse("FMU state is NULL or not a state of this FMU") };
-    if size < s.value.len() {
-        return refuse(format!("buffer of {size} bytes is smaller than the state's {}", s.value.len()));
+/// `out` NULL or writable for `size` bytes.
+pub(crate) unsafe fn serialize(live: &Live, state: *mut c_void, out: *mut u8, size: usize) -> Outcome<()> {
+    let data = bytes(live, state)?;
+    if size < data.len() {
+        return refuse(format!("buffer of {size} bytes is smaller than the state's {}", data.len()));
     }
-    slice_mut(bytes, s.value.len(), "serializedState")?.copy_from_slice(&s.value);
+    slice_mut(out, data.len(), "serializedState")?.copy_from_slice(data);
     Ok(())
 }
 
 /// Checks serialized bytes and makes (or refills) a state from them.
 ///
 /// # Safety
-/// `bytes` NULL or readable for `size` bytes; `state` NULL or writable.
-pub(crate) unsafe fn deserialize(inst: &Instance<Exported>, bytes: *const u8, size: usize, state: *mut *mut c_void) -> Outcome<()> {
-    let data = slice(bytes, size, "serializedState")?.to_vec();
-    inst.check_snapshot(&data)?;
-    if state.is_null() {
-        return refuse("FMU state pointer is NULL");
-    }
-    match StateBox::from_raw(*state) {
-        Some(existing) => existing.value = data,
-        None => *state = StateBox::into_raw(data),
-    }
-    Ok(())
+/// `data` NULL or readable for `size` bytes; `state` NULL or writable.
+pub(crate) unsafe fn deserialize(live: &mut Live, data: *const u8, size: usize, state: *mut *mut c_void) -> Outcome<()> {
+    let data = slice(data, size, "serializedState")?.to_vec();
+    live.check_snapshot(&data)?;
+    store(live, state, data)
 }

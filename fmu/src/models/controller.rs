@@ -1,116 +1,104 @@
 //! AgvController: the paper's sampled controller (`agv_controller::SampledController`) as a Co-Simulation model.
 //!
-//! It samples at k Ts on its own clock. At a communication point that is a sample instant, its outputs are those
+//! It samples at startTime + k Ts. At a communication point that is a sample instant, its outputs are those
 //! of that sample, computed from the encoder counts set at that point (direct feedthrough); between sample
 //! instants they hold the last sample's values. A doStep takes every sample instant in [t, t + h), using the
 //! inputs set at t for instants after t.
 
 use crate::model::{Model, ModelInfo};
-use crate::variable::{Value, VarType, Values, Variability, Variable};
+use crate::row::Row;
+use crate::variable::{Value, VarType, Variability};
+use crate::{real_output, real_parameter};
 use agv_controller::limits::LimitMode;
 use agv_controller::odometry::{EncoderCounts, OdometryMethod};
 use agv_controller::params::ParamError;
 use agv_controller::sampled::ControllerState;
-use agv_controller::spline::SplineEnd;
-use agv_controller::{ControlOutput, ControllerParams, Pose, SampledController};
-use std::f64::consts::PI;
+use agv_controller::{ControlOutput, ControllerParams, SampledController};
+use std::sync::LazyLock;
 
-/// Value references, the index of each variable in [`VARIABLES`].
-#[allow(missing_docs)]
-pub mod vr {
-    pub const K1: u32 = 0;
-    pub const K2: u32 = 1;
-    pub const K3: u32 = 2;
-    pub const WHEEL_RADIUS: u32 = 3;
-    pub const HALF_TRACK: u32 = 4;
-    pub const SAMPLE_TIME: u32 = 5;
-    pub const REFERENCE_SPEED: u32 = 6;
-    pub const V_MAX: u32 = 7;
-    pub const W_MAX: u32 = 8;
-    pub const ENCODER_COUNTS_PER_REV: u32 = 9;
-    pub const START_X: u32 = 10;
-    pub const START_Y: u32 = 11;
-    pub const START_THETA: u32 = 12;
-    pub const GOAL_X: u32 = 13;
-    pub const GOAL_Y: u32 = 14;
-    pub const GOAL_THETA: u32 = 15;
-    pub const ETA1: u32 = 16;
-    pub const START_CURVATURE: u32 = 22;
-    pub const GOAL_CURVATURE: u32 = 23;
-    pub const START_CURVATURE_RATE: u32 = 24;
-    pub const GOAL_CURVATURE_RATE: u32 = 25;
-    pub const INITIAL_X: u32 = 26;
-    pub const INITIAL_Y: u32 = 27;
-    pub const INITIAL_THETA: u32 = 28;
-    pub const ODOMETRY_METHOD: u32 = 29;
-    pub const LIMIT_MODE: u32 = 30;
-    pub const ENCODER_LEFT: u32 = 31;
-    pub const ENCODER_RIGHT: u32 = 32;
-    /// First output; outputs run to the end of the table in the order of [`super::write_outputs`].
-    pub const FIRST_OUTPUT: u32 = 33;
+/// Outputs computed from the encoder counts set at a sample instant.
+const FEEDTHROUGH: &[&str] = &["encoderLeft", "encoderRight"];
+
+/// Most samples one doStep takes: a longer step is refused rather than left to run for minutes.
+const MAX_SAMPLES_PER_STEP: f64 = 1e6;
+
+/// An eta^3 shaping parameter: element `$i` of `eta`, whose default is the controller's own (|AB|, |AB|, 0...).
+macro_rules! eta {
+    ($name:literal, $i:literal, $description:literal) => {
+        Row::parameter($name, VarType::Real, "m", $description, concat!("eta[", $i, "]"), |p| Value::Real(p.eta_or_default()[$i]), |p, v| {
+            let mut eta = p.eta_or_default();
+            eta[$i] = v.real();
+            p.eta = Some(eta);
+            Ok(())
+        })
+    };
 }
 
-const FEEDTHROUGH: &[u32] = &[vr::ENCODER_LEFT, vr::ENCODER_RIGHT];
-/// |AB| of the paper's path, the default eta1 and eta2.
-const PAPER_CHORD: f64 = 1.979_898_987_322_333;
+/// A row of AgvController's table.
+type ControllerRow = Row<ControllerParams, EncoderCounts, ControlOutput>;
 
-const fn out(name: &'static str, unit: &'static str, depends_on: &'static [u32], description: &'static str) -> Variable {
-    Variable::output(name, VarType::Real, Variability::Discrete, unit, depends_on, description)
-}
-
-/// The variable table of AgvController.
-pub static VARIABLES: &[Variable] = &[
-    Variable::parameter("k1", 9.0, "1/s", "Gain k1 of the control law (eq. 10): tangential error to speed"),
-    Variable::parameter("k2", 4000.0, "1/m2", "Gain k2 of the control law (eq. 10): lateral error times vr to turn rate"),
-    Variable::parameter("k3", 1.0, "1/s", "Gain k3 of the control law (eq. 10): heading error to turn rate"),
-    Variable::parameter("wheelRadius", 0.051, "m", "Nominal wheel radius r (eq. 4, 11, 12)"),
-    Variable::parameter("halfTrack", 0.12, "m", "Nominal half track b: distance of each drive wheel from C (eq. 4, 12)"),
-    Variable::parameter("sampleTime", 0.1, "s", "Sample time Ts of the controller and odometry (eq. 13)"),
-    Variable::parameter("referenceSpeed", 0.05, "m/s", "Constant speed vr of the reference point along the path (eq. 5)"),
-    Variable::parameter("vMax", 0.2, "m/s", "Limit on |v|"),
-    Variable::parameter("wMax", 0.785, "rad/s", "Limit on |w|"),
-    Variable::integer_parameter("encoderCountsPerRev", 3200, "Encoder counts per wheel revolution (eq. 11, 12)"),
-    Variable::parameter("startX", 0.0, "m", "Path start A, x"),
-    Variable::parameter("startY", 0.0, "m", "Path start A, y"),
-    Variable::parameter("startTheta", 0.0, "rad", "Path start A, heading"),
-    Variable::parameter("goalX", 1.4, "m", "Path goal B, x"),
-    Variable::parameter("goalY", 1.4, "m", "Path goal B, y"),
-    Variable::parameter("goalTheta", PI / 12.0, "rad", "Path goal B, heading"),
-    Variable::parameter("eta1", PAPER_CHORD, "m", "eta^3-spline shape: path speed |p'| at A (> 0; default |AB| of the default poses)"),
-    Variable::parameter("eta2", PAPER_CHORD, "m", "eta^3-spline shape: path speed |p'| at B (> 0; default |AB| of the default poses)"),
-    Variable::parameter("eta3", 0.0, "m", "eta^3-spline shape: tangential p'' at A"),
-    Variable::parameter("eta4", 0.0, "m", "eta^3-spline shape: tangential p'' at B"),
-    Variable::parameter("eta5", 0.0, "m", "eta^3-spline shape: tangential p''' at A"),
-    Variable::parameter("eta6", 0.0, "m", "eta^3-spline shape: tangential p''' at B"),
-    Variable::parameter("startCurvature", 0.0, "1/m", "Path curvature at A"),
-    Variable::parameter("goalCurvature", 0.0, "1/m", "Path curvature at B"),
-    Variable::parameter("startCurvatureRate", 0.0, "1/m2", "Path curvature derivative dkappa/ds at A"),
-    Variable::parameter("goalCurvatureRate", 0.0, "1/m2", "Path curvature derivative dkappa/ds at B"),
-    Variable::parameter("initialX", 0.0, "m", "Initial pose estimate of the odometry, x (eq. 13)"),
-    Variable::parameter("initialY", 0.0, "m", "Initial pose estimate of the odometry, y (eq. 13)"),
-    Variable::parameter("initialTheta", 0.0, "rad", "Initial pose estimate of the odometry, heading (eq. 13)"),
-    Variable::integer_parameter("odometryMethod", 0, "Odometry update: 0 Euler (eq. 13), 1 midpoint, 2 exact arc"),
-    Variable::integer_parameter("limitMode", 0, "Limits: 0 clip v and w each, 1 scale (v, w) together (keeps w/v)"),
-    Variable::input("encoderLeft", VarType::Integer, 0.0, "", "Cumulative encoder count of the left wheel (wraps around)"),
-    Variable::input("encoderRight", VarType::Integer, 0.0, "", "Cumulative encoder count of the right wheel (wraps around)"),
-    out("wheelSpeedRightCmd", "rad/s", FEEDTHROUGH, "Right wheel speed command, (v + b w) / r (eq. 4)"),
-    out("wheelSpeedLeftCmd", "rad/s", FEEDTHROUGH, "Left wheel speed command, (v - b w) / r (eq. 4)"),
-    out("vCmd", "m/s", FEEDTHROUGH, "Speed command v after the limits (eq. 10)"),
-    out("wCmd", "rad/s", FEEDTHROUGH, "Turn-rate command w after the limits (eq. 10)"),
-    out("xEst", "m", FEEDTHROUGH, "Odometry estimate x (eq. 13)"),
-    out("yEst", "m", FEEDTHROUGH, "Odometry estimate y (eq. 13)"),
-    out("thetaEst", "rad", FEEDTHROUGH, "Odometry estimate of the heading, unwrapped (eq. 13)"),
-    out("refX", "m", &[], "Reference point R, x (eq. 5)"),
-    out("refY", "m", &[], "Reference point R, y (eq. 5)"),
-    out("refTheta", "rad", &[], "Reference heading theta_r: the path tangent (eq. 5)"),
-    out("refV", "m/s", &[], "Reference speed vr; 0 once the goal is reached (eq. 5)"),
-    out("refW", "rad/s", &[], "Reference turn rate wr = curvature * vr (eq. 5)"),
-    out("e1", "m", FEEDTHROUGH, "Tangential tracking error (eq. 6)"),
-    out("e2", "m", FEEDTHROUGH, "Lateral tracking error (eq. 6)"),
-    out("e3", "rad", FEEDTHROUGH, "Heading tracking error, wrapped to (-pi, pi] (eq. 6)"),
-    out("lyapunov", "m2", FEEDTHROUGH, "Lyapunov function V (eq. 8)"),
-    Variable::output("limitActive", VarType::Boolean, Variability::Discrete, "", FEEDTHROUGH, "True when |v| > vMax or |w| > wMax before the limits"),
-    Variable::output("finished", VarType::Boolean, Variability::Discrete, "", &[], "True once the reference has reached the goal"),
+/// The variable table of AgvController, in value-reference order.
+pub static ROWS: &[ControllerRow] = &[
+    real_parameter!("k1", k1, "1/s", "Gain k1 of the control law (eq. 10): tangential error to speed"),
+    real_parameter!("k2", k2, "1/m2", "Gain k2 of the control law (eq. 10): lateral error times vr to turn rate"),
+    real_parameter!("k3", k3, "1/s", "Gain k3 of the control law (eq. 10): heading error to turn rate"),
+    real_parameter!("wheelRadius", wheel_radius, "m", "Nominal wheel radius r (eq. 4, 11, 12)"),
+    real_parameter!("halfTrack", half_track, "m", "Nominal half track b: distance of each drive wheel from C (eq. 4, 12)"),
+    real_parameter!("sampleTime", sample_time, "s", "Sample time Ts of the controller and odometry (eq. 13); samples at startTime + k Ts"),
+    real_parameter!("referenceSpeed", reference_speed, "m/s", "Constant speed vr of the reference point along the path (eq. 5)"),
+    real_parameter!("vMax", v_max, "m/s", "Limit on |v|"),
+    real_parameter!("wMax", w_max, "rad/s", "Limit on |w|"),
+    Row::parameter("encoderCountsPerRev", VarType::Integer, "", "Encoder counts per wheel revolution (eq. 11, 12)", "encoder_counts_per_rev", |p| Value::Integer(p.encoder_counts_per_rev as i32), |p, v| {
+        p.encoder_counts_per_rev = u32::try_from(v.integer()).map_err(|_| format!("must be > 0, got {}", v.integer()))?;
+        Ok(())
+    }),
+    real_parameter!("startX", start.x, "m", "Path start A, x"),
+    real_parameter!("startY", start.y, "m", "Path start A, y"),
+    real_parameter!("startTheta", start.theta, "rad", "Path start A, heading"),
+    real_parameter!("goalX", goal.x, "m", "Path goal B, x"),
+    real_parameter!("goalY", goal.y, "m", "Path goal B, y"),
+    real_parameter!("goalTheta", goal.theta, "rad", "Path goal B, heading"),
+    eta!("eta1", 0, "eta^3-spline shape: path speed |p'| at A (> 0; default |AB| of the default poses)"),
+    eta!("eta2", 1, "eta^3-spline shape: path speed |p'| at B (> 0; default |AB| of the default poses)"),
+    eta!("eta3", 2, "eta^3-spline shape: tangential p'' at A"),
+    eta!("eta4", 3, "eta^3-spline shape: tangential p'' at B"),
+    eta!("eta5", 4, "eta^3-spline shape: tangential p''' at A"),
+    eta!("eta6", 5, "eta^3-spline shape: tangential p''' at B"),
+    real_parameter!("startCurvature", start.curvature, "1/m", "Path curvature at A"),
+    real_parameter!("goalCurvature", goal.curvature, "1/m", "Path curvature at B"),
+    real_parameter!("startCurvatureRate", start.curvature_rate, "1/m2", "Path curvature derivative dkappa/ds at A"),
+    real_parameter!("goalCurvatureRate", goal.curvature_rate, "1/m2", "Path curvature derivative dkappa/ds at B"),
+    real_parameter!("initialX", initial_estimate.x, "m", "Initial pose estimate of the odometry, x (eq. 13)"),
+    real_parameter!("initialY", initial_estimate.y, "m", "Initial pose estimate of the odometry, y (eq. 13)"),
+    real_parameter!("initialTheta", initial_estimate.theta, "rad", "Initial pose estimate of the odometry, heading (eq. 13)"),
+    Row::parameter("odometryMethod", VarType::Integer, "", "Odometry update: 0 Euler (eq. 13), 1 midpoint, 2 exact arc", "odometry_method", |p| Value::Integer(p.odometry_method.code()), |p, v| {
+        p.odometry_method = OdometryMethod::from_code(v.integer()).ok_or(format!("must be 0, 1 or 2, got {}", v.integer()))?;
+        Ok(())
+    }),
+    Row::parameter("limitMode", VarType::Integer, "", "Limits: 0 clip v and w each, 1 scale (v, w) together (keeps w/v)", "limit_mode", |p| Value::Integer(p.limit_mode.code()), |p, v| {
+        p.limit_mode = LimitMode::from_code(v.integer()).ok_or(format!("must be 0 or 1, got {}", v.integer()))?;
+        Ok(())
+    }),
+    Row::input("encoderLeft", VarType::Integer, "", "Cumulative encoder count of the left wheel (wraps around)", |c| Value::Integer(c.left), |c, v| c.left = v.integer()),
+    Row::input("encoderRight", VarType::Integer, "", "Cumulative encoder count of the right wheel (wraps around)", |c| Value::Integer(c.right), |c, v| c.right = v.integer()),
+    real_output!("wheelSpeedRightCmd", Discrete, "rad/s", FEEDTHROUGH, wheel_commands.right, "Right wheel speed command, (v + b w) / r (eq. 4)"),
+    real_output!("wheelSpeedLeftCmd", Discrete, "rad/s", FEEDTHROUGH, wheel_commands.left, "Left wheel speed command, (v - b w) / r (eq. 4)"),
+    real_output!("vCmd", Discrete, "m/s", FEEDTHROUGH, speed, "Speed command v after the limits (eq. 10)"),
+    real_output!("wCmd", Discrete, "rad/s", FEEDTHROUGH, turn_rate, "Turn-rate command w after the limits (eq. 10)"),
+    real_output!("xEst", Discrete, "m", FEEDTHROUGH, estimate.x, "Odometry estimate x (eq. 13)"),
+    real_output!("yEst", Discrete, "m", FEEDTHROUGH, estimate.y, "Odometry estimate y (eq. 13)"),
+    real_output!("thetaEst", Discrete, "rad", FEEDTHROUGH, estimate.theta, "Odometry estimate of the heading, unwrapped (eq. 13)"),
+    real_output!("refX", Discrete, "m", &[], reference.pose.x, "Reference point R, x (eq. 5)"),
+    real_output!("refY", Discrete, "m", &[], reference.pose.y, "Reference point R, y (eq. 5)"),
+    real_output!("refTheta", Discrete, "rad", &[], reference.pose.theta, "Reference heading theta_r: the path tangent (eq. 5)"),
+    real_output!("refV", Discrete, "m/s", &[], reference.speed, "Reference speed vr; 0 once the goal is reached (eq. 5)"),
+    real_output!("refW", Discrete, "rad/s", &[], reference.turn_rate, "Reference turn rate wr = curvature * vr (eq. 5)"),
+    real_output!("e1", Discrete, "m", FEEDTHROUGH, error.tangential, "Tangential tracking error (eq. 6)"),
+    real_output!("e2", Discrete, "m", FEEDTHROUGH, error.lateral, "Lateral tracking error (eq. 6)"),
+    real_output!("e3", Discrete, "rad", FEEDTHROUGH, error.heading, "Heading tracking error, wrapped to (-pi, pi] (eq. 6)"),
+    real_output!("lyapunov", Discrete, "m2", FEEDTHROUGH, lyapunov, "Lyapunov function V (eq. 8)"),
+    Row::output("limitActive", VarType::Boolean, Variability::Discrete, "", FEEDTHROUGH, "True when |v| > vMax or |w| > wMax before the limits", |o| Value::Boolean(o.limits.any())),
+    Row::output("finished", VarType::Boolean, Variability::Discrete, "", &[], "True once the reference has reached the goal", |o| Value::Boolean(o.reference.finished)),
 ];
 
 fn default_experiment() -> (f64, f64, f64) {
@@ -120,153 +108,82 @@ fn default_experiment() -> (f64, f64, f64) {
 }
 
 /// Facts about AgvController.
-pub static INFO: ModelInfo = ModelInfo {
-    name: "AgvController",
-    description: "Lyapunov trajectory-tracking controller of a differential-drive AGV (eta^3 path, eq. 10, odometry eq. 13)",
-    variables: VARIABLES,
-    default_experiment,
-    documentation: &[
-        "Inputs: cumulative encoder counts of both wheels. Outputs: wheel-speed commands (eq. 4) and the controller's internals.",
-        "The controller samples at multiples of sampleTime on its own clock. At a communication point that is a sample instant, the outputs are computed from the encoder counts set at that point (direct feedthrough): a Gauss-Seidel master sees no delay, a Jacobi master one communication step. Between sample instants the outputs hold. Choose the communication step equal to sampleTime (or a divisor of it) so that every sample sees fresh counts.",
-        "Parameters are fixed: set them before exitInitializationMode, where they are checked.",
-    ],
-};
+pub static INFO: LazyLock<ModelInfo> = LazyLock::new(|| {
+    ModelInfo::new::<ControllerModel>("Lyapunov trajectory-tracking controller of a differential-drive AGV (eta^3 path, eq. 10, odometry eq. 13)", default_experiment, DOCUMENTATION)
+});
 
-/// AgvController's state: the sampled controller and the output of its last sample.
+/// Paragraphs of the documentation page.
+const DOCUMENTATION: &[&str] = &[
+        "Inputs: cumulative encoder counts of both wheels. Outputs: wheel-speed commands (eq. 4) and the controller's internals.",
+        "The controller samples at startTime + k sampleTime. At a communication point that is a sample instant, the outputs are computed from the encoder counts set at that point (direct feedthrough): a Gauss-Seidel master sees no delay, a Jacobi master one communication step. Between sample instants the outputs hold. Choose the communication step equal to sampleTime (or a divisor of it) so that every sample sees fresh counts.",
+        "Parameters are fixed: set them before exitInitializationMode, where they are checked.",
+];
+
+/// AgvController's state: the sampled controller, the output of its last sample and where its clock starts.
 pub struct ControllerModel {
     controller: SampledController,
     last: ControlOutput,
-}
-
-/// Maps a parameter name of the controller library to its FMI variable name.
-fn fmi_name(error: &ParamError) -> String {
-    let name = match error.name.as_str() {
-        "wheel_radius" => "wheelRadius",
-        "half_track" => "halfTrack",
-        "sample_time" => "sampleTime",
-        "reference_speed" => "referenceSpeed",
-        "v_max" => "vMax",
-        "w_max" => "wMax",
-        "encoder_counts_per_rev" => "encoderCountsPerRev",
-        "goal" => "goalX, goalY",
-        "eta" => "eta1..eta6",
-        "initial_estimate.x" => "initialX",
-        "initial_estimate.y" => "initialY",
-        "initial_estimate.theta" => "initialTheta",
-        other => other,
-    };
-    let name = match name.split_once('.') {
-        Some((end, field)) => {
-            let field = match field {
-                "curvature_rate" => "CurvatureRate".to_string(),
-                f => f[..1].to_uppercase() + &f[1..],
-            };
-            format!("{end}{field}")
-        }
-        None => name.to_string(),
-    };
-    format!("{name}: {}", error.reason)
-}
-
-fn params(v: &Values) -> Result<ControllerParams, String> {
-    let counts = v.integer(vr::ENCODER_COUNTS_PER_REV);
-    if counts <= 0 {
-        return Err(format!("encoderCountsPerRev: must be > 0, got {counts}"));
-    }
-    let odometry = v.integer(vr::ODOMETRY_METHOD);
-    let odometry_method = OdometryMethod::from_code(odometry).ok_or(format!("odometryMethod: must be 0, 1 or 2, got {odometry}"))?;
-    let limit = v.integer(vr::LIMIT_MODE);
-    let limit_mode = LimitMode::from_code(limit).ok_or(format!("limitMode: must be 0 or 1, got {limit}"))?;
-    let end = |x, y, theta, curvature, rate| SplineEnd { x: v.real(x), y: v.real(y), theta: v.real(theta), curvature: v.real(curvature), curvature_rate: v.real(rate) };
-    let params = ControllerParams {
-        k1: v.real(vr::K1),
-        k2: v.real(vr::K2),
-        k3: v.real(vr::K3),
-        wheel_radius: v.real(vr::WHEEL_RADIUS),
-        half_track: v.real(vr::HALF_TRACK),
-        sample_time: v.real(vr::SAMPLE_TIME),
-        reference_speed: v.real(vr::REFERENCE_SPEED),
-        v_max: v.real(vr::V_MAX),
-        w_max: v.real(vr::W_MAX),
-        encoder_counts_per_rev: counts as u32,
-        start: end(vr::START_X, vr::START_Y, vr::START_THETA, vr::START_CURVATURE, vr::START_CURVATURE_RATE),
-        goal: end(vr::GOAL_X, vr::GOAL_Y, vr::GOAL_THETA, vr::GOAL_CURVATURE, vr::GOAL_CURVATURE_RATE),
-        eta: Some(std::array::from_fn(|i| v.real(vr::ETA1 + i as u32))),
-        // The FMU's path is the one segment from start to goal.
-        path: None,
-        waypoints: Vec::new(),
-        initial_estimate: Pose::new(v.real(vr::INITIAL_X), v.real(vr::INITIAL_Y), v.real(vr::INITIAL_THETA)),
-        odometry_method,
-        limit_mode,
-    };
-    params.validate().map_err(|e| fmi_name(&e))?;
-    Ok(params)
-}
-
-/// Writes an output in table order, from [`vr::FIRST_OUTPUT`].
-fn write_outputs(o: &ControlOutput, values: &mut Values) {
-    let reals = [
-        o.wheel_commands.right,
-        o.wheel_commands.left,
-        o.speed,
-        o.turn_rate,
-        o.estimate.x,
-        o.estimate.y,
-        o.estimate.theta,
-        o.reference.pose.x,
-        o.reference.pose.y,
-        o.reference.pose.theta,
-        o.reference.speed,
-        o.reference.turn_rate,
-        o.error.tangential,
-        o.error.lateral,
-        o.error.heading,
-        o.lyapunov,
-    ];
-    for (i, r) in reals.iter().enumerate() {
-        values.set(vr::FIRST_OUTPUT + i as u32, Value::Real(*r));
-    }
-    let next = vr::FIRST_OUTPUT + reals.len() as u32;
-    values.set(next, Value::Boolean(o.limits.any()));
-    values.set(next + 1, Value::Boolean(o.reference.finished));
+    /// Time of sample 0 (s): the experiment's start time.
+    start_time: f64,
 }
 
 impl ControllerModel {
-    /// Sample instants closer than this to a time count as at that time (s).
-    fn tolerance(&self) -> f64 {
-        1e-6 * self.controller.params().sample_time
+    /// Time (s) of the next sample on the importer's clock.
+    fn next_sample_time(&self) -> f64 {
+        self.start_time + self.controller.next_sample_time()
     }
 
-    fn counts(values: &Values) -> EncoderCounts {
-        EncoderCounts { left: values.integer(vr::ENCODER_LEFT), right: values.integer(vr::ENCODER_RIGHT) }
+    /// Sample instants closer than this to `time` count as at `time` (s): a millionth of a sample, widened to
+    /// a few ulps of the clock far from zero.
+    fn tolerance(&self, time: f64) -> f64 {
+        1e-6 * self.controller.params().sample_time + 4.0 * f64::EPSILON * time.abs()
     }
 }
 
 impl Model for ControllerModel {
+    const NAME: &'static str = "AgvController";
+    type Params = ControllerParams;
+    type Inputs = EncoderCounts;
+    type Outputs = ControlOutput;
+
     fn info() -> &'static ModelInfo {
         &INFO
     }
 
-    fn build(values: &Values) -> Result<Self, String> {
-        let controller = SampledController::new(params(values)?).map_err(|e| fmi_name(&e))?;
-        Ok(ControllerModel { controller, last: ControlOutput::default() })
+    fn rows() -> &'static [ControllerRow] {
+        ROWS
     }
 
-    fn update_outputs(&mut self, time: f64, values: &mut Values) {
-        let output = if self.controller.next_sample_time() <= time + self.tolerance() {
+    fn build(params: ControllerParams, start_time: f64) -> Result<Self, ParamError> {
+        // Far from t = 0 the clock's resolution must stay well below a sample for sample instants to be told
+        // apart from communication points.
+        let resolution = 4.0 * f64::EPSILON * start_time.abs();
+        if resolution > 1e-2 * params.sample_time {
+            return Err(ParamError::new("sample_time", format!("{} s is too short for a clock that starts at {start_time} s, where f64 resolves {resolution:e} s", params.sample_time)));
+        }
+        let controller = SampledController::new(params)?;
+        Ok(ControllerModel { controller, last: ControlOutput::default(), start_time })
+    }
+
+    fn outputs(&mut self, time: f64, counts: &EncoderCounts) -> ControlOutput {
+        if self.next_sample_time() <= time + self.tolerance(time) {
             // A sample is due now: what it gives for the counts set at this point.
-            self.controller.preview(Self::counts(values)).0
+            self.controller.preview(*counts).0
         } else {
             self.last
-        };
-        write_outputs(&output, values);
+        }
     }
 
-    fn do_step(&mut self, time: f64, step: f64, values: &Values) -> Result<(), String> {
+    fn do_step(&mut self, time: f64, step: f64, counts: &EncoderCounts) -> Result<(), String> {
         let end = time + step;
-        let counts = Self::counts(values);
-        while self.controller.next_sample_time() < end - self.tolerance() {
-            self.last = self.controller.sample(counts);
+        let sample_time = self.controller.params().sample_time;
+        let due = (end - self.next_sample_time()) / sample_time;
+        if due > MAX_SAMPLES_PER_STEP {
+            return Err(format!("it spans {due:.3e} samples of sampleTime {sample_time} s, more than the {MAX_SAMPLES_PER_STEP:e} one doStep takes"));
+        }
+        let tolerance = self.tolerance(end);
+        while self.next_sample_time() < end - tolerance {
+            self.last = self.controller.sample(*counts);
         }
         Ok(())
     }
@@ -287,36 +204,35 @@ impl Model for ControllerModel {
 mod tests {
     use super::*;
 
+    fn refusal(name: &str, value: f64) -> String {
+        let vr = INFO.vr(name).unwrap() as usize;
+        let mut params = ControllerParams::default();
+        let crate::row::Binding::Parameter { set, key, .. } = &ROWS[vr].binding else { panic!("{name} is not a parameter") };
+        set(&mut params, Value::Real(value)).unwrap();
+        let e = ControllerModel::build(params, 0.0).err().unwrap_or_else(|| panic!("{key} = {value} was accepted"));
+        crate::naming::refusal(ROWS, &e.name, &e.reason)
+    }
+
     #[test]
-    fn value_references_match_the_table() {
-        let by_name = |n: &str| INFO.vr(n).unwrap();
-        assert_eq!(by_name("encoderCountsPerRev"), vr::ENCODER_COUNTS_PER_REV);
-        assert_eq!(by_name("eta1"), vr::ETA1);
-        assert_eq!(by_name("startCurvatureRate"), vr::START_CURVATURE_RATE);
-        assert_eq!(by_name("initialTheta"), vr::INITIAL_THETA);
-        assert_eq!(by_name("limitMode"), vr::LIMIT_MODE);
-        assert_eq!(by_name("encoderRight"), vr::ENCODER_RIGHT);
-        assert_eq!(by_name("wheelSpeedRightCmd"), vr::FIRST_OUTPUT);
-        assert_eq!(by_name("finished") as usize, VARIABLES.len() - 1);
-        let defaults = ControllerParams::default();
-        assert_eq!(PAPER_CHORD, defaults.eta_or_default()[0]);
+    fn start_values_are_the_controller_defaults() {
+        let info = &*INFO;
+        assert_eq!(info.variables[info.vr("k2").unwrap() as usize].start, 4000.0);
+        assert_eq!(info.variables[info.vr("eta1").unwrap() as usize].start, ControllerParams::default().eta_or_default()[0]);
+        assert_eq!(info.variables[info.vr("encoderCountsPerRev").unwrap() as usize].start, 3200.0);
     }
 
     #[test]
     fn invalid_parameters_are_named_as_in_the_model_description() {
-        let mut values = Values::start(VARIABLES);
-        values.set(vr::WHEEL_RADIUS, Value::Real(-1.0));
-        let message = ControllerModel::build(&values).err().unwrap();
-        assert!(message.starts_with("wheelRadius: must be > 0"), "{message}");
-        let mut values = Values::start(VARIABLES);
-        values.set(vr::GOAL_X, Value::Real(0.0));
-        values.set(vr::GOAL_Y, Value::Real(0.0));
-        assert!(ControllerModel::build(&values).err().unwrap().starts_with("goalX, goalY"));
-        let mut values = Values::start(VARIABLES);
-        values.set(vr::ETA1 + 1, Value::Real(0.0));
-        assert!(ControllerModel::build(&values).err().unwrap().starts_with("eta2"));
-        let mut values = Values::start(VARIABLES);
-        values.set(vr::INITIAL_THETA, Value::Real(f64::INFINITY));
-        assert!(ControllerModel::build(&values).err().unwrap().starts_with("initialTheta"));
+        assert!(refusal("wheelRadius", -1.0).starts_with("wheelRadius: must be in"), "{}", refusal("wheelRadius", -1.0));
+        assert!(refusal("eta2", 0.0).starts_with("eta2: "));
+        assert!(refusal("startCurvature", 1e308).starts_with("startCurvature: "));
+        assert!(refusal("goalX", -1e308).starts_with("goalX: "));
+        assert!(refusal("sampleTime", 5e-324).starts_with("sampleTime: "));
+        let mut params = ControllerParams::default();
+        params.goal = params.start;
+        let e = ControllerModel::build(params, 0.0).err().unwrap();
+        assert!(crate::naming::refusal(ROWS, &e.name, &e.reason).starts_with("goalX, goalY"));
+        let e = ControllerModel::build(ControllerParams::default(), 1e15).err().unwrap();
+        assert!(crate::naming::refusal(ROWS, &e.name, &e.reason).starts_with("sampleTime: "));
     }
 }

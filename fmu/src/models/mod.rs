@@ -7,5 +7,5 @@ use crate::ModelInfo;
 
 /// Every exported model: the Cargo feature of this crate that selects it for the C ABI, and its facts.
 pub fn all() -> [(&'static str, &'static ModelInfo); 2] {
-    [("controller", &controller::INFO), ("plant", &*plant::INFO)]
+    [("controller", &*controller::INFO), ("plant", &*plant::INFO)]
 }

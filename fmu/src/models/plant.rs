@@ -3,200 +3,197 @@
 //! the ground truth. No output depends directly on an input: the setpoints act through the speed loops.
 
 use crate::model::{Model, ModelInfo};
-use crate::variable::{Value, VarType, Values, Variability, Variable};
+use crate::row::Row;
+use crate::variable::{Value, VarType, Variability};
+use crate::{real_output, real_parameter};
 use agv_controller::kinematics::WheelSpeeds;
-use agv_controller::Pose;
+use agv_controller::params::ParamError;
 use agv_plant::physics::params::{FrictionZone, ZoneShape};
+use agv_plant::physics::GroundTruth;
 use agv_plant::{PhysicsParams, PhysicsPlant, Plant};
+use std::sync::LazyLock;
 
-const fn p(name: &'static str, start: f64, unit: &'static str, description: &'static str) -> Variable {
-    Variable::parameter(name, start, unit, description)
+/// Outputs per drive wheel: `wheels[0]` is the right wheel, `wheels[1]` the left.
+macro_rules! wheel_output {
+    ($name:literal, $wheel:literal, $field:ident, $unit:literal, $description:literal) => {
+        Row::output($name, VarType::Real, Variability::Continuous, $unit, &[], $description, |t| Value::Real(t.wheels[$wheel].$field))
+    };
 }
 
-const fn out(name: &'static str, unit: &'static str, description: &'static str) -> Variable {
-    Variable::output(name, VarType::Real, Variability::Continuous, unit, &[], description)
+/// A parameter of the one circular friction zone the FMU offers (`zones[0]`); `zoneRadius` 0 means none.
+macro_rules! zone {
+    ($name:literal, $key:literal, $unit:literal, $description:literal, $get:expr, $set:expr) => {
+        Row::parameter(
+            $name,
+            VarType::Real,
+            $unit,
+            $description,
+            $key,
+            |p| {
+                let get: fn(&FrictionZone) -> f64 = $get;
+                Value::Real(get(p.zones.first().unwrap_or(&NO_ZONE)))
+            },
+            |p, v| {
+                let set: fn(&mut FrictionZone, f64) = $set;
+                if p.zones.is_empty() {
+                    p.zones.push(NO_ZONE);
+                }
+                set(&mut p.zones[0], v.real());
+                Ok(())
+            },
+        )
+    };
 }
 
-/// Parameters: FMI name, the scenario file's name (for messages), and how each sets the plant's parameters.
-type Setter = fn(&mut PhysicsParams, f64);
+/// The zone's start values: a wet patch of radius 0, so none.
+const NO_ZONE: FrictionZone = FrictionZone { shape: ZoneShape::Circle { x: 0.7, y: 0.7, radius: 0.0 }, mu_adhesion: 0.2, mu_slide: 0.15 };
 
-/// The real parameters in table order, with their scenario names and setters.
-static REAL_PARAMETERS: &[(Variable, &str, Setter)] = &[
-    (p("physicsStep", 1e-3, "s", "Physics step; halving it changes a 10 s turn by < 0.05 mm"), "physics_step", |q, v| q.physics_step = v),
-    (p("wheelRadiusRight", 0.051, "m", "True right wheel radius (differ from the controller's for a calibration error)"), "wheel_radius_right", |q, v| q.wheel_radius_right = v),
-    (p("wheelRadiusLeft", 0.051, "m", "True left wheel radius"), "wheel_radius_left", |q, v| q.wheel_radius_left = v),
-    (p("halfTrack", 0.12, "m", "True half track b"), "half_track", |q, v| q.half_track = v),
-    (p("gearRatio", 50.0, "", "Gear ratio N (motor turns per wheel turn); encoderCountsPerRev of the controller = gearRatio * encoderCountsPerMotorRev"), "drive.gear_ratio", |q, v| q.drive.gear_ratio = v),
-    (p("gearEfficiency", 0.84, "", "Gearbox efficiency, motor driving (back-driven the loss is N / efficiency)"), "drive.gear_efficiency", |q, v| q.drive.gear_efficiency = v),
-    (p("frictionCoefficient", 0.8, "", "Tire adhesion (peak) friction coefficient on the floor"), "tire.mu_adhesion", |q, v| q.tire.mu_adhesion = v),
-    (p("slidingFrictionCoefficient", 0.6, "", "Tire sliding friction coefficient"), "tire.mu_slide", |q, v| q.tire.mu_slide = v),
-    (p("loadSensitivity", 0.15, "", "Friction load sensitivity c: mu = mu0 (1 - c (Fz / Fz0 - 1))"), "tire.load_sensitivity", |q, v| q.tire.load_sensitivity = v),
-    (p("chassisMass", 20.0, "kg", "Chassis mass without payload"), "body.mass", |q, v| q.body.mass = v),
-    (p("chassisInertia", 20.0 * (0.4 * 0.4 + 0.3 * 0.3) / 12.0, "kg.m2", "Chassis yaw inertia about its centre of mass"), "body.inertia", |q, v| q.body.inertia = v),
-    (p("comX", 0.08, "m", "Chassis centre of mass ahead of the axle"), "body.com_x", |q, v| q.body.com_x = v),
-    (p("comY", 0.0, "m", "Chassis centre of mass left of the axle centre"), "body.com_y", |q, v| q.body.com_y = v),
-    (p("payloadMass", 0.0, "kg", "Payload mass"), "body.payload_mass", |q, v| q.body.payload_mass = v),
-    (p("payloadX", 0.08, "m", "Payload centre of mass ahead of the axle"), "body.payload_x", |q, v| q.body.payload_x = v),
-    (p("payloadY", 0.0, "m", "Payload centre of mass left of the axle centre"), "body.payload_y", |q, v| q.body.payload_y = v),
-    (p("motorResistance", 2.18, "Ohm", "Armature resistance R"), "drive.resistance", |q, v| q.drive.resistance = v),
-    (p("motorInductance", 1e-3, "H", "Armature inductance L"), "drive.inductance", |q, v| q.drive.inductance = v),
-    (p("torqueConstant", 0.011, "N.m/A", "Motor torque constant Kt = back-EMF constant Ke"), "drive.torque_constant", |q, v| q.drive.torque_constant = v),
-    (p("rotorInertia", 2.5e-6, "kg.m2", "Motor rotor inertia"), "drive.rotor_inertia", |q, v| q.drive.rotor_inertia = v),
-    (p("motorCoulombFriction", 5e-4, "N.m", "Motor shaft Coulomb friction"), "drive.coulomb_friction", |q, v| q.drive.coulomb_friction = v),
-    (p("speedLoopPeriod", 1e-3, "s", "Period of the wheel-speed PI loops"), "speed_loop.period", |q, v| q.speed_loop.period = v),
-    (p("speedLoopKp", 20.0, "V/(rad/s)", "Wheel-speed PI proportional gain"), "speed_loop.kp", |q, v| q.speed_loop.kp = v),
-    (p("speedLoopTi", 0.286, "s", "Wheel-speed PI integral time"), "speed_loop.integral_time", |q, v| q.speed_loop.integral_time = v),
-    (p("supplyVoltage", 12.0, "V", "Motor supply voltage: the PI output limit"), "speed_loop.supply_voltage", |q, v| q.speed_loop.supply_voltage = v),
-    (p("castorX", 0.25, "m", "Castor swivel axis ahead of the axle"), "castor.swivel_x", |q, v| q.castor.swivel_x = v),
-    (p("castorTrail", 0.03, "m", "Castor trail"), "castor.trail", |q, v| q.castor.trail = v),
-    (p("castorSwivelFriction", 0.03, "N.m", "Castor swivel Coulomb friction"), "castor.swivel_friction", |q, v| q.castor.swivel_friction = v),
-    (p("castorInitialAngle", 0.0, "rad", "Castor swivel angle at t = 0 (0 trailing, pi reversed)"), "castor.initial_angle", |q, v| q.castor.initial_angle = v),
-    (p("initialX", 0.0, "m", "Pose of C at t = 0, x"), "initial_pose.x", |q, v| q.initial_pose.x = v),
-    (p("initialY", 0.0, "m", "Pose of C at t = 0, y"), "initial_pose.y", |q, v| q.initial_pose.y = v),
-    (p("initialTheta", 0.0, "rad", "Pose of C at t = 0, heading"), "initial_pose.theta", |q, v| q.initial_pose.theta = v),
-    (p("zoneX", 0.7, "m", "Centre x of a circular zone of other friction (a wet patch)"), "zones[0].x", |_, _| {}),
-    (p("zoneY", 0.7, "m", "Centre y of the zone"), "zones[0].y", |_, _| {}),
-    (p("zoneRadius", 0.0, "m", "Radius of the zone; 0: no zone"), "zones[0].radius", |_, _| {}),
-    (p("zoneFrictionCoefficient", 0.2, "", "Adhesion coefficient inside the zone"), "zones[0].mu_adhesion", |_, _| {}),
-    (p("zoneSlidingFrictionCoefficient", 0.15, "", "Sliding coefficient inside the zone"), "zones[0].mu_slide", |_, _| {}),
-    (p("gearBacklash", 0.0, "rad", "Gearbox backlash at the wheel, full width (0: rigid)"), "drive.backlash", |q, v| q.drive.backlash = v),
-    (p("comHeight", 0.0, "m", "Height of the centre of mass, for load transfer under acceleration (0: static loads)"), "body.com_height", |q, v| q.body.com_height = v),
+/// Centre and radius of a circular zone (NaN for a polygon, which the FMU does not make).
+fn circle(zone: &FrictionZone) -> (f64, f64, f64) {
+    match zone.shape {
+        ZoneShape::Circle { x, y, radius } => (x, y, radius),
+        ZoneShape::Polygon { .. } => (f64::NAN, f64::NAN, f64::NAN),
+    }
+}
+
+/// Centre and radius of a circular zone, to set.
+fn circle_mut(zone: &mut FrictionZone) -> (&mut f64, &mut f64, &mut f64) {
+    if !matches!(zone.shape, ZoneShape::Circle { .. }) {
+        zone.shape = NO_ZONE.shape.clone();
+    }
+    match &mut zone.shape {
+        ZoneShape::Circle { x, y, radius } => (x, y, radius),
+        ZoneShape::Polygon { .. } => unreachable!("made a circle above"),
+    }
+}
+
+/// A row of AgvPlant's table.
+type PlantRow = Row<PhysicsParams, WheelSpeeds, GroundTruth>;
+
+/// The variable table of AgvPlant, in value-reference order.
+pub static ROWS: &[PlantRow] = &[
+    real_parameter!("physicsStep", physics_step, "s", "Physics step; halving it changes a 10 s turn by < 0.05 mm"),
+    real_parameter!("wheelRadiusRight", wheel_radius_right, "m", "True right wheel radius (differ from the controller's for a calibration error)"),
+    real_parameter!("wheelRadiusLeft", wheel_radius_left, "m", "True left wheel radius"),
+    real_parameter!("halfTrack", half_track, "m", "True half track b"),
+    real_parameter!("gearRatio", drive.gear_ratio, "", "Gear ratio N (motor turns per wheel turn); encoderCountsPerRev of the controller = gearRatio * encoderCountsPerMotorRev"),
+    real_parameter!("gearEfficiency", drive.gear_efficiency, "", "Gearbox efficiency, motor driving (back-driven the loss is N / efficiency)"),
+    real_parameter!("frictionCoefficient", tire.mu_adhesion, "", "Tire adhesion (peak) friction coefficient on the floor"),
+    real_parameter!("slidingFrictionCoefficient", tire.mu_slide, "", "Tire sliding friction coefficient"),
+    real_parameter!("loadSensitivity", tire.load_sensitivity, "", "Friction load sensitivity c: mu = mu0 (1 - c (Fz / Fz0 - 1))"),
+    real_parameter!("chassisMass", body.mass, "kg", "Chassis mass without payload"),
+    real_parameter!("chassisInertia", body.inertia, "kg.m2", "Chassis yaw inertia about its centre of mass"),
+    real_parameter!("comX", body.com_x, "m", "Chassis centre of mass ahead of the axle"),
+    real_parameter!("comY", body.com_y, "m", "Chassis centre of mass left of the axle centre"),
+    real_parameter!("payloadMass", body.payload_mass, "kg", "Payload mass"),
+    real_parameter!("payloadX", body.payload_x, "m", "Payload centre of mass ahead of the axle"),
+    real_parameter!("payloadY", body.payload_y, "m", "Payload centre of mass left of the axle centre"),
+    real_parameter!("motorResistance", drive.resistance, "Ohm", "Armature resistance R"),
+    real_parameter!("motorInductance", drive.inductance, "H", "Armature inductance L"),
+    real_parameter!("torqueConstant", drive.torque_constant, "N.m/A", "Motor torque constant Kt = back-EMF constant Ke"),
+    real_parameter!("rotorInertia", drive.rotor_inertia, "kg.m2", "Motor rotor inertia"),
+    real_parameter!("motorCoulombFriction", drive.coulomb_friction, "N.m", "Motor shaft Coulomb friction"),
+    real_parameter!("speedLoopPeriod", speed_loop.period, "s", "Period of the wheel-speed PI loops"),
+    real_parameter!("speedLoopKp", speed_loop.kp, "V/(rad/s)", "Wheel-speed PI proportional gain"),
+    real_parameter!("speedLoopTi", speed_loop.integral_time, "s", "Wheel-speed PI integral time"),
+    real_parameter!("supplyVoltage", speed_loop.supply_voltage, "V", "Motor supply voltage: the PI output limit"),
+    real_parameter!("castorX", castor.swivel_x, "m", "Castor swivel axis ahead of the axle"),
+    real_parameter!("castorTrail", castor.trail, "m", "Castor trail"),
+    real_parameter!("castorSwivelFriction", castor.swivel_friction, "N.m", "Castor swivel Coulomb friction"),
+    real_parameter!("castorInitialAngle", castor.initial_angle, "rad", "Castor swivel angle at t = 0 (0 trailing, pi reversed)"),
+    real_parameter!("initialX", initial_pose.x, "m", "Pose of C at t = 0, x"),
+    real_parameter!("initialY", initial_pose.y, "m", "Pose of C at t = 0, y"),
+    real_parameter!("initialTheta", initial_pose.theta, "rad", "Pose of C at t = 0, heading"),
+    zone!("zoneX", "zones[0].x", "m", "Centre x of a circular zone of other friction (a wet patch)", |z| circle(z).0, |z, v| *circle_mut(z).0 = v),
+    zone!("zoneY", "zones[0].y", "m", "Centre y of the zone", |z| circle(z).1, |z, v| *circle_mut(z).1 = v),
+    zone!("zoneRadius", "zones[0].radius", "m", "Radius of the zone; 0: no zone", |z| circle(z).2, |z, v| *circle_mut(z).2 = v),
+    zone!("zoneFrictionCoefficient", "zones[0].mu_adhesion", "", "Adhesion coefficient inside the zone", |z| z.mu_adhesion, |z, v| z.mu_adhesion = v),
+    zone!("zoneSlidingFrictionCoefficient", "zones[0].mu_slide", "", "Sliding coefficient inside the zone", |z| z.mu_slide, |z, v| z.mu_slide = v),
+    real_parameter!("gearBacklash", drive.backlash, "rad", "Gearbox backlash at the wheel, full width (0: rigid)"),
+    real_parameter!("comHeight", body.com_height, "m", "Height of the centre of mass, for load transfer under acceleration (0: static loads)"),
+    Row::parameter("encoderCountsPerMotorRev", VarType::Integer, "", "Encoder counts per motor revolution (x4 quadrature decoding)", "encoder_counts_per_motor_rev", |p| Value::Integer(p.encoder_counts_per_motor_rev as i32), |p, v| {
+        p.encoder_counts_per_motor_rev = u32::try_from(v.integer()).map_err(|_| format!("must be > 0, got {}", v.integer()))?;
+        Ok(())
+    }),
+    Row::input("wheelSpeedRightCmd", VarType::Real, "rad/s", "Right wheel-speed setpoint, held (eq. 4 from the controller)", |w| Value::Real(w.right), |w, v| w.right = v.real()),
+    Row::input("wheelSpeedLeftCmd", VarType::Real, "rad/s", "Left wheel-speed setpoint, held", |w| Value::Real(w.left), |w, v| w.left = v.real()),
+    Row::output("encoderLeft", VarType::Integer, Variability::Discrete, "", &[], "Cumulative left encoder count on the motor shaft (wraps around)", |t| Value::Integer(t.encoders.left)),
+    Row::output("encoderRight", VarType::Integer, Variability::Discrete, "", &[], "Cumulative right encoder count on the motor shaft (wraps around)", |t| Value::Integer(t.encoders.right)),
+    real_output!("x", Continuous, "m", &[], pose.x, "True x of C"),
+    real_output!("y", Continuous, "m", &[], pose.y, "True y of C"),
+    real_output!("theta", Continuous, "rad", &[], pose.theta, "True heading, unwrapped"),
+    real_output!("forwardSpeed", Continuous, "m/s", &[], forward_speed, "Velocity of C along the heading"),
+    real_output!("lateralSpeed", Continuous, "m/s", &[], lateral_speed, "Velocity of C across the heading (0 without slip, eq. 1)"),
+    real_output!("turnRate", Continuous, "rad/s", &[], turn_rate, "Yaw rate"),
+    wheel_output!("wheelSpeedRight", 0, speed, "rad/s", "Right wheel speed"),
+    wheel_output!("wheelSpeedLeft", 1, speed, "rad/s", "Left wheel speed"),
+    wheel_output!("slipRight", 0, slip_velocity, "m/s", "Right longitudinal slip velocity v_x - r w"),
+    wheel_output!("slipLeft", 1, slip_velocity, "m/s", "Left longitudinal slip velocity v_x - r w"),
+    wheel_output!("slipRatioRight", 0, slip_ratio, "", "Right longitudinal slip ratio"),
+    wheel_output!("slipRatioLeft", 1, slip_ratio, "", "Left longitudinal slip ratio"),
+    wheel_output!("slipAngleRight", 0, slip_angle, "rad", "Right lateral slip angle"),
+    wheel_output!("slipAngleLeft", 1, slip_angle, "rad", "Left lateral slip angle"),
+    wheel_output!("currentRight", 0, current, "A", "Right motor current"),
+    wheel_output!("currentLeft", 1, current, "A", "Left motor current"),
+    wheel_output!("voltageRight", 0, voltage, "V", "Right motor voltage"),
+    wheel_output!("voltageLeft", 1, voltage, "V", "Left motor voltage"),
+    real_output!("castorAngle", Continuous, "rad", &[], castor_angle, "Castor swivel angle relative to the chassis (0 trailing)"),
 ];
-
-/// Value references of the variables that are not in [`REAL_PARAMETERS`].
-#[allow(missing_docs)]
-pub mod vr {
-    pub const ZONE_X: u32 = 32;
-    pub const ENCODER_COUNTS_PER_MOTOR_REV: u32 = 39;
-    pub const WHEEL_SPEED_RIGHT_CMD: u32 = 40;
-    pub const WHEEL_SPEED_LEFT_CMD: u32 = 41;
-    pub const ENCODER_LEFT: u32 = 42;
-    pub const ENCODER_RIGHT: u32 = 43;
-    pub const FIRST_REAL_OUTPUT: u32 = 44;
-}
-
-/// The whole table, assembled once.
-fn variables() -> &'static [Variable] {
-    static TABLE: std::sync::OnceLock<Vec<Variable>> = std::sync::OnceLock::new();
-    TABLE.get_or_init(|| {
-        let mut t: Vec<Variable> = REAL_PARAMETERS.iter().map(|(v, _, _)| *v).collect();
-        t.push(Variable::integer_parameter("encoderCountsPerMotorRev", 64, "Encoder counts per motor revolution (x4 quadrature decoding)"));
-        t.push(Variable::input("wheelSpeedRightCmd", VarType::Real, 0.0, "rad/s", "Right wheel-speed setpoint, held (eq. 4 from the controller)"));
-        t.push(Variable::input("wheelSpeedLeftCmd", VarType::Real, 0.0, "rad/s", "Left wheel-speed setpoint, held"));
-        t.push(Variable::output("encoderLeft", VarType::Integer, Variability::Discrete, "", &[], "Cumulative left encoder count on the motor shaft (wraps around)"));
-        t.push(Variable::output("encoderRight", VarType::Integer, Variability::Discrete, "", &[], "Cumulative right encoder count on the motor shaft (wraps around)"));
-        t.extend([
-            out("x", "m", "True x of C"),
-            out("y", "m", "True y of C"),
-            out("theta", "rad", "True heading, unwrapped"),
-            out("forwardSpeed", "m/s", "Velocity of C along the heading"),
-            out("lateralSpeed", "m/s", "Velocity of C across the heading (0 without slip, eq. 1)"),
-            out("turnRate", "rad/s", "Yaw rate"),
-            out("wheelSpeedRight", "rad/s", "Right wheel speed"),
-            out("wheelSpeedLeft", "rad/s", "Left wheel speed"),
-            out("slipRight", "m/s", "Right longitudinal slip velocity v_x - r w"),
-            out("slipLeft", "m/s", "Left longitudinal slip velocity v_x - r w"),
-            out("slipRatioRight", "", "Right longitudinal slip ratio"),
-            out("slipRatioLeft", "", "Left longitudinal slip ratio"),
-            out("slipAngleRight", "rad", "Right lateral slip angle"),
-            out("slipAngleLeft", "rad", "Left lateral slip angle"),
-            out("currentRight", "A", "Right motor current"),
-            out("currentLeft", "A", "Left motor current"),
-            out("voltageRight", "V", "Right motor voltage"),
-            out("voltageLeft", "V", "Left motor voltage"),
-            out("castorAngle", "rad", "Castor swivel angle relative to the chassis (0 trailing)"),
-        ]);
-        t
-    })
-}
 
 fn default_experiment() -> (f64, f64, f64) {
     (0.0, 10.0, 0.1)
 }
 
 /// Facts about AgvPlant.
-pub static INFO: std::sync::LazyLock<ModelInfo> = std::sync::LazyLock::new(|| ModelInfo {
-    name: "AgvPlant",
-    description: "Differential-drive AGV on rapier2d: tire slip, castor, DC motors, gearboxes, speed loops, encoders",
-    variables: variables(),
-    default_experiment,
-    documentation: &[
+pub static INFO: LazyLock<ModelInfo> = LazyLock::new(|| ModelInfo::new::<PlantModel>("Differential-drive AGV on rapier2d: tire slip, castor, DC motors, gearboxes, speed loops, encoders", default_experiment, DOCUMENTATION));
+
+/// Paragraphs of the documentation page.
+const DOCUMENTATION: &[&str] = &[
         "Inputs: wheel-speed setpoints (rad/s), held over each step as the paper's slave controllers hold them. Outputs: cumulative encoder counts on the motor shafts and the ground truth the controller cannot see.",
         "Each doStep is divided into equal physics steps of at most physicsStep. Outputs do not depend directly on the inputs.",
         "With constant setpoints (for example --start-values wheelSpeedRightCmd 2 wheelSpeedLeftCmd 1) the robot drives a circle.",
-    ],
-});
+];
 
 /// The physics plant.
 pub struct PlantModel {
     plant: PhysicsPlant,
 }
 
-fn params(v: &Values) -> Result<PhysicsParams, String> {
-    let mut q = PhysicsParams::default();
-    for (i, (_, _, set)) in REAL_PARAMETERS.iter().enumerate() {
-        set(&mut q, v.real(i as u32));
-    }
-    let counts = v.integer(vr::ENCODER_COUNTS_PER_MOTOR_REV);
-    if counts <= 0 {
-        return Err(format!("encoderCountsPerMotorRev: must be > 0, got {counts}"));
-    }
-    q.encoder_counts_per_motor_rev = counts as u32;
-    let zone = |k: u32| v.real(vr::ZONE_X + k);
-    if zone(2) > 0.0 {
-        q.zones.push(FrictionZone { shape: ZoneShape::Circle { x: zone(0), y: zone(1), radius: zone(2) }, mu_adhesion: zone(3), mu_slide: zone(4) });
-    } else if zone(2) < 0.0 {
-        return Err(format!("zoneRadius: must be >= 0, got {}", zone(2)));
-    }
-    Ok(q)
-}
-
-/// The FMI name of a parameter the plant refused.
-fn fmi_name(rust: &str) -> String {
-    REAL_PARAMETERS
-        .iter()
-        .find(|(_, name, _)| *name == rust)
-        .map(|(v, _, _)| v.name.to_string())
-        .unwrap_or_else(|| if rust == "body" { "payloadMass, payloadX, payloadY, comX, comY".into() } else { rust.to_string() })
-}
-
-/// `text` with the plant's parameter names replaced by the FMU's variable names.
-fn fmi_names_in(text: &str) -> String {
-    REAL_PARAMETERS.iter().fold(text.to_string(), |t, (v, name, _)| t.replace(name, v.name))
-}
+/// Most physics steps one doStep takes: a longer step is refused rather than left to run for minutes.
+const MAX_PHYSICS_STEPS_PER_STEP: f64 = 2e5;
 
 impl Model for PlantModel {
+    const NAME: &'static str = "AgvPlant";
+    type Params = PhysicsParams;
+    type Inputs = WheelSpeeds;
+    type Outputs = GroundTruth;
+
     fn info() -> &'static ModelInfo {
         &INFO
     }
 
-    fn build(values: &Values) -> Result<Self, String> {
-        let q = params(values)?;
-        let plant = PhysicsPlant::new(q).map_err(|e| format!("{}: {}", fmi_name(&e.name), fmi_names_in(&e.reason)))?;
-        Ok(PlantModel { plant })
+    fn rows() -> &'static [PlantRow] {
+        ROWS
     }
 
-    fn update_outputs(&mut self, _time: f64, values: &mut Values) {
-        let t = self.plant.truth();
-        values.set(vr::ENCODER_LEFT, Value::Integer(t.encoders.left));
-        values.set(vr::ENCODER_RIGHT, Value::Integer(t.encoders.right));
-        let [r, l] = &t.wheels;
-        let reals = [
-            t.pose.x, t.pose.y, t.pose.theta, t.forward_speed, t.lateral_speed, t.turn_rate, r.speed, l.speed, r.slip_velocity, l.slip_velocity,
-            r.slip_ratio, l.slip_ratio, r.slip_angle, l.slip_angle, r.current, l.current, r.voltage, l.voltage, t.castor_angle,
-        ];
-        for (i, value) in reals.iter().enumerate() {
-            values.set(vr::FIRST_REAL_OUTPUT + i as u32, Value::Real(*value));
+    fn build(mut params: PhysicsParams, _start_time: f64) -> Result<Self, ParamError> {
+        if params.zones.first().is_some_and(|z| circle(z).2 == 0.0) {
+            params.zones.clear();
         }
+        Ok(PlantModel { plant: PhysicsPlant::new(params)? })
     }
 
-    fn do_step(&mut self, _time: f64, step: f64, values: &Values) -> Result<(), String> {
-        let setpoints = WheelSpeeds { right: values.real(vr::WHEEL_SPEED_RIGHT_CMD), left: values.real(vr::WHEEL_SPEED_LEFT_CMD) };
-        self.plant.step(step, setpoints);
-        let pose: Pose = self.plant.pose();
-        if !pose.is_finite() {
-            return Err("the plant's state became non-finite".into());
+    fn outputs(&mut self, _time: f64, _setpoints: &WheelSpeeds) -> GroundTruth {
+        *self.plant.truth()
+    }
+
+    fn do_step(&mut self, _time: f64, step: f64, setpoints: &WheelSpeeds) -> Result<(), String> {
+        let physics_step = self.plant.params().physics_step;
+        let steps = step / physics_step;
+        if steps > MAX_PHYSICS_STEPS_PER_STEP {
+            return Err(format!("it spans {steps:.3e} physics steps of physicsStep {physics_step} s, more than the {MAX_PHYSICS_STEPS_PER_STEP:e} one doStep takes"));
         }
+        self.plant.step(step, *setpoints);
         Ok(())
     }
 
@@ -214,30 +211,49 @@ impl Model for PlantModel {
 mod tests {
     use super::*;
 
+    fn refusal(name: &str, value: f64) -> String {
+        let row = &ROWS[INFO.vr(name).unwrap() as usize];
+        let crate::row::Binding::Parameter { set, .. } = &row.binding else { panic!("{name} is not a parameter") };
+        let mut params = PhysicsParams::default();
+        set(&mut params, Value::Real(value)).unwrap();
+        let e = PlantModel::build(params, 0.0).err().unwrap_or_else(|| panic!("{name} = {value} was accepted"));
+        crate::naming::refusal(ROWS, &e.name, &e.reason)
+    }
+
     #[test]
-    fn value_references_match_the_table() {
-        assert_eq!(INFO.vr("zoneX"), Some(vr::ZONE_X));
-        assert_eq!(INFO.vr("encoderCountsPerMotorRev"), Some(vr::ENCODER_COUNTS_PER_MOTOR_REV));
-        assert_eq!(INFO.vr("wheelSpeedLeftCmd"), Some(vr::WHEEL_SPEED_LEFT_CMD));
-        assert_eq!(INFO.vr("encoderRight"), Some(vr::ENCODER_RIGHT));
-        assert_eq!(INFO.vr("x"), Some(vr::FIRST_REAL_OUTPUT));
-        assert_eq!(INFO.vr("castorAngle").unwrap() as usize, INFO.variables.len() - 1);
-        // Defaults agree with the plant's own and with the controller's counts per wheel revolution.
-        let q = params(&Values::start(INFO.variables)).unwrap();
-        let mut d = PhysicsParams::default();
-        d.body.payload_inertia = q.body.payload_inertia;
-        assert_eq!(q, d);
-        assert_eq!(q.counts_per_wheel_rev(), agv_controller::ControllerParams::default().encoder_counts_per_rev as f64);
+    fn start_values_are_the_plant_defaults() {
+        let info = &*INFO;
+        let start = |n: &str| info.variables[info.vr(n).unwrap() as usize].start;
+        let d = PhysicsParams::default();
+        assert_eq!(start("chassisInertia"), d.body.inertia);
+        assert_eq!(start("slidingFrictionCoefficient"), d.tire.mu_slide);
+        assert_eq!(start("zoneRadius"), 0.0);
+        // The controller's counts per wheel revolution are the plant's.
+        assert_eq!(d.counts_per_wheel_rev(), agv_controller::ControllerParams::default().encoder_counts_per_rev as f64);
+        // The start values build the default plant, without a zone.
+        let mut params = PhysicsParams::default();
+        for row in ROWS {
+            if let crate::row::Binding::Parameter { set, get, .. } = &row.binding {
+                set(&mut params, get(&PhysicsParams::default())).unwrap();
+            }
+        }
+        let plant = PlantModel::build(params, 0.0).ok().unwrap();
+        assert_eq!(plant.plant.params(), &PhysicsParams::default());
     }
 
     #[test]
     fn invalid_parameters_are_named_as_in_the_model_description() {
-        let mut values = Values::start(INFO.variables);
-        values.set(INFO.vr("wheelRadiusLeft").unwrap(), Value::Real(-0.05));
-        assert!(PlantModel::build(&values).err().unwrap().starts_with("wheelRadiusLeft: must be > 0"));
-        let mut values = Values::start(INFO.variables);
-        values.set(INFO.vr("payloadMass").unwrap(), Value::Real(80.0));
-        values.set(INFO.vr("payloadX").unwrap(), Value::Real(1.0));
-        assert!(PlantModel::build(&values).err().unwrap().contains("tip"));
+        assert!(refusal("wheelRadiusLeft", -0.05).starts_with("wheelRadiusLeft: must be in"));
+        assert!(refusal("chassisMass", 1e308).starts_with("chassisMass: "));
+        assert!(refusal("physicsStep", 5e-324).starts_with("physicsStep: "));
+        assert!(refusal("zoneRadius", -1.0).starts_with("zoneRadius: "));
+        let slide = refusal("slidingFrictionCoefficient", 0.9);
+        assert!(slide.starts_with("slidingFrictionCoefficient: must be <= frictionCoefficient (0.8)"), "{slide}");
+        let mut params = PhysicsParams::default();
+        params.body.payload_mass = 80.0;
+        params.body.payload_x = 1.0;
+        let e = PlantModel::build(params, 0.0).err().unwrap();
+        let tip = crate::naming::refusal(ROWS, &e.name, &e.reason);
+        assert!(tip.contains("payloadMass") && tip.contains("tip"), "{tip}");
     }
 }

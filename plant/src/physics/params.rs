@@ -1,7 +1,7 @@
 //! Parameters of the physics plant, with their defaults and sources. Values marked (estimate) are engineering
 //! estimates (see `shared/design/plant-physics.md`); all are parameters so that they can be varied.
 
-use agv_controller::params::{finite, positive, ParamError};
+use agv_controller::params::{within, ParamError, MAX_COORDINATE, MAX_HEADING};
 use agv_controller::Pose;
 use serde::{Deserialize, Serialize};
 
@@ -243,71 +243,59 @@ impl PhysicsParams {
 
     /// Checks every parameter; the first problem is returned, named as in the scenario file.
     pub fn validate(&self) -> Result<(), ParamError> {
-        let positives = [
-            ("physics_step", self.physics_step),
-            ("wheel_radius_right", self.wheel_radius_right),
-            ("wheel_radius_left", self.wheel_radius_left),
-            ("half_track", self.half_track),
-            ("gravity", self.gravity),
-            ("body.mass", self.body.mass),
-            ("body.inertia", self.body.inertia),
-            ("tire.mu_adhesion", self.tire.mu_adhesion),
-            ("tire.mu_slide", self.tire.mu_slide),
-            ("tire.v_adhesion_min", self.tire.v_adhesion_min),
-            ("tire.nominal_load", self.tire.nominal_load),
-            ("drive.resistance", self.drive.resistance),
-            ("drive.torque_constant", self.drive.torque_constant),
-            ("drive.rotor_inertia", self.drive.rotor_inertia),
-            ("drive.gear_ratio", self.drive.gear_ratio),
-            ("drive.gear_efficiency", self.drive.gear_efficiency),
-            ("drive.wheel_inertia", self.drive.wheel_inertia),
-            ("speed_loop.period", self.speed_loop.period),
-            ("speed_loop.integral_time", self.speed_loop.integral_time),
-            ("speed_loop.supply_voltage", self.speed_loop.supply_voltage),
-            ("castor.trail", self.castor.trail),
-            ("castor.mass", self.castor.mass),
-            ("castor.inertia", self.castor.inertia),
+        // Ranges in which each parameter makes physical and numerical sense: wide around a lab AGV (a 0.1 kg
+        // toy to a 10 t tugger), narrow enough that no finite value overflows the step into NaN.
+        let ranges = [
+            ("physics_step", self.physics_step, 1e-6, 0.01),
+            ("wheel_radius_right", self.wheel_radius_right, 1e-3, 2.0),
+            ("wheel_radius_left", self.wheel_radius_left, 1e-3, 2.0),
+            ("half_track", self.half_track, 1e-2, 5.0),
+            ("gravity", self.gravity, 0.1, 100.0),
+            ("body.mass", self.body.mass, 0.1, 1e4),
+            ("body.inertia", self.body.inertia, 1e-4, 1e5),
+            ("body.com_x", self.body.com_x, -10.0, 10.0),
+            ("body.com_y", self.body.com_y, -10.0, 10.0),
+            ("body.payload_mass", self.body.payload_mass, 0.0, 1e4),
+            ("body.payload_x", self.body.payload_x, -10.0, 10.0),
+            ("body.payload_y", self.body.payload_y, -10.0, 10.0),
+            ("body.payload_inertia", self.body.payload_inertia, 0.0, 1e5),
+            ("body.com_height", self.body.com_height, 0.0, 5.0),
+            ("tire.mu_adhesion", self.tire.mu_adhesion, 1e-3, 5.0),
+            ("tire.mu_slide", self.tire.mu_slide, 1e-3, 5.0),
+            ("tire.v_adhesion_min", self.tire.v_adhesion_min, 1e-5, 1.0),
+            ("tire.v_slide_min", self.tire.v_slide_min, 1e-5, 10.0),
+            ("tire.adhesion_ratio", self.tire.adhesion_ratio, 0.0, 10.0),
+            ("tire.slide_ratio", self.tire.slide_ratio, 0.0, 10.0),
+            ("tire.load_sensitivity", self.tire.load_sensitivity, 0.0, 1.0),
+            ("tire.nominal_load", self.tire.nominal_load, 1e-2, 1e6),
+            ("drive.resistance", self.drive.resistance, 1e-3, 1e3),
+            ("drive.inductance", self.drive.inductance, 0.0, 10.0),
+            ("drive.torque_constant", self.drive.torque_constant, 1e-4, 10.0),
+            ("drive.rotor_inertia", self.drive.rotor_inertia, 1e-9, 1.0),
+            ("drive.viscous_friction", self.drive.viscous_friction, 0.0, 10.0),
+            ("drive.coulomb_friction", self.drive.coulomb_friction, 0.0, 100.0),
+            ("drive.gear_ratio", self.drive.gear_ratio, 1.0, 1e4),
+            ("drive.gear_efficiency", self.drive.gear_efficiency, 0.01, 1.0),
+            ("drive.wheel_inertia", self.drive.wheel_inertia, 1e-7, 100.0),
+            ("drive.backlash", self.drive.backlash, 0.0, 1.0),
+            ("speed_loop.period", self.speed_loop.period, 1e-6, 1.0),
+            ("speed_loop.kp", self.speed_loop.kp, 0.0, 1e6),
+            ("speed_loop.integral_time", self.speed_loop.integral_time, 1e-4, 1e4),
+            ("speed_loop.supply_voltage", self.speed_loop.supply_voltage, 0.1, 1e4),
+            ("castor.swivel_x", self.castor.swivel_x, 1e-3, 10.0),
+            ("castor.swivel_y", self.castor.swivel_y, -10.0, 10.0),
+            ("castor.trail", self.castor.trail, 1e-3, 1.0),
+            ("castor.mass", self.castor.mass, 1e-3, 1e3),
+            ("castor.inertia", self.castor.inertia, 1e-6, 1e3),
+            ("castor.swivel_friction", self.castor.swivel_friction, 0.0, 1e3),
+            ("castor.rolling_resistance", self.castor.rolling_resistance, 0.0, 1.0),
+            ("castor.initial_angle", self.castor.initial_angle, -10.0, 10.0),
+            ("initial_pose.x", self.initial_pose.x, -MAX_COORDINATE, MAX_COORDINATE),
+            ("initial_pose.y", self.initial_pose.y, -MAX_COORDINATE, MAX_COORDINATE),
+            ("initial_pose.theta", self.initial_pose.theta, -MAX_HEADING, MAX_HEADING),
         ];
-        for (name, value) in positives {
-            positive(name, value)?;
-        }
-        let non_negatives = [
-            ("drive.inductance", self.drive.inductance),
-            ("drive.viscous_friction", self.drive.viscous_friction),
-            ("drive.coulomb_friction", self.drive.coulomb_friction),
-            ("drive.backlash", self.drive.backlash),
-            ("speed_loop.kp", self.speed_loop.kp),
-            ("body.payload_mass", self.body.payload_mass),
-            ("body.payload_inertia", self.body.payload_inertia),
-            ("body.com_height", self.body.com_height),
-            ("castor.swivel_friction", self.castor.swivel_friction),
-            ("castor.rolling_resistance", self.castor.rolling_resistance),
-            ("tire.adhesion_ratio", self.tire.adhesion_ratio),
-            ("tire.slide_ratio", self.tire.slide_ratio),
-            ("tire.load_sensitivity", self.tire.load_sensitivity),
-        ];
-        for (name, value) in non_negatives {
-            finite(name, value)?;
-            if value < 0.0 {
-                return Err(ParamError::new(name, format!("must be >= 0, got {value}")));
-            }
-        }
-        for (name, value) in [
-            ("body.com_x", self.body.com_x),
-            ("body.com_y", self.body.com_y),
-            ("body.payload_x", self.body.payload_x),
-            ("body.payload_y", self.body.payload_y),
-            ("castor.swivel_x", self.castor.swivel_x),
-            ("castor.swivel_y", self.castor.swivel_y),
-            ("castor.initial_angle", self.castor.initial_angle),
-            ("initial_pose.x", self.initial_pose.x),
-            ("initial_pose.y", self.initial_pose.y),
-            ("initial_pose.theta", self.initial_pose.theta),
-        ] {
-            finite(name, value)?;
-        }
-        if self.drive.gear_efficiency > 1.0 {
-            return Err(ParamError::new("drive.gear_efficiency", "must be <= 1"));
+        for (name, value, min, max) in ranges {
+            within(name, value, min, max)?;
         }
         if self.tire.v_slide_min <= self.tire.v_adhesion_min {
             return Err(ParamError::new("tire.v_slide_min", "must be > tire.v_adhesion_min"));
@@ -316,25 +304,22 @@ impl PhysicsParams {
             return Err(ParamError::new("tire.slide_ratio", "must be >= tire.adhesion_ratio"));
         }
         sliding_not_above_adhesion("tire.mu_slide", self.tire.mu_slide, "tire.mu_adhesion", self.tire.mu_adhesion)?;
-        if self.encoder_counts_per_motor_rev == 0 {
-            return Err(ParamError::new("encoder_counts_per_motor_rev", "must be > 0"));
-        }
-        if self.castor.swivel_x <= 0.0 {
-            return Err(ParamError::new("castor.swivel_x", "must be > 0: the castor stands ahead of the axle"));
+        if !(1..=1 << 20).contains(&self.encoder_counts_per_motor_rev) {
+            return Err(ParamError::new("encoder_counts_per_motor_rev", format!("must be in [1, {}], got {}", 1 << 20, self.encoder_counts_per_motor_rev)));
         }
         for (i, zone) in self.zones.iter().enumerate() {
-            positive(&format!("zones[{i}].mu_adhesion"), zone.mu_adhesion)?;
-            positive(&format!("zones[{i}].mu_slide"), zone.mu_slide)?;
+            within(&format!("zones[{i}].mu_adhesion"), zone.mu_adhesion, 1e-3, 5.0)?;
+            within(&format!("zones[{i}].mu_slide"), zone.mu_slide, 1e-3, 5.0)?;
             sliding_not_above_adhesion(&format!("zones[{i}].mu_slide"), zone.mu_slide, &format!("zones[{i}].mu_adhesion"), zone.mu_adhesion)?;
             match &zone.shape {
                 ZoneShape::Circle { x, y, radius } => {
-                    finite(&format!("zones[{i}].x"), *x)?;
-                    finite(&format!("zones[{i}].y"), *y)?;
-                    positive(&format!("zones[{i}].radius"), *radius)?;
+                    within(&format!("zones[{i}].x"), *x, -MAX_COORDINATE, MAX_COORDINATE)?;
+                    within(&format!("zones[{i}].y"), *y, -MAX_COORDINATE, MAX_COORDINATE)?;
+                    within(&format!("zones[{i}].radius"), *radius, 1e-6, MAX_COORDINATE)?;
                 }
                 ZoneShape::Polygon { points } => {
-                    if points.len() < 3 || points.iter().flatten().any(|v| !v.is_finite()) {
-                        return Err(ParamError::new(format!("zones[{i}].points"), "a polygon needs at least 3 finite points"));
+                    if points.len() < 3 || points.iter().flatten().any(|v| !(v.abs() <= MAX_COORDINATE)) {
+                        return Err(ParamError::new(format!("zones[{i}].points"), format!("a polygon needs at least 3 points, each coordinate within +-{MAX_COORDINATE} m")));
                     }
                 }
             }

@@ -1,0 +1,125 @@
+//! A row of a model's variable table: what the FMI layer publishes of one variable and how its value moves to
+//! and from the model. A model has one table of rows; the model description, the documentation, the README's
+//! variable tables and get/set dispatch are all made from it, so a variable's order, name, start value and
+//! field are written once.
+
+use crate::variable::{Causality, Value, VarType, Variability};
+
+/// How a row's value reaches the model: through a field of its parameters `P`, its inputs `I` or its outputs `O`.
+pub enum Binding<P, I, O> {
+    /// A parameter, fixed after initialisation.
+    Parameter {
+        /// The field's dotted name in `P`, as the scenario file and the model's own messages name it
+        /// (`tire.mu_adhesion`, `eta[0]`).
+        key: &'static str,
+        /// Reads the field; `P::default()` gives the variable's start value.
+        get: fn(&P) -> Value,
+        /// Writes the field. Refuses only a value the field cannot hold (a negative count); the model checks
+        /// ranges when it is built.
+        set: fn(&mut P, Value) -> Result<(), String>,
+    },
+    /// An input, set at communication points.
+    Input {
+        /// Reads the field; `I::default()` gives the start value.
+        get: fn(&I) -> Value,
+        /// Writes the field.
+        set: fn(&mut I, Value),
+    },
+    /// An output.
+    Output {
+        /// Reads the output from what the model computed.
+        get: fn(&O) -> Value,
+        /// Names of the inputs it depends on directly (feedthrough); empty when none.
+        depends_on: &'static [&'static str],
+    },
+}
+
+/// One variable: its public facts and its [`Binding`].
+pub struct Row<P, I, O> {
+    /// Name, as users connect it.
+    pub name: &'static str,
+    /// Type.
+    pub ty: VarType,
+    /// Variability.
+    pub variability: Variability,
+    /// SI unit of a Real (a key of [`crate::variable::UNITS`]), or "".
+    pub unit: &'static str,
+    /// Description, citing the paper's equations where they apply.
+    pub description: &'static str,
+    /// How the value reaches the model.
+    pub binding: Binding<P, I, O>,
+}
+
+impl<P, I, O> Row<P, I, O> {
+    /// A parameter row.
+    pub const fn parameter(name: &'static str, ty: VarType, unit: &'static str, description: &'static str, key: &'static str, get: fn(&P) -> Value, set: fn(&mut P, Value) -> Result<(), String>) -> Self {
+        Row { name, ty, variability: Variability::Fixed, unit, description, binding: Binding::Parameter { key, get, set } }
+    }
+
+    /// An input row: a Real changes continuously, an Integer or Boolean at communication points.
+    pub const fn input(name: &'static str, ty: VarType, unit: &'static str, description: &'static str, get: fn(&I) -> Value, set: fn(&mut I, Value)) -> Self {
+        let variability = match ty {
+            VarType::Real => Variability::Continuous,
+            _ => Variability::Discrete,
+        };
+        Row { name, ty, variability, unit, description, binding: Binding::Input { get, set } }
+    }
+
+    /// An output row.
+    pub const fn output(name: &'static str, ty: VarType, variability: Variability, unit: &'static str, depends_on: &'static [&'static str], description: &'static str, get: fn(&O) -> Value) -> Self {
+        Row { name, ty, variability, unit, description, binding: Binding::Output { get, depends_on } }
+    }
+
+    /// The causality the binding gives.
+    pub fn causality(&self) -> Causality {
+        match self.binding {
+            Binding::Parameter { .. } => Causality::Parameter,
+            Binding::Input { .. } => Causality::Input,
+            Binding::Output { .. } => Causality::Output,
+        }
+    }
+
+    /// The parameter key, for parameter rows.
+    pub fn key(&self) -> Option<&'static str> {
+        match self.binding {
+            Binding::Parameter { key, .. } => Some(key),
+            _ => None,
+        }
+    }
+}
+
+/// A Real parameter row bound to the field at a dotted path of the parameters: `real_parameter!("comX",
+/// body.com_x, "m", "...")`. The key is the path as written.
+#[macro_export]
+macro_rules! real_parameter {
+    ($name:literal, $head:ident $(. $tail:ident)*, $unit:literal, $description:literal) => {
+        $crate::row::Row::parameter(
+            $name,
+            $crate::variable::VarType::Real,
+            $unit,
+            $description,
+            concat!(stringify!($head) $(, ".", stringify!($tail))*),
+            |p| $crate::variable::Value::Real(p.$head $(.$tail)*),
+            |p, v| {
+                p.$head $(.$tail)* = v.real();
+                Ok(())
+            },
+        )
+    };
+}
+
+/// A Real output row read from the field at a dotted path of the outputs.
+#[macro_export]
+macro_rules! real_output {
+    ($name:literal, $variability:ident, $unit:literal, $depends_on:expr, $head:ident $(. $tail:ident)*, $description:literal) => {
+        $crate::row::Row::output(
+            $name,
+            $crate::variable::VarType::Real,
+            $crate::variable::Variability::$variability,
+            $unit,
+            $depends_on,
+            $description,
+            |o| $crate::variable::Value::Real(o.$head $(.$tail)*),
+        )
+    };
+}
