@@ -56,11 +56,17 @@ fn simulate_writes_csv_json_and_plots() {
 fn bad_values_get_a_message_and_a_non_zero_exit() {
     let dir = std::env::temp_dir().join(format!("agv-cli-bad-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let cases: [(&str, &str); 4] = [
+    let cases: [(&str, &str); 9] = [
         ("[controller]\nwheel_radius = -0.05\n", "wheel_radius"),
         ("[controller]\nsample_time = 0.0\n", "sample_time"),
         ("[controller]\nk1 = nan\n", "k1"),
         ("[controller]\nwheel_radios = 0.05\n", "wheel_radios"),
+        // Finite extremes are refused by name too, not left to turn the run into NaN or a hang.
+        ("[controller]\nsample_time = 5e-324\n", "sample_time"),
+        ("[controller.start]\ncurvature = 1e308\n", "start.curvature"),
+        ("[physics_plant]\nphysics_step = 5e-324\n", "physics_step"),
+        ("[physics_plant.body]\nmass = 1e308\n", "body.mass"),
+        ("[physics_plant.drive]\nresistance = 1e-300\n", "drive.resistance"),
     ];
     for (i, (toml, expected)) in cases.iter().enumerate() {
         let file = dir.join(format!("bad{i}.toml"));

@@ -6,6 +6,7 @@
 //! (AgvPlant); `cargo xtask fmu` builds each and packages it. This crate is the only one with `extern "C"` and
 //! `unsafe`.
 
+pub mod capture;
 pub mod description;
 pub mod instance;
 pub mod model;

@@ -1,6 +1,8 @@
 //! Shared helpers of the end-to-end tests in `tests/tests/`: where the FMUs and the pinned Python tools are,
 //! and the native closed loop they are compared with.
 
+pub mod abi;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 

@@ -7,11 +7,10 @@ mod fmi3;
 mod state;
 
 use crate::instance::{Instance, Outcome, Problem, Status};
+use crate::capture::{capturing, install_panic_capture};
 use crate::{Exported, Model};
-use std::cell::{Cell, RefCell};
 use std::ffi::{c_char, c_void, CStr};
 use std::ops::{Deref, DerefMut};
-use std::panic::{catch_unwind, AssertUnwindSafe};
 
 /// FNV-1a of a model's name and a salt: each model's library marks its instances with its own tag, so that an
 /// instance of one model passed to another model's library is refused.
@@ -32,6 +31,8 @@ const fn tag(name: &str, salt: u64) -> u64 {
 const INSTANCE_MAGIC: u64 = tag(Exported::NAME, 0x494e_5354);
 
 /// A value handed to the importer as `void*`, marked so that a pointer that is not one of ours is refused.
+/// `repr(C)` puts the mark first, where it is read before anything else is trusted.
+#[repr(C)]
 pub(crate) struct Tagged<T, const MAGIC: u64> {
     magic: u64,
     /// The value.
@@ -87,11 +88,17 @@ impl<T, const MAGIC: u64> Tagged<T, MAGIC> {
 
     /// The value behind an importer's pointer, or `None` for NULL or a pointer that is not one of ours.
     ///
+    /// Only the mark is read (as a plain integer) before the pointer is taken for a value: a reference to
+    /// memory that is not a valid value would let the compiler read more of it.
+    ///
     /// # Safety
-    /// `ptr` must be NULL or point to readable memory of at least this type's size.
+    /// `ptr` must be NULL or point to at least 8 readable, aligned bytes.
     pub unsafe fn from_raw<'a>(ptr: *mut c_void) -> Option<&'a mut Self> {
-        let tagged = (ptr as *mut Self).as_mut()?;
-        (tagged.magic == MAGIC).then_some(tagged)
+        if ptr.is_null() || (ptr as usize) % std::mem::align_of::<u64>() != 0 {
+            return None;
+        }
+        let magic = std::ptr::read_volatile(ptr as *const u64);
+        (magic == MAGIC).then(|| &mut *(ptr as *mut Self))
     }
 
     /// Frees a value made by [`Tagged::into_raw`].
@@ -115,48 +122,6 @@ pub(crate) fn code(status: Status) -> u32 {
         Status::Error => 3,
         Status::Fatal => 4,
     }
-}
-
-thread_local! {
-    /// True while this thread runs an FMI call: its panics are captured, not printed.
-    static CAPTURING: Cell<bool> = const { Cell::new(false) };
-    /// The message and place of the last captured panic.
-    static CAPTURED: RefCell<Option<String>> = const { RefCell::new(None) };
-}
-
-/// Installs, once, a panic hook that keeps the message of a panic inside an FMI call for the importer's logger
-/// instead of writing it to the importer's stderr. Panics elsewhere go to the hook there was before. The hook
-/// is this library's own: a cdylib carries its own standard library.
-fn install_panic_capture() {
-    static ONCE: std::sync::Once = std::sync::Once::new();
-    ONCE.call_once(|| {
-        let previous = std::panic::take_hook();
-        std::panic::set_hook(Box::new(move |info| {
-            if CAPTURING.with(Cell::get) {
-                let place = info.location().map(|l| format!(" at {}:{}", l.file(), l.line())).unwrap_or_default();
-                CAPTURED.with(|c| *c.borrow_mut() = Some(format!("{}{place}", panic_message(info.payload()))));
-            } else {
-                previous(info);
-            }
-        }));
-    });
-}
-
-/// Runs `f` with this thread's panics captured; a panic's message comes back as the error.
-fn capturing<R>(f: impl FnOnce() -> R) -> Result<R, String> {
-    CAPTURING.with(|c| c.set(true));
-    let result = catch_unwind(AssertUnwindSafe(f));
-    CAPTURING.with(|c| c.set(false));
-    result.map_err(|payload| CAPTURED.with(|c| c.borrow_mut().take()).unwrap_or_else(|| panic_message(payload.as_ref())))
-}
-
-/// The text of a panic payload.
-fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
-    payload
-        .downcast_ref::<&str>()
-        .map(|s| s.to_string())
-        .or_else(|| payload.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "unknown panic".into())
 }
 
 /// Runs `f` on the instance behind `ptr`. NULL or foreign pointers get Error; problems are logged. A panic is
