@@ -68,7 +68,7 @@ pub fn csv(run: &Run) -> String {
         let heading_drift = row.truth.theta - c.estimate.theta;
         let _ = write!(out, ",{},{},{drift:?},{heading_drift:?}", c.limits.any() as u8, c.reference.finished as u8);
         if let Some(t) = &row.detail {
-            let [r, l] = &t.wheels;
+            let (r, l) = (&t.wheels.right, &t.wheels.left);
             for v in [r.slip_velocity, l.slip_velocity, r.slip_ratio, l.slip_ratio, r.slip_angle, l.slip_angle, r.current, l.current, r.voltage, l.voltage, t.castor_angle, t.lateral_speed] {
                 let _ = write!(out, ",{v:?}");
             }

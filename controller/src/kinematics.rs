@@ -1,6 +1,6 @@
 //! Differential-drive kinematics: wheel speeds from (v, w) (eq. 4) and back (eq. 11, 12).
 
-use serde::{Deserialize, Serialize};
+use crate::wheels::Wheels;
 
 /// Geometry of the drive: wheel radius r and half track b (distance of each wheel from the centre C).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -11,14 +11,8 @@ pub struct DriveGeometry {
     pub half_track: f64,
 }
 
-/// Wheel angular speeds (rad/s), or angles and angle increments (rad) where so documented.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct WheelSpeeds {
-    /// Right wheel, omega_rw (rad/s).
-    pub right: f64,
-    /// Left wheel, omega_lw (rad/s).
-    pub left: f64,
-}
+/// Wheel angular speeds omega_rw, omega_lw (rad/s), or angles and angle increments (rad) where so documented.
+pub type WheelSpeeds = Wheels<f64>;
 
 impl DriveGeometry {
     /// Eq. 4: omega_rw = (v + b w) / r, omega_lw = (v - b w) / r.

@@ -28,6 +28,7 @@ pub mod sampled;
 pub mod spline;
 pub mod tracking;
 pub mod trajectory;
+pub mod wheels;
 
 pub use params::{ControllerParams, ParamError};
 pub use pose::Pose;

@@ -3,6 +3,7 @@
 use crate::angle::sinc;
 use crate::kinematics::{DriveGeometry, WheelSpeeds};
 use crate::pose::Pose;
+use crate::wheels::Wheels;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
 
@@ -53,13 +54,7 @@ pub fn advance(pose: Pose, ds: f64, dtheta: f64, method: OdometryMethod) -> Pose
 }
 
 /// Cumulative encoder counts of both wheels (counts; may wrap around i32).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub struct EncoderCounts {
-    /// Left wheel.
-    pub left: i32,
-    /// Right wheel.
-    pub right: i32,
-}
+pub type EncoderCounts = Wheels<i32>;
 
 /// The pose estimate and what it needs to advance: the last counts seen.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

@@ -113,7 +113,7 @@ const ALLOWED: &[(Call, &[Mode])] = &[
 pub type LogSink = Box<dyn Fn(Status, &str, &str)>;
 
 /// Version of the serialized FMU state layout; a state of another version is refused.
-const STATE_FORMAT: u32 = 1;
+const STATE_FORMAT: u32 = 2;
 
 /// Everything an FMU state restores.
 #[derive(Serialize, Deserialize)]

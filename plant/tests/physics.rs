@@ -66,13 +66,13 @@ fn speed_loop_step_response_is_the_analytic_first_order() {
     let mut crossing = None;
     for k in 1..=2000 {
         plant.step(dt, WheelSpeeds { right: setpoint, left: setpoint });
-        let w = plant.truth().wheels[0].speed;
+        let w = plant.truth().wheels.right.speed;
         if crossing.is_none() && w >= (1.0 - (-1.0f64).exp()) * setpoint {
             crossing = Some(k as f64 * dt);
         }
     }
     let measured = crossing.expect("the wheel never reached 63 % of the setpoint");
-    let steady = plant.truth().wheels[0].speed;
+    let steady = plant.truth().wheels.right.speed;
     println!("tau: measured {measured:.4} s, analytic {tau:.4} s; steady {steady:.5} of {setpoint}");
     assert!((measured / tau - 1.0).abs() < 0.05, "time constant {measured} vs {tau}");
     assert!((steady / setpoint - 1.0).abs() < 0.05, "steady state {steady} vs {setpoint}");
@@ -119,7 +119,7 @@ fn turning_slip(params: PhysicsParams, speed: f64, radius: f64) -> (f64, f64) {
         plant.step(0.1, setpoints);
     }
     let t = plant.truth();
-    let slip = 0.5 * (t.wheels[0].slip_angle.abs() + t.wheels[1].slip_angle.abs());
+    let slip = 0.5 * (t.wheels.right.slip_angle.abs() + t.wheels.left.slip_angle.abs());
     // Achieved radius from the pose rates.
     (slip, t.forward_speed / t.turn_rate)
 }

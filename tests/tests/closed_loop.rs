@@ -42,7 +42,7 @@ fn controller_expected(c: &ControlOutput) -> Vec<(&'static str, f64)> {
 
 /// Every output of AgvPlant, by name, from the native run's ground truth (right wheel first in `wheels`).
 fn plant_expected(d: &GroundTruth) -> Vec<(&'static str, f64)> {
-    let [r, l] = &d.wheels;
+    let (r, l) = (&d.wheels.right, &d.wheels.left);
     vec![
         ("encoderLeft", d.encoders.left as f64),
         ("encoderRight", d.encoders.right as f64),

@@ -112,7 +112,7 @@ impl Metrics {
         let drift = |r: &Row| r.truth.distance(&r.control.estimate);
         let distance: f64 = rows.windows(2).map(|w| w[0].truth.distance(&w[1].truth)).sum();
         let supply = run.scenario.physics_plant.speed_loop.supply_voltage;
-        let wheels = |f: &dyn Fn(&agv_plant::physics::WheelTruth) -> f64| max(&|r| r.detail.map_or(0.0, |d| f(&d.wheels[0]).max(f(&d.wheels[1]))));
+        let wheels = |f: &dyn Fn(&agv_plant::physics::WheelTruth) -> f64| max(&|r| r.detail.map_or(0.0, |d| f(&d.wheels.right).max(f(&d.wheels.left))));
         let saturated = rows.iter().filter(|r| r.detail.is_some_and(|d| d.wheels.iter().any(|w| w.voltage.abs() >= supply * (1.0 - 1e-9)))).count();
         Metrics {
             final_goal_distance: last.truth.distance(&goal),

@@ -13,10 +13,10 @@ use agv_plant::physics::GroundTruth;
 use agv_plant::{PhysicsParams, PhysicsPlant, Plant};
 use std::sync::LazyLock;
 
-/// Outputs per drive wheel: `wheels[0]` is the right wheel, `wheels[1]` the left.
+/// An output of one drive wheel: field `$field` of `wheels.$wheel` (`right` or `left`).
 macro_rules! wheel_output {
-    ($name:literal, $wheel:literal, $field:ident, $unit:literal, $description:literal) => {
-        Row::output($name, VarType::Real, Variability::Continuous, $unit, &[], $description, |t| Value::Real(t.wheels[$wheel].$field))
+    ($name:literal, $wheel:ident, $field:ident, $unit:literal, $description:literal) => {
+        Row::output($name, VarType::Real, Variability::Continuous, $unit, &[], $description, |t| Value::Real(t.wheels.$wheel.$field))
     };
 }
 
@@ -125,18 +125,18 @@ pub static ROWS: &[PlantRow] = &[
     real_output!("forwardSpeed", Continuous, "m/s", &[], forward_speed, "Velocity of C along the heading"),
     real_output!("lateralSpeed", Continuous, "m/s", &[], lateral_speed, "Velocity of C across the heading (0 without slip, eq. 1)"),
     real_output!("turnRate", Continuous, "rad/s", &[], turn_rate, "Yaw rate"),
-    wheel_output!("wheelSpeedRight", 0, speed, "rad/s", "Right wheel speed"),
-    wheel_output!("wheelSpeedLeft", 1, speed, "rad/s", "Left wheel speed"),
-    wheel_output!("slipRight", 0, slip_velocity, "m/s", "Right longitudinal slip velocity v_x - r w"),
-    wheel_output!("slipLeft", 1, slip_velocity, "m/s", "Left longitudinal slip velocity v_x - r w"),
-    wheel_output!("slipRatioRight", 0, slip_ratio, "", "Right longitudinal slip ratio"),
-    wheel_output!("slipRatioLeft", 1, slip_ratio, "", "Left longitudinal slip ratio"),
-    wheel_output!("slipAngleRight", 0, slip_angle, "rad", "Right lateral slip angle"),
-    wheel_output!("slipAngleLeft", 1, slip_angle, "rad", "Left lateral slip angle"),
-    wheel_output!("currentRight", 0, current, "A", "Right motor current"),
-    wheel_output!("currentLeft", 1, current, "A", "Left motor current"),
-    wheel_output!("voltageRight", 0, voltage, "V", "Right motor voltage"),
-    wheel_output!("voltageLeft", 1, voltage, "V", "Left motor voltage"),
+    wheel_output!("wheelSpeedRight", right, speed, "rad/s", "Right wheel speed"),
+    wheel_output!("wheelSpeedLeft", left, speed, "rad/s", "Left wheel speed"),
+    wheel_output!("slipRight", right, slip_velocity, "m/s", "Right longitudinal slip velocity v_x - r w"),
+    wheel_output!("slipLeft", left, slip_velocity, "m/s", "Left longitudinal slip velocity v_x - r w"),
+    wheel_output!("slipRatioRight", right, slip_ratio, "", "Right longitudinal slip ratio"),
+    wheel_output!("slipRatioLeft", left, slip_ratio, "", "Left longitudinal slip ratio"),
+    wheel_output!("slipAngleRight", right, slip_angle, "rad", "Right lateral slip angle"),
+    wheel_output!("slipAngleLeft", left, slip_angle, "rad", "Left lateral slip angle"),
+    wheel_output!("currentRight", right, current, "A", "Right motor current"),
+    wheel_output!("currentLeft", left, current, "A", "Left motor current"),
+    wheel_output!("voltageRight", right, voltage, "V", "Right motor voltage"),
+    wheel_output!("voltageLeft", left, voltage, "V", "Left motor voltage"),
     real_output!("castorAngle", Continuous, "rad", &[], castor_angle, "Castor swivel angle relative to the chassis (0 trailing)"),
 ];
 

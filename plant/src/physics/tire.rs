@@ -46,14 +46,6 @@ pub fn load_adjusted(tire: &Tire, grip: Grip, load: f64) -> Grip {
     Grip { mu_adhesion: grip.mu_adhesion * factor, mu_slide: grip.mu_slide * factor }
 }
 
-/// Linearly implicit force along one slip direction over a step `dt`: F = -k s_next, with the slip velocity
-/// s_next = s_pred + dt F / m_eff, so F = -k s_pred / (1 + dt k / m_eff). `s_pred` is the slip velocity the step
-/// would end with without this force, `m_eff` the effective mass that this force alone accelerates. Stable for
-/// any k dt (explicit Euler diverges once k dt / m_eff > 2: tau ~ 0.6 ms here, notes).
-pub fn implicit_force(stiffness: f64, slip_predicted: f64, dt: f64, effective_mass: f64) -> f64 {
-    -stiffness * slip_predicted / (1.0 + dt * stiffness / effective_mass)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

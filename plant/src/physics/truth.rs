@@ -3,6 +3,7 @@
 use super::drive::DriveState;
 use super::params::Drive;
 use agv_controller::odometry::EncoderCounts;
+use agv_controller::wheels::Wheels;
 use agv_controller::Pose;
 use serde::{Deserialize, Serialize};
 
@@ -60,8 +61,8 @@ pub struct GroundTruth {
     pub lateral_speed: f64,
     /// Yaw rate (rad/s).
     pub turn_rate: f64,
-    /// Right (0) and left (1) wheels.
-    pub wheels: [WheelTruth; 2],
+    /// The drive wheels.
+    pub wheels: Wheels<WheelTruth>,
     /// Castor swivel angle relative to the chassis, wrapped (rad); 0 when trailing straight.
     pub castor_angle: f64,
     /// Lateral force at the castor contact (N).

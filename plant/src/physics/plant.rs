@@ -1,0 +1,470 @@
+//! The physics plant itself: its state, its construction, and the physics step in its stages.
+
+use super::contact;
+use super::drive::DriveState;
+use super::floor::Floor;
+use super::loads::{self, NormalLoads};
+use super::params::PhysicsParams;
+use super::tire::{self, secant_stiffness, Grip};
+use super::truth::{GroundTruth, WheelTruth};
+use crate::encoder;
+use crate::Plant;
+use agv_controller::angle::wrap_angle;
+use agv_controller::kinematics::WheelSpeeds;
+use agv_controller::odometry::EncoderCounts;
+use agv_controller::params::ParamError;
+use agv_controller::wheels::Wheels;
+use agv_controller::Pose;
+use rapier2d_f64::prelude::*;
+use serde::{Deserialize, Serialize};
+
+/// Rolling speed (m/s) below which the castor's rolling resistance is smoothed (tanh).
+const ROLLING_SMOOTHING: f64 = 0.005;
+
+/// The whole plant; serializes completely (rapier world and own state) and continues bit-identically.
+#[derive(Serialize, Deserialize)]
+pub struct PhysicsPlant {
+    params: PhysicsParams,
+    world: PhysicsWorld,
+    chassis: RigidBodyHandle,
+    castor: RigidBodyHandle,
+    drives: Wheels<DriveState>,
+    setpoints: WheelSpeeds,
+    /// Time since the PI loops last ran (s).
+    loop_elapsed: f64,
+    /// Unwrapped heading of the chassis (rad).
+    heading: f64,
+    loads: NormalLoads,
+    /// Static normal loads, before load transfer.
+    static_loads: NormalLoads,
+    /// Velocity of the centre of mass at the end of the last step (world frame, m/s), for the load transfer.
+    com_velocity: [f64; 2],
+    /// Chassis mass and yaw inertia about its centre of mass, payload included.
+    mass: f64,
+    inertia: f64,
+    /// Centre of mass in the body frame (m).
+    com: [f64; 2],
+    truth: GroundTruth,
+    time: f64,
+    /// Test-rig brake holding both wheels.
+    brake: bool,
+    #[serde(skip)]
+    floor: Option<Floor>,
+}
+
+impl PhysicsPlant {
+    /// Builds the plant at rest at its initial pose. Refuses invalid parameters.
+    pub fn new(params: PhysicsParams) -> Result<Self, ParamError> {
+        params.validate()?;
+        let b = &params.body;
+        let mass = b.mass + b.payload_mass;
+        let com = [(b.mass * b.com_x + b.payload_mass * b.payload_x) / mass, (b.mass * b.com_y + b.payload_mass * b.payload_y) / mass];
+        // Parallel-axis theorem: both parts' inertias about the joint centre of mass.
+        let d2 = |x: f64, y: f64| (x - com[0]).powi(2) + (y - com[1]).powi(2);
+        let inertia = b.inertia + b.mass * d2(b.com_x, b.com_y) + b.payload_inertia + b.payload_mass * d2(b.payload_x, b.payload_y);
+        let loads = loads::static_loads(&params, mass, com);
+        if loads.right <= 0.0 || loads.left <= 0.0 || loads.castor <= 0.0 {
+            return Err(ParamError::new("body", format!("the centre of mass ({:.3}, {:.3}) m lies outside the support triangle: the robot would tip", com[0], com[1])));
+        }
+
+        let mut world = PhysicsWorld::new();
+        world.gravity = Vector::ZERO;
+        world.integration_parameters.dt = params.physics_step;
+        // One revolute joint and no contacts: two solver iterations hold the swivel as tight as four (the
+        // step-halving test bounds the result), at two thirds of the cost.
+        world.integration_parameters.num_solver_iterations = 1;
+        let p = params.initial_pose;
+        let chassis = world.bodies.insert(
+            RigidBodyBuilder::dynamic()
+                .translation(Vector::new(p.x, p.y))
+                .rotation(p.theta)
+                .additional_mass_properties(MassProperties::new(Vector::new(com[0], com[1]), mass, inertia))
+                .can_sleep(false)
+                .build(),
+        );
+        let c = &params.castor;
+        let (s, co) = p.theta.sin_cos();
+        let swivel = Vector::new(p.x + co * c.swivel_x - s * c.swivel_y, p.y + s * c.swivel_x + co * c.swivel_y);
+        let castor = world.bodies.insert(
+            RigidBodyBuilder::dynamic()
+                .translation(swivel)
+                .rotation(p.theta + c.initial_angle)
+                .additional_mass_properties(MassProperties::new(Vector::ZERO, c.mass, c.inertia))
+                .can_sleep(false)
+                .build(),
+        );
+        let joint = RevoluteJointBuilder::new()
+            .local_anchor1(Vector::new(c.swivel_x, c.swivel_y))
+            .local_anchor2(Vector::ZERO)
+            .motor_model(MotorModel::ForceBased)
+            .motor_velocity(0.0, 1e3)
+            .motor_max_force(c.swivel_friction);
+        world.impulse_joints.insert(chassis, castor, joint, true);
+        let floor = Some(Floor::new(&params.tire, &params.zones));
+        Ok(PhysicsPlant {
+            world,
+            chassis,
+            castor,
+            drives: Wheels::default(),
+            setpoints: WheelSpeeds::default(),
+            loop_elapsed: f64::INFINITY,
+            heading: p.theta,
+            loads,
+            static_loads: loads,
+            com_velocity: [0.0; 2],
+            mass,
+            inertia,
+            com,
+            truth: GroundTruth { pose: p, castor_angle: wrap_angle(c.initial_angle), ..Default::default() },
+            time: 0.0,
+            brake: false,
+            floor,
+            params,
+        })
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &PhysicsParams {
+        &self.params
+    }
+
+    /// Time since the start (s).
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Normal loads of the last step: static, plus the load transfer when `body.com_height` > 0.
+    pub fn normal_loads(&self) -> NormalLoads {
+        self.loads
+    }
+
+    /// Updates the normal loads for the chassis's acceleration over the last step (load transfer).
+    fn transfer_load(&mut self, dt: f64) {
+        let body = &self.world.bodies[self.chassis];
+        let v = body.linvel();
+        let (s, c) = (body.rotation().sin(), body.rotation().cos());
+        let (ax_world, ay_world) = ((v.x - self.com_velocity[0]) / dt, (v.y - self.com_velocity[1]) / dt);
+        self.com_velocity = [v.x, v.y];
+        if self.params.body.com_height == 0.0 {
+            return;
+        }
+        let acceleration = (c * ax_world + s * ay_world, -s * ax_world + c * ay_world);
+        self.loads = loads::transferred(self.static_loads, &self.params, self.mass, acceleration);
+    }
+
+    /// Everything measurable about the plant now.
+    pub fn truth(&self) -> &GroundTruth {
+        &self.truth
+    }
+
+    /// Serializes the whole state.
+    pub fn save(&self) -> Vec<u8> {
+        bincode::serialize(self).expect("the plant serializes")
+    }
+
+    /// Restores a state made by [`PhysicsPlant::save`].
+    pub fn load(bytes: &[u8]) -> Result<Self, String> {
+        let mut plant: PhysicsPlant = bincode::deserialize(bytes).map_err(|e| e.to_string())?;
+        plant.params.validate().map_err(|e| e.to_string())?;
+        plant.floor = Some(Floor::new(&plant.params.tire, &plant.params.zones));
+        Ok(plant)
+    }
+
+    /// Test-rig brake: while on, both wheels are held still (locked), whatever the motors do.
+    pub fn set_brake(&mut self, on: bool) {
+        self.brake = on;
+        if on {
+            for drive in self.drives.iter_mut() {
+                drive.wheel_speed = 0.0;
+                drive.gear_speed = 0.0;
+            }
+        }
+    }
+
+    /// Test-rig push: sets the chassis velocity (body frame, at C: forward, lateral in m/s; yaw rate in rad/s)
+    /// and the castor's to match; the wheels keep their spin.
+    pub fn set_velocity(&mut self, forward: f64, lateral: f64, turn_rate: f64) {
+        let body = &self.world.bodies[self.chassis];
+        let (s, c) = body.rotation().angle().sin_cos();
+        let origin = body.translation();
+        let com = body.center_of_mass();
+        let at_c = Vector::new(c * forward - s * lateral, s * forward + c * lateral);
+        // Rigid-body velocity of the centre of mass for that velocity of C.
+        let linvel = Vector::new(at_c.x - turn_rate * (com.y - origin.y), at_c.y + turn_rate * (com.x - origin.x));
+        let castor_point = self.world.bodies[self.castor].translation();
+        let castor_vel = Vector::new(at_c.x - turn_rate * (castor_point.y - origin.y), at_c.y + turn_rate * (castor_point.x - origin.x));
+        let body = &mut self.world.bodies[self.chassis];
+        body.set_linvel(linvel, true);
+        body.set_angvel(turn_rate, true);
+        let castor = &mut self.world.bodies[self.castor];
+        castor.set_linvel(castor_vel, true);
+        castor.set_angvel(turn_rate, true);
+    }
+
+    /// Replaces the held wheel-speed setpoints (rad/s).
+    pub fn set_setpoints(&mut self, setpoints: WheelSpeeds) {
+        self.setpoints = setpoints;
+    }
+
+    /// Advances by `duration` (s) in equal physics steps no longer than the physics step.
+    pub fn advance(&mut self, duration: f64) {
+        if duration.is_nan() || duration <= 0.0 {
+            return;
+        }
+        let step = self.params.physics_step;
+        let whole = (duration / step).round();
+        // A duration that is a whole number of physics steps, up to a master's rounding (libcosim sends
+        // 0.30000000000000004 - 0.2), runs exactly those steps: the physics does not depend on the master's
+        // time arithmetic. Any other duration is cut into equal steps no longer than the physics step.
+        let (steps, dt) = if whole >= 1.0 && (whole * step - duration).abs() <= 1e-9 * duration {
+            (whole as u64, step)
+        } else {
+            let steps = (duration / step - 1e-9).ceil().max(1.0) as u64;
+            (steps, duration / steps as f64)
+        };
+        for _ in 0..steps {
+            self.physics_step(dt);
+        }
+    }
+
+    /// One physics step of `dt` (s), in stages.
+    fn physics_step(&mut self, dt: f64) {
+        self.run_speed_loops(dt);
+        let contacts = self.contacts(dt);
+        let forces = self.solve_and_clamp(&contacts, dt);
+        self.apply_forces(&contacts, &forces, dt);
+        self.world.integration_parameters.dt = dt;
+        self.world.step();
+        self.time += dt;
+        self.record_truth(&contacts.frame, forces.castor_lateral, dt);
+    }
+
+    /// The PI loops run at their own period, with the setpoints held.
+    fn run_speed_loops(&mut self, dt: f64) {
+        self.loop_elapsed += dt;
+        if self.loop_elapsed >= self.params.speed_loop.period * (1.0 - 1e-9) {
+            self.loop_elapsed = 0.0;
+            for (drive, setpoint) in self.drives.iter_mut().zip(self.setpoints.into_array()) {
+                drive.update_speed_loop(setpoint, &self.params.speed_loop);
+            }
+        }
+    }
+
+    /// The contacts at the start of the step: both drive wheels on the axle, the castor a trail behind its
+    /// swivel; each with its slip directions for the solver. Advances the motor currents over the step.
+    fn contacts(&mut self, dt: f64) -> Contacts {
+        let params = &self.params;
+        let floor = self.floor.as_ref().expect("floor built at construction and load");
+        let body = &self.world.bodies[self.chassis];
+        let position = body.translation();
+        // Sines and cosines straight from the rotations: no atan2 in the hot path but for the heading update.
+        let frame = Frame { x: position.x, y: position.y, sin: body.rotation().sin(), cos: body.rotation().cos() };
+        let drive_params = &params.drive;
+        let castor = &self.world.bodies[self.castor];
+        let (sc, cc) = (castor.rotation().sin(), castor.rotation().cos());
+        // The swivel angle beta = castor heading - chassis heading.
+        let (sb, cb) = (sc * frame.cos - cc * frame.sin, cc * frame.cos + sc * frame.sin);
+        let c = &params.castor;
+        let castor_point = (c.swivel_x - c.trail * cb, c.swivel_y - c.trail * sb);
+        let castor_world = frame.to_world(castor_point.0, castor_point.1);
+        let castor_velocity = frame.to_body(castor.velocity_at_point(castor_world));
+        let radii = self.radii();
+        let sides = self.sides();
+        let loads = [self.loads.right, self.loads.left, self.loads.castor];
+        let com = self.com;
+        let lever = |(x, y): (f64, f64)| (x - com[0], y - com[1]);
+        let tire = &params.tire;
+        let mut directions = [contact::Direction::default(); contact::DIRECTIONS];
+        let mut torques = Wheels::new(0.0, 0.0);
+        let mut grips = [Grip { mu_adhesion: 0.0, mu_slide: 0.0 }; 3];
+        let mut wheel_velocity = Wheels::new((0.0, 0.0), (0.0, 0.0));
+        for i in 0..2 {
+            let (r, y) = (radii[i], sides[i]);
+            let drive = &mut self.drives[i];
+            torques[i] = drive.motor_torque(drive_params, dt);
+            let point = frame.to_world(0.0, y);
+            let (vx, vy) = frame.to_body(body.velocity_at_point(point));
+            wheel_velocity[i] = (vx, vy);
+            grips[i] = tire::load_adjusted(tire, floor.grip_at(point.x, point.y), loads[i]);
+            let k = secant_stiffness(tire, grips[i], (vx - r * drive.wheel_speed).hypot(vy), (r * drive.wheel_speed).abs(), loads[i]);
+            // Without tire force the motor torque alone would spin the wheel up (a locked wheel stays still).
+            let (inertia, driving) = drive.spin(drive_params, torques[i]);
+            let spin = if self.brake { 0.0 } else { drive.wheel_speed + dt * driving / inertia };
+            let own = if self.brake { 0.0 } else { r * r / inertia };
+            directions[2 * i] = contact::Direction { lever: lever((0.0, y)), unit: (1.0, 0.0), stiffness: k, free_slip: vx - r * spin, own_mobility: own };
+            directions[2 * i + 1] = contact::Direction { lever: lever((0.0, y)), unit: (0.0, 1.0), stiffness: k, free_slip: vy, own_mobility: 0.0 };
+        }
+        let along = (cb, sb);
+        let across = (-sb, cb);
+        let v_long = castor_velocity.0 * along.0 + castor_velocity.1 * along.1;
+        let v_lat = castor_velocity.0 * across.0 + castor_velocity.1 * across.1;
+        grips[2] = tire::load_adjusted(tire, floor.grip_at(castor_world.x, castor_world.y), loads[2]);
+        let resistance = c.rolling_resistance * loads[2];
+        let k_long = if v_long.abs() > 1e-12 { resistance * (v_long.abs() / ROLLING_SMOOTHING).tanh() / v_long.abs() } else { resistance / ROLLING_SMOOTHING };
+        let k_lat = secant_stiffness(tire, grips[2], v_lat.abs(), v_long.abs(), loads[2]);
+        directions[4] = contact::Direction { lever: lever(castor_point), unit: along, stiffness: k_long, free_slip: v_long, own_mobility: 0.0 };
+        directions[5] = contact::Direction { lever: lever(castor_point), unit: across, stiffness: k_lat, free_slip: v_lat, own_mobility: c.trail * c.trail / c.inertia };
+        Contacts { frame, directions, torques, grips, loads, wheel_velocity, castor_axes: (along, across), castor_world, rolling_resistance: resistance }
+    }
+
+    /// The contact forces of the step (body frame, N), from the linearly implicit solve, each limited to what
+    /// friction allows: the friction circle of the peak coefficient at the wheels, the rolling resistance and
+    /// the lateral grip at the castor.
+    fn solve_and_clamp(&self, contacts: &Contacts, dt: f64) -> ContactForces {
+        let f = contact::solve(&contacts.directions, contact::Chassis { mass: self.mass, inertia: self.inertia }, dt);
+        let (grips, loads) = (&contacts.grips, &contacts.loads);
+        let mut wheels = Wheels::new((0.0, 0.0), (0.0, 0.0));
+        for i in 0..2 {
+            let (mut fx, mut fy) = (f[2 * i], f[2 * i + 1]);
+            let limit = grips[i].mu_adhesion * loads[i];
+            let magnitude = fx.hypot(fy);
+            if magnitude > limit {
+                fx *= limit / magnitude;
+                fy *= limit / magnitude;
+            }
+            wheels[i] = (fx, fy);
+        }
+        let resistance = contacts.rolling_resistance;
+        ContactForces {
+            wheels,
+            castor_lateral: f[5].clamp(-grips[2].mu_adhesion * loads[2], grips[2].mu_adhesion * loads[2]),
+            castor_longitudinal: f[4].clamp(-resistance, resistance),
+        }
+    }
+
+    /// Ends the drives' step under their tire forces, and puts the forces on the rapier bodies.
+    fn apply_forces(&mut self, contacts: &Contacts, forces: &ContactForces, dt: f64) {
+        let frame = &contacts.frame;
+        let (radii, sides) = (self.radii(), self.sides());
+        let mut at_points = [(Vector::ZERO, Vector::ZERO); 2];
+        for i in 0..2 {
+            let (fx, fy) = forces.wheels[i];
+            let drive = &mut self.drives[i];
+            drive.finish_step(&self.params.drive, contacts.torques[i], fx, radii[i], dt, self.brake);
+            at_points[i] = (frame.rotate(fx, fy), frame.to_world(0.0, sides[i]));
+            let (vx, vy) = contacts.wheel_velocity[i];
+            self.truth.wheels[i] = WheelTruth::new(vx, vy, radii[i], drive, &self.params.drive, fx, fy);
+        }
+        let (along, across) = contacts.castor_axes;
+        let (f_long, f_lat) = (forces.castor_longitudinal, forces.castor_lateral);
+        let body_force = (f_long * along.0 + f_lat * across.0, f_long * along.1 + f_lat * across.1);
+        let castor_force = frame.rotate(body_force.0, body_force.1);
+
+        // User forces persist in rapier: clear them (and the torques that add_force_at_point adds) every step.
+        let chassis = &mut self.world.bodies[self.chassis];
+        chassis.reset_forces(false);
+        chassis.reset_torques(false);
+        for (force, point) in at_points {
+            chassis.add_force_at_point(force, point, false);
+        }
+        let castor = &mut self.world.bodies[self.castor];
+        castor.reset_forces(false);
+        castor.reset_torques(false);
+        castor.add_force_at_point(castor_force, contacts.castor_world, false);
+    }
+
+    /// The ground truth after the step: pose (heading unwrapped from the rotation since `before`),
+    /// velocities of C, the castor's swivel angle, encoder counts; then the load transfer.
+    fn record_truth(&mut self, before: &Frame, castor_lateral_force: f64, dt: f64) {
+        let body = &self.world.bodies[self.chassis];
+        let (s2, c2) = (body.rotation().sin(), body.rotation().cos());
+        self.heading += (s2 * before.cos - c2 * before.sin).atan2(c2 * before.cos + s2 * before.sin);
+        let castor_rotation = self.world.bodies[self.castor].rotation();
+        let (sc2, cc2) = (castor_rotation.sin(), castor_rotation.cos());
+        // Velocity of C (the body origin), not of the centre of mass.
+        let velocity = body.velocity_at_point(body.translation());
+        self.truth.pose = Pose::new(body.translation().x, body.translation().y, self.heading);
+        self.truth.forward_speed = c2 * velocity.x + s2 * velocity.y;
+        self.truth.lateral_speed = -s2 * velocity.x + c2 * velocity.y;
+        self.truth.turn_rate = body.angvel();
+        self.truth.castor_angle = (sc2 * c2 - cc2 * s2).atan2(cc2 * c2 + sc2 * s2);
+        self.truth.castor_lateral_force = castor_lateral_force;
+        let cpm = self.params.encoder_counts_per_motor_rev;
+        let drive_params = &self.params.drive;
+        self.truth.encoders = self.drives.map(|d| encoder::counts(d.motor_angle(drive_params), cpm));
+        self.transfer_load(dt);
+    }
+
+    /// True wheel radii (m).
+    fn radii(&self) -> Wheels<f64> {
+        Wheels::new(self.params.wheel_radius_right, self.params.wheel_radius_left)
+    }
+
+    /// Lateral positions of the wheels in the body frame (m): the right wheel at -b, the left at +b.
+    fn sides(&self) -> Wheels<f64> {
+        Wheels::new(-self.params.half_track, self.params.half_track)
+    }
+}
+
+/// The chassis's placement at the start of a step: its origin (m) and the sine and cosine of its heading.
+#[derive(Clone, Copy)]
+struct Frame {
+    x: f64,
+    y: f64,
+    sin: f64,
+    cos: f64,
+}
+
+impl Frame {
+    /// A body-frame point in the world (m).
+    fn to_world(&self, x: f64, y: f64) -> Vector {
+        Vector::new(self.x + self.cos * x - self.sin * y, self.y + self.sin * x + self.cos * y)
+    }
+
+    /// A world vector in the body frame.
+    fn to_body(&self, v: Vector) -> (f64, f64) {
+        (self.cos * v.x + self.sin * v.y, -self.sin * v.x + self.cos * v.y)
+    }
+
+    /// A body-frame vector in the world.
+    fn rotate(&self, x: f64, y: f64) -> Vector {
+        Vector::new(self.cos * x - self.sin * y, self.sin * x + self.cos * y)
+    }
+}
+
+/// The contacts of one step, as [`PhysicsPlant::contacts`] finds them.
+struct Contacts {
+    frame: Frame,
+    /// Slip directions: right wheel (longitudinal, lateral), left wheel, castor (along, across).
+    directions: [contact::Direction; contact::DIRECTIONS],
+    /// Motor torques at the gearbox output (N m).
+    torques: Wheels<f64>,
+    /// Friction coefficients at the right, left and castor contacts.
+    grips: [Grip; 3],
+    /// Normal loads at the right, left and castor contacts (N).
+    loads: [f64; 3],
+    /// Contact velocities of the wheels in the body frame (m/s).
+    wheel_velocity: Wheels<(f64, f64)>,
+    /// Unit vectors along and across the castor wheel, in the body frame.
+    castor_axes: ((f64, f64), (f64, f64)),
+    /// Castor contact point in the world (m).
+    castor_world: Vector,
+    /// Castor rolling resistance (N).
+    rolling_resistance: f64,
+}
+
+/// The contact forces of one step in the body frame (N).
+struct ContactForces {
+    /// Longitudinal and lateral force of each wheel.
+    wheels: Wheels<(f64, f64)>,
+    /// Castor force along its wheel.
+    castor_longitudinal: f64,
+    /// Castor force across its wheel.
+    castor_lateral: f64,
+}
+
+impl Plant for PhysicsPlant {
+    fn step(&mut self, dt: f64, setpoints: WheelSpeeds) {
+        self.set_setpoints(setpoints);
+        self.advance(dt);
+    }
+    fn encoder_counts(&self) -> EncoderCounts {
+        self.truth.encoders
+    }
+    fn pose(&self) -> Pose {
+        self.truth.pose
+    }
+    fn ground_truth(&self) -> Option<GroundTruth> {
+        Some(self.truth)
+    }
+}
