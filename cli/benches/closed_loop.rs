@@ -32,7 +32,7 @@ fn benches(c: &mut Criterion) {
     let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
     let mut group = c.benchmark_group("matrix");
     group.sample_size(10);
-    group.bench_function("20 physics cases 2 jobs", |b| b.iter(|| pool.install(|| cases.par_iter().map(|case| agv::matrix::runner::execute(case).0).collect::<Vec<_>>())));
+    group.bench_function("20 physics cases 2 jobs", |b| b.iter(|| pool.install(|| cases.par_iter().map(|case| agv::matrix::runner::execute(case, &agv::matrix::engine::Engine::Native).0).collect::<Vec<_>>())));
     group.finish();
 }
 

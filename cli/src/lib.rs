@@ -2,6 +2,8 @@
 //! slip-robustness matrix.
 
 pub mod closed_loop;
+#[cfg(feature = "fmu-engine")]
+pub mod fmu_engine;
 pub mod matrix;
 pub mod output;
 pub mod plot;

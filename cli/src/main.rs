@@ -52,6 +52,28 @@ struct MatrixArgs {
     /// Print the built-in default spec and exit.
     #[arg(long)]
     print_default: bool,
+    /// Run each case natively (in process) or through the FMUs (a build with `--features fmu-engine`).
+    #[arg(long, value_enum, default_value = "native")]
+    engine: EngineArg,
+    /// FMI version of the FMUs the fmu engine loads.
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u8).range(2..=3))]
+    fmi_version: u8,
+    /// Folder of this project's FMUs (as `cargo xtask fmu` writes them), for the fmu engine.
+    #[arg(long, default_value = "target/fmu")]
+    fmu_dir: PathBuf,
+    /// A controller FMU with our controller's interface (encoderLeft, encoderRight in; wheelSpeedRightCmd,
+    /// wheelSpeedLeftCmd out) to run instead of AgvController; its parameters come from the spec's
+    /// [controller_fmu] table. Implies --engine fmu.
+    #[arg(long)]
+    controller_fmu: Option<PathBuf>,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum EngineArg {
+    /// The native closed loop, in process.
+    Native,
+    /// A controller FMU and the plant FMU through the `fmi` crate.
+    Fmu,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -208,7 +230,12 @@ fn matrix(args: &MatrixArgs) -> Result<(), (u8, String)> {
         Keep::Failing => agv::matrix::runner::KeepTrajectories::Failing,
         Keep::All => agv::matrix::runner::KeepTrajectories::All,
     };
-    let options = Options { out: args.out.clone(), jobs: args.jobs, force: args.force, keep };
+    let engine = if args.engine == EngineArg::Fmu || args.controller_fmu.is_some() {
+        agv::matrix::engine::EngineChoice::Fmu { fmu_dir: args.fmu_dir.clone(), fmi_version: args.fmi_version, controller_fmu: args.controller_fmu.clone() }
+    } else {
+        agv::matrix::engine::EngineChoice::Native
+    };
+    let options = Options { out: args.out.clone(), jobs: args.jobs, force: args.force, keep, engine };
     run_matrix(&spec, &text, &options).map_err(|e| match e {
         MatrixError::Input(m) => (2, m),
         MatrixError::Run(m) => (1, m),

@@ -264,7 +264,7 @@ fn bisection_finds_a_known_threshold_and_reports_non_monotone_brackets() {
     let text = "[base]\nplant = \"ideal\"\n[criteria]\nsimulated_time = 3.0\nfinal_goal_distance = inf\nfinal_heading_error = inf\nmax_lateral_error = inf\nfinal_position_drift = inf\n[boundary]\naxis = \"stop_time\"\nlo = 1.0\nhi = 6.0\ntolerance = 0.01";
     let spec = Spec::from_toml(text).unwrap();
     let cases = plan(&spec).unwrap();
-    let evaluate = |case: &agv::matrix::case::Case| Ok(agv::matrix::runner::execute(case).0);
+    let evaluate = |case: &agv::matrix::case::Case| Ok(agv::matrix::runner::execute(case, &agv::matrix::engine::Engine::Native).0);
     let found = boundary::search(&spec, &cases, &evaluate).unwrap();
     match found[0].bracket {
         Bracket::Found { passing, failing } => {
@@ -293,7 +293,7 @@ fn a_run_that_blows_up_is_diverged_not_a_crash() {
     let text = "[base]\nplant = \"ideal\"\ninitial_pose = { x = -0.01 }\n[base.controller]\nv_max = 100.0\nw_max = 1000.0\n[axes]\n\"controller.k1\" = { values = [9.0, 1000.0] }";
     let spec = Spec::from_toml(text).unwrap();
     let cases = plan(&spec).unwrap();
-    let (calm, wild) = (agv::matrix::runner::execute(&cases[0]).0, agv::matrix::runner::execute(&cases[1]).0);
+    let (calm, wild) = (agv::matrix::runner::execute(&cases[0], &agv::matrix::engine::Engine::Native).0, agv::matrix::runner::execute(&cases[1], &agv::matrix::engine::Engine::Native).0);
     assert_eq!(calm.status, Status::Ok);
     assert_eq!(wild.status, Status::Diverged, "{wild:?}");
     assert!(wild.message.contains("ran away") || wild.message.contains("non-finite"), "{}", wild.message);

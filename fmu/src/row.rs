@@ -29,6 +29,9 @@ pub enum Binding<P, I, O> {
     Output {
         /// Reads the output from what the model computed.
         get: fn(&O) -> Value,
+        /// Writes the output's field, for an importer that rebuilds the model's outputs from the FMU's
+        /// (`agv matrix --engine fmu`); `None` when the output is not one field.
+        set: Option<fn(&mut O, Value)>,
         /// Names of the inputs it depends on directly (feedthrough); empty when none.
         depends_on: &'static [&'static str],
     },
@@ -66,8 +69,9 @@ impl<P, I, O> Row<P, I, O> {
     }
 
     /// An output row.
-    pub const fn output(name: &'static str, ty: VarType, variability: Variability, unit: &'static str, depends_on: &'static [&'static str], description: &'static str, get: fn(&O) -> Value) -> Self {
-        Row { name, ty, variability, unit, description, binding: Binding::Output { get, depends_on } }
+    #[allow(clippy::too_many_arguments)]
+    pub const fn output(name: &'static str, ty: VarType, variability: Variability, unit: &'static str, depends_on: &'static [&'static str], description: &'static str, get: fn(&O) -> Value, set: Option<fn(&mut O, Value)>) -> Self {
+        Row { name, ty, variability, unit, description, binding: Binding::Output { get, set, depends_on } }
     }
 
     /// The causality the binding gives.
@@ -120,6 +124,7 @@ macro_rules! real_output {
             $depends_on,
             $description,
             |o| $crate::variable::Value::Real(o.$head $(.$tail)*),
+            Some(|o, v| o.$head $(.$tail)* = v.real()),
         )
     };
 }

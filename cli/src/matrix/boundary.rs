@@ -66,7 +66,7 @@ fn probe(spec: &Spec, boundary: &Boundary, index: usize, cell: &Assignments, ste
     let mut assignments = cell.clone();
     assignments.push((boundary.axis.clone(), toml::Value::Float(value)));
     assignments.extend(boundary.follow.iter().map(|(k, f)| (k.clone(), toml::Value::Float(f * value))));
-    Case::new(format!("b{index:03}-{step:02}"), &spec.base, assignments)
+    Case::new(format!("b{index:03}-{step:02}"), &spec.base, assignments, &spec.engine_tag)
 }
 
 fn search_cell(spec: &Spec, boundary: &Boundary, index: usize, cell: &Assignments, design: &[Case], evaluate: &Evaluate) -> Result<CellBoundary, String> {

@@ -17,27 +17,28 @@ pub struct Case {
     pub assignments: Assignments,
     /// The scenario it runs.
     pub scenario: Scenario,
-    /// SHA-256 (hex) of the program version and the normalised scenario (its JSON form): two cases that run
-    /// the same scenario share it, however their specs wrote it.
+    /// SHA-256 (hex) of the program version, the engine (when not native) and the normalised scenario (its
+    /// JSON form): two cases that run the same scenario on the same engine share it, however their specs wrote it.
     pub hash: String,
 }
 
-/// The content hash of `scenario` under this program version.
-pub fn hash(scenario: &Scenario) -> String {
+/// The content hash of `scenario` under this program version and the engine's `tag` ("" for native).
+pub fn hash(scenario: &Scenario, tag: &str) -> String {
     let json = serde_json::to_string(scenario).expect("scenarios serialize");
-    let digest = Sha256::digest(format!("agv {VERSION}\n{json}").as_bytes());
+    let engine = if tag.is_empty() { String::new() } else { format!("{tag}\n") };
+    let digest = Sha256::digest(format!("agv {VERSION}\n{engine}{json}").as_bytes());
     digest.iter().map(|b| format!("{b:02x}")).collect()
 }
 
 impl Case {
-    /// The case that sets `assignments` on `base`.
-    pub fn new(id: String, base: &toml::Table, assignments: Assignments) -> Result<Case, String> {
+    /// The case that sets `assignments` on `base`, for the engine of `tag`.
+    pub fn new(id: String, base: &toml::Table, assignments: Assignments, tag: &str) -> Result<Case, String> {
         let mut table = base.clone();
         for (key, value) in &assignments {
             keys::set(&mut table, key, value.clone()).map_err(|e| format!("case {id}: {e}"))?;
         }
         let scenario = keys::scenario_of(&table).map_err(|e| format!("case {id}: {e}"))?;
-        Ok(Case { hash: hash(&scenario), id, assignments, scenario })
+        Ok(Case { hash: hash(&scenario, tag), id, assignments, scenario })
     }
 
     /// The values the case's scenario has at `keys` (as written to cases.csv), "" where the scenario leaves

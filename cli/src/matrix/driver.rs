@@ -4,6 +4,7 @@
 use super::boundary;
 use super::case::{design_id, Case};
 use super::design;
+use super::engine::{Engine, EngineChoice};
 use super::ledger;
 use super::report;
 use super::runner::{Evaluator, KeepTrajectories};
@@ -22,6 +23,8 @@ pub struct Options {
     pub force: bool,
     /// Which trajectories to keep.
     pub keep: KeepTrajectories,
+    /// The engine.
+    pub engine: EngineChoice,
 }
 
 /// Why a matrix did not finish: bad input (exit code 2) or a failure to run or write (exit code 1).
@@ -37,7 +40,7 @@ pub enum MatrixError {
 pub fn plan(spec: &Spec) -> Result<Vec<Case>, String> {
     let assignments = design::expand(spec)?;
     let count = assignments.len();
-    assignments.into_iter().enumerate().map(|(i, a)| Case::new(design_id(i, count), &spec.base, a)).collect()
+    assignments.into_iter().enumerate().map(|(i, a)| Case::new(design_id(i, count), &spec.base, a, &spec.engine_tag)).collect()
 }
 
 /// Makes the folder and records the spec in it; refuses a folder of another spec unless `force`.
@@ -61,11 +64,13 @@ fn boundary_estimate(spec: &Spec, cases: &[Case]) -> usize {
 
 /// Runs the matrix of `spec` (whose text is `spec_text`) as `options` say, and writes its report.
 pub fn run_matrix(spec: &Spec, spec_text: &str, options: &Options) -> Result<(), MatrixError> {
+    let engine = Engine::load(&options.engine, &spec.controller_fmu).map_err(MatrixError::Input)?;
+    let spec = &Spec { engine_tag: engine.tag().to_string(), ..spec.clone() };
     let cases = plan(spec).map_err(MatrixError::Input)?;
     prepare(options, spec_text)?;
     let ledger_path = options.out.join("results.jsonl");
     let known = ledger::load(&ledger_path).map_err(MatrixError::Run)?;
-    let evaluator = Evaluator::new(spec, known, &ledger_path, options.keep, &options.out).map_err(MatrixError::Run)?;
+    let evaluator = Evaluator::new(spec, &engine, known, &ledger_path, options.keep, &options.out).map_err(MatrixError::Run)?;
     let missing = cases.iter().filter(|c| !evaluator.knows(c)).count();
     evaluator.progress().add((missing + boundary_estimate(spec, &cases)) as u64);
     eprintln!("agv matrix: {} cases, {} to run{}", cases.len(), missing, if spec.boundary.is_some() { ", then the boundary search" } else { "" });

@@ -1,4 +1,4 @@
-//! The slip-robustness matrix: spec and design -> cases -> runner (rayon, native) -> ledger (append-only JSON
+//! The slip-robustness matrix: spec and design -> cases -> runner (rayon; native or FMU engine) -> ledger (append-only JSON
 //! lines) -> report (CSV, JSON, Markdown, heatmaps), with a boundary search between runner and report.
 
 pub mod boundary;
@@ -6,6 +6,7 @@ pub mod case;
 pub mod criteria;
 pub mod design;
 pub mod driver;
+pub mod engine;
 pub mod heatmap;
 pub mod keys;
 pub mod ledger;

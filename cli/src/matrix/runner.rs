@@ -1,4 +1,4 @@
-//! Running cases: each one native and in process, in parallel with rayon, each result appended to the ledger as
+//! Running cases: each one on the engine (native in process, or through the FMUs), in parallel with rayon, each result appended to the ledger as
 //! it finishes; cases already in the ledger are not run again.
 
 use super::case::Case;
@@ -6,7 +6,8 @@ use super::ledger::{Ledger, Record, Status};
 use super::metrics::Metrics;
 use super::progress::Progress;
 use super::spec::Spec;
-use crate::{output, run};
+use super::engine::Engine;
+use crate::output;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
@@ -32,10 +33,10 @@ pub fn failed_criteria(spec: &Spec, record: &Record) -> Vec<String> {
     }
 }
 
-/// Runs one case natively: its record, and the run when there was one.
-pub fn execute(case: &Case) -> (Record, Option<crate::Run>) {
+/// Runs one case on `engine`: its record, and the run when there was one.
+pub fn execute(case: &Case, engine: &Engine) -> (Record, Option<crate::Run>) {
     let start = Instant::now();
-    let outcome = std::panic::catch_unwind(|| run(&case.scenario));
+    let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| engine.run(&case.scenario)));
     let wall = start.elapsed().as_secs_f64();
     let record = |status, message: String, metrics| Record::new(case.hash.clone(), case.id.clone(), status, message, metrics, wall);
     match outcome {
@@ -54,6 +55,7 @@ pub fn execute(case: &Case) -> (Record, Option<crate::Run>) {
 /// What a run shares between its threads: the records known so far, the ledger and the progress.
 pub struct Evaluator<'a> {
     spec: &'a Spec,
+    engine: &'a Engine,
     known: Mutex<HashMap<String, Record>>,
     ledger: Mutex<Ledger>,
     progress: Progress,
@@ -62,12 +64,12 @@ pub struct Evaluator<'a> {
 
 impl<'a> Evaluator<'a> {
     /// An evaluator that appends to the ledger at `ledger` and knows `known`.
-    pub fn new(spec: &'a Spec, known: HashMap<String, Record>, ledger: &Path, keep: KeepTrajectories, out: &Path) -> Result<Self, String> {
+    pub fn new(spec: &'a Spec, engine: &'a Engine, known: HashMap<String, Record>, ledger: &Path, keep: KeepTrajectories, out: &Path) -> Result<Self, String> {
         let trajectories = (keep != KeepTrajectories::None).then(|| (out.join("trajectories"), keep));
         if let Some((dir, _)) = &trajectories {
             std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
         }
-        Ok(Evaluator { spec, known: Mutex::new(known), ledger: Mutex::new(Ledger::open(ledger)?), progress: Progress::new(0), trajectories })
+        Ok(Evaluator { spec, engine, known: Mutex::new(known), ledger: Mutex::new(Ledger::open(ledger)?), progress: Progress::new(0), trajectories })
     }
 
     /// The progress display.
@@ -85,7 +87,7 @@ impl<'a> Evaluator<'a> {
         if let Some(record) = self.known.lock().expect("known lock").get(&case.hash) {
             return Ok(record.clone());
         }
-        let (record, run) = execute(case);
+        let (record, run) = execute(case, self.engine);
         let failing = !failed_criteria(self.spec, &record).is_empty();
         if let (Some((dir, keep)), Some(run)) = (&self.trajectories, &run) {
             if *keep == KeepTrajectories::All || failing {

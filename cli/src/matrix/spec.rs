@@ -103,6 +103,8 @@ pub struct Spec {
     pub heatmap_metric: String,
     /// Parameters of a controller FMU by FMU variable name (`--engine fmu`).
     pub controller_fmu: toml::Table,
+    /// The engine's tag that case hashes carry: set by the driver once the engine is loaded ("" native).
+    pub engine_tag: String,
 }
 
 #[derive(Deserialize)]
@@ -277,7 +279,7 @@ impl Spec {
         if !super::metrics::Metrics::names().contains(&heatmap_metric.as_str()) {
             return Err(format!("heatmap_metric `{heatmap_metric}` is not a metric; metrics: {}", super::metrics::Metrics::names().join(", ")));
         }
-        Ok(Spec { design: raw.design, samples, seed, base: raw.base, axes, criteria, boundary, heatmap_metric, controller_fmu: raw.controller_fmu })
+        Ok(Spec { design: raw.design, samples, seed, base: raw.base, axes, criteria, boundary, heatmap_metric, controller_fmu: raw.controller_fmu, engine_tag: String::new() })
     }
 
     /// The built-in default matrix.

@@ -9,7 +9,7 @@ use crate::model::{Model, ModelInfo};
 use crate::row::Row;
 use crate::variable::{Value, VarType, Variability};
 use crate::{real_output, real_parameter};
-use agv_controller::limits::LimitMode;
+use agv_controller::limits::{LimitFlags, LimitMode};
 use agv_controller::odometry::{EncoderCounts, OdometryMethod};
 use agv_controller::params::ParamError;
 use agv_controller::sampled::ControllerState;
@@ -20,7 +20,7 @@ use std::sync::LazyLock;
 const FEEDTHROUGH: &[&str] = &["encoderLeft", "encoderRight"];
 
 /// Most samples one doStep takes: a longer step is refused rather than left to run for minutes.
-const MAX_SAMPLES_PER_STEP: f64 = 1e6;
+const MAX_SAMPLES_PER_STEP: f64 = 5e5;
 
 /// An eta^3 shaping parameter: element `$i` of `eta`, whose default is the controller's own (|AB|, |AB|, 0...).
 macro_rules! eta {
@@ -97,8 +97,11 @@ pub static ROWS: &[ControllerRow] = &[
     real_output!("e2", Discrete, "m", FEEDTHROUGH, error.lateral, "Lateral tracking error (eq. 6)"),
     real_output!("e3", Discrete, "rad", FEEDTHROUGH, error.heading, "Heading tracking error, wrapped to (-pi, pi] (eq. 6)"),
     real_output!("lyapunov", Discrete, "m2", FEEDTHROUGH, lyapunov, "Lyapunov function V (eq. 8)"),
-    Row::output("limitActive", VarType::Boolean, Variability::Discrete, "", FEEDTHROUGH, "True when |v| > vMax or |w| > wMax before the limits", |o| Value::Boolean(o.limits.any())),
-    Row::output("finished", VarType::Boolean, Variability::Discrete, "", &[], "True once the reference has reached the goal", |o| Value::Boolean(o.reference.finished)),
+    Row::output("limitActive", VarType::Boolean, Variability::Discrete, "", FEEDTHROUGH, "True when |v| > vMax or |w| > wMax before the limits", |o| Value::Boolean(o.limits.any()), Some(|o, v| {
+        // The FMU tells only whether either limit was active.
+        o.limits = LimitFlags { speed: v.boolean(), turn_rate: v.boolean() }
+    })),
+    Row::output("finished", VarType::Boolean, Variability::Discrete, "", &[], "True once the reference has reached the goal", |o| Value::Boolean(o.reference.finished), Some(|o, v| o.reference.finished = v.boolean())),
 ];
 
 fn default_experiment() -> (f64, f64, f64) {

@@ -16,7 +16,7 @@ use std::sync::LazyLock;
 /// An output of one drive wheel: field `$field` of `wheels.$wheel` (`right` or `left`).
 macro_rules! wheel_output {
     ($name:literal, $wheel:ident, $field:ident, $unit:literal, $description:literal) => {
-        Row::output($name, VarType::Real, Variability::Continuous, $unit, &[], $description, |t| Value::Real(t.wheels.$wheel.$field))
+        Row::output($name, VarType::Real, Variability::Continuous, $unit, &[], $description, |t| Value::Real(t.wheels.$wheel.$field), Some(|t, v| t.wheels.$wheel.$field = v.real()))
     };
 }
 
@@ -117,8 +117,8 @@ pub static ROWS: &[PlantRow] = &[
     }),
     Row::input("wheelSpeedRightCmd", VarType::Real, "rad/s", "Right wheel-speed setpoint, held (eq. 4 from the controller)", |w| Value::Real(w.right), |w, v| w.right = v.real()),
     Row::input("wheelSpeedLeftCmd", VarType::Real, "rad/s", "Left wheel-speed setpoint, held", |w| Value::Real(w.left), |w, v| w.left = v.real()),
-    Row::output("encoderLeft", VarType::Integer, Variability::Discrete, "", &[], "Cumulative left encoder count on the motor shaft (wraps around)", |t| Value::Integer(t.encoders.left)),
-    Row::output("encoderRight", VarType::Integer, Variability::Discrete, "", &[], "Cumulative right encoder count on the motor shaft (wraps around)", |t| Value::Integer(t.encoders.right)),
+    Row::output("encoderLeft", VarType::Integer, Variability::Discrete, "", &[], "Cumulative left encoder count on the motor shaft (wraps around)", |t| Value::Integer(t.encoders.left), Some(|t, v| t.encoders.left = v.integer())),
+    Row::output("encoderRight", VarType::Integer, Variability::Discrete, "", &[], "Cumulative right encoder count on the motor shaft (wraps around)", |t| Value::Integer(t.encoders.right), Some(|t, v| t.encoders.right = v.integer())),
     real_output!("x", Continuous, "m", &[], pose.x, "True x of C"),
     real_output!("y", Continuous, "m", &[], pose.y, "True y of C"),
     real_output!("theta", Continuous, "rad", &[], pose.theta, "True heading, unwrapped"),
@@ -154,6 +154,14 @@ const DOCUMENTATION: &[&str] = &[
         "With constant setpoints (for example --start-values wheelSpeedRightCmd 2 wheelSpeedLeftCmd 1) the robot drives a circle.",
 ];
 
+/// `params` as the FMU builds its plant: a zone of radius 0 is no zone.
+pub fn without_empty_zone(mut params: PhysicsParams) -> PhysicsParams {
+    if params.zones.first().is_some_and(|z| circle(z).2 == 0.0) {
+        params.zones.clear();
+    }
+    params
+}
+
 /// The physics plant.
 pub struct PlantModel {
     plant: PhysicsPlant,
@@ -176,11 +184,8 @@ impl Model for PlantModel {
         ROWS
     }
 
-    fn build(mut params: PhysicsParams, _start_time: f64) -> Result<Self, ParamError> {
-        if params.zones.first().is_some_and(|z| circle(z).2 == 0.0) {
-            params.zones.clear();
-        }
-        Ok(PlantModel { plant: PhysicsPlant::new(params)? })
+    fn build(params: PhysicsParams, _start_time: f64) -> Result<Self, ParamError> {
+        Ok(PlantModel { plant: PhysicsPlant::new(without_empty_zone(params))? })
     }
 
     fn outputs(&mut self, _time: f64, _setpoints: &WheelSpeeds) -> GroundTruth {

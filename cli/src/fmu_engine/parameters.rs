@@ -1,0 +1,77 @@
+//! A scenario's parameters as FMU variable values: through the FMU tables' rows (each parameter row reads its
+//! field of the controller's or the plant's parameters), so that no name or field is written here. A scenario
+//! that sets a field the FMU does not expose is refused rather than run with the FMU's default.
+
+use agv_controller::{ControllerParams, ParamError};
+use agv_fmu::row::{Binding, Row};
+use agv_fmu::variable::Value;
+use agv_plant::PhysicsParams;
+use serde::Serialize;
+
+/// The dotted keys at which two JSON values differ.
+fn differences(a: &serde_json::Value, b: &serde_json::Value, prefix: &str, out: &mut Vec<String>) {
+    match (a, b) {
+        (serde_json::Value::Object(x), serde_json::Value::Object(y)) => {
+            for (key, value) in x {
+                let path = if prefix.is_empty() { key.clone() } else { format!("{prefix}.{key}") };
+                differences(value, y.get(key).unwrap_or(&serde_json::Value::Null), &path, out);
+            }
+        }
+        _ if a != b => out.push(prefix.to_string()),
+        _ => {}
+    }
+}
+
+/// The values of `rows`' parameters for `params`, refused when the FMU cannot carry all of `params`: setting
+/// those values on the defaults must give back `expected` (the parameters in the FMU's own normal form).
+fn values<P: Serialize + Default, I, O>(rows: &[Row<P, I, O>], params: &P, expected: &P, rebuild: impl Fn(P) -> P, section: &str, model: &str) -> Result<Vec<(&'static str, Value)>, ParamError> {
+    let mut values = Vec::new();
+    let mut rebuilt = P::default();
+    for row in rows {
+        if let Binding::Parameter { get, set, key } = &row.binding {
+            let value = get(params);
+            set(&mut rebuilt, value).map_err(|e| ParamError::new(format!("{section}.{key}"), e))?;
+            values.push((row.name, value));
+        }
+    }
+    let (want, got) = (serde_json::to_value(expected).expect("parameters serialize"), serde_json::to_value(rebuild(rebuilt)).expect("parameters serialize"));
+    let mut missing = Vec::new();
+    differences(&want, &got, "", &mut missing);
+    match missing.first() {
+        None => Ok(values),
+        Some(key) => Err(ParamError::new(format!("{section}.{key}"), format!("cannot be set through the {model} FMU (--engine fmu): it has no such parameter"))),
+    }
+}
+
+/// AgvController's parameter values for the scenario's controller.
+pub fn controller(params: &ControllerParams) -> Result<Vec<(&'static str, Value)>, ParamError> {
+    // The FMU always carries eta; the native controller's `None` means the default eta.
+    let expected = ControllerParams { eta: Some(params.eta_or_default()), ..params.clone() };
+    values(agv_fmu::models::controller::ROWS, params, &expected, |p| p, "controller", "AgvController")
+}
+
+/// AgvPlant's parameter values for the scenario's physics plant.
+pub fn plant(params: &PhysicsParams) -> Result<Vec<(&'static str, Value)>, ParamError> {
+    use agv_fmu::models::plant::{without_empty_zone, ROWS};
+    values(ROWS, params, params, without_empty_zone, "physics_plant", "AgvPlant")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fields_the_fmus_lack_are_refused_by_their_scenario_key() {
+        assert!(controller(&ControllerParams::default()).is_ok());
+        assert!(plant(&PhysicsParams::default()).is_ok());
+        let mut p = PhysicsParams::default();
+        p.tire.nominal_load = 80.0;
+        assert_eq!(plant(&p).unwrap_err().name, "physics_plant.tire.nominal_load");
+        let c = ControllerParams { path: Some(agv_controller::presets::PathPreset::LaneChange), ..Default::default() };
+        assert_eq!(controller(&c).unwrap_err().name, "controller.path");
+        let mut p = PhysicsParams::default();
+        p.body.mass = 31.0;
+        let values = plant(&p).unwrap();
+        assert!(values.contains(&("chassisMass", Value::Real(31.0))));
+    }
+}

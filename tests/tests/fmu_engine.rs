@@ -1,0 +1,96 @@
+//! `agv matrix --engine fmu`: the cases run through the shipped FMUs (loaded with the `fmi` crate) give the
+//! native metrics to the bit, FMI 2 and 3, Gauss-Seidel and Jacobi; a controller FMU given with
+//! `--controller-fmu` takes its parameters from `[controller_fmu]`; what the FMUs cannot carry is refused.
+
+use agv::matrix::engine::EngineChoice;
+use agv::matrix::runner::KeepTrajectories;
+use agv::matrix::{run_matrix, MatrixError, Options, Spec};
+use agv_tests::{root, temp_dir};
+use std::path::{Path, PathBuf};
+
+fn fmu_dir() -> PathBuf {
+    let dir = std::env::var("AGV_FMU_DIR").map(PathBuf::from).unwrap_or_else(|_| root().join("target/fmu"));
+    assert!(dir.join("2.0/AgvPlant.fmu").exists(), "{} lacks the FMUs: run the tests with `cargo xtask test`", dir.display());
+    dir
+}
+
+fn fmu(version: u8, controller_fmu: Option<PathBuf>) -> EngineChoice {
+    EngineChoice::Fmu { fmu_dir: fmu_dir(), fmi_version: version, controller_fmu }
+}
+
+/// Runs `text` on `engine` into a fresh folder; the folder, or the refusal.
+fn matrix(name: &str, text: &str, engine: EngineChoice) -> Result<PathBuf, MatrixError> {
+    let out = temp_dir(name);
+    let spec = Spec::from_toml(text).unwrap();
+    let options = Options { out: out.clone(), jobs: 2, force: false, keep: KeepTrajectories::None, engine };
+    run_matrix(&spec, text, &options).map(|()| out)
+}
+
+/// cases.csv without its hash column (the engine is part of the hash).
+fn cases_without_hashes(dir: &Path) -> Vec<String> {
+    let text = std::fs::read_to_string(dir.join("cases.csv")).unwrap();
+    text.lines()
+        .map(|l| {
+            let mut fields: Vec<&str> = l.splitn(3, ',').collect();
+            fields.remove(1);
+            fields.join(",")
+        })
+        .collect()
+}
+
+const SPEC: &str = r#"
+[base]
+plant = "physics"
+stop_time = 20.0
+[[linked]]
+keys = ["physics_plant.tire.mu_adhesion", "physics_plant.tire.mu_slide"]
+values = [[0.35, 0.26], [0.8, 0.6]]
+[axes]
+"physics_plant.body.payload_mass" = { values = [0.0, 30.0] }
+"controller.wheel_radius" = { values = [0.051, 0.0515] }
+"#;
+
+#[test]
+fn the_fmu_engine_gives_the_native_metrics_to_the_bit() {
+    for coupling in ["gauss_seidel", "jacobi"] {
+        let text = SPEC.replace("stop_time = 20.0", &format!("stop_time = 20.0\ncoupling = \"{coupling}\""));
+        let native = cases_without_hashes(&matrix(&format!("engine-native-{coupling}"), &text, EngineChoice::Native).unwrap());
+        assert_eq!(native.len(), 9, "{native:?}");
+        assert!(native.iter().skip(1).all(|l| l.contains(",ok,")), "{native:?}");
+        for version in [2, 3] {
+            let fmu = cases_without_hashes(&matrix(&format!("engine-fmu{version}-{coupling}"), &text, fmu(version, None)).unwrap());
+            assert_eq!(fmu, native, "FMI {version}, {coupling}");
+        }
+    }
+}
+
+#[test]
+fn another_controller_fmu_takes_its_parameters_from_the_controller_fmu_table() {
+    // Our own controller FMU, given as someone else's: the scenario's controller parameters are not set on it,
+    // [controller_fmu] is; with k2 = 2000 there it runs as the native controller with k2 = 2000.
+    let own = fmu_dir().join("2.0/AgvController.fmu");
+    let base = "[base]\nplant = \"physics\"\nstop_time = 15.0\n[axes]\n\"physics_plant.body.payload_mass\" = { values = [0.0, 30.0] }\n";
+    let native = cases_without_hashes(&matrix("engine-foreign-native", &format!("{base}[base.controller]\nk2 = 2000.0\n"), EngineChoice::Native).unwrap());
+    let foreign = cases_without_hashes(&matrix("engine-foreign-fmu", &format!("{base}[controller_fmu]\nk2 = 2000.0\n"), fmu(2, Some(own.clone()))).unwrap());
+    assert_eq!(foreign, native);
+    // Unknown variables and values of the wrong type are refused before anything runs.
+    for (table, expected) in [("bogus = 1.0", "no such variable"), ("encoderCountsPerRev = 2.5", "Integer")] {
+        match matrix("engine-foreign-bad", &format!("{base}[controller_fmu]\n{table}\n"), fmu(2, Some(own.clone()))) {
+            Err(MatrixError::Input(m)) => assert!(m.contains(expected), "{m}"),
+            other => panic!("{table}: {:?}", other.map(|_| ())),
+        }
+    }
+    // [controller_fmu] without --controller-fmu is refused too.
+    assert!(matches!(matrix("engine-table-native", &format!("{base}[controller_fmu]\nk2 = 2000.0\n"), EngineChoice::Native), Err(MatrixError::Input(_))));
+}
+
+#[test]
+fn what_the_fmus_cannot_carry_is_refused_by_its_key() {
+    let text = "[base]\nplant = \"physics\"\nstop_time = 5.0\n[axes]\n\"physics_plant.tire.nominal_load\" = { values = [66.7, 80.0] }\n\"controller.path\" = { values = [\"paper\"] }\n";
+    let dir = matrix("engine-carry", text, fmu(2, None)).unwrap();
+    let cases = std::fs::read_to_string(dir.join("cases.csv")).unwrap();
+    assert!(cases.contains("controller.path") && cases.contains("cannot be set through the AgvController FMU"), "{cases}");
+    let ideal = "[base]\nplant = \"ideal\"\nstop_time = 5.0\n[axes]\n\"controller.k1\" = { values = [9.0] }\n";
+    let dir = matrix("engine-ideal", ideal, fmu(3, None)).unwrap();
+    assert!(std::fs::read_to_string(dir.join("cases.csv")).unwrap().contains("physics plant FMU"));
+}
