@@ -34,7 +34,25 @@ fn benches(c: &mut Criterion) {
     group.sample_size(10);
     group.bench_function("20 physics cases 2 jobs", |b| b.iter(|| pool.install(|| cases.par_iter().map(|case| agv::matrix::runner::execute(case, &agv::matrix::engine::Engine::Native).0).collect::<Vec<_>>())));
     group.finish();
+    fmu_engine(c);
 }
+
+/// The paper scenario through the FMUs (`--engine fmu`), FMI 2 and 3, against the native row above.
+#[cfg(feature = "fmu-engine")]
+fn fmu_engine(c: &mut Criterion) {
+    use agv::matrix::engine::{Engine, EngineChoice};
+    let fmu_dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../target/fmu");
+    let mut group = c.benchmark_group("fmu engine 49 s");
+    group.sample_size(10);
+    for version in [2u8, 3] {
+        let engine = Engine::load(&EngineChoice::Fmu { fmu_dir: fmu_dir.clone(), fmi_version: version, controller_fmu: None }, &Default::default()).expect("the FMUs: run `cargo xtask fmu` first");
+        group.bench_function(format!("fmi{version}"), |b| b.iter(|| engine.run(black_box(&Scenario::default())).unwrap()));
+    }
+    group.finish();
+}
+
+#[cfg(not(feature = "fmu-engine"))]
+fn fmu_engine(_: &mut Criterion) {}
 
 criterion_group!(all, benches);
 criterion_main!(all);

@@ -10,6 +10,8 @@ const BENCHES: &[(&str, &str, f64)] = &[
     ("paper scenario 49 s/physics plant", "paper scenario, physics plant", 49.0),
     ("paper scenario 49 s/ideal plant", "paper scenario, ideal plant", 49.0),
     ("matrix/20 physics cases 2 jobs", "matrix: 20 paper-path physics cases, 2 jobs", 20.0 * 49.0),
+    ("fmu engine 49 s/fmi2", "paper scenario, fmu engine (FMI 2 FMUs)", 49.0),
+    ("fmu engine 49 s/fmi3", "paper scenario, fmu engine (FMI 3 FMUs)", 49.0),
 ];
 
 /// Mean time (s) of a benchmark from criterion's estimates.
@@ -28,7 +30,10 @@ fn mean(id: &str) -> Result<f64, String> {
 pub fn bench() -> Result<(), String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     if std::env::args().nth(2).as_deref() != Some("--table") {
-        run(Command::new(cargo).current_dir(root()).args(["bench", "-p", "agv", "--bench", "closed_loop"]))?;
+        // The fmu engine's rows load the FMUs that `cargo xtask fmu` builds.
+        crate::system::ensure()?;
+        crate::fmu::build()?;
+        run(Command::new(cargo).current_dir(root()).args(["bench", "-p", "agv", "--bench", "closed_loop", "--features", "fmu-engine"]))?;
     }
     println!("\n| benchmark | mean | real-time factor (one core; the matrix row: both) |\n| --- | --- | --- |");
     for (id, label, simulated) in BENCHES {
