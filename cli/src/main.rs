@@ -34,7 +34,11 @@ enum Keep {
 }
 
 #[derive(clap::Args)]
+#[command(args_conflicts_with_subcommands = true)]
 struct MatrixArgs {
+    /// One step of the matrix, for a scheduler to drive; without one, all of them on this machine.
+    #[command(subcommand)]
+    step: Option<MatrixStep>,
     /// The spec (TOML); without it, the built-in default matrix (see --print-default).
     spec: Option<PathBuf>,
     /// Output folder.
@@ -66,6 +70,38 @@ struct MatrixArgs {
     /// [controller_fmu] table. Implies --engine fmu.
     #[arg(long)]
     controller_fmu: Option<PathBuf>,
+}
+
+#[derive(Subcommand)]
+enum MatrixStep {
+    /// Print the cases still to run as JSON lines (id, hash, scenario). With --out DIR: record the spec in DIR
+    /// (another spec there is refused unless --force) and print only what its ledger DIR/results.jsonl lacks:
+    /// the design's missing cases, then round by round the boundary search's; nothing once complete.
+    Plan {
+        /// The spec (TOML).
+        spec: PathBuf,
+        /// The matrix folder whose ledger is consulted.
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Use a folder that holds another spec's results.
+        #[arg(long)]
+        force: bool,
+    },
+    /// Run case lines (from FILE, or stdin when FILE is absent or `-`) and print one ledger line per case as
+    /// each finishes: append them to DIR/results.jsonl.
+    Run {
+        /// The case lines.
+        cases: Option<PathBuf>,
+        /// Worker threads (0: one per core).
+        #[arg(long, default_value_t = 0)]
+        jobs: usize,
+    },
+    /// Write the report of DIR (cases.csv, summary.json, report.md, heatmaps) from DIR/spec.toml and
+    /// DIR/results.jsonl.
+    Report {
+        /// The matrix folder.
+        dir: PathBuf,
+    },
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -214,8 +250,55 @@ fn simulate(args: &SimulateArgs) -> Result<(), (u8, String)> {
     }
 }
 
+/// The exit code and message of a matrix error: 2 for bad input, 1 for a failure to run or write.
+fn matrix_error(e: agv::matrix::MatrixError) -> (u8, String) {
+    match e {
+        agv::matrix::MatrixError::Input(m) => (2, m),
+        agv::matrix::MatrixError::Run(m) => (1, m),
+    }
+}
+
+fn matrix_step(step: &MatrixStep) -> Result<(), (u8, String)> {
+    use agv::matrix::{driver, ledger, steps, Spec};
+    let stdout = std::io::stdout();
+    match step {
+        MatrixStep::Plan { spec, out, force } => {
+            let text = std::fs::read_to_string(spec).map_err(|e| (2, format!("cannot read {}: {e}", spec.display())))?;
+            let parsed = Spec::from_toml(&text).map_err(|e| (2, format!("{}: {e}", spec.display())))?;
+            let cases = match out {
+                None => agv::matrix::plan(&parsed).map_err(|e| (2, e))?,
+                Some(dir) => {
+                    driver::prepare(dir, *force, &text).map_err(matrix_error)?;
+                    let known = ledger::load(&dir.join("results.jsonl")).map_err(|e| (1, e))?;
+                    steps::pending(&parsed, &known).map_err(|e| (2, e))?
+                }
+            };
+            steps::write_plan(&cases, &mut stdout.lock()).map_err(|e| (1, e))
+        }
+        MatrixStep::Run { cases, jobs } => {
+            let parsed = match cases.as_deref().filter(|p| p.as_os_str() != "-") {
+                Some(file) => {
+                    let f = std::fs::File::open(file).map_err(|e| (2, format!("cannot read {}: {e}", file.display())))?;
+                    steps::read_cases(std::io::BufReader::new(f))
+                }
+                None => steps::read_cases(std::io::stdin().lock()),
+            }
+            .map_err(matrix_error)?;
+            steps::run_cases(&parsed, *jobs, &mut std::io::stdout()).map_err(matrix_error)
+        }
+        MatrixStep::Report { dir } => {
+            steps::report_dir(dir).map_err(matrix_error)?;
+            println!("wrote {}", dir.display());
+            Ok(())
+        }
+    }
+}
+
 fn matrix(args: &MatrixArgs) -> Result<(), (u8, String)> {
-    use agv::matrix::{run_matrix, spec::DEFAULT_SPEC, MatrixError, Options, Spec};
+    use agv::matrix::{run_matrix, spec::DEFAULT_SPEC, Options, Spec};
+    if let Some(step) = &args.step {
+        return matrix_step(step);
+    }
     if args.print_default {
         print!("{DEFAULT_SPEC}");
         return Ok(());
@@ -236,10 +319,7 @@ fn matrix(args: &MatrixArgs) -> Result<(), (u8, String)> {
         agv::matrix::engine::EngineChoice::Native
     };
     let options = Options { out: args.out.clone(), jobs: args.jobs, force: args.force, keep, engine };
-    run_matrix(&spec, &text, &options).map_err(|e| match e {
-        MatrixError::Input(m) => (2, m),
-        MatrixError::Run(m) => (1, m),
-    })?;
+    run_matrix(&spec, &text, &options).map_err(matrix_error)?;
     let summary = std::fs::read_to_string(args.out.join("report.md")).unwrap_or_default();
     println!("{}", summary.lines().nth(2).unwrap_or_default());
     println!("wrote {}", args.out.display());

@@ -1,7 +1,8 @@
 //! `cargo xtask`: project tasks that need more than cargo.
 //!
 //! - `cargo xtask test`: installs libclang-dev if it is missing (as root on Debian), makes the Python venv with
-//!   the pinned FMI tools (if missing), builds the FMUs, runs every test of the workspace.
+//!   the pinned FMI and Dask tools (if missing), builds the FMUs and the agv-matrix wheel (installed into the
+//!   venv), runs every test of the workspace.
 //! - `cargo xtask fmu`: builds the release FMUs into target/fmu/.
 //! - `cargo xtask bench`: runs the benchmarks and prints their table with real-time factors.
 
@@ -9,6 +10,7 @@ mod bench;
 mod fmu;
 mod system;
 mod venv;
+mod wheel;
 
 use std::process::{Command, ExitCode};
 
@@ -48,6 +50,7 @@ fn test(extra: &[String]) -> Result<(), String> {
     system::ensure()?;
     let python = venv::ensure()?;
     fmu::build()?;
+    wheel::build_and_install(&python)?;
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     run(Command::new(cargo)
         .current_dir(root())

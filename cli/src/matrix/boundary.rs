@@ -132,6 +132,32 @@ fn contradictions(spec: &Spec, boundary: &Boundary, cell: &Assignments, design: 
     Ok(found)
 }
 
+/// What [`pending`]'s lookup answers for a case the ledger lacks: this cell waits for it.
+const WAITING: &str = "the boundary search waits for this case";
+
+/// The next cases the boundary search needs that `known` lacks: for every cell, the first step of its
+/// bisection whose record is missing, so that a scheduler can run one step of every cell per round. Empty when
+/// the search is complete (or there is none). The design's cases must all be known.
+pub fn pending(spec: &Spec, design: &[Case], known: &std::collections::HashMap<String, Record>) -> Result<Vec<Case>, String> {
+    let Some(boundary) = &spec.boundary else { return Ok(Vec::new()) };
+    let mut waiting = Vec::new();
+    for (i, cell) in cells(boundary, design).iter().enumerate() {
+        let wanted = std::sync::Mutex::new(None);
+        let lookup = |case: &Case| {
+            known.get(&case.hash).cloned().ok_or_else(|| {
+                *wanted.lock().expect("wanted lock") = Some(case.clone());
+                WAITING.to_string()
+            })
+        };
+        match search_cell(spec, boundary, i, cell, design, &lookup) {
+            Ok(_) => {}
+            Err(e) if e == WAITING => waiting.extend(wanted.into_inner().expect("wanted lock")),
+            Err(e) => return Err(e),
+        }
+    }
+    Ok(waiting)
+}
+
 /// The boundary of every cell, cells in parallel (each bisection runs in order).
 pub fn search(spec: &Spec, design: &[Case], evaluate: &Evaluate) -> Result<Vec<CellBoundary>, String> {
     let Some(boundary) = &spec.boundary else { return Ok(Vec::new()) };

@@ -43,14 +43,13 @@ pub fn plan(spec: &Spec) -> Result<Vec<Case>, String> {
     assignments.into_iter().enumerate().map(|(i, a)| Case::new(design_id(i, count), &spec.base, a, &spec.engine_tag)).collect()
 }
 
-/// Makes the folder and records the spec in it; refuses a folder of another spec unless `force`.
-fn prepare(options: &Options, spec_text: &str) -> Result<(), MatrixError> {
-    let dir = &options.out;
+/// Makes the folder `dir` and records the spec in it; refuses a folder of another spec unless `force`.
+pub fn prepare(dir: &std::path::Path, force: bool, spec_text: &str) -> Result<(), MatrixError> {
     std::fs::create_dir_all(dir).map_err(|e| MatrixError::Run(format!("{}: {e}", dir.display())))?;
     let recorded = dir.join("spec.toml");
     if let Ok(previous) = std::fs::read_to_string(&recorded) {
         let same = toml::from_str::<toml::Table>(&previous).ok() == toml::from_str::<toml::Table>(spec_text).ok();
-        if !same && !options.force {
+        if !same && !force {
             return Err(MatrixError::Input(format!("{} holds the results of another spec ({}): use another --out, or --force to run this spec there", dir.display(), recorded.display())));
         }
     }
@@ -67,7 +66,7 @@ pub fn run_matrix(spec: &Spec, spec_text: &str, options: &Options) -> Result<(),
     let engine = Engine::load(&options.engine, &spec.controller_fmu).map_err(MatrixError::Input)?;
     let spec = &Spec { engine_tag: engine.tag().to_string(), ..spec.clone() };
     let cases = plan(spec).map_err(MatrixError::Input)?;
-    prepare(options, spec_text)?;
+    prepare(&options.out, options.force, spec_text)?;
     let ledger_path = options.out.join("results.jsonl");
     let known = ledger::load(&ledger_path).map_err(MatrixError::Run)?;
     let evaluator = Evaluator::new(spec, &engine, known, &ledger_path, options.keep, &options.out).map_err(MatrixError::Run)?;

@@ -15,6 +15,7 @@ pub mod progress;
 pub mod report;
 pub mod runner;
 pub mod spec;
+pub mod steps;
 
 pub use driver::{plan, run_matrix, MatrixError, Options};
 pub use spec::Spec;

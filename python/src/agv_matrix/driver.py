@@ -1,0 +1,173 @@
+"""The Dask driver of `agv matrix`.
+
+Round by round, `agv matrix plan SPEC --out DIR` lists the cases the ledger DIR/results.jsonl lacks (the design's,
+then the boundary search's next step in every cell); they go to the workers in chunks (`Client.map`,
+`pure=False`), each chunk through `agv matrix run` on the worker; the result lines stream back (`as_completed`)
+and are appended to the ledger, one whole line at a time, each case once. When `plan` prints nothing,
+`agv matrix report DIR` writes the same files as a local `agv matrix` run. Run the same command again and only
+the missing cases go out.
+
+A worker lost mid-chunk (killed, crashed) gets its chunk rerun by Dask elsewhere; a case that is refused or
+diverges is a result like any other and is recorded, never retried. Workers must run the same `agv` version as
+the driver: the driver checks `agv --version` on every worker before anything runs.
+"""
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+
+class DriverError(Exception):
+    """A refusal with a message for the user (exit code 2), or a failure (exit code 1)."""
+
+    def __init__(self, message, code=1):
+        super().__init__(message)
+        self.code = code
+
+
+def agv_path():
+    """The `agv` binary: $AGV, else the one on PATH (the wheel puts it there)."""
+    path = os.environ.get("AGV") or shutil.which("agv")
+    if not path:
+        raise DriverError("no `agv` on PATH: install this package's wheel, or set AGV", 2)
+    return path
+
+
+def agv(*args, stdin=None):
+    """Runs `agv ARGS`; its stdout, or a DriverError with its message and exit code."""
+    done = subprocess.run([agv_path(), *args], input=stdin, capture_output=True, text=True)
+    if done.returncode != 0:
+        raise DriverError(done.stderr.strip() or f"agv {' '.join(args)} failed", 2 if done.returncode == 2 else 1)
+    return done.stdout
+
+
+def version():
+    """`agv --version` of this machine."""
+    return agv("--version").strip()
+
+
+def worker_version():
+    """`agv --version` on a worker (runs there)."""
+    try:
+        return subprocess.run([agv_path(), "--version"], capture_output=True, text=True, check=True).stdout.strip()
+    except (DriverError, OSError, subprocess.CalledProcessError) as e:
+        return f"no working agv ({e})"
+
+
+def run_chunk(lines, expected_version):
+    """Runs case lines through `agv matrix run` on a worker; returns its ledger lines."""
+    found = worker_version()
+    if found != expected_version:
+        raise DriverError(f"this worker runs {found}, the driver {expected_version}", 2)
+    done = subprocess.run([agv_path(), "matrix", "run", "--jobs", "1"], input="".join(line + "\n" for line in lines), capture_output=True, text=True)
+    if done.returncode != 0:
+        raise RuntimeError(f"agv matrix run failed ({done.returncode}): {done.stderr.strip()}")
+    return done.stdout.splitlines()
+
+
+class Ledger:
+    """DIR/results.jsonl as the driver appends to it: whole lines, each case (hash) once."""
+
+    def __init__(self, path):
+        self.path = Path(path)
+        self.hashes = set()
+        if self.path.exists():
+            data = self.path.read_bytes()
+            # A driver killed mid-write leaves a torn last line: drop it, as `agv matrix` does.
+            keep = data[: data.rfind(b"\n") + 1]
+            if len(keep) != len(data):
+                self.path.write_bytes(keep)
+            for line in keep.decode().splitlines():
+                if line.strip():
+                    self.hashes.add(json.loads(line)["hash"])
+        self.file = open(self.path, "a", encoding="utf-8")
+
+    def append(self, line):
+        """Appends a result line unless its case is recorded; True when appended."""
+        case = json.loads(line)["hash"]
+        if case in self.hashes:
+            return False
+        self.file.write(line + "\n")
+        self.file.flush()
+        self.hashes.add(case)
+        return True
+
+    def close(self):
+        self.file.close()
+
+
+def check_workers(client, expected):
+    """Refuses workers whose `agv --version` differs from the driver's."""
+    found = client.run(worker_version)
+    wrong = {worker: v for worker, v in found.items() if v != expected}
+    if not found:
+        raise DriverError("the cluster has no workers", 2)
+    if wrong:
+        listed = ", ".join(f"{worker}: {v}" for worker, v in sorted(wrong.items()))
+        raise DriverError(f"workers run another agv than this driver's {expected}: {listed}; install the same wheel on every machine", 2)
+    return len(found)
+
+
+def run_matrix(client, spec, out, chunk, force, retries, log):
+    """The rounds of plan, run on the cluster and append, then the report."""
+    from dask.distributed import as_completed
+
+    expected = version()
+    workers = check_workers(client, expected)
+    log(f"agv-matrix: {workers} workers run {expected}")
+    Path(out).mkdir(parents=True, exist_ok=True)
+    plan_args = ["matrix", "plan", str(spec), "--out", str(out)] + (["--force"] if force else [])
+    agv(*plan_args)  # records the spec in DIR, or refuses another spec's folder
+    ledger = Ledger(Path(out) / "results.jsonl")
+    try:
+        for round_number in range(1, 10_000):
+            lines = [line for line in agv(*plan_args).splitlines() if json.loads(line)["hash"] not in ledger.hashes]
+            if not lines:
+                break
+            chunks = [lines[i : i + chunk] for i in range(0, len(lines), chunk)]
+            log(f"agv-matrix: round {round_number}: {len(lines)} cases in {len(chunks)} chunks")
+            futures = client.map(run_chunk, chunks, expected_version=expected, pure=False, retries=retries)
+            for future in as_completed(futures):
+                for line in future.result():
+                    ledger.append(line)
+    finally:
+        ledger.close()
+    agv("matrix", "report", str(out))
+    log(f"agv-matrix: wrote {out}")
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="python -m agv_matrix", description="Run an agv matrix spec on Dask distributed, with the files of a local `agv matrix` run.")
+    parser.add_argument("spec", help="the matrix spec (TOML)")
+    parser.add_argument("--out", required=True, help="the matrix folder (resumed if it holds this spec's ledger)")
+    where = parser.add_mutually_exclusive_group(required=True)
+    where.add_argument("--scheduler", help="address of a running Dask scheduler, tcp://HOST:8786")
+    where.add_argument("--local-workers", type=int, help="start a LocalCluster of N single-threaded worker processes on 127.0.0.1")
+    parser.add_argument("--chunk", type=int, default=4, help="cases per task (default 4)")
+    parser.add_argument("--retries", type=int, default=3, help="reruns of a chunk whose worker failed (default 3)")
+    parser.add_argument("--force", action="store_true", help="use a folder that holds another spec's results")
+    args = parser.parse_args(argv)
+    if args.chunk < 1:
+        parser.error("--chunk must be >= 1")
+    log = lambda message: print(message, file=sys.stderr, flush=True)  # noqa: E731
+    try:
+        from dask.distributed import Client, LocalCluster
+
+        if args.local_workers is not None:
+            if args.local_workers < 1:
+                parser.error("--local-workers must be >= 1")
+            with LocalCluster(n_workers=args.local_workers, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None) as cluster, Client(cluster) as client:
+                run_matrix(client, args.spec, args.out, args.chunk, args.force, args.retries, log)
+        else:
+            with Client(args.scheduler, timeout="30s") as client:
+                run_matrix(client, args.spec, args.out, args.chunk, args.force, args.retries, log)
+    except DriverError as e:
+        log(f"agv-matrix: error: {e}")
+        return e.code
+    except KeyboardInterrupt:
+        log("agv-matrix: interrupted; the ledger holds every case that finished: run the same command to resume")
+        return 130
+    return 0
