@@ -1,0 +1,15 @@
+//! The matrix on Dask distributed (`python -m agv_matrix`, from the agv-matrix wheel that `cargo xtask test`
+//! installs into the venv), on the loopback interface: byte-identical to `agv matrix`, a worker killed, the
+//! driver killed and resumed, a worker with another agv refused (tests/python/dask_matrix.py).
+
+use agv_tests::{python, python_script, temp_dir};
+
+#[test]
+fn the_dask_driver_gives_the_local_matrix_files_through_failures() {
+    let agv = python().parent().unwrap().join("agv");
+    assert!(agv.exists(), "{} is missing: run the tests with `cargo xtask test` (it installs the agv-matrix wheel)", agv.display());
+    let work = temp_dir("dask");
+    let out = python_script("dask_matrix.py", &[work.to_str().unwrap()]);
+    assert_eq!(out.matches("ok:").count(), 4, "{out}");
+    let _ = std::fs::remove_dir_all(&work);
+}
