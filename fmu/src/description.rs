@@ -147,11 +147,23 @@ pub fn fmi2(info: &ModelInfo) -> String {
         let _ = writeln!(out, "      <Unknown index=\"{}\" dependencies=\"{}\" dependenciesKind=\"{}\"/>", vr + 1, deps.join(" "), kinds.join(" "));
     }
     out.push_str("    </Outputs>\n    <InitialUnknowns>\n");
-    for (vr, _) in &outputs {
-        let _ = writeln!(out, "      <Unknown index=\"{}\"/>", vr + 1);
+    for (vr, v) in &outputs {
+        let deps: Vec<String> = initial_dependencies(info, v).iter().map(|d| (d + 1).to_string()).collect();
+        let kinds: Vec<&str> = deps.iter().map(|_| "dependent").collect();
+        let _ = writeln!(out, "      <Unknown index=\"{}\" dependencies=\"{}\" dependenciesKind=\"{}\"/>", vr + 1, deps.join(" "), kinds.join(" "));
     }
     out.push_str("    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n");
     out
+}
+
+/// The knowns an output's initial value may depend on: every parameter (the initial state is built from them)
+/// and the inputs it reads directly. Without the attribute FMI would read "depends on every known", inputs
+/// included, and an importer such as OMSimulator would see an algebraic loop through the plant's inputs.
+fn initial_dependencies(info: &ModelInfo, output: &Variable) -> Vec<u32> {
+    let mut deps: Vec<u32> = info.variables.iter().enumerate().filter(|(_, v)| v.causality == Causality::Parameter).map(|(vr, _)| vr as u32).collect();
+    deps.extend(&output.depends_on);
+    deps.sort_unstable();
+    deps
 }
 
 /// Value reference of the FMI 3 independent variable `time` (after the table's own).
@@ -201,8 +213,10 @@ pub fn fmi3(info: &ModelInfo) -> String {
         let kinds: Vec<&str> = v.depends_on.iter().map(|_| "dependent").collect();
         let _ = writeln!(out, "    <Output valueReference=\"{vr}\" dependencies=\"{}\" dependenciesKind=\"{}\"/>", deps.join(" "), kinds.join(" "));
     }
-    for (vr, _) in &outputs {
-        let _ = writeln!(out, "    <InitialUnknown valueReference=\"{vr}\"/>");
+    for (vr, v) in &outputs {
+        let deps: Vec<String> = initial_dependencies(info, v).iter().map(u32::to_string).collect();
+        let kinds: Vec<&str> = deps.iter().map(|_| "dependent").collect();
+        let _ = writeln!(out, "    <InitialUnknown valueReference=\"{vr}\" dependencies=\"{}\" dependenciesKind=\"{}\"/>", deps.join(" "), kinds.join(" "));
     }
     out.push_str("  </ModelStructure>\n</fmiModelDescription>\n");
     out
