@@ -32,7 +32,7 @@ pub fn bench() -> Result<(), String> {
     if std::env::args().nth(2).as_deref() != Some("--table") {
         // The fmu engine's rows load the FMUs that `cargo xtask fmu` builds.
         crate::system::ensure()?;
-        crate::fmu::build()?;
+        crate::fmu::build(&crate::venv::ensure()?)?;
         run(Command::new(cargo).current_dir(root()).args(["bench", "-p", "agv", "--bench", "closed_loop", "--features", "fmu-engine"]))?;
     }
     println!("\n| benchmark | mean | real-time factor (one core; the matrix row: both) |\n| --- | --- | --- |");

@@ -3,6 +3,9 @@
 //!
 //! xtask does not link agv-fmu (its fmi-sys runs bindgen, which needs libclang, and xtask must build on a
 //! fresh machine to install it): the descriptions come from agv-fmu's own `agv-fmu-files` program.
+//!
+//! The binaries are built against glibc 2.17 (the manylinux2014 baseline: Ubuntu 20.04, Debian 11, RHEL 7 to 9
+//! load them) with cargo-zigbuild and the zig toolchain of the `ziglang` wheel, both pinned in the venv.
 
 use crate::{root, run};
 use std::io::Write;
@@ -51,14 +54,38 @@ fn update_shipped(name: &str, suffix: &str, xml: &[u8]) -> Result<(), String> {
     Ok(())
 }
 
-/// Builds every model's release library and writes its model descriptions and FMUs.
-pub fn build() -> Result<(), String> {
+/// The target triple with the glibc version cargo-zigbuild links against.
+const BASELINE: &str = "x86_64-unknown-linux-gnu.2.17";
+
+/// zig's own C headers, in the `ziglang` package of the venv whose python is `python`.
+fn zig_include(python: &Path) -> Result<PathBuf, String> {
+    let lib = python.parent().and_then(Path::parent).ok_or("the venv has no lib folder")?.join("lib");
+    let found = std::fs::read_dir(&lib).map_err(|e| format!("{}: {e}", lib.display()))?.filter_map(|e| e.ok()).map(|e| e.path().join("site-packages/ziglang/lib/include")).find(|p| p.is_dir());
+    found.ok_or(format!("no ziglang in {}: the venv lacks the pinned ziglang", lib.display()))
+}
+
+/// `cargo zigbuild` of the library for `feature` against glibc 2.17.
+fn zigbuild(python: &Path, feature: &str) -> Result<(), String> {
+    let bin = python.parent().ok_or("the venv's python has no folder")?;
+    let path = format!("{}:{}", bin.display(), std::env::var("PATH").unwrap_or_default());
+    // bindgen (fmi-sys's types) runs on this machine's headers; zig's sysroot hides them from it.
+    let bindgen = format!("-I{} -I/usr/include/x86_64-linux-gnu -I/usr/include", zig_include(python)?.display());
+    run(Command::new(bin.join("cargo-zigbuild"))
+        .current_dir(root())
+        .env("PATH", path)
+        .env("BINDGEN_EXTRA_CLANG_ARGS_x86_64-unknown-linux-gnu", bindgen)
+        .args(["zigbuild", "--release", "--quiet", "-p", "agv-fmu", "--lib", "--features", feature, "--target", BASELINE]))
+}
+
+/// Builds every model's release library (against glibc 2.17, with the venv of `python`) and writes its model
+/// descriptions and FMUs.
+pub fn build(python: &Path) -> Result<(), String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let target = target_dir();
     let files = target.join("fmu/files");
     for (feature, name) in generate_files(&cargo, &files)? {
-        run(Command::new(&cargo).current_dir(root()).args(["build", "--release", "--quiet", "-p", "agv-fmu", "--lib", "--features", &feature]))?;
-        let library = read(&target.join("release/libagv_fmu.so"))?;
+        zigbuild(python, &feature)?;
+        let library = read(&target.join("x86_64-unknown-linux-gnu/release/libagv_fmu.so"))?;
         let documentation = read(&files.join(format!("{name}.html")))?;
         for (folder, suffix, platform) in VERSIONS {
             let xml = read(&files.join(format!("{name}.{suffix}.xml")))?;

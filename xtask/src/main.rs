@@ -17,7 +17,7 @@ use std::process::{Command, ExitCode};
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
-        Some("fmu") => system::ensure().and_then(|_| fmu::build()),
+        Some("fmu") => system::ensure().and_then(|_| venv::ensure()).and_then(|python| fmu::build(&python)),
         Some("test") => test(&args[1..]),
         Some("bench") => bench::bench(),
         _ => Err("usage: cargo xtask fmu | cargo xtask test [cargo test args] | cargo xtask bench".to_string()),
@@ -49,7 +49,7 @@ pub fn root() -> std::path::PathBuf {
 fn test(extra: &[String]) -> Result<(), String> {
     system::ensure()?;
     let python = venv::ensure()?;
-    fmu::build()?;
+    fmu::build(&python)?;
     wheel::build_and_install(&python)?;
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     run(Command::new(cargo)
