@@ -1,13 +1,21 @@
 <?xml version="1.0" encoding="utf-8" ?>
 <!-- The closed loop of the paper: AgvController drives AgvPlant (FMI 2.0), for libcosim / the Open Simulation
      Platform. `cargo xtask fmu` copies this file beside the FMUs in target/fmu/2.0/. libcosim's fixedStep
-     algorithm exchanges values Jacobi-style: the plant gets the commands of the previous counts. -->
+     algorithm exchanges values Jacobi-style: the plant gets the commands of the previous counts, so the
+     controller runs with commandDelaySamples = 1 (a command acts from the next sample, aimed at the pose predicted
+     for then): the loop then ends as the native Gauss-Seidel one with the same setting. -->
 <OspSystemStructure xmlns="http://opensimulationplatform.com/MSMI/OSPSystemStructure" version="0.1">
     <StartTime>0.0</StartTime>
     <BaseStepSize>0.1</BaseStepSize>
     <Algorithm>fixedStep</Algorithm>
     <Simulators>
-        <Simulator name="controller" source="AgvController.fmu" stepSize="0.1"/>
+        <Simulator name="controller" source="AgvController.fmu" stepSize="0.1">
+            <InitialValues>
+                <InitialValue variable="commandDelaySamples">
+                    <Integer value="1"/>
+                </InitialValue>
+            </InitialValues>
+        </Simulator>
         <Simulator name="plant" source="AgvPlant.fmu" stepSize="0.1"/>
     </Simulators>
     <Connections>

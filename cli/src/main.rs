@@ -171,6 +171,10 @@ struct SimulateArgs {
     /// How the limits are applied.
     #[arg(long, value_enum)]
     limit_mode: Option<Limit>,
+    /// Samples before a command acts (0: the paper's timing; 1: from the next sample, with the pose predicted a
+    /// sample ahead: for a Jacobi coupling or a bus that sends the command with the next exchange).
+    #[arg(long)]
+    command_delay_samples: Option<u32>,
     /// Stop time (s); default: trajectory duration + 5 s.
     #[arg(long)]
     stop_time: Option<f64>,
@@ -212,6 +216,9 @@ fn scenario(args: &SimulateArgs) -> Result<Scenario, String> {
             Odometry::Midpoint => OdometryMethod::Midpoint,
             Odometry::ExactArc => OdometryMethod::ExactArc,
         };
+    }
+    if let Some(d) = args.command_delay_samples {
+        c.command_delay_samples = d;
     }
     if let Some(l) = args.limit_mode {
         c.limit_mode = match l {

@@ -60,3 +60,23 @@ fn odometry_drift_is_encoder_level_at_high_friction_and_grows_with_each_disturba
         assert!(d > 2.0 * base.max(quantum) || h > 2.0 * base_heading.max(1e-4), "{name}: drift {d} m, {h} rad not above the baseline {base} m, {base_heading} rad");
     }
 }
+
+#[test]
+fn with_a_sample_of_command_delay_declared_a_jacobi_loop_ends_as_well_as_gauss_seidel() {
+    use agv::scenario::Coupling;
+    let run = |coupling, delay| {
+        let mut s = agv::Scenario { coupling, ..Default::default() };
+        s.controller.command_delay_samples = delay;
+        let summary = agv::Summary::of(&agv::run(&s).unwrap());
+        (summary.final_goal_distance, summary.max_abs_e3)
+    };
+    let gauss_seidel = run(Coupling::GaussSeidel, 0);
+    let jacobi = run(Coupling::Jacobi, 0);
+    let compensated = run(Coupling::Jacobi, 1);
+    // One sample of delay uncompensated: far off and swinging.
+    assert!(jacobi.0 > 2.0 * gauss_seidel.0 && jacobi.1 > 5.0 * gauss_seidel.1, "{jacobi:?} vs {gauss_seidel:?}");
+    // Compensated: within 1.2x of the Gauss-Seidel loop in distance to B and max |e3|.
+    assert!(compensated.0 <= 1.2 * gauss_seidel.0 && compensated.1 <= 1.2 * gauss_seidel.1, "{compensated:?} vs {gauss_seidel:?}");
+    // And the same whatever the coupling: the command no longer depends on the counts of its own instant.
+    assert_eq!(run(Coupling::GaussSeidel, 1), compensated);
+}

@@ -54,6 +54,11 @@ pub struct ControllerParams {
     pub odometry_method: OdometryMethod,
     /// How the limits are applied.
     pub limit_mode: LimitMode,
+    /// Samples between reading the counts and the command taking effect: 0, the paper's timing (the command
+    /// acts from its own sample instant); 1, the command acts one sample later, as in a Jacobi co-simulation
+    /// or a master/slave bus that sends it with the next exchange. With 1 the controller predicts its pose one
+    /// sample ahead with the command in flight and computes the command for that instant.
+    pub command_delay_samples: u32,
 }
 
 impl Default for ControllerParams {
@@ -79,6 +84,7 @@ impl Default for ControllerParams {
             initial_estimate: Pose::new(0.0, 0.0, 0.0),
             odometry_method: OdometryMethod::Euler,
             limit_mode: LimitMode::Clip,
+            command_delay_samples: 0,
         }
     }
 }
@@ -193,6 +199,9 @@ impl ControllerParams {
         }
         if !(1..=1 << 24).contains(&self.encoder_counts_per_rev) {
             return Err(ParamError::new("encoder_counts_per_rev", format!("must be in [1, {}], got {}", 1 << 24, self.encoder_counts_per_rev)));
+        }
+        if self.command_delay_samples > 1 {
+            return Err(ParamError::new("command_delay_samples", format!("must be 0 or 1, got {}", self.command_delay_samples)));
         }
         validate_end("start", &self.start)?;
         validate_end("goal", &self.goal)?;

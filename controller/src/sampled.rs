@@ -3,7 +3,7 @@
 use crate::kinematics::{DriveGeometry, WheelSpeeds};
 use crate::law::{control, Gains};
 use crate::limits::{apply, LimitFlags};
-use crate::odometry::{EncoderCounts, Odometry};
+use crate::odometry::{advance, EncoderCounts, Odometry, OdometryMethod};
 use crate::params::{ControllerParams, ParamError};
 use crate::pose::Pose;
 use crate::tracking::TrackingError;
@@ -25,9 +25,10 @@ pub struct ControlOutput {
     pub error: TrackingError,
     /// Lyapunov function V (eq. 8), m^2.
     pub lyapunov: f64,
-    /// Speed command v (m/s), after the limits.
+    /// Speed command v (m/s), after the limits, acting from this instant (with `command_delay_samples` = 1: the
+    /// one computed a sample ago).
     pub speed: f64,
-    /// Turn-rate command w (rad/s), after the limits.
+    /// Turn-rate command w (rad/s), after the limits, acting from this instant.
     pub turn_rate: f64,
     /// Which limit was active.
     pub limits: LimitFlags,
@@ -42,6 +43,10 @@ pub struct ControllerState {
     pub next_sample: u64,
     /// The odometry.
     pub odometry: Odometry,
+    /// The command (v m/s, w rad/s) sent at the last sample, still in flight when the command acts one sample
+    /// late (`command_delay_samples` = 1).
+    #[serde(default)]
+    pub in_flight: (f64, f64),
 }
 
 /// The controller of the paper's Fig. 3: odometry, reference, errors, law, limits and wheel kinematics.
@@ -62,7 +67,7 @@ impl SampledController {
             gains: params.gains(),
             geometry: params.geometry(),
             trajectory,
-            state: ControllerState { next_sample: 0, odometry: Odometry::new(params.initial_estimate) },
+            state: ControllerState { next_sample: 0, odometry: Odometry::new(params.initial_estimate), in_flight: (0.0, 0.0) },
             params,
         })
     }
@@ -108,8 +113,22 @@ impl SampledController {
         let estimate = state.odometry.pose;
         let reference = self.trajectory.at(time);
         let error = TrackingError::between(&estimate, &reference.pose);
-        let (v, w) = control(&self.gains, &error, reference.speed, reference.turn_rate);
-        let (speed, turn_rate, limits) = apply(p.limit_mode, v, w, p.v_max, p.w_max);
+        let (v, w) = if p.command_delay_samples == 0 {
+            control(&self.gains, &error, reference.speed, reference.turn_rate)
+        } else {
+            // The command acts from the next sample: aim it at the pose the robot will have then (this
+            // estimate moved by the command in flight over Ts) and at the reference there.
+            let (v_flight, w_flight) = state.in_flight;
+            let ts = p.sample_time;
+            let predicted = advance(estimate, v_flight * ts, w_flight * ts, OdometryMethod::ExactArc);
+            let ahead = self.trajectory.at(time + ts);
+            control(&self.gains, &TrackingError::between(&predicted, &ahead.pose), ahead.speed, ahead.turn_rate)
+        };
+        let (v, w, limits) = apply(p.limit_mode, v, w, p.v_max, p.w_max);
+        // What acts from this instant: this sample's command, or with a delay the one sent a sample ago (this
+        // one acts from the next sample), whatever the master's coupling.
+        let (speed, turn_rate) = if p.command_delay_samples == 0 { (v, w) } else { state.in_flight };
+        state.in_flight = (v, w);
         state.next_sample += 1;
         let output = ControlOutput {
             time,

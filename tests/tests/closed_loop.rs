@@ -137,7 +137,9 @@ fn fmi_crate_co_simulation_of_both_fmus_matches_native_to_the_bit_in_every_outpu
 
 #[test]
 fn libcosim_closed_loop_from_the_system_structure_matches_native_jacobi_to_the_bit() {
-    let scenario = Scenario { coupling: Coupling::Jacobi, ..Default::default() };
+    // The shipped structure runs the controller with commandDelaySamples = 1.
+    let mut scenario = Scenario { coupling: Coupling::Jacobi, ..Default::default() };
+    scenario.controller.command_delay_samples = 1;
     let native = native_run(&scenario).unwrap();
     let stop = native.rows.last().unwrap().control.time;
     let structure = fmu("2.0", "AgvController").with_file_name("OspSystemStructure.xml");

@@ -102,6 +102,11 @@ pub static ROWS: &[ControllerRow] = &[
         o.limits = LimitFlags { speed: v.boolean(), turn_rate: v.boolean() }
     })),
     Row::output("finished", VarType::Boolean, Variability::Discrete, "", &[], "True once the reference has reached the goal", |o| Value::Boolean(o.reference.finished), Some(|o, v| o.reference.finished = v.boolean())),
+    // Last, so that the value references of the variables before it stay those of earlier releases.
+    Row::parameter("commandDelaySamples", VarType::Integer, "", "Samples before a command acts: 0 the paper's timing; 1 it acts from the next sample (a Jacobi master, a bus), and the controller aims it at its pose predicted one sample ahead: outputs then no longer change with the counts set at that point", "command_delay_samples", |p| Value::Integer(p.command_delay_samples as i32), |p, v| {
+        p.command_delay_samples = u32::try_from(v.integer()).map_err(|_| format!("must be 0 or 1, got {}", v.integer()))?;
+        Ok(())
+    }),
 ];
 
 fn default_experiment() -> (f64, f64, f64) {
