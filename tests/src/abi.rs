@@ -1,5 +1,9 @@
 //! The shipped FMU binaries driven through their C ABI (fmi-sys bindings), FMI 2 and FMI 3 behind one
 //! interface, for the tests that call the entry points directly.
+//!
+//! The interface is safe on purpose although it passes raw pointers: the tests hand the FMU NULL, freed,
+//! foreign and garbage pointers, and the FMU must refuse them without reading more than their first word.
+#![allow(clippy::not_unsafe_ptr_arg_deref)]
 
 use fmi_sys::fmi2::{self, Fmi2Binding};
 use fmi_sys::fmi3::Fmi3Binding;
@@ -126,71 +130,71 @@ impl Api for Fmi2 {
         unsafe { self.lib.fmi2FreeInstance(i) }
     }
     fn setup(&self, i: Ptr, start: f64) -> Option<u32> {
-        Some(unsafe { self.lib.fmi2SetupExperiment(i, 0, 0.0, start, 0, 0.0) } as u32)
+        Some(unsafe { self.lib.fmi2SetupExperiment(i, 0, 0.0, start, 0, 0.0) })
     }
     fn enter(&self, i: Ptr, _start: f64) -> u32 {
-        unsafe { self.lib.fmi2EnterInitializationMode(i) as u32 }
+        unsafe { self.lib.fmi2EnterInitializationMode(i) }
     }
     fn exit(&self, i: Ptr) -> u32 {
-        unsafe { self.lib.fmi2ExitInitializationMode(i) as u32 }
+        unsafe { self.lib.fmi2ExitInitializationMode(i) }
     }
     fn set_real(&self, i: Ptr, vrs: &[u32], values: &[f64]) -> u32 {
-        unsafe { self.lib.fmi2SetReal(i, vrs.as_ptr(), vrs.len().min(values.len()), values.as_ptr()) as u32 }
+        unsafe { self.lib.fmi2SetReal(i, vrs.as_ptr(), vrs.len().min(values.len()), values.as_ptr()) }
     }
     fn set_integer(&self, i: Ptr, vrs: &[u32], values: &[i32]) -> u32 {
-        unsafe { self.lib.fmi2SetInteger(i, vrs.as_ptr(), vrs.len().min(values.len()), values.as_ptr()) as u32 }
+        unsafe { self.lib.fmi2SetInteger(i, vrs.as_ptr(), vrs.len().min(values.len()), values.as_ptr()) }
     }
     fn set_boolean(&self, i: Ptr, vrs: &[u32], values: &[bool]) -> u32 {
         let ints: Vec<i32> = values.iter().map(|&b| b as i32).collect();
-        unsafe { self.lib.fmi2SetBoolean(i, vrs.as_ptr(), vrs.len().min(ints.len()), ints.as_ptr()) as u32 }
+        unsafe { self.lib.fmi2SetBoolean(i, vrs.as_ptr(), vrs.len().min(ints.len()), ints.as_ptr()) }
     }
     fn get_real(&self, i: Ptr, vrs: &[u32], values: &mut [f64]) -> u32 {
-        unsafe { self.lib.fmi2GetReal(i, vrs.as_ptr(), vrs.len().min(values.len()), values.as_mut_ptr()) as u32 }
+        unsafe { self.lib.fmi2GetReal(i, vrs.as_ptr(), vrs.len().min(values.len()), values.as_mut_ptr()) }
     }
     fn get_integer(&self, i: Ptr, vrs: &[u32], values: &mut [i32]) -> u32 {
-        unsafe { self.lib.fmi2GetInteger(i, vrs.as_ptr(), vrs.len().min(values.len()), values.as_mut_ptr()) as u32 }
+        unsafe { self.lib.fmi2GetInteger(i, vrs.as_ptr(), vrs.len().min(values.len()), values.as_mut_ptr()) }
     }
     fn get_boolean(&self, i: Ptr, vrs: &[u32], values: &mut [bool]) -> u32 {
         let mut ints = vec![0i32; values.len()];
-        let status = unsafe { self.lib.fmi2GetBoolean(i, vrs.as_ptr(), vrs.len().min(ints.len()), ints.as_mut_ptr()) as u32 };
+        let status = unsafe { self.lib.fmi2GetBoolean(i, vrs.as_ptr(), vrs.len().min(ints.len()), ints.as_mut_ptr()) };
         for (b, v) in values.iter_mut().zip(ints) {
             *b = v != 0;
         }
         status
     }
     fn do_step(&self, i: Ptr, t: f64, h: f64) -> u32 {
-        unsafe { self.lib.fmi2DoStep(i, t, h, 1) as u32 }
+        unsafe { self.lib.fmi2DoStep(i, t, h, 1) }
     }
     fn terminate(&self, i: Ptr) -> u32 {
-        unsafe { self.lib.fmi2Terminate(i) as u32 }
+        unsafe { self.lib.fmi2Terminate(i) }
     }
     fn reset(&self, i: Ptr) -> u32 {
-        unsafe { self.lib.fmi2Reset(i) as u32 }
+        unsafe { self.lib.fmi2Reset(i) }
     }
     fn get_state(&self, i: Ptr, state: &mut Ptr) -> u32 {
-        unsafe { self.lib.fmi2GetFMUstate(i, state) as u32 }
+        unsafe { self.lib.fmi2GetFMUstate(i, state) }
     }
     fn set_state(&self, i: Ptr, state: Ptr) -> u32 {
-        unsafe { self.lib.fmi2SetFMUstate(i, state) as u32 }
+        unsafe { self.lib.fmi2SetFMUstate(i, state) }
     }
     fn free_state(&self, i: Ptr, state: &mut Ptr) -> u32 {
-        unsafe { self.lib.fmi2FreeFMUstate(i, state) as u32 }
+        unsafe { self.lib.fmi2FreeFMUstate(i, state) }
     }
     fn serialize(&self, i: Ptr, state: Ptr) -> (u32, Vec<u8>) {
         let mut size = 0usize;
-        let status = unsafe { self.lib.fmi2SerializedFMUstateSize(i, state, &mut size) as u32 };
+        let status = unsafe { self.lib.fmi2SerializedFMUstateSize(i, state, &mut size) };
         if status != 0 {
             return (status, Vec::new());
         }
         let mut bytes = vec![0u8; size];
-        (unsafe { self.lib.fmi2SerializeFMUstate(i, state, bytes.as_mut_ptr() as *mut fmi2::fmi2Byte, size) as u32 }, bytes)
+        (unsafe { self.lib.fmi2SerializeFMUstate(i, state, bytes.as_mut_ptr() as *mut fmi2::fmi2Byte, size) }, bytes)
     }
     fn deserialize(&self, i: Ptr, bytes: &[u8], state: &mut Ptr) -> u32 {
-        unsafe { self.lib.fmi2DeSerializeFMUstate(i, bytes.as_ptr() as *const fmi2::fmi2Byte, bytes.len(), state) as u32 }
+        unsafe { self.lib.fmi2DeSerializeFMUstate(i, bytes.as_ptr() as *const fmi2::fmi2Byte, bytes.len(), state) }
     }
     fn debug_logging(&self, i: Ptr, on: bool, categories: &[&CStr]) -> u32 {
         let pointers: Vec<*const c_char> = categories.iter().map(|c| c.as_ptr()).collect();
-        unsafe { self.lib.fmi2SetDebugLogging(i, on as i32, pointers.len(), pointers.as_ptr()) as u32 }
+        unsafe { self.lib.fmi2SetDebugLogging(i, on as i32, pointers.len(), pointers.as_ptr()) }
     }
 }
 
@@ -225,62 +229,62 @@ impl Api for Fmi3 {
         None
     }
     fn enter(&self, i: Ptr, start: f64) -> u32 {
-        unsafe { self.lib.fmi3EnterInitializationMode(i, false, 0.0, start, false, 0.0) as u32 }
+        unsafe { self.lib.fmi3EnterInitializationMode(i, false, 0.0, start, false, 0.0) }
     }
     fn exit(&self, i: Ptr) -> u32 {
-        unsafe { self.lib.fmi3ExitInitializationMode(i) as u32 }
+        unsafe { self.lib.fmi3ExitInitializationMode(i) }
     }
     fn set_real(&self, i: Ptr, vrs: &[u32], values: &[f64]) -> u32 {
-        unsafe { self.lib.fmi3SetFloat64(i, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len()) as u32 }
+        unsafe { self.lib.fmi3SetFloat64(i, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len()) }
     }
     fn set_integer(&self, i: Ptr, vrs: &[u32], values: &[i32]) -> u32 {
-        unsafe { self.lib.fmi3SetInt32(i, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len()) as u32 }
+        unsafe { self.lib.fmi3SetInt32(i, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len()) }
     }
     fn set_boolean(&self, i: Ptr, vrs: &[u32], values: &[bool]) -> u32 {
-        unsafe { self.lib.fmi3SetBoolean(i, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len()) as u32 }
+        unsafe { self.lib.fmi3SetBoolean(i, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len()) }
     }
     fn get_real(&self, i: Ptr, vrs: &[u32], values: &mut [f64]) -> u32 {
-        unsafe { self.lib.fmi3GetFloat64(i, vrs.as_ptr(), vrs.len(), values.as_mut_ptr(), values.len()) as u32 }
+        unsafe { self.lib.fmi3GetFloat64(i, vrs.as_ptr(), vrs.len(), values.as_mut_ptr(), values.len()) }
     }
     fn get_integer(&self, i: Ptr, vrs: &[u32], values: &mut [i32]) -> u32 {
-        unsafe { self.lib.fmi3GetInt32(i, vrs.as_ptr(), vrs.len(), values.as_mut_ptr(), values.len()) as u32 }
+        unsafe { self.lib.fmi3GetInt32(i, vrs.as_ptr(), vrs.len(), values.as_mut_ptr(), values.len()) }
     }
     fn get_boolean(&self, i: Ptr, vrs: &[u32], values: &mut [bool]) -> u32 {
-        unsafe { self.lib.fmi3GetBoolean(i, vrs.as_ptr(), vrs.len(), values.as_mut_ptr(), values.len()) as u32 }
+        unsafe { self.lib.fmi3GetBoolean(i, vrs.as_ptr(), vrs.len(), values.as_mut_ptr(), values.len()) }
     }
     fn do_step(&self, i: Ptr, t: f64, h: f64) -> u32 {
         let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);
-        unsafe { self.lib.fmi3DoStep(i, t, h, false, &mut event, &mut terminate, &mut early, &mut last) as u32 }
+        unsafe { self.lib.fmi3DoStep(i, t, h, false, &mut event, &mut terminate, &mut early, &mut last) }
     }
     fn terminate(&self, i: Ptr) -> u32 {
-        unsafe { self.lib.fmi3Terminate(i) as u32 }
+        unsafe { self.lib.fmi3Terminate(i) }
     }
     fn reset(&self, i: Ptr) -> u32 {
-        unsafe { self.lib.fmi3Reset(i) as u32 }
+        unsafe { self.lib.fmi3Reset(i) }
     }
     fn get_state(&self, i: Ptr, state: &mut Ptr) -> u32 {
-        unsafe { self.lib.fmi3GetFMUState(i, state) as u32 }
+        unsafe { self.lib.fmi3GetFMUState(i, state) }
     }
     fn set_state(&self, i: Ptr, state: Ptr) -> u32 {
-        unsafe { self.lib.fmi3SetFMUState(i, state) as u32 }
+        unsafe { self.lib.fmi3SetFMUState(i, state) }
     }
     fn free_state(&self, i: Ptr, state: &mut Ptr) -> u32 {
-        unsafe { self.lib.fmi3FreeFMUState(i, state) as u32 }
+        unsafe { self.lib.fmi3FreeFMUState(i, state) }
     }
     fn serialize(&self, i: Ptr, state: Ptr) -> (u32, Vec<u8>) {
         let mut size = 0usize;
-        let status = unsafe { self.lib.fmi3SerializedFMUStateSize(i, state, &mut size) as u32 };
+        let status = unsafe { self.lib.fmi3SerializedFMUStateSize(i, state, &mut size) };
         if status != 0 {
             return (status, Vec::new());
         }
         let mut bytes = vec![0u8; size];
-        (unsafe { self.lib.fmi3SerializeFMUState(i, state, bytes.as_mut_ptr(), size) as u32 }, bytes)
+        (unsafe { self.lib.fmi3SerializeFMUState(i, state, bytes.as_mut_ptr(), size) }, bytes)
     }
     fn deserialize(&self, i: Ptr, bytes: &[u8], state: &mut Ptr) -> u32 {
-        unsafe { self.lib.fmi3DeserializeFMUState(i, bytes.as_ptr(), bytes.len(), state) as u32 }
+        unsafe { self.lib.fmi3DeserializeFMUState(i, bytes.as_ptr(), bytes.len(), state) }
     }
     fn debug_logging(&self, i: Ptr, on: bool, categories: &[&CStr]) -> u32 {
         let pointers: Vec<*const c_char> = categories.iter().map(|c| c.as_ptr()).collect();
-        unsafe { self.lib.fmi3SetDebugLogging(i, on, pointers.len(), pointers.as_ptr()) as u32 }
+        unsafe { self.lib.fmi3SetDebugLogging(i, on, pointers.len(), pointers.as_ptr()) }
     }
 }

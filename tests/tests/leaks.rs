@@ -41,7 +41,10 @@ fn free_instance_frees_the_states_it_handed_out() {
         let apis: [(&str, Box<dyn Api>); 2] = [("2.0", Box::new(Fmi2::load(model, &token))), ("3.0", Box::new(Fmi3::load(model, &token)))];
         for (version, api) in apis {
             // Warm-up: the allocator's pools and the library's lazy tables.
-            let size = (0..200).map(|_| lifecycle(api.as_ref(), STATES)).last().unwrap();
+            let mut size = 0;
+            for _ in 0..200 {
+                size = lifecycle(api.as_ref(), STATES);
+            }
             let before = resident();
             for _ in 0..LIFECYCLES {
                 lifecycle(api.as_ref(), STATES);

@@ -119,6 +119,7 @@ impl Import {
 }
 
 /// One instance.
+#[allow(clippy::large_enum_variant)] // one per case, never in a collection
 pub enum Slave {
     /// FMI 2.0.
     V2(fmi::fmi2::instance::InstanceCS),

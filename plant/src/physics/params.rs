@@ -318,7 +318,7 @@ impl PhysicsParams {
                     within(&format!("zones[{i}].radius"), *radius, 1e-6, MAX_COORDINATE)?;
                 }
                 ZoneShape::Polygon { points } => {
-                    if points.len() < 3 || points.iter().flatten().any(|v| !(v.abs() <= MAX_COORDINATE)) {
+                    if points.len() < 3 || points.iter().flatten().any(|v| !v.is_finite() || v.abs() > MAX_COORDINATE) {
                         return Err(ParamError::new(format!("zones[{i}].points"), format!("a polygon needs at least 3 points, each coordinate within +-{MAX_COORDINATE} m")));
                     }
                 }

@@ -407,17 +407,17 @@ struct Frame {
 
 impl Frame {
     /// A body-frame point in the world (m).
-    fn to_world(&self, x: f64, y: f64) -> Vector {
+    fn to_world(self, x: f64, y: f64) -> Vector {
         Vector::new(self.x + self.cos * x - self.sin * y, self.y + self.sin * x + self.cos * y)
     }
 
     /// A world vector in the body frame.
-    fn to_body(&self, v: Vector) -> (f64, f64) {
+    fn to_body(self, v: Vector) -> (f64, f64) {
         (self.cos * v.x + self.sin * v.y, -self.sin * v.x + self.cos * v.y)
     }
 
     /// A body-frame vector in the world.
-    fn rotate(&self, x: f64, y: f64) -> Vector {
+    fn rotate(self, x: f64, y: f64) -> Vector {
         Vector::new(self.cos * x - self.sin * y, self.sin * x + self.cos * y)
     }
 }
