@@ -1,7 +1,7 @@
 //! Prints the Markdown variable table of each model (pasted into README.md; a test checks it is current).
 
 fn main() {
-    for info in [&agv_fmu::models::controller::INFO, &*agv_fmu::models::plant::INFO] {
+    for (_, info) in agv_fmu::models::all() {
         println!("### {}\n\n{}", info.name, agv_fmu::description::markdown_table(info));
     }
 }

@@ -15,14 +15,14 @@ pub mod naming;
 pub mod row;
 pub mod variable;
 
-#[cfg(any(feature = "controller", feature = "plant"))]
+#[cfg(any(feature = "controller", feature = "plant", feature = "system"))]
 mod ffi;
 
 pub use instance::{Instance, Status};
 pub use model::{Model, ModelInfo};
 
-#[cfg(all(feature = "controller", feature = "plant"))]
-compile_error!("build one FMU at a time: enable either `controller` or `plant`");
+#[cfg(any(all(feature = "controller", feature = "plant"), all(feature = "controller", feature = "system"), all(feature = "plant", feature = "system")))]
+compile_error!("build one FMU at a time: enable one of `controller`, `plant`, `system`");
 
 /// The model this build exports.
 #[cfg(feature = "controller")]
@@ -31,3 +31,7 @@ pub type Exported = models::controller::ControllerModel;
 /// The model this build exports.
 #[cfg(feature = "plant")]
 pub type Exported = models::plant::PlantModel;
+
+/// The model this build exports.
+#[cfg(feature = "system")]
+pub type Exported = models::system::SystemModel;

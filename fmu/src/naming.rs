@@ -5,7 +5,7 @@ use crate::row::Row;
 
 /// The variable names a key stands for: the row with that key, or every row under it (`body` names all the
 /// `body.*` rows, `eta` all the `eta[i]`); the key itself when no row has it.
-pub fn names_of<P, I, O>(rows: &[Row<P, I, O>], key: &str) -> String {
+pub fn names_of<P: 'static, I: 'static, O: 'static>(rows: &[Row<P, I, O>], key: &str) -> String {
     if let Some(row) = rows.iter().find(|r| r.key() == Some(key)) {
         return row.name.to_string();
     }
@@ -22,7 +22,7 @@ pub fn names_of<P, I, O>(rows: &[Row<P, I, O>], key: &str) -> String {
 }
 
 /// `text` with every whole word that is a row's key replaced by that row's variable name.
-pub fn in_fmi_names<P, I, O>(rows: &[Row<P, I, O>], text: &str) -> String {
+pub fn in_fmi_names<P: 'static, I: 'static, O: 'static>(rows: &[Row<P, I, O>], text: &str) -> String {
     let is_key_char = |c: char| c.is_ascii_alphanumeric() || matches!(c, '_' | '.' | '[' | ']');
     let mut out = String::with_capacity(text.len());
     let mut rest = text;
@@ -46,7 +46,7 @@ pub fn in_fmi_names<P, I, O>(rows: &[Row<P, I, O>], text: &str) -> String {
 }
 
 /// The FMU's message for a parameter the model refused: `variable: reason`, both in FMI names.
-pub fn refusal<P, I, O>(rows: &[Row<P, I, O>], key: &str, reason: &str) -> String {
+pub fn refusal<P: 'static, I: 'static, O: 'static>(rows: &[Row<P, I, O>], key: &str, reason: &str) -> String {
     format!("{}: {}", names_of(rows, key), in_fmi_names(rows, reason))
 }
 
@@ -63,11 +63,11 @@ mod tests {
 
     fn rows() -> Vec<Row<Params, (), ()>> {
         vec![
-            Row::parameter("frictionCoefficient", VarType::Real, "", "", "tire.mu", |p| Value::Real(p.mu), |p, v| {
+            Row::parameter("frictionCoefficient", VarType::Real, "", "", "tire.mu", &|p| Value::Real(p.mu), &|p, v| {
                 p.mu = v.real();
                 Ok(())
             }),
-            Row::parameter("slidingFrictionCoefficient", VarType::Real, "", "", "tire.mu_slide", |p| Value::Real(p.mu_slide), |p, v| {
+            Row::parameter("slidingFrictionCoefficient", VarType::Real, "", "", "tire.mu_slide", &|p| Value::Real(p.mu_slide), &|p, v| {
                 p.mu_slide = v.real();
                 Ok(())
             }),

@@ -5,40 +5,48 @@
 
 use crate::variable::{Causality, Value, VarType, Variability};
 
+/// Reads a value from a `T`. A reference to a function object rather than a function pointer, so that a table
+/// can be made from other tables' rows (the AgvSystem model's are its parts' rows, under a prefix).
+pub type Get<T> = &'static (dyn Fn(&T) -> Value + Sync);
+/// Writes a value into a `T`.
+pub type Put<T> = &'static (dyn Fn(&mut T, Value) + Sync);
+/// Writes a value into a `T`, refusing one the field cannot hold.
+pub type TryPut<T> = &'static (dyn Fn(&mut T, Value) -> Result<(), String> + Sync);
+
 /// How a row's value reaches the model: through a field of its parameters `P`, its inputs `I` or its outputs `O`.
-pub enum Binding<P, I, O> {
+pub enum Binding<P: 'static, I: 'static, O: 'static> {
     /// A parameter, fixed after initialisation.
     Parameter {
         /// The field's dotted name in `P`, as the scenario file and the model's own messages name it
         /// (`tire.mu_adhesion`, `eta[0]`).
         key: &'static str,
         /// Reads the field; `P::default()` gives the variable's start value.
-        get: fn(&P) -> Value,
+        get: Get<P>,
         /// Writes the field. Refuses only a value the field cannot hold (a negative count); the model checks
         /// ranges when it is built.
-        set: fn(&mut P, Value) -> Result<(), String>,
+        set: TryPut<P>,
     },
     /// An input, set at communication points.
     Input {
         /// Reads the field; `I::default()` gives the start value.
-        get: fn(&I) -> Value,
+        get: Get<I>,
         /// Writes the field.
-        set: fn(&mut I, Value),
+        set: Put<I>,
     },
     /// An output.
     Output {
         /// Reads the output from what the model computed.
-        get: fn(&O) -> Value,
+        get: Get<O>,
         /// Writes the output's field, for an importer that rebuilds the model's outputs from the FMU's
         /// (`agv matrix --engine fmu`); `None` when the output is not one field.
-        set: Option<fn(&mut O, Value)>,
+        set: Option<Put<O>>,
         /// Names of the inputs it depends on directly (feedthrough); empty when none.
         depends_on: &'static [&'static str],
     },
 }
 
 /// One variable: its public facts and its [`Binding`].
-pub struct Row<P, I, O> {
+pub struct Row<P: 'static, I: 'static, O: 'static> {
     /// Name, as users connect it.
     pub name: &'static str,
     /// Type.
@@ -53,14 +61,14 @@ pub struct Row<P, I, O> {
     pub binding: Binding<P, I, O>,
 }
 
-impl<P, I, O> Row<P, I, O> {
+impl<P: 'static, I: 'static, O: 'static> Row<P, I, O> {
     /// A parameter row.
-    pub const fn parameter(name: &'static str, ty: VarType, unit: &'static str, description: &'static str, key: &'static str, get: fn(&P) -> Value, set: fn(&mut P, Value) -> Result<(), String>) -> Self {
+    pub const fn parameter(name: &'static str, ty: VarType, unit: &'static str, description: &'static str, key: &'static str, get: Get<P>, set: TryPut<P>) -> Self {
         Row { name, ty, variability: Variability::Fixed, unit, description, binding: Binding::Parameter { key, get, set } }
     }
 
     /// An input row: a Real changes continuously, an Integer or Boolean at communication points.
-    pub const fn input(name: &'static str, ty: VarType, unit: &'static str, description: &'static str, get: fn(&I) -> Value, set: fn(&mut I, Value)) -> Self {
+    pub const fn input(name: &'static str, ty: VarType, unit: &'static str, description: &'static str, get: Get<I>, set: Put<I>) -> Self {
         let variability = match ty {
             VarType::Real => Variability::Continuous,
             _ => Variability::Discrete,
@@ -70,7 +78,7 @@ impl<P, I, O> Row<P, I, O> {
 
     /// An output row.
     #[allow(clippy::too_many_arguments)]
-    pub const fn output(name: &'static str, ty: VarType, variability: Variability, unit: &'static str, depends_on: &'static [&'static str], description: &'static str, get: fn(&O) -> Value, set: Option<fn(&mut O, Value)>) -> Self {
+    pub const fn output(name: &'static str, ty: VarType, variability: Variability, unit: &'static str, depends_on: &'static [&'static str], description: &'static str, get: Get<O>, set: Option<Put<O>>) -> Self {
         Row { name, ty, variability, unit, description, binding: Binding::Output { get, set, depends_on } }
     }
 
@@ -103,8 +111,8 @@ macro_rules! real_parameter {
             $unit,
             $description,
             concat!(stringify!($head) $(, ".", stringify!($tail))*),
-            |p| $crate::variable::Value::Real(p.$head $(.$tail)*),
-            |p, v| {
+            &|p| $crate::variable::Value::Real(p.$head $(.$tail)*),
+            &|p, v| {
                 p.$head $(.$tail)* = v.real();
                 Ok(())
             },
@@ -123,8 +131,8 @@ macro_rules! real_output {
             $unit,
             $depends_on,
             $description,
-            |o| $crate::variable::Value::Real(o.$head $(.$tail)*),
-            Some(|o, v| o.$head $(.$tail)* = v.real()),
+            &|o| $crate::variable::Value::Real(o.$head $(.$tail)*),
+            Some(&|o, v| o.$head $(.$tail)* = v.real()),
         )
     };
 }

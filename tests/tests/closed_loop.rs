@@ -5,7 +5,7 @@
 use agv::scenario::Coupling;
 use agv::{run as native_run, Scenario};
 use agv_controller::ControlOutput;
-use agv_fmu::models::{controller, plant};
+use agv_fmu::models::{controller, plant, system};
 use agv_fmu::variable::{Causality, VarType};
 use agv_fmu::ModelInfo;
 use agv_plant::physics::GroundTruth;
@@ -132,6 +132,37 @@ fn fmi_crate_co_simulation_of_both_fmus_matches_native_to_the_bit_in_every_outpu
         let t = k as f64 * TS;
         c.do_step(t, TS, true).unwrap();
         p.do_step(t, TS, true).unwrap();
+    }
+}
+
+/// AgvSystem's own outputs, by name, from the native row.
+fn system_expected(row: &agv::Row) -> Vec<(&'static str, f64)> {
+    let (truth, c) = (row.truth, &row.control);
+    let e = agv_controller::tracking::TrackingError::between(&truth, &c.reference.pose);
+    let prefixed = |prefix: &str, list: Vec<(&'static str, f64)>| list.into_iter().map(|(n, v)| (&*Box::leak(format!("{prefix}.{n}").into_boxed_str()), v)).collect::<Vec<_>>();
+    let mut all = prefixed("controller", controller_expected(c));
+    all.extend(prefixed("plant", plant_expected(&row.detail.unwrap())));
+    all.extend([
+        ("e1True", e.tangential),
+        ("e2True", e.lateral),
+        ("e3True", e.heading),
+        ("drift", truth.distance(&c.estimate)),
+        ("headingDrift", agv_controller::angle::wrap_angle(truth.theta - c.estimate.theta)),
+    ]);
+    all
+}
+
+#[test]
+fn the_system_fmu_is_the_native_closed_loop_to_the_bit_in_every_output() {
+    let native = native_run(&Scenario::default()).unwrap();
+    let import: Fmi2Import = fmi::import::from_path(fmu("2.0", "AgvSystem")).unwrap();
+    let mut s = import.instantiate_cs("system", false, true).unwrap();
+    s.setup_experiment(None, 0.0, None).unwrap();
+    s.enter_initialization_mode().unwrap();
+    s.exit_initialization_mode().unwrap();
+    for (k, row) in native.rows.iter().enumerate() {
+        assert_outputs(k, "AgvSystem", outputs(&mut s, &system::INFO), system_expected(row));
+        s.do_step(k as f64 * TS, TS, true).unwrap();
     }
 }
 

@@ -5,10 +5,12 @@ use agv::{run as native_run, Scenario};
 use agv_tests::{fmpy, fmu, python_script, read_csv, temp_dir};
 
 const MODELS: [&str; 2] = ["AgvController", "AgvPlant"];
+/// Every FMU, for the checks that need no model-specific names.
+const ALL_MODELS: [&str; 3] = ["AgvController", "AgvPlant", "AgvSystem"];
 
 #[test]
 fn fmpy_validate_finds_no_problem() {
-    for model in MODELS {
+    for model in ALL_MODELS {
         for version in ["2.0", "3.0"] {
             let path = fmu(version, model);
             let out = fmpy(&["validate", path.to_str().unwrap()]);
@@ -134,5 +136,52 @@ fn bad_inputs_get_an_error_status_and_a_message() {
             assert!(announced > 20, "{model}: only {announced} checks announced");
             assert_eq!(out.matches("ok:").count(), announced, "{model}: {out}");
         }
+    }
+}
+
+/// The one-command closed loop: `fmpy simulate AgvSystem.fmu` on a wet floor gives the native loop's rows to the bit
+/// and shows the odometry drift, with no code.
+#[test]
+fn fmpy_simulate_of_the_system_fmu_is_the_native_closed_loop() {
+    let dir = temp_dir("fmpy-system");
+    let mut scenario = agv::Scenario::default();
+    scenario.physics_plant.tire.mu_adhesion = 0.3;
+    scenario.physics_plant.tire.mu_slide = 0.22;
+    let native = agv::run(&scenario).unwrap();
+    let stop = native.rows.last().unwrap().control.time;
+    for version in ["2.0", "3.0"] {
+        let csv = dir.join(format!("system-{version}.csv"));
+        let out = fmpy(&[
+            "simulate",
+            fmu(version, "AgvSystem").to_str().unwrap(),
+            "--start-values",
+            "plant.frictionCoefficient",
+            "0.3",
+            "plant.slidingFrictionCoefficient",
+            "0.22",
+            "--stop-time",
+            &format!("{stop}"),
+            "--output-interval",
+            "0.1",
+            "--output-variables",
+            "plant.x",
+            "plant.y",
+            "controller.xEst",
+            "drift",
+            "--output-file",
+            csv.to_str().unwrap(),
+        ]);
+        assert!(out.status.success(), "FMI {version}: {}", String::from_utf8_lossy(&out.stderr));
+        let (header, rows) = read_csv(&csv);
+        let column = |name: &str| header.iter().position(|h| h == name).unwrap_or_else(|| panic!("no column {name} in {header:?}"));
+        let (x, y, x_est, drift) = (column("plant.x"), column("plant.y"), column("controller.xEst"), column("drift"));
+        assert_eq!(rows.len(), native.rows.len(), "FMI {version}: rows");
+        for (k, (row, n)) in rows.iter().zip(&native.rows).enumerate() {
+            assert_eq!([row[x], row[y], row[x_est]].map(f64::to_bits), [n.truth.x, n.truth.y, n.control.estimate.x].map(f64::to_bits), "FMI {version}, row {k}");
+            assert_eq!(row[drift].to_bits(), n.truth.distance(&n.control.estimate).to_bits(), "FMI {version}, row {k}: drift");
+        }
+        let last = rows.last().unwrap()[drift];
+        assert!(last > 1e-3, "FMI {version}: a wet floor should show drift, got {last} m");
+        println!("FMI {version}: final odometry drift on mu = 0.3: {:.1} mm", last * 1e3);
     }
 }

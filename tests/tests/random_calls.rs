@@ -5,7 +5,7 @@
 //! only an internal error gives), on an error without a log message, and on OK where the standard demands an
 //! error. Any OK get of a Real must give finite values.
 
-use agv_fmu::models::{controller, plant};
+use agv_fmu::models::{controller, plant, system};
 use agv_fmu::variable::{Causality, VarType};
 use agv_fmu::ModelInfo;
 use agv_tests::abi::{logged, Api, Fmi2, Fmi3, Ptr};
@@ -557,7 +557,13 @@ impl Sequence<'_> {
 
 /// Runs the sequences of one model and version on a worker thread, failing when one hangs.
 fn harness(version: &'static str, model: &'static str, other: &'static str) {
-    let info_of = |name: &str| -> &'static ModelInfo { if name == "AgvController" { &controller::INFO } else { &plant::INFO } };
+    let info_of = |name: &str| -> &'static ModelInfo {
+        match name {
+            "AgvController" => &controller::INFO,
+            "AgvPlant" => &plant::INFO,
+            _ => &system::INFO,
+        }
+    };
     let load = |name: &'static str| -> Box<dyn Api + Send> {
         let token = info_of(name).token();
         if version == "2.0" {
@@ -586,7 +592,7 @@ fn harness(version: &'static str, model: &'static str, other: &'static str) {
         let foreign = Foreign { instance: fi, state: fs, state_bytes };
         let (mut calls, mut steps) = (0, 0);
         for k in 0..SEQUENCES {
-            let seed = (k << 8) ^ (version == "3.0") as u64 ^ ((model == "AgvPlant") as u64) << 1;
+            let seed = (k << 8) ^ (version == "3.0") as u64 ^ ((model == "AgvPlant") as u64) << 1 ^ ((model == "AgvSystem") as u64) << 2;
             let mut sequence = Sequence {
                 api: api.as_ref(),
                 info,
@@ -649,4 +655,14 @@ fn random_calls_to_the_plant_fmi2() {
 #[test]
 fn random_calls_to_the_plant_fmi3() {
     harness("3.0", "AgvPlant", "AgvController");
+}
+
+#[test]
+fn random_calls_to_the_system_fmi2() {
+    harness("2.0", "AgvSystem", "AgvController");
+}
+
+#[test]
+fn random_calls_to_the_system_fmi3() {
+    harness("3.0", "AgvSystem", "AgvPlant");
 }

@@ -18,11 +18,11 @@ use agv_plant::physics::GroundTruth;
 /// The outputs of `rows` that the FMU has, with the kind it has them in, and their setters.
 struct Readback<O: 'static> {
     reals: Vec<u32>,
-    real_setters: Vec<fn(&mut O, Value)>,
+    real_setters: Vec<agv_fmu::row::Put<O>>,
     integers: Vec<u32>,
-    integer_setters: Vec<fn(&mut O, Value)>,
+    integer_setters: Vec<agv_fmu::row::Put<O>>,
     booleans: Vec<u32>,
-    boolean_setters: Vec<fn(&mut O, Value)>,
+    boolean_setters: Vec<agv_fmu::row::Put<O>>,
 }
 
 impl<O: 'static> Readback<O> {

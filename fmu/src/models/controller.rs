@@ -25,7 +25,7 @@ const MAX_SAMPLES_PER_STEP: f64 = 5e5;
 /// An eta^3 shaping parameter: element `$i` of `eta`, whose default is the controller's own (|AB|, |AB|, 0...).
 macro_rules! eta {
     ($name:literal, $i:literal, $description:literal) => {
-        Row::parameter($name, VarType::Real, "m", $description, concat!("eta[", $i, "]"), |p| Value::Real(p.eta_or_default()[$i]), |p, v| {
+        Row::parameter($name, VarType::Real, "m", $description, concat!("eta[", $i, "]"), &|p| Value::Real(p.eta_or_default()[$i]), &|p, v| {
             let mut eta = p.eta_or_default();
             eta[$i] = v.real();
             p.eta = Some(eta);
@@ -48,7 +48,7 @@ pub static ROWS: &[ControllerRow] = &[
     real_parameter!("referenceSpeed", reference_speed, "m/s", "Constant speed vr of the reference point along the path (eq. 5)"),
     real_parameter!("vMax", v_max, "m/s", "Limit on |v|"),
     real_parameter!("wMax", w_max, "rad/s", "Limit on |w|"),
-    Row::parameter("encoderCountsPerRev", VarType::Integer, "", "Encoder counts per wheel revolution (eq. 11, 12)", "encoder_counts_per_rev", |p| Value::Integer(p.encoder_counts_per_rev as i32), |p, v| {
+    Row::parameter("encoderCountsPerRev", VarType::Integer, "", "Encoder counts per wheel revolution (eq. 11, 12)", "encoder_counts_per_rev", &|p| Value::Integer(p.encoder_counts_per_rev as i32), &|p, v| {
         p.encoder_counts_per_rev = u32::try_from(v.integer()).map_err(|_| format!("must be > 0, got {}", v.integer()))?;
         Ok(())
     }),
@@ -71,16 +71,16 @@ pub static ROWS: &[ControllerRow] = &[
     real_parameter!("initialX", initial_estimate.x, "m", "Initial pose estimate of the odometry, x (eq. 13)"),
     real_parameter!("initialY", initial_estimate.y, "m", "Initial pose estimate of the odometry, y (eq. 13)"),
     real_parameter!("initialTheta", initial_estimate.theta, "rad", "Initial pose estimate of the odometry, heading (eq. 13)"),
-    Row::parameter("odometryMethod", VarType::Integer, "", "Odometry update: 0 Euler (eq. 13), 1 midpoint, 2 exact arc", "odometry_method", |p| Value::Integer(p.odometry_method.code()), |p, v| {
+    Row::parameter("odometryMethod", VarType::Integer, "", "Odometry update: 0 Euler (eq. 13), 1 midpoint, 2 exact arc", "odometry_method", &|p| Value::Integer(p.odometry_method.code()), &|p, v| {
         p.odometry_method = OdometryMethod::from_code(v.integer()).ok_or(format!("must be 0, 1 or 2, got {}", v.integer()))?;
         Ok(())
     }),
-    Row::parameter("limitMode", VarType::Integer, "", "Limits: 0 clip v and w each, 1 scale (v, w) together (keeps w/v)", "limit_mode", |p| Value::Integer(p.limit_mode.code()), |p, v| {
+    Row::parameter("limitMode", VarType::Integer, "", "Limits: 0 clip v and w each, 1 scale (v, w) together (keeps w/v)", "limit_mode", &|p| Value::Integer(p.limit_mode.code()), &|p, v| {
         p.limit_mode = LimitMode::from_code(v.integer()).ok_or(format!("must be 0 or 1, got {}", v.integer()))?;
         Ok(())
     }),
-    Row::input("encoderLeft", VarType::Integer, "", "Cumulative encoder count of the left wheel (wraps around)", |c| Value::Integer(c.left), |c, v| c.left = v.integer()),
-    Row::input("encoderRight", VarType::Integer, "", "Cumulative encoder count of the right wheel (wraps around)", |c| Value::Integer(c.right), |c, v| c.right = v.integer()),
+    Row::input("encoderLeft", VarType::Integer, "", "Cumulative encoder count of the left wheel (wraps around)", &|c| Value::Integer(c.left), &|c, v| c.left = v.integer()),
+    Row::input("encoderRight", VarType::Integer, "", "Cumulative encoder count of the right wheel (wraps around)", &|c| Value::Integer(c.right), &|c, v| c.right = v.integer()),
     real_output!("wheelSpeedRightCmd", Discrete, "rad/s", FEEDTHROUGH, wheel_commands.right, "Right wheel speed command, (v + b w) / r (eq. 4)"),
     real_output!("wheelSpeedLeftCmd", Discrete, "rad/s", FEEDTHROUGH, wheel_commands.left, "Left wheel speed command, (v - b w) / r (eq. 4)"),
     real_output!("vCmd", Discrete, "m/s", FEEDTHROUGH, speed, "Speed command v after the limits (eq. 10)"),
@@ -97,13 +97,13 @@ pub static ROWS: &[ControllerRow] = &[
     real_output!("e2", Discrete, "m", FEEDTHROUGH, error.lateral, "Lateral tracking error (eq. 6)"),
     real_output!("e3", Discrete, "rad", FEEDTHROUGH, error.heading, "Heading tracking error, wrapped to (-pi, pi] (eq. 6)"),
     real_output!("lyapunov", Discrete, "m2", FEEDTHROUGH, lyapunov, "Lyapunov function V (eq. 8)"),
-    Row::output("limitActive", VarType::Boolean, Variability::Discrete, "", FEEDTHROUGH, "True when |v| > vMax or |w| > wMax before the limits", |o| Value::Boolean(o.limits.any()), Some(|o, v| {
+    Row::output("limitActive", VarType::Boolean, Variability::Discrete, "", FEEDTHROUGH, "True when |v| > vMax or |w| > wMax before the limits", &|o| Value::Boolean(o.limits.any()), Some(&|o, v| {
         // The FMU tells only whether either limit was active.
         o.limits = LimitFlags { speed: v.boolean(), turn_rate: v.boolean() }
     })),
-    Row::output("finished", VarType::Boolean, Variability::Discrete, "", &[], "True once the reference has reached the goal", |o| Value::Boolean(o.reference.finished), Some(|o, v| o.reference.finished = v.boolean())),
+    Row::output("finished", VarType::Boolean, Variability::Discrete, "", &[], "True once the reference has reached the goal", &|o| Value::Boolean(o.reference.finished), Some(&|o, v| o.reference.finished = v.boolean())),
     // Last, so that the value references of the variables before it stay those of earlier releases.
-    Row::parameter("commandDelaySamples", VarType::Integer, "", "Samples before a command acts: 0 the paper's timing; 1 it acts from the next sample (a Jacobi master, a bus), and the controller aims it at its pose predicted one sample ahead: outputs then no longer change with the counts set at that point", "command_delay_samples", |p| Value::Integer(p.command_delay_samples as i32), |p, v| {
+    Row::parameter("commandDelaySamples", VarType::Integer, "", "Samples before a command acts: 0 the paper's timing; 1 it acts from the next sample (a Jacobi master, a bus), and the controller aims it at its pose predicted one sample ahead: outputs then no longer change with the counts set at that point", "command_delay_samples", &|p| Value::Integer(p.command_delay_samples as i32), &|p, v| {
         p.command_delay_samples = u32::try_from(v.integer()).map_err(|_| format!("must be 0 or 1, got {}", v.integer()))?;
         Ok(())
     }),

@@ -2,10 +2,11 @@
 
 pub mod controller;
 pub mod plant;
+pub mod system;
 
 use crate::ModelInfo;
 
 /// Every exported model: the Cargo feature of this crate that selects it for the C ABI, and its facts.
-pub fn all() -> [(&'static str, &'static ModelInfo); 2] {
-    [("controller", &*controller::INFO), ("plant", &*plant::INFO)]
+pub fn all() -> [(&'static str, &'static ModelInfo); 3] {
+    [("controller", &*controller::INFO), ("plant", &*plant::INFO), ("system", &*system::INFO)]
 }

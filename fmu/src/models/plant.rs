@@ -16,7 +16,7 @@ use std::sync::LazyLock;
 /// An output of one drive wheel: field `$field` of `wheels.$wheel` (`right` or `left`).
 macro_rules! wheel_output {
     ($name:literal, $wheel:ident, $field:ident, $unit:literal, $description:literal) => {
-        Row::output($name, VarType::Real, Variability::Continuous, $unit, &[], $description, |t| Value::Real(t.wheels.$wheel.$field), Some(|t, v| t.wheels.$wheel.$field = v.real()))
+        Row::output($name, VarType::Real, Variability::Continuous, $unit, &[], $description, &|t| Value::Real(t.wheels.$wheel.$field), Some(&|t, v| t.wheels.$wheel.$field = v.real()))
     };
 }
 
@@ -29,11 +29,11 @@ macro_rules! zone {
             $unit,
             $description,
             $key,
-            |p| {
+            &|p| {
                 let get: fn(&FrictionZone) -> f64 = $get;
                 Value::Real(get(p.zones.first().unwrap_or(&NO_ZONE)))
             },
-            |p, v| {
+            &|p, v| {
                 let set: fn(&mut FrictionZone, f64) = $set;
                 if p.zones.is_empty() {
                     p.zones.push(NO_ZONE);
@@ -111,14 +111,14 @@ pub static ROWS: &[PlantRow] = &[
     zone!("zoneSlidingFrictionCoefficient", "zones[0].mu_slide", "", "Sliding coefficient inside the zone", |z| z.mu_slide, |z, v| z.mu_slide = v),
     real_parameter!("gearBacklash", drive.backlash, "rad", "Gearbox backlash at the wheel, full width (0: rigid)"),
     real_parameter!("comHeight", body.com_height, "m", "Height of the centre of mass, for load transfer under acceleration (0: static loads)"),
-    Row::parameter("encoderCountsPerMotorRev", VarType::Integer, "", "Encoder counts per motor revolution (x4 quadrature decoding)", "encoder_counts_per_motor_rev", |p| Value::Integer(p.encoder_counts_per_motor_rev as i32), |p, v| {
+    Row::parameter("encoderCountsPerMotorRev", VarType::Integer, "", "Encoder counts per motor revolution (x4 quadrature decoding)", "encoder_counts_per_motor_rev", &|p| Value::Integer(p.encoder_counts_per_motor_rev as i32), &|p, v| {
         p.encoder_counts_per_motor_rev = u32::try_from(v.integer()).map_err(|_| format!("must be > 0, got {}", v.integer()))?;
         Ok(())
     }),
-    Row::input("wheelSpeedRightCmd", VarType::Real, "rad/s", "Right wheel-speed setpoint, held (eq. 4 from the controller)", |w| Value::Real(w.right), |w, v| w.right = v.real()),
-    Row::input("wheelSpeedLeftCmd", VarType::Real, "rad/s", "Left wheel-speed setpoint, held", |w| Value::Real(w.left), |w, v| w.left = v.real()),
-    Row::output("encoderLeft", VarType::Integer, Variability::Discrete, "", &[], "Cumulative left encoder count on the motor shaft (wraps around)", |t| Value::Integer(t.encoders.left), Some(|t, v| t.encoders.left = v.integer())),
-    Row::output("encoderRight", VarType::Integer, Variability::Discrete, "", &[], "Cumulative right encoder count on the motor shaft (wraps around)", |t| Value::Integer(t.encoders.right), Some(|t, v| t.encoders.right = v.integer())),
+    Row::input("wheelSpeedRightCmd", VarType::Real, "rad/s", "Right wheel-speed setpoint, held (eq. 4 from the controller)", &|w| Value::Real(w.right), &|w, v| w.right = v.real()),
+    Row::input("wheelSpeedLeftCmd", VarType::Real, "rad/s", "Left wheel-speed setpoint, held", &|w| Value::Real(w.left), &|w, v| w.left = v.real()),
+    Row::output("encoderLeft", VarType::Integer, Variability::Discrete, "", &[], "Cumulative left encoder count on the motor shaft (wraps around)", &|t| Value::Integer(t.encoders.left), Some(&|t, v| t.encoders.left = v.integer())),
+    Row::output("encoderRight", VarType::Integer, Variability::Discrete, "", &[], "Cumulative right encoder count on the motor shaft (wraps around)", &|t| Value::Integer(t.encoders.right), Some(&|t, v| t.encoders.right = v.integer())),
     real_output!("x", Continuous, "m", &[], pose.x, "True x of C"),
     real_output!("y", Continuous, "m", &[], pose.y, "True y of C"),
     real_output!("theta", Continuous, "rad", &[], pose.theta, "True heading, unwrapped"),

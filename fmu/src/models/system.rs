@@ -1,0 +1,235 @@
+//! AgvSystem: the closed loop in one FMU, the controller and the physics plant coupled Gauss-Seidel inside, as
+//! `agv simulate` runs them. Every parameter and output of both parts appears under their part's prefix
+//! (`controller.k2`, `plant.frictionCoefficient`, `plant.x`): its table is the parts' tables, not a copy. Its
+//! own outputs are the true tracking errors and the odometry drift, which need both parts.
+
+use crate::model::{Model, ModelInfo};
+use crate::models::controller::{ControllerModel, ROWS as CONTROLLER_ROWS};
+use crate::models::plant::{without_empty_zone, ROWS as PLANT_ROWS};
+use crate::row::{Binding, Get, Put, Row};
+use crate::variable::{Value, VarType, Variability};
+use agv_controller::angle::wrap_angle;
+use agv_controller::params::ParamError;
+use agv_controller::sampled::ControllerState;
+use agv_controller::tracking::TrackingError;
+use agv_controller::{ControlOutput, ControllerParams, SampledController};
+use agv_plant::physics::GroundTruth;
+use agv_plant::{PhysicsParams, PhysicsPlant, Plant};
+use serde::{Deserialize, Serialize};
+use std::sync::LazyLock;
+
+/// The parameters of both parts.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SystemParams {
+    /// The controller's.
+    pub controller: ControllerParams,
+    /// The physics plant's.
+    pub plant: PhysicsParams,
+}
+
+/// What the closed loop shows at a communication point.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SystemOutputs {
+    /// The controller's sample at this instant.
+    pub control: ControlOutput,
+    /// The plant's ground truth now.
+    pub truth: GroundTruth,
+    /// Tracking error (eq. 6) of the true pose against the reference.
+    pub true_error: TrackingError,
+    /// Distance between the true pose and the odometry estimate (m).
+    pub drift: f64,
+    /// True heading minus estimated heading, wrapped (rad).
+    pub heading_drift: f64,
+}
+
+/// A row of AgvSystem's table.
+type SystemRow = Row<SystemParams, (), SystemOutputs>;
+
+/// A static string for a name made at run time (the table is made once).
+fn leak(text: String) -> &'static str {
+    Box::leak(text.into_boxed_str())
+}
+
+/// A function object made once for the table.
+fn once<T: ?Sized>(value: Box<T>) -> &'static T {
+    Box::leak(value)
+}
+
+/// The rows of one part, under `prefix` (FMI name) and `key_prefix` (scenario key), reading and writing the
+/// part's field of the system's parameters and outputs. Inputs are coupled inside, so they are not rows.
+fn part<P: 'static, I: 'static, O: 'static>(rows: &'static [Row<P, I, O>], prefix: &str, key_prefix: &str, params: fn(&SystemParams) -> &P, params_mut: fn(&mut SystemParams) -> &mut P, outputs: fn(&SystemOutputs) -> &O, outputs_mut: fn(&mut SystemOutputs) -> &mut O) -> Vec<SystemRow> {
+    rows.iter()
+        .filter_map(|row| {
+            let name = leak(format!("{prefix}.{}", row.name));
+            let binding = match &row.binding {
+                Binding::Parameter { key, get, set } => {
+                    let (get, set) = (*get, *set);
+                    Binding::Parameter {
+                        key: leak(format!("{key_prefix}.{key}")),
+                        get: once(Box::new(move |s: &SystemParams| get(params(s)))),
+                        set: once(Box::new(move |s: &mut SystemParams, v| set(params_mut(s), v))),
+                    }
+                }
+                Binding::Input { .. } => return None,
+                Binding::Output { get, set, .. } => {
+                    let (get, set) = (*get, *set);
+                    let get: Get<SystemOutputs> = once(Box::new(move |o: &SystemOutputs| get(outputs(o))));
+                    let set: Option<Put<SystemOutputs>> = set.map(|set| -> Put<SystemOutputs> { once(Box::new(move |o: &mut SystemOutputs, v| set(outputs_mut(o), v))) });
+                    Binding::Output { get, set, depends_on: &[] }
+                }
+            };
+            Some(Row { name, ty: row.ty, variability: row.variability, unit: row.unit, description: row.description, binding })
+        })
+        .collect()
+}
+
+/// The table: the controller's rows, the plant's, then the loop's own outputs.
+static ROWS: LazyLock<Vec<SystemRow>> = LazyLock::new(|| {
+    let mut rows = part(CONTROLLER_ROWS, "controller", "controller", |s| &s.controller, |s| &mut s.controller, |o| &o.control, |o| &mut o.control);
+    rows.extend(part(PLANT_ROWS, "plant", "physics_plant", |s| &s.plant, |s| &mut s.plant, |o| &o.truth, |o| &mut o.truth));
+    let own = |name, unit, description, get: Get<SystemOutputs>| Row::output(name, VarType::Real, Variability::Discrete, unit, &[], description, get, None);
+    rows.extend([
+        own("e1True", "m", "Tangential error of the true pose against the reference (eq. 6 with the truth)", &|o| Value::Real(o.true_error.tangential)),
+        own("e2True", "m", "Lateral error of the true pose against the reference (eq. 6 with the truth)", &|o| Value::Real(o.true_error.lateral)),
+        own("e3True", "rad", "Heading error of the true pose against the reference, wrapped (eq. 6 with the truth)", &|o| Value::Real(o.true_error.heading)),
+        own("drift", "m", "Odometry drift: distance between the true pose and the estimate", &|o| Value::Real(o.drift)),
+        own("headingDrift", "rad", "Odometry heading drift: true minus estimated heading, wrapped", &|o| Value::Real(o.heading_drift)),
+    ]);
+    rows
+});
+
+fn default_experiment() -> (f64, f64, f64) {
+    let (start, stop, _) = (ControllerModel::info().default_experiment)();
+    (start, stop, ControllerParams::default().sample_time)
+}
+
+/// Facts about AgvSystem.
+pub static INFO: LazyLock<ModelInfo> = LazyLock::new(|| ModelInfo::new::<SystemModel>("The paper's closed loop in one FMU: the Lyapunov controller and the physics AGV coupled Gauss-Seidel", default_experiment, DOCUMENTATION));
+
+/// Paragraphs of the documentation page.
+const DOCUMENTATION: &[&str] = &[
+    "AgvController and AgvPlant coupled inside one FMU, exchanging encoder counts and wheel-speed commands at every sample instant (Gauss-Seidel), as agv simulate does: its rows at the sample instants equal the native loop's to the bit.",
+    "Every parameter of both parts is here under its part's name (controller.k2, plant.frictionCoefficient); the outputs are both parts' (controller.xEst, plant.x, plant.slipRatioRight...) and the loop's own: the true tracking errors and the odometry drift.",
+    "Each doStep takes the controller's samples in it and advances the plant between them. It has no inputs.",
+];
+
+/// The closed loop.
+pub struct SystemModel {
+    controller: SampledController,
+    plant: PhysicsPlant,
+    /// The last sample's output, and the commands the plant holds.
+    last: ControlOutput,
+    /// Time of sample 0 (s).
+    start_time: f64,
+}
+
+/// Most physics steps one doStep takes, as for AgvPlant.
+const MAX_PHYSICS_STEPS_PER_STEP: f64 = 2e5;
+
+impl SystemModel {
+    fn next_sample_time(&self) -> f64 {
+        self.start_time + self.controller.next_sample_time()
+    }
+
+    fn tolerance(&self, time: f64) -> f64 {
+        1e-6 * self.controller.params().sample_time + 4.0 * f64::EPSILON * time.abs()
+    }
+}
+
+/// A part's refusal under the system's key.
+fn prefixed(prefix: &str, e: ParamError) -> ParamError {
+    ParamError::new(format!("{prefix}.{}", e.name), e.reason)
+}
+
+impl Model for SystemModel {
+    const NAME: &'static str = "AgvSystem";
+    type Params = SystemParams;
+    type Inputs = ();
+    type Outputs = SystemOutputs;
+
+    fn info() -> &'static ModelInfo {
+        &INFO
+    }
+
+    fn rows() -> &'static [SystemRow] {
+        &ROWS
+    }
+
+    fn build(params: SystemParams, start_time: f64) -> Result<Self, ParamError> {
+        // The controller part's own checks, its clock's included.
+        ControllerModel::build(params.controller.clone(), start_time).map_err(|e| prefixed("controller", e))?;
+        let controller = SampledController::new(params.controller).map_err(|e| prefixed("controller", e))?;
+        let plant = PhysicsPlant::new(without_empty_zone(params.plant)).map_err(|e| prefixed("physics_plant", e))?;
+        Ok(SystemModel { controller, plant, last: ControlOutput::default(), start_time })
+    }
+
+    fn outputs(&mut self, time: f64, _: &()) -> SystemOutputs {
+        let control = if self.next_sample_time() <= time + self.tolerance(time) { self.controller.preview(self.plant.encoder_counts()).0 } else { self.last };
+        let truth = *self.plant.truth();
+        SystemOutputs {
+            control,
+            truth,
+            true_error: TrackingError::between(&truth.pose, &control.reference.pose),
+            drift: truth.pose.distance(&control.estimate),
+            heading_drift: wrap_angle(truth.pose.theta - control.estimate.theta),
+        }
+    }
+
+    fn do_step(&mut self, time: f64, step: f64, _: &()) -> Result<(), String> {
+        let end = time + step;
+        let physics_step = self.plant.params().physics_step;
+        let steps = step / physics_step;
+        if steps > MAX_PHYSICS_STEPS_PER_STEP {
+            return Err(format!("it spans {steps:.3e} physics steps of plant.physicsStep {physics_step} s, more than the {MAX_PHYSICS_STEPS_PER_STEP:e} one doStep takes"));
+        }
+        let tolerance = self.tolerance(end);
+        let mut now = time;
+        while now < end - tolerance {
+            // Gauss-Seidel, as the native loop: the sample due now sees the counts now, and its commands hold
+            // until the next sample.
+            if self.next_sample_time() <= now + tolerance {
+                self.last = self.controller.sample(self.plant.encoder_counts());
+            }
+            let next = self.next_sample_time().min(end);
+            self.plant.step(next - now, self.last.wheel_commands);
+            now = next;
+        }
+        Ok(())
+    }
+
+    fn save(&self) -> Vec<u8> {
+        bincode::serialize(&SavedLoop { controller: self.controller.state().clone(), last: self.last, plant: self.plant.save() }).expect("plain data serializes")
+    }
+
+    fn load(&mut self, bytes: &[u8]) -> Result<(), String> {
+        let saved: SavedLoop = bincode::deserialize(bytes).map_err(|e| e.to_string())?;
+        self.controller.set_state(saved.controller);
+        self.last = saved.last;
+        self.plant = PhysicsPlant::load(&saved.plant)?;
+        Ok(())
+    }
+}
+
+/// The loop's changing state.
+#[derive(Serialize, Deserialize)]
+struct SavedLoop {
+    controller: ControllerState,
+    last: ControlOutput,
+    plant: Vec<u8>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_table_is_both_parts_under_their_names() {
+        let info = &*INFO;
+        let named = |n: &str| info.vr(n).is_some();
+        assert!(named("controller.k2") && named("plant.frictionCoefficient") && named("plant.x") && named("controller.xEst") && named("drift"));
+        assert!(!named("controller.encoderLeft") && !named("plant.wheelSpeedRightCmd"));
+        assert_eq!(info.variables[info.vr("controller.k2").unwrap() as usize].start, 4000.0);
+        let e = SystemModel::build(SystemParams { plant: PhysicsParams { physics_step: 5e-324, ..Default::default() }, ..Default::default() }, 0.0).err().unwrap();
+        assert!(crate::naming::refusal(&ROWS, &e.name, &e.reason).starts_with("plant.physicsStep: must be in"));
+    }
+}

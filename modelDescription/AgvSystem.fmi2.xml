@@ -1,0 +1,628 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="AgvSystem" guid="{fcc024dd-f8aa-b05a-1c79-3479b38174b7}" description="The paper's closed loop in one FMU: the Lyapunov controller and the physics AGV coupled Gauss-Seidel" generationTool="agv cargo xtask fmu" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="AgvSystem" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" canBeInstantiatedOnlyOncePerProcess="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="1/m">
+      <BaseUnit m="-1"/>
+    </Unit>
+    <Unit name="1/m2">
+      <BaseUnit m="-2"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="V">
+      <BaseUnit kg="1" m="2" s="-3" A="-1"/>
+    </Unit>
+    <Unit name="A">
+      <BaseUnit A="1"/>
+    </Unit>
+    <Unit name="Ohm">
+      <BaseUnit kg="1" m="2" s="-3" A="-2"/>
+    </Unit>
+    <Unit name="H">
+      <BaseUnit kg="1" m="2" s="-2" A="-2"/>
+    </Unit>
+    <Unit name="N.m/A">
+      <BaseUnit kg="1" m="2" s="-2" A="-1"/>
+    </Unit>
+    <Unit name="V/(rad/s)">
+      <BaseUnit kg="1" m="2" s="-2" A="-1" rad="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Initialization, steps and other events (with debug logging on)"/>
+    <Category name="logStatusWarning" description="Calls answered with a warning"/>
+    <Category name="logStatusDiscard" description="Steps discarded"/>
+    <Category name="logStatusError" description="Calls refused or failed, with the reason"/>
+    <Category name="logStatusFatal" description="Unrecoverable errors"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="49.03693706141398" stepSize="0.1"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="controller.k1" valueReference="0" causality="parameter" variability="fixed" description="Gain k1 of the control law (eq. 10): tangential error to speed">
+      <Real start="9.0" unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="controller.k2" valueReference="1" causality="parameter" variability="fixed" description="Gain k2 of the control law (eq. 10): lateral error times vr to turn rate">
+      <Real start="4000.0" unit="1/m2"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="controller.k3" valueReference="2" causality="parameter" variability="fixed" description="Gain k3 of the control law (eq. 10): heading error to turn rate">
+      <Real start="1.0" unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="controller.wheelRadius" valueReference="3" causality="parameter" variability="fixed" description="Nominal wheel radius r (eq. 4, 11, 12)">
+      <Real start="0.051" unit="m"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="controller.halfTrack" valueReference="4" causality="parameter" variability="fixed" description="Nominal half track b: distance of each drive wheel from C (eq. 4, 12)">
+      <Real start="0.12" unit="m"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="controller.sampleTime" valueReference="5" causality="parameter" variability="fixed" description="Sample time Ts of the controller and odometry (eq. 13); samples at startTime + k Ts">
+      <Real start="0.1" unit="s"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="controller.referenceSpeed" valueReference="6" causality="parameter" variability="fixed" description="Constant speed vr of the reference point along the path (eq. 5)">
+      <Real start="0.05" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="controller.vMax" valueReference="7" causality="parameter" variability="fixed" description="Limit on |v|">
+      <Real start="0.2" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="controller.wMax" valueReference="8" causality="parameter" variability="fixed" description="Limit on |w|">
+      <Real start="0.785" unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="controller.encoderCountsPerRev" valueReference="9" causality="parameter" variability="fixed" description="Encoder counts per wheel revolution (eq. 11, 12)">
+      <Integer start="3200"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="controller.startX" valueReference="10" causality="parameter" variability="fixed" description="Path start A, x">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="controller.startY" valueReference="11" causality="parameter" variability="fixed" description="Path start A, y">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="controller.startTheta" valueReference="12" causality="parameter" variability="fixed" description="Path start A, heading">
+      <Real start="0.0" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="controller.goalX" valueReference="13" causality="parameter" variability="fixed" description="Path goal B, x">
+      <Real start="1.4" unit="m"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="controller.goalY" valueReference="14" causality="parameter" variability="fixed" description="Path goal B, y">
+      <Real start="1.4" unit="m"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="controller.goalTheta" valueReference="15" causality="parameter" variability="fixed" description="Path goal B, heading">
+      <Real start="0.2617993877991494" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="controller.eta1" valueReference="16" causality="parameter" variability="fixed" description="eta^3-spline shape: path speed |p'| at A (&gt; 0; default |AB| of the default poses)">
+      <Real start="1.979898987322333" unit="m"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="controller.eta2" valueReference="17" causality="parameter" variability="fixed" description="eta^3-spline shape: path speed |p'| at B (&gt; 0; default |AB| of the default poses)">
+      <Real start="1.979898987322333" unit="m"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="controller.eta3" valueReference="18" causality="parameter" variability="fixed" description="eta^3-spline shape: tangential p'' at A">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="controller.eta4" valueReference="19" causality="parameter" variability="fixed" description="eta^3-spline shape: tangential p'' at B">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="controller.eta5" valueReference="20" causality="parameter" variability="fixed" description="eta^3-spline shape: tangential p''' at A">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="controller.eta6" valueReference="21" causality="parameter" variability="fixed" description="eta^3-spline shape: tangential p''' at B">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="controller.startCurvature" valueReference="22" causality="parameter" variability="fixed" description="Path curvature at A">
+      <Real start="0.0" unit="1/m"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="controller.goalCurvature" valueReference="23" causality="parameter" variability="fixed" description="Path curvature at B">
+      <Real start="0.0" unit="1/m"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="controller.startCurvatureRate" valueReference="24" causality="parameter" variability="fixed" description="Path curvature derivative dkappa/ds at A">
+      <Real start="0.0" unit="1/m2"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="controller.goalCurvatureRate" valueReference="25" causality="parameter" variability="fixed" description="Path curvature derivative dkappa/ds at B">
+      <Real start="0.0" unit="1/m2"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="controller.initialX" valueReference="26" causality="parameter" variability="fixed" description="Initial pose estimate of the odometry, x (eq. 13)">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="controller.initialY" valueReference="27" causality="parameter" variability="fixed" description="Initial pose estimate of the odometry, y (eq. 13)">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="controller.initialTheta" valueReference="28" causality="parameter" variability="fixed" description="Initial pose estimate of the odometry, heading (eq. 13)">
+      <Real start="0.0" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="controller.odometryMethod" valueReference="29" causality="parameter" variability="fixed" description="Odometry update: 0 Euler (eq. 13), 1 midpoint, 2 exact arc">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="controller.limitMode" valueReference="30" causality="parameter" variability="fixed" description="Limits: 0 clip v and w each, 1 scale (v, w) together (keeps w/v)">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="controller.wheelSpeedRightCmd" valueReference="31" causality="output" variability="discrete" initial="calculated" description="Right wheel speed command, (v + b w) / r (eq. 4)">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="controller.wheelSpeedLeftCmd" valueReference="32" causality="output" variability="discrete" initial="calculated" description="Left wheel speed command, (v - b w) / r (eq. 4)">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="controller.vCmd" valueReference="33" causality="output" variability="discrete" initial="calculated" description="Speed command v after the limits (eq. 10)">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="controller.wCmd" valueReference="34" causality="output" variability="discrete" initial="calculated" description="Turn-rate command w after the limits (eq. 10)">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="controller.xEst" valueReference="35" causality="output" variability="discrete" initial="calculated" description="Odometry estimate x (eq. 13)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="controller.yEst" valueReference="36" causality="output" variability="discrete" initial="calculated" description="Odometry estimate y (eq. 13)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="controller.thetaEst" valueReference="37" causality="output" variability="discrete" initial="calculated" description="Odometry estimate of the heading, unwrapped (eq. 13)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="controller.refX" valueReference="38" causality="output" variability="discrete" initial="calculated" description="Reference point R, x (eq. 5)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="controller.refY" valueReference="39" causality="output" variability="discrete" initial="calculated" description="Reference point R, y (eq. 5)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="controller.refTheta" valueReference="40" causality="output" variability="discrete" initial="calculated" description="Reference heading theta_r: the path tangent (eq. 5)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="controller.refV" valueReference="41" causality="output" variability="discrete" initial="calculated" description="Reference speed vr; 0 once the goal is reached (eq. 5)">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="controller.refW" valueReference="42" causality="output" variability="discrete" initial="calculated" description="Reference turn rate wr = curvature * vr (eq. 5)">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="controller.e1" valueReference="43" causality="output" variability="discrete" initial="calculated" description="Tangential tracking error (eq. 6)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="controller.e2" valueReference="44" causality="output" variability="discrete" initial="calculated" description="Lateral tracking error (eq. 6)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="controller.e3" valueReference="45" causality="output" variability="discrete" initial="calculated" description="Heading tracking error, wrapped to (-pi, pi] (eq. 6)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="controller.lyapunov" valueReference="46" causality="output" variability="discrete" initial="calculated" description="Lyapunov function V (eq. 8)">
+      <Real unit="m2"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="controller.limitActive" valueReference="47" causality="output" variability="discrete" initial="calculated" description="True when |v| &gt; vMax or |w| &gt; wMax before the limits">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="controller.finished" valueReference="48" causality="output" variability="discrete" initial="calculated" description="True once the reference has reached the goal">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="controller.commandDelaySamples" valueReference="49" causality="parameter" variability="fixed" description="Samples before a command acts: 0 the paper's timing; 1 it acts from the next sample (a Jacobi master, a bus), and the controller aims it at its pose predicted one sample ahead: outputs then no longer change with the counts set at that point">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="plant.physicsStep" valueReference="50" causality="parameter" variability="fixed" description="Physics step; halving it changes a 10 s turn by &lt; 0.05 mm">
+      <Real start="0.001" unit="s"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="plant.wheelRadiusRight" valueReference="51" causality="parameter" variability="fixed" description="True right wheel radius (differ from the controller's for a calibration error)">
+      <Real start="0.051" unit="m"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="plant.wheelRadiusLeft" valueReference="52" causality="parameter" variability="fixed" description="True left wheel radius">
+      <Real start="0.051" unit="m"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="plant.halfTrack" valueReference="53" causality="parameter" variability="fixed" description="True half track b">
+      <Real start="0.12" unit="m"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="plant.gearRatio" valueReference="54" causality="parameter" variability="fixed" description="Gear ratio N (motor turns per wheel turn); encoderCountsPerRev of the controller = gearRatio * encoderCountsPerMotorRev">
+      <Real start="50.0"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="plant.gearEfficiency" valueReference="55" causality="parameter" variability="fixed" description="Gearbox efficiency, motor driving (back-driven the loss is N / efficiency)">
+      <Real start="0.84"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="plant.frictionCoefficient" valueReference="56" causality="parameter" variability="fixed" description="Tire adhesion (peak) friction coefficient on the floor">
+      <Real start="0.8"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="plant.slidingFrictionCoefficient" valueReference="57" causality="parameter" variability="fixed" description="Tire sliding friction coefficient">
+      <Real start="0.6"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="plant.loadSensitivity" valueReference="58" causality="parameter" variability="fixed" description="Friction load sensitivity c: mu = mu0 (1 - c (Fz / Fz0 - 1))">
+      <Real start="0.15"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="plant.chassisMass" valueReference="59" causality="parameter" variability="fixed" description="Chassis mass without payload">
+      <Real start="20.0" unit="kg"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="plant.chassisInertia" valueReference="60" causality="parameter" variability="fixed" description="Chassis yaw inertia about its centre of mass">
+      <Real start="0.4166666666666667" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="plant.comX" valueReference="61" causality="parameter" variability="fixed" description="Chassis centre of mass ahead of the axle">
+      <Real start="0.08" unit="m"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="plant.comY" valueReference="62" causality="parameter" variability="fixed" description="Chassis centre of mass left of the axle centre">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="plant.payloadMass" valueReference="63" causality="parameter" variability="fixed" description="Payload mass">
+      <Real start="0.0" unit="kg"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="plant.payloadX" valueReference="64" causality="parameter" variability="fixed" description="Payload centre of mass ahead of the axle">
+      <Real start="0.08" unit="m"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="plant.payloadY" valueReference="65" causality="parameter" variability="fixed" description="Payload centre of mass left of the axle centre">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="plant.motorResistance" valueReference="66" causality="parameter" variability="fixed" description="Armature resistance R">
+      <Real start="2.18" unit="Ohm"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="plant.motorInductance" valueReference="67" causality="parameter" variability="fixed" description="Armature inductance L">
+      <Real start="0.001" unit="H"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="plant.torqueConstant" valueReference="68" causality="parameter" variability="fixed" description="Motor torque constant Kt = back-EMF constant Ke">
+      <Real start="0.011" unit="N.m/A"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="plant.rotorInertia" valueReference="69" causality="parameter" variability="fixed" description="Motor rotor inertia">
+      <Real start="2.5e-6" unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="plant.motorCoulombFriction" valueReference="70" causality="parameter" variability="fixed" description="Motor shaft Coulomb friction">
+      <Real start="0.0005" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="plant.speedLoopPeriod" valueReference="71" causality="parameter" variability="fixed" description="Period of the wheel-speed PI loops">
+      <Real start="0.001" unit="s"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="plant.speedLoopKp" valueReference="72" causality="parameter" variability="fixed" description="Wheel-speed PI proportional gain">
+      <Real start="20.0" unit="V/(rad/s)"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="plant.speedLoopTi" valueReference="73" causality="parameter" variability="fixed" description="Wheel-speed PI integral time">
+      <Real start="0.286" unit="s"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="plant.supplyVoltage" valueReference="74" causality="parameter" variability="fixed" description="Motor supply voltage: the PI output limit">
+      <Real start="12.0" unit="V"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="plant.castorX" valueReference="75" causality="parameter" variability="fixed" description="Castor swivel axis ahead of the axle">
+      <Real start="0.25" unit="m"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="plant.castorTrail" valueReference="76" causality="parameter" variability="fixed" description="Castor trail">
+      <Real start="0.03" unit="m"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="plant.castorSwivelFriction" valueReference="77" causality="parameter" variability="fixed" description="Castor swivel Coulomb friction">
+      <Real start="0.03" unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="plant.castorInitialAngle" valueReference="78" causality="parameter" variability="fixed" description="Castor swivel angle at t = 0 (0 trailing, pi reversed)">
+      <Real start="0.0" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="plant.initialX" valueReference="79" causality="parameter" variability="fixed" description="Pose of C at t = 0, x">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="plant.initialY" valueReference="80" causality="parameter" variability="fixed" description="Pose of C at t = 0, y">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="plant.initialTheta" valueReference="81" causality="parameter" variability="fixed" description="Pose of C at t = 0, heading">
+      <Real start="0.0" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="plant.zoneX" valueReference="82" causality="parameter" variability="fixed" description="Centre x of a circular zone of other friction (a wet patch)">
+      <Real start="0.7" unit="m"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="plant.zoneY" valueReference="83" causality="parameter" variability="fixed" description="Centre y of the zone">
+      <Real start="0.7" unit="m"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="plant.zoneRadius" valueReference="84" causality="parameter" variability="fixed" description="Radius of the zone; 0: no zone">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="plant.zoneFrictionCoefficient" valueReference="85" causality="parameter" variability="fixed" description="Adhesion coefficient inside the zone">
+      <Real start="0.2"/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="plant.zoneSlidingFrictionCoefficient" valueReference="86" causality="parameter" variability="fixed" description="Sliding coefficient inside the zone">
+      <Real start="0.15"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="plant.gearBacklash" valueReference="87" causality="parameter" variability="fixed" description="Gearbox backlash at the wheel, full width (0: rigid)">
+      <Real start="0.0" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="plant.comHeight" valueReference="88" causality="parameter" variability="fixed" description="Height of the centre of mass, for load transfer under acceleration (0: static loads)">
+      <Real start="0.0" unit="m"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="plant.encoderCountsPerMotorRev" valueReference="89" causality="parameter" variability="fixed" description="Encoder counts per motor revolution (x4 quadrature decoding)">
+      <Integer start="64"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="plant.encoderLeft" valueReference="90" causality="output" variability="discrete" initial="calculated" description="Cumulative left encoder count on the motor shaft (wraps around)">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="plant.encoderRight" valueReference="91" causality="output" variability="discrete" initial="calculated" description="Cumulative right encoder count on the motor shaft (wraps around)">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="plant.x" valueReference="92" causality="output" variability="continuous" initial="calculated" description="True x of C">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="plant.y" valueReference="93" causality="output" variability="continuous" initial="calculated" description="True y of C">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="plant.theta" valueReference="94" causality="output" variability="continuous" initial="calculated" description="True heading, unwrapped">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="plant.forwardSpeed" valueReference="95" causality="output" variability="continuous" initial="calculated" description="Velocity of C along the heading">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="plant.lateralSpeed" valueReference="96" causality="output" variability="continuous" initial="calculated" description="Velocity of C across the heading (0 without slip, eq. 1)">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="plant.turnRate" valueReference="97" causality="output" variability="continuous" initial="calculated" description="Yaw rate">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="plant.wheelSpeedRight" valueReference="98" causality="output" variability="continuous" initial="calculated" description="Right wheel speed">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="plant.wheelSpeedLeft" valueReference="99" causality="output" variability="continuous" initial="calculated" description="Left wheel speed">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="plant.slipRight" valueReference="100" causality="output" variability="continuous" initial="calculated" description="Right longitudinal slip velocity v_x - r w">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="plant.slipLeft" valueReference="101" causality="output" variability="continuous" initial="calculated" description="Left longitudinal slip velocity v_x - r w">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="plant.slipRatioRight" valueReference="102" causality="output" variability="continuous" initial="calculated" description="Right longitudinal slip ratio">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="plant.slipRatioLeft" valueReference="103" causality="output" variability="continuous" initial="calculated" description="Left longitudinal slip ratio">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="plant.slipAngleRight" valueReference="104" causality="output" variability="continuous" initial="calculated" description="Right lateral slip angle">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="plant.slipAngleLeft" valueReference="105" causality="output" variability="continuous" initial="calculated" description="Left lateral slip angle">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="plant.currentRight" valueReference="106" causality="output" variability="continuous" initial="calculated" description="Right motor current">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="plant.currentLeft" valueReference="107" causality="output" variability="continuous" initial="calculated" description="Left motor current">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="plant.voltageRight" valueReference="108" causality="output" variability="continuous" initial="calculated" description="Right motor voltage">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="plant.voltageLeft" valueReference="109" causality="output" variability="continuous" initial="calculated" description="Left motor voltage">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="plant.castorAngle" valueReference="110" causality="output" variability="continuous" initial="calculated" description="Castor swivel angle relative to the chassis (0 trailing)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="e1True" valueReference="111" causality="output" variability="discrete" initial="calculated" description="Tangential error of the true pose against the reference (eq. 6 with the truth)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="e2True" valueReference="112" causality="output" variability="discrete" initial="calculated" description="Lateral error of the true pose against the reference (eq. 6 with the truth)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="e3True" valueReference="113" causality="output" variability="discrete" initial="calculated" description="Heading error of the true pose against the reference, wrapped (eq. 6 with the truth)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="drift" valueReference="114" causality="output" variability="discrete" initial="calculated" description="Odometry drift: distance between the true pose and the estimate">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="headingDrift" valueReference="115" causality="output" variability="discrete" initial="calculated" description="Odometry heading drift: true minus estimated heading, wrapped">
+      <Real unit="rad"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="32" dependencies="" dependenciesKind=""/>
+      <Unknown index="33" dependencies="" dependenciesKind=""/>
+      <Unknown index="34" dependencies="" dependenciesKind=""/>
+      <Unknown index="35" dependencies="" dependenciesKind=""/>
+      <Unknown index="36" dependencies="" dependenciesKind=""/>
+      <Unknown index="37" dependencies="" dependenciesKind=""/>
+      <Unknown index="38" dependencies="" dependenciesKind=""/>
+      <Unknown index="39" dependencies="" dependenciesKind=""/>
+      <Unknown index="40" dependencies="" dependenciesKind=""/>
+      <Unknown index="41" dependencies="" dependenciesKind=""/>
+      <Unknown index="42" dependencies="" dependenciesKind=""/>
+      <Unknown index="43" dependencies="" dependenciesKind=""/>
+      <Unknown index="44" dependencies="" dependenciesKind=""/>
+      <Unknown index="45" dependencies="" dependenciesKind=""/>
+      <Unknown index="46" dependencies="" dependenciesKind=""/>
+      <Unknown index="47" dependencies="" dependenciesKind=""/>
+      <Unknown index="48" dependencies="" dependenciesKind=""/>
+      <Unknown index="49" dependencies="" dependenciesKind=""/>
+      <Unknown index="91" dependencies="" dependenciesKind=""/>
+      <Unknown index="92" dependencies="" dependenciesKind=""/>
+      <Unknown index="93" dependencies="" dependenciesKind=""/>
+      <Unknown index="94" dependencies="" dependenciesKind=""/>
+      <Unknown index="95" dependencies="" dependenciesKind=""/>
+      <Unknown index="96" dependencies="" dependenciesKind=""/>
+      <Unknown index="97" dependencies="" dependenciesKind=""/>
+      <Unknown index="98" dependencies="" dependenciesKind=""/>
+      <Unknown index="99" dependencies="" dependenciesKind=""/>
+      <Unknown index="100" dependencies="" dependenciesKind=""/>
+      <Unknown index="101" dependencies="" dependenciesKind=""/>
+      <Unknown index="102" dependencies="" dependenciesKind=""/>
+      <Unknown index="103" dependencies="" dependenciesKind=""/>
+      <Unknown index="104" dependencies="" dependenciesKind=""/>
+      <Unknown index="105" dependencies="" dependenciesKind=""/>
+      <Unknown index="106" dependencies="" dependenciesKind=""/>
+      <Unknown index="107" dependencies="" dependenciesKind=""/>
+      <Unknown index="108" dependencies="" dependenciesKind=""/>
+      <Unknown index="109" dependencies="" dependenciesKind=""/>
+      <Unknown index="110" dependencies="" dependenciesKind=""/>
+      <Unknown index="111" dependencies="" dependenciesKind=""/>
+      <Unknown index="112" dependencies="" dependenciesKind=""/>
+      <Unknown index="113" dependencies="" dependenciesKind=""/>
+      <Unknown index="114" dependencies="" dependenciesKind=""/>
+      <Unknown index="115" dependencies="" dependenciesKind=""/>
+      <Unknown index="116" dependencies="" dependenciesKind=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="91" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="92" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="93" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="94" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="95" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="96" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="97" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="98" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="99" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="101" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="103" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="104" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="105" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="107" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
