@@ -221,3 +221,48 @@ fn plant_instances_in_one_process_stay_independent() {
     assert_eq!(w, a, "the wet instance differs from the same one alone");
     assert!((d[2] - w[2]).abs() > 0.05, "a 1 m/s turn on a wet floor should turn less: dry {d:?}, wet {w:?}");
 }
+
+/// The poses an SSP master printed (t, x, y, theta per line), against the native rows at the same instants.
+fn assert_poses(master: &str, set: &str, printed: &str, native: &agv::Run) {
+    let rows: Vec<Vec<f64>> = printed.lines().skip_while(|l| !l.starts_with("t,")).skip(1).map(|l| l.split(',').map(|v| v.trim().parse().unwrap_or_else(|_| panic!("{master}, {set}: not a number: {v:?} in {l:?}"))).collect()).collect();
+    assert_eq!(rows.len() + 1, native.rows.len(), "{master}, {set}: rows");
+    for (k, row) in rows.iter().enumerate() {
+        let n = &native.rows[k + 1];
+        assert_eq!([row[1], row[2], row[3]].map(f64::to_bits), [n.truth.x, n.truth.y, n.truth.theta].map(f64::to_bits), "{master}, {set}, t = {}", row[0]);
+    }
+}
+
+#[test]
+fn the_shipped_ssp_runs_in_fmpy_and_libcosim_as_the_native_loop() {
+    let ssp = fmu("2.0", "AgvController").with_file_name("AgvClosedLoop.ssp");
+    // The sets of the SSP as native scenarios; every set runs the controller with commandDelaySamples = 1.
+    let sets: [(&str, fn(&mut Scenario)); 4] = [
+        ("paper", |_| {}),
+        ("wet_floor", |s| {
+            s.physics_plant.tire.mu_adhesion = 0.3;
+            s.physics_plant.tire.mu_slide = 0.22;
+        }),
+        ("heavy_payload", |s| {
+            s.physics_plant.body.payload_mass = 40.0;
+            s.physics_plant.body.payload_x = 0.15;
+            s.physics_plant.body.payload_y = 0.05;
+        }),
+        ("wheel_radius_error", |s| s.physics_plant.wheel_radius_right = 0.051 * 1.005),
+    ];
+    for (set, apply) in sets {
+        let mut scenario = Scenario::default();
+        scenario.controller.command_delay_samples = 1;
+        apply(&mut scenario);
+        let native = native_run(&scenario).unwrap();
+        let stop = native.rows.last().unwrap().control.time;
+        let printed = python_script("ssp_closed_loop.py", &[ssp.to_str().unwrap(), set, &format!("{stop}"), "fmpy"]);
+        assert_poses("fmpy", set, &printed, &native);
+    }
+    // libcosim runs it with the components' default bindings (the paper set), Jacobi.
+    let mut scenario = Scenario { coupling: Coupling::Jacobi, ..Default::default() };
+    scenario.controller.command_delay_samples = 1;
+    let native = native_run(&scenario).unwrap();
+    let stop = native.rows.last().unwrap().control.time;
+    let printed = python_script("ssp_closed_loop.py", &[ssp.to_str().unwrap(), "paper", &format!("{stop}"), "libcosim"]);
+    assert_poses("libcosim", "paper", &printed, &native);
+}

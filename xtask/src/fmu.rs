@@ -100,8 +100,26 @@ pub fn build(python: &Path) -> Result<(), String> {
             eprintln!("xtask: wrote {}", fmu.display());
         }
     }
+    write_ssp(&target, &files)?;
     // The system structure of the closed loop, for libcosim, beside the FMI 2 FMUs it names.
     let structure = root().join("cosim/OspSystemStructure.xml");
     std::fs::copy(&structure, target.join("fmu/2.0/OspSystemStructure.xml")).map_err(|e| format!("{}: {e}", structure.display()))?;
+    Ok(())
+}
+
+/// The stop time of a model description's default experiment (s).
+fn default_stop_time(xml: &str) -> Result<f64, String> {
+    let at = xml.find("stopTime=\"").ok_or("no stopTime in the default experiment")? + "stopTime=\"".len();
+    xml[at..].split('"').next().and_then(|v| v.parse().ok()).ok_or_else(|| "stopTime is not a number".to_string())
+}
+
+/// target/fmu/2.0/AgvClosedLoop.ssp from the FMI 2 FMUs just written.
+fn write_ssp(target: &Path, files: &Path) -> Result<(), String> {
+    let folder = target.join("fmu/2.0");
+    let stop = default_stop_time(&String::from_utf8_lossy(&read(&files.join("AgvController.fmi2.xml"))?))?;
+    let entries = crate::ssp::files(read(&folder.join("AgvController.fmu"))?, read(&folder.join("AgvPlant.fmu"))?, stop);
+    let ssp = folder.join("AgvClosedLoop.ssp");
+    write_fmu(&ssp, &entries)?;
+    eprintln!("xtask: wrote {}", ssp.display());
     Ok(())
 }

@@ -8,6 +8,7 @@
 
 mod bench;
 mod fmu;
+mod ssp;
 mod system;
 mod venv;
 mod wheel;

@@ -1,0 +1,143 @@
+//! target/fmu/2.0/AgvClosedLoop.ssp: the two-FMU closed loop as an SSP 1.0 package (SystemStructure.ssd, both FMI 2
+//! FMUs in resources/, and parameter sets as SSV files), for SSP masters (libcosim, fmpy, OMSimulator).
+//!
+//! Every set runs the controller with commandDelaySamples = 1: a command acts from the sample after its counts,
+//! so Jacobi masters (libcosim, fmpy's SSP loop) and Gauss-Seidel ones give the same loop.
+
+use std::fmt::Write as _;
+
+/// A parameter value of a set: FMI variable path (`controller.k2`) and value.
+enum Value {
+    Real(f64),
+    Integer(i64),
+}
+
+/// The parameter sets: name, description, values beyond the common ones.
+fn sets() -> Vec<(&'static str, &'static str, Vec<(&'static str, Value)>)> {
+    vec![
+        ("paper", "The paper's robot and path on a dry floor", vec![]),
+        ("wet_floor", "A wet floor: adhesion 0.3, sliding 0.22", vec![("plant.frictionCoefficient", Value::Real(0.3)), ("plant.slidingFrictionCoefficient", Value::Real(0.22))]),
+        (
+            "heavy_payload",
+            "A 40 kg payload 0.15 m ahead of the axle and 0.05 m to the left",
+            vec![("plant.payloadMass", Value::Real(40.0)), ("plant.payloadX", Value::Real(0.15)), ("plant.payloadY", Value::Real(0.05))],
+        ),
+        ("wheel_radius_error", "The right wheel 0.5 % larger than the controller assumes", vec![("plant.wheelRadiusRight", Value::Real(0.051 * 1.005))]),
+    ]
+}
+
+/// Values every set holds: the delay, and the encoder resolution on both sides (3200 counts per wheel turn:
+/// 64 per motor turn behind the 50:1 gearbox).
+fn common() -> Vec<(&'static str, Value)> {
+    vec![("controller.commandDelaySamples", Value::Integer(1)), ("controller.encoderCountsPerRev", Value::Integer(3200)), ("plant.encoderCountsPerMotorRev", Value::Integer(64))]
+}
+
+fn parameter(name: &str, value: &Value) -> String {
+    match value {
+        Value::Real(v) => format!("    <ssv:Parameter name=\"{name}\"><ssv:Real value=\"{v:?}\"/></ssv:Parameter>\n"),
+        Value::Integer(v) => format!("    <ssv:Parameter name=\"{name}\"><ssv:Integer value=\"{v}\"/></ssv:Parameter>\n"),
+    }
+}
+
+/// One SSV file.
+fn ssv(name: &str, description: &str, values: &[(&str, Value)]) -> String {
+    let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let _ = writeln!(out, "<ssv:ParameterSet xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"{name}\" description=\"{description}\">");
+    out.push_str("  <ssv:Parameters>\n");
+    for (n, v) in common().iter().chain(values.iter()).map(|(n, v)| (n, v)) {
+        out.push_str(&parameter(n, v));
+    }
+    out.push_str("  </ssv:Parameters>\n</ssv:ParameterSet>\n");
+    out
+}
+
+/// An SSV file of exactly `values`.
+fn ssv_plain(name: &str, values: &[(&str, Value)]) -> String {
+    let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let _ = writeln!(out, "<ssv:ParameterSet xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"{name}\">");
+    out.push_str("  <ssv:Parameters>\n");
+    for (n, v) in values {
+        out.push_str(&parameter(n, v));
+    }
+    out.push_str("  </ssv:Parameters>\n</ssv:ParameterSet>\n");
+    out
+}
+
+/// The connectors of a component: (name, kind, SSP type).
+fn component(name: &str, source: &str, connectors: &[(&str, &str, &str)]) -> String {
+    let mut out = format!("      <ssd:Component name=\"{name}\" type=\"application/x-fmu-sharedlibrary\" source=\"{source}\">\n        <ssd:Connectors>\n");
+    for (connector, kind, ty) in connectors {
+        let _ = writeln!(out, "          <ssd:Connector name=\"{connector}\" kind=\"{kind}\"><ssc:{ty}/></ssd:Connector>");
+    }
+    // The paper's set by default, in the component's own names (libcosim does not strip a binding's prefix).
+    let _ = writeln!(out, "        </ssd:Connectors>\n        <ssd:ParameterBindings>\n          <ssd:ParameterBinding source=\"resources/paper.{name}.ssv\"/>\n        </ssd:ParameterBindings>");
+    out.push_str("      </ssd:Component>\n");
+    out
+}
+
+/// SystemStructure.ssd, with the paper's set bound by default.
+fn ssd(stop_time: f64) -> String {
+    let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    out.push_str("<ssd:SystemStructureDescription xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\" version=\"1.0\" name=\"AgvClosedLoop\">\n");
+    out.push_str("  <ssd:System name=\"AgvClosedLoop\" description=\"AgvController drives AgvPlant: encoder counts one way, wheel-speed commands the other\">\n");
+    out.push_str("    <ssd:Elements>\n");
+    out.push_str(&component(
+        "controller",
+        "resources/AgvController.fmu",
+        &[
+            ("encoderLeft", "input", "Integer"),
+            ("encoderRight", "input", "Integer"),
+            ("wheelSpeedRightCmd", "output", "Real"),
+            ("wheelSpeedLeftCmd", "output", "Real"),
+            ("commandDelaySamples", "parameter", "Integer"),
+            ("encoderCountsPerRev", "parameter", "Integer"),
+        ],
+    ));
+    out.push_str(&component(
+        "plant",
+        "resources/AgvPlant.fmu",
+        &[
+            ("wheelSpeedRightCmd", "input", "Real"),
+            ("wheelSpeedLeftCmd", "input", "Real"),
+            ("encoderLeft", "output", "Integer"),
+            ("encoderRight", "output", "Integer"),
+            ("x", "output", "Real"),
+            ("y", "output", "Real"),
+            ("theta", "output", "Real"),
+            ("encoderCountsPerMotorRev", "parameter", "Integer"),
+            ("frictionCoefficient", "parameter", "Real"),
+            ("slidingFrictionCoefficient", "parameter", "Real"),
+            ("payloadMass", "parameter", "Real"),
+            ("payloadX", "parameter", "Real"),
+            ("payloadY", "parameter", "Real"),
+            ("wheelRadiusRight", "parameter", "Real"),
+        ],
+    ));
+    out.push_str("    </ssd:Elements>\n    <ssd:Connections>\n");
+    for (from, to, name) in [("plant", "controller", "encoderLeft"), ("plant", "controller", "encoderRight"), ("controller", "plant", "wheelSpeedRightCmd"), ("controller", "plant", "wheelSpeedLeftCmd")] {
+        let _ = writeln!(out, "      <ssd:Connection startElement=\"{from}\" startConnector=\"{name}\" endElement=\"{to}\" endConnector=\"{name}\"/>");
+    }
+    out.push_str("    </ssd:Connections>\n  </ssd:System>\n");
+    let _ = writeln!(out, "  <ssd:DefaultExperiment startTime=\"0.0\" stopTime=\"{stop_time:?}\"/>");
+    out.push_str("</ssd:SystemStructureDescription>\n");
+    out
+}
+
+/// The package's files: (path in the zip, bytes), with the two FMI 2 FMUs as given.
+pub fn files(controller_fmu: Vec<u8>, plant_fmu: Vec<u8>, stop_time: f64) -> Vec<(String, Vec<u8>)> {
+    let mut files = vec![
+        ("SystemStructure.ssd".to_string(), ssd(stop_time).into_bytes()),
+        ("resources/AgvController.fmu".to_string(), controller_fmu),
+        ("resources/AgvPlant.fmu".to_string(), plant_fmu),
+    ];
+    for (name, description, values) in sets() {
+        files.push((format!("resources/{name}.ssv"), ssv(name, description, &values).into_bytes()));
+    }
+    // The default binding of each component: the paper set's values of that component, without its prefix.
+    for component in ["controller", "plant"] {
+        let prefix = format!("{component}.");
+        let own: Vec<(&str, Value)> = common().into_iter().filter_map(|(n, v)| n.strip_prefix(prefix.as_str()).map(|n| (n, v))).collect();
+        files.push((format!("resources/paper.{component}.ssv"), ssv_plain(&format!("paper.{component}"), &own).into_bytes()));
+    }
+    files
+}
