@@ -39,22 +39,11 @@ fn parameter(name: &str, value: &Value) -> String {
     }
 }
 
-/// One SSV file.
-fn ssv(name: &str, description: &str, values: &[(&str, Value)]) -> String {
-    let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    let _ = writeln!(out, "<ssv:ParameterSet xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"{name}\" description=\"{description}\">");
-    out.push_str("  <ssv:Parameters>\n");
-    for (n, v) in common().iter().chain(values.iter()).map(|(n, v)| (n, v)) {
-        out.push_str(&parameter(n, v));
-    }
-    out.push_str("  </ssv:Parameters>\n</ssv:ParameterSet>\n");
-    out
-}
-
 /// An SSV file of exactly `values`.
-fn ssv_plain(name: &str, values: &[(&str, Value)]) -> String {
+fn ssv(name: &str, description: Option<&str>, values: &[(&str, Value)]) -> String {
     let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    let _ = writeln!(out, "<ssv:ParameterSet xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"{name}\">");
+    let description = description.map(|d| format!(" description=\"{d}\"")).unwrap_or_default();
+    let _ = writeln!(out, "<ssv:ParameterSet xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"{name}\"{description}>");
     out.push_str("  <ssv:Parameters>\n");
     for (n, v) in values {
         out.push_str(&parameter(n, v));
@@ -131,13 +120,14 @@ pub fn files(controller_fmu: Vec<u8>, plant_fmu: Vec<u8>, stop_time: f64) -> Vec
         ("resources/AgvPlant.fmu".to_string(), plant_fmu),
     ];
     for (name, description, values) in sets() {
-        files.push((format!("resources/{name}.ssv"), ssv(name, description, &values).into_bytes()));
+        let all: Vec<(&str, Value)> = common().into_iter().chain(values).collect();
+        files.push((format!("resources/{name}.ssv"), ssv(name, Some(description), &all).into_bytes()));
     }
     // The default binding of each component: the paper set's values of that component, without its prefix.
     for component in ["controller", "plant"] {
         let prefix = format!("{component}.");
         let own: Vec<(&str, Value)> = common().into_iter().filter_map(|(n, v)| n.strip_prefix(prefix.as_str()).map(|n| (n, v))).collect();
-        files.push((format!("resources/paper.{component}.ssv"), ssv_plain(&format!("paper.{component}"), &own).into_bytes()));
+        files.push((format!("resources/paper.{component}.ssv"), ssv(&format!("paper.{component}"), None, &own).into_bytes()));
     }
     files
 }
