@@ -148,6 +148,16 @@ impl ControllerModel {
     }
 }
 
+/// Far from t = 0 the clock's resolution must stay well below a sample, for sample instants to be told apart
+/// from communication points: refuses a sample time too short for a clock that starts at `start_time` (s).
+pub fn check_clock(params: &ControllerParams, start_time: f64) -> Result<(), ParamError> {
+    let resolution = 4.0 * f64::EPSILON * start_time.abs();
+    if resolution > 1e-2 * params.sample_time {
+        return Err(ParamError::new("sample_time", format!("{} s is too short for a clock that starts at {start_time} s, where f64 resolves {resolution:e} s", params.sample_time)));
+    }
+    Ok(())
+}
+
 impl Model for ControllerModel {
     const NAME: &'static str = "AgvController";
     type Params = ControllerParams;
@@ -163,12 +173,7 @@ impl Model for ControllerModel {
     }
 
     fn build(params: ControllerParams, start_time: f64) -> Result<Self, ParamError> {
-        // Far from t = 0 the clock's resolution must stay well below a sample for sample instants to be told
-        // apart from communication points.
-        let resolution = 4.0 * f64::EPSILON * start_time.abs();
-        if resolution > 1e-2 * params.sample_time {
-            return Err(ParamError::new("sample_time", format!("{} s is too short for a clock that starts at {start_time} s, where f64 resolves {resolution:e} s", params.sample_time)));
-        }
+        check_clock(&params, start_time)?;
         let controller = SampledController::new(params)?;
         Ok(ControllerModel { controller, last: ControlOutput::default(), start_time })
     }

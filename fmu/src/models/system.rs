@@ -4,7 +4,7 @@
 //! own outputs are the true tracking errors and the odometry drift, which need both parts.
 
 use crate::model::{Model, ModelInfo};
-use crate::models::controller::{ControllerModel, ROWS as CONTROLLER_ROWS};
+use crate::models::controller::{check_clock, ControllerModel, ROWS as CONTROLLER_ROWS};
 use crate::models::plant::{without_empty_zone, ROWS as PLANT_ROWS};
 use crate::row::{Binding, Get, Put, Row};
 use crate::variable::{Value, VarType, Variability};
@@ -156,8 +156,7 @@ impl Model for SystemModel {
     }
 
     fn build(params: SystemParams, start_time: f64) -> Result<Self, ParamError> {
-        // The controller part's own checks, its clock's included.
-        ControllerModel::build(params.controller.clone(), start_time).map_err(|e| prefixed("controller", e))?;
+        check_clock(&params.controller, start_time).map_err(|e| prefixed("controller", e))?;
         let controller = SampledController::new(params.controller).map_err(|e| prefixed("controller", e))?;
         let plant = PhysicsPlant::new(without_empty_zone(params.plant)).map_err(|e| prefixed("physics_plant", e))?;
         Ok(SystemModel { controller, plant, last: ControlOutput::default(), start_time })
