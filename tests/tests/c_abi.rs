@@ -2,25 +2,11 @@
 //! foreign pointers, and instances created, stepped and freed on different threads.
 
 use agv_fmu::models::controller::INFO;
-use agv_tests::{fmu, temp_dir};
+use agv_tests::abi::fmu_binary;
 use fmi_sys::fmi2::*;
 use fmi_sys::fmi3::Fmi3Binding;
 use std::ffi::{c_char, CStr, CString};
-use std::io::Read;
-use std::path::PathBuf;
 use std::sync::Mutex;
-
-/// Extracts the binary of an FMU.
-fn library(version: &str) -> PathBuf {
-    let file = std::fs::File::open(fmu(version, "AgvController")).unwrap();
-    let mut archive = zip::ZipArchive::new(file).unwrap();
-    let name = if version == "2.0" { "binaries/linux64/AgvController.so" } else { "binaries/x86_64-linux/AgvController.so" };
-    let mut bytes = Vec::new();
-    archive.by_name(name).unwrap().read_to_end(&mut bytes).unwrap();
-    let path = temp_dir(&format!("cabi-{version}-{:?}", std::thread::current().id())).join("AgvController.so");
-    std::fs::write(&path, bytes).unwrap();
-    path
-}
 
 static MESSAGES: Mutex<Vec<String>> = Mutex::new(Vec::new());
 
@@ -61,7 +47,7 @@ unsafe impl Sync for Fmu2 {}
 impl Fmu2 {
     fn load() -> Self {
         // SAFETY: the shipped FMU binary.
-        let lib = unsafe { Fmi2Binding::new(library("2.0")) }.unwrap();
+        let lib = unsafe { Fmi2Binding::new(fmu_binary("2.0", "AgvController")) }.unwrap();
         Fmu2 { lib, guid: CString::new(INFO.token()).unwrap(), callbacks: Box::new(callbacks()) }
     }
 
@@ -144,7 +130,7 @@ fn null_pointers_and_foreign_pointers_are_refused() {
 #[test]
 fn fmi3_null_pointers_are_refused() {
     // SAFETY: the shipped FMU binary.
-    let lib = unsafe { Fmi3Binding::new(library("3.0")) }.unwrap();
+    let lib = unsafe { Fmi3Binding::new(fmu_binary("3.0", "AgvController")) }.unwrap();
     let token = CString::new(INFO.token()).unwrap();
     unsafe {
         let i = lib.fmi3InstantiateCoSimulation(c"i".as_ptr(), token.as_ptr(), std::ptr::null(), false, false, false, false, std::ptr::null(), 0, std::ptr::null_mut(), None, None);
