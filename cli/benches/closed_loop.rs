@@ -35,6 +35,41 @@ fn benches(c: &mut Criterion) {
     group.bench_function("20 physics cases 2 jobs", |b| b.iter(|| pool.install(|| cases.par_iter().map(|case| agv::matrix::runner::execute(case, &agv::matrix::engine::Engine::Native).0).collect::<Vec<_>>())));
     group.finish();
     fmu_engine(c);
+    rapier_joint_assembly(c);
+}
+
+/// Where the physics step's rapier time goes: the plant's world (chassis and castor on a revolute joint with a
+/// friction motor) stepped with forces set on both bodies every step, as the plant does, and untouched. Any
+/// mutable access to a jointed body makes rapier 0.36 rebuild its joint assembly in the next step.
+fn rapier_joint_assembly(c: &mut Criterion) {
+    use rapier2d_f64::prelude::*;
+    let world = || {
+        let mut world = PhysicsWorld::new();
+        world.gravity = Vector::ZERO;
+        world.integration_parameters.dt = 1e-3;
+        world.integration_parameters.num_solver_iterations = 1;
+        let mass = |m, i| MassProperties::new(Vector::ZERO, m, i);
+        let chassis = world.bodies.insert(RigidBodyBuilder::dynamic().additional_mass_properties(mass(20.0, 0.4)).can_sleep(false).build());
+        let castor = world.bodies.insert(RigidBodyBuilder::dynamic().translation(Vector::new(-0.2, 0.0)).additional_mass_properties(mass(0.2, 4e-5)).can_sleep(false).build());
+        let joint = RevoluteJointBuilder::new().local_anchor1(Vector::new(-0.2, 0.0)).motor_model(MotorModel::ForceBased).motor_velocity(0.0, 1e3).motor_max_force(0.05);
+        world.impulse_joints.insert(chassis, castor, joint, true);
+        (world, chassis, castor)
+    };
+    let mut group = c.benchmark_group("rapier step chassis and castor joint");
+    let (mut forced, chassis, castor) = world();
+    group.bench_function("forces set each step", |b| {
+        b.iter(|| {
+            for (handle, force) in [(chassis, Vector::new(1.0, 0.2)), (castor, Vector::new(0.0, 0.01))] {
+                let body = &mut forced.bodies[handle];
+                body.reset_forces(false);
+                body.add_force(black_box(force), false);
+            }
+            forced.step();
+        })
+    });
+    let (mut untouched, _, _) = world();
+    group.bench_function("untouched", |b| b.iter(|| untouched.step()));
+    group.finish();
 }
 
 /// The paper scenario through the FMUs (`--engine fmu`), FMI 2 and 3, against the native row above.

@@ -1,20 +1,89 @@
 """The shipped AgvClosedLoop.ssp run by an SSP master, printing the plant's true pose at each 0.1 s as CSV.
-Usage: ssp_closed_loop.py SSP SET STOP MASTER, MASTER `fmpy` (fmpy.ssp's loop with the SSV set SET) or `libcosim`
-(cosim_ssp_execution_create, with the system's default binding: the paper set)."""
+Usage: ssp_closed_loop.py SSP SET STOP MASTER [RESOLUTION], MASTER `fmpy` (fmpy.ssp's loop with the components'
+bindings, then the SSV set SET) or `libcosim` (cosim_ssp_execution_create, with the components' first bindings:
+the paper set). RESOLUTION, for fmpy, rewrites the package's one encoder resolution (resources/encoder.ssv) first.
+
+fmpy reads and validates every file against the SSP 1.0 schemas, but its loop applies only the set it is given, and
+it does not read IntegerMappingTransformation: bound_values() resolves the bindings and their mappings."""
+import os
 import sys
 import tempfile
 import zipfile
 
+from lxml import etree
+
 from helpers import fail
+
+NS = {"ssm": "http://ssp-standard.org/SSP1/SystemStructureParameterMapping", "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon"}
+
+
+def with_resolution(ssp, resolution):
+    """A copy of the package whose encoder.ssv holds `resolution`."""
+    copy = os.path.join(tempfile.mkdtemp(), os.path.basename(ssp))
+    with zipfile.ZipFile(ssp) as src, zipfile.ZipFile(copy, "w") as dst:
+        for item in src.infolist():
+            data = src.read(item.filename)
+            if item.filename == "resources/encoder.ssv":
+                tree = etree.fromstring(data)
+                for value in tree.iter("{*}Integer"):
+                    value.set("value", str(resolution))
+                data = etree.tostring(tree, xml_declaration=True, encoding="UTF-8")
+            dst.writestr(item, data)
+    return copy
+
+
+def mapped(ssp, mapping_source, name, value):
+    """(target name, value) of one parameter through an SSM file, its integer table applied."""
+    with zipfile.ZipFile(ssp) as z:
+        root = etree.fromstring(z.read(mapping_source))
+    for entry in root.findall("ssm:MappingEntry", NS):
+        if entry.get("source") != name:
+            continue
+        table = entry.find("ssc:IntegerMappingTransformation", NS)
+        if table is not None:
+            targets = {int(e.get("source")): int(e.get("target")) for e in table.findall("ssc:MapEntry", NS)}
+            if int(value) not in targets:
+                fail(f"{mapping_source}: no map entry for {name} = {value}")
+            value = targets[int(value)]
+        return entry.get("target"), value
+    return name, value
+
+
+def bound_values(ssp):
+    """Every component's bindings, in order, as one fmpy parameter set of `component.variable` names."""
+    from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd
+
+    with zipfile.ZipFile(ssp) as z:
+        ssd_root = etree.fromstring(z.read("SystemStructure.ssd"))
+    ssd = read_ssd(ssp)  # validates the SSD, every SSV and SSM it binds
+    d = "{http://ssp-standard.org/SSP1/SystemStructureDescription}"
+    values = {}
+    for component, element in zip(ssd.system.elements, ssd_root.find(f"{d}System/{d}Elements")):
+        for binding, xml_binding in zip(component.parameterBindings, element.findall(f"{d}ParameterBindings/{d}ParameterBinding")):
+            mappings = [m.get("source") for m in xml_binding.findall(f"{d}ParameterMapping")]
+            for parameter_set in binding.parameterValues:
+                for p in parameter_set.parameters:
+                    name, value = p.name, p.value
+                    for source in mappings:
+                        name, value = mapped(ssp, source, name, value)
+                    values[f"{component.name}.{name}"] = Parameter(name=f"{component.name}.{name}", type=p.type, value=value)
+    result = ParameterSet(name="bindings")
+    result.parameters = list(values.values())
+    return result
+
 
 ssp, parameter_set, stop, master = sys.argv[1], sys.argv[2], float(sys.argv[3]), sys.argv[4]
 steps = int(round(stop / 0.1))
-print("t,x,y,theta")
 if master == "fmpy":
     from fmpy.ssp.simulation import simulate_ssp
     from fmpy.ssp.ssd import read_ssv
 
-    values = read_ssv(ssp, resource=f"resources/{parameter_set}.ssv")
+    if len(sys.argv) > 5:
+        ssp = with_resolution(ssp, int(sys.argv[5]))
+    values = bound_values(ssp)
+    print("bound:", " ".join(f"{p.name}={p.value}" for p in values.parameters))
+    values.parameters += read_ssv(ssp, resource=f"resources/{parameter_set}.ssv").parameters
+    print("t,x,y,theta")
     result = simulate_ssp(ssp, stop_time=stop + 0.05, step_size=0.1, parameter_set=values)
     # fmpy's rows hold the values after the step from their time: the pose at t + 0.1.
     for k, row in enumerate(result[:steps]):
@@ -30,7 +99,10 @@ elif master == "libcosim":
     log_output_level(CosimLogLevel.WARNING)
     folder = tempfile.mkdtemp()
     zipfile.ZipFile(ssp).extractall(folder)
+    # libcosim reads no parameter mapping: it warns that the plant has no encoderCountsPerWheelRev (the FMUs' own
+    # encoder defaults are the package's).
     ex = CosimExecution.from_ssp_file(ssp_path=folder, step_size=100_000_000)
+    print("t,x,y,theta")
     observer = CosimObserver.create_last_value()
     ex.add_observer(observer=observer)
     index = {info.name.decode(): info.index for info in ex.slave_infos()}

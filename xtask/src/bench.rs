@@ -12,6 +12,8 @@ const BENCHES: &[(&str, &str, f64)] = &[
     ("matrix/20 physics cases 2 jobs", "matrix: 20 paper-path physics cases, 2 jobs", 20.0 * 49.0),
     ("fmu engine 49 s/fmi2", "paper scenario, fmu engine (FMI 2 FMUs)", 49.0),
     ("fmu engine 49 s/fmi3", "paper scenario, fmu engine (FMI 3 FMUs)", 49.0),
+    ("rapier step chassis and castor joint/forces set each step", "rapier's step alone, forces set each step", 1e-3),
+    ("rapier step chassis and castor joint/untouched", "rapier's step alone, bodies untouched", 1e-3),
 ];
 
 /// Mean time (s) of a benchmark from criterion's estimates.

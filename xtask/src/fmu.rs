@@ -107,17 +107,30 @@ pub fn build(python: &Path) -> Result<(), String> {
     Ok(())
 }
 
-/// The stop time of a model description's default experiment (s).
-fn default_stop_time(xml: &str) -> Result<f64, String> {
-    let at = xml.find("stopTime=\"").ok_or("no stopTime in the default experiment")? + "stopTime=\"".len();
-    xml[at..].split('"').next().and_then(|v| v.parse().ok()).ok_or_else(|| "stopTime is not a number".to_string())
+/// The value of the first `attribute="..."` after `after` in a model description.
+fn attribute<T: std::str::FromStr>(xml: &str, after: &str, attribute: &str) -> Result<T, String> {
+    let from = xml.find(after).ok_or_else(|| format!("no {after} in the model description"))?;
+    let key = format!("{attribute}=\"");
+    let at = xml[from..].find(&key).ok_or_else(|| format!("no {attribute} after {after}"))? + from + key.len();
+    xml[at..].split('"').next().and_then(|v| v.parse().ok()).ok_or_else(|| format!("{attribute} after {after} is not a number"))
+}
+
+/// The defaults the SSP is built around: the controller's stop time, the plant's gearbox and encoder (the FMI 3
+/// descriptions hold start values inline).
+fn ssp_defaults(files: &Path) -> Result<crate::ssp::Defaults, String> {
+    let controller = String::from_utf8_lossy(&read(&files.join("AgvController.fmi2.xml"))?).into_owned();
+    let plant = String::from_utf8_lossy(&read(&files.join("AgvPlant.fmi3.xml"))?).into_owned();
+    Ok(crate::ssp::Defaults {
+        stop_time: attribute(&controller, "<DefaultExperiment", "stopTime")?,
+        gear_ratio: attribute(&plant, "name=\"gearRatio\"", "start")?,
+        counts_per_motor_rev: attribute(&plant, "name=\"encoderCountsPerMotorRev\"", "start")?,
+    })
 }
 
 /// target/fmu/2.0/AgvClosedLoop.ssp from the FMI 2 FMUs just written.
 fn write_ssp(target: &Path, files: &Path) -> Result<(), String> {
     let folder = target.join("fmu/2.0");
-    let stop = default_stop_time(&String::from_utf8_lossy(&read(&files.join("AgvController.fmi2.xml"))?))?;
-    let entries = crate::ssp::files(read(&folder.join("AgvController.fmu"))?, read(&folder.join("AgvPlant.fmu"))?, stop);
+    let entries = crate::ssp::files(read(&folder.join("AgvController.fmu"))?, read(&folder.join("AgvPlant.fmu"))?, &ssp_defaults(files)?);
     let ssp = folder.join("AgvClosedLoop.ssp");
     write_fmu(&ssp, &entries)?;
     eprintln!("xtask: wrote {}", ssp.display());

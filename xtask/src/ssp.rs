@@ -3,6 +3,11 @@
 //!
 //! Every set runs the controller with commandDelaySamples = 1: a command acts from the sample after its counts,
 //! so Jacobi masters (libcosim, fmpy's SSP loop) and Gauss-Seidel ones give the same loop.
+//!
+//! The encoder resolution is one parameter, `encoderCountsPerWheelRev` in resources/encoder.ssv, bound to both
+//! components through a parameter mapping (SSM): 1:1 to the controller's `encoderCountsPerRev`, and through the
+//! gearbox to the plant's `encoderCountsPerMotorRev`. SSP 1.0 transforms integers by a table only
+//! (IntegerMappingTransformation), so the plant's mapping lists a catalogue of quadrature encoders.
 
 use std::fmt::Write as _;
 
@@ -26,10 +31,47 @@ fn sets() -> Vec<(&'static str, &'static str, Vec<(&'static str, Value)>)> {
     ]
 }
 
-/// Values every set holds: the delay, and the encoder resolution on both sides (3200 counts per wheel turn:
-/// 64 per motor turn behind the 50:1 gearbox).
+/// Values every set holds: the delay compensation for a master that sends the command one sample late.
 fn common() -> Vec<(&'static str, Value)> {
-    vec![("controller.commandDelaySamples", Value::Integer(1)), ("controller.encoderCountsPerRev", Value::Integer(3200)), ("plant.encoderCountsPerMotorRev", Value::Integer(64))]
+    vec![("controller.commandDelaySamples", Value::Integer(1))]
+}
+
+/// Counts per motor revolution of the plant's encoder catalogue (x4 quadrature of 4 to 256 lines): the
+/// resolutions the plant's mapping can take.
+const MOTOR_ENCODER_CATALOGUE: [i64; 7] = [16, 32, 64, 128, 256, 512, 1024];
+
+/// The models' defaults that the package is built around, read from their model descriptions.
+pub struct Defaults {
+    /// Stop time of the paper's path (s).
+    pub stop_time: f64,
+    /// Motor turns per wheel turn.
+    pub gear_ratio: f64,
+    /// The plant's encoder counts per motor revolution.
+    pub counts_per_motor_rev: i64,
+}
+
+impl Defaults {
+    /// Counts per wheel revolution of a motor encoder of `counts_per_motor_rev`.
+    fn counts_per_wheel_rev(&self, counts_per_motor_rev: i64) -> i64 {
+        (self.gear_ratio * counts_per_motor_rev as f64).round() as i64
+    }
+}
+
+/// The parameter mapping of the encoder resolution onto one component (an SSM file).
+fn encoder_mapping(component: &str, defaults: &Defaults) -> String {
+    let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    out.push_str("<ssm:ParameterMapping xmlns:ssm=\"http://ssp-standard.org/SSP1/SystemStructureParameterMapping\" xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" version=\"1.0\">\n");
+    if component == "controller" {
+        out.push_str("  <ssm:MappingEntry source=\"encoderCountsPerWheelRev\" target=\"encoderCountsPerRev\"/>\n");
+    } else {
+        out.push_str("  <ssm:MappingEntry source=\"encoderCountsPerWheelRev\" target=\"encoderCountsPerMotorRev\">\n    <ssc:IntegerMappingTransformation>\n");
+        for motor in MOTOR_ENCODER_CATALOGUE {
+            let _ = writeln!(out, "      <ssc:MapEntry source=\"{}\" target=\"{motor}\"/>", defaults.counts_per_wheel_rev(motor));
+        }
+        out.push_str("    </ssc:IntegerMappingTransformation>\n  </ssm:MappingEntry>\n");
+    }
+    out.push_str("</ssm:ParameterMapping>\n");
+    out
 }
 
 fn parameter(name: &str, value: &Value) -> String {
@@ -58,8 +100,14 @@ fn component(name: &str, source: &str, connectors: &[(&str, &str, &str)]) -> Str
     for (connector, kind, ty) in connectors {
         let _ = writeln!(out, "          <ssd:Connector name=\"{connector}\" kind=\"{kind}\"><ssc:{ty}/></ssd:Connector>");
     }
-    // The paper's set by default, in the component's own names (libcosim does not strip a binding's prefix).
-    let _ = writeln!(out, "        </ssd:Connectors>\n        <ssd:ParameterBindings>\n          <ssd:ParameterBinding source=\"resources/paper.{name}.ssv\"/>\n        </ssd:ParameterBindings>");
+    // The paper's set by default, in the component's own names (libcosim does not strip a binding's prefix, and
+    // applies a component's first binding only), then the encoder resolution through the component's mapping.
+    out.push_str("        </ssd:Connectors>\n        <ssd:ParameterBindings>\n");
+    if has_own_defaults(name) {
+        let _ = writeln!(out, "          <ssd:ParameterBinding source=\"resources/paper.{name}.ssv\"/>");
+    }
+    let _ = writeln!(out, "          <ssd:ParameterBinding source=\"resources/encoder.ssv\">\n            <ssd:ParameterMapping source=\"resources/encoder.{name}.ssm\"/>\n          </ssd:ParameterBinding>");
+    out.push_str("        </ssd:ParameterBindings>\n");
     out.push_str("      </ssd:Component>\n");
     out
 }
@@ -112,10 +160,21 @@ fn ssd(stop_time: f64) -> String {
     out
 }
 
+/// The common values of one component, without its prefix.
+fn own_defaults(component: &str) -> Vec<(&'static str, Value)> {
+    let prefix = format!("{component}.");
+    common().into_iter().filter_map(|(n, v)| n.strip_prefix(prefix.as_str()).map(|n| (n, v))).collect()
+}
+
+fn has_own_defaults(component: &str) -> bool {
+    !own_defaults(component).is_empty()
+}
+
 /// The package's files: (path in the zip, bytes), with the two FMI 2 FMUs as given.
-pub fn files(controller_fmu: Vec<u8>, plant_fmu: Vec<u8>, stop_time: f64) -> Vec<(String, Vec<u8>)> {
+pub fn files(controller_fmu: Vec<u8>, plant_fmu: Vec<u8>, defaults: &Defaults) -> Vec<(String, Vec<u8>)> {
+    let resolution = defaults.counts_per_wheel_rev(defaults.counts_per_motor_rev);
     let mut files = vec![
-        ("SystemStructure.ssd".to_string(), ssd(stop_time).into_bytes()),
+        ("SystemStructure.ssd".to_string(), ssd(defaults.stop_time).into_bytes()),
         ("resources/AgvController.fmu".to_string(), controller_fmu),
         ("resources/AgvPlant.fmu".to_string(), plant_fmu),
     ];
@@ -123,11 +182,13 @@ pub fn files(controller_fmu: Vec<u8>, plant_fmu: Vec<u8>, stop_time: f64) -> Vec
         let all: Vec<(&str, Value)> = common().into_iter().chain(values).collect();
         files.push((format!("resources/{name}.ssv"), ssv(name, Some(description), &all).into_bytes()));
     }
-    // The default binding of each component: the paper set's values of that component, without its prefix.
+    let description = "Encoder counts per wheel revolution, x4 quadrature, on both sides of the loop";
+    files.push(("resources/encoder.ssv".to_string(), ssv("encoder", Some(description), &[("encoderCountsPerWheelRev", Value::Integer(resolution))]).into_bytes()));
     for component in ["controller", "plant"] {
-        let prefix = format!("{component}.");
-        let own: Vec<(&str, Value)> = common().into_iter().filter_map(|(n, v)| n.strip_prefix(prefix.as_str()).map(|n| (n, v))).collect();
-        files.push((format!("resources/paper.{component}.ssv"), ssv(&format!("paper.{component}"), None, &own).into_bytes()));
+        if has_own_defaults(component) {
+            files.push((format!("resources/paper.{component}.ssv"), ssv(&format!("paper.{component}"), None, &own_defaults(component)).into_bytes()));
+        }
+        files.push((format!("resources/encoder.{component}.ssm"), encoder_mapping(component, defaults).into_bytes()));
     }
     files
 }
