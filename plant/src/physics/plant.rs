@@ -48,6 +48,9 @@ pub struct PhysicsPlant {
     time: f64,
     /// Test-rig brake holding both wheels.
     brake: bool,
+    /// Whether [`PhysicsPlant::keep_joint_assembly`] acts (always, but in the test that shows it changes nothing).
+    #[serde(skip, default = "keep_assembly")]
+    keep_assembly: bool,
     #[serde(skip)]
     floor: Option<Floor>,
 }
@@ -118,6 +121,7 @@ impl PhysicsPlant {
             truth: GroundTruth { pose: p, castor_angle: wrap_angle(c.initial_angle), ..Default::default() },
             time: 0.0,
             brake: false,
+            keep_assembly: true,
             floor,
             params,
         })
@@ -361,6 +365,19 @@ impl PhysicsPlant {
         castor.reset_forces(false);
         castor.reset_torques(false);
         castor.add_force_at_point(castor_force, contacts.castor_world, false);
+        self.keep_joint_assembly();
+    }
+
+    /// rapier 0.36 takes every mutable borrow of a jointed body for a possible change of its pose, mass or type,
+    /// and rebuilds its joint assembly in the next step: a third of its step for this robot (`cargo xtask bench`,
+    /// the two rapier rows). Once the world has taken the bodies in (its first step), the plant changes only
+    /// forces and velocities, which rapier reads from the bodies themselves. `iter_mut` empties rapier's list of
+    /// modified bodies and leaves their flags set, so they are not listed again and the assembly is kept.
+    /// `tests::keeping_the_joint_assembly_changes_no_bit` runs the plant with and without this.
+    fn keep_joint_assembly(&mut self) {
+        if self.time > 0.0 && self.keep_assembly {
+            drop(self.world.bodies.iter_mut());
+        }
     }
 
     /// The ground truth after the step: pose (heading unwrapped from the rotation since `before`),
@@ -394,6 +411,10 @@ impl PhysicsPlant {
     fn sides(&self) -> Wheels<f64> {
         Wheels::new(-self.params.half_track, self.params.half_track)
     }
+}
+
+fn keep_assembly() -> bool {
+    true
 }
 
 /// The chassis's placement at the start of a step: its origin (m) and the sine and cosine of its heading.
@@ -466,5 +487,39 @@ impl Plant for PhysicsPlant {
     }
     fn ground_truth(&self) -> Option<GroundTruth> {
         Some(self.truth)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Steps two plants, one rebuilding rapier's joint assembly every step, through turns, a castor flip on
+    /// reversal, the test-rig push and a save and load, and compares every bit of their ground truth.
+    #[test]
+    fn keeping_the_joint_assembly_changes_no_bit() {
+        let params = PhysicsParams::default();
+        let mut kept = PhysicsPlant::new(params.clone()).unwrap();
+        let mut rebuilt = PhysicsPlant::new(params).unwrap();
+        rebuilt.keep_assembly = false;
+        let bits = |p: &PhysicsPlant| {
+            let t = p.truth();
+            [t.pose.x, t.pose.y, t.pose.theta, t.castor_angle, t.turn_rate, t.lateral_speed].map(f64::to_bits)
+        };
+        let setpoints = [(2.0, 1.0), (1.0, 2.0), (-1.5, -1.5), (0.0, 0.0), (3.0, -3.0)];
+        for (k, (right, left)) in setpoints.iter().cycle().take(20).enumerate() {
+            if k == 7 {
+                kept.set_velocity(0.05, 0.02, 0.3);
+                rebuilt.set_velocity(0.05, 0.02, 0.3);
+            }
+            if k == 11 {
+                kept = PhysicsPlant::load(&kept.save()).unwrap();
+            }
+            for plant in [&mut kept, &mut rebuilt] {
+                plant.step(0.1, WheelSpeeds { right: *right, left: *left });
+            }
+            assert_eq!(bits(&kept), bits(&rebuilt), "after {} s", (k + 1) as f64 * 0.1);
+        }
+        assert!(kept.truth().pose.x.abs() + kept.truth().pose.y.abs() > 0.01, "the robot moved");
     }
 }
