@@ -104,27 +104,27 @@
       <Real start="0.2617993877991494" unit="rad"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="eta1" valueReference="16" causality="parameter" variability="fixed" description="eta^3-spline shape: path speed |p'| at A (&gt; 0; default |AB| of the default poses)">
+    <ScalarVariable name="eta1" valueReference="16" causality="parameter" variability="fixed" description="eta^3-spline shape: path speed |p&apos;| at A (&gt; 0; default |AB| of the default poses)">
       <Real start="1.979898987322333" unit="m"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="eta2" valueReference="17" causality="parameter" variability="fixed" description="eta^3-spline shape: path speed |p'| at B (&gt; 0; default |AB| of the default poses)">
+    <ScalarVariable name="eta2" valueReference="17" causality="parameter" variability="fixed" description="eta^3-spline shape: path speed |p&apos;| at B (&gt; 0; default |AB| of the default poses)">
       <Real start="1.979898987322333" unit="m"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="eta3" valueReference="18" causality="parameter" variability="fixed" description="eta^3-spline shape: tangential p'' at A">
+    <ScalarVariable name="eta3" valueReference="18" causality="parameter" variability="fixed" description="eta^3-spline shape: tangential p&apos;&apos; at A">
       <Real start="0.0" unit="m"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="eta4" valueReference="19" causality="parameter" variability="fixed" description="eta^3-spline shape: tangential p'' at B">
+    <ScalarVariable name="eta4" valueReference="19" causality="parameter" variability="fixed" description="eta^3-spline shape: tangential p&apos;&apos; at B">
       <Real start="0.0" unit="m"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="eta5" valueReference="20" causality="parameter" variability="fixed" description="eta^3-spline shape: tangential p''' at A">
+    <ScalarVariable name="eta5" valueReference="20" causality="parameter" variability="fixed" description="eta^3-spline shape: tangential p&apos;&apos;&apos; at A">
       <Real start="0.0" unit="m"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="eta6" valueReference="21" causality="parameter" variability="fixed" description="eta^3-spline shape: tangential p''' at B">
+    <ScalarVariable name="eta6" valueReference="21" causality="parameter" variability="fixed" description="eta^3-spline shape: tangential p&apos;&apos;&apos; at B">
       <Real start="0.0" unit="m"/>
     </ScalarVariable>
     <!-- index 23 -->
@@ -244,7 +244,7 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="commandDelaySamples" valueReference="51" causality="parameter" variability="fixed" description="Samples before a command acts: 0 the paper's timing; 1 it acts from the next sample (a Jacobi master, a bus), and the controller aims it at its pose predicted one sample ahead: outputs then no longer change with the counts set at that point">
+    <ScalarVariable name="commandDelaySamples" valueReference="51" causality="parameter" variability="fixed" description="Samples before a command acts: 0 the paper&apos;s timing; 1 it acts from the next sample (a Jacobi master, a bus), and the controller aims it at its pose predicted one sample ahead: outputs then no longer change with the counts set at that point">
       <Integer start="0"/>
     </ScalarVariable>
   </ModelVariables>

@@ -67,12 +67,12 @@
     <Float64 name="goalX" valueReference="13" causality="parameter" variability="fixed" start="1.4" declaredType="Float64_m" description="Path goal B, x"/>
     <Float64 name="goalY" valueReference="14" causality="parameter" variability="fixed" start="1.4" declaredType="Float64_m" description="Path goal B, y"/>
     <Float64 name="goalTheta" valueReference="15" causality="parameter" variability="fixed" start="0.2617993877991494" declaredType="Float64_rad" description="Path goal B, heading"/>
-    <Float64 name="eta1" valueReference="16" causality="parameter" variability="fixed" start="1.979898987322333" declaredType="Float64_m" description="eta^3-spline shape: path speed |p'| at A (&gt; 0; default |AB| of the default poses)"/>
-    <Float64 name="eta2" valueReference="17" causality="parameter" variability="fixed" start="1.979898987322333" declaredType="Float64_m" description="eta^3-spline shape: path speed |p'| at B (&gt; 0; default |AB| of the default poses)"/>
-    <Float64 name="eta3" valueReference="18" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="eta^3-spline shape: tangential p'' at A"/>
-    <Float64 name="eta4" valueReference="19" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="eta^3-spline shape: tangential p'' at B"/>
-    <Float64 name="eta5" valueReference="20" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="eta^3-spline shape: tangential p''' at A"/>
-    <Float64 name="eta6" valueReference="21" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="eta^3-spline shape: tangential p''' at B"/>
+    <Float64 name="eta1" valueReference="16" causality="parameter" variability="fixed" start="1.979898987322333" declaredType="Float64_m" description="eta^3-spline shape: path speed |p&apos;| at A (&gt; 0; default |AB| of the default poses)"/>
+    <Float64 name="eta2" valueReference="17" causality="parameter" variability="fixed" start="1.979898987322333" declaredType="Float64_m" description="eta^3-spline shape: path speed |p&apos;| at B (&gt; 0; default |AB| of the default poses)"/>
+    <Float64 name="eta3" valueReference="18" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="eta^3-spline shape: tangential p&apos;&apos; at A"/>
+    <Float64 name="eta4" valueReference="19" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="eta^3-spline shape: tangential p&apos;&apos; at B"/>
+    <Float64 name="eta5" valueReference="20" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="eta^3-spline shape: tangential p&apos;&apos;&apos; at A"/>
+    <Float64 name="eta6" valueReference="21" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="eta^3-spline shape: tangential p&apos;&apos;&apos; at B"/>
     <Float64 name="startCurvature" valueReference="22" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_1_m" description="Path curvature at A"/>
     <Float64 name="goalCurvature" valueReference="23" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_1_m" description="Path curvature at B"/>
     <Float64 name="startCurvatureRate" valueReference="24" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_1_m2" description="Path curvature derivative dkappa/ds at A"/>
@@ -102,7 +102,7 @@
     <Float64 name="lyapunov" valueReference="48" causality="output" variability="discrete" initial="calculated" declaredType="Float64_m2" description="Lyapunov function V (eq. 8)"/>
     <Boolean name="limitActive" valueReference="49" causality="output" variability="discrete" initial="calculated" description="True when |v| &gt; vMax or |w| &gt; wMax before the limits"/>
     <Boolean name="finished" valueReference="50" causality="output" variability="discrete" initial="calculated" description="True once the reference has reached the goal"/>
-    <Int32 name="commandDelaySamples" valueReference="51" causality="parameter" variability="fixed" start="0" description="Samples before a command acts: 0 the paper's timing; 1 it acts from the next sample (a Jacobi master, a bus), and the controller aims it at its pose predicted one sample ahead: outputs then no longer change with the counts set at that point"/>
+    <Int32 name="commandDelaySamples" valueReference="51" causality="parameter" variability="fixed" start="0" description="Samples before a command acts: 0 the paper&apos;s timing; 1 it acts from the next sample (a Jacobi master, a bus), and the controller aims it at its pose predicted one sample ahead: outputs then no longer change with the counts set at that point"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="33" dependencies="31 32" dependenciesKind="dependent dependent"/>

@@ -59,7 +59,7 @@
       <Real start="0.001" unit="s"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="wheelRadiusRight" valueReference="1" causality="parameter" variability="fixed" description="True right wheel radius (differ from the controller's for a calibration error)">
+    <ScalarVariable name="wheelRadiusRight" valueReference="1" causality="parameter" variability="fixed" description="True right wheel radius (differ from the controller&apos;s for a calibration error)">
       <Real start="0.051" unit="m"/>
     </ScalarVariable>
     <!-- index 3 -->

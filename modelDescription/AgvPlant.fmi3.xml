@@ -72,7 +72,7 @@
   <ModelVariables>
     <Float64 name="time" valueReference="63" causality="independent" variability="continuous" description="Simulation time"/>
     <Float64 name="physicsStep" valueReference="0" causality="parameter" variability="fixed" start="0.001" declaredType="Float64_s" description="Physics step; halving it changes a 10 s turn by &lt; 0.05 mm"/>
-    <Float64 name="wheelRadiusRight" valueReference="1" causality="parameter" variability="fixed" start="0.051" declaredType="Float64_m" description="True right wheel radius (differ from the controller's for a calibration error)"/>
+    <Float64 name="wheelRadiusRight" valueReference="1" causality="parameter" variability="fixed" start="0.051" declaredType="Float64_m" description="True right wheel radius (differ from the controller&apos;s for a calibration error)"/>
     <Float64 name="wheelRadiusLeft" valueReference="2" causality="parameter" variability="fixed" start="0.051" declaredType="Float64_m" description="True left wheel radius"/>
     <Float64 name="halfTrack" valueReference="3" causality="parameter" variability="fixed" start="0.12" declaredType="Float64_m" description="True half track b"/>
     <Float64 name="gearRatio" valueReference="4" causality="parameter" variability="fixed" start="50.0" description="Gear ratio N (motor turns per wheel turn); encoderCountsPerRev of the controller = gearRatio * encoderCountsPerMotorRev"/>

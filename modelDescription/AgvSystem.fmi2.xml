@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AgvSystem" guid="{fcc024dd-f8aa-b05a-1c79-3479b38174b7}" description="The paper's closed loop in one FMU: the Lyapunov controller and the physics AGV coupled Gauss-Seidel" generationTool="agv cargo xtask fmu" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AgvSystem" guid="{fcc024dd-f8aa-b05a-1c79-3479b38174b7}" description="The paper&apos;s closed loop in one FMU: the Lyapunov controller and the physics AGV coupled Gauss-Seidel" generationTool="agv cargo xtask fmu" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AgvSystem" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" canBeInstantiatedOnlyOncePerProcess="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -131,27 +131,27 @@
       <Real start="0.2617993877991494" unit="rad"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="controller.eta1" valueReference="16" causality="parameter" variability="fixed" description="eta^3-spline shape: path speed |p'| at A (&gt; 0; default |AB| of the default poses)">
+    <ScalarVariable name="controller.eta1" valueReference="16" causality="parameter" variability="fixed" description="eta^3-spline shape: path speed |p&apos;| at A (&gt; 0; default |AB| of the default poses)">
       <Real start="1.979898987322333" unit="m"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="controller.eta2" valueReference="17" causality="parameter" variability="fixed" description="eta^3-spline shape: path speed |p'| at B (&gt; 0; default |AB| of the default poses)">
+    <ScalarVariable name="controller.eta2" valueReference="17" causality="parameter" variability="fixed" description="eta^3-spline shape: path speed |p&apos;| at B (&gt; 0; default |AB| of the default poses)">
       <Real start="1.979898987322333" unit="m"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="controller.eta3" valueReference="18" causality="parameter" variability="fixed" description="eta^3-spline shape: tangential p'' at A">
+    <ScalarVariable name="controller.eta3" valueReference="18" causality="parameter" variability="fixed" description="eta^3-spline shape: tangential p&apos;&apos; at A">
       <Real start="0.0" unit="m"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="controller.eta4" valueReference="19" causality="parameter" variability="fixed" description="eta^3-spline shape: tangential p'' at B">
+    <ScalarVariable name="controller.eta4" valueReference="19" causality="parameter" variability="fixed" description="eta^3-spline shape: tangential p&apos;&apos; at B">
       <Real start="0.0" unit="m"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="controller.eta5" valueReference="20" causality="parameter" variability="fixed" description="eta^3-spline shape: tangential p''' at A">
+    <ScalarVariable name="controller.eta5" valueReference="20" causality="parameter" variability="fixed" description="eta^3-spline shape: tangential p&apos;&apos;&apos; at A">
       <Real start="0.0" unit="m"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="controller.eta6" valueReference="21" causality="parameter" variability="fixed" description="eta^3-spline shape: tangential p''' at B">
+    <ScalarVariable name="controller.eta6" valueReference="21" causality="parameter" variability="fixed" description="eta^3-spline shape: tangential p&apos;&apos;&apos; at B">
       <Real start="0.0" unit="m"/>
     </ScalarVariable>
     <!-- index 23 -->
@@ -263,7 +263,7 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="controller.commandDelaySamples" valueReference="49" causality="parameter" variability="fixed" description="Samples before a command acts: 0 the paper's timing; 1 it acts from the next sample (a Jacobi master, a bus), and the controller aims it at its pose predicted one sample ahead: outputs then no longer change with the counts set at that point">
+    <ScalarVariable name="controller.commandDelaySamples" valueReference="49" causality="parameter" variability="fixed" description="Samples before a command acts: 0 the paper&apos;s timing; 1 it acts from the next sample (a Jacobi master, a bus), and the controller aims it at its pose predicted one sample ahead: outputs then no longer change with the counts set at that point">
       <Integer start="0"/>
     </ScalarVariable>
     <!-- index 51 -->
@@ -271,7 +271,7 @@
       <Real start="0.001" unit="s"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="plant.wheelRadiusRight" valueReference="51" causality="parameter" variability="fixed" description="True right wheel radius (differ from the controller's for a calibration error)">
+    <ScalarVariable name="plant.wheelRadiusRight" valueReference="51" causality="parameter" variability="fixed" description="True right wheel radius (differ from the controller&apos;s for a calibration error)">
       <Real start="0.051" unit="m"/>
     </ScalarVariable>
     <!-- index 53 -->

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="AgvSystem" instantiationToken="{fcc024dd-f8aa-b05a-1c79-3479b38174b7}" description="The paper's closed loop in one FMU: the Lyapunov controller and the physics AGV coupled Gauss-Seidel" generationTool="agv cargo xtask fmu" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="AgvSystem" instantiationToken="{fcc024dd-f8aa-b05a-1c79-3479b38174b7}" description="The paper&apos;s closed loop in one FMU: the Lyapunov controller and the physics AGV coupled Gauss-Seidel" generationTool="agv cargo xtask fmu" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="AgvSystem" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" hasEventMode="false" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -103,12 +103,12 @@
     <Float64 name="controller.goalX" valueReference="13" causality="parameter" variability="fixed" start="1.4" declaredType="Float64_m" description="Path goal B, x"/>
     <Float64 name="controller.goalY" valueReference="14" causality="parameter" variability="fixed" start="1.4" declaredType="Float64_m" description="Path goal B, y"/>
     <Float64 name="controller.goalTheta" valueReference="15" causality="parameter" variability="fixed" start="0.2617993877991494" declaredType="Float64_rad" description="Path goal B, heading"/>
-    <Float64 name="controller.eta1" valueReference="16" causality="parameter" variability="fixed" start="1.979898987322333" declaredType="Float64_m" description="eta^3-spline shape: path speed |p'| at A (&gt; 0; default |AB| of the default poses)"/>
-    <Float64 name="controller.eta2" valueReference="17" causality="parameter" variability="fixed" start="1.979898987322333" declaredType="Float64_m" description="eta^3-spline shape: path speed |p'| at B (&gt; 0; default |AB| of the default poses)"/>
-    <Float64 name="controller.eta3" valueReference="18" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="eta^3-spline shape: tangential p'' at A"/>
-    <Float64 name="controller.eta4" valueReference="19" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="eta^3-spline shape: tangential p'' at B"/>
-    <Float64 name="controller.eta5" valueReference="20" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="eta^3-spline shape: tangential p''' at A"/>
-    <Float64 name="controller.eta6" valueReference="21" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="eta^3-spline shape: tangential p''' at B"/>
+    <Float64 name="controller.eta1" valueReference="16" causality="parameter" variability="fixed" start="1.979898987322333" declaredType="Float64_m" description="eta^3-spline shape: path speed |p&apos;| at A (&gt; 0; default |AB| of the default poses)"/>
+    <Float64 name="controller.eta2" valueReference="17" causality="parameter" variability="fixed" start="1.979898987322333" declaredType="Float64_m" description="eta^3-spline shape: path speed |p&apos;| at B (&gt; 0; default |AB| of the default poses)"/>
+    <Float64 name="controller.eta3" valueReference="18" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="eta^3-spline shape: tangential p&apos;&apos; at A"/>
+    <Float64 name="controller.eta4" valueReference="19" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="eta^3-spline shape: tangential p&apos;&apos; at B"/>
+    <Float64 name="controller.eta5" valueReference="20" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="eta^3-spline shape: tangential p&apos;&apos;&apos; at A"/>
+    <Float64 name="controller.eta6" valueReference="21" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="eta^3-spline shape: tangential p&apos;&apos;&apos; at B"/>
     <Float64 name="controller.startCurvature" valueReference="22" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_1_m" description="Path curvature at A"/>
     <Float64 name="controller.goalCurvature" valueReference="23" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_1_m" description="Path curvature at B"/>
     <Float64 name="controller.startCurvatureRate" valueReference="24" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_1_m2" description="Path curvature derivative dkappa/ds at A"/>
@@ -136,9 +136,9 @@
     <Float64 name="controller.lyapunov" valueReference="46" causality="output" variability="discrete" initial="calculated" declaredType="Float64_m2" description="Lyapunov function V (eq. 8)"/>
     <Boolean name="controller.limitActive" valueReference="47" causality="output" variability="discrete" initial="calculated" description="True when |v| &gt; vMax or |w| &gt; wMax before the limits"/>
     <Boolean name="controller.finished" valueReference="48" causality="output" variability="discrete" initial="calculated" description="True once the reference has reached the goal"/>
-    <Int32 name="controller.commandDelaySamples" valueReference="49" causality="parameter" variability="fixed" start="0" description="Samples before a command acts: 0 the paper's timing; 1 it acts from the next sample (a Jacobi master, a bus), and the controller aims it at its pose predicted one sample ahead: outputs then no longer change with the counts set at that point"/>
+    <Int32 name="controller.commandDelaySamples" valueReference="49" causality="parameter" variability="fixed" start="0" description="Samples before a command acts: 0 the paper&apos;s timing; 1 it acts from the next sample (a Jacobi master, a bus), and the controller aims it at its pose predicted one sample ahead: outputs then no longer change with the counts set at that point"/>
     <Float64 name="plant.physicsStep" valueReference="50" causality="parameter" variability="fixed" start="0.001" declaredType="Float64_s" description="Physics step; halving it changes a 10 s turn by &lt; 0.05 mm"/>
-    <Float64 name="plant.wheelRadiusRight" valueReference="51" causality="parameter" variability="fixed" start="0.051" declaredType="Float64_m" description="True right wheel radius (differ from the controller's for a calibration error)"/>
+    <Float64 name="plant.wheelRadiusRight" valueReference="51" causality="parameter" variability="fixed" start="0.051" declaredType="Float64_m" description="True right wheel radius (differ from the controller&apos;s for a calibration error)"/>
     <Float64 name="plant.wheelRadiusLeft" valueReference="52" causality="parameter" variability="fixed" start="0.051" declaredType="Float64_m" description="True left wheel radius"/>
     <Float64 name="plant.halfTrack" valueReference="53" causality="parameter" variability="fixed" start="0.12" declaredType="Float64_m" description="True half track b"/>
     <Float64 name="plant.gearRatio" valueReference="54" causality="parameter" variability="fixed" start="50.0" description="Gear ratio N (motor turns per wheel turn); encoderCountsPerRev of the controller = gearRatio * encoderCountsPerMotorRev"/>

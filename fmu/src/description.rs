@@ -2,6 +2,7 @@
 
 use crate::model::ModelInfo;
 use crate::variable::{Causality, VarType, Variability, Variable, UNITS};
+use crate::xml::Document;
 use std::fmt::Write as _;
 
 /// The FMI versions a model is exported for.
@@ -22,7 +23,7 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logStatusFatal", "Unrecoverable errors"),
 ];
 
-/// Escapes text for an XML attribute or element.
+/// Escapes text for the HTML documentation page.
 fn xml(text: &str) -> String {
     text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
 }
@@ -53,22 +54,20 @@ fn used_units(info: &ModelInfo) -> Vec<(&'static str, [i32; 8])> {
     UNITS.iter().copied().filter(|(name, _)| info.variables.iter().any(|v| v.unit == *name)).collect()
 }
 
-fn unit_definitions(info: &ModelInfo, out: &mut String) {
+fn unit_definitions(info: &ModelInfo, doc: &mut Document) {
     let units = used_units(info);
     if units.is_empty() {
         return;
     }
-    out.push_str("  <UnitDefinitions>\n");
+    doc.open("UnitDefinitions", &[]);
     for (name, exponents) in units {
-        let mut base = String::new();
-        for (symbol, e) in ["kg", "m", "s", "A", "K", "mol", "cd", "rad"].iter().zip(exponents) {
-            if e != 0 {
-                let _ = write!(base, " {symbol}=\"{e}\"");
-            }
-        }
-        let _ = writeln!(out, "    <Unit name=\"{}\">\n      <BaseUnit{base}/>\n    </Unit>", xml(name));
+        doc.open("Unit", &[("name", name)]);
+        let values: Vec<String> = exponents.iter().map(i32::to_string).collect();
+        let base: Vec<(&str, &str)> = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"].into_iter().zip(&values).filter(|(_, e)| *e != "0").map(|(symbol, e)| (symbol, e.as_str())).collect();
+        doc.empty("BaseUnit", &base);
+        doc.close("Unit");
     }
-    out.push_str("  </UnitDefinitions>\n");
+    doc.close("UnitDefinitions");
 }
 
 /// FMI 3 type name for a unit (variables reference their unit through a type, which every importer reads).
@@ -85,75 +84,105 @@ fn type_name(unit: &str) -> String {
     name
 }
 
-fn log_categories(out: &mut String) {
-    out.push_str("  <LogCategories>\n");
+fn log_categories(doc: &mut Document) {
+    doc.open("LogCategories", &[]);
     for (name, description) in LOG_CATEGORIES {
-        let _ = writeln!(out, "    <Category name=\"{name}\" description=\"{}\"/>", xml(description));
+        doc.empty("Category", &[("name", name), ("description", description)]);
     }
-    out.push_str("  </LogCategories>\n");
+    doc.close("LogCategories");
 }
 
-fn default_experiment(info: &ModelInfo, out: &mut String) {
+fn default_experiment(info: &ModelInfo, doc: &mut Document) {
     let (start, stop, step) = (info.default_experiment)();
-    let _ = writeln!(out, "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" stepSize=\"{}\"/>", number(start), number(stop), number(step));
+    let (start, stop, step) = (number(start), number(stop), number(step));
+    doc.empty("DefaultExperiment", &[("startTime", &start), ("stopTime", &stop), ("stepSize", &step)]);
 }
 
-fn start_attribute(v: &Variable) -> String {
+/// The start value as the description writes it; outputs have none (they are calculated).
+fn start_value(v: &Variable) -> Option<String> {
     if v.causality == Causality::Output {
-        return String::new();
+        return None;
     }
-    let value = match v.ty {
+    Some(match v.ty {
         VarType::Real => number(v.start),
         VarType::Integer => format!("{}", v.start as i32),
         VarType::Boolean => (if v.start != 0.0 { "true" } else { "false" }).to_string(),
-    };
-    format!(" start=\"{value}\"")
+    })
+}
+
+/// The variables that are outputs, with their value references.
+fn outputs(info: &ModelInfo) -> Vec<(usize, &Variable)> {
+    info.variables.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).collect()
+}
+
+/// `dependencies` and `dependenciesKind` of a list of value references, each shifted by `base` (FMI 2 counts
+/// variables from 1).
+fn dependency_lists(deps: &[u32], base: u32) -> (String, String) {
+    let indices: Vec<String> = deps.iter().map(|d| (d + base).to_string()).collect();
+    (indices.join(" "), vec!["dependent"; deps.len()].join(" "))
 }
 
 /// The FMI 2.0 model description.
 pub fn fmi2(info: &ModelInfo) -> String {
-    let mut out = String::new();
-    let _ = writeln!(out, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>");
-    let _ = writeln!(
-        out,
-        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{0}\" guid=\"{1}\" description=\"{2}\" generationTool=\"agv cargo xtask fmu\" variableNamingConvention=\"flat\" numberOfEventIndicators=\"0\">",
-        info.name,
-        info.token(),
-        xml(info.description)
+    let mut doc = Document::new();
+    let token = info.token();
+    doc.open(
+        "fmiModelDescription",
+        &[("fmiVersion", "2.0"), ("modelName", info.name), ("guid", &token), ("description", info.description), ("generationTool", "agv cargo xtask fmu"), ("variableNamingConvention", "flat"), ("numberOfEventIndicators", "0")],
     );
-    let _ = writeln!(out, "  <CoSimulation modelIdentifier=\"{}\" canHandleVariableCommunicationStepSize=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" canNotUseMemoryManagementFunctions=\"true\" canBeInstantiatedOnlyOncePerProcess=\"false\"/>", info.name);
-    unit_definitions(info, &mut out);
-    log_categories(&mut out);
-    default_experiment(info, &mut out);
-    out.push_str("  <ModelVariables>\n");
+    doc.empty(
+        "CoSimulation",
+        &[
+            ("modelIdentifier", info.name),
+            ("canHandleVariableCommunicationStepSize", "true"),
+            ("canGetAndSetFMUstate", "true"),
+            ("canSerializeFMUstate", "true"),
+            ("canNotUseMemoryManagementFunctions", "true"),
+            ("canBeInstantiatedOnlyOncePerProcess", "false"),
+        ],
+    );
+    unit_definitions(info, &mut doc);
+    log_categories(&mut doc);
+    default_experiment(info, &mut doc);
+    doc.open("ModelVariables", &[]);
     for (vr, v) in info.variables.iter().enumerate() {
-        let initial = if v.causality == Causality::Output { " initial=\"calculated\"" } else { "" };
-        let _ = writeln!(out, "    <!-- index {} -->", vr + 1);
-        let _ = writeln!(out, "    <ScalarVariable name=\"{}\" valueReference=\"{vr}\" causality=\"{}\" variability=\"{}\"{initial} description=\"{}\">", v.name, causality(v), variability(v), xml(v.description));
-        let (element, unit) = match v.ty {
-            VarType::Real if !v.unit.is_empty() => ("Real", format!(" unit=\"{}\"", xml(v.unit))),
-            VarType::Real => ("Real", String::new()),
-            VarType::Integer => ("Integer", String::new()),
-            VarType::Boolean => ("Boolean", String::new()),
+        doc.comment(&format!(" index {} ", vr + 1));
+        let reference = vr.to_string();
+        let mut attributes = vec![("name", v.name), ("valueReference", reference.as_str()), ("causality", causality(v)), ("variability", variability(v))];
+        if v.causality == Causality::Output {
+            attributes.push(("initial", "calculated"));
+        }
+        attributes.push(("description", v.description));
+        doc.open("ScalarVariable", &attributes);
+        let start = start_value(v);
+        let mut type_attributes: Vec<(&str, &str)> = start.iter().map(|s| ("start", s.as_str())).collect();
+        if v.ty == VarType::Real && !v.unit.is_empty() {
+            type_attributes.push(("unit", v.unit));
+        }
+        let element = match v.ty {
+            VarType::Real => "Real",
+            VarType::Integer => "Integer",
+            VarType::Boolean => "Boolean",
         };
-        let _ = writeln!(out, "      <{element}{}{unit}/>\n    </ScalarVariable>", start_attribute(v));
+        doc.empty(element, &type_attributes);
+        doc.close("ScalarVariable");
     }
-    out.push_str("  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n");
-    let outputs: Vec<(usize, &Variable)> = info.variables.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).collect();
-    for (vr, v) in &outputs {
-        // FMI 2 ModelStructure uses 1-based indices into ModelVariables.
-        let deps: Vec<String> = v.depends_on.iter().map(|d| (d + 1).to_string()).collect();
-        let kinds: Vec<&str> = v.depends_on.iter().map(|_| "dependent").collect();
-        let _ = writeln!(out, "      <Unknown index=\"{}\" dependencies=\"{}\" dependenciesKind=\"{}\"/>", vr + 1, deps.join(" "), kinds.join(" "));
+    doc.close("ModelVariables");
+    doc.open("ModelStructure", &[]);
+    // FMI 2 ModelStructure uses 1-based indices into ModelVariables.
+    for (section, dependencies) in [("Outputs", false), ("InitialUnknowns", true)] {
+        doc.open(section, &[]);
+        for (vr, v) in outputs(info) {
+            let deps = if dependencies { initial_dependencies(info, v) } else { v.depends_on.clone() };
+            let (indices, kinds) = dependency_lists(&deps, 1);
+            let index = (vr + 1).to_string();
+            doc.empty("Unknown", &[("index", &index), ("dependencies", &indices), ("dependenciesKind", &kinds)]);
+        }
+        doc.close(section);
     }
-    out.push_str("    </Outputs>\n    <InitialUnknowns>\n");
-    for (vr, v) in &outputs {
-        let deps: Vec<String> = initial_dependencies(info, v).iter().map(|d| (d + 1).to_string()).collect();
-        let kinds: Vec<&str> = deps.iter().map(|_| "dependent").collect();
-        let _ = writeln!(out, "      <Unknown index=\"{}\" dependencies=\"{}\" dependenciesKind=\"{}\"/>", vr + 1, deps.join(" "), kinds.join(" "));
-    }
-    out.push_str("    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n");
-    out
+    doc.close("ModelStructure");
+    doc.close("fmiModelDescription");
+    doc.finish()
 }
 
 /// The knowns an output's initial value may depend on: every parameter (the initial state is built from them)
@@ -173,53 +202,71 @@ pub fn time_vr(info: &ModelInfo) -> u32 {
 
 /// The FMI 3.0 model description.
 pub fn fmi3(info: &ModelInfo) -> String {
-    let mut out = String::new();
-    let _ = writeln!(out, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>");
-    let _ = writeln!(
-        out,
-        "<fmiModelDescription fmiVersion=\"3.0\" modelName=\"{0}\" instantiationToken=\"{1}\" description=\"{2}\" generationTool=\"agv cargo xtask fmu\" variableNamingConvention=\"flat\">",
-        info.name,
-        info.token(),
-        xml(info.description)
+    let mut doc = Document::new();
+    let token = info.token();
+    doc.open(
+        "fmiModelDescription",
+        &[("fmiVersion", "3.0"), ("modelName", info.name), ("instantiationToken", &token), ("description", info.description), ("generationTool", "agv cargo xtask fmu"), ("variableNamingConvention", "flat")],
     );
-    let _ = writeln!(out, "  <CoSimulation modelIdentifier=\"{}\" canHandleVariableCommunicationStepSize=\"true\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" hasEventMode=\"false\" providesIntermediateUpdate=\"false\" canReturnEarlyAfterIntermediateUpdate=\"false\"/>", info.name);
-    unit_definitions(info, &mut out);
+    doc.empty(
+        "CoSimulation",
+        &[
+            ("modelIdentifier", info.name),
+            ("canHandleVariableCommunicationStepSize", "true"),
+            ("canGetAndSetFMUState", "true"),
+            ("canSerializeFMUState", "true"),
+            ("hasEventMode", "false"),
+            ("providesIntermediateUpdate", "false"),
+            ("canReturnEarlyAfterIntermediateUpdate", "false"),
+        ],
+    );
+    unit_definitions(info, &mut doc);
     let units = used_units(info);
     if !units.is_empty() {
-        out.push_str("  <TypeDefinitions>\n");
+        doc.open("TypeDefinitions", &[]);
         for (unit, _) in units {
-            let _ = writeln!(out, "    <Float64Type name=\"{}\" unit=\"{}\"/>", type_name(unit), xml(unit));
+            doc.empty("Float64Type", &[("name", &type_name(unit)), ("unit", unit)]);
         }
-        out.push_str("  </TypeDefinitions>\n");
+        doc.close("TypeDefinitions");
     }
-    log_categories(&mut out);
-    default_experiment(info, &mut out);
-    out.push_str("  <ModelVariables>\n");
-    let _ = writeln!(out, "    <Float64 name=\"time\" valueReference=\"{}\" causality=\"independent\" variability=\"continuous\" description=\"Simulation time\"/>", time_vr(info));
+    log_categories(&mut doc);
+    default_experiment(info, &mut doc);
+    doc.open("ModelVariables", &[]);
+    let time = time_vr(info).to_string();
+    doc.empty("Float64", &[("name", "time"), ("valueReference", &time), ("causality", "independent"), ("variability", "continuous"), ("description", "Simulation time")]);
     for (vr, v) in info.variables.iter().enumerate() {
         let element = match v.ty {
             VarType::Real => "Float64",
             VarType::Integer => "Int32",
             VarType::Boolean => "Boolean",
         };
-        let initial = if v.causality == Causality::Output { " initial=\"calculated\"" } else { "" };
-        let declared = if v.ty == VarType::Real && !v.unit.is_empty() { format!(" declaredType=\"{}\"", type_name(v.unit)) } else { String::new() };
-        let _ = writeln!(out, "    <{element} name=\"{}\" valueReference=\"{vr}\" causality=\"{}\" variability=\"{}\"{initial}{}{declared} description=\"{}\"/>", v.name, causality(v), variability(v), start_attribute(v), xml(v.description));
+        let (reference, start, declared) = (vr.to_string(), start_value(v), type_name(v.unit));
+        let mut attributes = vec![("name", v.name), ("valueReference", reference.as_str()), ("causality", causality(v)), ("variability", variability(v))];
+        if v.causality == Causality::Output {
+            attributes.push(("initial", "calculated"));
+        }
+        if let Some(start) = &start {
+            attributes.push(("start", start));
+        }
+        if v.ty == VarType::Real && !v.unit.is_empty() {
+            attributes.push(("declaredType", &declared));
+        }
+        attributes.push(("description", v.description));
+        doc.empty(element, &attributes);
     }
-    out.push_str("  </ModelVariables>\n  <ModelStructure>\n");
-    let outputs: Vec<(usize, &Variable)> = info.variables.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).collect();
-    for (vr, v) in &outputs {
-        let deps: Vec<String> = v.depends_on.iter().map(u32::to_string).collect();
-        let kinds: Vec<&str> = v.depends_on.iter().map(|_| "dependent").collect();
-        let _ = writeln!(out, "    <Output valueReference=\"{vr}\" dependencies=\"{}\" dependenciesKind=\"{}\"/>", deps.join(" "), kinds.join(" "));
+    doc.close("ModelVariables");
+    doc.open("ModelStructure", &[]);
+    for (element, dependencies) in [("Output", false), ("InitialUnknown", true)] {
+        for (vr, v) in outputs(info) {
+            let deps = if dependencies { initial_dependencies(info, v) } else { v.depends_on.clone() };
+            let (references, kinds) = dependency_lists(&deps, 0);
+            let reference = vr.to_string();
+            doc.empty(element, &[("valueReference", &reference), ("dependencies", &references), ("dependenciesKind", &kinds)]);
+        }
     }
-    for (vr, v) in &outputs {
-        let deps: Vec<String> = initial_dependencies(info, v).iter().map(u32::to_string).collect();
-        let kinds: Vec<&str> = deps.iter().map(|_| "dependent").collect();
-        let _ = writeln!(out, "    <InitialUnknown valueReference=\"{vr}\" dependencies=\"{}\" dependenciesKind=\"{}\"/>", deps.join(" "), kinds.join(" "));
-    }
-    out.push_str("  </ModelStructure>\n</fmiModelDescription>\n");
-    out
+    doc.close("ModelStructure");
+    doc.close("fmiModelDescription");
+    doc.finish()
 }
 
 /// documentation/index.html: the interface as a table.
@@ -233,8 +280,7 @@ pub fn documentation(info: &ModelInfo) -> String {
     let _ = writeln!(out, "<p>Default experiment: start {start} s, stop {stop} s, step {step} s.</p>");
     out.push_str("<table border=\"1\" cellpadding=\"3\">\n<tr><th>name</th><th>vr</th><th>causality</th><th>type</th><th>start</th><th>unit</th><th>description</th></tr>\n");
     for (vr, v) in info.variables.iter().enumerate() {
-        let start = start_attribute(v);
-        let start = start.trim().trim_start_matches("start=").trim_matches('"');
+        let start = start_value(v).unwrap_or_default();
         let _ = writeln!(out, "<tr><td>{}</td><td>{vr}</td><td>{}</td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td></tr>", v.name, causality(v), v.ty, start, xml(v.unit), xml(v.description));
     }
     out.push_str("</table>\n</body></html>\n");
@@ -253,8 +299,7 @@ pub fn model_description(info: &ModelInfo, version: FmiVersion) -> String {
 pub fn markdown_table(info: &ModelInfo) -> String {
     let mut out = String::from("| name | causality | type | start | unit | description |\n| --- | --- | --- | --- | --- | --- |\n");
     for v in &info.variables {
-        let start = start_attribute(v);
-        let start = start.trim().trim_start_matches("start=").trim_matches('"');
+        let start = start_value(v).unwrap_or_default();
         let _ = writeln!(out, "| `{}` | {} | {:?} | {} | {} | {} |", v.name, causality(v), v.ty, start, v.unit, v.description.replace('|', "\\|"));
     }
     out

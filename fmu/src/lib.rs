@@ -13,7 +13,9 @@ pub mod model;
 pub mod models;
 pub mod naming;
 pub mod row;
+pub mod ssp;
 pub mod variable;
+pub mod xml;
 
 #[cfg(any(feature = "controller", feature = "plant", feature = "system"))]
 mod ffi;

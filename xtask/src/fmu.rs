@@ -107,30 +107,30 @@ pub fn build(python: &Path) -> Result<(), String> {
     Ok(())
 }
 
-/// The value of the first `attribute="..."` after `after` in a model description.
-fn attribute<T: std::str::FromStr>(xml: &str, after: &str, attribute: &str) -> Result<T, String> {
-    let from = xml.find(after).ok_or_else(|| format!("no {after} in the model description"))?;
-    let key = format!("{attribute}=\"");
-    let at = xml[from..].find(&key).ok_or_else(|| format!("no {attribute} after {after}"))? + from + key.len();
-    xml[at..].split('"').next().and_then(|v| v.parse().ok()).ok_or_else(|| format!("{attribute} after {after} is not a number"))
-}
-
-/// The defaults the SSP is built around: the controller's stop time, the plant's gearbox and encoder (the FMI 3
-/// descriptions hold start values inline).
-fn ssp_defaults(files: &Path) -> Result<crate::ssp::Defaults, String> {
-    let controller = String::from_utf8_lossy(&read(&files.join("AgvController.fmi2.xml"))?).into_owned();
-    let plant = String::from_utf8_lossy(&read(&files.join("AgvPlant.fmi3.xml"))?).into_owned();
-    Ok(crate::ssp::Defaults {
-        stop_time: attribute(&controller, "<DefaultExperiment", "stopTime")?,
-        gear_ratio: attribute(&plant, "name=\"gearRatio\"", "start")?,
-        counts_per_motor_rev: attribute(&plant, "name=\"encoderCountsPerMotorRev\"", "start")?,
-    })
+/// Every file under `dir` as (path under `prefix`, bytes).
+fn collect(dir: &Path, prefix: &str, entries: &mut Vec<(String, Vec<u8>)>) -> Result<(), String> {
+    for entry in std::fs::read_dir(dir).map_err(|e| format!("{}: {e}", dir.display()))? {
+        let path = entry.map_err(|e| e.to_string())?.path();
+        let name = format!("{prefix}{}", path.file_name().and_then(|n| n.to_str()).ok_or("a file name that is not UTF-8")?);
+        if path.is_dir() {
+            collect(&path, &format!("{name}/"), entries)?;
+        } else {
+            entries.push((name, read(&path)?));
+        }
+    }
+    Ok(())
 }
 
 /// target/fmu/2.0/AgvClosedLoop.ssp from the FMI 2 FMUs just written.
 fn write_ssp(target: &Path, files: &Path) -> Result<(), String> {
     let folder = target.join("fmu/2.0");
-    let entries = crate::ssp::files(read(&folder.join("AgvController.fmu"))?, read(&folder.join("AgvPlant.fmu"))?, &ssp_defaults(files)?);
+    // The SSD names the FMUs resources/{model}.fmu; agv-fmu-files wrote the text files from the tables.
+    let mut entries = Vec::new();
+    for model in ["AgvController", "AgvPlant"] {
+        entries.push((format!("resources/{model}.fmu"), read(&folder.join(format!("{model}.fmu")))?));
+    }
+    collect(&files.join("ssp"), "", &mut entries)?;
+    entries.sort();
     let ssp = folder.join("AgvClosedLoop.ssp");
     write_fmu(&ssp, &entries)?;
     eprintln!("xtask: wrote {}", ssp.display());

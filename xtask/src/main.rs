@@ -8,7 +8,6 @@
 
 mod bench;
 mod fmu;
-mod ssp;
 mod system;
 mod venv;
 mod wheel;

@@ -1,5 +1,5 @@
 //! `agv-fmu-files DIR`: writes every model's FMI 2 and 3 model description and documentation page into DIR,
-//! with `models.tsv` (feature, model name per line). `cargo xtask fmu` runs it after making sure libclang is
+//! with `models.tsv` (feature, model name per line), and the text files of AgvClosedLoop.ssp into DIR/ssp. `cargo xtask fmu` runs it after making sure libclang is
 //! there, so that xtask itself builds without it (this crate's fmi-sys runs bindgen).
 
 use agv_fmu::description::{self, FmiVersion};
@@ -16,7 +16,18 @@ fn write_all(dir: &std::path::Path) -> std::io::Result<()> {
         std::fs::write(dir.join(format!("{}.html", info.name)), description::documentation(info))?;
         manifest.push_str(&format!("{feature}\t{}\n", info.name));
     }
-    std::fs::write(dir.join("models.tsv"), manifest)
+    std::fs::write(dir.join("models.tsv"), manifest)?;
+    // A fresh folder: the package takes every file in it.
+    let ssp = dir.join("ssp");
+    if ssp.exists() {
+        std::fs::remove_dir_all(&ssp)?;
+    }
+    for (path, text) in agv_fmu::ssp::files() {
+        let path = ssp.join(path);
+        std::fs::create_dir_all(path.parent().expect("a file in a folder"))?;
+        std::fs::write(path, text)?;
+    }
+    Ok(())
 }
 
 fn main() -> ExitCode {

@@ -1,0 +1,259 @@
+//! The text files of AgvClosedLoop.ssp, the two-FMU closed loop as an SSP 1.0 package for SSP masters (libcosim,
+//! fmpy, OMSimulator): SystemStructure.ssd, parameter sets (SSV) and parameter mappings (SSM). `cargo xtask fmu`
+//! zips them with the FMI 2 FMUs. Connector kinds and types, and the defaults the package is built around, come
+//! from the controller's and the plant's variable tables.
+//!
+//! Every set runs the controller with commandDelaySamples = 1: a command acts from the sample after its counts,
+//! so Jacobi masters (libcosim, fmpy's SSP loop) and Gauss-Seidel ones give the same loop.
+//!
+//! The encoder resolution is one parameter, `encoderCountsPerWheelRev` in resources/encoder.ssv, bound to both
+//! components through a parameter mapping: 1:1 to the controller's `encoderCountsPerRev`, and through the gearbox
+//! to the plant's `encoderCountsPerMotorRev`. SSP 1.0 transforms integers by a table only
+//! (IntegerMappingTransformation), so the plant's mapping lists a catalogue of quadrature encoders.
+
+use crate::model::ModelInfo;
+use crate::models::{controller, plant};
+use crate::variable::{Causality, VarType, Variable};
+use crate::xml::Document;
+
+/// A parameter value of a set, under its SSP name (`plant.frictionCoefficient`).
+enum Value {
+    Real(f64),
+    Integer(i64),
+}
+
+/// A parameter set: name, description, values beyond [`common`].
+type Set = (&'static str, &'static str, Vec<(&'static str, Value)>);
+
+/// The parameter sets.
+fn sets() -> Vec<Set> {
+    let nominal_radius = start(&controller::INFO, "wheelRadius");
+    vec![
+        ("paper", "The paper's robot and path on a dry floor", vec![]),
+        ("wet_floor", "A wet floor: adhesion 0.3, sliding 0.22", vec![("plant.frictionCoefficient", Value::Real(0.3)), ("plant.slidingFrictionCoefficient", Value::Real(0.22))]),
+        (
+            "heavy_payload",
+            "A 40 kg payload 0.15 m ahead of the axle and 0.05 m to the left",
+            vec![("plant.payloadMass", Value::Real(40.0)), ("plant.payloadX", Value::Real(0.15)), ("plant.payloadY", Value::Real(0.05))],
+        ),
+        ("wheel_radius_error", "The right wheel 0.5 % larger than the controller assumes", vec![("plant.wheelRadiusRight", Value::Real(nominal_radius * 1.005))]),
+    ]
+}
+
+/// Values every set holds: the delay compensation for a master that sends the command one sample late.
+fn common() -> Vec<(&'static str, Value)> {
+    vec![("controller.commandDelaySamples", Value::Integer(1))]
+}
+
+/// Counts per motor revolution of the plant's encoder catalogue (x4 quadrature of 4 to 256 lines): the
+/// resolutions the plant's mapping can take.
+const MOTOR_ENCODER_CATALOGUE: [i64; 7] = [16, 32, 64, 128, 256, 512, 1024];
+
+/// The signals between the components: (from, to, connector name, the same on both sides).
+const CONNECTIONS: [(&str, &str, &str); 4] = [("plant", "controller", "encoderLeft"), ("plant", "controller", "encoderRight"), ("controller", "plant", "wheelSpeedRightCmd"), ("controller", "plant", "wheelSpeedLeftCmd")];
+
+/// Outputs a master records beside the connected ones: the plant's true pose.
+const OBSERVED: [(&str, &str); 3] = [("plant", "x"), ("plant", "y"), ("plant", "theta")];
+
+/// The two components: SSP name and model.
+fn components() -> [(&'static str, &'static ModelInfo); 2] {
+    [("controller", &*controller::INFO), ("plant", &*plant::INFO)]
+}
+
+fn variable<'a>(info: &'a ModelInfo, name: &str) -> &'a Variable {
+    info.variables.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("{} has no variable {name}", info.name))
+}
+
+/// A variable's start value in its table.
+fn start(info: &ModelInfo, name: &str) -> f64 {
+    variable(info, name).start
+}
+
+/// Counts per wheel revolution of a motor encoder of `counts_per_motor_rev`, through the plant's gearbox.
+fn counts_per_wheel_rev(counts_per_motor_rev: i64) -> i64 {
+    (start(&plant::INFO, "gearRatio") * counts_per_motor_rev as f64).round() as i64
+}
+
+/// The package's one encoder resolution: the plant's default encoder behind its default gearbox.
+fn encoder_resolution() -> i64 {
+    counts_per_wheel_rev(start(&plant::INFO, "encoderCountsPerMotorRev") as i64)
+}
+
+/// The names a component's connectors need, in the order of its table: connected, observed, or set by a set.
+fn connector_names(component: &str, info: &ModelInfo) -> Vec<&'static str> {
+    let prefix = format!("{component}.");
+    let set_names: Vec<String> = sets().into_iter().flat_map(|(_, _, values)| values).chain(common()).filter_map(|(n, _)| n.strip_prefix(prefix.as_str()).map(str::to_string)).collect();
+    let mapped = encoder_mapping_target(component);
+    let used = |name: &str| {
+        CONNECTIONS.iter().any(|(from, to, n)| *n == name && (*from == component || *to == component))
+            || OBSERVED.contains(&(component, name))
+            || set_names.iter().any(|n| n == name)
+            || name == mapped
+    };
+    info.variables.iter().map(|v| v.name).filter(|n| used(n)).collect()
+}
+
+fn ssp_type(v: &Variable) -> &'static str {
+    match v.ty {
+        VarType::Real => "Real",
+        VarType::Integer => "Integer",
+        VarType::Boolean => "Boolean",
+    }
+}
+
+fn kind(v: &Variable) -> &'static str {
+    match v.causality {
+        Causality::Parameter => "parameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+    }
+}
+
+/// The variable of a component that the encoder resolution feeds.
+fn encoder_mapping_target(component: &str) -> &'static str {
+    if component == "controller" {
+        "encoderCountsPerRev"
+    } else {
+        "encoderCountsPerMotorRev"
+    }
+}
+
+/// A component: its connectors, the paper's values in its own names first (libcosim does not strip a binding's
+/// prefix, and applies a component's first binding only), then the encoder resolution through its mapping.
+fn component(doc: &mut Document, name: &str, info: &ModelInfo) {
+    let source = format!("resources/{}.fmu", info.name);
+    doc.open("ssd:Component", &[("name", name), ("type", "application/x-fmu-sharedlibrary"), ("source", &source)]);
+    doc.open("ssd:Connectors", &[]);
+    for connector in connector_names(name, info) {
+        let v = variable(info, connector);
+        doc.open("ssd:Connector", &[("name", connector), ("kind", kind(v))]);
+        doc.empty(&format!("ssc:{}", ssp_type(v)), &[]);
+        doc.close("ssd:Connector");
+    }
+    doc.close("ssd:Connectors");
+    doc.open("ssd:ParameterBindings", &[]);
+    if !own_defaults(name).is_empty() {
+        doc.empty("ssd:ParameterBinding", &[("source", &format!("resources/paper.{name}.ssv"))]);
+    }
+    doc.open("ssd:ParameterBinding", &[("source", "resources/encoder.ssv")]);
+    doc.empty("ssd:ParameterMapping", &[("source", &format!("resources/encoder.{name}.ssm"))]);
+    doc.close("ssd:ParameterBinding");
+    doc.close("ssd:ParameterBindings");
+    doc.close("ssd:Component");
+}
+
+/// SystemStructure.ssd, with the paper's set bound by default; the default experiment is the controller's.
+fn ssd() -> String {
+    let mut doc = Document::new();
+    doc.open(
+        "ssd:SystemStructureDescription",
+        &[("xmlns:ssc", "http://ssp-standard.org/SSP1/SystemStructureCommon"), ("xmlns:ssd", "http://ssp-standard.org/SSP1/SystemStructureDescription"), ("version", "1.0"), ("name", "AgvClosedLoop")],
+    );
+    doc.open("ssd:System", &[("name", "AgvClosedLoop"), ("description", "AgvController drives AgvPlant: encoder counts one way, wheel-speed commands the other")]);
+    doc.open("ssd:Elements", &[]);
+    for (name, info) in components() {
+        component(&mut doc, name, info);
+    }
+    doc.close("ssd:Elements");
+    doc.open("ssd:Connections", &[]);
+    for (from, to, name) in CONNECTIONS {
+        doc.empty("ssd:Connection", &[("startElement", from), ("startConnector", name), ("endElement", to), ("endConnector", name)]);
+    }
+    doc.close("ssd:Connections");
+    doc.close("ssd:System");
+    let (start, stop, _) = (controller::INFO.default_experiment)();
+    doc.empty("ssd:DefaultExperiment", &[("startTime", &format!("{start:?}")), ("stopTime", &format!("{stop:?}"))]);
+    doc.close("ssd:SystemStructureDescription");
+    doc.finish()
+}
+
+/// An SSV file of exactly `values`.
+fn ssv(name: &str, description: Option<&str>, values: &[(&str, Value)]) -> String {
+    let mut doc = Document::new();
+    let mut attributes = vec![("xmlns:ssv", "http://ssp-standard.org/SSP1/SystemStructureParameterValues"), ("version", "1.0"), ("name", name)];
+    if let Some(description) = description {
+        attributes.push(("description", description));
+    }
+    doc.open("ssv:ParameterSet", &attributes);
+    doc.open("ssv:Parameters", &[]);
+    for (parameter, value) in values {
+        doc.open("ssv:Parameter", &[("name", parameter)]);
+        match value {
+            Value::Real(v) => doc.empty("ssv:Real", &[("value", &format!("{v:?}"))]),
+            Value::Integer(v) => doc.empty("ssv:Integer", &[("value", &v.to_string())]),
+        }
+        doc.close("ssv:Parameter");
+    }
+    doc.close("ssv:Parameters");
+    doc.close("ssv:ParameterSet");
+    doc.finish()
+}
+
+/// The parameter mapping of the encoder resolution onto one component (an SSM file).
+fn encoder_mapping(component: &str) -> String {
+    let mut doc = Document::new();
+    doc.open("ssm:ParameterMapping", &[("xmlns:ssm", "http://ssp-standard.org/SSP1/SystemStructureParameterMapping"), ("xmlns:ssc", "http://ssp-standard.org/SSP1/SystemStructureCommon"), ("version", "1.0")]);
+    let entry = [("source", "encoderCountsPerWheelRev"), ("target", encoder_mapping_target(component))];
+    if component == "controller" {
+        doc.empty("ssm:MappingEntry", &entry);
+    } else {
+        doc.open("ssm:MappingEntry", &entry);
+        doc.open("ssc:IntegerMappingTransformation", &[]);
+        for motor in MOTOR_ENCODER_CATALOGUE {
+            doc.empty("ssc:MapEntry", &[("source", &counts_per_wheel_rev(motor).to_string()), ("target", &motor.to_string())]);
+        }
+        doc.close("ssc:IntegerMappingTransformation");
+        doc.close("ssm:MappingEntry");
+    }
+    doc.close("ssm:ParameterMapping");
+    doc.finish()
+}
+
+/// The common values of one component, without its prefix.
+fn own_defaults(component: &str) -> Vec<(&'static str, Value)> {
+    let prefix = format!("{component}.");
+    common().into_iter().filter_map(|(n, v)| n.strip_prefix(prefix.as_str()).map(|n| (n, v))).collect()
+}
+
+/// The package's text files: (path in the zip, text). The FMUs go beside them as resources/{model}.fmu.
+pub fn files() -> Vec<(String, String)> {
+    let mut files = vec![("SystemStructure.ssd".to_string(), ssd())];
+    for (name, description, values) in sets() {
+        let all: Vec<(&str, Value)> = common().into_iter().chain(values).collect();
+        files.push((format!("resources/{name}.ssv"), ssv(name, Some(description), &all)));
+    }
+    let description = "Encoder counts per wheel revolution, x4 quadrature, on both sides of the loop";
+    files.push(("resources/encoder.ssv".to_string(), ssv("encoder", Some(description), &[("encoderCountsPerWheelRev", Value::Integer(encoder_resolution()))])));
+    for (component, _) in components() {
+        let own = own_defaults(component);
+        if !own.is_empty() {
+            files.push((format!("resources/paper.{component}.ssv"), ssv(&format!("paper.{component}"), None, &own)));
+        }
+        files.push((format!("resources/encoder.{component}.ssm"), encoder_mapping(component)));
+    }
+    files
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_encoder_resolution_is_the_plants_encoder_behind_its_gearbox() {
+        assert_eq!(encoder_resolution(), 3200);
+        assert_eq!(start(&controller::INFO, "encoderCountsPerRev") as i64, encoder_resolution(), "the controller's default agrees");
+        let plant_mapping = encoder_mapping("plant");
+        assert!(plant_mapping.contains("<ssc:MapEntry source=\"3200\" target=\"64\"/>"), "{plant_mapping}");
+    }
+
+    #[test]
+    fn every_connector_is_a_variable_of_its_model_with_its_kind() {
+        let ssd = ssd();
+        for (from, to, name) in CONNECTIONS {
+            assert_eq!(kind(variable(components().iter().find(|(n, _)| *n == from).unwrap().1, name)), "output");
+            assert_eq!(kind(variable(components().iter().find(|(n, _)| *n == to).unwrap().1, name)), "input");
+        }
+        assert!(ssd.contains("<ssd:Connector name=\"frictionCoefficient\" kind=\"parameter\">"), "{ssd}");
+        assert!(ssd.contains("<ssd:Connector name=\"encoderCountsPerMotorRev\" kind=\"parameter\">"), "{ssd}");
+    }
+}
