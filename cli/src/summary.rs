@@ -1,7 +1,7 @@
 //! Figures of merit of a run.
 
 use crate::closed_loop::Run;
-use agv_controller::angle::wrap_angle;
+use crate::matrix::metrics::Metrics;
 use serde::Serialize;
 
 /// What a run achieved. Distances in m, angles in rad, times in s.
@@ -47,8 +47,8 @@ impl Summary {
         let rows = &run.rows;
         let last = rows.last().expect("a run has at least one sample");
         let max = |f: &dyn Fn(&crate::Row) -> f64| rows.iter().map(f).fold(0.0, f64::max);
-        let goal = run.scenario.controller.path_end();
-        let drift = |r: &crate::Row| r.truth.distance(&r.control.estimate);
+        // The figures it shares with a matrix case are the case's metrics.
+        let metrics = Metrics::of(run);
         Summary {
             path_length: run.path_length,
             duration: run.duration,
@@ -60,12 +60,12 @@ impl Summary {
             final_abs_e1: last.control.error.tangential.abs(),
             final_abs_e2: last.control.error.lateral.abs(),
             final_abs_e3: last.control.error.heading.abs(),
-            final_goal_distance: last.truth.distance(&goal),
-            final_goal_heading_error: wrap_angle(last.truth.theta - goal.theta).abs(),
-            limit_active_share: rows.iter().filter(|r| r.control.limits.any()).count() as f64 / rows.len() as f64,
-            final_position_drift: drift(last),
-            final_heading_drift: wrap_angle(last.truth.theta - last.control.estimate.theta).abs(),
-            max_position_drift: max(&drift),
+            final_goal_distance: metrics.final_goal_distance,
+            final_goal_heading_error: metrics.final_heading_error,
+            limit_active_share: metrics.limit_active_share,
+            final_position_drift: metrics.final_position_drift,
+            final_heading_drift: metrics.final_heading_drift,
+            max_position_drift: metrics.max_position_drift,
         }
     }
 
