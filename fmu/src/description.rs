@@ -33,14 +33,6 @@ fn number(value: f64) -> String {
     format!("{value:?}")
 }
 
-fn causality(v: &Variable) -> &'static str {
-    match v.causality {
-        Causality::Parameter => "parameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-    }
-}
-
 fn variability(v: &Variable) -> &'static str {
     match v.variability {
         Variability::Fixed => "fixed",
@@ -148,7 +140,7 @@ pub fn fmi2(info: &ModelInfo) -> String {
     for (vr, v) in info.variables.iter().enumerate() {
         doc.comment(&format!(" index {} ", vr + 1));
         let reference = vr.to_string();
-        let mut attributes = vec![("name", v.name), ("valueReference", reference.as_str()), ("causality", causality(v)), ("variability", variability(v))];
+        let mut attributes = vec![("name", v.name), ("valueReference", reference.as_str()), ("causality", v.causality.name()), ("variability", variability(v))];
         if v.causality == Causality::Output {
             attributes.push(("initial", "calculated"));
         }
@@ -159,12 +151,7 @@ pub fn fmi2(info: &ModelInfo) -> String {
         if v.ty == VarType::Real && !v.unit.is_empty() {
             type_attributes.push(("unit", v.unit));
         }
-        let element = match v.ty {
-            VarType::Real => "Real",
-            VarType::Integer => "Integer",
-            VarType::Boolean => "Boolean",
-        };
-        doc.empty(element, &type_attributes);
+        doc.empty(v.ty.fmi2_name(), &type_attributes);
         doc.close("ScalarVariable");
     }
     doc.close("ModelVariables");
@@ -241,7 +228,7 @@ pub fn fmi3(info: &ModelInfo) -> String {
             VarType::Boolean => "Boolean",
         };
         let (reference, start, declared) = (vr.to_string(), start_value(v), type_name(v.unit));
-        let mut attributes = vec![("name", v.name), ("valueReference", reference.as_str()), ("causality", causality(v)), ("variability", variability(v))];
+        let mut attributes = vec![("name", v.name), ("valueReference", reference.as_str()), ("causality", v.causality.name()), ("variability", variability(v))];
         if v.causality == Causality::Output {
             attributes.push(("initial", "calculated"));
         }
@@ -281,7 +268,7 @@ pub fn documentation(info: &ModelInfo) -> String {
     out.push_str("<table border=\"1\" cellpadding=\"3\">\n<tr><th>name</th><th>vr</th><th>causality</th><th>type</th><th>start</th><th>unit</th><th>description</th></tr>\n");
     for (vr, v) in info.variables.iter().enumerate() {
         let start = start_value(v).unwrap_or_default();
-        let _ = writeln!(out, "<tr><td>{}</td><td>{vr}</td><td>{}</td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td></tr>", v.name, causality(v), v.ty, start, xml(v.unit), xml(v.description));
+        let _ = writeln!(out, "<tr><td>{}</td><td>{vr}</td><td>{}</td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td></tr>", v.name, v.causality.name(), v.ty, start, xml(v.unit), xml(v.description));
     }
     out.push_str("</table>\n</body></html>\n");
     out
@@ -300,7 +287,7 @@ pub fn markdown_table(info: &ModelInfo) -> String {
     let mut out = String::from("| name | causality | type | start | unit | description |\n| --- | --- | --- | --- | --- | --- |\n");
     for v in &info.variables {
         let start = start_value(v).unwrap_or_default();
-        let _ = writeln!(out, "| `{}` | {} | {:?} | {} | {} | {} |", v.name, causality(v), v.ty, start, v.unit, v.description.replace('|', "\\|"));
+        let _ = writeln!(out, "| `{}` | {} | {:?} | {} | {} | {} |", v.name, v.causality.name(), v.ty, start, v.unit, v.description.replace('|', "\\|"));
     }
     out
 }

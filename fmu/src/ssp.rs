@@ -13,7 +13,7 @@
 
 use crate::model::ModelInfo;
 use crate::models::{controller, plant};
-use crate::variable::{Causality, VarType, Variable};
+use crate::variable::Variable;
 use crate::xml::Document;
 
 /// A parameter value of a set, under its SSP name (`plant.frictionCoefficient`).
@@ -93,22 +93,6 @@ fn connector_names(component: &str, info: &ModelInfo) -> Vec<&'static str> {
     info.variables.iter().map(|v| v.name).filter(|n| used(n)).collect()
 }
 
-fn ssp_type(v: &Variable) -> &'static str {
-    match v.ty {
-        VarType::Real => "Real",
-        VarType::Integer => "Integer",
-        VarType::Boolean => "Boolean",
-    }
-}
-
-fn kind(v: &Variable) -> &'static str {
-    match v.causality {
-        Causality::Parameter => "parameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-    }
-}
-
 /// The variable of a component that the encoder resolution feeds.
 fn encoder_mapping_target(component: &str) -> &'static str {
     if component == "controller" {
@@ -126,8 +110,8 @@ fn component(doc: &mut Document, name: &str, info: &ModelInfo) {
     doc.open("ssd:Connectors", &[]);
     for connector in connector_names(name, info) {
         let v = variable(info, connector);
-        doc.open("ssd:Connector", &[("name", connector), ("kind", kind(v))]);
-        doc.empty(&format!("ssc:{}", ssp_type(v)), &[]);
+        doc.open("ssd:Connector", &[("name", connector), ("kind", v.causality.name())]);
+        doc.empty(&format!("ssc:{}", v.ty.fmi2_name()), &[]);
         doc.close("ssd:Connector");
     }
     doc.close("ssd:Connectors");
@@ -237,6 +221,7 @@ pub fn files() -> Vec<(String, String)> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::variable::Causality;
 
     #[test]
     fn the_encoder_resolution_is_the_plants_encoder_behind_its_gearbox() {
@@ -250,8 +235,8 @@ mod tests {
     fn every_connector_is_a_variable_of_its_model_with_its_kind() {
         let ssd = ssd();
         for (from, to, name) in CONNECTIONS {
-            assert_eq!(kind(variable(components().iter().find(|(n, _)| *n == from).unwrap().1, name)), "output");
-            assert_eq!(kind(variable(components().iter().find(|(n, _)| *n == to).unwrap().1, name)), "input");
+            assert_eq!(variable(components().iter().find(|(n, _)| *n == from).unwrap().1, name).causality, Causality::Output);
+            assert_eq!(variable(components().iter().find(|(n, _)| *n == to).unwrap().1, name).causality, Causality::Input);
         }
         assert!(ssd.contains("<ssd:Connector name=\"frictionCoefficient\" kind=\"parameter\">"), "{ssd}");
         assert!(ssd.contains("<ssd:Connector name=\"encoderCountsPerMotorRev\" kind=\"parameter\">"), "{ssd}");

@@ -14,6 +14,17 @@ pub enum VarType {
     Boolean,
 }
 
+impl VarType {
+    /// The FMI 2 element name, which SSP connectors use too.
+    pub fn fmi2_name(self) -> &'static str {
+        match self {
+            VarType::Real => "Real",
+            VarType::Integer => "Integer",
+            VarType::Boolean => "Boolean",
+        }
+    }
+}
+
 /// What a variable is for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Causality {
@@ -23,6 +34,17 @@ pub enum Causality {
     Input,
     /// Read by the master.
     Output,
+}
+
+impl Causality {
+    /// The name FMI 2 and 3 write (and an SSP connector's `kind`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+        }
+    }
 }
 
 /// When a variable may change.
