@@ -124,12 +124,17 @@ fn collect(dir: &Path, prefix: &str, entries: &mut Vec<(String, Vec<u8>)>) -> Re
 /// target/fmu/2.0/AgvClosedLoop.ssp from the FMI 2 FMUs just written.
 fn write_ssp(target: &Path, files: &Path) -> Result<(), String> {
     let folder = target.join("fmu/2.0");
-    // The SSD names the FMUs resources/{model}.fmu; agv-fmu-files wrote the text files from the tables.
+    // agv-fmu-files wrote the text files from the tables; the package holds the FMUs that its SSD names.
     let mut entries = Vec::new();
-    for model in ["AgvController", "AgvPlant"] {
-        entries.push((format!("resources/{model}.fmu"), read(&folder.join(format!("{model}.fmu")))?));
-    }
     collect(&files.join("ssp"), "", &mut entries)?;
+    let ssd = String::from_utf8_lossy(&read(&files.join("ssp/SystemStructure.ssd"))?).into_owned();
+    for entry in std::fs::read_dir(&folder).map_err(|e| format!("{}: {e}", folder.display()))? {
+        let name = entry.map_err(|e| e.to_string())?.file_name().to_string_lossy().into_owned();
+        let resource = format!("resources/{name}");
+        if name.ends_with(".fmu") && ssd.contains(&format!("source=\"{resource}\"")) {
+            entries.push((resource, read(&folder.join(&name))?));
+        }
+    }
     entries.sort();
     let ssp = folder.join("AgvClosedLoop.ssp");
     write_fmu(&ssp, &entries)?;
