@@ -19,6 +19,17 @@ pub fn fmu(version: &str, model: &str) -> PathBuf {
     path
 }
 
+/// An FMI 2 co-simulation instance of `import` through the `fmi` crate, started at 0 s with its default
+/// parameters and out of initialization mode.
+pub fn initialized_fmi2(import: &fmi::fmi2::import::Fmi2Import, name: &str) -> fmi::fmi2::instance::InstanceCS {
+    use fmi::fmi2::instance::Common as _;
+    let mut instance = import.instantiate_cs(name, false, true).unwrap();
+    instance.setup_experiment(None, 0.0, None).unwrap();
+    instance.enter_initialization_mode().unwrap();
+    instance.exit_initialization_mode().unwrap();
+    instance
+}
+
 /// The venv's python with the pinned fmpy and libcosimpy.
 pub fn python() -> PathBuf {
     let path = std::env::var("AGV_PYTHON").map(PathBuf::from).unwrap_or_else(|_| root().join(".venv/bin/python"));

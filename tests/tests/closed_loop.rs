@@ -9,7 +9,7 @@ use agv_fmu::models::{controller, plant, system};
 use agv_fmu::variable::{Causality, VarType};
 use agv_fmu::ModelInfo;
 use agv_plant::physics::GroundTruth;
-use agv_tests::{fmu, python_script};
+use agv_tests::{fmu, initialized_fmi2, python_script};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation as _, Common as _};
 
@@ -111,13 +111,8 @@ fn fmi_crate_co_simulation_of_both_fmus_matches_native_to_the_bit_in_every_outpu
     let native = native_run(&Scenario::default()).unwrap();
     let c_import: Fmi2Import = fmi::import::from_path(fmu("2.0", "AgvController")).unwrap();
     let p_import: Fmi2Import = fmi::import::from_path(fmu("2.0", "AgvPlant")).unwrap();
-    let mut c = c_import.instantiate_cs("controller", false, true).unwrap();
-    let mut p = p_import.instantiate_cs("plant", false, true).unwrap();
-    for i in [&mut c, &mut p] {
-        i.setup_experiment(None, 0.0, None).unwrap();
-        i.enter_initialization_mode().unwrap();
-        i.exit_initialization_mode().unwrap();
-    }
+    let mut c = initialized_fmi2(&c_import, "controller");
+    let mut p = initialized_fmi2(&p_import, "plant");
     let (cv, pv) = (|n: &str| controller::INFO.vr(n).unwrap(), |n: &str| plant::INFO.vr(n).unwrap());
     for (k, row) in native.rows.iter().enumerate() {
         // Gauss-Seidel: plant outputs -> controller inputs -> controller outputs -> plant inputs -> both step.
@@ -156,10 +151,7 @@ fn system_expected(row: &agv::Row) -> Vec<(&'static str, f64)> {
 fn the_system_fmu_is_the_native_closed_loop_to_the_bit_in_every_output() {
     let native = native_run(&Scenario::default()).unwrap();
     let import: Fmi2Import = fmi::import::from_path(fmu("2.0", "AgvSystem")).unwrap();
-    let mut s = import.instantiate_cs("system", false, true).unwrap();
-    s.setup_experiment(None, 0.0, None).unwrap();
-    s.enter_initialization_mode().unwrap();
-    s.exit_initialization_mode().unwrap();
+    let mut s = initialized_fmi2(&import, "system");
     for (k, row) in native.rows.iter().enumerate() {
         assert_outputs(k, "AgvSystem", outputs(&mut s, &system::INFO), system_expected(row));
         s.do_step(k as f64 * TS, TS, true).unwrap();

@@ -5,7 +5,7 @@ use agv::{run as native_run, Scenario};
 use agv_controller::kinematics::WheelSpeeds;
 use agv_fmu::models::controller::INFO;
 use agv_plant::{IdealPlant, IdealPlantParams};
-use agv_tests::fmu;
+use agv_tests::{fmu, initialized_fmi2};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation as _, Common as _};
 use fmi::fmi3::import::Fmi3Import;
@@ -31,10 +31,7 @@ fn output_vrs() -> [u32; 6] {
 fn fmi2_closed_loop_with_the_ideal_plant_matches_native_to_the_bit() {
     let native = native_run(&Scenario::paper()).unwrap();
     let import: Fmi2Import = fmi::import::from_path(fmu("2.0", "AgvController")).unwrap();
-    let mut c = import.instantiate_cs("controller", false, true).unwrap();
-    c.setup_experiment(None, 0.0, None).unwrap();
-    c.enter_initialization_mode().unwrap();
-    c.exit_initialization_mode().unwrap();
+    let mut c = initialized_fmi2(&import, "controller");
     let mut plant = IdealPlant::new(IdealPlantParams::default()).unwrap();
     let mut out = [0.0; 6];
     for (k, row) in native.rows.iter().enumerate() {
@@ -87,10 +84,7 @@ fn drive(c: &mut fmi::fmi2::instance::InstanceCS, plant: &mut IdealPlant, k0: us
 #[test]
 fn fmi2_state_round_trips_through_the_fmi_crate() {
     let import: Fmi2Import = fmi::import::from_path(fmu("2.0", "AgvController")).unwrap();
-    let mut a = import.instantiate_cs("a", false, true).unwrap();
-    a.setup_experiment(None, 0.0, None).unwrap();
-    a.enter_initialization_mode().unwrap();
-    a.exit_initialization_mode().unwrap();
+    let mut a = initialized_fmi2(&import, "a");
     let mut plant = IdealPlant::new(IdealPlantParams::default()).unwrap();
     drive(&mut a, &mut plant, 0, 150);
     let state = a.get_fmu_state().unwrap();
