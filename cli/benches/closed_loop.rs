@@ -27,12 +27,24 @@ fn benches(c: &mut Criterion) {
     group.finish();
 
     // The matrix runner: 20 paper-path physics cases over rayon's two threads (a core each here).
-    let spec = agv::matrix::Spec::from_toml("[base]\nplant = \"physics\"\n[axes]\n\"initial_pose.y\" = { range = { start = 0.0, stop = 0.01, num = 20 } }").unwrap();
+    let spec = agv::matrix::Spec::from_toml(
+        "[base]\nplant = \"physics\"\n[axes]\n\"initial_pose.y\" = { range = { start = 0.0, stop = 0.01, num = 20 } }",
+    )
+    .unwrap();
     let cases = agv::matrix::plan(&spec).unwrap();
     let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
     let mut group = c.benchmark_group("matrix");
     group.sample_size(10);
-    group.bench_function("20 physics cases 2 jobs", |b| b.iter(|| pool.install(|| cases.par_iter().map(|case| agv::matrix::runner::execute(case, &agv::matrix::engine::Engine::Native).0).collect::<Vec<_>>())));
+    group.bench_function("20 physics cases 2 jobs", |b| {
+        b.iter(|| {
+            pool.install(|| {
+                cases
+                    .par_iter()
+                    .map(|case| agv::matrix::runner::execute(case, &agv::matrix::engine::Engine::Native).0)
+                    .collect::<Vec<_>>()
+            })
+        })
+    });
     group.finish();
     fmu_engine(c);
     rapier_joint_assembly(c);
@@ -49,9 +61,21 @@ fn rapier_joint_assembly(c: &mut Criterion) {
         world.integration_parameters.dt = 1e-3;
         world.integration_parameters.num_solver_iterations = 1;
         let mass = |m, i| MassProperties::new(Vector::ZERO, m, i);
-        let chassis = world.bodies.insert(RigidBodyBuilder::dynamic().additional_mass_properties(mass(20.0, 0.4)).can_sleep(false).build());
-        let castor = world.bodies.insert(RigidBodyBuilder::dynamic().translation(Vector::new(-0.2, 0.0)).additional_mass_properties(mass(0.2, 4e-5)).can_sleep(false).build());
-        let joint = RevoluteJointBuilder::new().local_anchor1(Vector::new(-0.2, 0.0)).motor_model(MotorModel::ForceBased).motor_velocity(0.0, 1e3).motor_max_force(0.05);
+        let chassis = world
+            .bodies
+            .insert(RigidBodyBuilder::dynamic().additional_mass_properties(mass(20.0, 0.4)).can_sleep(false).build());
+        let castor = world.bodies.insert(
+            RigidBodyBuilder::dynamic()
+                .translation(Vector::new(-0.2, 0.0))
+                .additional_mass_properties(mass(0.2, 4e-5))
+                .can_sleep(false)
+                .build(),
+        );
+        let joint = RevoluteJointBuilder::new()
+            .local_anchor1(Vector::new(-0.2, 0.0))
+            .motor_model(MotorModel::ForceBased)
+            .motor_velocity(0.0, 1e3)
+            .motor_max_force(0.05);
         world.impulse_joints.insert(chassis, castor, joint, true);
         (world, chassis, castor)
     };
@@ -80,8 +104,14 @@ fn fmu_engine(c: &mut Criterion) {
     let mut group = c.benchmark_group("fmu engine 49 s");
     group.sample_size(10);
     for version in [2u8, 3] {
-        let engine = Engine::load(&EngineChoice::Fmu { fmu_dir: fmu_dir.clone(), fmi_version: version, controller_fmu: None }, &Default::default()).expect("the FMUs: run `cargo xtask fmu` first");
-        group.bench_function(format!("fmi{version}"), |b| b.iter(|| engine.run(black_box(&Scenario::default())).unwrap()));
+        let engine = Engine::load(
+            &EngineChoice::Fmu { fmu_dir: fmu_dir.clone(), fmi_version: version, controller_fmu: None },
+            &Default::default(),
+        )
+        .expect("the FMUs: run `cargo xtask fmu` first");
+        group.bench_function(format!("fmi{version}"), |b| {
+            b.iter(|| engine.run(black_box(&Scenario::default())).unwrap())
+        });
     }
     group.finish();
 }

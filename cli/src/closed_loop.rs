@@ -42,7 +42,10 @@ pub const RUNAWAY_DISTANCE: f64 = 10.0;
 fn divergence(row: &Row) -> Option<String> {
     let c = &row.control;
     let t = c.time;
-    if !row.truth.is_finite() || !c.estimate.is_finite() || !(c.wheel_commands.right.is_finite() && c.wheel_commands.left.is_finite()) {
+    if !row.truth.is_finite()
+        || !c.estimate.is_finite()
+        || !(c.wheel_commands.right.is_finite() && c.wheel_commands.left.is_finite())
+    {
         return Some(format!("non-finite state at t = {t} s"));
     }
     if row.detail.is_some_and(|d| d.wheels.iter().any(|w| !(w.speed.is_finite() && w.current.is_finite()))) {
@@ -95,7 +98,10 @@ pub fn run(scenario: &Scenario) -> Result<Run, ParamError> {
     let mut controller = SampledController::new(scenario.controller.clone())?;
     let mut plant: Box<dyn Plant> = match scenario.plant {
         PlantKind::Ideal => Box::new(IdealPlant::new(scenario.ideal_plant.clone())?),
-        PlantKind::Physics => Box::new(PhysicsPlant::new(scenario.physics_plant.clone()).map_err(|e| ParamError::new(format!("physics_plant.{}", e.name), e.reason))?),
+        PlantKind::Physics => Box::new(
+            PhysicsPlant::new(scenario.physics_plant.clone())
+                .map_err(|e| ParamError::new(format!("physics_plant.{}", e.name), e.reason))?,
+        ),
     };
     let trajectory = controller.trajectory().clone();
     Ok(run_loop(scenario, &trajectory, &mut controller, &mut plant))
@@ -104,7 +110,12 @@ pub fn run(scenario: &Scenario) -> Result<Run, ParamError> {
 /// The closed loop of a resolved `scenario` (reference `trajectory`) with any controller and plant: the
 /// exchange of counts and setpoints every Ts, Gauss-Seidel or Jacobi, until the stop time or a divergence. An
 /// error of the controller or the plant (an FMU call that failed) ends it as diverged, with its message.
-pub fn run_loop(scenario: Scenario, trajectory: &Trajectory, controller: &mut dyn LoopController, plant: &mut dyn LoopPlant) -> Run {
+pub fn run_loop(
+    scenario: Scenario,
+    trajectory: &Trajectory,
+    controller: &mut dyn LoopController,
+    plant: &mut dyn LoopPlant,
+) -> Run {
     let duration = trajectory.duration();
     let path_length = trajectory.path().length();
     let stop = scenario.stop_time.unwrap_or(duration + 5.0);

@@ -204,7 +204,14 @@ fn scenario(args: &SimulateArgs) -> Result<Scenario, String> {
         None => Scenario::default(),
     };
     let c = &mut s.controller;
-    let overrides = [(&mut c.k1, args.k1), (&mut c.k2, args.k2), (&mut c.k3, args.k3), (&mut c.reference_speed, args.vr), (&mut c.v_max, args.v_max), (&mut c.w_max, args.w_max)];
+    let overrides = [
+        (&mut c.k1, args.k1),
+        (&mut c.k2, args.k2),
+        (&mut c.k3, args.k3),
+        (&mut c.reference_speed, args.vr),
+        (&mut c.v_max, args.v_max),
+        (&mut c.w_max, args.w_max),
+    ];
     for (slot, value) in overrides {
         if let Some(v) = value {
             *slot = v;
@@ -245,7 +252,8 @@ fn simulate(args: &SimulateArgs) -> Result<(), (u8, String)> {
     let scenario = scenario(args).map_err(|e| (2, e))?;
     let run = run(&scenario).map_err(|e| (2, e.to_string()))?;
     let summary = Summary::of(&run);
-    output::write(&args.out, &run, &summary).map_err(|e| (1, format!("cannot write to {}: {e}", args.out.display())))?;
+    output::write(&args.out, &run, &summary)
+        .map_err(|e| (1, format!("cannot write to {}: {e}", args.out.display())))?;
     if !args.no_plots {
         plot::write_all(&args.out, &run).map_err(|e| (1, format!("cannot draw plots: {e}")))?;
     }
@@ -270,7 +278,8 @@ fn matrix_step(step: &MatrixStep) -> Result<(), (u8, String)> {
     let stdout = std::io::stdout();
     match step {
         MatrixStep::Plan { spec, out, force } => {
-            let text = std::fs::read_to_string(spec).map_err(|e| (2, format!("cannot read {}: {e}", spec.display())))?;
+            let text =
+                std::fs::read_to_string(spec).map_err(|e| (2, format!("cannot read {}: {e}", spec.display())))?;
             let parsed = Spec::from_toml(&text).map_err(|e| (2, format!("{}: {e}", spec.display())))?;
             let cases = match out {
                 None => agv::matrix::plan(&parsed).map_err(|e| (2, e))?,
@@ -285,7 +294,8 @@ fn matrix_step(step: &MatrixStep) -> Result<(), (u8, String)> {
         MatrixStep::Run { cases, jobs } => {
             let parsed = match cases.as_deref().filter(|p| p.as_os_str() != "-") {
                 Some(file) => {
-                    let f = std::fs::File::open(file).map_err(|e| (2, format!("cannot read {}: {e}", file.display())))?;
+                    let f =
+                        std::fs::File::open(file).map_err(|e| (2, format!("cannot read {}: {e}", file.display())))?;
                     steps::read_cases(std::io::BufReader::new(f))
                 }
                 None => steps::read_cases(std::io::stdin().lock()),
@@ -311,7 +321,10 @@ fn matrix(args: &MatrixArgs) -> Result<(), (u8, String)> {
         return Ok(());
     }
     let (text, origin) = match &args.spec {
-        Some(file) => (std::fs::read_to_string(file).map_err(|e| (2, format!("cannot read {}: {e}", file.display())))?, file.display().to_string()),
+        Some(file) => (
+            std::fs::read_to_string(file).map_err(|e| (2, format!("cannot read {}: {e}", file.display())))?,
+            file.display().to_string(),
+        ),
         None => (DEFAULT_SPEC.to_string(), "the default spec".to_string()),
     };
     let spec = Spec::from_toml(&text).map_err(|e| (2, format!("{origin}: {e}")))?;
@@ -321,7 +334,11 @@ fn matrix(args: &MatrixArgs) -> Result<(), (u8, String)> {
         Keep::All => agv::matrix::runner::KeepTrajectories::All,
     };
     let engine = if args.engine == EngineArg::Fmu || args.controller_fmu.is_some() {
-        agv::matrix::engine::EngineChoice::Fmu { fmu_dir: args.fmu_dir.clone(), fmi_version: args.fmi_version, controller_fmu: args.controller_fmu.clone() }
+        agv::matrix::engine::EngineChoice::Fmu {
+            fmu_dir: args.fmu_dir.clone(),
+            fmi_version: args.fmi_version,
+            controller_fmu: args.controller_fmu.clone(),
+        }
     } else {
         agv::matrix::engine::EngineChoice::Native
     };

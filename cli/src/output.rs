@@ -8,8 +8,26 @@ use std::path::Path;
 
 /// The leading columns of trajectory.csv, fixed: tools downstream read them by name and position.
 pub const LEADING_COLUMNS: [&str; 20] = [
-    "t", "x_ref", "y_ref", "theta_ref", "v_ref", "w_ref", "x", "y", "theta", "x_est", "y_est", "theta_est", "e1",
-    "e2", "e3", "v_cmd", "w_cmd", "w_right_cmd", "w_left_cmd", "lyapunov",
+    "t",
+    "x_ref",
+    "y_ref",
+    "theta_ref",
+    "v_ref",
+    "w_ref",
+    "x",
+    "y",
+    "theta",
+    "x_est",
+    "y_est",
+    "theta_est",
+    "e1",
+    "e2",
+    "e3",
+    "v_cmd",
+    "w_cmd",
+    "w_right_cmd",
+    "w_left_cmd",
+    "lyapunov",
 ];
 
 /// Columns after the leading ones.
@@ -18,8 +36,18 @@ pub const EXTRA_COLUMNS: [&str; 4] = ["limit_active", "finished", "position_drif
 /// Ground-truth columns of the physics plant (empty for the ideal plant): slip velocity (m/s), slip ratio,
 /// slip angle (rad), current (A) and voltage (V) of each wheel, castor angle (rad), lateral speed at C (m/s).
 pub const PHYSICS_COLUMNS: [&str; 12] = [
-    "slip_right", "slip_left", "slip_ratio_right", "slip_ratio_left", "slip_angle_right", "slip_angle_left",
-    "current_right", "current_left", "voltage_right", "voltage_left", "castor_angle", "lateral_speed",
+    "slip_right",
+    "slip_left",
+    "slip_ratio_right",
+    "slip_ratio_left",
+    "slip_angle_right",
+    "slip_angle_left",
+    "current_right",
+    "current_left",
+    "voltage_right",
+    "voltage_left",
+    "castor_angle",
+    "lateral_speed",
 ];
 
 /// The CSV text of a run, one row per sample.
@@ -69,7 +97,20 @@ pub fn csv(run: &Run) -> String {
         let _ = write!(out, ",{},{},{drift:?},{heading_drift:?}", c.limits.any() as u8, c.reference.finished as u8);
         if let Some(t) = &row.detail {
             let (r, l) = (&t.wheels.right, &t.wheels.left);
-            for v in [r.slip_velocity, l.slip_velocity, r.slip_ratio, l.slip_ratio, r.slip_angle, l.slip_angle, r.current, l.current, r.voltage, l.voltage, t.castor_angle, t.lateral_speed] {
+            for v in [
+                r.slip_velocity,
+                l.slip_velocity,
+                r.slip_ratio,
+                l.slip_ratio,
+                r.slip_angle,
+                l.slip_angle,
+                r.current,
+                l.current,
+                r.voltage,
+                l.voltage,
+                t.castor_angle,
+                t.lateral_speed,
+            ] {
                 let _ = write!(out, ",{v:?}");
             }
         }

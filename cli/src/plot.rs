@@ -179,13 +179,17 @@ pub fn write_all(dir: &Path, run: &Run) -> Result<(), String> {
             title: "Odometry drift: |true - estimated position|",
             x_label: "t (s)",
             y_label: "mm",
-            series: vec![series(run, "position drift", ESTIMATE, |r| (t(r), 1e3 * r.truth.distance(&r.control.estimate)))],
+            series: vec![series(run, "position drift", ESTIMATE, |r| {
+                (t(r), 1e3 * r.truth.distance(&r.control.estimate))
+            })],
         },
         Panel {
             title: "Odometry drift: true - estimated heading",
             x_label: "t (s)",
             y_label: "mrad",
-            series: vec![series(run, "heading drift", ESTIMATE, |r| (t(r), 1e3 * (r.truth.theta - r.control.estimate.theta)))],
+            series: vec![series(run, "heading drift", ESTIMATE, |r| {
+                (t(r), 1e3 * (r.truth.theta - r.control.estimate.theta))
+            })],
         },
     ];
     draw(&dir.join("drift.png"), (900, 700), &drift, false)

@@ -75,12 +75,46 @@ impl Summary {
         let mrad = 1000.0;
         let lines = [
             ("path length", format!("{:.4} m", self.path_length)),
-            ("trajectory duration", format!("{:.2} s (run to {:.2} s, {} samples)", self.duration, self.stop_time, self.samples)),
-            ("max |e1| / |e2| / |e3|", format!("{:.3} mm / {:.3} mm / {:.3} mrad", self.max_abs_e1 * mm, self.max_abs_e2 * mm, self.max_abs_e3 * mrad)),
-            ("final |e1| / |e2| / |e3|", format!("{:.3} mm / {:.3} mm / {:.3} mrad", self.final_abs_e1 * mm, self.final_abs_e2 * mm, self.final_abs_e3 * mrad)),
-            ("final distance to goal", format!("{:.3} mm, heading {:.3} mrad", self.final_goal_distance * mm, self.final_goal_heading_error * mrad)),
+            (
+                "trajectory duration",
+                format!("{:.2} s (run to {:.2} s, {} samples)", self.duration, self.stop_time, self.samples),
+            ),
+            (
+                "max |e1| / |e2| / |e3|",
+                format!(
+                    "{:.3} mm / {:.3} mm / {:.3} mrad",
+                    self.max_abs_e1 * mm,
+                    self.max_abs_e2 * mm,
+                    self.max_abs_e3 * mrad
+                ),
+            ),
+            (
+                "final |e1| / |e2| / |e3|",
+                format!(
+                    "{:.3} mm / {:.3} mm / {:.3} mrad",
+                    self.final_abs_e1 * mm,
+                    self.final_abs_e2 * mm,
+                    self.final_abs_e3 * mrad
+                ),
+            ),
+            (
+                "final distance to goal",
+                format!(
+                    "{:.3} mm, heading {:.3} mrad",
+                    self.final_goal_distance * mm,
+                    self.final_goal_heading_error * mrad
+                ),
+            ),
             ("samples at a limit", format!("{:.1} %", self.limit_active_share * 100.0)),
-            ("odometry drift (end)", format!("{:.3} mm, heading {:.3} mrad (max {:.3} mm)", self.final_position_drift * mm, self.final_heading_drift * mrad, self.max_position_drift * mm)),
+            (
+                "odometry drift (end)",
+                format!(
+                    "{:.3} mm, heading {:.3} mrad (max {:.3} mm)",
+                    self.final_position_drift * mm,
+                    self.final_heading_drift * mrad,
+                    self.max_position_drift * mm
+                ),
+            ),
         ];
         lines.iter().map(|(k, v)| format!("{k:<26} {v}\n")).collect()
     }

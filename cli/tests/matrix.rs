@@ -74,11 +74,16 @@ fn designs_expand_as_specified() {
 
     let sampled = |design: &str, n: usize, seed: u64| {
         let text = format!("design = \"{design}\"\nsamples = {n}\nseed = {seed}\n[axes]\n\"controller.k1\" = {{ range = {{ start = 0.0, stop = 1.0, num = 2 }} }}\n\"controller.k3\" = {{ range = {{ start = 0.0, stop = 1.0, num = 2 }} }}");
-        plan(&Spec::from_toml(&text).unwrap()).unwrap().iter().map(|c| (c.scenario.controller.k1, c.scenario.controller.k3)).collect::<Vec<_>>()
+        plan(&Spec::from_toml(&text).unwrap())
+            .unwrap()
+            .iter()
+            .map(|c| (c.scenario.controller.k1, c.scenario.controller.k3))
+            .collect::<Vec<_>>()
     };
     let lhs = sampled("latin_hypercube", 50, 7);
     for axis in [0, 1] {
-        let mut strata: Vec<usize> = lhs.iter().map(|p| ((if axis == 0 { p.0 } else { p.1 }) * 50.0) as usize).collect();
+        let mut strata: Vec<usize> =
+            lhs.iter().map(|p| ((if axis == 0 { p.0 } else { p.1 }) * 50.0) as usize).collect();
         strata.sort();
         assert_eq!(strata, (0..50).collect::<Vec<_>>(), "each of 50 strata hit once");
     }
@@ -167,11 +172,24 @@ fn a_killed_run_resumes_to_the_same_bytes_as_one_run_whatever_the_jobs() {
     let spec = root.join("spec.toml");
     std::fs::write(&spec, RESUMABLE).unwrap();
     let (whole, killed) = (root.join("whole"), root.join("killed"));
-    let out = agv(&["matrix", spec.to_str().unwrap(), "--out", whole.to_str().unwrap(), "--jobs", "2", "--keep-trajectories", "failing"]);
+    let out = agv(&[
+        "matrix",
+        spec.to_str().unwrap(),
+        "--out",
+        whole.to_str().unwrap(),
+        "--jobs",
+        "2",
+        "--keep-trajectories",
+        "failing",
+    ]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
 
     // One job, killed (SIGKILL) once the ledger holds a few cases.
-    let mut child = Command::new(env!("CARGO_BIN_EXE_agv")).args(["matrix", spec.to_str().unwrap(), "--out", killed.to_str().unwrap(), "--jobs", "1"]).stderr(Stdio::null()).spawn().unwrap();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_agv"))
+        .args(["matrix", spec.to_str().unwrap(), "--out", killed.to_str().unwrap(), "--jobs", "1"])
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
     let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
     while std::fs::read_to_string(killed.join("results.jsonl")).map_or(0, |t| t.lines().count()) < 4 {
         assert!(std::time::Instant::now() < deadline, "the matrix wrote no ledger lines");
@@ -189,9 +207,13 @@ fn a_killed_run_resumes_to_the_same_bytes_as_one_run_whatever_the_jobs() {
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
 
     for file in ["cases.csv", "summary.json", "report.md"] {
-        assert!(read(&whole, file) == read(&killed, file), "{file} differs between the whole run (2 jobs) and the killed and resumed one (1 job)");
+        assert!(
+            read(&whole, file) == read(&killed, file),
+            "{file} differs between the whole run (2 jobs) and the killed and resumed one (1 job)"
+        );
     }
-    let mut hashes: Vec<String> = ledger_lines(&killed).iter().map(|l| serde_json::from_str::<Record>(l).unwrap().hash).collect();
+    let mut hashes: Vec<String> =
+        ledger_lines(&killed).iter().map(|l| serde_json::from_str::<Record>(l).unwrap().hash).collect();
     let total = hashes.len();
     hashes.sort();
     hashes.dedup();
@@ -217,7 +239,20 @@ fn a_killed_run_resumes_to_the_same_bytes_as_one_run_whatever_the_jobs() {
 fn check_report(dir: &Path) {
     let csv = String::from_utf8(read(dir, "cases.csv")).unwrap();
     let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
-    for column in ["id", "hash", "physics_plant.tire.mu_adhesion", "controller.k2", "final_goal_distance", "max_lateral_error", "rms_lateral_error", "final_position_drift", "limit_active_share", "status", "pass", "failed_criteria"] {
+    for column in [
+        "id",
+        "hash",
+        "physics_plant.tire.mu_adhesion",
+        "controller.k2",
+        "final_goal_distance",
+        "max_lateral_error",
+        "rms_lateral_error",
+        "final_position_drift",
+        "limit_active_share",
+        "status",
+        "pass",
+        "failed_criteria",
+    ] {
         assert!(header.contains(&column), "cases.csv lacks {column}");
     }
     let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
@@ -227,18 +262,33 @@ fn check_report(dir: &Path) {
     assert_eq!(refused.len(), 6);
     assert!(refused.iter().all(|r| r[col("pass")] == "false" && r[col("failed_criteria")] == "refused"));
     assert!(csv.contains("would tip"));
-    let failing = rows.iter().find(|r| r[col("status")] == "ok" && r[col("pass")] == "false" && r[0].starts_with('c')).expect("a failing ok case");
+    let failing = rows
+        .iter()
+        .find(|r| r[col("status")] == "ok" && r[col("pass")] == "false" && r[0].starts_with('c'))
+        .expect("a failing ok case");
     assert!(failing[col("failed_criteria")].contains("max_lateral_error"));
 
     let report = String::from_utf8(read(dir, "report.md")).unwrap();
-    for section in ["## Criteria", "## Pass rate per axis value", "## Worst cases", "## Failure boundary", "## Failing cases", "## Heatmaps", "## Spec"] {
+    for section in [
+        "## Criteria",
+        "## Pass rate per axis value",
+        "## Worst cases",
+        "## Failure boundary",
+        "## Failing cases",
+        "## Heatmaps",
+        "## Spec",
+    ] {
         assert!(report.contains(section), "report.md lacks {section}");
     }
     let summary: serde_json::Value = serde_json::from_slice(&read(dir, "summary.json")).unwrap();
     assert_eq!(summary["cases"], 18);
     assert_eq!(summary["refused"], 6);
     assert_eq!(summary["boundary"].as_array().unwrap().len(), 18, "one boundary per cell of the three axes");
-    let heatmaps: Vec<_> = std::fs::read_dir(dir).unwrap().flatten().filter(|e| e.file_name().to_string_lossy().starts_with("heatmap_")).collect();
+    let heatmaps: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .flatten()
+        .filter(|e| e.file_name().to_string_lossy().starts_with("heatmap_"))
+        .collect();
     assert_eq!(heatmaps.len(), 3, "one heatmap per pair of 3 axes");
     for h in &heatmaps {
         assert_eq!(&std::fs::read(h.path()).unwrap()[1..4], b"PNG");
@@ -247,10 +297,17 @@ fn check_report(dir: &Path) {
     assert!(dir.join(format!("trajectories/{id}.csv")).exists(), "--keep-trajectories failing kept {id}");
     // The reproduce command of the report gives the same metric to the bit.
     let sim = dir.join("repro");
-    let out = Command::new(env!("CARGO_BIN_EXE_agv")).current_dir(dir).args(["simulate", "--scenario", &format!("cases/{id}.toml"), "--out", sim.to_str().unwrap(), "--no-plots"]).output().unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_agv"))
+        .current_dir(dir)
+        .args(["simulate", "--scenario", &format!("cases/{id}.toml"), "--out", sim.to_str().unwrap(), "--no-plots"])
+        .output()
+        .unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let simulated: serde_json::Value = serde_json::from_slice(&read(&sim, "summary.json")).unwrap();
-    assert_eq!(simulated["final_goal_distance"].as_f64().unwrap().to_string(), failing[col("final_goal_distance")].parse::<f64>().unwrap().to_string());
+    assert_eq!(
+        simulated["final_goal_distance"].as_f64().unwrap().to_string(),
+        failing[col("final_goal_distance")].parse::<f64>().unwrap().to_string()
+    );
 }
 
 fn template_metrics() -> Metrics {
@@ -264,7 +321,8 @@ fn bisection_finds_a_known_threshold_and_reports_non_monotone_brackets() {
     let text = "[base]\nplant = \"ideal\"\n[criteria]\nsimulated_time = 3.0\nfinal_goal_distance = inf\nfinal_heading_error = inf\nmax_lateral_error = inf\nfinal_position_drift = inf\n[boundary]\naxis = \"stop_time\"\nlo = 1.0\nhi = 6.0\ntolerance = 0.01";
     let spec = Spec::from_toml(text).unwrap();
     let cases = plan(&spec).unwrap();
-    let evaluate = |case: &agv::matrix::case::Case| Ok(agv::matrix::runner::execute(case, &agv::matrix::engine::Engine::Native).0);
+    let evaluate =
+        |case: &agv::matrix::case::Case| Ok(agv::matrix::runner::execute(case, &agv::matrix::engine::Engine::Native).0);
     let found = boundary::search(&spec, &cases, &evaluate).unwrap();
     match found[0].bracket {
         Bracket::Found { passing, failing } => {
@@ -280,11 +338,22 @@ fn bisection_finds_a_known_threshold_and_reports_non_monotone_brackets() {
     let evaluate = |case: &agv::matrix::case::Case| {
         let k1 = case.scenario.controller.k1;
         let pass = k1 < 0.3 || (0.8..0.95).contains(&k1);
-        let metrics = Metrics { simulated_time: if pass { 0.0 } else { 2.0 }, final_goal_distance: 0.0, final_heading_error: 0.0, max_lateral_error: 0.0, final_position_drift: 0.0, ..template.clone() };
+        let metrics = Metrics {
+            simulated_time: if pass { 0.0 } else { 2.0 },
+            final_goal_distance: 0.0,
+            final_heading_error: 0.0,
+            max_lateral_error: 0.0,
+            final_position_drift: 0.0,
+            ..template.clone()
+        };
         Ok(Record::new(case.hash.clone(), case.id.clone(), Status::Ok, String::new(), Some(metrics), 0.0))
     };
     let found = boundary::search(&spec, &cases, &evaluate).unwrap();
-    assert!(matches!(found[0].bracket, Bracket::Found { passing, failing } if (0.28..0.3).contains(&passing) && failing >= 0.3), "{:?}", found[0].bracket);
+    assert!(
+        matches!(found[0].bracket, Bracket::Found { passing, failing } if (0.28..0.3).contains(&passing) && failing >= 0.3),
+        "{:?}",
+        found[0].bracket
+    );
     assert_eq!(found[0].non_monotone, vec![(0.9, true)]);
 }
 
@@ -293,7 +362,10 @@ fn a_run_that_blows_up_is_diverged_not_a_crash() {
     let text = "[base]\nplant = \"ideal\"\ninitial_pose = { x = -0.01 }\n[base.controller]\nv_max = 100.0\nw_max = 1000.0\n[axes]\n\"controller.k1\" = { values = [9.0, 1000.0] }";
     let spec = Spec::from_toml(text).unwrap();
     let cases = plan(&spec).unwrap();
-    let (calm, wild) = (agv::matrix::runner::execute(&cases[0], &agv::matrix::engine::Engine::Native).0, agv::matrix::runner::execute(&cases[1], &agv::matrix::engine::Engine::Native).0);
+    let (calm, wild) = (
+        agv::matrix::runner::execute(&cases[0], &agv::matrix::engine::Engine::Native).0,
+        agv::matrix::runner::execute(&cases[1], &agv::matrix::engine::Engine::Native).0,
+    );
     assert_eq!(calm.status, Status::Ok);
     assert_eq!(wild.status, Status::Diverged, "{wild:?}");
     assert!(wild.message.contains("ran away") || wild.message.contains("non-finite"), "{}", wild.message);

@@ -43,11 +43,20 @@ fn simulate_writes_csv_json_and_plots() {
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(stdout.contains("final distance to goal"), "{stdout}");
-    for f in ["trajectory.csv", "summary.json", "path.png", "tracking_errors.png", "wheel_speeds.png", "estimated_position.png", "drift.png"] {
+    for f in [
+        "trajectory.csv",
+        "summary.json",
+        "path.png",
+        "tracking_errors.png",
+        "wheel_speeds.png",
+        "estimated_position.png",
+        "drift.png",
+    ] {
         let meta = std::fs::metadata(dir.join(f)).unwrap_or_else(|_| panic!("{f} missing"));
         assert!(meta.len() > 200, "{f} is only {} bytes", meta.len());
     }
-    let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
     assert!(summary["final_goal_distance"].as_f64().unwrap() < 2e-3);
     let _ = std::fs::remove_dir_all(&dir);
 }
@@ -71,7 +80,8 @@ fn bad_values_get_a_message_and_a_non_zero_exit() {
     for (i, (toml, expected)) in cases.iter().enumerate() {
         let file = dir.join(format!("bad{i}.toml"));
         std::fs::write(&file, toml).unwrap();
-        let out = agv(&["simulate", "--no-plots", "--out", dir.to_str().unwrap(), "--scenario", file.to_str().unwrap()]);
+        let out =
+            agv(&["simulate", "--no-plots", "--out", dir.to_str().unwrap(), "--scenario", file.to_str().unwrap()]);
         let stderr = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "{toml}: {stderr}");
         assert!(stderr.contains(expected), "{toml}: {stderr}");
@@ -87,7 +97,10 @@ fn bad_values_get_a_message_and_a_non_zero_exit() {
 
 #[test]
 fn scenario_file_overrides_only_what_it_names() {
-    let s = Scenario::from_toml("stop_time = 12.5\nplant = \"ideal\"\n[controller]\nk3 = 2.0\nodometry_method = \"exact_arc\"\n").unwrap();
+    let s = Scenario::from_toml(
+        "stop_time = 12.5\nplant = \"ideal\"\n[controller]\nk3 = 2.0\nodometry_method = \"exact_arc\"\n",
+    )
+    .unwrap();
     assert_eq!(s.controller.k3, 2.0);
     assert_eq!(s.controller.k1, 9.0);
     let run = run(&s).unwrap();

@@ -13,7 +13,13 @@ fn on_ideal_plant(preset: Option<PathPreset>) -> agv::Run {
 
 #[test]
 fn every_preset_is_tracked_to_its_end_on_the_ideal_plant() {
-    for preset in [PathPreset::Paper, PathPreset::UmbmarkCw, PathPreset::UmbmarkCcw, PathPreset::LaneChange, PathPreset::FigureEight] {
+    for preset in [
+        PathPreset::Paper,
+        PathPreset::UmbmarkCw,
+        PathPreset::UmbmarkCcw,
+        PathPreset::LaneChange,
+        PathPreset::FigureEight,
+    ] {
         let run = on_ideal_plant(Some(preset));
         let m = Metrics::of(&run);
         assert!(run.diverged.is_none());
@@ -42,5 +48,9 @@ fn the_paper_preset_is_the_default_path_and_waypoints_read_from_toml() {
     assert!(last.truth.distance(&agv_controller::Pose::new(2.0, 0.5, 0.0)) < 5e-3);
     let mut both = s.clone();
     both.controller.path = Some(PathPreset::Paper);
-    assert_eq!(agv::run(&both).err().map(|e| e.name), Some("path".to_string()), "a path and waypoints together are refused");
+    assert_eq!(
+        agv::run(&both).err().map(|e| e.name),
+        Some("path".to_string()),
+        "a path and waypoints together are refused"
+    );
 }

@@ -107,7 +107,8 @@ mod tests {
         let g = DriveGeometry { wheel_radius: 0.05, half_track: 0.1 };
         let mut odo = Odometry::new(Pose::default());
         odo.update(EncoderCounts { left: i32::MAX - 5, right: i32::MIN + 5 }, 1000, &g, OdometryMethod::Euler);
-        let inc = odo.update(EncoderCounts { left: i32::MIN + 4, right: i32::MAX - 4 }, 1000, &g, OdometryMethod::Euler);
+        let inc =
+            odo.update(EncoderCounts { left: i32::MIN + 4, right: i32::MAX - 4 }, 1000, &g, OdometryMethod::Euler);
         assert!((inc.left - 10.0 * TAU / 1000.0).abs() < 1e-15);
         assert!((inc.right + 10.0 * TAU / 1000.0).abs() < 1e-15);
     }

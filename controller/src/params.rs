@@ -198,10 +198,16 @@ impl ControllerParams {
             within(name, value, min, max)?;
         }
         if !(1..=1 << 24).contains(&self.encoder_counts_per_rev) {
-            return Err(ParamError::new("encoder_counts_per_rev", format!("must be in [1, {}], got {}", 1 << 24, self.encoder_counts_per_rev)));
+            return Err(ParamError::new(
+                "encoder_counts_per_rev",
+                format!("must be in [1, {}], got {}", 1 << 24, self.encoder_counts_per_rev),
+            ));
         }
         if self.command_delay_samples > 1 {
-            return Err(ParamError::new("command_delay_samples", format!("must be 0 or 1, got {}", self.command_delay_samples)));
+            return Err(ParamError::new(
+                "command_delay_samples",
+                format!("must be 0 or 1, got {}", self.command_delay_samples),
+            ));
         }
         validate_end("start", &self.start)?;
         validate_end("goal", &self.goal)?;
@@ -256,7 +262,8 @@ impl ControllerParams {
     pub fn trajectory(&self) -> Result<Trajectory, ParamError> {
         self.validate()?;
         let path = if self.waypoints.is_empty() && self.path.is_none() {
-            let segment = Eta3Segment::new(self.start, self.goal, self.eta_or_default()).map_err(|e| ParamError::new("eta", e.to_string()))?;
+            let segment = Eta3Segment::new(self.start, self.goal, self.eta_or_default())
+                .map_err(|e| ParamError::new("eta", e.to_string()))?;
             Path::single(segment)
         } else {
             let name = if self.waypoints.is_empty() { "path" } else { "waypoints" };
@@ -274,13 +281,19 @@ fn check_finite(trajectory: &Trajectory) -> Result<(), ParamError> {
     let duration = trajectory.duration();
     let length = trajectory.path().length();
     if !(duration.is_finite() && length.is_finite() && length > 0.0) {
-        return Err(ParamError::new("path", format!("its length is {length} m and its duration {duration} s: not a usable path")));
+        return Err(ParamError::new(
+            "path",
+            format!("its length is {length} m and its duration {duration} s: not a usable path"),
+        ));
     }
     const PROBES: usize = 64;
     for k in 0..=PROBES {
         let r = trajectory.at(duration * k as f64 / PROBES as f64);
         if !(r.pose.is_finite() && r.speed.is_finite() && r.turn_rate.is_finite()) {
-            return Err(ParamError::new("path", format!("its reference is not finite at t = {} s", duration * k as f64 / PROBES as f64)));
+            return Err(ParamError::new(
+                "path",
+                format!("its reference is not finite at t = {} s", duration * k as f64 / PROBES as f64),
+            ));
         }
     }
     Ok(())

@@ -38,7 +38,12 @@ impl PathPreset {
             PathPreset::Paper => vec![Pose::new(0.0, 0.0, 0.0), Pose::new(1.4, 1.4, PI / 12.0)],
             PathPreset::UmbmarkCcw => umbmark_ccw(),
             PathPreset::UmbmarkCw => umbmark_ccw().into_iter().map(|p| Pose::new(p.x, -p.y, -p.theta)).collect(),
-            PathPreset::LaneChange => vec![Pose::new(0.0, 0.0, 0.0), Pose::new(1.0, 0.0, 0.0), Pose::new(2.0, 0.5, 0.0), Pose::new(3.0, 0.5, 0.0)],
+            PathPreset::LaneChange => vec![
+                Pose::new(0.0, 0.0, 0.0),
+                Pose::new(1.0, 0.0, 0.0),
+                Pose::new(2.0, 0.5, 0.0),
+                Pose::new(3.0, 0.5, 0.0),
+            ],
             PathPreset::FigureEight => figure_eight(),
         };
         poses.into_iter().map(SplineEnd::straight).collect()

@@ -67,7 +67,11 @@ impl SampledController {
             gains: params.gains(),
             geometry: params.geometry(),
             trajectory,
-            state: ControllerState { next_sample: 0, odometry: Odometry::new(params.initial_estimate), in_flight: (0.0, 0.0) },
+            state: ControllerState {
+                next_sample: 0,
+                odometry: Odometry::new(params.initial_estimate),
+                in_flight: (0.0, 0.0),
+            },
             params,
         })
     }
@@ -109,7 +113,8 @@ impl SampledController {
         let p = &self.params;
         let mut state = self.state.clone();
         let time = self.sample_instant(state.next_sample);
-        let wheel_increments = state.odometry.update(counts, p.encoder_counts_per_rev, &self.geometry, p.odometry_method);
+        let wheel_increments =
+            state.odometry.update(counts, p.encoder_counts_per_rev, &self.geometry, p.odometry_method);
         let estimate = state.odometry.pose;
         let reference = self.trajectory.at(time);
         let error = TrackingError::between(&estimate, &reference.pose);

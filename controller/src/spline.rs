@@ -67,8 +67,12 @@ impl fmt::Display for SplineError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             SplineError::NotFinite(what) => write!(f, "{what} must be a finite number"),
-            SplineError::EndSpeedNotPositive(what) => write!(f, "{what} must be > 0 (it is the path speed |p'| at that end)"),
-            SplineError::Cusp { u } => write!(f, "the path has a cusp near u = {u:.4}: choose other eta values or poses"),
+            SplineError::EndSpeedNotPositive(what) => {
+                write!(f, "{what} must be > 0 (it is the path speed |p'| at that end)")
+            }
+            SplineError::Cusp { u } => {
+                write!(f, "the path has a cusp near u = {u:.4}: choose other eta values or poses")
+            }
             SplineError::TooFewWaypoints(n) => write!(f, "a path needs at least two waypoints, got {n}"),
         }
     }
@@ -372,7 +376,10 @@ mod tests {
     fn refuses_non_positive_end_speed_and_nan() {
         let a = SplineEnd::straight(Pose::new(0.0, 0.0, 0.0));
         let b = SplineEnd::straight(Pose::new(1.0, 0.0, 0.0));
-        assert_eq!(Eta3Segment::new(a, b, [0.0, 1.0, 0.0, 0.0, 0.0, 0.0]), Err(SplineError::EndSpeedNotPositive("eta1")));
+        assert_eq!(
+            Eta3Segment::new(a, b, [0.0, 1.0, 0.0, 0.0, 0.0, 0.0]),
+            Err(SplineError::EndSpeedNotPositive("eta1"))
+        );
         assert!(matches!(Eta3Segment::new(a, b, [1.0, f64::NAN, 0.0, 0.0, 0.0, 0.0]), Err(SplineError::NotFinite(_))));
     }
 }

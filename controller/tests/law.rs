@@ -5,7 +5,12 @@ use agv_controller::tracking::TrackingError;
 use agv_controller::{ControllerParams, Pose, SampledController};
 
 /// Robot velocity of the unicycle (eq. 3) under the continuous, unlimited law of eq. 10.
-fn closed_loop_rate(params: &ControllerParams, traj: &agv_controller::trajectory::Trajectory, t: f64, q: &Pose) -> [f64; 3] {
+fn closed_loop_rate(
+    params: &ControllerParams,
+    traj: &agv_controller::trajectory::Trajectory,
+    t: f64,
+    q: &Pose,
+) -> [f64; 3] {
     let r = traj.at(t);
     let e = TrackingError::between(q, &r.pose);
     let (v, w) = control(&params.gains(), &e, r.speed, r.turn_rate);
@@ -77,10 +82,19 @@ fn sampled_loop_converges_from_unsaturated_offsets() {
             let counts = agv_controller::odometry::EncoderCounts::default();
             let out = controller.sample(counts);
             assert!(!out.limits.any(), "a limit was active at t = {} from offset {dx},{dy},{dtheta}", out.time);
-            pose = agv_controller::odometry::advance(pose, out.speed * ts, out.turn_rate * ts, agv_controller::odometry::OdometryMethod::ExactArc);
+            pose = agv_controller::odometry::advance(
+                pose,
+                out.speed * ts,
+                out.turn_rate * ts,
+                agv_controller::odometry::OdometryMethod::ExactArc,
+            );
             if k as f64 * ts > controller.trajectory().duration() - 10.0 {
                 let e = out.error;
-                last_window = [last_window[0].max(e.tangential.abs()), last_window[1].max(e.lateral.abs()), last_window[2].max(e.heading.abs())];
+                last_window = [
+                    last_window[0].max(e.tangential.abs()),
+                    last_window[1].max(e.lateral.abs()),
+                    last_window[2].max(e.heading.abs()),
+                ];
             }
         }
         let initial = [first.tangential.abs(), first.lateral.abs(), first.heading.abs()];
@@ -88,7 +102,13 @@ fn sampled_loop_converges_from_unsaturated_offsets() {
         // the level that sampling the paper's path leaves from a perfect start (e1 < 0.1 mm, e2 < 0.1 mm, e3 < 10 mrad).
         let floor = [1e-4, 1e-4, 1e-2];
         for i in 0..3 {
-            assert!(last_window[i] <= (0.1 * initial[i]).max(floor[i]), "e{} still {} (start {}) from offset {dx},{dy},{dtheta}", i + 1, last_window[i], initial[i]);
+            assert!(
+                last_window[i] <= (0.1 * initial[i]).max(floor[i]),
+                "e{} still {} (start {}) from offset {dx},{dy},{dtheta}",
+                i + 1,
+                last_window[i],
+                initial[i]
+            );
         }
     }
 }

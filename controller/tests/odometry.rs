@@ -14,7 +14,12 @@ fn exact_arc_reproduces_constant_curvature_arcs() {
             let theta = k as f64 * dtheta;
             let (x, y) = (radius * theta.sin(), radius * (1.0 - theta.cos()));
             let scale = radius.max(1.0);
-            assert!((pose.x - x).abs() < 1e-12 * scale && (pose.y - y).abs() < 1e-12 * scale, "R = {radius}, k = {k}: ({}, {}) vs ({x}, {y})", pose.x, pose.y);
+            assert!(
+                (pose.x - x).abs() < 1e-12 * scale && (pose.y - y).abs() < 1e-12 * scale,
+                "R = {radius}, k = {k}: ({}, {}) vs ({x}, {y})",
+                pose.x,
+                pose.y
+            );
             assert!((pose.theta - theta).abs() < 1e-12);
         }
     }
@@ -32,7 +37,10 @@ fn euler_error_is_ds_dtheta_over_two_and_midpoint_ds_dtheta2_over_24() {
         let midpoint = advance(start, ds, dtheta, OdometryMethod::Midpoint);
         let euler_error = exact.distance(&euler);
         let predicted = ds * dtheta.abs() / 2.0;
-        assert!((euler_error / predicted - 1.0).abs() < 2.0 * dtheta.abs(), "Euler error {euler_error} vs ds dtheta / 2 = {predicted}");
+        assert!(
+            (euler_error / predicted - 1.0).abs() < 2.0 * dtheta.abs(),
+            "Euler error {euler_error} vs ds dtheta / 2 = {predicted}"
+        );
         let midpoint_error = exact.distance(&midpoint);
         let predicted = ds * dtheta * dtheta / 24.0;
         assert!((midpoint_error / predicted - 1.0).abs() < 0.01, "midpoint error {midpoint_error} vs {predicted}");
@@ -47,7 +55,8 @@ fn encoder_wrap_around_does_not_disturb_the_estimate() {
     let offset = i32::MAX - 1000;
     for k in 0..400i32 {
         let counts = EncoderCounts { left: 17 * k, right: 23 * k };
-        let shifted = EncoderCounts { left: counts.left.wrapping_add(offset), right: counts.right.wrapping_add(offset) };
+        let shifted =
+            EncoderCounts { left: counts.left.wrapping_add(offset), right: counts.right.wrapping_add(offset) };
         plain.update(counts, 3200, &geometry, OdometryMethod::Euler);
         wrapped.update(shifted, 3200, &geometry, OdometryMethod::Euler);
     }

@@ -22,12 +22,23 @@ fn assert_ends(seg: &Eta3Segment, a: &SplineEnd, b: &SplineEnd, tol: f64) {
     for (u, end) in [(0.0, a), (1.0, b)] {
         let (x, y) = seg.position(u);
         let scale = 1.0 + end.x.abs().max(end.y.abs());
-        assert!((x - end.x).abs() < tol * scale && (y - end.y).abs() < tol * scale, "position at u={u}: ({x}, {y}) vs {end:?}");
+        assert!(
+            (x - end.x).abs() < tol * scale && (y - end.y).abs() < tol * scale,
+            "position at u={u}: ({x}, {y}) vs {end:?}"
+        );
         assert!(angle_diff(seg.heading(u), end.theta) < tol, "heading at u={u}: {} vs {}", seg.heading(u), end.theta);
         let k = seg.curvature(u);
-        assert!((k - end.curvature).abs() < tol * (1.0 + end.curvature.abs()), "curvature at u={u}: {k} vs {}", end.curvature);
+        assert!(
+            (k - end.curvature).abs() < tol * (1.0 + end.curvature.abs()),
+            "curvature at u={u}: {k} vs {}",
+            end.curvature
+        );
         let dk = seg.curvature_rate(u);
-        assert!((dk - end.curvature_rate).abs() < tol * (1.0 + end.curvature_rate.abs()) * 10.0, "dkappa/ds at u={u}: {dk} vs {}", end.curvature_rate);
+        assert!(
+            (dk - end.curvature_rate).abs() < tol * (1.0 + end.curvature_rate.abs()) * 10.0,
+            "dkappa/ds at u={u}: {dk} vs {}",
+            end.curvature_rate
+        );
     }
 }
 
@@ -48,7 +59,8 @@ fn prescribed(end: &SplineEnd, e_speed: f64, e_accel: f64, e_jerk: f64) -> [[f64
         out[0][i] = [end.x, end.y][i];
         out[1][i] = e_speed * t[i];
         out[2][i] = e_accel * t[i] + e_speed * e_speed * end.curvature * n[i];
-        out[3][i] = e_jerk * t[i] + (e_speed.powi(3) * end.curvature_rate + 3.0 * e_speed * e_accel * end.curvature) * n[i];
+        out[3][i] =
+            e_jerk * t[i] + (e_speed.powi(3) * end.curvature_rate + 3.0 * e_speed * e_accel * end.curvature) * n[i];
     }
     out
 }
@@ -82,10 +94,29 @@ fn coefficients_match_a_direct_solve_on_random_cases() {
     let mut rng = Rng(7);
     let mut built = 0;
     for _ in 0..300 {
-        let a = SplineEnd { x: rng.range(-2.0, 2.0), y: rng.range(-2.0, 2.0), theta: rng.range(-3.1, 3.1), curvature: rng.range(-2.0, 2.0), curvature_rate: rng.range(-2.0, 2.0) };
-        let b = SplineEnd { x: rng.range(-2.0, 2.0), y: rng.range(-2.0, 2.0), theta: rng.range(-3.1, 3.1), curvature: rng.range(-2.0, 2.0), curvature_rate: rng.range(-2.0, 2.0) };
+        let a = SplineEnd {
+            x: rng.range(-2.0, 2.0),
+            y: rng.range(-2.0, 2.0),
+            theta: rng.range(-3.1, 3.1),
+            curvature: rng.range(-2.0, 2.0),
+            curvature_rate: rng.range(-2.0, 2.0),
+        };
+        let b = SplineEnd {
+            x: rng.range(-2.0, 2.0),
+            y: rng.range(-2.0, 2.0),
+            theta: rng.range(-3.1, 3.1),
+            curvature: rng.range(-2.0, 2.0),
+            curvature_rate: rng.range(-2.0, 2.0),
+        };
         let chord = a.pose().distance(&b.pose());
-        let eta = [rng.range(0.5, 2.0) * chord, rng.range(0.5, 2.0) * chord, rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0)];
+        let eta = [
+            rng.range(0.5, 2.0) * chord,
+            rng.range(0.5, 2.0) * chord,
+            rng.range(-1.0, 1.0),
+            rng.range(-1.0, 1.0),
+            rng.range(-1.0, 1.0),
+            rng.range(-1.0, 1.0),
+        ];
         let seg = match Eta3Segment::new(a, b, eta) {
             Ok(s) => s,
             Err(SplineError::Cusp { .. }) => continue,
@@ -116,14 +147,26 @@ fn adaptive_simpson(f: &dyn Fn(f64) -> f64, a: f64, b: f64, tol: f64) -> f64 {
         (m, fm, (b - a) / 6.0 * (fa + 4.0 * fm + fb))
     }
     #[allow(clippy::too_many_arguments)]
-    fn recurse(f: &dyn Fn(f64) -> f64, a: f64, fa: f64, b: f64, fb: f64, whole: f64, m: f64, fm: f64, tol: f64, depth: u32) -> f64 {
+    fn recurse(
+        f: &dyn Fn(f64) -> f64,
+        a: f64,
+        fa: f64,
+        b: f64,
+        fb: f64,
+        whole: f64,
+        m: f64,
+        fm: f64,
+        tol: f64,
+        depth: u32,
+    ) -> f64 {
         let (lm, flm, left) = simpson(f, a, fa, m, fm);
         let (rm, frm, right) = simpson(f, m, fm, b, fb);
         let delta = left + right - whole;
         if depth == 0 || delta.abs() <= 15.0 * tol {
             return left + right + delta / 15.0;
         }
-        recurse(f, a, fa, m, fm, left, lm, flm, tol / 2.0, depth - 1) + recurse(f, m, fm, b, fb, right, rm, frm, tol / 2.0, depth - 1)
+        recurse(f, a, fa, m, fm, left, lm, flm, tol / 2.0, depth - 1)
+            + recurse(f, m, fm, b, fb, right, rm, frm, tol / 2.0, depth - 1)
     }
     let (fa, fb) = (f(a), f(b));
     let (m, fm, whole) = simpson(f, a, fa, b, fb);
@@ -136,8 +179,20 @@ fn arc_length_agrees_with_adaptive_quadrature_to_1e_9() {
     let mut segments = vec![paper];
     let mut rng = Rng(11);
     while segments.len() < 20 {
-        let a = SplineEnd { x: 0.0, y: 0.0, theta: rng.range(-3.0, 3.0), curvature: rng.range(-1.0, 1.0), curvature_rate: 0.0 };
-        let b = SplineEnd { x: rng.range(-2.0, 2.0), y: rng.range(-2.0, 2.0), theta: rng.range(-3.0, 3.0), curvature: rng.range(-1.0, 1.0), curvature_rate: 0.0 };
+        let a = SplineEnd {
+            x: 0.0,
+            y: 0.0,
+            theta: rng.range(-3.0, 3.0),
+            curvature: rng.range(-1.0, 1.0),
+            curvature_rate: 0.0,
+        };
+        let b = SplineEnd {
+            x: rng.range(-2.0, 2.0),
+            y: rng.range(-2.0, 2.0),
+            theta: rng.range(-3.0, 3.0),
+            curvature: rng.range(-1.0, 1.0),
+            curvature_rate: 0.0,
+        };
         if let Ok(s) = Eta3Segment::new(a, b, default_eta(&a.pose(), &b.pose())) {
             segments.push(s);
         }

@@ -34,7 +34,8 @@ pub fn capturing<R>(f: impl FnOnce() -> R) -> Result<R, String> {
     CAPTURING.with(|c| c.set(true));
     let result = catch_unwind(AssertUnwindSafe(f));
     CAPTURING.with(|c| c.set(false));
-    result.map_err(|payload| CAPTURED.with(|c| c.borrow_mut().take()).unwrap_or_else(|| panic_message(payload.as_ref())))
+    result
+        .map_err(|payload| CAPTURED.with(|c| c.borrow_mut().take()).unwrap_or_else(|| panic_message(payload.as_ref())))
 }
 
 /// The text of a panic payload.

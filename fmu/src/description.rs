@@ -55,7 +55,12 @@ fn unit_definitions(info: &ModelInfo, doc: &mut Document) {
     for (name, exponents) in units {
         doc.open("Unit", &[("name", name)]);
         let values: Vec<String> = exponents.iter().map(i32::to_string).collect();
-        let base: Vec<(&str, &str)> = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"].into_iter().zip(&values).filter(|(_, e)| *e != "0").map(|(symbol, e)| (symbol, e.as_str())).collect();
+        let base: Vec<(&str, &str)> = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"]
+            .into_iter()
+            .zip(&values)
+            .filter(|(_, e)| *e != "0")
+            .map(|(symbol, e)| (symbol, e.as_str()))
+            .collect();
         doc.empty("BaseUnit", &base);
         doc.close("Unit");
     }
@@ -120,7 +125,15 @@ pub fn fmi2(info: &ModelInfo) -> String {
     let token = info.token();
     doc.open(
         "fmiModelDescription",
-        &[("fmiVersion", "2.0"), ("modelName", info.name), ("guid", &token), ("description", info.description), ("generationTool", "agv cargo xtask fmu"), ("variableNamingConvention", "flat"), ("numberOfEventIndicators", "0")],
+        &[
+            ("fmiVersion", "2.0"),
+            ("modelName", info.name),
+            ("guid", &token),
+            ("description", info.description),
+            ("generationTool", "agv cargo xtask fmu"),
+            ("variableNamingConvention", "flat"),
+            ("numberOfEventIndicators", "0"),
+        ],
     );
     doc.empty(
         "CoSimulation",
@@ -140,7 +153,12 @@ pub fn fmi2(info: &ModelInfo) -> String {
     for (vr, v) in info.variables.iter().enumerate() {
         doc.comment(&format!(" index {} ", vr + 1));
         let reference = vr.to_string();
-        let mut attributes = vec![("name", v.name), ("valueReference", reference.as_str()), ("causality", v.causality.name()), ("variability", variability(v))];
+        let mut attributes = vec![
+            ("name", v.name),
+            ("valueReference", reference.as_str()),
+            ("causality", v.causality.name()),
+            ("variability", variability(v)),
+        ];
         if v.causality == Causality::Output {
             attributes.push(("initial", "calculated"));
         }
@@ -176,7 +194,13 @@ pub fn fmi2(info: &ModelInfo) -> String {
 /// and the inputs it reads directly. Without the attribute FMI would read "depends on every known", inputs
 /// included, and an importer such as OMSimulator would see an algebraic loop through the plant's inputs.
 fn initial_dependencies(info: &ModelInfo, output: &Variable) -> Vec<u32> {
-    let mut deps: Vec<u32> = info.variables.iter().enumerate().filter(|(_, v)| v.causality == Causality::Parameter).map(|(vr, _)| vr as u32).collect();
+    let mut deps: Vec<u32> = info
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Parameter)
+        .map(|(vr, _)| vr as u32)
+        .collect();
     deps.extend(&output.depends_on);
     deps.sort_unstable();
     deps
@@ -193,7 +217,14 @@ pub fn fmi3(info: &ModelInfo) -> String {
     let token = info.token();
     doc.open(
         "fmiModelDescription",
-        &[("fmiVersion", "3.0"), ("modelName", info.name), ("instantiationToken", &token), ("description", info.description), ("generationTool", "agv cargo xtask fmu"), ("variableNamingConvention", "flat")],
+        &[
+            ("fmiVersion", "3.0"),
+            ("modelName", info.name),
+            ("instantiationToken", &token),
+            ("description", info.description),
+            ("generationTool", "agv cargo xtask fmu"),
+            ("variableNamingConvention", "flat"),
+        ],
     );
     doc.empty(
         "CoSimulation",
@@ -220,7 +251,16 @@ pub fn fmi3(info: &ModelInfo) -> String {
     default_experiment(info, &mut doc);
     doc.open("ModelVariables", &[]);
     let time = time_vr(info).to_string();
-    doc.empty("Float64", &[("name", "time"), ("valueReference", &time), ("causality", "independent"), ("variability", "continuous"), ("description", "Simulation time")]);
+    doc.empty(
+        "Float64",
+        &[
+            ("name", "time"),
+            ("valueReference", &time),
+            ("causality", "independent"),
+            ("variability", "continuous"),
+            ("description", "Simulation time"),
+        ],
+    );
     for (vr, v) in info.variables.iter().enumerate() {
         let element = match v.ty {
             VarType::Real => "Float64",
@@ -228,7 +268,12 @@ pub fn fmi3(info: &ModelInfo) -> String {
             VarType::Boolean => "Boolean",
         };
         let (reference, start, declared) = (vr.to_string(), start_value(v), type_name(v.unit));
-        let mut attributes = vec![("name", v.name), ("valueReference", reference.as_str()), ("causality", v.causality.name()), ("variability", variability(v))];
+        let mut attributes = vec![
+            ("name", v.name),
+            ("valueReference", reference.as_str()),
+            ("causality", v.causality.name()),
+            ("variability", variability(v)),
+        ];
         if v.causality == Causality::Output {
             attributes.push(("initial", "calculated"));
         }
@@ -248,7 +293,10 @@ pub fn fmi3(info: &ModelInfo) -> String {
             let deps = if dependencies { initial_dependencies(info, v) } else { v.depends_on.clone() };
             let (references, kinds) = dependency_lists(&deps, 0);
             let reference = vr.to_string();
-            doc.empty(element, &[("valueReference", &reference), ("dependencies", &references), ("dependenciesKind", &kinds)]);
+            doc.empty(
+                element,
+                &[("valueReference", &reference), ("dependencies", &references), ("dependenciesKind", &kinds)],
+            );
         }
     }
     doc.close("ModelStructure");
@@ -268,7 +316,16 @@ pub fn documentation(info: &ModelInfo) -> String {
     out.push_str("<table border=\"1\" cellpadding=\"3\">\n<tr><th>name</th><th>vr</th><th>causality</th><th>type</th><th>start</th><th>unit</th><th>description</th></tr>\n");
     for (vr, v) in info.variables.iter().enumerate() {
         let start = start_value(v).unwrap_or_default();
-        let _ = writeln!(out, "<tr><td>{}</td><td>{vr}</td><td>{}</td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td></tr>", v.name, v.causality.name(), v.ty, start, xml(v.unit), xml(v.description));
+        let _ = writeln!(
+            out,
+            "<tr><td>{}</td><td>{vr}</td><td>{}</td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            v.name,
+            v.causality.name(),
+            v.ty,
+            start,
+            xml(v.unit),
+            xml(v.description)
+        );
     }
     out.push_str("</table>\n</body></html>\n");
     out
@@ -284,10 +341,21 @@ pub fn model_description(info: &ModelInfo, version: FmiVersion) -> String {
 
 /// The interface as a Markdown table, for the README (a test keeps the README's copy current).
 pub fn markdown_table(info: &ModelInfo) -> String {
-    let mut out = String::from("| name | causality | type | start | unit | description |\n| --- | --- | --- | --- | --- | --- |\n");
+    let mut out = String::from(
+        "| name | causality | type | start | unit | description |\n| --- | --- | --- | --- | --- | --- |\n",
+    );
     for v in &info.variables {
         let start = start_value(v).unwrap_or_default();
-        let _ = writeln!(out, "| `{}` | {} | {:?} | {} | {} | {} |", v.name, v.causality.name(), v.ty, start, v.unit, v.description.replace('|', "\\|"));
+        let _ = writeln!(
+            out,
+            "| `{}` | {} | {:?} | {} | {} | {} |",
+            v.name,
+            v.causality.name(),
+            v.ty,
+            start,
+            v.unit,
+            v.description.replace('|', "\\|")
+        );
     }
     out
 }
@@ -305,14 +373,21 @@ mod tests {
             for (version, suffix) in [(FmiVersion::V2, "fmi2"), (FmiVersion::V3, "fmi3")] {
                 let path = root.join(format!("{}.{suffix}.xml", info.name));
                 let shipped = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-                assert!(shipped == model_description(info, version), "{} differs from its table: run `cargo xtask fmu`", path.display());
+                assert!(
+                    shipped == model_description(info, version),
+                    "{} differs from its table: run `cargo xtask fmu`",
+                    path.display()
+                );
             }
         }
     }
 
     #[test]
     fn readme_shows_the_current_variable_tables() {
-        let readme = std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().join("README.md")).unwrap();
+        let readme = std::fs::read_to_string(
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().join("README.md"),
+        )
+        .unwrap();
         for (_, info) in crate::models::all() {
             assert!(readme.contains(&markdown_table(info)), "README.md lacks the current table of {}", info.name);
         }

@@ -4,7 +4,7 @@
 use crate::model::Model;
 use crate::naming;
 use crate::row::{Binding, Row};
-use crate::variable::{Causality, Value, VarType, Values, Variable};
+use crate::variable::{Causality, Value, Values, VarType, Variable};
 use serde::{Deserialize, Serialize};
 
 /// Outcome of a call, as FMI reports it.
@@ -212,7 +212,10 @@ impl<M: Model> Instance<M> {
     /// Fatal once the instance is broken, else Ok.
     pub fn usable(&self) -> Outcome<()> {
         if self.mode == Mode::Broken {
-            return Err(Problem { status: Status::Fatal, message: "an earlier internal error left this instance unusable; only freeInstance is allowed".into() });
+            return Err(Problem {
+                status: Status::Fatal,
+                message: "an earlier internal error left this instance unusable; only freeInstance is allowed".into(),
+            });
         }
         Ok(())
     }
@@ -231,7 +234,9 @@ impl<M: Model> Instance<M> {
     /// Turns debug logging on or off for `categories` (all when empty); an unknown category is refused.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Outcome<()> {
         self.usable()?;
-        if let Some(unknown) = categories.iter().find(|c| !crate::description::LOG_CATEGORIES.iter().any(|(name, _)| name == c)) {
+        if let Some(unknown) =
+            categories.iter().find(|c| !crate::description::LOG_CATEGORIES.iter().any(|(name, _)| name == c))
+        {
             return error(format!("unknown log category {unknown:?}"));
         }
         self.debug_logging = on;
@@ -263,7 +268,10 @@ impl<M: Model> Instance<M> {
         for (vr, row) in rows::<M>().iter().enumerate() {
             if let Binding::Parameter { set, .. } = row.binding {
                 let value = values.get(vr as u32).expect("one value per row");
-                set(&mut params, value).map_err(|m| Problem { status: Status::Error, message: format!("invalid parameters: {}: {m}", row.name) })?;
+                set(&mut params, value).map_err(|m| Problem {
+                    status: Status::Error,
+                    message: format!("invalid parameters: {}: {m}", row.name),
+                })?;
             }
         }
         Ok(params)
@@ -283,7 +291,10 @@ impl<M: Model> Instance<M> {
     /// A model built from `values`, starting at `start_time`; refusals name the FMU's variables.
     fn build(values: &Values, start_time: f64) -> Outcome<M> {
         let params = Self::params(values)?;
-        M::build(params, start_time).map_err(|e| Problem { status: Status::Error, message: format!("invalid parameters: {}", naming::refusal(rows::<M>(), &e.name, &e.reason)) })
+        M::build(params, start_time).map_err(|e| Problem {
+            status: Status::Error,
+            message: format!("invalid parameters: {}", naming::refusal(rows::<M>(), &e.name, &e.reason)),
+        })
     }
 
     /// Builds the model if the parameters changed since it was built.
@@ -332,7 +343,10 @@ impl<M: Model> Instance<M> {
             Causality::Output => return error(format!("{} is an output and cannot be set", variable.name)),
             Causality::Parameter => {
                 if self.require(Call::SetParameter).is_err() {
-                    return error(format!("{} is a fixed parameter and cannot be set after initialization (mode {:?})", variable.name, self.mode));
+                    return error(format!(
+                        "{} is a fixed parameter and cannot be set after initialization (mode {:?})",
+                        variable.name, self.mode
+                    ));
                 }
                 self.rebuild = true;
             }
@@ -381,7 +395,8 @@ impl<M: Model> Instance<M> {
     fn non_finite_output(&self) -> Option<(&'static str, f64)> {
         table::<M>().iter().enumerate().find_map(|(vr, v)| {
             let value = self.values.get(vr as u32)?;
-            (v.causality == Causality::Output && v.ty == VarType::Real && !value.real().is_finite()).then(|| (v.name, value.real()))
+            (v.causality == Causality::Output && v.ty == VarType::Real && !value.real().is_finite())
+                .then(|| (v.name, value.real()))
         })
     }
 
@@ -398,7 +413,10 @@ impl<M: Model> Instance<M> {
         }
         let inputs = self.inputs();
         let model = self.model.as_mut().expect("a model exists in Stepping mode");
-        model.do_step(self.time, step, &inputs).map_err(|m| Problem { status: Status::Error, message: format!("step of {step} s from t = {time} refused: {m}") })?;
+        model.do_step(self.time, step, &inputs).map_err(|m| Problem {
+            status: Status::Error,
+            message: format!("step of {step} s from t = {time} refused: {m}"),
+        })?;
         self.time = time + step;
         self.outputs_stale = true;
         self.refresh_outputs();
@@ -441,7 +459,8 @@ impl<M: Model> Instance<M> {
             values: self.values.clone(),
             model: if self.rebuild { None } else { self.model.as_ref().map(M::save) },
         };
-        bincode::serialize(&snapshot).map_err(|e| Problem { status: Status::Error, message: format!("cannot serialize the state: {e}") })
+        bincode::serialize(&snapshot)
+            .map_err(|e| Problem { status: Status::Error, message: format!("cannot serialize the state: {e}") })
     }
 
     /// Checks that `bytes` are a state of this model, without applying it.
@@ -477,7 +496,8 @@ impl<M: Model> Instance<M> {
             return error(format!("FMU state is of another model or version (token {})", snapshot.token));
         }
         let table = table::<M>();
-        let types_match = snapshot.values.len() == table.len() && table.iter().enumerate().all(|(vr, v)| snapshot.values.get(vr as u32).map(Value::ty) == Some(v.ty));
+        let types_match = snapshot.values.len() == table.len()
+            && table.iter().enumerate().all(|(vr, v)| snapshot.values.get(vr as u32).map(Value::ty) == Some(v.ty));
         if !types_match {
             return error("FMU state does not match this model's variables");
         }
@@ -487,8 +507,13 @@ impl<M: Model> Instance<M> {
         let model = match &snapshot.model {
             None => None,
             Some(bytes) => {
-                let mut model = Self::build(&snapshot.values, snapshot.start_time).map_err(|p| Problem { status: Status::Error, message: format!("FMU state holds {}", p.message) })?;
-                model.load(bytes).map_err(|m| Problem { status: Status::Error, message: format!("FMU state is corrupt: {m}") })?;
+                let mut model = Self::build(&snapshot.values, snapshot.start_time).map_err(|p| Problem {
+                    status: Status::Error,
+                    message: format!("FMU state holds {}", p.message),
+                })?;
+                model
+                    .load(bytes)
+                    .map_err(|m| Problem { status: Status::Error, message: format!("FMU state is corrupt: {m}") })?;
                 Some(model)
             }
         };
@@ -506,7 +531,12 @@ mod tests {
     fn a_broken_instance_answers_fatal_to_everything_and_says_why() {
         let logged = Arc::new(Mutex::new(Vec::new()));
         let sink = logged.clone();
-        let mut inst: Instance<ControllerModel> = Instance::new("x".into(), Box::new(move |s, _, m| sink.lock().unwrap().push((s, m.to_string()))), false, None);
+        let mut inst: Instance<ControllerModel> = Instance::new(
+            "x".into(),
+            Box::new(move |s, _, m| sink.lock().unwrap().push((s, m.to_string()))),
+            false,
+            None,
+        );
         inst.setup_experiment(0.0).unwrap();
         inst.enter_initialization().unwrap();
         inst.exit_initialization().unwrap();

@@ -23,7 +23,11 @@ mod ffi;
 pub use instance::{Instance, Status};
 pub use model::{Model, ModelInfo};
 
-#[cfg(any(all(feature = "controller", feature = "plant"), all(feature = "controller", feature = "system"), all(feature = "plant", feature = "system")))]
+#[cfg(any(
+    all(feature = "controller", feature = "plant"),
+    all(feature = "controller", feature = "system"),
+    all(feature = "plant", feature = "system")
+))]
 compile_error!("build one FMU at a time: enable one of `controller`, `plant`, `system`");
 
 /// The model this build exports.

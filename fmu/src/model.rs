@@ -22,10 +22,18 @@ pub struct ModelInfo {
 impl ModelInfo {
     /// The facts of model `M`: its variables come from [`Model::rows`], start values from the defaults of its
     /// parameters and inputs.
-    pub fn new<M: Model>(description: &'static str, default_experiment: fn() -> (f64, f64, f64), documentation: &'static [&'static str]) -> Self {
+    pub fn new<M: Model>(
+        description: &'static str,
+        default_experiment: fn() -> (f64, f64, f64),
+        documentation: &'static [&'static str],
+    ) -> Self {
         let (name, rows) = (M::NAME, M::rows());
         let (params, inputs) = (M::Params::default(), M::Inputs::default());
-        let vr_of = |input: &str| rows.iter().position(|r| r.name == input).unwrap_or_else(|| panic!("{name}: no variable {input} to depend on")) as u32;
+        let vr_of = |input: &str| {
+            rows.iter()
+                .position(|r| r.name == input)
+                .unwrap_or_else(|| panic!("{name}: no variable {input} to depend on")) as u32
+        };
         let variables = rows
             .iter()
             .map(|row| {
@@ -34,7 +42,16 @@ impl ModelInfo {
                     Binding::Input { get, .. } => (get(&inputs).as_number(), Vec::new()),
                     Binding::Output { depends_on, .. } => (0.0, depends_on.iter().map(|d| vr_of(d)).collect()),
                 };
-                Variable { name: row.name, ty: row.ty, causality: row.causality(), variability: row.variability, start, unit: row.unit, depends_on, description: row.description }
+                Variable {
+                    name: row.name,
+                    ty: row.ty,
+                    causality: row.causality(),
+                    variability: row.variability,
+                    start,
+                    unit: row.unit,
+                    depends_on,
+                    description: row.description,
+                }
             })
             .collect();
         ModelInfo { name, description, variables, default_experiment, documentation }

@@ -11,7 +11,10 @@ pub fn names_of<P: 'static, I: 'static, O: 'static>(rows: &[Row<P, I, O>], key: 
     }
     let under: Vec<&str> = rows
         .iter()
-        .filter(|r| r.key().is_some_and(|k| k.strip_prefix(key).is_some_and(|rest| rest.starts_with('.') || rest.starts_with('['))))
+        .filter(|r| {
+            r.key()
+                .is_some_and(|k| k.strip_prefix(key).is_some_and(|rest| rest.starts_with('.') || rest.starts_with('[')))
+        })
         .map(|r| r.name)
         .collect();
     if under.is_empty() {
@@ -67,10 +70,18 @@ mod tests {
                 p.mu = v.real();
                 Ok(())
             }),
-            Row::parameter("slidingFrictionCoefficient", VarType::Real, "", "", "tire.mu_slide", &|p| Value::Real(p.mu_slide), &|p, v| {
-                p.mu_slide = v.real();
-                Ok(())
-            }),
+            Row::parameter(
+                "slidingFrictionCoefficient",
+                VarType::Real,
+                "",
+                "",
+                "tire.mu_slide",
+                &|p| Value::Real(p.mu_slide),
+                &|p, v| {
+                    p.mu_slide = v.real();
+                    Ok(())
+                },
+            ),
         ]
     }
 

@@ -63,12 +63,34 @@ pub struct Row<P: 'static, I: 'static, O: 'static> {
 
 impl<P: 'static, I: 'static, O: 'static> Row<P, I, O> {
     /// A parameter row.
-    pub const fn parameter(name: &'static str, ty: VarType, unit: &'static str, description: &'static str, key: &'static str, get: Get<P>, set: TryPut<P>) -> Self {
-        Row { name, ty, variability: Variability::Fixed, unit, description, binding: Binding::Parameter { key, get, set } }
+    pub const fn parameter(
+        name: &'static str,
+        ty: VarType,
+        unit: &'static str,
+        description: &'static str,
+        key: &'static str,
+        get: Get<P>,
+        set: TryPut<P>,
+    ) -> Self {
+        Row {
+            name,
+            ty,
+            variability: Variability::Fixed,
+            unit,
+            description,
+            binding: Binding::Parameter { key, get, set },
+        }
     }
 
     /// An input row: a Real changes continuously, an Integer or Boolean at communication points.
-    pub const fn input(name: &'static str, ty: VarType, unit: &'static str, description: &'static str, get: Get<I>, set: Put<I>) -> Self {
+    pub const fn input(
+        name: &'static str,
+        ty: VarType,
+        unit: &'static str,
+        description: &'static str,
+        get: Get<I>,
+        set: Put<I>,
+    ) -> Self {
         let variability = match ty {
             VarType::Real => Variability::Continuous,
             _ => Variability::Discrete,
@@ -78,7 +100,16 @@ impl<P: 'static, I: 'static, O: 'static> Row<P, I, O> {
 
     /// An output row.
     #[allow(clippy::too_many_arguments)]
-    pub const fn output(name: &'static str, ty: VarType, variability: Variability, unit: &'static str, depends_on: &'static [&'static str], description: &'static str, get: Get<O>, set: Option<Put<O>>) -> Self {
+    pub const fn output(
+        name: &'static str,
+        ty: VarType,
+        variability: Variability,
+        unit: &'static str,
+        depends_on: &'static [&'static str],
+        description: &'static str,
+        get: Get<O>,
+        set: Option<Put<O>>,
+    ) -> Self {
         Row { name, ty, variability, unit, description, binding: Binding::Output { get, set, depends_on } }
     }
 

@@ -30,13 +30,28 @@ fn sets() -> Vec<Set> {
     let nominal_radius = start(&controller::INFO, "wheelRadius");
     vec![
         ("paper", "The paper's robot and path on a dry floor", vec![]),
-        ("wet_floor", "A wet floor: adhesion 0.3, sliding 0.22", vec![("plant.frictionCoefficient", Value::Real(0.3)), ("plant.slidingFrictionCoefficient", Value::Real(0.22))]),
+        (
+            "wet_floor",
+            "A wet floor: adhesion 0.3, sliding 0.22",
+            vec![
+                ("plant.frictionCoefficient", Value::Real(0.3)),
+                ("plant.slidingFrictionCoefficient", Value::Real(0.22)),
+            ],
+        ),
         (
             "heavy_payload",
             "A 40 kg payload 0.15 m ahead of the axle and 0.05 m to the left",
-            vec![("plant.payloadMass", Value::Real(40.0)), ("plant.payloadX", Value::Real(0.15)), ("plant.payloadY", Value::Real(0.05))],
+            vec![
+                ("plant.payloadMass", Value::Real(40.0)),
+                ("plant.payloadX", Value::Real(0.15)),
+                ("plant.payloadY", Value::Real(0.05)),
+            ],
         ),
-        ("wheel_radius_error", "The right wheel 0.5 % larger than the controller assumes", vec![("plant.wheelRadiusRight", Value::Real(nominal_radius * 1.005))]),
+        (
+            "wheel_radius_error",
+            "The right wheel 0.5 % larger than the controller assumes",
+            vec![("plant.wheelRadiusRight", Value::Real(nominal_radius * 1.005))],
+        ),
     ]
 }
 
@@ -50,7 +65,12 @@ fn common() -> Vec<(&'static str, Value)> {
 const MOTOR_ENCODER_CATALOGUE: [i64; 7] = [16, 32, 64, 128, 256, 512, 1024];
 
 /// The signals between the components: (from, to, connector name, the same on both sides).
-const CONNECTIONS: [(&str, &str, &str); 4] = [("plant", "controller", "encoderLeft"), ("plant", "controller", "encoderRight"), ("controller", "plant", "wheelSpeedRightCmd"), ("controller", "plant", "wheelSpeedLeftCmd")];
+const CONNECTIONS: [(&str, &str, &str); 4] = [
+    ("plant", "controller", "encoderLeft"),
+    ("plant", "controller", "encoderRight"),
+    ("controller", "plant", "wheelSpeedRightCmd"),
+    ("controller", "plant", "wheelSpeedLeftCmd"),
+];
 
 /// Outputs a master records beside the connected ones: the plant's true pose.
 const OBSERVED: [(&str, &str); 3] = [("plant", "x"), ("plant", "y"), ("plant", "theta")];
@@ -82,7 +102,12 @@ fn encoder_resolution() -> i64 {
 /// The names a component's connectors need, in the order of its table: connected, observed, or set by a set.
 fn connector_names(component: &str, info: &ModelInfo) -> Vec<&'static str> {
     let prefix = format!("{component}.");
-    let set_names: Vec<String> = sets().into_iter().flat_map(|(_, _, values)| values).chain(common()).filter_map(|(n, _)| n.strip_prefix(prefix.as_str()).map(str::to_string)).collect();
+    let set_names: Vec<String> = sets()
+        .into_iter()
+        .flat_map(|(_, _, values)| values)
+        .chain(common())
+        .filter_map(|(n, _)| n.strip_prefix(prefix.as_str()).map(str::to_string))
+        .collect();
     let mapped = encoder_mapping_target(component);
     let used = |name: &str| {
         CONNECTIONS.iter().any(|(from, to, n)| *n == name && (*from == component || *to == component))
@@ -131,9 +156,20 @@ fn ssd() -> String {
     let mut doc = Document::new();
     doc.open(
         "ssd:SystemStructureDescription",
-        &[("xmlns:ssc", "http://ssp-standard.org/SSP1/SystemStructureCommon"), ("xmlns:ssd", "http://ssp-standard.org/SSP1/SystemStructureDescription"), ("version", "1.0"), ("name", "AgvClosedLoop")],
+        &[
+            ("xmlns:ssc", "http://ssp-standard.org/SSP1/SystemStructureCommon"),
+            ("xmlns:ssd", "http://ssp-standard.org/SSP1/SystemStructureDescription"),
+            ("version", "1.0"),
+            ("name", "AgvClosedLoop"),
+        ],
     );
-    doc.open("ssd:System", &[("name", "AgvClosedLoop"), ("description", "AgvController drives AgvPlant: encoder counts one way, wheel-speed commands the other")]);
+    doc.open(
+        "ssd:System",
+        &[
+            ("name", "AgvClosedLoop"),
+            ("description", "AgvController drives AgvPlant: encoder counts one way, wheel-speed commands the other"),
+        ],
+    );
     doc.open("ssd:Elements", &[]);
     for (name, info) in components() {
         component(&mut doc, name, info);
@@ -141,7 +177,10 @@ fn ssd() -> String {
     doc.close("ssd:Elements");
     doc.open("ssd:Connections", &[]);
     for (from, to, name) in CONNECTIONS {
-        doc.empty("ssd:Connection", &[("startElement", from), ("startConnector", name), ("endElement", to), ("endConnector", name)]);
+        doc.empty(
+            "ssd:Connection",
+            &[("startElement", from), ("startConnector", name), ("endElement", to), ("endConnector", name)],
+        );
     }
     doc.close("ssd:Connections");
     doc.close("ssd:System");
@@ -154,7 +193,11 @@ fn ssd() -> String {
 /// An SSV file of exactly `values`.
 fn ssv(name: &str, description: Option<&str>, values: &[(&str, Value)]) -> String {
     let mut doc = Document::new();
-    let mut attributes = vec![("xmlns:ssv", "http://ssp-standard.org/SSP1/SystemStructureParameterValues"), ("version", "1.0"), ("name", name)];
+    let mut attributes = vec![
+        ("xmlns:ssv", "http://ssp-standard.org/SSP1/SystemStructureParameterValues"),
+        ("version", "1.0"),
+        ("name", name),
+    ];
     if let Some(description) = description {
         attributes.push(("description", description));
     }
@@ -176,7 +219,14 @@ fn ssv(name: &str, description: Option<&str>, values: &[(&str, Value)]) -> Strin
 /// The parameter mapping of the encoder resolution onto one component (an SSM file).
 fn encoder_mapping(component: &str) -> String {
     let mut doc = Document::new();
-    doc.open("ssm:ParameterMapping", &[("xmlns:ssm", "http://ssp-standard.org/SSP1/SystemStructureParameterMapping"), ("xmlns:ssc", "http://ssp-standard.org/SSP1/SystemStructureCommon"), ("version", "1.0")]);
+    doc.open(
+        "ssm:ParameterMapping",
+        &[
+            ("xmlns:ssm", "http://ssp-standard.org/SSP1/SystemStructureParameterMapping"),
+            ("xmlns:ssc", "http://ssp-standard.org/SSP1/SystemStructureCommon"),
+            ("version", "1.0"),
+        ],
+    );
     let entry = [("source", "encoderCountsPerWheelRev"), ("target", encoder_mapping_target(component))];
     if component == "controller" {
         doc.empty("ssm:MappingEntry", &entry);
@@ -184,7 +234,10 @@ fn encoder_mapping(component: &str) -> String {
         doc.open("ssm:MappingEntry", &entry);
         doc.open("ssc:IntegerMappingTransformation", &[]);
         for motor in MOTOR_ENCODER_CATALOGUE {
-            doc.empty("ssc:MapEntry", &[("source", &counts_per_wheel_rev(motor).to_string()), ("target", &motor.to_string())]);
+            doc.empty(
+                "ssc:MapEntry",
+                &[("source", &counts_per_wheel_rev(motor).to_string()), ("target", &motor.to_string())],
+            );
         }
         doc.close("ssc:IntegerMappingTransformation");
         doc.close("ssm:MappingEntry");
@@ -207,7 +260,10 @@ pub fn files() -> Vec<(String, String)> {
         files.push((format!("resources/{name}.ssv"), ssv(name, Some(description), &all)));
     }
     let description = "Encoder counts per wheel revolution, x4 quadrature, on both sides of the loop";
-    files.push(("resources/encoder.ssv".to_string(), ssv("encoder", Some(description), &[("encoderCountsPerWheelRev", Value::Integer(encoder_resolution()))])));
+    files.push((
+        "resources/encoder.ssv".to_string(),
+        ssv("encoder", Some(description), &[("encoderCountsPerWheelRev", Value::Integer(encoder_resolution()))]),
+    ));
     for (component, _) in components() {
         let own = own_defaults(component);
         if !own.is_empty() {
@@ -226,7 +282,11 @@ mod tests {
     #[test]
     fn the_encoder_resolution_is_the_plants_encoder_behind_its_gearbox() {
         assert_eq!(encoder_resolution(), 3200);
-        assert_eq!(start(&controller::INFO, "encoderCountsPerRev") as i64, encoder_resolution(), "the controller's default agrees");
+        assert_eq!(
+            start(&controller::INFO, "encoderCountsPerRev") as i64,
+            encoder_resolution(),
+            "the controller's default agrees"
+        );
         let plant_mapping = encoder_mapping("plant");
         assert!(plant_mapping.contains("<ssc:MapEntry source=\"3200\" target=\"64\"/>"), "{plant_mapping}");
     }
@@ -235,8 +295,14 @@ mod tests {
     fn every_connector_is_a_variable_of_its_model_with_its_kind() {
         let ssd = ssd();
         for (from, to, name) in CONNECTIONS {
-            assert_eq!(variable(components().iter().find(|(n, _)| *n == from).unwrap().1, name).causality, Causality::Output);
-            assert_eq!(variable(components().iter().find(|(n, _)| *n == to).unwrap().1, name).causality, Causality::Input);
+            assert_eq!(
+                variable(components().iter().find(|(n, _)| *n == from).unwrap().1, name).causality,
+                Causality::Output
+            );
+            assert_eq!(
+                variable(components().iter().find(|(n, _)| *n == to).unwrap().1, name).causality,
+                Causality::Input
+            );
         }
         assert!(ssd.contains("<ssd:Connector name=\"frictionCoefficient\" kind=\"parameter\">"), "{ssd}");
         assert!(ssd.contains("<ssd:Connector name=\"encoderCountsPerMotorRev\" kind=\"parameter\">"), "{ssd}");

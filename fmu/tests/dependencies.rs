@@ -10,7 +10,12 @@ use agv_fmu::Model;
 /// Every output of `inst` now.
 fn outputs<M: Model>(inst: &mut Instance<M>) -> Vec<Value> {
     let table = &M::info().variables;
-    table.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).map(|(vr, v)| inst.get(vr as u32, v.ty).unwrap()).collect()
+    table
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+        .map(|(vr, v)| inst.get(vr as u32, v.ty).unwrap())
+        .collect()
 }
 
 /// An instance initialised and stepped `steps` times with `input` held at `history` (when given), then set
@@ -44,7 +49,8 @@ fn value(ty: VarType, k: i32) -> Value {
 
 fn declared_dependencies_hold<M: Model>() {
     let table = &M::info().variables;
-    let outputs_of: Vec<&agv_fmu::variable::Variable> = table.iter().filter(|v| v.causality == Causality::Output).collect();
+    let outputs_of: Vec<&agv_fmu::variable::Variable> =
+        table.iter().filter(|v| v.causality == Causality::Output).collect();
     for (input, v) in table.iter().enumerate().filter(|(_, v)| v.causality == Causality::Input) {
         let mut changed = vec![false; outputs_of.len()];
         // Histories that leave the model in different states: the input at its start value, or moved (so that
@@ -55,7 +61,13 @@ fn declared_dependencies_hold<M: Model>() {
             for (i, output) in outputs_of.iter().enumerate() {
                 let listed = output.depends_on.contains(&(input as u32));
                 let differs = base[i] != nudge[i];
-                assert!(listed || !differs, "{}: {} changes with {} after {steps} steps, which it does not list", M::info().name, output.name, v.name);
+                assert!(
+                    listed || !differs,
+                    "{}: {} changes with {} after {steps} steps, which it does not list",
+                    M::info().name,
+                    output.name,
+                    v.name
+                );
                 changed[i] |= differs;
             }
         }

@@ -25,7 +25,12 @@ pub struct IdealPlantParams {
 impl Default for IdealPlantParams {
     /// The paper's robot: r = 0.051 m, b = 0.12 m, 3200 counts per wheel revolution, at the origin.
     fn default() -> Self {
-        IdealPlantParams { wheel_radius: 0.051, half_track: 0.12, encoder_counts_per_rev: 3200, initial_pose: Pose::default() }
+        IdealPlantParams {
+            wheel_radius: 0.051,
+            half_track: 0.12,
+            encoder_counts_per_rev: 3200,
+            initial_pose: Pose::default(),
+        }
     }
 }
 
@@ -59,7 +64,12 @@ impl IdealPlant {
     /// The robot at its initial pose, at rest.
     pub fn new(params: IdealPlantParams) -> Result<Self, ParamError> {
         params.validate()?;
-        Ok(IdealPlant { pose: params.initial_pose, params, wheel_angles: WheelSpeeds::default(), wheel_speeds: WheelSpeeds::default() })
+        Ok(IdealPlant {
+            pose: params.initial_pose,
+            params,
+            wheel_angles: WheelSpeeds::default(),
+            wheel_speeds: WheelSpeeds::default(),
+        })
     }
 
     /// The parameters.
@@ -80,7 +90,10 @@ impl IdealPlant {
     /// Cumulative encoder counts of both wheels.
     pub fn encoder_counts(&self) -> EncoderCounts {
         let cpr = self.params.encoder_counts_per_rev;
-        EncoderCounts { left: encoder::counts(self.wheel_angles.left, cpr), right: encoder::counts(self.wheel_angles.right, cpr) }
+        EncoderCounts {
+            left: encoder::counts(self.wheel_angles.left, cpr),
+            right: encoder::counts(self.wheel_angles.right, cpr),
+        }
     }
 
     /// Drives for `dt` (s) with the wheels at `speeds` (rad/s). With both wheel speeds constant the centre moves

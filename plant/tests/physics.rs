@@ -35,7 +35,13 @@ fn no_slip_limit_matches_the_ideal_plant_to_a_few_encoder_quanta() {
     // One encoder count is 2 pi r / 3200 = 0.1 mm of wheel travel.
     let quantum = 2.0 * PI * 0.051 / 3200.0;
     let distance = a.distance(&b);
-    println!("after {:.3} m: {:.4} mm apart ({:.1} quanta), heading {:.4} mrad", b.x.hypot(b.y), distance * 1e3, distance / quantum, (a.theta - b.theta) * 1e3);
+    println!(
+        "after {:.3} m: {:.4} mm apart ({:.1} quanta), heading {:.4} mrad",
+        b.x.hypot(b.y),
+        distance * 1e3,
+        distance / quantum,
+        (a.theta - b.theta) * 1e3
+    );
     assert!(b.x.hypot(b.y) > 0.4, "the profile must travel: {b:?}");
     assert!(distance < 5.0 * quantum, "{distance} m apart");
     assert!((a.theta - b.theta).abs() < 5.0 * quantum / 0.24, "heading {} vs {}", a.theta, b.theta);
@@ -54,7 +60,9 @@ fn speed_loop_step_response_is_the_analytic_first_order() {
     // One drive carries the wheel, the reflected rotor and half the robot's mass (straight run).
     let mass = p.body.mass + p.castor.mass;
     let inertia = d.wheel_inertia + d.gear_ratio.powi(2) * d.rotor_inertia + 0.5 * mass * p.wheel_radius_right.powi(2);
-    let damping = d.gear_ratio.powi(2) * d.gear_efficiency * (d.torque_constant * d.torque_constant / d.resistance + d.viscous_friction);
+    let damping = d.gear_ratio.powi(2)
+        * d.gear_efficiency
+        * (d.torque_constant * d.torque_constant / d.resistance + d.viscous_friction);
     let gain = d.gear_ratio * d.gear_efficiency * d.torque_constant / d.resistance / damping;
     let tau_mech = inertia / damping;
     // Pole cancellation makes the closed loop first order with tau = Ti / (Kp K).
@@ -103,7 +111,10 @@ fn locked_wheels_slide_to_a_stop_at_mu_g() {
     }
     assert_eq!(times.len(), 2, "did not slow through 0.6 and 0.3 m/s");
     let deceleration = 0.3 / (times[1] - times[0]);
-    println!("deceleration {deceleration:.4} m/s^2, expected {expected:.4} (mu_slide g = {:.4})", p.tire.mu_slide * p.gravity);
+    println!(
+        "deceleration {deceleration:.4} m/s^2, expected {expected:.4} (mu_slide g = {:.4})",
+        p.tire.mu_slide * p.gravity
+    );
     assert!((deceleration / expected - 1.0).abs() < 0.05, "{deceleration} vs {expected}");
     assert!(plant.truth().forward_speed.abs() < 1e-3, "still moving: {}", plant.truth().forward_speed);
 }
@@ -138,7 +149,11 @@ fn lateral_slip_grows_with_speed_and_payload_and_a_slippery_zone_slides() {
     // A low-friction floor everywhere the robot goes: it cannot hold the 0.5 m radius at 0.6 m/s
     // (0.72 m/s^2 needed, mu g = 0.49 m/s^2).
     let mut wet = base.clone();
-    wet.zones.push(FrictionZone { shape: ZoneShape::Circle { x: 0.0, y: 0.0, radius: 50.0 }, mu_adhesion: 0.05, mu_slide: 0.04 });
+    wet.zones.push(FrictionZone {
+        shape: ZoneShape::Circle { x: 0.0, y: 0.0, radius: 50.0 },
+        mu_adhesion: 0.05,
+        mu_slide: 0.04,
+    });
     let (wet_slip, wet_radius) = turning_slip(wet, 0.6, 0.5);
     let (_, dry_radius) = turning_slip(base, 0.6, 0.5);
     println!("radius dry {dry_radius:.3} m, wet {wet_radius:.3} m, wet slip angle {wet_slip:.3}");
@@ -242,7 +257,14 @@ fn halving_the_physics_step_changes_a_turn_by_less_than_0_05_mm() {
     };
     let (a, b, c) = (run(1e-3), run(0.5e-3), run(0.25e-3));
     let (d1, d2) = (a.pose.distance(&b.pose), b.pose.distance(&c.pose));
-    println!("10 s turn: 1 ms vs 0.5 ms {:.4} mm, 0.5 vs 0.25 ms {:.4} mm; castor {:.4} {:.4} {:.4}", d1 * 1e3, d2 * 1e3, a.castor_angle, b.castor_angle, c.castor_angle);
+    println!(
+        "10 s turn: 1 ms vs 0.5 ms {:.4} mm, 0.5 vs 0.25 ms {:.4} mm; castor {:.4} {:.4} {:.4}",
+        d1 * 1e3,
+        d2 * 1e3,
+        a.castor_angle,
+        b.castor_angle,
+        c.castor_angle
+    );
     assert!(d1 < 5e-5, "{d1} m");
     assert!((a.pose.theta - b.pose.theta).abs() < 2e-4);
     // First order: the difference halves with the step.
@@ -276,7 +298,12 @@ fn backlash_makes_the_encoders_count_a_reversal_the_wheels_never_made() {
     // The reversal moves the gap from +beta/2 to -beta/2: the motor, and its encoder, turn beta more than the
     // wheel, which odometry takes for r beta of travel; the impact of the teeth adds a slip transient.
     let expected = -0.051 * beta;
-    println!("reversal: rigid {:.4} mm, backlash 2 deg {:.4} mm (-r beta = {:.4} mm)", (b0 - f0) * 1e3, (b1 - f1) * 1e3, expected * 1e3);
+    println!(
+        "reversal: rigid {:.4} mm, backlash 2 deg {:.4} mm (-r beta = {:.4} mm)",
+        (b0 - f0) * 1e3,
+        (b1 - f1) * 1e3,
+        expected * 1e3
+    );
     assert!((b0 - f0).abs() < 0.2e-3, "rigid: {}", b0 - f0);
     assert!(((b1 - f1) - (b0 - f0) - expected).abs() < 0.25 * expected.abs(), "{} vs {expected}", b1 - f1);
 }

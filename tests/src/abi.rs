@@ -38,11 +38,23 @@ pub fn logged() -> usize {
 /// The FMI 2 logger. The FMU calls it as `logger(env, name, status, category, "%s", message)`; on x86-64 and
 /// AArch64 System V a variadic call passes these pointer arguments as a plain one does, so a six-argument
 /// function receives them (Rust cannot define variadic functions on stable).
-unsafe extern "C" fn logger2(_env: fmi2::fmi2ComponentEnvironment, _name: fmi2::fmi2String, _status: fmi2::fmi2Status, _category: fmi2::fmi2String, _format: fmi2::fmi2String, _message: *const c_char) {
+unsafe extern "C" fn logger2(
+    _env: fmi2::fmi2ComponentEnvironment,
+    _name: fmi2::fmi2String,
+    _status: fmi2::fmi2Status,
+    _category: fmi2::fmi2String,
+    _format: fmi2::fmi2String,
+    _message: *const c_char,
+) {
     LOGGED.with(|n| n.set(n.get() + 1));
 }
 
-unsafe extern "C" fn logger3(_env: *mut c_void, _status: fmi_sys::fmi3::fmi3Status, _category: *const c_char, _message: *const c_char) {
+unsafe extern "C" fn logger3(
+    _env: *mut c_void,
+    _status: fmi_sys::fmi3::fmi3Status,
+    _category: *const c_char,
+    _message: *const c_char,
+) {
     LOGGED.with(|n| n.set(n.get() + 1));
 }
 
@@ -111,7 +123,19 @@ impl Fmi2 {
         let lib = unsafe { Fmi2Binding::new(fmu_binary("2.0", model)) }.unwrap();
         let callbacks = fmi2::fmi2CallbackFunctions {
             // SAFETY: see `logger2`.
-            logger: Some(unsafe { std::mem::transmute::<*const (), unsafe extern "C" fn(fmi2::fmi2ComponentEnvironment, fmi2::fmi2String, fmi2::fmi2Status, fmi2::fmi2String, fmi2::fmi2String, ...)>(logger2 as *const ()) }),
+            logger: Some(unsafe {
+                std::mem::transmute::<
+                    *const (),
+                    unsafe extern "C" fn(
+                        fmi2::fmi2ComponentEnvironment,
+                        fmi2::fmi2String,
+                        fmi2::fmi2Status,
+                        fmi2::fmi2String,
+                        fmi2::fmi2String,
+                        ...
+                    ),
+                >(logger2 as *const ())
+            }),
             allocateMemory: None,
             freeMemory: None,
             stepFinished: None,
@@ -124,7 +148,17 @@ impl Fmi2 {
 // SAFETY (all methods): the arguments are valid pointers and lengths; the FMU is asked to check the rest.
 impl Api for Fmi2 {
     fn instantiate(&self, name: &CStr) -> Ptr {
-        unsafe { self.lib.fmi2Instantiate(name.as_ptr(), fmi2::fmi2Type_fmi2CoSimulation, self.guid.as_ptr(), c"file:///tmp".as_ptr(), &*self.callbacks, 0, 0) }
+        unsafe {
+            self.lib.fmi2Instantiate(
+                name.as_ptr(),
+                fmi2::fmi2Type_fmi2CoSimulation,
+                self.guid.as_ptr(),
+                c"file:///tmp".as_ptr(),
+                &*self.callbacks,
+                0,
+                0,
+            )
+        }
     }
     fn free(&self, i: Ptr) {
         unsafe { self.lib.fmi2FreeInstance(i) }
@@ -220,7 +254,22 @@ impl Fmi3 {
 // SAFETY (all methods): as for [`Fmi2`].
 impl Api for Fmi3 {
     fn instantiate(&self, name: &CStr) -> Ptr {
-        unsafe { self.lib.fmi3InstantiateCoSimulation(name.as_ptr(), self.token.as_ptr(), std::ptr::null(), false, false, false, false, std::ptr::null(), 0, std::ptr::null_mut(), Some(logger3), None) }
+        unsafe {
+            self.lib.fmi3InstantiateCoSimulation(
+                name.as_ptr(),
+                self.token.as_ptr(),
+                std::ptr::null(),
+                false,
+                false,
+                false,
+                false,
+                std::ptr::null(),
+                0,
+                std::ptr::null_mut(),
+                Some(logger3),
+                None,
+            )
+        }
     }
     fn free(&self, i: Ptr) {
         unsafe { self.lib.fmi3FreeInstance(i) }

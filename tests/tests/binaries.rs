@@ -34,9 +34,13 @@ fn the_fmu_binaries_need_glibc_2_17_at_most_and_export_only_fmi_functions() {
             let (versions, exported) = dynamic_symbols(&fmu_binary(version, model));
             let newest = versions.iter().max().copied().unwrap_or((0, 0));
             assert!(newest <= (2, 17), "{model} FMI {version}: needs GLIBC_{}.{}", newest.0, newest.1);
-            let foreign: Vec<&String> = exported.iter().filter(|n| !(n.starts_with("fmi2") || n.starts_with("fmi3"))).collect();
+            let foreign: Vec<&String> =
+                exported.iter().filter(|n| !(n.starts_with("fmi2") || n.starts_with("fmi3"))).collect();
             assert!(foreign.is_empty(), "{model} FMI {version} exports {foreign:?}");
-            assert!(exported.iter().filter(|n| n.starts_with("fmi2")).count() >= 34, "{model} FMI {version}: {exported:?}");
+            assert!(
+                exported.iter().filter(|n| n.starts_with("fmi2")).count() >= 34,
+                "{model} FMI {version}: {exported:?}"
+            );
         }
     }
 }

@@ -13,7 +13,14 @@ static MESSAGES: Mutex<Vec<String>> = Mutex::new(Vec::new());
 /// An FMI 2 logger. The FMU calls it as `logger(env, name, status, category, "%s", message)`; on x86-64 and
 /// AArch64 System V a variadic call passes these pointer arguments as a plain one does, so a six-argument
 /// function receives the message (Rust cannot define variadic functions on stable).
-unsafe extern "C" fn logger(_env: fmi2ComponentEnvironment, _name: fmi2String, _status: fmi2Status, _category: fmi2String, format: fmi2String, message: *const c_char) {
+unsafe extern "C" fn logger(
+    _env: fmi2ComponentEnvironment,
+    _name: fmi2String,
+    _status: fmi2Status,
+    _category: fmi2String,
+    format: fmi2String,
+    message: *const c_char,
+) {
     assert_eq!(CStr::from_ptr(format).to_str().unwrap(), "%s");
     MESSAGES.lock().unwrap().push(CStr::from_ptr(message).to_string_lossy().into_owned());
 }
@@ -21,7 +28,12 @@ unsafe extern "C" fn logger(_env: fmi2ComponentEnvironment, _name: fmi2String, _
 fn callbacks() -> fmi2CallbackFunctions {
     fmi2CallbackFunctions {
         // SAFETY: see `logger`.
-        logger: Some(unsafe { std::mem::transmute::<*const (), unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>(logger as *const ()) }),
+        logger: Some(unsafe {
+            std::mem::transmute::<
+                *const (),
+                unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...),
+            >(logger as *const ())
+        }),
         allocateMemory: None,
         freeMemory: None,
         stepFinished: None,
@@ -53,7 +65,17 @@ impl Fmu2 {
 
     fn instantiate(&self, name: &str) -> fmi2Component {
         let name = CString::new(name).unwrap();
-        unsafe { self.lib.fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, self.guid.as_ptr(), c"file:///tmp".as_ptr(), &*self.callbacks, 0, 0) }
+        unsafe {
+            self.lib.fmi2Instantiate(
+                name.as_ptr(),
+                fmi2Type_fmi2CoSimulation,
+                self.guid.as_ptr(),
+                c"file:///tmp".as_ptr(),
+                &*self.callbacks,
+                0,
+                0,
+            )
+        }
     }
 
     fn initialized(&self, name: &str) -> fmi2Component {
@@ -74,15 +96,65 @@ fn null_pointers_and_foreign_pointers_are_refused() {
     unsafe {
         let lib = &f.lib;
         // No callbacks, or no logger: no instance (nobody could be told why).
-        assert!(lib.fmi2Instantiate(c"x".as_ptr(), fmi2Type_fmi2CoSimulation, f.guid.as_ptr(), std::ptr::null(), std::ptr::null(), 0, 0).is_null());
+        assert!(lib
+            .fmi2Instantiate(
+                c"x".as_ptr(),
+                fmi2Type_fmi2CoSimulation,
+                f.guid.as_ptr(),
+                std::ptr::null(),
+                std::ptr::null(),
+                0,
+                0
+            )
+            .is_null());
         let no_logger = fmi2CallbackFunctions { logger: None, ..callbacks() };
-        assert!(lib.fmi2Instantiate(c"x".as_ptr(), fmi2Type_fmi2CoSimulation, f.guid.as_ptr(), std::ptr::null(), &no_logger, 0, 0).is_null());
+        assert!(lib
+            .fmi2Instantiate(
+                c"x".as_ptr(),
+                fmi2Type_fmi2CoSimulation,
+                f.guid.as_ptr(),
+                std::ptr::null(),
+                &no_logger,
+                0,
+                0
+            )
+            .is_null());
         // NULL name, NULL GUID, Model Exchange: NULL and a message.
-        assert!(lib.fmi2Instantiate(std::ptr::null(), fmi2Type_fmi2CoSimulation, f.guid.as_ptr(), std::ptr::null(), &*f.callbacks, 0, 0).is_null());
+        assert!(lib
+            .fmi2Instantiate(
+                std::ptr::null(),
+                fmi2Type_fmi2CoSimulation,
+                f.guid.as_ptr(),
+                std::ptr::null(),
+                &*f.callbacks,
+                0,
+                0
+            )
+            .is_null());
         assert!(last_message().contains("instanceName is NULL"), "{}", last_message());
-        assert!(lib.fmi2Instantiate(c"x".as_ptr(), fmi2Type_fmi2CoSimulation, std::ptr::null(), std::ptr::null(), &*f.callbacks, 0, 0).is_null());
+        assert!(lib
+            .fmi2Instantiate(
+                c"x".as_ptr(),
+                fmi2Type_fmi2CoSimulation,
+                std::ptr::null(),
+                std::ptr::null(),
+                &*f.callbacks,
+                0,
+                0
+            )
+            .is_null());
         assert!(last_message().contains("does not match"), "{}", last_message());
-        assert!(lib.fmi2Instantiate(c"x".as_ptr(), fmi2Type_fmi2ModelExchange, f.guid.as_ptr(), std::ptr::null(), &*f.callbacks, 0, 0).is_null());
+        assert!(lib
+            .fmi2Instantiate(
+                c"x".as_ptr(),
+                fmi2Type_fmi2ModelExchange,
+                f.guid.as_ptr(),
+                std::ptr::null(),
+                &*f.callbacks,
+                0,
+                0
+            )
+            .is_null());
         assert!(last_message().contains("Co-Simulation only"), "{}", last_message());
 
         // NULL instance everywhere: Error, no crash.
@@ -112,11 +184,25 @@ fn null_pointers_and_foreign_pointers_are_refused() {
         assert_eq!(lib.fmi2DeSerializeFMUstate(c, std::ptr::null(), 10, std::ptr::null_mut()), fmi2Status_fmi2Error);
         let mut t = 0.0;
         assert_eq!(lib.fmi2GetRealStatus(c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut t), fmi2Status_fmi2OK);
-        assert_eq!(lib.fmi2GetRealStatus(c, fmi2StatusKind_fmi2LastSuccessfulTime, std::ptr::null_mut()), fmi2Status_fmi2Error);
+        assert_eq!(
+            lib.fmi2GetRealStatus(c, fmi2StatusKind_fmi2LastSuccessfulTime, std::ptr::null_mut()),
+            fmi2Status_fmi2Error
+        );
         // Unsupported functions answer Error with a reason.
         assert_eq!(lib.fmi2CancelStep(c), fmi2Status_fmi2Error);
         assert!(last_message().contains("no step to cancel"), "{}", last_message());
-        assert_eq!(lib.fmi2GetDirectionalDerivative(c, std::ptr::null(), 0, std::ptr::null(), 0, std::ptr::null(), std::ptr::null_mut()), fmi2Status_fmi2Error);
+        assert_eq!(
+            lib.fmi2GetDirectionalDerivative(
+                c,
+                std::ptr::null(),
+                0,
+                std::ptr::null(),
+                0,
+                std::ptr::null(),
+                std::ptr::null_mut()
+            ),
+            fmi2Status_fmi2Error
+        );
         // A '%' in a message reaches the logger as text, not as a format.
         let categories = [c"log%sEvents%n".as_ptr()];
         assert_eq!(lib.fmi2SetDebugLogging(c, 1, 1, categories.as_ptr()), fmi2Status_fmi2Error);
@@ -133,13 +219,50 @@ fn fmi3_null_pointers_are_refused() {
     let lib = unsafe { Fmi3Binding::new(fmu_binary("3.0", "AgvController")) }.unwrap();
     let token = CString::new(INFO.token()).unwrap();
     unsafe {
-        let i = lib.fmi3InstantiateCoSimulation(c"i".as_ptr(), token.as_ptr(), std::ptr::null(), false, false, false, false, std::ptr::null(), 0, std::ptr::null_mut(), None, None);
+        let i = lib.fmi3InstantiateCoSimulation(
+            c"i".as_ptr(),
+            token.as_ptr(),
+            std::ptr::null(),
+            false,
+            false,
+            false,
+            false,
+            std::ptr::null(),
+            0,
+            std::ptr::null_mut(),
+            None,
+            None,
+        );
         assert!(!i.is_null(), "a NULL logger is allowed in FMI 3");
-        assert_eq!(lib.fmi3DoStep(std::ptr::null_mut(), 0.0, 0.1, true, std::ptr::null_mut(), std::ptr::null_mut(), std::ptr::null_mut(), std::ptr::null_mut()), 3);
+        assert_eq!(
+            lib.fmi3DoStep(
+                std::ptr::null_mut(),
+                0.0,
+                0.1,
+                true,
+                std::ptr::null_mut(),
+                std::ptr::null_mut(),
+                std::ptr::null_mut(),
+                std::ptr::null_mut()
+            ),
+            3
+        );
         assert_eq!(lib.fmi3EnterInitializationMode(i, false, 0.0, 0.0, false, 0.0), 0);
         assert_eq!(lib.fmi3ExitInitializationMode(i), 0);
         // doStep with NULL out-pointers.
-        assert_eq!(lib.fmi3DoStep(i, 0.0, 0.1, true, std::ptr::null_mut(), std::ptr::null_mut(), std::ptr::null_mut(), std::ptr::null_mut()), 3);
+        assert_eq!(
+            lib.fmi3DoStep(
+                i,
+                0.0,
+                0.1,
+                true,
+                std::ptr::null_mut(),
+                std::ptr::null_mut(),
+                std::ptr::null_mut(),
+                std::ptr::null_mut()
+            ),
+            3
+        );
         let mut values = [0.0; 2];
         assert_eq!(lib.fmi3GetFloat64(i, std::ptr::null(), 2, values.as_mut_ptr(), 2), 3);
         let vrs = [INFO.vr("k1").unwrap(), INFO.vr("k2").unwrap()];
@@ -151,7 +274,17 @@ fn fmi3_null_pointers_are_refused() {
         assert_eq!(lib.fmi3GetFloat32(i, vrs.as_ptr(), 1, f32s.as_mut_ptr(), 1), 3);
         assert_eq!(lib.fmi3GetFloat32(i, std::ptr::null(), 0, std::ptr::null_mut(), 0), 0);
         assert_eq!(lib.fmi3EnterEventMode(i), 3);
-        assert!(lib.fmi3InstantiateModelExchange(c"m".as_ptr(), token.as_ptr(), std::ptr::null(), false, false, std::ptr::null_mut(), None).is_null());
+        assert!(lib
+            .fmi3InstantiateModelExchange(
+                c"m".as_ptr(),
+                token.as_ptr(),
+                std::ptr::null(),
+                false,
+                false,
+                std::ptr::null_mut(),
+                None
+            )
+            .is_null());
         let mut n = 0usize;
         assert_eq!(lib.fmi3GetNumberOfVariableDependencies(i, INFO.vr("vCmd").unwrap(), &mut n), 0);
         assert_eq!(n, 2);
@@ -196,7 +329,12 @@ fn instances_are_independent_across_threads() {
                 for k in 0..100 {
                     let counts = [3 * k, 3 * k + k / 7];
                     unsafe {
-                        f.lib.fmi2SetInteger(c, [INFO.vr("encoderLeft").unwrap(), INFO.vr("encoderRight").unwrap()].as_ptr(), 2, counts.as_ptr());
+                        f.lib.fmi2SetInteger(
+                            c,
+                            [INFO.vr("encoderLeft").unwrap(), INFO.vr("encoderRight").unwrap()].as_ptr(),
+                            2,
+                            counts.as_ptr(),
+                        );
                         assert_eq!(f.lib.fmi2DoStep(c, k as f64 * 0.1, 0.1, 1), fmi2Status_fmi2OK);
                     }
                 }

@@ -134,7 +134,9 @@ fn fmi_crate_co_simulation_of_both_fmus_matches_native_to_the_bit_in_every_outpu
 fn system_expected(row: &agv::Row) -> Vec<(&'static str, f64)> {
     let (truth, c) = (row.truth, &row.control);
     let e = agv_controller::tracking::TrackingError::between(&truth, &c.reference.pose);
-    let prefixed = |prefix: &str, list: Vec<(&'static str, f64)>| list.into_iter().map(|(n, v)| (&*Box::leak(format!("{prefix}.{n}").into_boxed_str()), v)).collect::<Vec<_>>();
+    let prefixed = |prefix: &str, list: Vec<(&'static str, f64)>| {
+        list.into_iter().map(|(n, v)| (&*Box::leak(format!("{prefix}.{n}").into_boxed_str()), v)).collect::<Vec<_>>()
+    };
     let mut all = prefixed("controller", controller_expected(c));
     all.extend(prefixed("plant", plant_expected(&row.detail.unwrap())));
     all.extend([
@@ -167,11 +169,20 @@ fn libcosim_closed_loop_from_the_system_structure_matches_native_jacobi_to_the_b
     let stop = native.rows.last().unwrap().control.time;
     let structure = fmu("2.0", "AgvController").with_file_name("OspSystemStructure.xml");
     let out = python_script("libcosim_closed_loop.py", &[structure.to_str().unwrap(), &format!("{stop}")]);
-    let rows: Vec<Vec<f64>> = out.lines().skip_while(|l| !l.starts_with("t,")).skip(1).map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
+    let rows: Vec<Vec<f64>> = out
+        .lines()
+        .skip_while(|l| !l.starts_with("t,"))
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
     assert_eq!(rows.len(), native.rows.len(), "libcosim rows");
     for (k, (cosim, row)) in rows.iter().zip(&native.rows).enumerate() {
         let truth = [row.truth.x, row.truth.y, row.truth.theta];
-        assert_eq!([cosim[1], cosim[2], cosim[3]].map(f64::to_bits), truth.map(f64::to_bits), "sample {k}: plant pose {cosim:?} vs {truth:?}");
+        assert_eq!(
+            [cosim[1], cosim[2], cosim[3]].map(f64::to_bits),
+            truth.map(f64::to_bits),
+            "sample {k}: plant pose {cosim:?} vs {truth:?}"
+        );
         let counts = row.detail.unwrap().encoders;
         assert_eq!((cosim[4] as i32, cosim[5] as i32), (counts.left, counts.right), "sample {k}: counts");
     }
@@ -192,12 +203,20 @@ fn plant_instances_in_one_process_stay_independent() {
         i.set_real(&[mu, mu_slide], &[friction, 0.8 * friction]).unwrap();
         i.enter_initialization_mode().unwrap();
         i.exit_initialization_mode().unwrap();
-        i.set_real(&[plant::INFO.vr("wheelSpeedRightCmd").unwrap(), plant::INFO.vr("wheelSpeedLeftCmd").unwrap()], &[20.0, 4.0]).unwrap();
+        i.set_real(
+            &[plant::INFO.vr("wheelSpeedRightCmd").unwrap(), plant::INFO.vr("wheelSpeedLeftCmd").unwrap()],
+            &[20.0, 4.0],
+        )
+        .unwrap();
         i
     };
     let pose = |i: &mut fmi::fmi2::instance::InstanceCS| {
         let mut p = [0.0; 3];
-        i.get_real(&[plant::INFO.vr("x").unwrap(), plant::INFO.vr("y").unwrap(), plant::INFO.vr("theta").unwrap()], &mut p).unwrap();
+        i.get_real(
+            &[plant::INFO.vr("x").unwrap(), plant::INFO.vr("y").unwrap(), plant::INFO.vr("theta").unwrap()],
+            &mut p,
+        )
+        .unwrap();
         p
     };
     let (mut dry, mut wet) = (make("dry", 0.8), make("wet", 0.05));
@@ -216,11 +235,25 @@ fn plant_instances_in_one_process_stay_independent() {
 
 /// The poses an SSP master printed (t, x, y, theta per line), against the native rows at the same instants.
 fn assert_poses(master: &str, set: &str, printed: &str, native: &agv::Run) {
-    let rows: Vec<Vec<f64>> = printed.lines().skip_while(|l| !l.starts_with("t,")).skip(1).map(|l| l.split(',').map(|v| v.trim().parse().unwrap_or_else(|_| panic!("{master}, {set}: not a number: {v:?} in {l:?}"))).collect()).collect();
+    let rows: Vec<Vec<f64>> = printed
+        .lines()
+        .skip_while(|l| !l.starts_with("t,"))
+        .skip(1)
+        .map(|l| {
+            l.split(',')
+                .map(|v| v.trim().parse().unwrap_or_else(|_| panic!("{master}, {set}: not a number: {v:?} in {l:?}")))
+                .collect()
+        })
+        .collect();
     assert_eq!(rows.len() + 1, native.rows.len(), "{master}, {set}: rows");
     for (k, row) in rows.iter().enumerate() {
         let n = &native.rows[k + 1];
-        assert_eq!([row[1], row[2], row[3]].map(f64::to_bits), [n.truth.x, n.truth.y, n.truth.theta].map(f64::to_bits), "{master}, {set}, t = {}", row[0]);
+        assert_eq!(
+            [row[1], row[2], row[3]].map(f64::to_bits),
+            [n.truth.x, n.truth.y, n.truth.theta].map(f64::to_bits),
+            "{master}, {set}, t = {}",
+            row[0]
+        );
     }
 }
 
@@ -257,7 +290,8 @@ fn the_shipped_ssp_runs_in_fmpy_and_libcosim_as_the_native_loop() {
     scenario.physics_plant.encoder_counts_per_motor_rev = 128;
     let native = native_run(&scenario).unwrap();
     let stop = native.rows.last().unwrap().control.time;
-    let printed = python_script("ssp_closed_loop.py", &[ssp.to_str().unwrap(), "paper", &format!("{stop}"), "fmpy", "6400"]);
+    let printed =
+        python_script("ssp_closed_loop.py", &[ssp.to_str().unwrap(), "paper", &format!("{stop}"), "fmpy", "6400"]);
     let bound = printed.lines().find(|l| l.starts_with("bound:")).expect("the bound values");
     for value in ["controller.encoderCountsPerRev=6400", "plant.encoderCountsPerMotorRev=128"] {
         assert!(bound.split(' ').any(|v| v == value), "{value} not in {bound}");
@@ -269,6 +303,7 @@ fn the_shipped_ssp_runs_in_fmpy_and_libcosim_as_the_native_loop() {
     scenario.controller.command_delay_samples = 1;
     let native = native_run(&scenario).unwrap();
     let stop = native.rows.last().unwrap().control.time;
-    let printed = python_script("ssp_closed_loop.py", &[ssp.to_str().unwrap(), "paper", &format!("{stop}"), "libcosim"]);
+    let printed =
+        python_script("ssp_closed_loop.py", &[ssp.to_str().unwrap(), "paper", &format!("{stop}"), "libcosim"]);
     assert_poses("libcosim", "paper", &printed, &native);
 }

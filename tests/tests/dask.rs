@@ -7,7 +7,11 @@ use agv_tests::{python, python_script, temp_dir};
 #[test]
 fn the_dask_driver_gives_the_local_matrix_files_through_failures() {
     let agv = python().parent().unwrap().join("agv");
-    assert!(agv.exists(), "{} is missing: run the tests with `cargo xtask test` (it installs the agv-matrix wheel)", agv.display());
+    assert!(
+        agv.exists(),
+        "{} is missing: run the tests with `cargo xtask test` (it installs the agv-matrix wheel)",
+        agv.display()
+    );
     let work = temp_dir("dask");
     let out = python_script("dask_matrix.py", &[work.to_str().unwrap()]);
     assert_eq!(out.matches("ok:").count(), 4, "{out}");

@@ -16,7 +16,8 @@ const TS: f64 = 0.1;
 /// The FMU's outputs (in the order of [`output_vrs`]) equal the native sample's, to the bit.
 fn assert_native(k: usize, out: &[f64; 6], row: &agv::Row) {
     let n = &row.control;
-    let expected = [n.wheel_commands.right, n.wheel_commands.left, n.estimate.x, n.estimate.y, n.estimate.theta, n.lyapunov];
+    let expected =
+        [n.wheel_commands.right, n.wheel_commands.left, n.estimate.x, n.estimate.y, n.estimate.theta, n.lyapunov];
     for (i, (a, b)) in out.iter().zip(expected).enumerate() {
         assert_eq!(a.to_bits(), b.to_bits(), "sample {k}, output {i}: FMU {a} vs native {b}");
     }
@@ -36,7 +37,11 @@ fn fmi2_closed_loop_with_the_ideal_plant_matches_native_to_the_bit() {
     let mut out = [0.0; 6];
     for (k, row) in native.rows.iter().enumerate() {
         let counts = plant.encoder_counts();
-        c.set_integer(&[INFO.vr("encoderLeft").unwrap(), INFO.vr("encoderRight").unwrap()], &[counts.left, counts.right]).unwrap();
+        c.set_integer(
+            &[INFO.vr("encoderLeft").unwrap(), INFO.vr("encoderRight").unwrap()],
+            &[counts.left, counts.right],
+        )
+        .unwrap();
         c.get_real(&output_vrs(), &mut out).unwrap();
         assert_native(k, &out, row);
         assert_eq!(plant.pose(), row.truth, "sample {k}: plant poses differ");
@@ -56,7 +61,8 @@ fn fmi3_closed_loop_with_the_ideal_plant_matches_native_to_the_bit() {
     let mut out = [0.0f64; 6];
     for (k, row) in native.rows.iter().enumerate() {
         let counts = plant.encoder_counts();
-        c.set_int32(&[INFO.vr("encoderLeft").unwrap(), INFO.vr("encoderRight").unwrap()], &[counts.left, counts.right]).unwrap();
+        c.set_int32(&[INFO.vr("encoderLeft").unwrap(), INFO.vr("encoderRight").unwrap()], &[counts.left, counts.right])
+            .unwrap();
         c.get_float64(&output_vrs(), &mut out).unwrap();
         assert_native(k, &out, row);
         let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);
@@ -71,7 +77,11 @@ fn drive(c: &mut fmi::fmi2::instance::InstanceCS, plant: &mut IdealPlant, k0: us
     let mut rows = Vec::new();
     for k in k0..k1 {
         let counts = plant.encoder_counts();
-        c.set_integer(&[INFO.vr("encoderLeft").unwrap(), INFO.vr("encoderRight").unwrap()], &[counts.left, counts.right]).unwrap();
+        c.set_integer(
+            &[INFO.vr("encoderLeft").unwrap(), INFO.vr("encoderRight").unwrap()],
+            &[counts.left, counts.right],
+        )
+        .unwrap();
         let mut out = [0.0; 6];
         c.get_real(&output_vrs(), &mut out).unwrap();
         c.do_step(k as f64 * TS, TS, true).unwrap();

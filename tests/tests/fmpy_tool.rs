@@ -27,8 +27,17 @@ fn fmpy_simulate_drives_the_plant_in_a_circle() {
     for version in ["2.0", "3.0"] {
         let csv = dir.join(format!("plant{version}.csv"));
         let out = fmpy(&[
-            "simulate", fmu(version, "AgvPlant").to_str().unwrap(), "--start-values", "wheelSpeedRightCmd", "2.0", "wheelSpeedLeftCmd", "1.0",
-            "--stop-time", "60", "--output-file", csv.to_str().unwrap(),
+            "simulate",
+            fmu(version, "AgvPlant").to_str().unwrap(),
+            "--start-values",
+            "wheelSpeedRightCmd",
+            "2.0",
+            "wheelSpeedLeftCmd",
+            "1.0",
+            "--stop-time",
+            "60",
+            "--output-file",
+            csv.to_str().unwrap(),
         ]);
         assert!(out.status.success());
         let (header, rows) = read_csv(&csv);
@@ -87,8 +96,16 @@ fn input_file_reproduces_the_native_commands_bit_for_bit() {
         // fmpy sets inputs before each doStep and records after it: with steps of Ts/2 the rows at k Ts + Ts/2
         // hold the outputs of sample k, computed from the counts set at k Ts.
         let out = fmpy(&[
-            "simulate", fmu(version, "AgvController").to_str().unwrap(), "--input-file", input.to_str().unwrap(),
-            "--output-interval", "0.05", "--stop-time", &stop, "--output-file", output.to_str().unwrap(),
+            "simulate",
+            fmu(version, "AgvController").to_str().unwrap(),
+            "--input-file",
+            input.to_str().unwrap(),
+            "--output-interval",
+            "0.05",
+            "--stop-time",
+            &stop,
+            "--output-file",
+            output.to_str().unwrap(),
         ]);
         assert!(out.status.success());
         let (header, rows) = read_csv(&output);
@@ -109,7 +126,12 @@ fn input_file_reproduces_the_native_commands_bit_for_bit() {
                 ("lyapunov", c.lyapunov),
             ];
             for (name, value) in pairs {
-                assert_eq!(fmu_row[col(name)].to_bits(), value.to_bits(), "FMI {version}, sample {k}, {name}: {} vs native {value}", fmu_row[col(name)]);
+                assert_eq!(
+                    fmu_row[col(name)].to_bits(),
+                    value.to_bits(),
+                    "FMI {version}, sample {k}, {name}: {} vs native {value}",
+                    fmu_row[col(name)]
+                );
             }
             compared += 1;
         }
@@ -132,7 +154,11 @@ fn bad_inputs_get_an_error_status_and_a_message() {
     for model in MODELS {
         for (version, code) in [("2.0", "2"), ("3.0", "3")] {
             let out = python_script("bad_inputs.py", &[fmu(version, model).to_str().unwrap(), code]);
-            let announced: usize = out.lines().find_map(|l| l.strip_prefix("checks: ")).and_then(|n| n.parse().ok()).unwrap_or_else(|| panic!("{model}: no check count: {out}"));
+            let announced: usize = out
+                .lines()
+                .find_map(|l| l.strip_prefix("checks: "))
+                .and_then(|n| n.parse().ok())
+                .unwrap_or_else(|| panic!("{model}: no check count: {out}"));
             assert!(announced > 20, "{model}: only {announced} checks announced");
             assert_eq!(out.matches("ok:").count(), announced, "{model}: {out}");
         }
@@ -173,12 +199,22 @@ fn fmpy_simulate_of_the_system_fmu_is_the_native_closed_loop() {
         ]);
         assert!(out.status.success(), "FMI {version}: {}", String::from_utf8_lossy(&out.stderr));
         let (header, rows) = read_csv(&csv);
-        let column = |name: &str| header.iter().position(|h| h == name).unwrap_or_else(|| panic!("no column {name} in {header:?}"));
+        let column = |name: &str| {
+            header.iter().position(|h| h == name).unwrap_or_else(|| panic!("no column {name} in {header:?}"))
+        };
         let (x, y, x_est, drift) = (column("plant.x"), column("plant.y"), column("controller.xEst"), column("drift"));
         assert_eq!(rows.len(), native.rows.len(), "FMI {version}: rows");
         for (k, (row, n)) in rows.iter().zip(&native.rows).enumerate() {
-            assert_eq!([row[x], row[y], row[x_est]].map(f64::to_bits), [n.truth.x, n.truth.y, n.control.estimate.x].map(f64::to_bits), "FMI {version}, row {k}");
-            assert_eq!(row[drift].to_bits(), n.truth.distance(&n.control.estimate).to_bits(), "FMI {version}, row {k}: drift");
+            assert_eq!(
+                [row[x], row[y], row[x_est]].map(f64::to_bits),
+                [n.truth.x, n.truth.y, n.control.estimate.x].map(f64::to_bits),
+                "FMI {version}, row {k}"
+            );
+            assert_eq!(
+                row[drift].to_bits(),
+                n.truth.distance(&n.control.estimate).to_bits(),
+                "FMI {version}, row {k}: drift"
+            );
         }
         let last = rows.last().unwrap()[drift];
         assert!(last > 1e-3, "FMI {version}: a wet floor should show drift, got {last} m");

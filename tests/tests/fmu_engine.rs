@@ -10,7 +10,11 @@ use std::path::{Path, PathBuf};
 
 fn fmu_dir() -> PathBuf {
     let dir = std::env::var("AGV_FMU_DIR").map(PathBuf::from).unwrap_or_else(|_| root().join("target/fmu"));
-    assert!(dir.join("2.0/AgvPlant.fmu").exists(), "{} lacks the FMUs: run the tests with `cargo xtask test`", dir.display());
+    assert!(
+        dir.join("2.0/AgvPlant.fmu").exists(),
+        "{} lacks the FMUs: run the tests with `cargo xtask test`",
+        dir.display()
+    );
     dir
 }
 
@@ -54,11 +58,14 @@ values = [[0.35, 0.26], [0.8, 0.6]]
 fn the_fmu_engine_gives_the_native_metrics_to_the_bit() {
     for coupling in ["gauss_seidel", "jacobi"] {
         let text = SPEC.replace("stop_time = 20.0", &format!("stop_time = 20.0\ncoupling = \"{coupling}\""));
-        let native = cases_without_hashes(&matrix(&format!("engine-native-{coupling}"), &text, EngineChoice::Native).unwrap());
+        let native =
+            cases_without_hashes(&matrix(&format!("engine-native-{coupling}"), &text, EngineChoice::Native).unwrap());
         assert_eq!(native.len(), 9, "{native:?}");
         assert!(native.iter().skip(1).all(|l| l.contains(",ok,")), "{native:?}");
         for version in [2, 3] {
-            let fmu = cases_without_hashes(&matrix(&format!("engine-fmu{version}-{coupling}"), &text, fmu(version, None)).unwrap());
+            let fmu = cases_without_hashes(
+                &matrix(&format!("engine-fmu{version}-{coupling}"), &text, fmu(version, None)).unwrap(),
+            );
             assert_eq!(fmu, native, "FMI {version}, {coupling}");
         }
     }
@@ -70,8 +77,14 @@ fn another_controller_fmu_takes_its_parameters_from_the_controller_fmu_table() {
     // [controller_fmu] is; with k2 = 2000 there it runs as the native controller with k2 = 2000.
     let own = fmu_dir().join("2.0/AgvController.fmu");
     let base = "[base]\nplant = \"physics\"\nstop_time = 15.0\n[axes]\n\"physics_plant.body.payload_mass\" = { values = [0.0, 30.0] }\n";
-    let native = cases_without_hashes(&matrix("engine-foreign-native", &format!("{base}[base.controller]\nk2 = 2000.0\n"), EngineChoice::Native).unwrap());
-    let foreign = cases_without_hashes(&matrix("engine-foreign-fmu", &format!("{base}[controller_fmu]\nk2 = 2000.0\n"), fmu(2, Some(own.clone()))).unwrap());
+    let native = cases_without_hashes(
+        &matrix("engine-foreign-native", &format!("{base}[base.controller]\nk2 = 2000.0\n"), EngineChoice::Native)
+            .unwrap(),
+    );
+    let foreign = cases_without_hashes(
+        &matrix("engine-foreign-fmu", &format!("{base}[controller_fmu]\nk2 = 2000.0\n"), fmu(2, Some(own.clone())))
+            .unwrap(),
+    );
     assert_eq!(foreign, native);
     // Unknown variables and values of the wrong type are refused before anything runs.
     for (table, expected) in [("bogus = 1.0", "no such variable"), ("encoderCountsPerRev = 2.5", "Integer")] {
@@ -81,7 +94,10 @@ fn another_controller_fmu_takes_its_parameters_from_the_controller_fmu_table() {
         }
     }
     // [controller_fmu] without --controller-fmu is refused too.
-    assert!(matches!(matrix("engine-table-native", &format!("{base}[controller_fmu]\nk2 = 2000.0\n"), EngineChoice::Native), Err(MatrixError::Input(_))));
+    assert!(matches!(
+        matrix("engine-table-native", &format!("{base}[controller_fmu]\nk2 = 2000.0\n"), EngineChoice::Native),
+        Err(MatrixError::Input(_))
+    ));
 }
 
 #[test]
@@ -89,7 +105,10 @@ fn what_the_fmus_cannot_carry_is_refused_by_its_key() {
     let text = "[base]\nplant = \"physics\"\nstop_time = 5.0\n[axes]\n\"physics_plant.tire.nominal_load\" = { values = [66.7, 80.0] }\n\"controller.path\" = { values = [\"paper\"] }\n";
     let dir = matrix("engine-carry", text, fmu(2, None)).unwrap();
     let cases = std::fs::read_to_string(dir.join("cases.csv")).unwrap();
-    assert!(cases.contains("controller.path") && cases.contains("cannot be set through the AgvController FMU"), "{cases}");
+    assert!(
+        cases.contains("controller.path") && cases.contains("cannot be set through the AgvController FMU"),
+        "{cases}"
+    );
     let ideal = "[base]\nplant = \"ideal\"\nstop_time = 5.0\n[axes]\n\"controller.k1\" = { values = [9.0] }\n";
     let dir = matrix("engine-ideal", ideal, fmu(3, None)).unwrap();
     assert!(std::fs::read_to_string(dir.join("cases.csv")).unwrap().contains("physics plant FMU"));

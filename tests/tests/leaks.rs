@@ -9,7 +9,11 @@ use agv_tests::abi::{Api, Fmi2, Fmi3, Ptr};
 /// Resident memory of this process (bytes), from /proc.
 fn resident() -> u64 {
     let status = std::fs::read_to_string("/proc/self/status").unwrap();
-    let kib: u64 = status.lines().find_map(|l| l.strip_prefix("VmRSS:")).and_then(|v| v.trim().trim_end_matches("kB").trim().parse().ok()).unwrap();
+    let kib: u64 = status
+        .lines()
+        .find_map(|l| l.strip_prefix("VmRSS:"))
+        .and_then(|v| v.trim().trim_end_matches("kB").trim().parse().ok())
+        .unwrap();
     kib * 1024
 }
 
@@ -38,7 +42,8 @@ fn free_instance_frees_the_states_it_handed_out() {
     const LIFECYCLES: usize = 4000;
     for model in ["AgvController", "AgvPlant"] {
         let token = if model == "AgvController" { controller::INFO.token() } else { plant::INFO.token() };
-        let apis: [(&str, Box<dyn Api>); 2] = [("2.0", Box::new(Fmi2::load(model, &token))), ("3.0", Box::new(Fmi3::load(model, &token)))];
+        let apis: [(&str, Box<dyn Api>); 2] =
+            [("2.0", Box::new(Fmi2::load(model, &token))), ("3.0", Box::new(Fmi3::load(model, &token)))];
         for (version, api) in apis {
             // Warm-up: the allocator's pools and the library's lazy tables.
             let mut size = 0;

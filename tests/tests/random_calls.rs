@@ -76,7 +76,13 @@ const EXTREMES: [f64; 8] = [1e308, -1e308, 1e-300, -1e-300, 5e-324, 0.0, 1e6, -1
 
 /// The `k`-th (parameter, extreme) pair, for the first sequences of a run; `None` after all were tried.
 fn extreme(info: &ModelInfo, k: u64) -> Option<(u32, f64)> {
-    let parameters: Vec<u32> = info.variables.iter().enumerate().filter(|(_, v)| v.causality == Causality::Parameter && v.ty == VarType::Real).map(|(vr, _)| vr as u32).collect();
+    let parameters: Vec<u32> = info
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Parameter && v.ty == VarType::Real)
+        .map(|(vr, _)| vr as u32)
+        .collect();
     let k = k as usize;
     (k < parameters.len() * EXTREMES.len()).then(|| (parameters[k % parameters.len()], EXTREMES[k / parameters.len()]))
 }
@@ -194,13 +200,25 @@ impl Sequence<'_> {
         let before = logged();
         let (status, must_fail, call) = match ty {
             VarType::Real => {
-                let values: Vec<f64> = vrs.iter().map(|&vr| start_of(self.info, vr)).collect::<Vec<_>>().into_iter().map(|s| self.real_value(s)).collect();
+                let values: Vec<f64> = vrs
+                    .iter()
+                    .map(|&vr| start_of(self.info, vr))
+                    .collect::<Vec<_>>()
+                    .into_iter()
+                    .map(|s| self.real_value(s))
+                    .collect();
                 let must_fail = vrs.iter().zip(&values).any(|(&vr, v)| self.set_must_fail(vr, ty, v.is_finite()));
                 self.announce(&format!("setReal {vrs:?} {values:?}"));
                 (self.api.set_real(self.i, &vrs, &values), must_fail, format!("setReal {vrs:?} {values:?}"))
             }
             VarType::Integer => {
-                let values: Vec<i32> = vrs.iter().map(|&vr| start_of(self.info, vr)).collect::<Vec<_>>().into_iter().map(|s| self.integer_value(s)).collect();
+                let values: Vec<i32> = vrs
+                    .iter()
+                    .map(|&vr| start_of(self.info, vr))
+                    .collect::<Vec<_>>()
+                    .into_iter()
+                    .map(|s| self.integer_value(s))
+                    .collect();
                 let must_fail = vrs.iter().any(|&vr| self.set_must_fail(vr, ty, true));
                 self.announce(&format!("setInteger {vrs:?} {values:?}"));
                 (self.api.set_integer(self.i, &vrs, &values), must_fail, format!("setInteger {vrs:?} {values:?}"))
@@ -239,7 +257,14 @@ impl Sequence<'_> {
 
     /// After an OK step every Real output is finite.
     fn check_outputs(&mut self) {
-        let vrs: Vec<u32> = self.info.variables.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output && v.ty == VarType::Real).map(|(vr, _)| vr as u32).collect();
+        let vrs: Vec<u32> = self
+            .info
+            .variables
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.causality == Causality::Output && v.ty == VarType::Real)
+            .map(|(vr, _)| vr as u32)
+            .collect();
         let mut values = vec![0.0; vrs.len()];
         let before = logged();
         let status = self.api.get_real(self.i, &vrs, &mut values);
@@ -272,7 +297,10 @@ impl Sequence<'_> {
             _ => 0.1,
         };
         let wrong_time = self.mode == Mode::Stepping && (t - self.time).abs() > 1e-9 * self.time.abs().max(1.0);
-        let must_fail = !matches!(self.mode, Mode::Stepping | Mode::Unknown) || !(h > 0.0 && h.is_finite()) || !t.is_finite() || wrong_time;
+        let must_fail = !matches!(self.mode, Mode::Stepping | Mode::Unknown)
+            || !(h > 0.0 && h.is_finite())
+            || !t.is_finite()
+            || wrong_time;
         let call = format!("doStep t = {t} h = {h}");
         self.announce(&call);
         let before = logged();
@@ -307,7 +335,8 @@ impl Sequence<'_> {
                 let fmi3 = self.time_vr.is_some();
                 self.announce("enterInitializationMode");
                 let status = self.api.enter(self.i, start);
-                let must_fail = !matches!(self.mode, Mode::Instantiated | Mode::Unknown) || (fmi3 && !start.is_finite());
+                let must_fail =
+                    !matches!(self.mode, Mode::Instantiated | Mode::Unknown) || (fmi3 && !start.is_finite());
                 if self.check(format!("enterInitializationMode (start {start})"), before, status, must_fail, false) {
                     self.mode = Mode::Initialization;
                     if fmi3 {
@@ -374,7 +403,9 @@ impl Sequence<'_> {
                 let (what, ptr, own) = match choice {
                     0 => ("garbage", garbage_ptr, None),
                     1 => ("foreign", self.foreign.state, None),
-                    2 if !self.freed.is_empty() => ("freed", self.freed[self.rng.random_range(0..self.freed.len())], None),
+                    2 if !self.freed.is_empty() => {
+                        ("freed", self.freed[self.rng.random_range(0..self.freed.len())], None)
+                    }
                     _ if !self.states.is_empty() => {
                         let s = self.states[self.rng.random_range(0..self.states.len())];
                         ("own", s.ptr, Some(s))
@@ -433,7 +464,13 @@ impl Sequence<'_> {
                 let mut ptr = std::ptr::null_mut();
                 self.announce("deserializeFMUState garbage");
                 let status = self.api.deserialize(self.i, &bytes, &mut ptr);
-                self.check(format!("deserializeFMUState ({} foreign or random bytes)", bytes.len()), before, status, true, false);
+                self.check(
+                    format!("deserializeFMUState ({} foreign or random bytes)", bytes.len()),
+                    before,
+                    status,
+                    true,
+                    false,
+                );
             }
         }
     }
@@ -445,7 +482,8 @@ impl Sequence<'_> {
                 let pool: [&CStr; 4] = [c"logEvents", c"logStatusError", c"logBogus%s%n", c""];
                 let n = self.rng.random_range(0..3);
                 let categories: Vec<&CStr> = (0..n).map(|_| pool[self.rng.random_range(0..pool.len())]).collect();
-                let must_fail = categories.iter().any(|c| !c.to_bytes().starts_with(b"logE") && !c.to_bytes().starts_with(b"logS"));
+                let must_fail =
+                    categories.iter().any(|c| !c.to_bytes().starts_with(b"logE") && !c.to_bytes().starts_with(b"logS"));
                 self.announce("setDebugLogging");
                 let status = self.api.debug_logging(self.i, self.rng.random(), &categories);
                 self.check(format!("setDebugLogging {categories:?}"), before, status, must_fail, false);
@@ -505,7 +543,13 @@ impl Sequence<'_> {
         if let Some((vr, value)) = self.extreme {
             let before = logged();
             let status = self.api.set_real(self.i, &[vr], &[value]);
-            self.check(format!("setReal [{vr}] [{value}] ({}, extreme)", self.info.variables[vr as usize].name), before, status, false, true);
+            self.check(
+                format!("setReal [{vr}] [{value}] ({}, extreme)", self.info.variables[vr as usize].name),
+                before,
+                status,
+                false,
+                true,
+            );
         }
         let before = logged();
         let status = self.api.enter(self.i, self.pending_start);
@@ -592,7 +636,10 @@ fn harness(version: &'static str, model: &'static str, other: &'static str) {
         let foreign = Foreign { instance: fi, state: fs, state_bytes };
         let (mut calls, mut steps) = (0, 0);
         for k in 0..SEQUENCES {
-            let seed = (k << 8) ^ (version == "3.0") as u64 ^ ((model == "AgvPlant") as u64) << 1 ^ ((model == "AgvSystem") as u64) << 2;
+            let seed = (k << 8)
+                ^ (version == "3.0") as u64
+                ^ ((model == "AgvPlant") as u64) << 1
+                ^ ((model == "AgvSystem") as u64) << 2;
             let mut sequence = Sequence {
                 api: api.as_ref(),
                 info,
@@ -623,7 +670,9 @@ fn harness(version: &'static str, model: &'static str, other: &'static str) {
     while finished < SEQUENCES {
         match done.recv_timeout(SEQUENCE_LIMIT) {
             Ok(_) => finished += 1,
-            Err(mpsc::RecvTimeoutError::Timeout) => panic!("{model} FMI {version}: hangs in {}", current.lock().unwrap()),
+            Err(mpsc::RecvTimeoutError::Timeout) => {
+                panic!("{model} FMI {version}: hangs in {}", current.lock().unwrap())
+            }
             Err(mpsc::RecvTimeoutError::Disconnected) => break,
         }
     }

@@ -8,12 +8,19 @@ use std::process::Command;
 fn builds_without_libclang(package: &str, some_dependency: &str) {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
-    let out = Command::new(cargo).current_dir(root).args(["tree", "--offline", "-p", package, "-e", "normal,build", "--prefix", "none"]).output().expect("cargo tree runs");
+    let out = Command::new(cargo)
+        .current_dir(root)
+        .args(["tree", "--offline", "-p", package, "-e", "normal,build", "--prefix", "none"])
+        .output()
+        .expect("cargo tree runs");
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let tree = String::from_utf8_lossy(&out.stdout);
     assert!(tree.contains(some_dependency), "cargo tree printed no dependency of {package}: {tree}");
     for needs_libclang in ["bindgen", "clang-sys", "fmi-sys", "agv-fmu"] {
-        assert!(!tree.lines().any(|l| l.starts_with(&format!("{needs_libclang} "))), "{package} depends on {needs_libclang}:\n{tree}");
+        assert!(
+            !tree.lines().any(|l| l.starts_with(&format!("{needs_libclang} "))),
+            "{package} depends on {needs_libclang}:\n{tree}"
+        );
     }
 }
 

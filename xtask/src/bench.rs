@@ -24,7 +24,8 @@ fn mean(id: &str) -> Result<f64, String> {
     let at = text.find("\"mean\"").ok_or("no mean")?;
     let rest = &text[at..];
     let p = rest.find("\"point_estimate\":").ok_or("no point estimate")? + "\"point_estimate\":".len();
-    let number: String = rest[p..].chars().take_while(|c| c.is_ascii_digit() || matches!(c, '.' | 'e' | 'E' | '-' | '+')).collect();
+    let number: String =
+        rest[p..].chars().take_while(|c| c.is_ascii_digit() || matches!(c, '.' | 'e' | 'E' | '-' | '+')).collect();
     number.parse::<f64>().map(|ns| ns * 1e-9).map_err(|e| e.to_string())
 }
 
@@ -35,7 +36,15 @@ pub fn bench() -> Result<(), String> {
         // The fmu engine's rows load the FMUs that `cargo xtask fmu` builds.
         crate::system::ensure()?;
         crate::fmu::build(&crate::venv::ensure()?)?;
-        run(Command::new(cargo).current_dir(root()).args(["bench", "-p", "agv", "--bench", "closed_loop", "--features", "fmu-engine"]))?;
+        run(Command::new(cargo).current_dir(root()).args([
+            "bench",
+            "-p",
+            "agv",
+            "--bench",
+            "closed_loop",
+            "--features",
+            "fmu-engine",
+        ]))?;
     }
     println!("\n| benchmark | mean | real-time factor (one core; the matrix row: both) |\n| --- | --- | --- |");
     for (id, label, simulated) in BENCHES {

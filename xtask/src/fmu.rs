@@ -28,7 +28,8 @@ fn write_fmu(path: &Path, entries: &[(String, Vec<u8>)]) -> Result<(), String> {
     std::fs::create_dir_all(path.parent().unwrap()).map_err(|e| e.to_string())?;
     let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
-    let options = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated).unix_permissions(0o644);
+    let options =
+        SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated).unix_permissions(0o644);
     for (name, bytes) in entries {
         zip.start_file(name.as_str(), options).map_err(|e| e.to_string())?;
         zip.write_all(bytes).map_err(|e| e.to_string())?;
@@ -39,9 +40,17 @@ fn write_fmu(path: &Path, entries: &[(String, Vec<u8>)]) -> Result<(), String> {
 
 /// Writes the descriptions of every model into target/fmu/files and returns (feature, model name) pairs.
 fn generate_files(cargo: &str, files: &Path) -> Result<Vec<(String, String)>, String> {
-    run(Command::new(cargo).current_dir(root()).args(["run", "--release", "--quiet", "-p", "agv-fmu", "--bin", "agv-fmu-files", "--"]).arg(files))?;
+    run(Command::new(cargo)
+        .current_dir(root())
+        .args(["run", "--release", "--quiet", "-p", "agv-fmu", "--bin", "agv-fmu-files", "--"])
+        .arg(files))?;
     let manifest = String::from_utf8_lossy(&read(&files.join("models.tsv"))?).into_owned();
-    manifest.lines().map(|l| l.split_once('\t').map(|(f, n)| (f.to_string(), n.to_string())).ok_or(format!("bad models.tsv line {l:?}"))).collect()
+    manifest
+        .lines()
+        .map(|l| {
+            l.split_once('\t').map(|(f, n)| (f.to_string(), n.to_string())).ok_or(format!("bad models.tsv line {l:?}"))
+        })
+        .collect()
 }
 
 /// Updates modelDescription/<name>.<suffix>.xml when the table changed.
@@ -60,7 +69,11 @@ const BASELINE: &str = "x86_64-unknown-linux-gnu.2.17";
 /// zig's own C headers, in the `ziglang` package of the venv whose python is `python`.
 fn zig_include(python: &Path) -> Result<PathBuf, String> {
     let lib = python.parent().and_then(Path::parent).ok_or("the venv has no lib folder")?.join("lib");
-    let found = std::fs::read_dir(&lib).map_err(|e| format!("{}: {e}", lib.display()))?.filter_map(|e| e.ok()).map(|e| e.path().join("site-packages/ziglang/lib/include")).find(|p| p.is_dir());
+    let found = std::fs::read_dir(&lib)
+        .map_err(|e| format!("{}: {e}", lib.display()))?
+        .filter_map(|e| e.ok())
+        .map(|e| e.path().join("site-packages/ziglang/lib/include"))
+        .find(|p| p.is_dir());
     found.ok_or(format!("no ziglang in {}: the venv lacks the pinned ziglang", lib.display()))
 }
 
@@ -74,7 +87,18 @@ fn zigbuild(python: &Path, feature: &str) -> Result<(), String> {
         .current_dir(root())
         .env("PATH", path)
         .env("BINDGEN_EXTRA_CLANG_ARGS_x86_64-unknown-linux-gnu", bindgen)
-        .args(["zigbuild", "--release", "--quiet", "-p", "agv-fmu", "--lib", "--features", feature, "--target", BASELINE]))
+        .args([
+            "zigbuild",
+            "--release",
+            "--quiet",
+            "-p",
+            "agv-fmu",
+            "--lib",
+            "--features",
+            feature,
+            "--target",
+            BASELINE,
+        ]))
 }
 
 /// Builds every model's release library (against glibc 2.17, with the venv of `python`) and writes its model
@@ -103,7 +127,8 @@ pub fn build(python: &Path) -> Result<(), String> {
     write_ssp(&target, &files)?;
     // The system structure of the closed loop, for libcosim, beside the FMI 2 FMUs it names.
     let structure = root().join("cosim/OspSystemStructure.xml");
-    std::fs::copy(&structure, target.join("fmu/2.0/OspSystemStructure.xml")).map_err(|e| format!("{}: {e}", structure.display()))?;
+    std::fs::copy(&structure, target.join("fmu/2.0/OspSystemStructure.xml"))
+        .map_err(|e| format!("{}: {e}", structure.display()))?;
     Ok(())
 }
 
@@ -111,7 +136,8 @@ pub fn build(python: &Path) -> Result<(), String> {
 fn collect(dir: &Path, prefix: &str, entries: &mut Vec<(String, Vec<u8>)>) -> Result<(), String> {
     for entry in std::fs::read_dir(dir).map_err(|e| format!("{}: {e}", dir.display()))? {
         let path = entry.map_err(|e| e.to_string())?.path();
-        let name = format!("{prefix}{}", path.file_name().and_then(|n| n.to_str()).ok_or("a file name that is not UTF-8")?);
+        let name =
+            format!("{prefix}{}", path.file_name().and_then(|n| n.to_str()).ok_or("a file name that is not UTF-8")?);
         if path.is_dir() {
             collect(&path, &format!("{name}/"), entries)?;
         } else {

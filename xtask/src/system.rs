@@ -10,9 +10,20 @@ fn has_libclang() -> bool {
     if std::env::var_os("LIBCLANG_PATH").is_some() {
         return true;
     }
-    let mut dirs: Vec<PathBuf> = vec!["/usr/lib/x86_64-linux-gnu".into(), "/usr/lib/aarch64-linux-gnu".into(), "/usr/lib".into(), "/usr/local/lib".into()];
+    let mut dirs: Vec<PathBuf> = vec![
+        "/usr/lib/x86_64-linux-gnu".into(),
+        "/usr/lib/aarch64-linux-gnu".into(),
+        "/usr/lib".into(),
+        "/usr/local/lib".into(),
+    ];
     if let Ok(entries) = std::fs::read_dir("/usr/lib") {
-        dirs.extend(entries.flatten().map(|e| e.path()).filter(|p| p.file_name().is_some_and(|n| n.to_string_lossy().starts_with("llvm-"))).map(|p| p.join("lib")));
+        dirs.extend(
+            entries
+                .flatten()
+                .map(|e| e.path())
+                .filter(|p| p.file_name().is_some_and(|n| n.to_string_lossy().starts_with("llvm-")))
+                .map(|p| p.join("lib")),
+        );
     }
     dirs.iter().filter_map(|d| std::fs::read_dir(d).ok()).flatten().flatten().any(|e| {
         let name = e.file_name().to_string_lossy().into_owned();
@@ -22,7 +33,12 @@ fn has_libclang() -> bool {
 
 /// True when `python3 -m venv` can make a venv with pip (Debian splits ensurepip into python3-venv).
 fn has_python_venv() -> bool {
-    Command::new("python3").args(["-c", "import venv, ensurepip"]).stdout(Stdio::null()).stderr(Stdio::null()).status().is_ok_and(|s| s.success())
+    Command::new("python3")
+        .args(["-c", "import venv, ensurepip"])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success())
 }
 
 /// Each needed thing: is it there, and the Debian package that brings it.
@@ -45,9 +61,17 @@ pub fn ensure() -> Result<(), String> {
     if is_root() && Path::new("/usr/bin/apt-get").exists() {
         eprintln!("xtask: installing {}", packages.join(" "));
         run(Command::new("apt-get").args(["update", "-qq"]))?;
-        run(Command::new("apt-get").args(["install", "-y", "-qq", "--no-install-recommends"]).args(&packages).env("DEBIAN_FRONTEND", "noninteractive").stdout(Stdio::null()))?;
+        run(Command::new("apt-get")
+            .args(["install", "-y", "-qq", "--no-install-recommends"])
+            .args(&packages)
+            .env("DEBIAN_FRONTEND", "noninteractive")
+            .stdout(Stdio::null()))?;
         let still = missing();
-        return if still.is_empty() { Ok(()) } else { Err(format!("still missing after apt-get install: {}", still.join(" "))) };
+        return if still.is_empty() {
+            Ok(())
+        } else {
+            Err(format!("still missing after apt-get install: {}", still.join(" ")))
+        };
     }
     Err(format!(
         "the build and tests need {}: install it (Debian/Ubuntu: `sudo apt-get install {}`; for libclang elsewhere set LIBCLANG_PATH)",

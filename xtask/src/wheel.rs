@@ -10,12 +10,17 @@ pub fn build_and_install(python: &Path) -> Result<(), String> {
     let bin = python.parent().ok_or("the venv's python has no folder")?;
     let wheels = root().join("target/wheels");
     let _ = std::fs::remove_dir_all(&wheels);
-    run(Command::new(bin.join("maturin")).current_dir(root().join("python")).args(["build", "--release", "--quiet", "--out"]).arg(&wheels))?;
+    run(Command::new(bin.join("maturin"))
+        .current_dir(root().join("python"))
+        .args(["build", "--release", "--quiet", "--out"])
+        .arg(&wheels))?;
     let wheel = std::fs::read_dir(&wheels)
         .map_err(|e| format!("{}: {e}", wheels.display()))?
         .filter_map(|e| e.ok().map(|e| e.path()))
         .find(|p| p.extension().is_some_and(|x| x == "whl"))
         .ok_or("maturin wrote no wheel")?;
     // The pinned dask and distributed come from tests/requirements.txt; the wheel brings the driver and agv.
-    run(Command::new(python).args(["-m", "pip", "install", "--quiet", "--disable-pip-version-check", "--no-deps", "--force-reinstall"]).arg(&wheel))
+    run(Command::new(python)
+        .args(["-m", "pip", "install", "--quiet", "--disable-pip-version-check", "--no-deps", "--force-reinstall"])
+        .arg(&wheel))
 }

@@ -46,7 +46,9 @@ fn fmu_value(name: &str, value: &toml::Value, kind: Kind) -> Result<Value, Strin
     match (kind, value) {
         (Kind::Real, toml::Value::Float(f)) => Ok(Value::Real(*f)),
         (Kind::Real, toml::Value::Integer(i)) => Ok(Value::Real(*i as f64)),
-        (Kind::Integer, toml::Value::Integer(i)) => i32::try_from(*i).map(Value::Integer).map_err(|_| format!("[controller_fmu] {name} = {i} does not fit an Int32")),
+        (Kind::Integer, toml::Value::Integer(i)) => i32::try_from(*i)
+            .map(Value::Integer)
+            .map_err(|_| format!("[controller_fmu] {name} = {i} does not fit an Int32")),
         (Kind::Boolean, toml::Value::Boolean(b)) => Ok(Value::Boolean(*b)),
         (kind, value) => Err(format!("[controller_fmu] {name} = {value}: the FMU's variable is {kind:?}")),
     }
@@ -65,8 +67,17 @@ fn set_all(slave: &mut Slave, values: &[(u32, Value)]) -> Result<(), String> {
 }
 
 /// Named values as (value reference, value) of `variables`.
-fn by_reference(values: Vec<(&'static str, Value)>, variables: &Variables, model: &str) -> Result<Vec<(u32, Value)>, String> {
-    values.into_iter().map(|(name, value)| variables.get(name).map(|&(vr, _)| (vr, value)).ok_or(format!("{model} has no parameter {name}"))).collect()
+fn by_reference(
+    values: Vec<(&'static str, Value)>,
+    variables: &Variables,
+    model: &str,
+) -> Result<Vec<(u32, Value)>, String> {
+    values
+        .into_iter()
+        .map(|(name, value)| {
+            variables.get(name).map(|&(vr, _)| (vr, value)).ok_or(format!("{model} has no parameter {name}"))
+        })
+        .collect()
 }
 
 impl FmuEngine {
@@ -83,7 +94,10 @@ impl FmuEngine {
         let plant_path = ours("AgvPlant");
         for path in [&controller_path, &plant_path] {
             if !path.exists() {
-                return Err(format!("{} does not exist: build the FMUs with `cargo xtask fmu`, or point --fmu-dir at them", path.display()));
+                return Err(format!(
+                    "{} does not exist: build the FMUs with `cargo xtask fmu`, or point --fmu-dir at them",
+                    path.display()
+                ));
             }
         }
         let controller = Import::load(&controller_path, options.fmi_version)?;
@@ -94,7 +108,9 @@ impl FmuEngine {
         }
         let mut controller_parameters = Vec::new();
         for (name, value) in &options.controller_parameters {
-            let &(vr, kind) = controller_variables.get(name).ok_or(format!("[controller_fmu] {name}: {} has no such variable", controller_path.display()))?;
+            let &(vr, kind) = controller_variables
+                .get(name)
+                .ok_or(format!("[controller_fmu] {name}: {} has no such variable", controller_path.display()))?;
             controller_parameters.push((vr, fmu_value(name, value, kind)?));
         }
         let plant = Import::load(&plant_path, options.fmi_version)?;
@@ -126,14 +142,21 @@ impl FmuEngine {
         let trajectory = observer.trajectory().clone();
         let refuse = |what: &'static str| move |m: String| ParamError::new(what, m);
         let mut controller = self.controller.instantiate("controller").map_err(refuse("controller_fmu"))?;
-        let controller_values = if self.foreign { self.controller_parameters.clone() } else { by_reference(parameters::controller(&scenario.controller)?, &self.controller_variables, "AgvController").map_err(refuse("controller"))? };
+        let controller_values = if self.foreign {
+            self.controller_parameters.clone()
+        } else {
+            by_reference(parameters::controller(&scenario.controller)?, &self.controller_variables, "AgvController")
+                .map_err(refuse("controller"))?
+        };
         set_all(&mut controller, &controller_values).map_err(refuse("controller"))?;
         controller.initialize(0.0).map_err(refuse("controller"))?;
         let mut plant = self.plant.instantiate("plant").map_err(refuse("physics_plant"))?;
-        let plant_values = by_reference(parameters::plant(&scenario.physics_plant)?, &self.plant_variables, "AgvPlant").map_err(refuse("physics_plant"))?;
+        let plant_values = by_reference(parameters::plant(&scenario.physics_plant)?, &self.plant_variables, "AgvPlant")
+            .map_err(refuse("physics_plant"))?;
         set_all(&mut plant, &plant_values).map_err(refuse("physics_plant"))?;
         plant.initialize(0.0).map_err(refuse("physics_plant"))?;
-        let mut controller = FmuController::new(controller, observer, &self.controller_variables).map_err(refuse("controller_fmu"))?;
+        let mut controller =
+            FmuController::new(controller, observer, &self.controller_variables).map_err(refuse("controller_fmu"))?;
         let mut plant = FmuPlant::new(plant, &self.plant_variables, 0.0).map_err(refuse("physics_plant"))?;
         Ok(run_loop(scenario, &trajectory, &mut controller, &mut plant))
     }

@@ -24,7 +24,14 @@ fn differences(a: &serde_json::Value, b: &serde_json::Value, prefix: &str, out: 
 
 /// The values of `rows`' parameters for `params`, refused when the FMU cannot carry all of `params`: setting
 /// those values on the defaults must give back `expected` (the parameters in the FMU's own normal form).
-fn values<P: Serialize + Default, I, O>(rows: &[Row<P, I, O>], params: &P, expected: &P, rebuild: impl Fn(P) -> P, section: &str, model: &str) -> Result<Vec<(&'static str, Value)>, ParamError> {
+fn values<P: Serialize + Default, I, O>(
+    rows: &[Row<P, I, O>],
+    params: &P,
+    expected: &P,
+    rebuild: impl Fn(P) -> P,
+    section: &str,
+    model: &str,
+) -> Result<Vec<(&'static str, Value)>, ParamError> {
     let mut values = Vec::new();
     let mut rebuilt = P::default();
     for row in rows {
@@ -34,12 +41,18 @@ fn values<P: Serialize + Default, I, O>(rows: &[Row<P, I, O>], params: &P, expec
             values.push((row.name, value));
         }
     }
-    let (want, got) = (serde_json::to_value(expected).expect("parameters serialize"), serde_json::to_value(rebuild(rebuilt)).expect("parameters serialize"));
+    let (want, got) = (
+        serde_json::to_value(expected).expect("parameters serialize"),
+        serde_json::to_value(rebuild(rebuilt)).expect("parameters serialize"),
+    );
     let mut missing = Vec::new();
     differences(&want, &got, "", &mut missing);
     match missing.first() {
         None => Ok(values),
-        Some(key) => Err(ParamError::new(format!("{section}.{key}"), format!("cannot be set through the {model} FMU (--engine fmu): it has no such parameter"))),
+        Some(key) => Err(ParamError::new(
+            format!("{section}.{key}"),
+            format!("cannot be set through the {model} FMU (--engine fmu): it has no such parameter"),
+        )),
     }
 }
 

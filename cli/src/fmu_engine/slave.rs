@@ -112,8 +112,14 @@ impl Import {
     /// A new Co-Simulation instance.
     pub fn instantiate(&self, name: &str) -> Result<Slave, String> {
         match self {
-            Import::V2(import) => import.instantiate_cs(name, false, true).map(Slave::V2).map_err(|e| format!("instantiating {name}: {e}")),
-            Import::V3(import) => import.instantiate_cs(name, false, true, false, false, &[]).map(Slave::V3).map_err(|e| format!("instantiating {name}: {e}")),
+            Import::V2(import) => import
+                .instantiate_cs(name, false, true)
+                .map(Slave::V2)
+                .map_err(|e| format!("instantiating {name}: {e}")),
+            Import::V3(import) => import
+                .instantiate_cs(name, false, true, false, false, &[])
+                .map(Slave::V3)
+                .map_err(|e| format!("instantiating {name}: {e}")),
         }
     }
 }
@@ -212,7 +218,9 @@ impl Slave {
             Slave::V2(i) => i.do_step(t, h, true).map(|_| ()).map_err(|e| failed(&format!("doStep at t = {t}"), e)),
             Slave::V3(i) => {
                 let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);
-                i.do_step(t, h, true, &mut event, &mut terminate, &mut early, &mut last).map(|_| ()).map_err(|e| failed(&format!("doStep at t = {t}"), e))
+                i.do_step(t, h, true, &mut event, &mut terminate, &mut early, &mut last)
+                    .map(|_| ())
+                    .map_err(|e| failed(&format!("doStep at t = {t}"), e))
             }
         }
     }

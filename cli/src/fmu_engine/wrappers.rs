@@ -27,7 +27,14 @@ struct Readback<O: 'static> {
 
 impl<O: 'static> Readback<O> {
     fn new<P, I>(rows: &'static [Row<P, I, O>], variables: &Variables) -> Self {
-        let mut r = Readback { reals: vec![], real_setters: vec![], integers: vec![], integer_setters: vec![], booleans: vec![], boolean_setters: vec![] };
+        let mut r = Readback {
+            reals: vec![],
+            real_setters: vec![],
+            integers: vec![],
+            integer_setters: vec![],
+            booleans: vec![],
+            boolean_setters: vec![],
+        };
         for row in rows {
             let Binding::Output { set: Some(set), .. } = row.binding else { continue };
             match variables.get(row.name) {
@@ -91,7 +98,10 @@ impl FmuController {
     /// Wraps an initialised `slave`; `observer` is this project's controller with the scenario's parameters.
     pub fn new(slave: Slave, observer: SampledController, variables: &Variables) -> Result<Self, String> {
         let model = "controller FMU";
-        let counts = [find(variables, "encoderLeft", Kind::Integer, model)?, find(variables, "encoderRight", Kind::Integer, model)?];
+        let counts = [
+            find(variables, "encoderLeft", Kind::Integer, model)?,
+            find(variables, "encoderRight", Kind::Integer, model)?,
+        ];
         for name in ["wheelSpeedRightCmd", "wheelSpeedLeftCmd"] {
             find(variables, name, Kind::Real, model)?;
         }
@@ -146,8 +156,17 @@ impl FmuPlant {
     /// Wraps an initialised plant `slave` starting at `time` (s).
     pub fn new(slave: Slave, variables: &Variables, time: f64) -> Result<Self, String> {
         let model = "plant FMU";
-        let setpoints = [find(variables, "wheelSpeedRightCmd", Kind::Real, model)?, find(variables, "wheelSpeedLeftCmd", Kind::Real, model)?];
-        for (name, kind) in [("x", Kind::Real), ("y", Kind::Real), ("theta", Kind::Real), ("encoderLeft", Kind::Integer), ("encoderRight", Kind::Integer)] {
+        let setpoints = [
+            find(variables, "wheelSpeedRightCmd", Kind::Real, model)?,
+            find(variables, "wheelSpeedLeftCmd", Kind::Real, model)?,
+        ];
+        for (name, kind) in [
+            ("x", Kind::Real),
+            ("y", Kind::Real),
+            ("theta", Kind::Real),
+            ("encoderLeft", Kind::Integer),
+            ("encoderRight", Kind::Integer),
+        ] {
             find(variables, name, kind, model)?;
         }
         Ok(FmuPlant { slave, readback: Readback::new(agv_fmu::models::plant::ROWS, variables), setpoints, time })

@@ -51,7 +51,8 @@ fn is_boundary_key(boundary: &Boundary, key: &str) -> bool {
 pub fn cells(boundary: &Boundary, design: &[Case]) -> Vec<Assignments> {
     let mut cells: Vec<Assignments> = Vec::new();
     for case in design {
-        let cell: Assignments = case.assignments.iter().filter(|(k, _)| !is_boundary_key(boundary, k)).cloned().collect();
+        let cell: Assignments =
+            case.assignments.iter().filter(|(k, _)| !is_boundary_key(boundary, k)).cloned().collect();
         if !cells.contains(&cell) {
             cells.push(cell);
         }
@@ -62,14 +63,28 @@ pub fn cells(boundary: &Boundary, design: &[Case]) -> Vec<Assignments> {
     cells
 }
 
-fn probe(spec: &Spec, boundary: &Boundary, index: usize, cell: &Assignments, step: usize, value: f64) -> Result<Case, String> {
+fn probe(
+    spec: &Spec,
+    boundary: &Boundary,
+    index: usize,
+    cell: &Assignments,
+    step: usize,
+    value: f64,
+) -> Result<Case, String> {
     let mut assignments = cell.clone();
     assignments.push((boundary.axis.clone(), toml::Value::Float(value)));
     assignments.extend(boundary.follow.iter().map(|(k, f)| (k.clone(), toml::Value::Float(f * value))));
     Case::new(format!("b{index:03}-{step:02}"), &spec.base, assignments, &spec.engine_tag)
 }
 
-fn search_cell(spec: &Spec, boundary: &Boundary, index: usize, cell: &Assignments, design: &[Case], evaluate: &Evaluate) -> Result<CellBoundary, String> {
+fn search_cell(
+    spec: &Spec,
+    boundary: &Boundary,
+    index: usize,
+    cell: &Assignments,
+    design: &[Case],
+    evaluate: &Evaluate,
+) -> Result<CellBoundary, String> {
     let mut cases = Vec::new();
     let passes = |value: f64, cases: &mut Vec<Case>| -> Result<bool, String> {
         let case = probe(spec, boundary, index, cell, cases.len(), value)?;
@@ -106,11 +121,21 @@ fn search_cell(spec: &Spec, boundary: &Boundary, index: usize, cell: &Assignment
 }
 
 /// The design's cases of this cell on the searched axis that disagree with the bracket.
-fn contradictions(spec: &Spec, boundary: &Boundary, cell: &Assignments, design: &[Case], bracket: &Bracket, evaluate: &Evaluate) -> Result<Vec<(f64, bool)>, String> {
+fn contradictions(
+    spec: &Spec,
+    boundary: &Boundary,
+    cell: &Assignments,
+    design: &[Case],
+    bracket: &Bracket,
+    evaluate: &Evaluate,
+) -> Result<Vec<(f64, bool)>, String> {
     let mut found = Vec::new();
     for case in design {
         let in_cell = case.assignments.iter().filter(|(k, _)| !is_boundary_key(boundary, k)).eq(cell.iter());
-        let Some(value) = case.assignments.iter().find(|(k, _)| *k == boundary.axis).and_then(|(_, v)| keys::number(v)) else { continue };
+        let Some(value) = case.assignments.iter().find(|(k, _)| *k == boundary.axis).and_then(|(_, v)| keys::number(v))
+        else {
+            continue;
+        };
         if !in_cell {
             continue;
         }
@@ -138,7 +163,11 @@ const WAITING: &str = "the boundary search waits for this case";
 /// The next cases the boundary search needs that `known` lacks: for every cell, the first step of its
 /// bisection whose record is missing, so that a scheduler can run one step of every cell per round. Empty when
 /// the search is complete (or there is none). The design's cases must all be known.
-pub fn pending(spec: &Spec, design: &[Case], known: &std::collections::HashMap<String, Record>) -> Result<Vec<Case>, String> {
+pub fn pending(
+    spec: &Spec,
+    design: &[Case],
+    known: &std::collections::HashMap<String, Record>,
+) -> Result<Vec<Case>, String> {
     let Some(boundary) = &spec.boundary else { return Ok(Vec::new()) };
     let mut waiting = Vec::new();
     for (i, cell) in cells(boundary, design).iter().enumerate() {

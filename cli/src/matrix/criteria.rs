@@ -4,8 +4,12 @@
 use super::metrics::Metrics;
 
 /// Defaults (m, rad): end within 2 cm and 0.05 rad of the goal, never 5 cm off the path, odometry within 5 cm.
-pub const DEFAULT_CRITERIA: [(&str, f64); 4] =
-    [("final_goal_distance", 0.02), ("final_heading_error", 0.05), ("max_lateral_error", 0.05), ("final_position_drift", 0.05)];
+pub const DEFAULT_CRITERIA: [(&str, f64); 4] = [
+    ("final_goal_distance", 0.02),
+    ("final_heading_error", 0.05),
+    ("max_lateral_error", 0.05),
+    ("final_position_drift", 0.05),
+];
 
 /// Upper bounds on metrics, in order.
 #[derive(Clone, Debug, PartialEq)]
@@ -34,6 +38,10 @@ impl Criteria {
 
     /// The names of the criteria that `metrics` fails (empty: it passes).
     pub fn failed(&self, metrics: &Metrics) -> Vec<String> {
-        self.0.iter().filter(|(name, bound)| !(metrics.get(name).is_some_and(|v| v <= *bound))).map(|(n, _)| n.clone()).collect()
+        self.0
+            .iter()
+            .filter(|(name, bound)| !(metrics.get(name).is_some_and(|v| v <= *bound)))
+            .map(|(n, _)| n.clone())
+            .collect()
     }
 }

@@ -60,14 +60,24 @@ fn latin_hypercube(axes: &[Axis], samples: usize, seed: u64) -> Vec<Assignments>
         })
         .collect();
     (0..samples)
-        .map(|i| axes.iter().zip(&strata).flat_map(|(axis, order)| at_unit(axis, (order[i] as f64 + rng.random::<f64>()) / samples as f64)).collect())
+        .map(|i| {
+            axes.iter()
+                .zip(&strata)
+                .flat_map(|(axis, order)| at_unit(axis, (order[i] as f64 + rng.random::<f64>()) / samples as f64))
+                .collect()
+        })
         .collect()
 }
 
 fn sobol(axes: &[Axis], samples: usize, seed: u64) -> Vec<Assignments> {
     let seed = (seed as u32) ^ ((seed >> 32) as u32);
     (0..samples)
-        .map(|i| axes.iter().enumerate().flat_map(|(d, axis)| at_unit(axis, f64::from(sobol_burley::sample(i as u32, d as u32, seed)))).collect())
+        .map(|i| {
+            axes.iter()
+                .enumerate()
+                .flat_map(|(d, axis)| at_unit(axis, f64::from(sobol_burley::sample(i as u32, d as u32, seed))))
+                .collect()
+        })
         .collect()
 }
 

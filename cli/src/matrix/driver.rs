@@ -40,7 +40,11 @@ pub enum MatrixError {
 pub fn plan(spec: &Spec) -> Result<Vec<Case>, String> {
     let assignments = design::expand(spec)?;
     let count = assignments.len();
-    assignments.into_iter().enumerate().map(|(i, a)| Case::new(design_id(i, count), &spec.base, a, &spec.engine_tag)).collect()
+    assignments
+        .into_iter()
+        .enumerate()
+        .map(|(i, a)| Case::new(design_id(i, count), &spec.base, a, &spec.engine_tag))
+        .collect()
 }
 
 /// Makes the folder `dir` and records the spec in it; refuses a folder of another spec unless `force`.
@@ -50,7 +54,11 @@ pub fn prepare(dir: &std::path::Path, force: bool, spec_text: &str) -> Result<()
     if let Ok(previous) = std::fs::read_to_string(&recorded) {
         let same = toml::from_str::<toml::Table>(&previous).ok() == toml::from_str::<toml::Table>(spec_text).ok();
         if !same && !force {
-            return Err(MatrixError::Input(format!("{} holds the results of another spec ({}): use another --out, or --force to run this spec there", dir.display(), recorded.display())));
+            return Err(MatrixError::Input(format!(
+                "{} holds the results of another spec ({}): use another --out, or --force to run this spec there",
+                dir.display(),
+                recorded.display()
+            )));
         }
     }
     std::fs::write(&recorded, spec_text).map_err(|e| MatrixError::Run(format!("{}: {e}", recorded.display())))
@@ -58,7 +66,9 @@ pub fn prepare(dir: &std::path::Path, force: bool, spec_text: &str) -> Result<()
 
 /// About how many cases the boundary search runs (for the progress bar; those in the ledger are not run).
 fn boundary_estimate(spec: &Spec, cases: &[Case]) -> usize {
-    spec.boundary.as_ref().map_or(0, |b| boundary::cells(b, cases).len() * (2 + ((b.hi - b.lo) / b.tolerance).log2().ceil() as usize))
+    spec.boundary
+        .as_ref()
+        .map_or(0, |b| boundary::cells(b, cases).len() * (2 + ((b.hi - b.lo) / b.tolerance).log2().ceil() as usize))
 }
 
 /// Runs the matrix of `spec` (whose text is `spec_text`) as `options` say, and writes its report.
@@ -69,11 +79,20 @@ pub fn run_matrix(spec: &Spec, spec_text: &str, options: &Options) -> Result<(),
     prepare(&options.out, options.force, spec_text)?;
     let ledger_path = options.out.join("results.jsonl");
     let known = ledger::load(&ledger_path).map_err(MatrixError::Run)?;
-    let evaluator = Evaluator::new(spec, &engine, known, &ledger_path, options.keep, &options.out).map_err(MatrixError::Run)?;
+    let evaluator =
+        Evaluator::new(spec, &engine, known, &ledger_path, options.keep, &options.out).map_err(MatrixError::Run)?;
     let missing = cases.iter().filter(|c| !evaluator.knows(c)).count();
     evaluator.progress().add((missing + boundary_estimate(spec, &cases)) as u64);
-    eprintln!("agv matrix: {} cases, {} to run{}", cases.len(), missing, if spec.boundary.is_some() { ", then the boundary search" } else { "" });
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(options.jobs).build().map_err(|e| MatrixError::Run(e.to_string()))?;
+    eprintln!(
+        "agv matrix: {} cases, {} to run{}",
+        cases.len(),
+        missing,
+        if spec.boundary.is_some() { ", then the boundary search" } else { "" }
+    );
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(options.jobs)
+        .build()
+        .map_err(|e| MatrixError::Run(e.to_string()))?;
     let boundary = pool.install(|| -> Result<_, String> {
         cases.par_iter().try_for_each(|case| evaluator.evaluate(case).map(|_| ()))?;
         boundary::search(spec, &cases, &|case| evaluator.evaluate(case))

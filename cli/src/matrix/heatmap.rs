@@ -38,7 +38,8 @@ impl Cell {
 
 /// Colour of `t` in [0, 1]: dark blue (good, small) to yellow (large).
 fn ramp(t: f64) -> RGBColor {
-    const STOPS: [(f64, (u8, u8, u8)); 4] = [(0.0, (68, 1, 84)), (0.33, (49, 104, 142)), (0.66, (53, 183, 121)), (1.0, (253, 231, 37))];
+    const STOPS: [(f64, (u8, u8, u8)); 4] =
+        [(0.0, (68, 1, 84)), (0.33, (49, 104, 142)), (0.66, (53, 183, 121)), (1.0, (253, 231, 37))];
     let t = t.clamp(0.0, 1.0);
     let k = STOPS.iter().position(|(s, _)| *s >= t).unwrap_or(3).max(1);
     let ((s0, c0), (s1, c1)) = (STOPS[k - 1], STOPS[k]);
@@ -57,7 +58,8 @@ pub fn draw(file: &Path, grid: &Grid, metric: &str) -> Result<(), String> {
     let err = |e: &dyn std::fmt::Display| e.to_string();
     let (nx, ny) = (grid.x.levels.len(), grid.y.levels.len());
     let values: Vec<f64> = grid.cells.iter().flatten().filter_map(|c| c.worst).map(|v| v.max(1e-12)).collect();
-    let (lo, hi) = values.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v.log10()), b.max(v.log10())));
+    let (lo, hi) =
+        values.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v.log10()), b.max(v.log10())));
     let span = if hi > lo { hi - lo } else { 1.0 };
     let root = BitMapBackend::new(file, (900, 720)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(&e))?;
@@ -74,8 +76,20 @@ pub fn draw(file: &Path, grid: &Grid, metric: &str) -> Result<(), String> {
         .disable_mesh()
         .x_labels(nx)
         .y_labels(ny)
-        .x_label_formatter(&|v| if (v - v.round()).abs() < 1e-6 && (0..nx as i64).contains(&(v.round() as i64)) { level_label(grid.x, v.round() as usize) } else { String::new() })
-        .y_label_formatter(&|v| if (v - v.round()).abs() < 1e-6 && (0..ny as i64).contains(&(v.round() as i64)) { level_label(grid.y, v.round() as usize) } else { String::new() })
+        .x_label_formatter(&|v| {
+            if (v - v.round()).abs() < 1e-6 && (0..nx as i64).contains(&(v.round() as i64)) {
+                level_label(grid.x, v.round() as usize)
+            } else {
+                String::new()
+            }
+        })
+        .y_label_formatter(&|v| {
+            if (v - v.round()).abs() < 1e-6 && (0..ny as i64).contains(&(v.round() as i64)) {
+                level_label(grid.y, v.round() as usize)
+            } else {
+                String::new()
+            }
+        })
         .x_desc(grid.x.name())
         .y_desc(grid.y.name())
         .label_style(("sans-serif", 13))
@@ -89,12 +103,16 @@ pub fn draw(file: &Path, grid: &Grid, metric: &str) -> Result<(), String> {
                 (Some(t), Some(v)) => (ramp(t), format!("{v:.4}")),
                 _ => (RGBColor(200, 200, 200), "no run".to_string()),
             };
-            chart.draw_series(std::iter::once(Rectangle::new([(x - 0.5, y - 0.5), (x + 0.5, y + 0.5)], fill.filled()))).map_err(|e| err(&e))?;
+            chart
+                .draw_series(std::iter::once(Rectangle::new([(x - 0.5, y - 0.5), (x + 0.5, y + 0.5)], fill.filled())))
+                .map_err(|e| err(&e))?;
             let ink = if shade.is_some_and(|t| t > 0.6) { BLACK } else { WHITE };
             let font = ("sans-serif", 14).into_font().color(&ink);
             let lines = [(text, 0.12), (format!("{}/{} pass", cell.passed, cell.cases), -0.08)];
             for (line, dy) in lines {
-                chart.draw_series(std::iter::once(Text::new(line, (x - 0.3, y + dy), font.clone()))).map_err(|e| err(&e))?;
+                chart
+                    .draw_series(std::iter::once(Text::new(line, (x - 0.3, y + dy), font.clone())))
+                    .map_err(|e| err(&e))?;
             }
         }
     }
@@ -117,9 +135,12 @@ pub fn draw(file: &Path, grid: &Grid, metric: &str) -> Result<(), String> {
         // Markers at each level where a boundary was found, joined only between neighbouring levels.
         for pair in grid.boundary.windows(2) {
             let step = (pair[1].0 - pair[0].0).abs().max((pair[1].1 - pair[0].1).abs());
-            let neighbours = (pair[1].0.round() - pair[0].0.round()).abs() + (pair[1].1.round() - pair[0].1.round()).abs();
+            let neighbours =
+                (pair[1].0.round() - pair[0].0.round()).abs() + (pair[1].1.round() - pair[0].1.round()).abs();
             if step > 0.0 && neighbours <= 2.0 {
-                chart.draw_series(std::iter::once(PathElement::new(pair.to_vec(), RED.stroke_width(3)))).map_err(|e| err(&e))?;
+                chart
+                    .draw_series(std::iter::once(PathElement::new(pair.to_vec(), RED.stroke_width(3))))
+                    .map_err(|e| err(&e))?;
             }
         }
         chart
@@ -127,7 +148,13 @@ pub fn draw(file: &Path, grid: &Grid, metric: &str) -> Result<(), String> {
             .map_err(|e| err(&e))?
             .label("boundary (bisection, most demanding cell)")
             .legend(|(x, y)| Circle::new((x + 10, y), 6, RED.filled()));
-        chart.configure_series_labels().background_style(WHITE.mix(0.85)).border_style(BLACK).label_font(("sans-serif", 13)).draw().map_err(|e| err(&e))?;
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 13))
+            .draw()
+            .map_err(|e| err(&e))?;
     }
     root.present().map_err(|e| err(&e))
 }

@@ -13,7 +13,8 @@ pub fn set(table: &mut toml::Table, key: &str, value: toml::Value) -> Result<(),
     let mut current = table;
     for (depth, part) in path.iter().enumerate() {
         let entry = current.entry(part.to_string()).or_insert_with(|| toml::Value::Table(toml::Table::new()));
-        current = entry.as_table_mut().ok_or_else(|| format!("`{}` is a value, not a table", parts[..=depth].join(".")))?;
+        current =
+            entry.as_table_mut().ok_or_else(|| format!("`{}` is a value, not a table", parts[..=depth].join(".")))?;
     }
     current.insert(field.to_string(), value);
     Ok(())

@@ -55,7 +55,14 @@ pub struct Record {
 
 impl Record {
     /// A record of this program version.
-    pub fn new(hash: String, id: String, status: Status, message: String, metrics: Option<Metrics>, wall_time: f64) -> Self {
+    pub fn new(
+        hash: String,
+        id: String,
+        status: Status,
+        message: String,
+        metrics: Option<Metrics>,
+        wall_time: f64,
+    ) -> Self {
         Record { hash, version: VERSION.to_string(), id, status, message, metrics, wall_time }
     }
 }
@@ -78,7 +85,8 @@ pub fn load(path: &Path) -> Result<HashMap<String, Record>, String> {
         if !line.ends_with('\n') {
             break; // torn by a kill mid-write
         }
-        let record: Record = serde_json::from_str(&line).map_err(|e| format!("{}: line after byte {good_length}: {e}", path.display()))?;
+        let record: Record = serde_json::from_str(&line)
+            .map_err(|e| format!("{}: line after byte {good_length}: {e}", path.display()))?;
         good_length += read as u64;
         if record.version == VERSION {
             records.insert(record.hash.clone(), record);
@@ -99,7 +107,8 @@ pub struct Ledger {
 impl Ledger {
     /// Opens (or creates) the ledger for appending.
     pub fn open(path: &Path) -> Result<Ledger, String> {
-        let mut file = OpenOptions::new().create(true).append(true).open(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let mut file =
+            OpenOptions::new().create(true).append(true).open(path).map_err(|e| format!("{}: {e}", path.display()))?;
         file.seek(std::io::SeekFrom::End(0)).map_err(|e| e.to_string())?;
         Ok(Ledger { file })
     }

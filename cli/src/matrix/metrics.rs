@@ -65,7 +65,13 @@ fn swings(values: impl Iterator<Item = f64>, threshold: f64) -> usize {
     let mut side = 0i8;
     let mut count = 0;
     for v in values {
-        let now = if v > threshold { 1 } else if v < -threshold { -1 } else { 0 };
+        let now = if v > threshold {
+            1
+        } else if v < -threshold {
+            -1
+        } else {
+            0
+        };
         if now != 0 && now != side {
             if side != 0 {
                 count += 1;
@@ -81,11 +87,26 @@ impl Metrics {
     pub fn names() -> Vec<&'static str> {
         // Field names as serde writes them: one list, kept by the struct itself.
         const NAMES: &[&str] = &[
-            "final_goal_distance", "final_heading_error", "max_lateral_error", "rms_lateral_error", "max_heading_error",
-            "est_max_lateral_error", "est_max_heading_error", "est_final_goal_distance", "final_position_drift",
-            "max_position_drift", "drift_per_metre", "final_heading_drift", "peak_slip_ratio", "peak_slip_angle",
-            "limit_active_share", "voltage_saturation_share", "peak_motor_current", "heading_oscillations",
-            "distance_travelled", "simulated_time",
+            "final_goal_distance",
+            "final_heading_error",
+            "max_lateral_error",
+            "rms_lateral_error",
+            "max_heading_error",
+            "est_max_lateral_error",
+            "est_max_heading_error",
+            "est_final_goal_distance",
+            "final_position_drift",
+            "max_position_drift",
+            "drift_per_metre",
+            "final_heading_drift",
+            "peak_slip_ratio",
+            "peak_slip_angle",
+            "limit_active_share",
+            "voltage_saturation_share",
+            "peak_motor_current",
+            "heading_oscillations",
+            "distance_travelled",
+            "simulated_time",
         ];
         NAMES.to_vec()
     }
@@ -112,8 +133,13 @@ impl Metrics {
         let drift = |r: &Row| r.truth.distance(&r.control.estimate);
         let distance: f64 = rows.windows(2).map(|w| w[0].truth.distance(&w[1].truth)).sum();
         let supply = run.scenario.physics_plant.speed_loop.supply_voltage;
-        let wheels = |f: &dyn Fn(&agv_plant::physics::WheelTruth) -> f64| max(&|r| r.detail.map_or(0.0, |d| f(&d.wheels.right).max(f(&d.wheels.left))));
-        let saturated = rows.iter().filter(|r| r.detail.is_some_and(|d| d.wheels.iter().any(|w| w.voltage.abs() >= supply * (1.0 - 1e-9)))).count();
+        let wheels = |f: &dyn Fn(&agv_plant::physics::WheelTruth) -> f64| {
+            max(&|r| r.detail.map_or(0.0, |d| f(&d.wheels.right).max(f(&d.wheels.left))))
+        };
+        let saturated = rows
+            .iter()
+            .filter(|r| r.detail.is_some_and(|d| d.wheels.iter().any(|w| w.voltage.abs() >= supply * (1.0 - 1e-9))))
+            .count();
         Metrics {
             final_goal_distance: last.truth.distance(&goal),
             final_heading_error: wrap_angle(last.truth.theta - goal.theta).abs(),

@@ -25,10 +25,20 @@ impl Progress {
     pub fn new(total: u64) -> Progress {
         let bar = std::io::stderr().is_terminal().then(|| {
             let bar = ProgressBar::new(total);
-            bar.set_style(ProgressStyle::with_template("{bar:40} {pos}/{len} cases, {msg} [{elapsed_precise}, ETA {eta}]").expect("valid template"));
+            bar.set_style(
+                ProgressStyle::with_template("{bar:40} {pos}/{len} cases, {msg} [{elapsed_precise}, ETA {eta}]")
+                    .expect("valid template"),
+            );
             bar
         });
-        Progress { bar, done: AtomicU64::new(0), failed: AtomicU64::new(0), total: AtomicU64::new(total), last_line: Mutex::new(Instant::now()), start: Instant::now() }
+        Progress {
+            bar,
+            done: AtomicU64::new(0),
+            failed: AtomicU64::new(0),
+            total: AtomicU64::new(total),
+            last_line: Mutex::new(Instant::now()),
+            start: Instant::now(),
+        }
     }
 
     /// More cases to run.
@@ -53,7 +63,10 @@ impl Progress {
                 if last.elapsed() >= LINE_PERIOD {
                     *last = Instant::now();
                     let total = self.total.load(Ordering::Relaxed);
-                    eprintln!("agv matrix: {done}/{total} cases run, {failures} failing, {:.0} s", self.start.elapsed().as_secs_f64());
+                    eprintln!(
+                        "agv matrix: {done}/{total} cases run, {failures} failing, {:.0} s",
+                        self.start.elapsed().as_secs_f64()
+                    );
                 }
             }
         }
@@ -65,6 +78,10 @@ impl Progress {
             bar.finish_and_clear();
         }
         let done = self.done.load(Ordering::Relaxed);
-        eprintln!("agv matrix: ran {done} cases in {:.1} s ({} failing)", self.start.elapsed().as_secs_f64(), self.failed.load(Ordering::Relaxed));
+        eprintln!(
+            "agv matrix: ran {done} cases in {:.1} s ({} failing)",
+            self.start.elapsed().as_secs_f64(),
+            self.failed.load(Ordering::Relaxed)
+        );
     }
 }

@@ -5,11 +5,11 @@
 use super::boundary::{Bracket, CellBoundary};
 use super::case::{Case, VERSION};
 use super::heatmap::{self, Grid};
+use super::keys;
 use super::ledger::{Record, Status};
 use super::metrics::Metrics;
 use super::runner::failed_criteria;
 use super::spec::{Design, Spec};
-use super::keys;
 use serde::Serialize;
 use std::collections::HashMap;
 use std::fmt::Write as _;
@@ -78,11 +78,16 @@ struct Summary {
     boundary: Vec<BoundaryRow>,
 }
 
-fn outcomes<'a>(spec: &Spec, cases: &'a [Case], records: &'a HashMap<String, Record>) -> Result<Vec<Outcome<'a>>, String> {
+fn outcomes<'a>(
+    spec: &Spec,
+    cases: &'a [Case],
+    records: &'a HashMap<String, Record>,
+) -> Result<Vec<Outcome<'a>>, String> {
     cases
         .iter()
         .map(|case| {
-            let record = records.get(&case.hash).ok_or(format!("case {} ({}) is not in the ledger", case.id, case.hash))?;
+            let record =
+                records.get(&case.hash).ok_or(format!("case {} ({}) is not in the ledger", case.id, case.hash))?;
             Ok(Outcome { case, record, failed: failed_criteria(spec, record) })
         })
         .collect()
@@ -116,7 +121,12 @@ fn write_csv(path: &Path, spec: &Spec, rows: &[Outcome]) -> Result<(), String> {
             Some(m) => fields.extend(m.values().iter().map(|(_, v)| format!("{v:?}"))),
             None => fields.extend(Metrics::names().iter().map(|_| String::new())),
         }
-        fields.extend([row.record.status.as_str().to_string(), row.pass().to_string(), row.failed.join(";"), row.record.message.clone()]);
+        fields.extend([
+            row.record.status.as_str().to_string(),
+            row.pass().to_string(),
+            row.failed.join(";"),
+            row.record.message.clone(),
+        ]);
         writer.write_record(&fields).map_err(|e| e.to_string())?;
     }
     writer.flush().map_err(|e| e.to_string())
@@ -172,13 +182,26 @@ fn worst(spec: &Spec, rows: &[Outcome]) -> Vec<Worst> {
         let key = |r: &Outcome| (r.record.status == Status::Ok, std::cmp::Reverse(value(r).map(f64::to_bits)));
         key(a).cmp(&key(b)).then_with(|| a.case.id.cmp(&b.case.id))
     });
-    order.into_iter().take(WORST).map(|r| Worst { id: r.case.id.clone(), value: value(r), status: r.record.status.as_str(), failed_criteria: r.failed.clone() }).collect()
+    order
+        .into_iter()
+        .take(WORST)
+        .map(|r| Worst {
+            id: r.case.id.clone(),
+            value: value(r),
+            status: r.record.status.as_str(),
+            failed_criteria: r.failed.clone(),
+        })
+        .collect()
 }
 
 fn boundary_rows(boundary: &[CellBoundary]) -> Vec<BoundaryRow> {
     boundary
         .iter()
-        .map(|b| BoundaryRow { cell: b.cell.iter().map(|(k, v)| (k.clone(), keys::display(v))).collect(), bracket: b.bracket.clone(), non_monotone: b.non_monotone.clone() })
+        .map(|b| BoundaryRow {
+            cell: b.cell.iter().map(|(k, v)| (k.clone(), keys::display(v))).collect(),
+            bracket: b.bracket.clone(),
+            non_monotone: b.non_monotone.clone(),
+        })
         .collect()
 }
 
@@ -207,7 +230,17 @@ fn summary(spec: &Spec, design: &[Outcome], all: &[Outcome], boundary: &[CellBou
 fn grid<'a>(spec: &'a Spec, a: usize, b: usize, rows: &[Outcome], boundary: &[CellBoundary]) -> Grid<'a> {
     let (x, y) = (&spec.axes[a], &spec.axes[b]);
     let level_of = |axis: &super::spec::Axis, case: &Case| {
-        let values: Vec<toml::Value> = axis.keys.iter().map(|k| case.assignments.iter().find(|(key, _)| key == k).map(|(_, v)| v.clone()).unwrap_or(toml::Value::Boolean(false))).collect();
+        let values: Vec<toml::Value> = axis
+            .keys
+            .iter()
+            .map(|k| {
+                case.assignments
+                    .iter()
+                    .find(|(key, _)| key == k)
+                    .map(|(_, v)| v.clone())
+                    .unwrap_or(toml::Value::Boolean(false))
+            })
+            .collect();
         axis.levels.iter().position(|l| *l == values)
     };
     let mut cells = vec![vec![heatmap::Cell::default(); y.levels.len()]; x.levels.len()];
@@ -225,12 +258,25 @@ fn grid<'a>(spec: &'a Spec, a: usize, b: usize, rows: &[Outcome], boundary: &[Ce
 
 /// The boundary in the map's level coordinates when the searched key is on one of its axes: for each level of
 /// the other axis, the largest passing value over the cells of that level (the most demanding).
-fn boundary_line(spec: &Spec, x: &super::spec::Axis, y: &super::spec::Axis, boundary: &[CellBoundary]) -> Vec<(f64, f64)> {
+fn boundary_line(
+    spec: &Spec,
+    x: &super::spec::Axis,
+    y: &super::spec::Axis,
+    boundary: &[CellBoundary],
+) -> Vec<(f64, f64)> {
     let Some(b) = &spec.boundary else { return Vec::new() };
-    let (searched, other, swap) = if x.keys.contains(&b.axis) { (x, y, false) } else if y.keys.contains(&b.axis) { (y, x, true) } else { return Vec::new() };
+    let (searched, other, swap) = if x.keys.contains(&b.axis) {
+        (x, y, false)
+    } else if y.keys.contains(&b.axis) {
+        (y, x, true)
+    } else {
+        return Vec::new();
+    };
     let mut points = Vec::new();
     for (i, level) in other.levels.iter().enumerate() {
-        let at_level = boundary.iter().filter(|c| other.keys.iter().zip(level).all(|(k, v)| c.cell.iter().any(|(ck, cv)| ck == k && cv == v)));
+        let at_level = boundary
+            .iter()
+            .filter(|c| other.keys.iter().zip(level).all(|(k, v)| c.cell.iter().any(|(ck, cv)| ck == k && cv == v)));
         let passing = at_level.filter_map(|c| match c.bracket {
             Bracket::Found { passing, .. } => Some(passing),
             _ => None,
@@ -267,7 +313,10 @@ fn file_stem(name: &str) -> String {
 fn scenario_file(dir: &Path, case: &Case) -> Result<(), String> {
     let body = toml::to_string(&case.scenario).map_err(|e| format!("case {}: {e}", case.id))?;
     let path = dir.join("cases").join(format!("{}.toml", case.id));
-    let text = format!("# agv matrix case {} ({})\n# reproduce, from the matrix folder: agv simulate --scenario cases/{}.toml\n{body}", case.id, case.hash, case.id);
+    let text = format!(
+        "# agv matrix case {} ({})\n# reproduce, from the matrix folder: agv simulate --scenario cases/{}.toml\n{body}",
+        case.id, case.hash, case.id
+    );
     std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))
 }
 
@@ -286,13 +335,20 @@ fn markdown(spec_text: &str, s: &Summary, design: &[Outcome], heatmaps: &[String
         }
         md.push('\n');
     }
-    let _ = writeln!(md, "## Worst cases by `{}`\n\n| case | value | status | failed |\n| --- | --- | --- | --- |", s.heatmap_metric);
+    let _ = writeln!(
+        md,
+        "## Worst cases by `{}`\n\n| case | value | status | failed |\n| --- | --- | --- | --- |",
+        s.heatmap_metric
+    );
     for w in &s.worst {
         let value = w.value.map_or("-".into(), |v| format!("{v:.6}"));
         let _ = writeln!(md, "| {} | {value} | {} | {} |", w.id, w.status, w.failed_criteria.join(", "));
     }
     if !s.boundary.is_empty() {
-        let _ = writeln!(md, "\n## Failure boundary\n\n| cell | passes from | fails at | note |\n| --- | --- | --- | --- |");
+        let _ = writeln!(
+            md,
+            "\n## Failure boundary\n\n| cell | passes from | fails at | note |\n| --- | --- | --- | --- |"
+        );
         for b in &s.boundary {
             let cell = b.cell.iter().map(|(k, v)| format!("{k} = {v}")).collect::<Vec<_>>().join(", ");
             let (passing, failing) = match b.bracket {
@@ -300,14 +356,25 @@ fn markdown(spec_text: &str, s: &Summary, design: &[Outcome], heatmaps: &[String
                 Bracket::AllPass => ("whole bracket".into(), "-".into()),
                 Bracket::AllFail => ("-".into(), "whole bracket".into()),
             };
-            let note = if b.non_monotone.is_empty() { String::new() } else { format!("non-monotone: {:?}", b.non_monotone) };
+            let note =
+                if b.non_monotone.is_empty() { String::new() } else { format!("non-monotone: {:?}", b.non_monotone) };
             let _ = writeln!(md, "| {cell} | {passing} | {failing} | {note} |");
         }
     }
     let failing: Vec<&Outcome> = design.iter().filter(|r| !r.pass()).collect();
-    let _ = writeln!(md, "\n## Failing cases ({})\n\nEach reproduces, from this folder, with the command shown.\n", failing.len());
+    let _ = writeln!(
+        md,
+        "\n## Failing cases ({})\n\nEach reproduces, from this folder, with the command shown.\n",
+        failing.len()
+    );
     for r in &failing {
-        let _ = writeln!(md, "- {} ({}): `agv simulate --scenario cases/{}.toml`", r.case.id, r.failed.join(", "), r.case.id);
+        let _ = writeln!(
+            md,
+            "- {} ({}): `agv simulate --scenario cases/{}.toml`",
+            r.case.id,
+            r.failed.join(", "),
+            r.case.id
+        );
     }
     if !heatmaps.is_empty() {
         let _ = writeln!(md, "\n## Heatmaps\n");
@@ -320,11 +387,22 @@ fn markdown(spec_text: &str, s: &Summary, design: &[Outcome], heatmaps: &[String
 }
 
 /// Writes every output file of the matrix into `dir`.
-pub fn write(dir: &Path, spec: &Spec, spec_text: &str, design: &[Case], boundary: &[CellBoundary], records: &HashMap<String, Record>) -> Result<(), String> {
+pub fn write(
+    dir: &Path,
+    spec: &Spec,
+    spec_text: &str,
+    design: &[Case],
+    boundary: &[CellBoundary],
+    records: &HashMap<String, Record>,
+) -> Result<(), String> {
     let design_rows = outcomes(spec, design, records)?;
     let boundary_cases: Vec<Case> = boundary.iter().flat_map(|b| b.cases.iter().cloned()).collect();
     let boundary_rows = outcomes(spec, &boundary_cases, records)?;
-    let all: Vec<Outcome> = design_rows.iter().chain(&boundary_rows).map(|r| Outcome { case: r.case, record: r.record, failed: r.failed.clone() }).collect();
+    let all: Vec<Outcome> = design_rows
+        .iter()
+        .chain(&boundary_rows)
+        .map(|r| Outcome { case: r.case, record: r.record, failed: r.failed.clone() })
+        .collect();
     write_csv(&dir.join("cases.csv"), spec, &all)?;
     std::fs::create_dir_all(dir.join("cases")).map_err(|e| e.to_string())?;
     for row in design_rows.iter().filter(|r| !r.pass()).chain(&boundary_rows) {

@@ -2,11 +2,11 @@
 //! it finishes; cases already in the ledger are not run again.
 
 use super::case::Case;
+use super::engine::Engine;
 use super::ledger::{Ledger, Record, Status};
 use super::metrics::Metrics;
 use super::progress::Progress;
 use super::spec::Spec;
-use super::engine::Engine;
 use crate::output;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -38,10 +38,16 @@ pub fn execute(case: &Case, engine: &Engine) -> (Record, Option<crate::Run>) {
     let start = Instant::now();
     let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| engine.run(&case.scenario)));
     let wall = start.elapsed().as_secs_f64();
-    let record = |status, message: String, metrics| Record::new(case.hash.clone(), case.id.clone(), status, message, metrics, wall);
+    let record = |status, message: String, metrics| {
+        Record::new(case.hash.clone(), case.id.clone(), status, message, metrics, wall)
+    };
     match outcome {
         Err(panic) => {
-            let text = panic.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| panic.downcast_ref::<String>().cloned()).unwrap_or_default();
+            let text = panic
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| panic.downcast_ref::<String>().cloned())
+                .unwrap_or_default();
             (record(Status::Diverged, format!("the simulation panicked: {text}"), None), None)
         }
         Ok(Err(refusal)) => (record(Status::Refused, refusal.to_string(), None), None),
@@ -64,12 +70,26 @@ pub struct Evaluator<'a> {
 
 impl<'a> Evaluator<'a> {
     /// An evaluator that appends to the ledger at `ledger` and knows `known`.
-    pub fn new(spec: &'a Spec, engine: &'a Engine, known: HashMap<String, Record>, ledger: &Path, keep: KeepTrajectories, out: &Path) -> Result<Self, String> {
+    pub fn new(
+        spec: &'a Spec,
+        engine: &'a Engine,
+        known: HashMap<String, Record>,
+        ledger: &Path,
+        keep: KeepTrajectories,
+        out: &Path,
+    ) -> Result<Self, String> {
         let trajectories = (keep != KeepTrajectories::None).then(|| (out.join("trajectories"), keep));
         if let Some((dir, _)) = &trajectories {
             std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
         }
-        Ok(Evaluator { spec, engine, known: Mutex::new(known), ledger: Mutex::new(Ledger::open(ledger)?), progress: Progress::new(0), trajectories })
+        Ok(Evaluator {
+            spec,
+            engine,
+            known: Mutex::new(known),
+            ledger: Mutex::new(Ledger::open(ledger)?),
+            progress: Progress::new(0),
+            trajectories,
+        })
     }
 
     /// The progress display.

@@ -213,7 +213,12 @@ fn parse_linked(i: usize, raw: RawLinked) -> Result<Axis, String> {
     }
     for (j, tuple) in raw.values.iter().enumerate() {
         if tuple.len() != raw.keys.len() {
-            return Err(format!("{name} ({}): values[{j}] has {} values for {} keys", raw.keys.join(", "), tuple.len(), raw.keys.len()));
+            return Err(format!(
+                "{name} ({}): values[{j}] has {} values for {} keys",
+                raw.keys.join(", "),
+                tuple.len(),
+                raw.keys.len()
+            ));
         }
     }
     Ok(Axis { keys: raw.keys, levels: raw.values, continuous: None })
@@ -229,7 +234,11 @@ fn parse_boundary(raw: RawBoundary) -> Result<Boundary, String> {
     }
     let mut follow = Vec::new();
     for (key, factor) in raw.follow {
-        let factor = factor.as_float().or(factor.as_integer().map(|i| i as f64)).filter(|f| f.is_finite()).ok_or(format!("{name}: follow `{key}` must be a finite number"))?;
+        let factor = factor
+            .as_float()
+            .or(factor.as_integer().map(|i| i as f64))
+            .filter(|f| f.is_finite())
+            .ok_or(format!("{name}: follow `{key}` must be a finite number"))?;
         follow.push((key, factor));
     }
     Ok(Boundary { axis: raw.axis, follow, lo: raw.lo, hi: raw.hi, tolerance: raw.tolerance })
@@ -258,7 +267,9 @@ impl Spec {
         }
         let (samples, seed) = match (raw.design, raw.samples) {
             (Design::LatinHypercube | Design::Sobol, Some(n)) if n > 0 => (n, raw.seed.unwrap_or(0)),
-            (Design::LatinHypercube | Design::Sobol, _) => return Err("design latin_hypercube and sobol need samples = N > 0".into()),
+            (Design::LatinHypercube | Design::Sobol, _) => {
+                return Err("design latin_hypercube and sobol need samples = N > 0".into())
+            }
             (_, Some(_)) => return Err("samples is for the latin_hypercube and sobol designs only".into()),
             (_, None) => (0, 0),
         };
@@ -269,17 +280,33 @@ impl Spec {
         let boundary = raw.boundary.map(parse_boundary).transpose()?;
         if let Some(b) = &boundary {
             let mut probe = raw.base.clone();
-            keys::set(&mut probe, &b.axis, toml::Value::Float(b.lo)).map_err(|e| format!("boundary axis `{}`: {e}", b.axis))?;
+            keys::set(&mut probe, &b.axis, toml::Value::Float(b.lo))
+                .map_err(|e| format!("boundary axis `{}`: {e}", b.axis))?;
             for (key, factor) in &b.follow {
-                keys::set(&mut probe, key, toml::Value::Float(factor * b.lo)).map_err(|e| format!("boundary follow `{key}`: {e}"))?;
+                keys::set(&mut probe, key, toml::Value::Float(factor * b.lo))
+                    .map_err(|e| format!("boundary follow `{key}`: {e}"))?;
             }
             keys::scenario_of(&probe).map_err(|e| format!("boundary axis `{}`: {e}", b.axis))?;
         }
         let heatmap_metric = raw.heatmap_metric.unwrap_or_else(|| "final_goal_distance".into());
         if !super::metrics::Metrics::names().contains(&heatmap_metric.as_str()) {
-            return Err(format!("heatmap_metric `{heatmap_metric}` is not a metric; metrics: {}", super::metrics::Metrics::names().join(", ")));
+            return Err(format!(
+                "heatmap_metric `{heatmap_metric}` is not a metric; metrics: {}",
+                super::metrics::Metrics::names().join(", ")
+            ));
         }
-        Ok(Spec { design: raw.design, samples, seed, base: raw.base, axes, criteria, boundary, heatmap_metric, controller_fmu: raw.controller_fmu, engine_tag: String::new() })
+        Ok(Spec {
+            design: raw.design,
+            samples,
+            seed,
+            base: raw.base,
+            axes,
+            criteria,
+            boundary,
+            heatmap_metric,
+            controller_fmu: raw.controller_fmu,
+            engine_tag: String::new(),
+        })
     }
 
     /// The built-in default matrix.
@@ -296,7 +323,8 @@ fn check_axis(base: &toml::Table, axis: &Axis) -> Result<(), String> {
             if keys::has_nan(value) {
                 return Err(format!("axis `{}`: key `{key}`: NaN is not a value", axis.name()));
             }
-            keys::set(&mut probe, key, value.clone()).map_err(|e| format!("axis `{}`: key `{key}`: {e}", axis.name()))?;
+            keys::set(&mut probe, key, value.clone())
+                .map_err(|e| format!("axis `{}`: key `{key}`: {e}", axis.name()))?;
         }
         keys::scenario_of(&probe).map_err(|e| format!("axis `{}`: {e}", axis.name()))?;
     }

@@ -67,7 +67,8 @@ pub fn read_cases(input: impl BufRead) -> Result<Vec<Case>, MatrixError> {
         if line.trim().is_empty() {
             continue;
         }
-        let planned: PlannedCase = serde_json::from_str(&line).map_err(|e| MatrixError::Input(format!("case line {}: {e}", n + 1)))?;
+        let planned: PlannedCase =
+            serde_json::from_str(&line).map_err(|e| MatrixError::Input(format!("case line {}: {e}", n + 1)))?;
         let hash = case::hash(&planned.scenario, "");
         if hash != planned.hash {
             return Err(MatrixError::Input(format!(
@@ -85,7 +86,8 @@ pub fn read_cases(input: impl BufRead) -> Result<Vec<Case>, MatrixError> {
 /// Runs `cases` natively on `jobs` threads (0: one per core), writing one ledger line per case to `out` as each
 /// finishes (order of finishing). A case that fails or diverges is a line too.
 pub fn run_cases(cases: &[Case], jobs: usize, out: &mut (impl Write + Send)) -> Result<(), MatrixError> {
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(jobs).build().map_err(|e| MatrixError::Run(e.to_string()))?;
+    let pool =
+        rayon::ThreadPoolBuilder::new().num_threads(jobs).build().map_err(|e| MatrixError::Run(e.to_string()))?;
     let out = Mutex::new(out);
     pool.install(|| {
         cases.par_iter().try_for_each(|case| {
@@ -102,15 +104,22 @@ pub fn run_cases(cases: &[Case], jobs: usize, out: &mut (impl Write + Send)) -> 
 /// still lacks cases (run `plan` and `run` until `plan` prints nothing).
 pub fn report_dir(dir: &Path) -> Result<(), MatrixError> {
     let spec_path = dir.join("spec.toml");
-    let text = std::fs::read_to_string(&spec_path).map_err(|e| MatrixError::Input(format!("{}: {e}", spec_path.display())))?;
+    let text =
+        std::fs::read_to_string(&spec_path).map_err(|e| MatrixError::Input(format!("{}: {e}", spec_path.display())))?;
     let spec = Spec::from_toml(&text).map_err(|e| MatrixError::Input(format!("{}: {e}", spec_path.display())))?;
     let known = ledger::load(&dir.join("results.jsonl")).map_err(MatrixError::Run)?;
     let still = pending(&spec, &known).map_err(MatrixError::Input)?;
     if !still.is_empty() {
-        return Err(MatrixError::Input(format!("{}: {} cases are not in the ledger yet (the first: {}); `agv matrix plan` lists them", dir.display(), still.len(), still[0].id)));
+        return Err(MatrixError::Input(format!(
+            "{}: {} cases are not in the ledger yet (the first: {}); `agv matrix plan` lists them",
+            dir.display(),
+            still.len(),
+            still[0].id
+        )));
     }
     let cases = plan(&spec).map_err(MatrixError::Input)?;
-    let lookup = |case: &Case| known.get(&case.hash).cloned().ok_or_else(|| format!("case {} is not in the ledger", case.id));
+    let lookup =
+        |case: &Case| known.get(&case.hash).cloned().ok_or_else(|| format!("case {} is not in the ledger", case.id));
     let boundary = boundary::search(&spec, &cases, &lookup).map_err(MatrixError::Run)?;
     report::write(dir, &spec, &text, &cases, &boundary, &known).map_err(MatrixError::Run)
 }

@@ -11,7 +11,10 @@ fn write_all(dir: &std::path::Path) -> std::io::Result<()> {
     let mut manifest = String::new();
     for (feature, info) in agv_fmu::models::all() {
         for (version, suffix) in [(FmiVersion::V2, "fmi2"), (FmiVersion::V3, "fmi3")] {
-            std::fs::write(dir.join(format!("{}.{suffix}.xml", info.name)), description::model_description(info, version))?;
+            std::fs::write(
+                dir.join(format!("{}.{suffix}.xml", info.name)),
+                description::model_description(info, version),
+            )?;
         }
         std::fs::write(dir.join(format!("{}.html", info.name)), description::documentation(info))?;
         manifest.push_str(&format!("{feature}\t{}\n", info.name));

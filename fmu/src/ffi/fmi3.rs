@@ -70,9 +70,21 @@ const _: fmi3InstantiateCoSimulationTYPE = Some(fmi3InstantiateCoSimulation);
 /// # Safety
 /// Pointers as the standard requires.
 #[no_mangle]
-pub unsafe extern "C" fn fmi3InstantiateModelExchange(_name: fmi3String, _token: fmi3String, _resource_path: fmi3String, _visible: fmi3Boolean, _logging_on: fmi3Boolean, environment: fmi3InstanceEnvironment, log_message: fmi3LogMessageCallback) -> fmi3Instance {
+pub unsafe extern "C" fn fmi3InstantiateModelExchange(
+    _name: fmi3String,
+    _token: fmi3String,
+    _resource_path: fmi3String,
+    _visible: fmi3Boolean,
+    _logging_on: fmi3Boolean,
+    environment: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
+) -> fmi3Instance {
     guard(std::ptr::null_mut(), || {
-        sink(log_message, environment)(Status::Error, "logStatusError", "fmi3InstantiateModelExchange: this FMU supports Co-Simulation only");
+        sink(log_message, environment)(
+            Status::Error,
+            "logStatusError",
+            "fmi3InstantiateModelExchange: this FMU supports Co-Simulation only",
+        );
         std::ptr::null_mut()
     })
 }
@@ -83,9 +95,24 @@ const _: fmi3InstantiateModelExchangeTYPE = Some(fmi3InstantiateModelExchange);
 /// # Safety
 /// Pointers as the standard requires.
 #[no_mangle]
-pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(_name: fmi3String, _token: fmi3String, _resource_path: fmi3String, _visible: fmi3Boolean, _logging_on: fmi3Boolean, environment: fmi3InstanceEnvironment, log_message: fmi3LogMessageCallback, _clock_update: fmi3ClockUpdateCallback, _lock: fmi3LockPreemptionCallback, _unlock: fmi3UnlockPreemptionCallback) -> fmi3Instance {
+pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
+    _name: fmi3String,
+    _token: fmi3String,
+    _resource_path: fmi3String,
+    _visible: fmi3Boolean,
+    _logging_on: fmi3Boolean,
+    environment: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
+    _clock_update: fmi3ClockUpdateCallback,
+    _lock: fmi3LockPreemptionCallback,
+    _unlock: fmi3UnlockPreemptionCallback,
+) -> fmi3Instance {
     guard(std::ptr::null_mut(), || {
-        sink(log_message, environment)(Status::Error, "logStatusError", "fmi3InstantiateScheduledExecution: this FMU supports Co-Simulation only");
+        sink(log_message, environment)(
+            Status::Error,
+            "logStatusError",
+            "fmi3InstantiateScheduledExecution: this FMU supports Co-Simulation only",
+        );
         std::ptr::null_mut()
     })
 }
@@ -102,9 +129,15 @@ const _: fmi3FreeInstanceTYPE = Some(fmi3FreeInstance);
 /// # Safety
 /// Pointers as the standard requires.
 #[no_mangle]
-pub unsafe extern "C" fn fmi3SetDebugLogging(instance: fmi3Instance, logging_on: fmi3Boolean, n: usize, categories: *const fmi3String) -> fmi3Status {
+pub unsafe extern "C" fn fmi3SetDebugLogging(
+    instance: fmi3Instance,
+    logging_on: fmi3Boolean,
+    n: usize,
+    categories: *const fmi3String,
+) -> fmi3Status {
     with_instance(instance, "fmi3SetDebugLogging", |inst| {
-        let names: Vec<String> = slice(categories, n, "categories")?.iter().map(|&c| text(c).unwrap_or_default()).collect();
+        let names: Vec<String> =
+            slice(categories, n, "categories")?.iter().map(|&c| text(c).unwrap_or_default()).collect();
         inst.set_debug_logging(logging_on, &names)
     })
 }
@@ -113,7 +146,14 @@ const _: fmi3SetDebugLoggingTYPE = Some(fmi3SetDebugLogging);
 /// # Safety
 /// `instance` from fmi3InstantiateCoSimulation.
 #[no_mangle]
-pub unsafe extern "C" fn fmi3EnterInitializationMode(instance: fmi3Instance, _tolerance_defined: fmi3Boolean, _tolerance: fmi3Float64, start_time: fmi3Float64, _stop_time_defined: fmi3Boolean, _stop_time: fmi3Float64) -> fmi3Status {
+pub unsafe extern "C" fn fmi3EnterInitializationMode(
+    instance: fmi3Instance,
+    _tolerance_defined: fmi3Boolean,
+    _tolerance: fmi3Float64,
+    start_time: fmi3Float64,
+    _stop_time_defined: fmi3Boolean,
+    _stop_time: fmi3Float64,
+) -> fmi3Status {
     with_instance(instance, "fmi3EnterInitializationMode", |inst| {
         inst.setup_experiment(start_time)?;
         inst.enter_initialization()
@@ -157,7 +197,13 @@ fn same_count(n_vr: usize, n_values: usize) -> Outcome<()> {
 /// # Safety
 /// Arrays as the standard requires.
 #[no_mangle]
-pub unsafe extern "C" fn fmi3GetFloat64(instance: fmi3Instance, vr: *const fmi3ValueReference, n_vr: usize, values: *mut fmi3Float64, n_values: usize) -> fmi3Status {
+pub unsafe extern "C" fn fmi3GetFloat64(
+    instance: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    n_vr: usize,
+    values: *mut fmi3Float64,
+    n_values: usize,
+) -> fmi3Status {
     with_instance(instance, "fmi3GetFloat64", |inst| {
         same_count(n_vr, n_values)?;
         let out = slice_mut(values, n_values, "values")?;
@@ -171,7 +217,16 @@ const _: fmi3GetFloat64TYPE = Some(fmi3GetFloat64);
 
 /// Gets `n_vr` values of type `ty` converted by `convert` (the FMI 3 getter's arguments, passed through).
 #[allow(clippy::too_many_arguments)]
-unsafe fn get<T>(instance: fmi3Instance, function: &str, vr: *const fmi3ValueReference, n_vr: usize, values: *mut T, n_values: usize, ty: VarType, convert: fn(Value) -> T) -> fmi3Status {
+unsafe fn get<T>(
+    instance: fmi3Instance,
+    function: &str,
+    vr: *const fmi3ValueReference,
+    n_vr: usize,
+    values: *mut T,
+    n_values: usize,
+    ty: VarType,
+    convert: fn(Value) -> T,
+) -> fmi3Status {
     with_instance(instance, function, |inst| {
         same_count(n_vr, n_values)?;
         let out = slice_mut(values, n_values, "values")?;
@@ -185,21 +240,47 @@ unsafe fn get<T>(instance: fmi3Instance, function: &str, vr: *const fmi3ValueRef
 /// # Safety
 /// Arrays as the standard requires.
 #[no_mangle]
-pub unsafe extern "C" fn fmi3GetInt32(instance: fmi3Instance, vr: *const fmi3ValueReference, n_vr: usize, values: *mut fmi3Int32, n_values: usize) -> fmi3Status {
-    get(instance, "fmi3GetInt32", vr, n_vr, values, n_values, VarType::Integer, |v| if let Value::Integer(i) = v { i } else { 0 })
+pub unsafe extern "C" fn fmi3GetInt32(
+    instance: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    n_vr: usize,
+    values: *mut fmi3Int32,
+    n_values: usize,
+) -> fmi3Status {
+    get(instance, "fmi3GetInt32", vr, n_vr, values, n_values, VarType::Integer, |v| {
+        if let Value::Integer(i) = v {
+            i
+        } else {
+            0
+        }
+    })
 }
 const _: fmi3GetInt32TYPE = Some(fmi3GetInt32);
 
 /// # Safety
 /// Arrays as the standard requires.
 #[no_mangle]
-pub unsafe extern "C" fn fmi3GetBoolean(instance: fmi3Instance, vr: *const fmi3ValueReference, n_vr: usize, values: *mut fmi3Boolean, n_values: usize) -> fmi3Status {
+pub unsafe extern "C" fn fmi3GetBoolean(
+    instance: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    n_vr: usize,
+    values: *mut fmi3Boolean,
+    n_values: usize,
+) -> fmi3Status {
     get(instance, "fmi3GetBoolean", vr, n_vr, values, n_values, VarType::Boolean, |v| matches!(v, Value::Boolean(true)))
 }
 const _: fmi3GetBooleanTYPE = Some(fmi3GetBoolean);
 
 /// Sets `values` converted by `convert`; the time variable cannot be set.
-unsafe fn set<T: Copy>(instance: fmi3Instance, function: &str, vr: *const fmi3ValueReference, n_vr: usize, values: *const T, n_values: usize, convert: fn(T) -> Value) -> fmi3Status {
+unsafe fn set<T: Copy>(
+    instance: fmi3Instance,
+    function: &str,
+    vr: *const fmi3ValueReference,
+    n_vr: usize,
+    values: *const T,
+    n_values: usize,
+    convert: fn(T) -> Value,
+) -> fmi3Status {
     with_instance(instance, function, |inst| {
         same_count(n_vr, n_values)?;
         for (&r, &v) in slice(vr, n_vr, "valueReferences")?.iter().zip(slice(values, n_values, "values")?) {
@@ -212,7 +293,13 @@ unsafe fn set<T: Copy>(instance: fmi3Instance, function: &str, vr: *const fmi3Va
 /// # Safety
 /// Arrays as the standard requires.
 #[no_mangle]
-pub unsafe extern "C" fn fmi3SetFloat64(instance: fmi3Instance, vr: *const fmi3ValueReference, n_vr: usize, values: *const fmi3Float64, n_values: usize) -> fmi3Status {
+pub unsafe extern "C" fn fmi3SetFloat64(
+    instance: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    n_vr: usize,
+    values: *const fmi3Float64,
+    n_values: usize,
+) -> fmi3Status {
     set(instance, "fmi3SetFloat64", vr, n_vr, values, n_values, Value::Real)
 }
 const _: fmi3SetFloat64TYPE = Some(fmi3SetFloat64);
@@ -220,7 +307,13 @@ const _: fmi3SetFloat64TYPE = Some(fmi3SetFloat64);
 /// # Safety
 /// Arrays as the standard requires.
 #[no_mangle]
-pub unsafe extern "C" fn fmi3SetInt32(instance: fmi3Instance, vr: *const fmi3ValueReference, n_vr: usize, values: *const fmi3Int32, n_values: usize) -> fmi3Status {
+pub unsafe extern "C" fn fmi3SetInt32(
+    instance: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    n_vr: usize,
+    values: *const fmi3Int32,
+    n_values: usize,
+) -> fmi3Status {
     set(instance, "fmi3SetInt32", vr, n_vr, values, n_values, Value::Integer)
 }
 const _: fmi3SetInt32TYPE = Some(fmi3SetInt32);
@@ -228,7 +321,13 @@ const _: fmi3SetInt32TYPE = Some(fmi3SetInt32);
 /// # Safety
 /// Arrays as the standard requires.
 #[no_mangle]
-pub unsafe extern "C" fn fmi3SetBoolean(instance: fmi3Instance, vr: *const fmi3ValueReference, n_vr: usize, values: *const fmi3Boolean, n_values: usize) -> fmi3Status {
+pub unsafe extern "C" fn fmi3SetBoolean(
+    instance: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    n_vr: usize,
+    values: *const fmi3Boolean,
+    n_values: usize,
+) -> fmi3Status {
     set(instance, "fmi3SetBoolean", vr, n_vr, values, n_values, Value::Boolean)
 }
 const _: fmi3SetBooleanTYPE = Some(fmi3SetBoolean);
@@ -323,9 +422,22 @@ unsupported! {
 /// # Safety
 /// Out-pointers writable, as the standard requires.
 #[no_mangle]
-pub unsafe extern "C" fn fmi3DoStep(instance: fmi3Instance, current: fmi3Float64, step: fmi3Float64, _no_set_prior: fmi3Boolean, event_handling_needed: *mut fmi3Boolean, terminate_simulation: *mut fmi3Boolean, early_return: *mut fmi3Boolean, last_successful_time: *mut fmi3Float64) -> fmi3Status {
+pub unsafe extern "C" fn fmi3DoStep(
+    instance: fmi3Instance,
+    current: fmi3Float64,
+    step: fmi3Float64,
+    _no_set_prior: fmi3Boolean,
+    event_handling_needed: *mut fmi3Boolean,
+    terminate_simulation: *mut fmi3Boolean,
+    early_return: *mut fmi3Boolean,
+    last_successful_time: *mut fmi3Float64,
+) -> fmi3Status {
     with_instance(instance, "fmi3DoStep", |inst| {
-        for (ptr, name) in [(event_handling_needed, "eventHandlingNeeded"), (terminate_simulation, "terminateSimulation"), (early_return, "earlyReturn")] {
+        for (ptr, name) in [
+            (event_handling_needed, "eventHandlingNeeded"),
+            (terminate_simulation, "terminateSimulation"),
+            (early_return, "earlyReturn"),
+        ] {
             write_out(ptr, false, name)?;
         }
         let result = inst.do_step(current, step);
@@ -338,8 +450,14 @@ const _: fmi3DoStepTYPE = Some(fmi3DoStep);
 /// # Safety
 /// `n` writable.
 #[no_mangle]
-pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(instance: fmi3Instance, vr: fmi3ValueReference, n: *mut usize) -> fmi3Status {
-    with_instance(instance, "fmi3GetNumberOfVariableDependencies", |_| write_out(n, dependencies(vr)?.len(), "nDependencies"))
+pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
+    instance: fmi3Instance,
+    vr: fmi3ValueReference,
+    n: *mut usize,
+) -> fmi3Status {
+    with_instance(instance, "fmi3GetNumberOfVariableDependencies", |_| {
+        write_out(n, dependencies(vr)?.len(), "nDependencies")
+    })
 }
 const _: fmi3GetNumberOfVariableDependenciesTYPE = Some(fmi3GetNumberOfVariableDependencies);
 
@@ -355,13 +473,26 @@ fn dependencies(vr: fmi3ValueReference) -> Outcome<&'static [u32]> {
 /// # Safety
 /// Arrays of `n` elements, writable.
 #[no_mangle]
-pub unsafe extern "C" fn fmi3GetVariableDependencies(instance: fmi3Instance, dependent: fmi3ValueReference, element_dependent: *mut usize, independents: *mut fmi3ValueReference, element_independent: *mut usize, kinds: *mut fmi3DependencyKind, n: usize) -> fmi3Status {
+pub unsafe extern "C" fn fmi3GetVariableDependencies(
+    instance: fmi3Instance,
+    dependent: fmi3ValueReference,
+    element_dependent: *mut usize,
+    independents: *mut fmi3ValueReference,
+    element_independent: *mut usize,
+    kinds: *mut fmi3DependencyKind,
+    n: usize,
+) -> fmi3Status {
     with_instance(instance, "fmi3GetVariableDependencies", |_| {
         let deps = dependencies(dependent)?;
         if n != deps.len() {
             return refuse(format!("{} dependencies, asked for {n}", deps.len()));
         }
-        let (a, b, c, d) = (slice_mut(element_dependent, n, "elementIndicesOfDependent")?, slice_mut(independents, n, "independents")?, slice_mut(element_independent, n, "elementIndicesOfIndependents")?, slice_mut(kinds, n, "dependencyKinds")?);
+        let (a, b, c, d) = (
+            slice_mut(element_dependent, n, "elementIndicesOfDependent")?,
+            slice_mut(independents, n, "independents")?,
+            slice_mut(element_independent, n, "elementIndicesOfIndependents")?,
+            slice_mut(kinds, n, "dependencyKinds")?,
+        );
         for (i, &dep) in deps.iter().enumerate() {
             (a[i], b[i], c[i], d[i]) = (0, dep, 0, fmi3DependencyKind_fmi3Dependent);
         }
@@ -397,7 +528,11 @@ const _: fmi3FreeFMUStateTYPE = Some(fmi3FreeFMUState);
 /// # Safety
 /// `size` writable.
 #[no_mangle]
-pub unsafe extern "C" fn fmi3SerializedFMUStateSize(instance: fmi3Instance, state: fmi3FMUState, size: *mut usize) -> fmi3Status {
+pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
+    instance: fmi3Instance,
+    state: fmi3FMUState,
+    size: *mut usize,
+) -> fmi3Status {
     with_instance(instance, "fmi3SerializedFMUStateSize", |live| state::size(live, state, size))
 }
 const _: fmi3SerializedFMUStateSizeTYPE = Some(fmi3SerializedFMUStateSize);
@@ -405,7 +540,12 @@ const _: fmi3SerializedFMUStateSizeTYPE = Some(fmi3SerializedFMUStateSize);
 /// # Safety
 /// `bytes` writable for `size` bytes.
 #[no_mangle]
-pub unsafe extern "C" fn fmi3SerializeFMUState(instance: fmi3Instance, state: fmi3FMUState, bytes: *mut fmi3Byte, size: usize) -> fmi3Status {
+pub unsafe extern "C" fn fmi3SerializeFMUState(
+    instance: fmi3Instance,
+    state: fmi3FMUState,
+    bytes: *mut fmi3Byte,
+    size: usize,
+) -> fmi3Status {
     with_instance(instance, "fmi3SerializeFMUState", |live| state::serialize(live, state, bytes, size))
 }
 const _: fmi3SerializeFMUStateTYPE = Some(fmi3SerializeFMUState);
@@ -413,8 +553,12 @@ const _: fmi3SerializeFMUStateTYPE = Some(fmi3SerializeFMUState);
 /// # Safety
 /// `bytes` readable for `size` bytes, `state` writable.
 #[no_mangle]
-pub unsafe extern "C" fn fmi3DeserializeFMUState(instance: fmi3Instance, bytes: *const fmi3Byte, size: usize, state: *mut fmi3FMUState) -> fmi3Status {
+pub unsafe extern "C" fn fmi3DeserializeFMUState(
+    instance: fmi3Instance,
+    bytes: *const fmi3Byte,
+    size: usize,
+    state: *mut fmi3FMUState,
+) -> fmi3Status {
     with_instance(instance, "fmi3DeserializeFMUState", |live| state::deserialize(live, bytes, size, state))
 }
 const _: fmi3DeserializeFMUStateTYPE = Some(fmi3DeserializeFMUState);
-

@@ -6,8 +6,8 @@ mod fmi2;
 mod fmi3;
 mod state;
 
-use crate::instance::{Instance, Outcome, Problem, Status};
 use crate::capture::{capturing, install_panic_capture};
+use crate::instance::{Instance, Outcome, Problem, Status};
 use crate::{Exported, Model};
 use std::ffi::{c_char, c_void, CStr};
 use std::ops::{Deref, DerefMut};
@@ -138,7 +138,10 @@ pub(crate) unsafe fn with_instance(ptr: *mut c_void, function: &str, f: impl FnO
     let outcome = live.usable().and_then(|()| {
         capturing(|| f(live)).unwrap_or_else(|message| {
             live.break_down();
-            Err(Problem { status: Status::Fatal, message: format!("internal error: {message}; the instance is unusable, only freeInstance is allowed") })
+            Err(Problem {
+                status: Status::Fatal,
+                message: format!("internal error: {message}; the instance is unusable, only freeInstance is allowed"),
+            })
         })
     });
     match live.report(function, outcome) {

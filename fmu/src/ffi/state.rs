@@ -65,7 +65,9 @@ pub(crate) unsafe fn free(live: &mut Live, state: *mut *mut c_void) -> Outcome<(
     if state.is_null() || (*state).is_null() {
         return Ok(());
     }
-    let Some(found) = find(live, *state) else { return refuse("FMU state was freed already or is not a state of this instance") };
+    let Some(found) = find(live, *state) else {
+        return refuse("FMU state was freed already or is not a state of this instance");
+    };
     live.states.retain(|s| *s != found);
     // SAFETY: it was on the list, and is no longer.
     drop(Box::from_raw(found));
@@ -98,7 +100,12 @@ pub(crate) unsafe fn serialize(live: &Live, state: *mut c_void, out: *mut u8, si
 ///
 /// # Safety
 /// `data` NULL or readable for `size` bytes; `state` NULL or writable.
-pub(crate) unsafe fn deserialize(live: &mut Live, data: *const u8, size: usize, state: *mut *mut c_void) -> Outcome<()> {
+pub(crate) unsafe fn deserialize(
+    live: &mut Live,
+    data: *const u8,
+    size: usize,
+    state: *mut *mut c_void,
+) -> Outcome<()> {
     let data = slice(data, size, "serializedState")?.to_vec();
     live.check_snapshot(&data)?;
     store(live, state, data)

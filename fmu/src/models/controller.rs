@@ -25,12 +25,20 @@ const MAX_SAMPLES_PER_STEP: f64 = 5e5;
 /// An eta^3 shaping parameter: element `$i` of `eta`, whose default is the controller's own (|AB|, |AB|, 0...).
 macro_rules! eta {
     ($name:literal, $i:literal, $description:literal) => {
-        Row::parameter($name, VarType::Real, "m", $description, concat!("eta[", $i, "]"), &|p| Value::Real(p.eta_or_default()[$i]), &|p, v| {
-            let mut eta = p.eta_or_default();
-            eta[$i] = v.real();
-            p.eta = Some(eta);
-            Ok(())
-        })
+        Row::parameter(
+            $name,
+            VarType::Real,
+            "m",
+            $description,
+            concat!("eta[", $i, "]"),
+            &|p| Value::Real(p.eta_or_default()[$i]),
+            &|p, v| {
+                let mut eta = p.eta_or_default();
+                eta[$i] = v.real();
+                p.eta = Some(eta);
+                Ok(())
+            },
+        )
     };
 }
 
@@ -117,7 +125,11 @@ fn default_experiment() -> (f64, f64, f64) {
 
 /// Facts about AgvController.
 pub static INFO: LazyLock<ModelInfo> = LazyLock::new(|| {
-    ModelInfo::new::<ControllerModel>("Lyapunov trajectory-tracking controller of a differential-drive AGV (eta^3 path, eq. 10, odometry eq. 13)", default_experiment, DOCUMENTATION)
+    ModelInfo::new::<ControllerModel>(
+        "Lyapunov trajectory-tracking controller of a differential-drive AGV (eta^3 path, eq. 10, odometry eq. 13)",
+        default_experiment,
+        DOCUMENTATION,
+    )
 });
 
 /// Paragraphs of the documentation page.
@@ -153,7 +165,13 @@ impl ControllerModel {
 pub fn check_clock(params: &ControllerParams, start_time: f64) -> Result<(), ParamError> {
     let resolution = 4.0 * f64::EPSILON * start_time.abs();
     if resolution > 1e-2 * params.sample_time {
-        return Err(ParamError::new("sample_time", format!("{} s is too short for a clock that starts at {start_time} s, where f64 resolves {resolution:e} s", params.sample_time)));
+        return Err(ParamError::new(
+            "sample_time",
+            format!(
+                "{} s is too short for a clock that starts at {start_time} s, where f64 resolves {resolution:e} s",
+                params.sample_time
+            ),
+        ));
     }
     Ok(())
 }
@@ -220,7 +238,9 @@ mod tests {
     fn refusal(name: &str, value: f64) -> String {
         let vr = INFO.vr(name).unwrap() as usize;
         let mut params = ControllerParams::default();
-        let crate::row::Binding::Parameter { set, key, .. } = &ROWS[vr].binding else { panic!("{name} is not a parameter") };
+        let crate::row::Binding::Parameter { set, key, .. } = &ROWS[vr].binding else {
+            panic!("{name} is not a parameter")
+        };
         set(&mut params, Value::Real(value)).unwrap();
         let e = ControllerModel::build(params, 0.0).err().unwrap_or_else(|| panic!("{key} = {value} was accepted"));
         crate::naming::refusal(ROWS, &e.name, &e.reason)
@@ -230,13 +250,20 @@ mod tests {
     fn start_values_are_the_controller_defaults() {
         let info = &*INFO;
         assert_eq!(info.variables[info.vr("k2").unwrap() as usize].start, 4000.0);
-        assert_eq!(info.variables[info.vr("eta1").unwrap() as usize].start, ControllerParams::default().eta_or_default()[0]);
+        assert_eq!(
+            info.variables[info.vr("eta1").unwrap() as usize].start,
+            ControllerParams::default().eta_or_default()[0]
+        );
         assert_eq!(info.variables[info.vr("encoderCountsPerRev").unwrap() as usize].start, 3200.0);
     }
 
     #[test]
     fn invalid_parameters_are_named_as_in_the_model_description() {
-        assert!(refusal("wheelRadius", -1.0).starts_with("wheelRadius: must be in"), "{}", refusal("wheelRadius", -1.0));
+        assert!(
+            refusal("wheelRadius", -1.0).starts_with("wheelRadius: must be in"),
+            "{}",
+            refusal("wheelRadius", -1.0)
+        );
         assert!(refusal("eta2", 0.0).starts_with("eta2: "));
         assert!(refusal("startCurvature", 1e308).starts_with("startCurvature: "));
         assert!(refusal("goalX", -1e308).starts_with("goalX: "));

@@ -16,7 +16,16 @@ use std::sync::LazyLock;
 /// An output of one drive wheel: field `$field` of `wheels.$wheel` (`right` or `left`).
 macro_rules! wheel_output {
     ($name:literal, $wheel:ident, $field:ident, $unit:literal, $description:literal) => {
-        Row::output($name, VarType::Real, Variability::Continuous, $unit, &[], $description, &|t| Value::Real(t.wheels.$wheel.$field), Some(&|t, v| t.wheels.$wheel.$field = v.real()))
+        Row::output(
+            $name,
+            VarType::Real,
+            Variability::Continuous,
+            $unit,
+            &[],
+            $description,
+            &|t| Value::Real(t.wheels.$wheel.$field),
+            Some(&|t, v| t.wheels.$wheel.$field = v.real()),
+        )
     };
 }
 
@@ -46,7 +55,8 @@ macro_rules! zone {
 }
 
 /// The zone's start values: a wet patch of radius 0, so none.
-const NO_ZONE: FrictionZone = FrictionZone { shape: ZoneShape::Circle { x: 0.7, y: 0.7, radius: 0.0 }, mu_adhesion: 0.2, mu_slide: 0.15 };
+const NO_ZONE: FrictionZone =
+    FrictionZone { shape: ZoneShape::Circle { x: 0.7, y: 0.7, radius: 0.0 }, mu_adhesion: 0.2, mu_slide: 0.15 };
 
 /// Centre and radius of a circular zone (NaN for a polygon, which the FMU does not make).
 fn circle(zone: &FrictionZone) -> (f64, f64, f64) {
@@ -145,7 +155,13 @@ fn default_experiment() -> (f64, f64, f64) {
 }
 
 /// Facts about AgvPlant.
-pub static INFO: LazyLock<ModelInfo> = LazyLock::new(|| ModelInfo::new::<PlantModel>("Differential-drive AGV on rapier2d: tire slip, castor, DC motors, gearboxes, speed loops, encoders", default_experiment, DOCUMENTATION));
+pub static INFO: LazyLock<ModelInfo> = LazyLock::new(|| {
+    ModelInfo::new::<PlantModel>(
+        "Differential-drive AGV on rapier2d: tire slip, castor, DC motors, gearboxes, speed loops, encoders",
+        default_experiment,
+        DOCUMENTATION,
+    )
+});
 
 /// Paragraphs of the documentation page.
 const DOCUMENTATION: &[&str] = &[

@@ -57,7 +57,15 @@ fn once<T: ?Sized>(value: Box<T>) -> &'static T {
 
 /// The rows of one part, under `prefix` (FMI name) and `key_prefix` (scenario key), reading and writing the
 /// part's field of the system's parameters and outputs. Inputs are coupled inside, so they are not rows.
-fn part<P: 'static, I: 'static, O: 'static>(rows: &'static [Row<P, I, O>], prefix: &str, key_prefix: &str, params: fn(&SystemParams) -> &P, params_mut: fn(&mut SystemParams) -> &mut P, outputs: fn(&SystemOutputs) -> &O, outputs_mut: fn(&mut SystemOutputs) -> &mut O) -> Vec<SystemRow> {
+fn part<P: 'static, I: 'static, O: 'static>(
+    rows: &'static [Row<P, I, O>],
+    prefix: &str,
+    key_prefix: &str,
+    params: fn(&SystemParams) -> &P,
+    params_mut: fn(&mut SystemParams) -> &mut P,
+    outputs: fn(&SystemOutputs) -> &O,
+    outputs_mut: fn(&mut SystemOutputs) -> &mut O,
+) -> Vec<SystemRow> {
     rows.iter()
         .filter_map(|row| {
             let name = leak(format!("{prefix}.{}", row.name));
@@ -74,26 +82,64 @@ fn part<P: 'static, I: 'static, O: 'static>(rows: &'static [Row<P, I, O>], prefi
                 Binding::Output { get, set, .. } => {
                     let (get, set) = (*get, *set);
                     let get: Get<SystemOutputs> = once(Box::new(move |o: &SystemOutputs| get(outputs(o))));
-                    let set: Option<Put<SystemOutputs>> = set.map(|set| -> Put<SystemOutputs> { once(Box::new(move |o: &mut SystemOutputs, v| set(outputs_mut(o), v))) });
+                    let set: Option<Put<SystemOutputs>> = set.map(|set| -> Put<SystemOutputs> {
+                        once(Box::new(move |o: &mut SystemOutputs, v| set(outputs_mut(o), v)))
+                    });
                     Binding::Output { get, set, depends_on: &[] }
                 }
             };
-            Some(Row { name, ty: row.ty, variability: row.variability, unit: row.unit, description: row.description, binding })
+            Some(Row {
+                name,
+                ty: row.ty,
+                variability: row.variability,
+                unit: row.unit,
+                description: row.description,
+                binding,
+            })
         })
         .collect()
 }
 
 /// The table: the controller's rows, the plant's, then the loop's own outputs.
 static ROWS: LazyLock<Vec<SystemRow>> = LazyLock::new(|| {
-    let mut rows = part(CONTROLLER_ROWS, "controller", "controller", |s| &s.controller, |s| &mut s.controller, |o| &o.control, |o| &mut o.control);
-    rows.extend(part(PLANT_ROWS, "plant", "physics_plant", |s| &s.plant, |s| &mut s.plant, |o| &o.truth, |o| &mut o.truth));
-    let own = |name, unit, description, get: Get<SystemOutputs>| Row::output(name, VarType::Real, Variability::Discrete, unit, &[], description, get, None);
+    let mut rows = part(
+        CONTROLLER_ROWS,
+        "controller",
+        "controller",
+        |s| &s.controller,
+        |s| &mut s.controller,
+        |o| &o.control,
+        |o| &mut o.control,
+    );
+    rows.extend(part(
+        PLANT_ROWS,
+        "plant",
+        "physics_plant",
+        |s| &s.plant,
+        |s| &mut s.plant,
+        |o| &o.truth,
+        |o| &mut o.truth,
+    ));
+    let own = |name, unit, description, get: Get<SystemOutputs>| {
+        Row::output(name, VarType::Real, Variability::Discrete, unit, &[], description, get, None)
+    };
     rows.extend([
-        own("e1True", "m", "Tangential error of the true pose against the reference (eq. 6 with the truth)", &|o| Value::Real(o.true_error.tangential)),
-        own("e2True", "m", "Lateral error of the true pose against the reference (eq. 6 with the truth)", &|o| Value::Real(o.true_error.lateral)),
-        own("e3True", "rad", "Heading error of the true pose against the reference, wrapped (eq. 6 with the truth)", &|o| Value::Real(o.true_error.heading)),
+        own("e1True", "m", "Tangential error of the true pose against the reference (eq. 6 with the truth)", &|o| {
+            Value::Real(o.true_error.tangential)
+        }),
+        own("e2True", "m", "Lateral error of the true pose against the reference (eq. 6 with the truth)", &|o| {
+            Value::Real(o.true_error.lateral)
+        }),
+        own(
+            "e3True",
+            "rad",
+            "Heading error of the true pose against the reference, wrapped (eq. 6 with the truth)",
+            &|o| Value::Real(o.true_error.heading),
+        ),
         own("drift", "m", "Odometry drift: distance between the true pose and the estimate", &|o| Value::Real(o.drift)),
-        own("headingDrift", "rad", "Odometry heading drift: true minus estimated heading, wrapped", &|o| Value::Real(o.heading_drift)),
+        own("headingDrift", "rad", "Odometry heading drift: true minus estimated heading, wrapped", &|o| {
+            Value::Real(o.heading_drift)
+        }),
     ]);
     rows
 });
@@ -104,7 +150,13 @@ fn default_experiment() -> (f64, f64, f64) {
 }
 
 /// Facts about AgvSystem.
-pub static INFO: LazyLock<ModelInfo> = LazyLock::new(|| ModelInfo::new::<SystemModel>("The paper's closed loop in one FMU: the Lyapunov controller and the physics AGV coupled Gauss-Seidel", default_experiment, DOCUMENTATION));
+pub static INFO: LazyLock<ModelInfo> = LazyLock::new(|| {
+    ModelInfo::new::<SystemModel>(
+        "The paper's closed loop in one FMU: the Lyapunov controller and the physics AGV coupled Gauss-Seidel",
+        default_experiment,
+        DOCUMENTATION,
+    )
+});
 
 /// Paragraphs of the documentation page.
 const DOCUMENTATION: &[&str] = &[
@@ -163,7 +215,11 @@ impl Model for SystemModel {
     }
 
     fn outputs(&mut self, time: f64, _: &()) -> SystemOutputs {
-        let control = if self.next_sample_time() <= time + self.tolerance(time) { self.controller.preview(self.plant.encoder_counts()).0 } else { self.last };
+        let control = if self.next_sample_time() <= time + self.tolerance(time) {
+            self.controller.preview(self.plant.encoder_counts()).0
+        } else {
+            self.last
+        };
         let truth = *self.plant.truth();
         SystemOutputs {
             control,
@@ -197,7 +253,12 @@ impl Model for SystemModel {
     }
 
     fn save(&self) -> Vec<u8> {
-        bincode::serialize(&SavedLoop { controller: self.controller.state().clone(), last: self.last, plant: self.plant.save() }).expect("plain data serializes")
+        bincode::serialize(&SavedLoop {
+            controller: self.controller.state().clone(),
+            last: self.last,
+            plant: self.plant.save(),
+        })
+        .expect("plain data serializes")
     }
 
     fn load(&mut self, bytes: &[u8]) -> Result<(), String> {
@@ -225,10 +286,21 @@ mod tests {
     fn the_table_is_both_parts_under_their_names() {
         let info = &*INFO;
         let named = |n: &str| info.vr(n).is_some();
-        assert!(named("controller.k2") && named("plant.frictionCoefficient") && named("plant.x") && named("controller.xEst") && named("drift"));
+        assert!(
+            named("controller.k2")
+                && named("plant.frictionCoefficient")
+                && named("plant.x")
+                && named("controller.xEst")
+                && named("drift")
+        );
         assert!(!named("controller.encoderLeft") && !named("plant.wheelSpeedRightCmd"));
         assert_eq!(info.variables[info.vr("controller.k2").unwrap() as usize].start, 4000.0);
-        let e = SystemModel::build(SystemParams { plant: PhysicsParams { physics_step: 5e-324, ..Default::default() }, ..Default::default() }, 0.0).err().unwrap();
+        let e = SystemModel::build(
+            SystemParams { plant: PhysicsParams { physics_step: 5e-324, ..Default::default() }, ..Default::default() },
+            0.0,
+        )
+        .err()
+        .unwrap();
         assert!(crate::naming::refusal(&ROWS, &e.name, &e.reason).starts_with("plant.physicsStep: must be in"));
     }
 }

@@ -128,7 +128,8 @@ impl DriveState {
             self.current = steady;
             steady
         };
-        let friction = drive.viscous_friction * motor_speed + drive.coulomb_friction * (motor_speed / COULOMB_SMOOTHING).tanh();
+        let friction =
+            drive.viscous_friction * motor_speed + drive.coulomb_friction * (motor_speed / COULOMB_SMOOTHING).tanh();
         let net = drive.torque_constant * mean_current - friction;
         // Power flows from the motor when its net torque and speed agree; back-driven the gearbox loses the
         // other way: the wheel sees a larger resisting torque.

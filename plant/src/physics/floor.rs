@@ -24,7 +24,9 @@ impl Floor {
             .iter()
             .filter_map(|z| {
                 let area = match &z.shape {
-                    ZoneShape::Circle { x, y, radius } => Area::Circle { center: Vector::new(*x, *y), ball: Ball::new(*radius) },
+                    ZoneShape::Circle { x, y, radius } => {
+                        Area::Circle { center: Vector::new(*x, *y), ball: Ball::new(*radius) }
+                    }
                     ZoneShape::Polygon { points } => {
                         let points: Vec<Vector> = points.iter().map(|p| Vector::new(p[0], p[1])).collect();
                         Area::Polygon(ConvexPolygon::from_convex_hull(&points)?)

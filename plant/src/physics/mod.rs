@@ -12,8 +12,8 @@ pub mod drive;
 pub mod floor;
 pub mod loads;
 pub mod params;
-pub mod tire;
 mod plant;
+pub mod tire;
 mod truth;
 
 pub use loads::NormalLoads;

@@ -32,7 +32,17 @@ pub struct Body {
 
 impl Default for Body {
     fn default() -> Self {
-        Body { mass: 20.0, inertia: 20.0 * (0.4 * 0.4 + 0.3 * 0.3) / 12.0, com_x: 0.08, com_y: 0.0, payload_mass: 0.0, payload_x: 0.08, payload_y: 0.0, payload_inertia: 0.0, com_height: 0.0 }
+        Body {
+            mass: 20.0,
+            inertia: 20.0 * (0.4 * 0.4 + 0.3 * 0.3) / 12.0,
+            com_x: 0.08,
+            com_y: 0.0,
+            payload_mass: 0.0,
+            payload_x: 0.08,
+            payload_y: 0.0,
+            payload_inertia: 0.0,
+            com_height: 0.0,
+        }
     }
 }
 
@@ -62,7 +72,16 @@ pub struct Tire {
 
 impl Default for Tire {
     fn default() -> Self {
-        Tire { mu_adhesion: 0.8, mu_slide: 0.6, v_adhesion_min: 0.01, v_slide_min: 0.03, adhesion_ratio: 0.04, slide_ratio: 0.12, load_sensitivity: 0.15, nominal_load: 66.7 }
+        Tire {
+            mu_adhesion: 0.8,
+            mu_slide: 0.6,
+            v_adhesion_min: 0.01,
+            v_slide_min: 0.03,
+            adhesion_ratio: 0.04,
+            slide_ratio: 0.12,
+            load_sensitivity: 0.15,
+            nominal_load: 66.7,
+        }
     }
 }
 
@@ -157,7 +176,16 @@ pub struct Castor {
 
 impl Default for Castor {
     fn default() -> Self {
-        Castor { swivel_x: 0.25, swivel_y: 0.0, trail: 0.03, mass: 0.3, inertia: 5e-4, swivel_friction: 0.03, rolling_resistance: 0.02, initial_angle: 0.0 }
+        Castor {
+            swivel_x: 0.25,
+            swivel_y: 0.0,
+            trail: 0.03,
+            mass: 0.3,
+            inertia: 5e-4,
+            swivel_friction: 0.03,
+            rolling_resistance: 0.02,
+            initial_angle: 0.0,
+        }
     }
 }
 
@@ -305,12 +333,20 @@ impl PhysicsParams {
         }
         sliding_not_above_adhesion("tire.mu_slide", self.tire.mu_slide, "tire.mu_adhesion", self.tire.mu_adhesion)?;
         if !(1..=1 << 20).contains(&self.encoder_counts_per_motor_rev) {
-            return Err(ParamError::new("encoder_counts_per_motor_rev", format!("must be in [1, {}], got {}", 1 << 20, self.encoder_counts_per_motor_rev)));
+            return Err(ParamError::new(
+                "encoder_counts_per_motor_rev",
+                format!("must be in [1, {}], got {}", 1 << 20, self.encoder_counts_per_motor_rev),
+            ));
         }
         for (i, zone) in self.zones.iter().enumerate() {
             within(&format!("zones[{i}].mu_adhesion"), zone.mu_adhesion, 1e-3, 5.0)?;
             within(&format!("zones[{i}].mu_slide"), zone.mu_slide, 1e-3, 5.0)?;
-            sliding_not_above_adhesion(&format!("zones[{i}].mu_slide"), zone.mu_slide, &format!("zones[{i}].mu_adhesion"), zone.mu_adhesion)?;
+            sliding_not_above_adhesion(
+                &format!("zones[{i}].mu_slide"),
+                zone.mu_slide,
+                &format!("zones[{i}].mu_adhesion"),
+                zone.mu_adhesion,
+            )?;
             match &zone.shape {
                 ZoneShape::Circle { x, y, radius } => {
                     within(&format!("zones[{i}].x"), *x, -MAX_COORDINATE, MAX_COORDINATE)?;
@@ -319,7 +355,10 @@ impl PhysicsParams {
                 }
                 ZoneShape::Polygon { points } => {
                     if points.len() < 3 || points.iter().flatten().any(|v| !v.is_finite() || v.abs() > MAX_COORDINATE) {
-                        return Err(ParamError::new(format!("zones[{i}].points"), format!("a polygon needs at least 3 points, each coordinate within +-{MAX_COORDINATE} m")));
+                        return Err(ParamError::new(
+                            format!("zones[{i}].points"),
+                            format!("a polygon needs at least 3 points, each coordinate within +-{MAX_COORDINATE} m"),
+                        ));
                     }
                 }
             }
@@ -330,9 +369,17 @@ impl PhysicsParams {
 
 /// The slip-velocity law falls from the adhesion peak to the sliding value: a sliding coefficient above the
 /// adhesion one would make the force rise past the peak.
-fn sliding_not_above_adhesion(slide_name: &str, slide: f64, adhesion_name: &str, adhesion: f64) -> Result<(), ParamError> {
+fn sliding_not_above_adhesion(
+    slide_name: &str,
+    slide: f64,
+    adhesion_name: &str,
+    adhesion: f64,
+) -> Result<(), ParamError> {
     if slide > adhesion {
-        return Err(ParamError::new(slide_name, format!("must be <= {adhesion_name} ({adhesion}), got {slide}: the tire force would rise past its peak")));
+        return Err(ParamError::new(
+            slide_name,
+            format!("must be <= {adhesion_name} ({adhesion}), got {slide}: the tire force would rise past its peak"),
+        ));
     }
     Ok(())
 }

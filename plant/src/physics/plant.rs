@@ -61,13 +61,25 @@ impl PhysicsPlant {
         params.validate()?;
         let b = &params.body;
         let mass = b.mass + b.payload_mass;
-        let com = [(b.mass * b.com_x + b.payload_mass * b.payload_x) / mass, (b.mass * b.com_y + b.payload_mass * b.payload_y) / mass];
+        let com = [
+            (b.mass * b.com_x + b.payload_mass * b.payload_x) / mass,
+            (b.mass * b.com_y + b.payload_mass * b.payload_y) / mass,
+        ];
         // Parallel-axis theorem: both parts' inertias about the joint centre of mass.
         let d2 = |x: f64, y: f64| (x - com[0]).powi(2) + (y - com[1]).powi(2);
-        let inertia = b.inertia + b.mass * d2(b.com_x, b.com_y) + b.payload_inertia + b.payload_mass * d2(b.payload_x, b.payload_y);
+        let inertia = b.inertia
+            + b.mass * d2(b.com_x, b.com_y)
+            + b.payload_inertia
+            + b.payload_mass * d2(b.payload_x, b.payload_y);
         let loads = loads::static_loads(&params, mass, com);
         if loads.right <= 0.0 || loads.left <= 0.0 || loads.castor <= 0.0 {
-            return Err(ParamError::new("body", format!("the centre of mass ({:.3}, {:.3}) m lies outside the support triangle: the robot would tip", com[0], com[1])));
+            return Err(ParamError::new(
+                "body",
+                format!(
+                    "the centre of mass ({:.3}, {:.3}) m lies outside the support triangle: the robot would tip",
+                    com[0], com[1]
+                ),
+            ));
         }
 
         let mut world = PhysicsWorld::new();
@@ -196,7 +208,10 @@ impl PhysicsPlant {
         // Rigid-body velocity of the centre of mass for that velocity of C.
         let linvel = Vector::new(at_c.x - turn_rate * (com.y - origin.y), at_c.y + turn_rate * (com.x - origin.x));
         let castor_point = self.world.bodies[self.castor].translation();
-        let castor_vel = Vector::new(at_c.x - turn_rate * (castor_point.y - origin.y), at_c.y + turn_rate * (castor_point.x - origin.x));
+        let castor_vel = Vector::new(
+            at_c.x - turn_rate * (castor_point.y - origin.y),
+            at_c.y + turn_rate * (castor_point.x - origin.x),
+        );
         let body = &mut self.world.bodies[self.chassis];
         body.set_linvel(linvel, true);
         body.set_angvel(turn_rate, true);
@@ -290,13 +305,31 @@ impl PhysicsPlant {
             let (vx, vy) = frame.to_body(body.velocity_at_point(point));
             wheel_velocity[i] = (vx, vy);
             grips[i] = tire::load_adjusted(tire, floor.grip_at(point.x, point.y), loads[i]);
-            let k = secant_stiffness(tire, grips[i], (vx - r * drive.wheel_speed).hypot(vy), (r * drive.wheel_speed).abs(), loads[i]);
+            let k = secant_stiffness(
+                tire,
+                grips[i],
+                (vx - r * drive.wheel_speed).hypot(vy),
+                (r * drive.wheel_speed).abs(),
+                loads[i],
+            );
             // Without tire force the motor torque alone would spin the wheel up (a locked wheel stays still).
             let (inertia, driving) = drive.spin(drive_params, torques[i]);
             let spin = if self.brake { 0.0 } else { drive.wheel_speed + dt * driving / inertia };
             let own = if self.brake { 0.0 } else { r * r / inertia };
-            directions[2 * i] = contact::Direction { lever: lever((0.0, y)), unit: (1.0, 0.0), stiffness: k, free_slip: vx - r * spin, own_mobility: own };
-            directions[2 * i + 1] = contact::Direction { lever: lever((0.0, y)), unit: (0.0, 1.0), stiffness: k, free_slip: vy, own_mobility: 0.0 };
+            directions[2 * i] = contact::Direction {
+                lever: lever((0.0, y)),
+                unit: (1.0, 0.0),
+                stiffness: k,
+                free_slip: vx - r * spin,
+                own_mobility: own,
+            };
+            directions[2 * i + 1] = contact::Direction {
+                lever: lever((0.0, y)),
+                unit: (0.0, 1.0),
+                stiffness: k,
+                free_slip: vy,
+                own_mobility: 0.0,
+            };
         }
         let along = (cb, sb);
         let across = (-sb, cb);
@@ -304,11 +337,37 @@ impl PhysicsPlant {
         let v_lat = castor_velocity.0 * across.0 + castor_velocity.1 * across.1;
         grips[2] = tire::load_adjusted(tire, floor.grip_at(castor_world.x, castor_world.y), loads[2]);
         let resistance = c.rolling_resistance * loads[2];
-        let k_long = if v_long.abs() > 1e-12 { resistance * (v_long.abs() / ROLLING_SMOOTHING).tanh() / v_long.abs() } else { resistance / ROLLING_SMOOTHING };
+        let k_long = if v_long.abs() > 1e-12 {
+            resistance * (v_long.abs() / ROLLING_SMOOTHING).tanh() / v_long.abs()
+        } else {
+            resistance / ROLLING_SMOOTHING
+        };
         let k_lat = secant_stiffness(tire, grips[2], v_lat.abs(), v_long.abs(), loads[2]);
-        directions[4] = contact::Direction { lever: lever(castor_point), unit: along, stiffness: k_long, free_slip: v_long, own_mobility: 0.0 };
-        directions[5] = contact::Direction { lever: lever(castor_point), unit: across, stiffness: k_lat, free_slip: v_lat, own_mobility: c.trail * c.trail / c.inertia };
-        Contacts { frame, directions, torques, grips, loads, wheel_velocity, castor_axes: (along, across), castor_world, rolling_resistance: resistance }
+        directions[4] = contact::Direction {
+            lever: lever(castor_point),
+            unit: along,
+            stiffness: k_long,
+            free_slip: v_long,
+            own_mobility: 0.0,
+        };
+        directions[5] = contact::Direction {
+            lever: lever(castor_point),
+            unit: across,
+            stiffness: k_lat,
+            free_slip: v_lat,
+            own_mobility: c.trail * c.trail / c.inertia,
+        };
+        Contacts {
+            frame,
+            directions,
+            torques,
+            grips,
+            loads,
+            wheel_velocity,
+            castor_axes: (along, across),
+            castor_world,
+            rolling_resistance: resistance,
+        }
     }
 
     /// The contact forces of the step (body frame, N), from the linearly implicit solve, each limited to what
