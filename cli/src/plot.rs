@@ -1,11 +1,11 @@
 //! PNG plots a reader of the paper recognises: the path, the tracking errors (Fig. 7), the wheel speeds (Fig. 8)
 //! and the estimated position (Fig. 9).
 
-use crate::closed_loop::Run;
+use agv_matrix::font::register_font;
+use agv_sim::Run;
 use agv_controller::tracking::TrackingError;
 use plotters::prelude::*;
 use std::path::Path;
-use std::sync::Once;
 
 /// One line of a plot: legend, colour, points.
 struct Series {
@@ -26,15 +26,6 @@ const REFERENCE: RGBColor = RGBColor(120, 120, 120);
 const TRUTH: RGBColor = RGBColor(31, 119, 180);
 const ESTIMATE: RGBColor = RGBColor(214, 39, 40);
 const SECOND: RGBColor = RGBColor(44, 160, 44);
-
-/// Registers the embedded font once (plots render the same on any machine).
-pub(crate) fn register_font() {
-    static ONCE: Once = Once::new();
-    ONCE.call_once(|| {
-        // The font is embedded, so plots render the same on any machine, with no system fonts.
-        let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, dejavu::sans::regular());
-    });
-}
 
 /// Range of all points of a panel, padded so that flat lines still show.
 fn bounds(series: &[Series], equal_aspect: bool) -> ((f64, f64), (f64, f64)) {
@@ -97,7 +88,7 @@ fn draw(file: &Path, size: (u32, u32), panels: &[Panel], equal_aspect: bool) -> 
     root.present().map_err(|e| e.to_string())
 }
 
-fn series(run: &Run, label: &'static str, color: RGBColor, f: impl Fn(&crate::Row) -> (f64, f64)) -> Series {
+fn series(run: &Run, label: &'static str, color: RGBColor, f: impl Fn(&agv_sim::Row) -> (f64, f64)) -> Series {
     Series { label, color, points: run.rows.iter().map(f).collect() }
 }
 
@@ -115,7 +106,7 @@ pub fn write_all(dir: &Path, run: &Run) -> Result<(), String> {
     };
     draw(&dir.join("path.png"), (800, 800), &[path], true)?;
 
-    let t = |r: &crate::Row| r.control.time;
+    let t = |r: &agv_sim::Row| r.control.time;
     let errors = [
         ("Tangential error e1", "e1 (mm)", 1000.0, 0usize),
         ("Lateral error e2", "e2 (mm)", 1000.0, 1),

@@ -1,10 +1,10 @@
 //! `agv matrix`: spec refusals, design expansion, resume after a kill, jobs-independence, the boundary search,
 //! the report and the reproduce command.
 
-use agv::matrix::boundary::{self, Bracket};
-use agv::matrix::ledger::{Record, Status};
-use agv::matrix::metrics::Metrics;
-use agv::matrix::{plan, Spec};
+use agv_matrix::boundary::{self, Bracket};
+use agv_matrix::ledger::{Record, Status};
+use agv_sim::Metrics;
+use agv_matrix::{plan, NativeEngine, Spec};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
@@ -70,7 +70,7 @@ fn designs_expand_as_specified() {
     assert_eq!(full[11].scenario.controller.k1, 2.0);
     let oat = plan(&Spec::from_toml(&format!("design = \"one_at_a_time\"\n{grid}")).unwrap()).unwrap();
     assert_eq!(oat.len(), 1 + 2 + 3 + 2);
-    assert_eq!(oat[0].scenario, agv::Scenario::default());
+    assert_eq!(oat[0].scenario, agv_sim::Scenario::default());
 
     let sampled = |design: &str, n: usize, seed: u64| {
         let text = format!("design = \"{design}\"\nsamples = {n}\nseed = {seed}\n[axes]\n\"controller.k1\" = {{ range = {{ start = 0.0, stop = 1.0, num = 2 }} }}\n\"controller.k3\" = {{ range = {{ start = 0.0, stop = 1.0, num = 2 }} }}");
@@ -131,7 +131,7 @@ tolerance = 0.01
     let default = Spec::default_spec();
     assert_eq!(plan(&default).unwrap().len(), 6 * 3 * 3 * 2);
     let printed = agv(&["matrix", "--print-default"]);
-    assert_eq!(String::from_utf8_lossy(&printed.stdout), agv::matrix::spec::DEFAULT_SPEC);
+    assert_eq!(String::from_utf8_lossy(&printed.stdout), agv_matrix::spec::DEFAULT_SPEC);
 }
 
 /// A matrix of 24 short physics cases with a boundary search, refused and diverged cases among them.
@@ -311,7 +311,7 @@ fn check_report(dir: &Path) {
 }
 
 fn template_metrics() -> Metrics {
-    let run = agv::run(&agv::Scenario { stop_time: Some(0.5), ..agv::Scenario::paper() }).unwrap();
+    let run = agv_sim::run(&agv_sim::Scenario { stop_time: Some(0.5), ..agv_sim::Scenario::paper() }).unwrap();
     Metrics::of(&run)
 }
 
@@ -322,7 +322,7 @@ fn bisection_finds_a_known_threshold_and_reports_non_monotone_brackets() {
     let spec = Spec::from_toml(text).unwrap();
     let cases = plan(&spec).unwrap();
     let evaluate =
-        |case: &agv::matrix::case::Case| Ok(agv::matrix::runner::execute(case, &agv::matrix::engine::Engine::Native).0);
+        |case: &agv_matrix::case::Case| Ok(agv_matrix::runner::execute(case, &NativeEngine).0);
     let found = boundary::search(&spec, &cases, &evaluate).unwrap();
     match found[0].bracket {
         Bracket::Found { passing, failing } => {
@@ -335,7 +335,7 @@ fn bisection_finds_a_known_threshold_and_reports_non_monotone_brackets() {
     let spec = Spec::from_toml(text).unwrap();
     let cases = plan(&spec).unwrap();
     let template = template_metrics();
-    let evaluate = |case: &agv::matrix::case::Case| {
+    let evaluate = |case: &agv_matrix::case::Case| {
         let k1 = case.scenario.controller.k1;
         let pass = k1 < 0.3 || (0.8..0.95).contains(&k1);
         let metrics = Metrics {
@@ -363,8 +363,8 @@ fn a_run_that_blows_up_is_diverged_not_a_crash() {
     let spec = Spec::from_toml(text).unwrap();
     let cases = plan(&spec).unwrap();
     let (calm, wild) = (
-        agv::matrix::runner::execute(&cases[0], &agv::matrix::engine::Engine::Native).0,
-        agv::matrix::runner::execute(&cases[1], &agv::matrix::engine::Engine::Native).0,
+        agv_matrix::runner::execute(&cases[0], &NativeEngine).0,
+        agv_matrix::runner::execute(&cases[1], &NativeEngine).0,
     );
     assert_eq!(calm.status, Status::Ok);
     assert_eq!(wild.status, Status::Diverged, "{wild:?}");

@@ -1,6 +1,6 @@
 //! The paper's scenario (section 4.2) with its ideal robot, and what `agv simulate` writes.
 
-use agv::{output, run, Scenario, Summary};
+use agv_sim::{log, run, Scenario, Summary};
 use std::process::Command;
 
 #[test]
@@ -19,7 +19,7 @@ fn robot_ends_within_2_mm_and_1_mrad_of_the_goal() {
 #[test]
 fn csv_has_the_documented_leading_columns() {
     let run = run(&Scenario::paper()).unwrap();
-    let text = output::csv(&run);
+    let text = log::csv(&run);
     let header = text.lines().next().unwrap();
     assert!(header.starts_with("t,x_ref,y_ref,theta_ref,v_ref,w_ref,x,y,theta,x_est,y_est,theta_est,e1,e2,e3,v_cmd,w_cmd,w_right_cmd,w_left_cmd,lyapunov"));
     let second: Vec<f64> = text.lines().nth(2).unwrap().split(',').map(|v| v.parse().unwrap()).collect();

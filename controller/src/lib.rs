@@ -14,22 +14,19 @@
 //!
 //! The crate knows nothing of plants, FMI, files or the command line.
 
-pub mod angle;
-pub mod kinematics;
 pub mod law;
 pub mod limits;
 pub mod odometry;
 pub mod params;
 pub mod path;
-pub mod pose;
 pub mod presets;
 pub mod quadrature;
 pub mod sampled;
 pub mod spline;
 pub mod tracking;
 pub mod trajectory;
-pub mod wheels;
 
+pub use agv_core::{angle, kinematics, pose, wheels};
 pub use params::{ControllerParams, ParamError};
 pub use pose::Pose;
 pub use sampled::{ControlOutput, SampledController};

@@ -11,7 +11,10 @@ use crate::spline::{Eta3Segment, SplineEnd};
 use crate::trajectory::Trajectory;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
-use std::fmt;
+
+pub use agv_core::param::{
+    finite, positive, within, ParamError, MAX_COORDINATE, MAX_CURVATURE, MAX_CURVATURE_RATE, MAX_ETA, MAX_HEADING,
+};
 
 /// Every parameter of the sampled controller. `Default` gives the paper's values (section 4.2).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -88,72 +91,6 @@ impl Default for ControllerParams {
         }
     }
 }
-
-/// A parameter that was refused, and why.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ParamError {
-    /// The parameter's name, as in the scenario file.
-    pub name: String,
-    /// What is wrong with it.
-    pub reason: String,
-}
-
-impl ParamError {
-    /// An error about parameter `name`.
-    pub fn new(name: impl Into<String>, reason: impl Into<String>) -> Self {
-        ParamError { name: name.into(), reason: reason.into() }
-    }
-}
-
-impl fmt::Display for ParamError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "parameter `{}`: {}", self.name, self.reason)
-    }
-}
-
-impl std::error::Error for ParamError {}
-
-/// Refuses NaN and infinities.
-pub fn finite(name: &str, value: f64) -> Result<(), ParamError> {
-    if value.is_finite() {
-        Ok(())
-    } else {
-        Err(ParamError::new(name, format!("must be a finite number, got {value}")))
-    }
-}
-
-/// Refuses values that are not finite and > 0.
-pub fn positive(name: &str, value: f64) -> Result<(), ParamError> {
-    finite(name, value)?;
-    if value > 0.0 {
-        Ok(())
-    } else {
-        Err(ParamError::new(name, format!("must be > 0, got {value}")))
-    }
-}
-
-/// Refuses values outside `[min, max]` (and NaN): the ranges in which a parameter makes physical and numerical
-/// sense, so that an extreme value is refused by name rather than turning the run into NaN or a hang.
-pub fn within(name: &str, value: f64, min: f64, max: f64) -> Result<(), ParamError> {
-    finite(name, value)?;
-    if (min..=max).contains(&value) {
-        Ok(())
-    } else {
-        Err(ParamError::new(name, format!("must be in [{min}, {max}], got {value}")))
-    }
-}
-
-/// Largest |coordinate| of a pose or waypoint (m): a 1000 km floor, well inside f64 precision at the
-/// millimetre.
-pub const MAX_COORDINATE: f64 = 1e6;
-/// Largest |heading| (rad), unwrapped.
-pub const MAX_HEADING: f64 = 1e6;
-/// Largest |curvature| of a path end (1/m): a 1 mm radius.
-pub const MAX_CURVATURE: f64 = 1e3;
-/// Largest |curvature derivative| of a path end (1/m^2).
-pub const MAX_CURVATURE_RATE: f64 = 1e6;
-/// Largest |eta| of the eta^3 spline (m).
-pub const MAX_ETA: f64 = 1e7;
 
 /// Checks a path end: position, heading, curvature and its derivative in their ranges.
 pub fn validate_end(name: &str, end: &SplineEnd) -> Result<(), ParamError> {

@@ -1,5 +1,5 @@
 //! Runs the physics plant for 60 simulated seconds (for profilers).
-use agv_controller::kinematics::WheelSpeeds;
+use agv_core::kinematics::WheelSpeeds;
 use agv_plant::{PhysicsParams, PhysicsPlant, Plant};
 fn main() {
     let mut p = PhysicsPlant::new(PhysicsParams::default()).unwrap();

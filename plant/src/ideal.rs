@@ -2,10 +2,11 @@
 //! at the commanded speeds, encoders quantising the true wheel angles.
 
 use crate::encoder;
-use agv_controller::kinematics::{DriveGeometry, WheelSpeeds};
-use agv_controller::odometry::{advance, EncoderCounts, OdometryMethod};
-use agv_controller::params::{finite, positive, ParamError};
-use agv_controller::Pose;
+use agv_core::kinematics::{DriveGeometry, WheelSpeeds};
+use agv_core::counts::EncoderCounts;
+use agv_core::dead_reckoning::{advance, OdometryMethod};
+use agv_core::param::{finite, positive, ParamError};
+use agv_core::Pose;
 use serde::{Deserialize, Serialize};
 
 /// Parameters of the ideal robot.

@@ -11,9 +11,9 @@ pub use ideal::{IdealPlant, IdealPlantParams};
 pub use physics::params::PhysicsParams;
 pub use physics::PhysicsPlant;
 
-use agv_controller::kinematics::WheelSpeeds;
-use agv_controller::odometry::EncoderCounts;
-use agv_controller::Pose;
+use agv_core::kinematics::WheelSpeeds;
+use agv_core::counts::EncoderCounts;
+use agv_core::Pose;
 
 /// What the closed loop needs of a plant: drive with held wheel-speed setpoints, read the encoders and the truth.
 pub trait Plant {

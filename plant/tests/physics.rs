@@ -1,7 +1,7 @@
 //! What the physics plant must show, each against an independent expectation.
 #![allow(clippy::field_reassign_with_default)]
 
-use agv_controller::kinematics::WheelSpeeds;
+use agv_core::kinematics::WheelSpeeds;
 use agv_plant::physics::params::{FrictionZone, ZoneShape};
 use agv_plant::{IdealPlant, IdealPlantParams, PhysicsParams, PhysicsPlant, Plant};
 use std::f64::consts::PI;

@@ -2,8 +2,8 @@
 //! Rust through the `fmi` crate (Gauss-Seidel, as the native loop); both FMUs co-simulated by libcosim from the
 //! shipped OspSystemStructure.xml (Jacobi, against the native loop run with Jacobi coupling).
 
-use agv::scenario::Coupling;
-use agv::{run as native_run, Scenario};
+use agv_sim::Coupling;
+use agv_sim::{run as native_run, Scenario};
 use agv_controller::ControlOutput;
 use agv_fmu::models::{controller, plant, system};
 use agv_fmu::variable::{Causality, VarType};
@@ -131,7 +131,7 @@ fn fmi_crate_co_simulation_of_both_fmus_matches_native_to_the_bit_in_every_outpu
 }
 
 /// AgvSystem's own outputs, by name, from the native row.
-fn system_expected(row: &agv::Row) -> Vec<(&'static str, f64)> {
+fn system_expected(row: &agv_sim::Row) -> Vec<(&'static str, f64)> {
     let (truth, c) = (row.truth, &row.control);
     let e = agv_controller::tracking::TrackingError::between(&truth, &c.reference.pose);
     let prefixed = |prefix: &str, list: Vec<(&'static str, f64)>| {
@@ -234,7 +234,7 @@ fn plant_instances_in_one_process_stay_independent() {
 }
 
 /// The poses an SSP master printed (t, x, y, theta per line), against the native rows at the same instants.
-fn assert_poses(master: &str, set: &str, printed: &str, native: &agv::Run) {
+fn assert_poses(master: &str, set: &str, printed: &str, native: &agv_sim::Run) {
     let rows: Vec<Vec<f64>> = printed
         .lines()
         .skip_while(|l| !l.starts_with("t,"))

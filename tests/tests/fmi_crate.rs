@@ -1,7 +1,7 @@
 //! The FMUs loaded from Rust with the `fmi` crate (rust-fmi), in a closed loop with the ideal plant: the same
 //! numbers as the native loop, to the bit; and FMU states through the crate.
 
-use agv::{run as native_run, Scenario};
+use agv_sim::{run as native_run, Scenario};
 use agv_controller::kinematics::WheelSpeeds;
 use agv_fmu::models::controller::INFO;
 use agv_plant::{IdealPlant, IdealPlantParams};
@@ -14,7 +14,7 @@ use fmi::fmi3::{CoSimulation as _, Common as _, Fmi3Model as _, GetSet as _};
 const TS: f64 = 0.1;
 
 /// The FMU's outputs (in the order of [`output_vrs`]) equal the native sample's, to the bit.
-fn assert_native(k: usize, out: &[f64; 6], row: &agv::Row) {
+fn assert_native(k: usize, out: &[f64; 6], row: &agv_sim::Row) {
     let n = &row.control;
     let expected =
         [n.wheel_commands.right, n.wheel_commands.left, n.estimate.x, n.estimate.y, n.estimate.theta, n.lyapunov];

@@ -1,7 +1,7 @@
 //! The FMUs judged by fmpy: validation, simulation from the command line, the native numbers through
 //! `--input-file`, FMU states, and every bad input.
 
-use agv::{run as native_run, Scenario};
+use agv_sim::{run as native_run, Scenario};
 use agv_tests::{fmpy, fmu, python_script, read_csv, temp_dir};
 
 const MODELS: [&str; 2] = ["AgvController", "AgvPlant"];
@@ -170,10 +170,10 @@ fn bad_inputs_get_an_error_status_and_a_message() {
 #[test]
 fn fmpy_simulate_of_the_system_fmu_is_the_native_closed_loop() {
     let dir = temp_dir("fmpy-system");
-    let mut scenario = agv::Scenario::default();
+    let mut scenario = agv_sim::Scenario::default();
     scenario.physics_plant.tire.mu_adhesion = 0.3;
     scenario.physics_plant.tire.mu_slide = 0.22;
-    let native = agv::run(&scenario).unwrap();
+    let native = agv_sim::run(&scenario).unwrap();
     let stop = native.rows.last().unwrap().control.time;
     for version in ["2.0", "3.0"] {
         let csv = dir.join(format!("system-{version}.csv"));

@@ -2,9 +2,9 @@
 //! native metrics to the bit, FMI 2 and 3, Gauss-Seidel and Jacobi; a controller FMU given with
 //! `--controller-fmu` takes its parameters from `[controller_fmu]`; what the FMUs cannot carry is refused.
 
-use agv::matrix::engine::EngineChoice;
-use agv::matrix::runner::KeepTrajectories;
-use agv::matrix::{run_matrix, MatrixError, Options, Spec};
+use agv_fmu_engine::{FmuEngine, FmuEngineOptions};
+use agv_matrix::runner::KeepTrajectories;
+use agv_matrix::{run_matrix, Engine, MatrixError, NativeEngine, Options, Spec};
 use agv_tests::{root, temp_dir};
 use std::path::{Path, PathBuf};
 
@@ -18,16 +18,35 @@ fn fmu_dir() -> PathBuf {
     dir
 }
 
-fn fmu(version: u8, controller_fmu: Option<PathBuf>) -> EngineChoice {
-    EngineChoice::Fmu { fmu_dir: fmu_dir(), fmi_version: version, controller_fmu }
+/// Which engine a test matrix runs on.
+enum EngineChoice {
+    Native,
+    /// The FMUs of this FMI version, with another controller FMU.
+    Fmu(u8, Option<PathBuf>),
 }
 
-/// Runs `text` on `engine` into a fresh folder; the folder, or the refusal.
+fn fmu(version: u8, controller_fmu: Option<PathBuf>) -> EngineChoice {
+    EngineChoice::Fmu(version, controller_fmu)
+}
+
+/// Runs `text` on `engine` into a fresh folder; the folder, or the refusal (of the engine or of the run).
 fn matrix(name: &str, text: &str, engine: EngineChoice) -> Result<PathBuf, MatrixError> {
     let out = temp_dir(name);
     let spec = Spec::from_toml(text).unwrap();
-    let options = Options { out: out.clone(), jobs: 2, force: false, keep: KeepTrajectories::None, engine };
-    run_matrix(&spec, text, &options).map(|()| out)
+    let engine: Box<dyn Engine> = match engine {
+        EngineChoice::Native => Box::new(NativeEngine),
+        EngineChoice::Fmu(fmi_version, controller_fmu) => {
+            let options = FmuEngineOptions {
+                fmu_dir: fmu_dir(),
+                fmi_version,
+                controller_fmu,
+                controller_parameters: spec.controller_fmu.clone(),
+            };
+            Box::new(FmuEngine::new(&options).map_err(MatrixError::Input)?)
+        }
+    };
+    let options = Options { out: out.clone(), jobs: 2, force: false, keep: KeepTrajectories::None };
+    run_matrix(&spec, text, &options, engine.as_ref()).map(|()| out)
 }
 
 /// cases.csv without its hash column (the engine is part of the hash).
@@ -93,9 +112,9 @@ fn another_controller_fmu_takes_its_parameters_from_the_controller_fmu_table() {
             other => panic!("{table}: {:?}", other.map(|_| ())),
         }
     }
-    // [controller_fmu] without --controller-fmu is refused too.
+    // [controller_fmu] with AgvController is refused too.
     assert!(matches!(
-        matrix("engine-table-native", &format!("{base}[controller_fmu]\nk2 = 2000.0\n"), EngineChoice::Native),
+        matrix("engine-table-own", &format!("{base}[controller_fmu]\nk2 = 2000.0\n"), fmu(2, None)),
         Err(MatrixError::Input(_))
     ));
 }

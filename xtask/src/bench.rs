@@ -39,11 +39,9 @@ pub fn bench() -> Result<(), String> {
         run(Command::new(cargo).current_dir(root()).args([
             "bench",
             "-p",
-            "agv",
+            "agv-tests",
             "--bench",
             "closed_loop",
-            "--features",
-            "fmu-engine",
         ]))?;
     }
     println!("\n| benchmark | mean | real-time factor (one core; the matrix row: both) |\n| --- | --- | --- |");

@@ -186,6 +186,18 @@ pub struct PlantModel {
 /// Most physics steps one doStep takes: a longer step is refused rather than left to run for minutes.
 const MAX_PHYSICS_STEPS_PER_STEP: f64 = 2e5;
 
+/// Refuses a communication step of `step` (s) that spans more than [`MAX_PHYSICS_STEPS_PER_STEP`] physics steps
+/// of `physics_step` (s), the parameter called `name`.
+pub fn check_physics_steps(step: f64, physics_step: f64, name: &str) -> Result<(), String> {
+    let steps = step / physics_step;
+    if steps > MAX_PHYSICS_STEPS_PER_STEP {
+        return Err(format!(
+            "it spans {steps:.3e} physics steps of {name} {physics_step} s, more than the {MAX_PHYSICS_STEPS_PER_STEP:e} one doStep takes"
+        ));
+    }
+    Ok(())
+}
+
 impl Model for PlantModel {
     const NAME: &'static str = "AgvPlant";
     type Params = PhysicsParams;
@@ -209,11 +221,7 @@ impl Model for PlantModel {
     }
 
     fn do_step(&mut self, _time: f64, step: f64, setpoints: &WheelSpeeds) -> Result<(), String> {
-        let physics_step = self.plant.params().physics_step;
-        let steps = step / physics_step;
-        if steps > MAX_PHYSICS_STEPS_PER_STEP {
-            return Err(format!("it spans {steps:.3e} physics steps of physicsStep {physics_step} s, more than the {MAX_PHYSICS_STEPS_PER_STEP:e} one doStep takes"));
-        }
+        check_physics_steps(step, self.plant.params().physics_step, "physicsStep")?;
         self.plant.step(step, *setpoints);
         Ok(())
     }

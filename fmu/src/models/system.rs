@@ -5,14 +5,14 @@
 
 use crate::model::{Model, ModelInfo};
 use crate::models::controller::{check_clock, ControllerModel, ROWS as CONTROLLER_ROWS};
-use crate::models::plant::{without_empty_zone, ROWS as PLANT_ROWS};
+use crate::models::plant::{check_physics_steps, without_empty_zone, ROWS as PLANT_ROWS};
 use crate::row::{Binding, Get, Put, Row};
 use crate::variable::{Value, VarType, Variability};
-use agv_controller::angle::wrap_angle;
 use agv_controller::params::ParamError;
 use agv_controller::sampled::ControllerState;
 use agv_controller::tracking::TrackingError;
 use agv_controller::{ControlOutput, ControllerParams, SampledController};
+use agv_sim::{metrics, ClosedLoop, Coupling, Row as Sample};
 use agv_plant::physics::GroundTruth;
 use agv_plant::{PhysicsParams, PhysicsPlant, Plant};
 use serde::{Deserialize, Serialize};
@@ -165,32 +165,23 @@ const DOCUMENTATION: &[&str] = &[
     "Each doStep takes the controller's samples in it and advances the plant between them. It has no inputs.",
 ];
 
-/// The closed loop.
+/// The closed loop: `agv_sim`'s, Gauss-Seidel, over the native controller and the physics plant.
 pub struct SystemModel {
-    controller: SampledController,
-    plant: PhysicsPlant,
-    /// The last sample's output, and the commands the plant holds.
+    closed: ClosedLoop<SampledController, PhysicsPlant>,
+    /// The last sample's output (the plant holds its commands).
     last: ControlOutput,
     /// Time of sample 0 (s).
     start_time: f64,
 }
 
-/// Most physics steps one doStep takes, as for AgvPlant.
-const MAX_PHYSICS_STEPS_PER_STEP: f64 = 2e5;
-
 impl SystemModel {
     fn next_sample_time(&self) -> f64 {
-        self.start_time + self.controller.next_sample_time()
+        self.start_time + self.closed.controller().next_sample_time()
     }
 
     fn tolerance(&self, time: f64) -> f64 {
-        1e-6 * self.controller.params().sample_time + 4.0 * f64::EPSILON * time.abs()
+        1e-6 * self.closed.controller().params().sample_time + 4.0 * f64::EPSILON * time.abs()
     }
-}
-
-/// A part's refusal under the system's key.
-fn prefixed(prefix: &str, e: ParamError) -> ParamError {
-    ParamError::new(format!("{prefix}.{}", e.name), e.reason)
 }
 
 impl Model for SystemModel {
@@ -208,64 +199,54 @@ impl Model for SystemModel {
     }
 
     fn build(params: SystemParams, start_time: f64) -> Result<Self, ParamError> {
-        check_clock(&params.controller, start_time).map_err(|e| prefixed("controller", e))?;
-        let controller = SampledController::new(params.controller).map_err(|e| prefixed("controller", e))?;
-        let plant = PhysicsPlant::new(without_empty_zone(params.plant)).map_err(|e| prefixed("physics_plant", e))?;
-        Ok(SystemModel { controller, plant, last: ControlOutput::default(), start_time })
+        check_clock(&params.controller, start_time).map_err(|e| e.under("controller"))?;
+        let controller = SampledController::new(params.controller).map_err(|e| e.under("controller"))?;
+        let plant = PhysicsPlant::new(without_empty_zone(params.plant)).map_err(|e| e.under("physics_plant"))?;
+        let closed = ClosedLoop::new(controller, plant, Coupling::GaussSeidel);
+        Ok(SystemModel { closed, last: ControlOutput::default(), start_time })
     }
 
     fn outputs(&mut self, time: f64, _: &()) -> SystemOutputs {
-        let control = if self.next_sample_time() <= time + self.tolerance(time) {
-            self.controller.preview(self.plant.encoder_counts()).0
-        } else {
-            self.last
-        };
-        let truth = *self.plant.truth();
+        let (controller, plant) = (self.closed.controller(), self.closed.plant());
+        let due = self.next_sample_time() <= time + self.tolerance(time);
+        let control = if due { controller.preview(plant.encoder_counts()).0 } else { self.last };
+        let truth = *plant.truth();
         SystemOutputs {
             control,
             truth,
-            true_error: TrackingError::between(&truth.pose, &control.reference.pose),
-            drift: truth.pose.distance(&control.estimate),
-            heading_drift: wrap_angle(truth.pose.theta - control.estimate.theta),
+            true_error: metrics::true_error(&truth.pose, &control.reference.pose),
+            drift: metrics::position_drift(&truth.pose, &control.estimate),
+            heading_drift: metrics::heading_drift(&truth.pose, &control.estimate),
         }
     }
 
     fn do_step(&mut self, time: f64, step: f64, _: &()) -> Result<(), String> {
         let end = time + step;
-        let physics_step = self.plant.params().physics_step;
-        let steps = step / physics_step;
-        if steps > MAX_PHYSICS_STEPS_PER_STEP {
-            return Err(format!("it spans {steps:.3e} physics steps of plant.physicsStep {physics_step} s, more than the {MAX_PHYSICS_STEPS_PER_STEP:e} one doStep takes"));
-        }
+        check_physics_steps(step, self.closed.plant().params().physics_step, "plant.physicsStep")?;
         let tolerance = self.tolerance(end);
-        let mut now = time;
-        while now < end - tolerance {
-            // Gauss-Seidel, as the native loop: the sample due now sees the counts now, and its commands hold
-            // until the next sample.
-            if self.next_sample_time() <= now + tolerance {
-                self.last = self.controller.sample(self.plant.encoder_counts());
-            }
-            let next = self.next_sample_time().min(end);
-            self.plant.step(next - now, self.last.wheel_commands);
-            now = next;
-        }
-        Ok(())
+        let last = &mut self.last;
+        let mut on_sample = |sample: &Sample| *last = sample.control;
+        // The native plant and controller never fail a step.
+        self.closed.advance_to((self.start_time, time, end), tolerance, &mut on_sample).map_err(|e| e.to_string())
     }
 
     fn save(&self) -> Vec<u8> {
-        bincode::serialize(&SavedLoop {
-            controller: self.controller.state().clone(),
+        let saved = SavedLoop {
+            controller: self.closed.controller().state().clone(),
             last: self.last,
-            plant: self.plant.save(),
-        })
-        .expect("plain data serializes")
+            plant: self.closed.plant().save(),
+        };
+        bincode::serialize(&saved).expect("plain data serializes")
     }
 
     fn load(&mut self, bytes: &[u8]) -> Result<(), String> {
         let saved: SavedLoop = bincode::deserialize(bytes).map_err(|e| e.to_string())?;
-        self.controller.set_state(saved.controller);
+        self.closed.controller_mut().set_state(saved.controller);
         self.last = saved.last;
-        self.plant = PhysicsPlant::load(&saved.plant)?;
+        *self.closed.plant_mut() = PhysicsPlant::load(&saved.plant)?;
+        // Gauss-Seidel: the plant holds the last sample's commands; no Jacobi preview needs the held counts.
+        let held_counts = self.closed.held_counts();
+        self.closed.resume(held_counts, saved.last.wheel_commands);
         Ok(())
     }
 }

@@ -1,8 +1,8 @@
 //! Parameters of the physics plant, with their defaults and sources. Values marked (estimate) are engineering
 //! estimates (see `shared/design/plant-physics.md`); all are parameters so that they can be varied.
 
-use agv_controller::params::{within, ParamError, MAX_COORDINATE, MAX_HEADING};
-use agv_controller::Pose;
+use agv_core::param::{within, ParamError, MAX_COORDINATE, MAX_HEADING};
+use agv_core::Pose;
 use serde::{Deserialize, Serialize};
 
 /// Chassis and payload (top-down plane; x forward, y left, origin at the axle centre C).

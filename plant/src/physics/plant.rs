@@ -9,12 +9,12 @@ use super::tire::{self, secant_stiffness, Grip};
 use super::truth::{GroundTruth, WheelTruth};
 use crate::encoder;
 use crate::Plant;
-use agv_controller::angle::wrap_angle;
-use agv_controller::kinematics::WheelSpeeds;
-use agv_controller::odometry::EncoderCounts;
-use agv_controller::params::ParamError;
-use agv_controller::wheels::Wheels;
-use agv_controller::Pose;
+use agv_core::angle::wrap_angle;
+use agv_core::kinematics::WheelSpeeds;
+use agv_core::counts::EncoderCounts;
+use agv_core::param::ParamError;
+use agv_core::wheels::Wheels;
+use agv_core::Pose;
 use rapier2d_f64::prelude::*;
 use serde::{Deserialize, Serialize};
 

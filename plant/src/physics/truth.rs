@@ -2,9 +2,9 @@
 
 use super::drive::DriveState;
 use super::params::Drive;
-use agv_controller::odometry::EncoderCounts;
-use agv_controller::wheels::Wheels;
-use agv_controller::Pose;
+use agv_core::counts::EncoderCounts;
+use agv_core::wheels::Wheels;
+use agv_core::Pose;
 use serde::{Deserialize, Serialize};
 
 /// One drive wheel's truth.

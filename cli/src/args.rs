@@ -1,0 +1,208 @@
+//! The command line of `agv`, as clap reads it.
+
+use agv_controller::Pose;
+use clap::{Parser, Subcommand, ValueEnum};
+use std::path::PathBuf;
+
+#[derive(Parser)]
+#[command(name = "agv", version, about = "Lyapunov trajectory tracking of a differential-drive AGV")]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Subcommand)]
+pub enum Command {
+    /// Run the closed loop (by default the paper's scenario, section 4.2) and write
+    /// trajectory.csv, summary.json and PNG plots.
+    Simulate(SimulateArgs),
+    /// Run a slip-robustness matrix: a spec (TOML) of axes over any scenario field, pass criteria and a
+    /// boundary search; writes results.jsonl, cases.csv, summary.json, report.md and heatmaps. Run the same
+    /// command again to resume.
+    Matrix(MatrixArgs),
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+pub enum Keep {
+    None,
+    Failing,
+    All,
+}
+
+#[derive(clap::Args)]
+#[command(args_conflicts_with_subcommands = true)]
+pub struct MatrixArgs {
+    /// One step of the matrix, for a scheduler to drive; without one, all of them on this machine.
+    #[command(subcommand)]
+    pub step: Option<MatrixStep>,
+    /// The spec (TOML); without it, the built-in default matrix (see --print-default).
+    pub spec: Option<PathBuf>,
+    /// Output folder.
+    #[arg(long, default_value = "matrix")]
+    pub out: PathBuf,
+    /// Worker threads (0: one per core).
+    #[arg(long, default_value_t = 0)]
+    pub jobs: usize,
+    /// Run in a folder that holds the results of another spec (its ledger's cases are reused where equal).
+    #[arg(long)]
+    pub force: bool,
+    /// Write the trajectories of these cases to OUT/trajectories/ID.csv.
+    #[arg(long, value_enum, default_value = "none")]
+    pub keep_trajectories: Keep,
+    /// Print the built-in default spec and exit.
+    #[arg(long)]
+    pub print_default: bool,
+    /// The engine that runs the cases.
+    #[command(flatten)]
+    pub engine: EngineArgs,
+}
+
+/// Which engine runs a matrix's cases (for `agv matrix`, `plan` and `run` alike: the engine is part of every
+/// case's hash).
+#[derive(clap::Args, Clone)]
+pub struct EngineArgs {
+    /// Run each case natively (in process) or through the FMUs (a build with `--features fmu-engine`).
+    #[arg(long, value_enum, default_value = "native")]
+    pub engine: EngineArg,
+    /// FMI version of the FMUs the fmu engine loads.
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u8).range(2..=3))]
+    pub fmi_version: u8,
+    /// Folder of this project's FMUs (as `cargo xtask fmu` writes them), for the fmu engine.
+    #[arg(long, default_value = "target/fmu")]
+    pub fmu_dir: PathBuf,
+    /// A controller FMU with our controller's interface (encoderLeft, encoderRight in; wheelSpeedRightCmd,
+    /// wheelSpeedLeftCmd out) to run instead of AgvController; its parameters come from the spec's
+    /// [controller_fmu] table. Implies --engine fmu.
+    #[arg(long)]
+    pub controller_fmu: Option<PathBuf>,
+}
+
+#[derive(Subcommand)]
+pub enum MatrixStep {
+    /// Print the cases still to run as JSON lines (id, hash, scenario). With --out DIR: record the spec in DIR
+    /// (another spec there is refused unless --force) and print only what its ledger DIR/results.jsonl lacks:
+    /// the design's missing cases, then round by round the boundary search's; nothing once complete.
+    Plan {
+        /// The spec (TOML).
+        spec: PathBuf,
+        /// The matrix folder whose ledger is consulted.
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Use a folder that holds another spec's results.
+        #[arg(long)]
+        force: bool,
+        /// The engine the cases are hashed for.
+        #[command(flatten)]
+        engine: EngineArgs,
+    },
+    /// Run case lines (from FILE, or stdin when FILE is absent or `-`) and print one ledger line per case as
+    /// each finishes: append them to DIR/results.jsonl.
+    Run {
+        /// The case lines.
+        cases: Option<PathBuf>,
+        /// Worker threads (0: one per core).
+        #[arg(long, default_value_t = 0)]
+        jobs: usize,
+        /// The engine that runs them (the plan's).
+        #[command(flatten)]
+        engine: EngineArgs,
+    },
+    /// Write the report of DIR (cases.csv, summary.json, report.md, heatmaps) from DIR/spec.toml and
+    /// DIR/results.jsonl.
+    Report {
+        /// The matrix folder.
+        dir: PathBuf,
+    },
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum EngineArg {
+    /// The native closed loop, in process.
+    Native,
+    /// A controller FMU and the plant FMU through the `fmi` crate.
+    Fmu,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+pub enum Odometry {
+    Euler,
+    Midpoint,
+    ExactArc,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+pub enum PlantChoice {
+    /// The paper's ideal robot (no slip).
+    Ideal,
+    /// The rapier2d physics robot (default).
+    Physics,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+pub enum Limit {
+    Clip,
+    Scale,
+}
+
+#[derive(clap::Args)]
+pub struct SimulateArgs {
+    /// Output folder.
+    #[arg(long, default_value = "out")]
+    pub out: PathBuf,
+    /// Scenario file (TOML); every field optional. Command-line options override it.
+    #[arg(long)]
+    pub scenario: Option<PathBuf>,
+    /// Plant: the physics robot (default) or the paper's ideal one.
+    #[arg(long, value_enum)]
+    pub plant: Option<PlantChoice>,
+    /// Gain k1 (1/s).
+    #[arg(long)]
+    pub k1: Option<f64>,
+    /// Gain k2 (1/m^2).
+    #[arg(long)]
+    pub k2: Option<f64>,
+    /// Gain k3 (1/s).
+    #[arg(long)]
+    pub k3: Option<f64>,
+    /// Reference speed v_r (m/s).
+    #[arg(long)]
+    pub vr: Option<f64>,
+    /// Speed limit v_max (m/s).
+    #[arg(long)]
+    pub v_max: Option<f64>,
+    /// Turn-rate limit w_max (rad/s).
+    #[arg(long)]
+    pub w_max: Option<f64>,
+    /// Initial pose of the robot and of the estimate, "x,y,theta" (m, m, rad).
+    #[arg(long, value_parser = parse_pose, allow_hyphen_values = true)]
+    pub initial_pose: Option<Pose>,
+    /// Odometry update rule.
+    #[arg(long, value_enum)]
+    pub odometry: Option<Odometry>,
+    /// How the limits are applied.
+    #[arg(long, value_enum)]
+    pub limit_mode: Option<Limit>,
+    /// Samples before a command acts (0: the paper's timing; 1: from the next sample, with the pose predicted a
+    /// sample ahead: for a Jacobi coupling or a bus that sends the command with the next exchange).
+    #[arg(long)]
+    pub command_delay_samples: Option<u32>,
+    /// Stop time (s); default: trajectory duration + 5 s.
+    #[arg(long)]
+    pub stop_time: Option<f64>,
+    /// Skip the PNG plots.
+    #[arg(long)]
+    pub no_plots: bool,
+}
+
+/// A pose from "x,y,theta" (m, m, rad).
+fn parse_pose(text: &str) -> Result<Pose, String> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    if parts.len() != 3 {
+        return Err(format!("expected x,y,theta, got {text:?}"));
+    }
+    let mut v = [0.0; 3];
+    for (slot, part) in v.iter_mut().zip(&parts) {
+        *slot = part.parse::<f64>().map_err(|e| format!("{part:?}: {e}"))?;
+    }
+    Ok(Pose::new(v[0], v[1], v[2]))
+}

@@ -1,0 +1,117 @@
+//! `agv matrix`: the whole matrix on this machine, or one of its steps (plan, run, report) for a scheduler.
+
+use crate::args::{EngineArg, EngineArgs, Keep, MatrixArgs, MatrixStep};
+use crate::exit::Failure;
+use agv_matrix::runner::KeepTrajectories;
+use agv_matrix::spec::DEFAULT_SPEC;
+use agv_matrix::{driver, ledger, run_matrix, steps, Engine, NativeEngine, Options, Spec};
+use std::path::Path;
+
+/// The engine the options ask for; `controller_parameters` is the spec's `[controller_fmu]`.
+fn load_engine(args: &EngineArgs, controller_parameters: &toml::Table) -> Result<Box<dyn Engine>, Failure> {
+    if args.engine == EngineArg::Native && args.controller_fmu.is_none() {
+        if !controller_parameters.is_empty() {
+            return Err(Failure::input("[controller_fmu] is for --engine fmu with --controller-fmu"));
+        }
+        return Ok(Box::new(NativeEngine));
+    }
+    fmu_engine(args, controller_parameters)
+}
+
+#[cfg(feature = "fmu-engine")]
+fn fmu_engine(args: &EngineArgs, controller_parameters: &toml::Table) -> Result<Box<dyn Engine>, Failure> {
+    let options = agv_fmu_engine::FmuEngineOptions {
+        fmu_dir: args.fmu_dir.clone(),
+        fmi_version: args.fmi_version,
+        controller_fmu: args.controller_fmu.clone(),
+        controller_parameters: controller_parameters.clone(),
+    };
+    Ok(Box::new(agv_fmu_engine::FmuEngine::new(&options).map_err(Failure::input)?))
+}
+
+#[cfg(not(feature = "fmu-engine"))]
+fn fmu_engine(_: &EngineArgs, _: &toml::Table) -> Result<Box<dyn Engine>, Failure> {
+    Err(Failure::input(
+        "this agv was built without the fmu engine: build it with `--features fmu-engine` (its FMI bindings need libclang)",
+    ))
+}
+
+/// A spec file's text and its parsed spec.
+fn read_spec(file: &Path) -> Result<(String, Spec), Failure> {
+    let text =
+        std::fs::read_to_string(file).map_err(|e| Failure::input(format!("cannot read {}: {e}", file.display())))?;
+    let spec = Spec::from_toml(&text).map_err(|e| Failure::input(format!("{}: {e}", file.display())))?;
+    Ok((text, spec))
+}
+
+/// `agv matrix plan`: the cases still to run, as JSON lines on stdout.
+fn plan(spec_file: &Path, out: Option<&Path>, force: bool, engine: &EngineArgs) -> Result<(), Failure> {
+    let (text, spec) = read_spec(spec_file)?;
+    let engine = load_engine(engine, &spec.controller_fmu)?;
+    let spec = Spec { engine_tag: engine.tag().to_string(), ..spec };
+    let cases = match out {
+        None => agv_matrix::plan(&spec).map_err(Failure::input)?,
+        Some(dir) => {
+            driver::prepare(dir, force, &text)?;
+            let known = ledger::load(&dir.join("results.jsonl")).map_err(Failure::run)?;
+            steps::pending(&spec, &known).map_err(Failure::input)?
+        }
+    };
+    steps::write_plan(&cases, &mut std::io::stdout().lock()).map_err(Failure::run)
+}
+
+/// `agv matrix run`: case lines in, ledger lines out.
+fn run(cases: Option<&Path>, jobs: usize, engine: &EngineArgs) -> Result<(), Failure> {
+    let engine = load_engine(engine, &toml::Table::new())?;
+    let parsed = match cases.filter(|p| p.as_os_str() != "-") {
+        Some(file) => {
+            let f = std::fs::File::open(file)
+                .map_err(|e| Failure::input(format!("cannot read {}: {e}", file.display())))?;
+            steps::read_cases(std::io::BufReader::new(f), engine.tag())
+        }
+        None => steps::read_cases(std::io::stdin().lock(), engine.tag()),
+    }?;
+    Ok(steps::run_cases(&parsed, engine.as_ref(), jobs, &mut std::io::stdout())?)
+}
+
+fn step(step: &MatrixStep) -> Result<(), Failure> {
+    match step {
+        MatrixStep::Plan { spec, out, force, engine } => plan(spec, out.as_deref(), *force, engine),
+        MatrixStep::Run { cases, jobs, engine } => run(cases.as_deref(), *jobs, engine),
+        MatrixStep::Report { dir } => {
+            steps::report_dir(dir)?;
+            println!("wrote {}", dir.display());
+            Ok(())
+        }
+    }
+}
+
+/// `agv matrix [SPEC]`: every step on this machine, resumable.
+pub fn matrix(args: &MatrixArgs) -> Result<(), Failure> {
+    if let Some(s) = &args.step {
+        return step(s);
+    }
+    if args.print_default {
+        print!("{DEFAULT_SPEC}");
+        return Ok(());
+    }
+    let (text, spec) = match &args.spec {
+        Some(file) => read_spec(file)?,
+        None => {
+            let spec = Spec::from_toml(DEFAULT_SPEC).map_err(|e| Failure::input(format!("the default spec: {e}")))?;
+            (DEFAULT_SPEC.to_string(), spec)
+        }
+    };
+    let keep = match args.keep_trajectories {
+        Keep::None => KeepTrajectories::None,
+        Keep::Failing => KeepTrajectories::Failing,
+        Keep::All => KeepTrajectories::All,
+    };
+    let engine = load_engine(&args.engine, &spec.controller_fmu)?;
+    let options = Options { out: args.out.clone(), jobs: args.jobs, force: args.force, keep };
+    run_matrix(&spec, &text, &options, engine.as_ref())?;
+    let summary = std::fs::read_to_string(args.out.join("report.md")).unwrap_or_default();
+    println!("{}", summary.lines().nth(2).unwrap_or_default());
+    println!("wrote {}", args.out.display());
+    Ok(())
+}

@@ -1,0 +1,82 @@
+//! `agv simulate`: a scenario from the file and the options, run natively, written out.
+
+use crate::args::{Limit, Odometry, PlantChoice, SimulateArgs};
+use crate::exit::Failure;
+use crate::{output, plot};
+use agv_controller::limits::LimitMode;
+use agv_controller::odometry::OdometryMethod;
+use agv_sim::{run, PlantKind, Scenario, Summary};
+
+/// The scenario of the file (if any) with the command line's options over it.
+fn scenario(args: &SimulateArgs) -> Result<Scenario, Failure> {
+    let mut s = match &args.scenario {
+        Some(file) => {
+            let text = std::fs::read_to_string(file)
+                .map_err(|e| Failure::input(format!("cannot read {}: {e}", file.display())))?;
+            Scenario::from_toml(&text).map_err(|e| Failure::input(format!("{}: {e}", file.display())))?
+        }
+        None => Scenario::default(),
+    };
+    let c = &mut s.controller;
+    let overrides = [
+        (&mut c.k1, args.k1),
+        (&mut c.k2, args.k2),
+        (&mut c.k3, args.k3),
+        (&mut c.reference_speed, args.vr),
+        (&mut c.v_max, args.v_max),
+        (&mut c.w_max, args.w_max),
+    ];
+    for (slot, value) in overrides {
+        if let Some(v) = value {
+            *slot = v;
+        }
+    }
+    if let Some(o) = args.odometry {
+        c.odometry_method = match o {
+            Odometry::Euler => OdometryMethod::Euler,
+            Odometry::Midpoint => OdometryMethod::Midpoint,
+            Odometry::ExactArc => OdometryMethod::ExactArc,
+        };
+    }
+    if let Some(d) = args.command_delay_samples {
+        c.command_delay_samples = d;
+    }
+    if let Some(l) = args.limit_mode {
+        c.limit_mode = match l {
+            Limit::Clip => LimitMode::Clip,
+            Limit::Scale => LimitMode::Scale,
+        };
+    }
+    if let Some(p) = args.plant {
+        s.plant = match p {
+            PlantChoice::Ideal => PlantKind::Ideal,
+            PlantChoice::Physics => PlantKind::Physics,
+        };
+    }
+    if args.initial_pose.is_some() {
+        s.initial_pose = args.initial_pose;
+    }
+    if args.stop_time.is_some() {
+        s.stop_time = args.stop_time;
+    }
+    Ok(s)
+}
+
+/// Runs the scenario and writes trajectory.csv, summary.json and the plots; a run that diverged is written up
+/// to there and answers exit code 1.
+pub fn simulate(args: &SimulateArgs) -> Result<(), Failure> {
+    let scenario = scenario(args)?;
+    let run = run(&scenario).map_err(|e| Failure::input(e.to_string()))?;
+    let summary = Summary::of(&run);
+    output::write(&args.out, &run, &summary)
+        .map_err(|e| Failure::run(format!("cannot write to {}: {e}", args.out.display())))?;
+    if !args.no_plots {
+        plot::write_all(&args.out, &run).map_err(|e| Failure::run(format!("cannot draw plots: {e}")))?;
+    }
+    print!("{}", summary.table());
+    println!("wrote {}", args.out.display());
+    match &run.diverged {
+        Some(why) => Err(Failure::run(format!("the run diverged ({why}); the files hold it up to there"))),
+        None => Ok(()),
+    }
+}

@@ -1,0 +1,200 @@
+//! A controller FMU and the plant FMU as the closed loop's controller and plant. Their outputs come back into
+//! the native types (`ControlOutput`, `GroundTruth`) through the FMU tables' output rows, by name: an output
+//! the FMU has sets its field, so that our FMUs give the native numbers to the bit. A controller FMU that is
+//! not ours needs only `encoderLeft`, `encoderRight` in and `wheelSpeedRightCmd`, `wheelSpeedLeftCmd` out;
+//! what it does not output (reference, estimate, errors) comes from this project's controller observing the
+//! same encoder counts, and its limits count as inactive.
+
+use super::slave::{Kind, Slave, Variables};
+use agv_sim::closed_loop::{LoopController, LoopPlant, Observation, StepError};
+use agv_controller::kinematics::WheelSpeeds;
+use agv_controller::limits::LimitFlags;
+use agv_controller::odometry::EncoderCounts;
+use agv_controller::{ControlOutput, SampledController};
+use agv_fmu::row::{Binding, Row};
+use agv_fmu::variable::Value;
+use agv_plant::physics::GroundTruth;
+
+/// The outputs of `rows` that the FMU has, with the kind it has them in, and their setters.
+struct Readback<O: 'static> {
+    reals: Vec<u32>,
+    real_setters: Vec<agv_fmu::row::Put<O>>,
+    integers: Vec<u32>,
+    integer_setters: Vec<agv_fmu::row::Put<O>>,
+    booleans: Vec<u32>,
+    boolean_setters: Vec<agv_fmu::row::Put<O>>,
+}
+
+impl<O: 'static> Readback<O> {
+    fn new<P, I>(rows: &'static [Row<P, I, O>], variables: &Variables) -> Self {
+        let mut r = Readback {
+            reals: vec![],
+            real_setters: vec![],
+            integers: vec![],
+            integer_setters: vec![],
+            booleans: vec![],
+            boolean_setters: vec![],
+        };
+        for row in rows {
+            let Binding::Output { set: Some(set), .. } = row.binding else { continue };
+            match variables.get(row.name) {
+                Some(&(vr, Kind::Real)) => (r.reals.push(vr), r.real_setters.push(set)),
+                Some(&(vr, Kind::Integer)) => (r.integers.push(vr), r.integer_setters.push(set)),
+                Some(&(vr, Kind::Boolean)) => (r.booleans.push(vr), r.boolean_setters.push(set)),
+                None => ((), ()),
+            };
+        }
+        r
+    }
+
+    /// Reads them all from `slave` into `out`.
+    fn read(&self, slave: &mut Slave, out: &mut O) -> Result<(), String> {
+        let mut reals = vec![0.0; self.reals.len()];
+        slave.get_real(&self.reals, &mut reals)?;
+        for (set, v) in self.real_setters.iter().zip(reals) {
+            set(out, Value::Real(v));
+        }
+        let mut integers = vec![0; self.integers.len()];
+        slave.get_integer(&self.integers, &mut integers)?;
+        for (set, v) in self.integer_setters.iter().zip(integers) {
+            set(out, Value::Integer(v));
+        }
+        let mut booleans = vec![false; self.booleans.len()];
+        slave.get_boolean(&self.booleans, &mut booleans)?;
+        for (set, v) in self.boolean_setters.iter().zip(booleans) {
+            set(out, Value::Boolean(v));
+        }
+        Ok(())
+    }
+
+    fn has(&self, vr: u32) -> bool {
+        self.reals.contains(&vr) || self.integers.contains(&vr) || self.booleans.contains(&vr)
+    }
+}
+
+/// The value reference of `name` if the FMU has it with `kind`.
+pub fn find(variables: &Variables, name: &str, kind: Kind, model: &str) -> Result<u32, String> {
+    match variables.get(name) {
+        Some(&(vr, k)) if k == kind => Ok(vr),
+        Some(&(_, k)) => Err(format!("{model}: {name} is {k:?}, the loop needs {kind:?}")),
+        None => Err(format!("{model}: no variable {name}, which the loop needs")),
+    }
+}
+
+/// A controller FMU in the closed loop.
+pub struct FmuController {
+    slave: Slave,
+    observer: SampledController,
+    readback: Readback<ControlOutput>,
+    counts: [u32; 2],
+    /// The FMU outputs its limit flag.
+    tells_limits: bool,
+    /// The FMU outputs its speed and turn rate.
+    tells_velocity: bool,
+    time: f64,
+}
+
+impl FmuController {
+    /// Wraps an initialised `slave`; `observer` is this project's controller with the scenario's parameters.
+    pub fn new(slave: Slave, observer: SampledController, variables: &Variables) -> Result<Self, String> {
+        let model = "controller FMU";
+        let counts = [
+            find(variables, "encoderLeft", Kind::Integer, model)?,
+            find(variables, "encoderRight", Kind::Integer, model)?,
+        ];
+        for name in ["wheelSpeedRightCmd", "wheelSpeedLeftCmd"] {
+            find(variables, name, Kind::Real, model)?;
+        }
+        let readback = Readback::new(agv_fmu::models::controller::ROWS, variables);
+        let present = |name: &str| variables.get(name).is_some_and(|(vr, _)| readback.has(*vr));
+        let (tells_limits, tells_velocity) = (present("limitActive"), present("vCmd") && present("wCmd"));
+        let time = observer.next_sample_time();
+        Ok(FmuController { slave, observer, readback, counts, tells_limits, tells_velocity, time })
+    }
+
+    /// The FMU's outputs for `counts` on top of what the observer computes.
+    fn outputs(&mut self, counts: EncoderCounts, observed: ControlOutput) -> Result<ControlOutput, String> {
+        self.slave.set_integer(&self.counts, &[counts.left, counts.right])?;
+        let mut out = observed;
+        if !self.tells_limits {
+            out.limits = LimitFlags::default();
+        }
+        self.readback.read(&mut self.slave, &mut out)?;
+        if !self.tells_velocity {
+            let (v, w) = self.observer.params().geometry().body_velocity(out.wheel_commands);
+            (out.speed, out.turn_rate) = (v, w);
+        }
+        Ok(out)
+    }
+}
+
+impl LoopController for FmuController {
+    fn preview(&mut self, counts: EncoderCounts) -> Result<ControlOutput, StepError> {
+        let observed = self.observer.preview(counts).0;
+        self.outputs(counts, observed).map_err(StepError)
+    }
+
+    fn sample(&mut self, counts: EncoderCounts) -> Result<ControlOutput, StepError> {
+        let observed = self.observer.sample(counts);
+        let out = self.outputs(counts, observed).map_err(StepError)?;
+        let ts = self.observer.params().sample_time;
+        self.slave.do_step(self.time, ts).map_err(StepError)?;
+        self.time = self.observer.next_sample_time();
+        Ok(out)
+    }
+}
+
+/// The plant FMU in the closed loop.
+pub struct FmuPlant {
+    slave: Slave,
+    readback: Readback<GroundTruth>,
+    setpoints: [u32; 2],
+    time: f64,
+}
+
+impl FmuPlant {
+    /// Wraps an initialised plant `slave` starting at `time` (s).
+    pub fn new(slave: Slave, variables: &Variables, time: f64) -> Result<Self, String> {
+        let model = "plant FMU";
+        let setpoints = [
+            find(variables, "wheelSpeedRightCmd", Kind::Real, model)?,
+            find(variables, "wheelSpeedLeftCmd", Kind::Real, model)?,
+        ];
+        for (name, kind) in [
+            ("x", Kind::Real),
+            ("y", Kind::Real),
+            ("theta", Kind::Real),
+            ("encoderLeft", Kind::Integer),
+            ("encoderRight", Kind::Integer),
+        ] {
+            find(variables, name, kind, model)?;
+        }
+        Ok(FmuPlant { slave, readback: Readback::new(agv_fmu::models::plant::ROWS, variables), setpoints, time })
+    }
+}
+
+impl FmuPlant {
+    fn read_truth(&mut self) -> Result<GroundTruth, String> {
+        let mut truth = GroundTruth::default();
+        self.readback.read(&mut self.slave, &mut truth)?;
+        Ok(truth)
+    }
+
+    fn step(&mut self, dt: f64, commands: WheelSpeeds) -> Result<(), String> {
+        self.slave.set_real(&self.setpoints, &[commands.right, commands.left])?;
+        self.slave.do_step(self.time, dt)?;
+        self.time += dt;
+        Ok(())
+    }
+}
+
+impl LoopPlant for FmuPlant {
+    fn observe(&mut self) -> Result<Observation, StepError> {
+        let truth = self.read_truth().map_err(StepError)?;
+        Ok((truth.pose, truth.encoders, Some(truth)))
+    }
+
+    fn advance(&mut self, dt: f64, commands: WheelSpeeds) -> Result<(), StepError> {
+        self.step(dt, commands).map_err(StepError)
+    }
+}

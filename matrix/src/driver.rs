@@ -1,0 +1,104 @@
+//! `agv matrix SPEC --out DIR` on one machine: plan the cases, run those the ledger lacks, search the
+//! boundary, write the report. Run it again and it resumes; a different spec in the same folder is refused.
+
+use super::boundary;
+use super::case::{design_id, Case};
+use super::design;
+use super::engine::Engine;
+use super::ledger;
+use super::report;
+use super::runner::{Evaluator, KeepTrajectories};
+use super::spec::Spec;
+use rayon::prelude::*;
+use std::path::PathBuf;
+
+/// How to run a matrix.
+#[derive(Clone, Debug)]
+pub struct Options {
+    /// The output folder.
+    pub out: PathBuf,
+    /// Worker threads (0: one per core).
+    pub jobs: usize,
+    /// Run in a folder that holds another spec's results.
+    pub force: bool,
+    /// Which trajectories to keep.
+    pub keep: KeepTrajectories,
+}
+
+/// Why a matrix did not finish: bad input (exit code 2) or a failure to run or write (exit code 1).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum MatrixError {
+    /// The spec, the folder, a case line or an option was refused.
+    #[error("{0}")]
+    Input(String),
+    /// Running or writing failed.
+    #[error("{0}")]
+    Run(String),
+}
+
+/// The design's cases, in order.
+pub fn plan(spec: &Spec) -> Result<Vec<Case>, String> {
+    let assignments = design::expand(spec)?;
+    let count = assignments.len();
+    assignments
+        .into_iter()
+        .enumerate()
+        .map(|(i, a)| Case::new(design_id(i, count), &spec.base, a, &spec.engine_tag))
+        .collect()
+}
+
+/// Makes the folder `dir` and records the spec in it; refuses a folder of another spec unless `force`.
+pub fn prepare(dir: &std::path::Path, force: bool, spec_text: &str) -> Result<(), MatrixError> {
+    std::fs::create_dir_all(dir).map_err(|e| MatrixError::Run(format!("{}: {e}", dir.display())))?;
+    let recorded = dir.join("spec.toml");
+    if let Ok(previous) = std::fs::read_to_string(&recorded) {
+        let same = toml::from_str::<toml::Table>(&previous).ok() == toml::from_str::<toml::Table>(spec_text).ok();
+        if !same && !force {
+            return Err(MatrixError::Input(format!(
+                "{} holds the results of another spec ({}): use another --out, or --force to run this spec there",
+                dir.display(),
+                recorded.display()
+            )));
+        }
+    }
+    std::fs::write(&recorded, spec_text).map_err(|e| MatrixError::Run(format!("{}: {e}", recorded.display())))
+}
+
+/// About how many cases the boundary search runs (for the progress bar; those in the ledger are not run).
+fn boundary_estimate(spec: &Spec, cases: &[Case]) -> usize {
+    spec.boundary
+        .as_ref()
+        .map_or(0, |b| boundary::cells(b, cases).len() * (2 + ((b.hi - b.lo) / b.tolerance).log2().ceil() as usize))
+}
+
+/// Runs the matrix of `spec` (whose text is `spec_text`) as `options` say, and writes its report.
+pub fn run_matrix(spec: &Spec, spec_text: &str, options: &Options, engine: &dyn Engine) -> Result<(), MatrixError> {
+    let spec = &Spec { engine_tag: engine.tag().to_string(), ..spec.clone() };
+    let cases = plan(spec).map_err(MatrixError::Input)?;
+    prepare(&options.out, options.force, spec_text)?;
+    let ledger_path = options.out.join("results.jsonl");
+    let known = ledger::load(&ledger_path).map_err(MatrixError::Run)?;
+    let evaluator =
+        Evaluator::new(spec, engine, known, &ledger_path, options.keep, &options.out).map_err(MatrixError::Run)?;
+    let missing = cases.iter().filter(|c| !evaluator.knows(c)).count();
+    evaluator.progress().add((missing + boundary_estimate(spec, &cases)) as u64);
+    eprintln!(
+        "agv matrix: {} cases, {} to run{}",
+        cases.len(),
+        missing,
+        if spec.boundary.is_some() { ", then the boundary search" } else { "" }
+    );
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(options.jobs)
+        .build()
+        .map_err(|e| MatrixError::Run(e.to_string()))?;
+    let boundary = pool.install(|| -> Result<_, String> {
+        cases.par_iter().try_for_each(|case| evaluator.evaluate(case).map(|_| ()))?;
+        boundary::search(spec, &cases, &|case| evaluator.evaluate(case))
+    });
+    let boundary = boundary.map_err(MatrixError::Run)?;
+    let records = evaluator.into_records();
+    report::write(&options.out, spec, spec_text, &cases, &boundary, &records).map_err(MatrixError::Run)?;
+    eprintln!("agv matrix: wrote {}", options.out.display());
+    Ok(())
+}

@@ -1,0 +1,24 @@
+//! The slip-robustness matrix as a library: spec and design -> cases -> runner (rayon, over an [`Engine`]:
+//! native here, the FMUs through `agv-fmu-engine`) -> ledger (append-only JSON lines) -> report (CSV, JSON,
+//! Markdown, heatmaps), with a boundary search between runner and report. [`steps`] cuts it into plan, run and
+//! report for any scheduler to drive.
+
+pub mod boundary;
+pub mod case;
+pub mod criteria;
+pub mod design;
+pub mod driver;
+pub mod engine;
+pub mod font;
+pub mod heatmap;
+pub mod keys;
+pub mod ledger;
+pub mod progress;
+pub mod report;
+pub mod runner;
+pub mod spec;
+pub mod steps;
+
+pub use driver::{plan, run_matrix, MatrixError, Options};
+pub use engine::{Engine, NativeEngine};
+pub use spec::Spec;

@@ -1,0 +1,129 @@
+//! Running cases: each one on the engine (native in process, or through the FMUs), in parallel with rayon, each result appended to the ledger as
+//! it finishes; cases already in the ledger are not run again.
+
+use super::case::Case;
+use super::engine::Engine;
+use super::ledger::{Ledger, Record, Status};
+use agv_sim::Metrics;
+use super::progress::Progress;
+use super::spec::Spec;
+use agv_sim::log;
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+use std::time::Instant;
+
+/// Which case trajectories to write to DIR/trajectories/ID.csv.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum KeepTrajectories {
+    /// None (the default).
+    #[default]
+    None,
+    /// Those of cases that do not pass.
+    Failing,
+    /// Every case's.
+    All,
+}
+
+/// The criteria that a record fails: its status when it did not run to the end, else the criteria's names.
+pub fn failed_criteria(spec: &Spec, record: &Record) -> Vec<String> {
+    match (&record.status, &record.metrics) {
+        (Status::Ok, Some(metrics)) => spec.criteria.failed(metrics),
+        (status, _) => vec![status.as_str().to_string()],
+    }
+}
+
+/// Runs one case on `engine`: its record, and the run when there was one.
+pub fn execute(case: &Case, engine: &dyn Engine) -> (Record, Option<agv_sim::Run>) {
+    let start = Instant::now();
+    let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| engine.run(&case.scenario)));
+    let wall = start.elapsed().as_secs_f64();
+    let record = |status, message: String, metrics| {
+        Record::new(case.hash.clone(), case.id.clone(), status, message, metrics, wall)
+    };
+    match outcome {
+        Err(panic) => {
+            let text = panic
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| panic.downcast_ref::<String>().cloned())
+                .unwrap_or_default();
+            (record(Status::Diverged, format!("the simulation panicked: {text}"), None), None)
+        }
+        Ok(Err(refusal)) => (record(Status::Refused, refusal.to_string(), None), None),
+        Ok(Ok(run)) => match &run.diverged {
+            Some(why) => (record(Status::Diverged, why.clone(), None), Some(run)),
+            None => (record(Status::Ok, String::new(), Some(Metrics::of(&run))), Some(run)),
+        },
+    }
+}
+
+/// What a run shares between its threads: the records known so far, the ledger and the progress.
+pub struct Evaluator<'a> {
+    spec: &'a Spec,
+    engine: &'a dyn Engine,
+    known: Mutex<HashMap<String, Record>>,
+    ledger: Mutex<Ledger>,
+    progress: Progress,
+    trajectories: Option<(PathBuf, KeepTrajectories)>,
+}
+
+impl<'a> Evaluator<'a> {
+    /// An evaluator that appends to the ledger at `ledger` and knows `known`.
+    pub fn new(
+        spec: &'a Spec,
+        engine: &'a dyn Engine,
+        known: HashMap<String, Record>,
+        ledger: &Path,
+        keep: KeepTrajectories,
+        out: &Path,
+    ) -> Result<Self, String> {
+        let trajectories = (keep != KeepTrajectories::None).then(|| (out.join("trajectories"), keep));
+        if let Some((dir, _)) = &trajectories {
+            std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        }
+        Ok(Evaluator {
+            spec,
+            engine,
+            known: Mutex::new(known),
+            ledger: Mutex::new(Ledger::open(ledger)?),
+            progress: Progress::new(0),
+            trajectories,
+        })
+    }
+
+    /// The progress display.
+    pub fn progress(&self) -> &Progress {
+        &self.progress
+    }
+
+    /// True when the ledger already holds `case`.
+    pub fn knows(&self, case: &Case) -> bool {
+        self.known.lock().expect("known lock").contains_key(&case.hash)
+    }
+
+    /// The record of `case`: from the ledger, or run now and appended to it.
+    pub fn evaluate(&self, case: &Case) -> Result<Record, String> {
+        if let Some(record) = self.known.lock().expect("known lock").get(&case.hash) {
+            return Ok(record.clone());
+        }
+        let (record, run) = execute(case, self.engine);
+        let failing = !failed_criteria(self.spec, &record).is_empty();
+        if let (Some((dir, keep)), Some(run)) = (&self.trajectories, &run) {
+            if *keep == KeepTrajectories::All || failing {
+                let file = dir.join(format!("{}.csv", case.id));
+                std::fs::write(&file, log::csv(run)).map_err(|e| format!("{}: {e}", file.display()))?;
+            }
+        }
+        self.ledger.lock().expect("ledger lock").append(&record)?;
+        self.known.lock().expect("known lock").insert(record.hash.clone(), record.clone());
+        self.progress.finished(failing);
+        Ok(record)
+    }
+
+    /// Every record known, by hash.
+    pub fn into_records(self) -> HashMap<String, Record> {
+        self.progress.finish();
+        self.known.into_inner().expect("known lock")
+    }
+}

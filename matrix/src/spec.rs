@@ -1,0 +1,332 @@
+//! The matrix spec (TOML): a base scenario in the schema of `agv simulate --scenario`, axes that name any
+//! scenario field by its dotted key, a design, pass criteria and an optional boundary search. Everything is
+//! checked here, before any case runs.
+
+use super::criteria::Criteria;
+use super::keys;
+use serde::Deserialize;
+
+/// The built-in matrix (`agv matrix --print-default`).
+pub const DEFAULT_SPEC: &str = include_str!("default.toml");
+
+/// How the cases are drawn from the axes.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Design {
+    /// Every combination of every axis' values (the first axis varies slowest).
+    #[default]
+    Full,
+    /// The base case, then each axis' values with every other field at the base.
+    OneAtATime,
+    /// `samples` cases, each axis cut into `samples` strata each hit once (seeded).
+    LatinHypercube,
+    /// `samples` points of an Owen-scrambled Sobol sequence (seeded).
+    Sobol,
+}
+
+/// An interval sampled by a sampled design, or cut into `num` values by a full or one-at-a-time one.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Continuous {
+    /// First value.
+    pub start: f64,
+    /// Last value.
+    pub stop: f64,
+    /// Evenly spaced in log(value) instead of value.
+    pub log: bool,
+}
+
+impl Continuous {
+    /// The value at `u` in [0, 1]: start at 0, stop at 1.
+    pub fn at(&self, u: f64) -> f64 {
+        if u >= 1.0 {
+            return self.stop;
+        }
+        if self.log {
+            (self.start.ln() + u * (self.stop.ln() - self.start.ln())).exp()
+        } else {
+            self.start + u * (self.stop - self.start)
+        }
+    }
+}
+
+/// One axis: one or more scenario keys that vary together, one tuple of values per level.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Axis {
+    /// Dotted scenario keys (`physics_plant.tire.mu_adhesion`).
+    pub keys: Vec<String>,
+    /// The levels: one value per key each.
+    pub levels: Vec<Vec<toml::Value>>,
+    /// For a `range` or `log_range` axis: the interval, which sampled designs draw from.
+    pub continuous: Option<Continuous>,
+}
+
+impl Axis {
+    /// The axis' name: its keys joined by `+`.
+    pub fn name(&self) -> String {
+        self.keys.join("+")
+    }
+}
+
+/// The boundary search: for each cell of the other axes, bisection on one key between `lo` and `hi`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Boundary {
+    /// The key searched.
+    pub axis: String,
+    /// Keys set to a factor times the searched value (e.g. the sliding friction at 0.75 of the adhesion).
+    pub follow: Vec<(String, f64)>,
+    /// Lower end of the bracket.
+    pub lo: f64,
+    /// Upper end of the bracket.
+    pub hi: f64,
+    /// Bisection stops when the bracket is this narrow.
+    pub tolerance: f64,
+}
+
+/// A checked spec.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Spec {
+    /// The design.
+    pub design: Design,
+    /// Cases of a sampled design.
+    pub samples: usize,
+    /// Seed of a sampled design.
+    pub seed: u64,
+    /// The base scenario as a TOML table (every field optional).
+    pub base: toml::Table,
+    /// The axes: `[axes]` in order, then `[[linked]]` in order.
+    pub axes: Vec<Axis>,
+    /// Pass criteria.
+    pub criteria: Criteria,
+    /// The boundary search, if any.
+    pub boundary: Option<Boundary>,
+    /// The metric that the heatmaps colour.
+    pub heatmap_metric: String,
+    /// Parameters of a controller FMU by FMU variable name (`--engine fmu`).
+    pub controller_fmu: toml::Table,
+    /// The engine's tag that case hashes carry: set by the driver once the engine is loaded ("" native).
+    pub engine_tag: String,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSpec {
+    #[serde(default)]
+    design: Design,
+    #[serde(alias = "n")]
+    samples: Option<usize>,
+    seed: Option<u64>,
+    #[serde(default)]
+    base: toml::Table,
+    #[serde(default)]
+    axes: toml::Table,
+    #[serde(default)]
+    linked: Vec<RawLinked>,
+    #[serde(default)]
+    criteria: toml::Table,
+    boundary: Option<RawBoundary>,
+    heatmap_metric: Option<String>,
+    #[serde(default)]
+    controller_fmu: toml::Table,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawAxis {
+    values: Option<Vec<toml::Value>>,
+    range: Option<RawRange>,
+    log_range: Option<RawRange>,
+}
+
+#[derive(Clone, Copy, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawRange {
+    start: f64,
+    stop: f64,
+    num: usize,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawLinked {
+    keys: Vec<String>,
+    values: Vec<Vec<toml::Value>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawBoundary {
+    axis: String,
+    #[serde(default)]
+    follow: toml::Table,
+    lo: f64,
+    hi: f64,
+    tolerance: f64,
+}
+
+/// Values of a range: `num` evenly spaced, both ends exact.
+fn range_levels(name: &str, range: RawRange, log: bool) -> Result<(Vec<f64>, Continuous), String> {
+    let RawRange { start, stop, num } = range;
+    if num == 0 {
+        return Err(format!("axis `{name}`: num = 0 gives an empty range"));
+    }
+    if !start.is_finite() || !stop.is_finite() {
+        return Err(format!("axis `{name}`: start and stop must be finite, got {start} and {stop}"));
+    }
+    if num > 1 && start == stop {
+        return Err(format!("axis `{name}`: start = stop = {start} with num = {num}: an empty range"));
+    }
+    if log && (start <= 0.0 || stop <= 0.0) {
+        return Err(format!("axis `{name}`: log_range needs start and stop > 0, got {start} and {stop}"));
+    }
+    let continuous = Continuous { start, stop, log };
+    let levels = (0..num).map(|i| if num == 1 { start } else { continuous.at(i as f64 / (num - 1) as f64) }).collect();
+    Ok((levels, continuous))
+}
+
+fn parse_axis(name: &str, value: &toml::Value) -> Result<Axis, String> {
+    let raw = RawAxis::deserialize(value.clone()).map_err(|e| format!("axis `{name}`: {}", e.message()))?;
+    let (levels, continuous) = match (raw.values, raw.range, raw.log_range) {
+        (Some(values), None, None) => {
+            if values.is_empty() {
+                return Err(format!("axis `{name}`: values is empty"));
+            }
+            (values.into_iter().map(|v| vec![v]).collect(), None)
+        }
+        (None, Some(range), None) => float_levels(range_levels(name, range, false)?),
+        (None, None, Some(range)) => float_levels(range_levels(name, range, true)?),
+        _ => return Err(format!("axis `{name}`: give exactly one of values, range, log_range")),
+    };
+    Ok(Axis { keys: vec![name.to_string()], levels, continuous })
+}
+
+fn float_levels((levels, continuous): (Vec<f64>, Continuous)) -> (Vec<Vec<toml::Value>>, Option<Continuous>) {
+    (levels.into_iter().map(|v| vec![toml::Value::Float(v)]).collect(), Some(continuous))
+}
+
+fn parse_linked(i: usize, raw: RawLinked) -> Result<Axis, String> {
+    let name = format!("linked[{i}]");
+    if raw.keys.is_empty() {
+        return Err(format!("{name}: keys is empty"));
+    }
+    if raw.values.is_empty() {
+        return Err(format!("{name} ({}): values is empty", raw.keys.join(", ")));
+    }
+    for (j, tuple) in raw.values.iter().enumerate() {
+        if tuple.len() != raw.keys.len() {
+            return Err(format!(
+                "{name} ({}): values[{j}] has {} values for {} keys",
+                raw.keys.join(", "),
+                tuple.len(),
+                raw.keys.len()
+            ));
+        }
+    }
+    Ok(Axis { keys: raw.keys, levels: raw.values, continuous: None })
+}
+
+fn parse_boundary(raw: RawBoundary) -> Result<Boundary, String> {
+    let name = format!("boundary (axis `{}`)", raw.axis);
+    if !(raw.lo.is_finite() && raw.hi.is_finite() && raw.lo < raw.hi) {
+        return Err(format!("{name}: needs finite lo < hi, got lo = {} and hi = {}", raw.lo, raw.hi));
+    }
+    if !(raw.tolerance > 0.0 && raw.tolerance < raw.hi - raw.lo) {
+        return Err(format!("{name}: tolerance must be > 0 and < hi - lo, got {}", raw.tolerance));
+    }
+    let mut follow = Vec::new();
+    for (key, factor) in raw.follow {
+        let factor = factor
+            .as_float()
+            .or(factor.as_integer().map(|i| i as f64))
+            .filter(|f| f.is_finite())
+            .ok_or(format!("{name}: follow `{key}` must be a finite number"))?;
+        follow.push((key, factor));
+    }
+    Ok(Boundary { axis: raw.axis, follow, lo: raw.lo, hi: raw.hi, tolerance: raw.tolerance })
+}
+
+impl Spec {
+    /// Reads and checks a spec: every axis value and boundary key is tried on the base scenario, so that an
+    /// unknown key, a wrong type or a NaN is refused here with the axis and key named.
+    pub fn from_toml(text: &str) -> Result<Spec, String> {
+        let raw: RawSpec = toml::from_str(text).map_err(|e| e.to_string())?;
+        keys::scenario_of(&raw.base).map_err(|e| format!("[base]: {e}"))?;
+        let mut axes = Vec::new();
+        for (name, value) in &raw.axes {
+            axes.push(parse_axis(name, value)?);
+        }
+        for (i, linked) in raw.linked.into_iter().enumerate() {
+            axes.push(parse_linked(i, linked)?);
+        }
+        for axis in &axes {
+            check_axis(&raw.base, axis)?;
+        }
+        let mut all_keys: Vec<&String> = axes.iter().flat_map(|a| &a.keys).collect();
+        all_keys.sort();
+        if let Some(w) = all_keys.windows(2).find(|w| w[0] == w[1]) {
+            return Err(format!("key `{}` is on more than one axis", w[0]));
+        }
+        let (samples, seed) = match (raw.design, raw.samples) {
+            (Design::LatinHypercube | Design::Sobol, Some(n)) if n > 0 => (n, raw.seed.unwrap_or(0)),
+            (Design::LatinHypercube | Design::Sobol, _) => {
+                return Err("design latin_hypercube and sobol need samples = N > 0".into())
+            }
+            (_, Some(_)) => return Err("samples is for the latin_hypercube and sobol designs only".into()),
+            (_, None) => (0, 0),
+        };
+        if matches!(raw.design, Design::Sobol) && axes.len() > 256 {
+            return Err("sobol takes at most 256 axes".into());
+        }
+        let criteria = Criteria::from_table(&raw.criteria)?;
+        let boundary = raw.boundary.map(parse_boundary).transpose()?;
+        if let Some(b) = &boundary {
+            let mut probe = raw.base.clone();
+            keys::set(&mut probe, &b.axis, toml::Value::Float(b.lo))
+                .map_err(|e| format!("boundary axis `{}`: {e}", b.axis))?;
+            for (key, factor) in &b.follow {
+                keys::set(&mut probe, key, toml::Value::Float(factor * b.lo))
+                    .map_err(|e| format!("boundary follow `{key}`: {e}"))?;
+            }
+            keys::scenario_of(&probe).map_err(|e| format!("boundary axis `{}`: {e}", b.axis))?;
+        }
+        let heatmap_metric = raw.heatmap_metric.unwrap_or_else(|| "final_goal_distance".into());
+        if !agv_sim::Metrics::names().contains(&heatmap_metric.as_str()) {
+            return Err(format!(
+                "heatmap_metric `{heatmap_metric}` is not a metric; metrics: {}",
+                agv_sim::Metrics::names().join(", ")
+            ));
+        }
+        Ok(Spec {
+            design: raw.design,
+            samples,
+            seed,
+            base: raw.base,
+            axes,
+            criteria,
+            boundary,
+            heatmap_metric,
+            controller_fmu: raw.controller_fmu,
+            engine_tag: String::new(),
+        })
+    }
+
+    /// The built-in default matrix.
+    pub fn default_spec() -> Spec {
+        Spec::from_toml(DEFAULT_SPEC).expect("the built-in spec is valid")
+    }
+}
+
+/// Tries every level of `axis` on the base scenario.
+fn check_axis(base: &toml::Table, axis: &Axis) -> Result<(), String> {
+    for level in &axis.levels {
+        let mut probe = base.clone();
+        for (key, value) in axis.keys.iter().zip(level) {
+            if keys::has_nan(value) {
+                return Err(format!("axis `{}`: key `{key}`: NaN is not a value", axis.name()));
+            }
+            keys::set(&mut probe, key, value.clone())
+                .map_err(|e| format!("axis `{}`: key `{key}`: {e}", axis.name()))?;
+        }
+        keys::scenario_of(&probe).map_err(|e| format!("axis `{}`: {e}", axis.name()))?;
+    }
+    Ok(())
+}

@@ -1,0 +1,118 @@
+//! The trajectory log: one CSV row per controller sample (trajectory.csv of `agv simulate`, the kept
+//! trajectories of a matrix), every number written so that it reads back to the same f64.
+
+use crate::run::Run;
+use std::fmt::Write as _;
+
+/// The leading columns of trajectory.csv, fixed: tools downstream read them by name and position.
+pub const LEADING_COLUMNS: [&str; 20] = [
+    "t",
+    "x_ref",
+    "y_ref",
+    "theta_ref",
+    "v_ref",
+    "w_ref",
+    "x",
+    "y",
+    "theta",
+    "x_est",
+    "y_est",
+    "theta_est",
+    "e1",
+    "e2",
+    "e3",
+    "v_cmd",
+    "w_cmd",
+    "w_right_cmd",
+    "w_left_cmd",
+    "lyapunov",
+];
+
+/// Columns after the leading ones.
+pub const EXTRA_COLUMNS: [&str; 4] = ["limit_active", "finished", "position_drift", "heading_drift"];
+
+/// Ground-truth columns of the physics plant (empty for the ideal plant): slip velocity (m/s), slip ratio,
+/// slip angle (rad), current (A) and voltage (V) of each wheel, castor angle (rad), lateral speed at C (m/s).
+pub const PHYSICS_COLUMNS: [&str; 12] = [
+    "slip_right",
+    "slip_left",
+    "slip_ratio_right",
+    "slip_ratio_left",
+    "slip_angle_right",
+    "slip_angle_left",
+    "current_right",
+    "current_left",
+    "voltage_right",
+    "voltage_left",
+    "castor_angle",
+    "lateral_speed",
+];
+
+/// The CSV text of a run, one row per sample.
+pub fn csv(run: &Run) -> String {
+    let mut out = String::with_capacity(run.rows.len() * 300);
+    out.push_str(&LEADING_COLUMNS.join(","));
+    let physics = run.rows.first().is_some_and(|r| r.detail.is_some());
+    let extra = EXTRA_COLUMNS.iter().chain(if physics { PHYSICS_COLUMNS.iter() } else { [].iter() });
+    for c in extra {
+        out.push(',');
+        out.push_str(c);
+    }
+    out.push('\n');
+    for row in &run.rows {
+        let c = &row.control;
+        let values = [
+            c.time,
+            c.reference.pose.x,
+            c.reference.pose.y,
+            c.reference.pose.theta,
+            c.reference.speed,
+            c.reference.turn_rate,
+            row.truth.x,
+            row.truth.y,
+            row.truth.theta,
+            c.estimate.x,
+            c.estimate.y,
+            c.estimate.theta,
+            c.error.tangential,
+            c.error.lateral,
+            c.error.heading,
+            c.speed,
+            c.turn_rate,
+            c.wheel_commands.right,
+            c.wheel_commands.left,
+            c.lyapunov,
+        ];
+        for (i, v) in values.iter().enumerate() {
+            if i > 0 {
+                out.push(',');
+            }
+            // Shortest text that reads back to the same f64.
+            let _ = write!(out, "{v:?}");
+        }
+        let drift = row.truth.distance(&c.estimate);
+        let heading_drift = row.truth.theta - c.estimate.theta;
+        let _ = write!(out, ",{},{},{drift:?},{heading_drift:?}", c.limits.any() as u8, c.reference.finished as u8);
+        if let Some(t) = &row.detail {
+            let (r, l) = (&t.wheels.right, &t.wheels.left);
+            for v in [
+                r.slip_velocity,
+                l.slip_velocity,
+                r.slip_ratio,
+                l.slip_ratio,
+                r.slip_angle,
+                l.slip_angle,
+                r.current,
+                l.current,
+                r.voltage,
+                l.voltage,
+                t.castor_angle,
+                t.lateral_speed,
+            ] {
+                let _ = write!(out, ",{v:?}");
+            }
+        }
+        out.push('\n');
+    }
+    out
+}

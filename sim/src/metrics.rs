@@ -1,0 +1,204 @@
+//! Figures of merit of one case, from the ground truth that the simulation knows and from what the controller
+//! sees. Metres, radians, seconds, amperes; shares are 0..1.
+
+use crate::run::{Row, Run};
+use agv_controller::angle::wrap_angle;
+use agv_controller::tracking::TrackingError;
+use agv_controller::Pose;
+use serde::{Deserialize, Serialize};
+
+/// Heading-error excursion (rad) that counts as a swing in [`Metrics::heading_oscillations`].
+pub const OSCILLATION_THRESHOLD: f64 = 1e-3;
+
+/// The metrics of one case. The field order is the column order of cases.csv.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Metrics {
+    /// True final distance (m) from the end of the path.
+    pub final_goal_distance: f64,
+    /// |true final heading - the path's end heading| (rad), wrapped.
+    pub final_heading_error: f64,
+    /// Largest |true lateral error| (m) against the reference point (eq. 6 on the true pose).
+    pub max_lateral_error: f64,
+    /// RMS of the true lateral error (m) over the samples.
+    pub rms_lateral_error: f64,
+    /// Largest |true heading error| (rad) against the reference.
+    pub max_heading_error: f64,
+    /// Largest |lateral error| (m) that the controller sees (its estimate against the reference).
+    pub est_max_lateral_error: f64,
+    /// Largest |heading error| (rad) that the controller sees.
+    pub est_max_heading_error: f64,
+    /// Final distance (m) from the estimate to the end of the path: what the controller believes.
+    pub est_final_goal_distance: f64,
+    /// |true - estimated position| (m) at the end: the odometry drift.
+    pub final_position_drift: f64,
+    /// Largest position drift (m) over the run.
+    pub max_position_drift: f64,
+    /// Final position drift per metre the robot truly travelled (m/m).
+    pub drift_per_metre: f64,
+    /// |true - estimated heading| (rad) at the end.
+    pub final_heading_drift: f64,
+    /// Largest |longitudinal slip ratio| of the drive wheels (0 on the ideal plant).
+    pub peak_slip_ratio: f64,
+    /// Largest |lateral slip angle| (rad) of the drive wheels (0 on the ideal plant).
+    pub peak_slip_angle: f64,
+    /// Share of samples at which v_max or w_max was active.
+    pub limit_active_share: f64,
+    /// Share of samples at which a motor voltage was at the supply limit (physics plant).
+    pub voltage_saturation_share: f64,
+    /// Largest |motor current| (A) at the samples (physics plant).
+    pub peak_motor_current: f64,
+    /// Swings of the true heading error beyond +-1 mrad, counted at each change of side: 0 or 1 for a damped
+    /// loop, many for an oscillating one.
+    pub heading_oscillations: f64,
+    /// Distance (m) the robot truly travelled.
+    pub distance_travelled: f64,
+    /// Simulated time (s): the last sample's instant.
+    pub simulated_time: f64,
+}
+
+/// Tracking error (eq. 6) of the true pose `truth` against the reference pose: what the controller would see
+/// with a perfect estimate.
+pub fn true_error(truth: &Pose, reference: &Pose) -> TrackingError {
+    TrackingError::between(truth, reference)
+}
+
+/// Odometry drift: the distance (m) between the true and the estimated position.
+pub fn position_drift(truth: &Pose, estimate: &Pose) -> f64 {
+    truth.distance(estimate)
+}
+
+/// Odometry heading drift: true minus estimated heading, wrapped (rad).
+pub fn heading_drift(truth: &Pose, estimate: &Pose) -> f64 {
+    wrap_angle(truth.theta - estimate.theta)
+}
+
+fn row_error(row: &Row) -> TrackingError {
+    true_error(&row.truth, &row.control.reference.pose)
+}
+
+/// Number of changes of side of `values` between excursions beyond +-`threshold`.
+fn swings(values: impl Iterator<Item = f64>, threshold: f64) -> usize {
+    let mut side = 0i8;
+    let mut count = 0;
+    for v in values {
+        let now = if v > threshold {
+            1
+        } else if v < -threshold {
+            -1
+        } else {
+            0
+        };
+        if now != 0 && now != side {
+            if side != 0 {
+                count += 1;
+            }
+            side = now;
+        }
+    }
+    count
+}
+
+impl Metrics {
+    /// The metric names, in column order.
+    pub fn names() -> Vec<&'static str> {
+        // Field names as serde writes them: one list, kept by the struct itself.
+        const NAMES: &[&str] = &[
+            "final_goal_distance",
+            "final_heading_error",
+            "max_lateral_error",
+            "rms_lateral_error",
+            "max_heading_error",
+            "est_max_lateral_error",
+            "est_max_heading_error",
+            "est_final_goal_distance",
+            "final_position_drift",
+            "max_position_drift",
+            "drift_per_metre",
+            "final_heading_drift",
+            "peak_slip_ratio",
+            "peak_slip_angle",
+            "limit_active_share",
+            "voltage_saturation_share",
+            "peak_motor_current",
+            "heading_oscillations",
+            "distance_travelled",
+            "simulated_time",
+        ];
+        NAMES.to_vec()
+    }
+
+    /// The metric called `name`.
+    pub fn get(&self, name: &str) -> Option<f64> {
+        self.values().into_iter().find(|(n, _)| *n == name).map(|(_, v)| v)
+    }
+
+    /// (name, value) in column order.
+    pub fn values(&self) -> Vec<(&'static str, f64)> {
+        let json = serde_json::to_value(self).expect("metrics serialize");
+        let map = json.as_object().expect("metrics are an object");
+        Self::names().into_iter().map(|n| (n, map[n].as_f64().expect("metrics are numbers"))).collect()
+    }
+
+    /// The metrics of a finished run.
+    pub fn of(run: &Run) -> Metrics {
+        let rows = &run.rows;
+        let last = rows.last().expect("a run has at least one sample");
+        let n = rows.len() as f64;
+        let max = |f: &dyn Fn(&Row) -> f64| rows.iter().map(f).fold(0.0, f64::max);
+        let goal = run.scenario.controller.path_end();
+        let drift = |r: &Row| position_drift(&r.truth, &r.control.estimate);
+        let distance: f64 = rows.windows(2).map(|w| w[0].truth.distance(&w[1].truth)).sum();
+        let supply = run.scenario.physics_plant.speed_loop.supply_voltage;
+        let wheels = |f: &dyn Fn(&agv_plant::physics::WheelTruth) -> f64| {
+            max(&|r| r.detail.map_or(0.0, |d| f(&d.wheels.right).max(f(&d.wheels.left))))
+        };
+        let saturated = rows
+            .iter()
+            .filter(|r| r.detail.is_some_and(|d| d.wheels.iter().any(|w| w.voltage.abs() >= supply * (1.0 - 1e-9))))
+            .count();
+        Metrics {
+            final_goal_distance: last.truth.distance(&goal),
+            final_heading_error: wrap_angle(last.truth.theta - goal.theta).abs(),
+            max_lateral_error: max(&|r| row_error(r).lateral.abs()),
+            rms_lateral_error: (rows.iter().map(|r| row_error(r).lateral.powi(2)).sum::<f64>() / n).sqrt(),
+            max_heading_error: max(&|r| row_error(r).heading.abs()),
+            est_max_lateral_error: max(&|r| r.control.error.lateral.abs()),
+            est_max_heading_error: max(&|r| r.control.error.heading.abs()),
+            est_final_goal_distance: last.control.estimate.distance(&goal),
+            final_position_drift: drift(last),
+            max_position_drift: max(&drift),
+            drift_per_metre: if distance > 0.0 { drift(last) / distance } else { 0.0 },
+            final_heading_drift: heading_drift(&last.truth, &last.control.estimate).abs(),
+            peak_slip_ratio: wheels(&|w| w.slip_ratio.abs()),
+            peak_slip_angle: wheels(&|w| w.slip_angle.abs()),
+            limit_active_share: rows.iter().filter(|r| r.control.limits.any()).count() as f64 / n,
+            voltage_saturation_share: saturated as f64 / n,
+            peak_motor_current: wheels(&|w| w.current.abs()),
+            heading_oscillations: swings(rows.iter().map(|r| row_error(r).heading), OSCILLATION_THRESHOLD) as f64,
+            distance_travelled: distance,
+            simulated_time: last.control.time,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_are_the_serialized_fields_in_order() {
+        let run = crate::run(&crate::Scenario { stop_time: Some(1.0), ..crate::Scenario::paper() }).unwrap();
+        let m = Metrics::of(&run);
+        let json = serde_json::to_value(&m).unwrap();
+        let keys: Vec<&str> = json.as_object().unwrap().keys().map(String::as_str).collect();
+        assert_eq!(keys, Metrics::names());
+        assert_eq!(m.get("simulated_time"), Some(1.0));
+    }
+
+    #[test]
+    fn swings_count_changes_of_side_beyond_the_threshold() {
+        assert_eq!(swings([0.0, 2.0, 0.5, -2.0, -0.1, 3.0, 0.0].into_iter(), 1.0), 2);
+        assert_eq!(swings([0.0, 0.5, -0.5, 0.9].into_iter(), 1.0), 0);
+    }
+}

@@ -1,0 +1,112 @@
+//! A whole run: the loop stepped sample by sample from t = 0 to the stop time, one logged row per sample.
+
+use crate::closed_loop::{ClosedLoop, LoopController, LoopPlant};
+use crate::error::SimError;
+use crate::scenario::{PlantKind, Scenario};
+use agv_controller::trajectory::Trajectory;
+use agv_controller::{ControlOutput, Pose, SampledController};
+use agv_plant::physics::GroundTruth;
+use agv_plant::{IdealPlant, PhysicsPlant, Plant};
+
+/// One logged controller sample.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Row {
+    /// What the controller computed.
+    pub control: ControlOutput,
+    /// The plant's true pose at the sample instant.
+    pub truth: Pose,
+    /// The physics plant's ground truth at the sample instant.
+    pub detail: Option<GroundTruth>,
+}
+
+/// A finished run.
+#[derive(Clone, Debug)]
+pub struct Run {
+    /// The scenario as run (initial pose applied).
+    pub scenario: Scenario,
+    /// Path length (m).
+    pub path_length: f64,
+    /// Time (s) the reference takes to the goal.
+    pub duration: f64,
+    /// One row per sample, t = 0, Ts, 2 Ts, ... up to the stop time, or up to the sample that diverged.
+    pub rows: Vec<Row>,
+    /// Why the run stopped early: a non-finite state, or the robot more than [`RUNAWAY_DISTANCE`] from the
+    /// reference. `None`: it ran to its stop time.
+    pub diverged: Option<String>,
+}
+
+/// Distance (m) between the true pose and the reference beyond which a run has run away.
+pub const RUNAWAY_DISTANCE: f64 = 10.0;
+
+/// Why `row` ends the run, if it does.
+fn divergence(row: &Row) -> Option<String> {
+    let c = &row.control;
+    let t = c.time;
+    let commands_finite = c.wheel_commands.right.is_finite() && c.wheel_commands.left.is_finite();
+    if !row.truth.is_finite() || !c.estimate.is_finite() || !commands_finite {
+        return Some(format!("non-finite state at t = {t} s"));
+    }
+    if row.detail.is_some_and(|d| d.wheels.iter().any(|w| !(w.speed.is_finite() && w.current.is_finite()))) {
+        return Some(format!("non-finite wheel state at t = {t} s"));
+    }
+    let off = row.truth.distance(&c.reference.pose);
+    (off > RUNAWAY_DISTANCE).then(|| format!("ran away: {off:.1} m from the reference at t = {t} s"))
+}
+
+/// The native plant of a resolved scenario.
+fn native_plant(scenario: &Scenario) -> Result<Box<dyn Plant>, SimError> {
+    Ok(match scenario.plant {
+        PlantKind::Ideal => Box::new(IdealPlant::new(scenario.ideal_plant.clone()).map_err(|e| e.under("ideal_plant"))?),
+        PlantKind::Physics => {
+            Box::new(PhysicsPlant::new(scenario.physics_plant.clone()).map_err(|e| e.under("physics_plant"))?)
+        }
+    })
+}
+
+/// Runs `scenario` to its stop time, natively.
+pub fn run(scenario: &Scenario) -> Result<Run, SimError> {
+    let scenario = scenario.resolved()?;
+    let controller = SampledController::new(scenario.controller.clone())?;
+    let trajectory = controller.trajectory().clone();
+    let plant = native_plant(&scenario)?;
+    Ok(run_loop(scenario, &trajectory, controller, plant))
+}
+
+/// The run of a resolved `scenario` (reference `trajectory`) with any controller and plant: the loop's exchange
+/// every Ts, until the stop time or a divergence. An error of the controller or the plant (an FMU call that
+/// failed) ends it as diverged, with its message.
+pub fn run_loop(
+    scenario: Scenario,
+    trajectory: &Trajectory,
+    controller: impl LoopController,
+    plant: impl LoopPlant,
+) -> Run {
+    let duration = trajectory.duration();
+    let path_length = trajectory.path().length();
+    let stop = scenario.stop_time.unwrap_or(duration + 5.0);
+    let ts = scenario.controller.sample_time;
+    // Samples at k Ts for k Ts <= stop (with a little slack for rounding of stop / Ts).
+    let samples = (stop / ts + 1e-9).floor() as u64 + 1;
+    let mut rows = Vec::with_capacity(samples as usize);
+    let mut closed = ClosedLoop::new(controller, plant, scenario.coupling);
+    let mut diverged = None;
+    for _ in 0..samples {
+        let row = match closed.exchange() {
+            Ok(row) => row,
+            Err(failure) => {
+                diverged = Some(format!("an FMU call failed: {failure}"));
+                break;
+            }
+        };
+        rows.push(row);
+        if let Some(why) = divergence(&row) {
+            diverged = Some(why);
+            break;
+        }
+        if let Err(failure) = closed.hold(ts) {
+            diverged = Some(format!("an FMU call failed: {failure}"));
+            break;
+        }
+    }
+    Run { path_length, duration, scenario, rows, diverged }
+}

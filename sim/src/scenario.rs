@@ -1,0 +1,81 @@
+//! A scenario: the controller's and the plant's parameters and the run's length. Every field is optional in the
+//! TOML file; what is left out keeps the paper's values.
+
+use crate::error::SimError;
+use agv_controller::{ControllerParams, ParamError, Pose};
+use agv_plant::{IdealPlantParams, PhysicsParams};
+use serde::{Deserialize, Serialize};
+
+/// Which plant the controller drives.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PlantKind {
+    /// The paper's ideal robot: no slip, wheels exactly as commanded.
+    Ideal,
+    /// The rapier2d robot: tire slip, castor, motors, gearboxes, speed loops, encoders on the motor shafts.
+    #[default]
+    Physics,
+}
+
+/// How the controller's and the plant's values are exchanged at each communication point, as a co-simulation
+/// master would.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Coupling {
+    /// Gauss-Seidel: the plant's counts reach the controller, whose commands (direct feedthrough) reach the plant
+    /// at the same point. The paper's loop; the default.
+    #[default]
+    GaussSeidel,
+    /// Jacobi (libcosim's fixed-step algorithm): both read the other's outputs of the point before the exchange,
+    /// so the plant gets the commands the controller computed from the previous counts: one step of delay.
+    Jacobi,
+}
+
+/// A whole run.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Scenario {
+    /// Stop time (s); `None`: the trajectory's duration plus 5 s.
+    pub stop_time: Option<f64>,
+    /// The robot's true start pose, also the odometry's initial estimate; `None` keeps each one's own.
+    pub initial_pose: Option<Pose>,
+    /// The plant.
+    pub plant: PlantKind,
+    /// The exchange at each communication point.
+    pub coupling: Coupling,
+    /// Controller parameters.
+    pub controller: ControllerParams,
+    /// Parameters of the ideal plant.
+    pub ideal_plant: IdealPlantParams,
+    /// Parameters of the physics plant.
+    pub physics_plant: PhysicsParams,
+}
+
+impl Scenario {
+    /// The paper's own simulation: its values and its ideal robot.
+    pub fn paper() -> Self {
+        Scenario { plant: PlantKind::Ideal, ..Default::default() }
+    }
+
+    /// Reads a scenario from TOML text; unknown keys and wrong types are errors.
+    pub fn from_toml(text: &str) -> Result<Self, SimError> {
+        toml::from_str(text).map_err(|e| SimError::Scenario(e.to_string()))
+    }
+
+    /// Applies `initial_pose` to both the plant and the estimate, then validates everything.
+    pub fn resolved(&self) -> Result<Scenario, ParamError> {
+        let mut s = self.clone();
+        if let Some(pose) = s.initial_pose {
+            s.controller.initial_estimate = pose;
+            s.ideal_plant.initial_pose = pose;
+            s.physics_plant.initial_pose = pose;
+        }
+        s.controller.validate()?;
+        s.ideal_plant.validate().map_err(|e| e.under("ideal_plant"))?;
+        s.physics_plant.validate().map_err(|e| e.under("physics_plant"))?;
+        if let Some(t) = s.stop_time {
+            agv_controller::params::positive("stop_time", t)?;
+        }
+        Ok(s)
+    }
+}

@@ -1,0 +1,121 @@
+//! Figures of merit of a run.
+
+use crate::metrics::Metrics;
+use crate::run::{Row, Run};
+use serde::Serialize;
+
+/// What a run achieved. Distances in m, angles in rad, times in s.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Summary {
+    /// Path length.
+    pub path_length: f64,
+    /// Time the reference takes to reach the goal.
+    pub duration: f64,
+    /// Last sample instant.
+    pub stop_time: f64,
+    /// Number of controller samples.
+    pub samples: usize,
+    /// Largest |e1| (tangential error of the estimate).
+    pub max_abs_e1: f64,
+    /// Largest |e2| (lateral error of the estimate).
+    pub max_abs_e2: f64,
+    /// Largest |e3| (heading error of the estimate).
+    pub max_abs_e3: f64,
+    /// |e1| at the last sample.
+    pub final_abs_e1: f64,
+    /// |e2| at the last sample.
+    pub final_abs_e2: f64,
+    /// |e3| at the last sample.
+    pub final_abs_e3: f64,
+    /// Distance from the true final position to the goal B (the end of the path).
+    pub final_goal_distance: f64,
+    /// |true final heading - goal heading|, wrapped.
+    pub final_goal_heading_error: f64,
+    /// Share of samples (0..1) at which a limit was active.
+    pub limit_active_share: f64,
+    /// Distance between the true and the estimated position at the last sample: the odometry drift.
+    pub final_position_drift: f64,
+    /// |true - estimated heading| at the last sample.
+    pub final_heading_drift: f64,
+    /// Largest position drift over the run.
+    pub max_position_drift: f64,
+}
+
+impl Summary {
+    /// The summary of `run`.
+    pub fn of(run: &Run) -> Summary {
+        let rows = &run.rows;
+        let last = rows.last().expect("a run has at least one sample");
+        let max = |f: &dyn Fn(&Row) -> f64| rows.iter().map(f).fold(0.0, f64::max);
+        // The figures it shares with a matrix case are the case's metrics.
+        let metrics = Metrics::of(run);
+        Summary {
+            path_length: run.path_length,
+            duration: run.duration,
+            stop_time: last.control.time,
+            samples: rows.len(),
+            max_abs_e1: max(&|r| r.control.error.tangential.abs()),
+            max_abs_e2: max(&|r| r.control.error.lateral.abs()),
+            max_abs_e3: max(&|r| r.control.error.heading.abs()),
+            final_abs_e1: last.control.error.tangential.abs(),
+            final_abs_e2: last.control.error.lateral.abs(),
+            final_abs_e3: last.control.error.heading.abs(),
+            final_goal_distance: metrics.final_goal_distance,
+            final_goal_heading_error: metrics.final_heading_error,
+            limit_active_share: metrics.limit_active_share,
+            final_position_drift: metrics.final_position_drift,
+            final_heading_drift: metrics.final_heading_drift,
+            max_position_drift: metrics.max_position_drift,
+        }
+    }
+
+    /// A short human-readable table.
+    pub fn table(&self) -> String {
+        let mm = 1000.0;
+        let mrad = 1000.0;
+        let lines = [
+            ("path length", format!("{:.4} m", self.path_length)),
+            (
+                "trajectory duration",
+                format!("{:.2} s (run to {:.2} s, {} samples)", self.duration, self.stop_time, self.samples),
+            ),
+            (
+                "max |e1| / |e2| / |e3|",
+                format!(
+                    "{:.3} mm / {:.3} mm / {:.3} mrad",
+                    self.max_abs_e1 * mm,
+                    self.max_abs_e2 * mm,
+                    self.max_abs_e3 * mrad
+                ),
+            ),
+            (
+                "final |e1| / |e2| / |e3|",
+                format!(
+                    "{:.3} mm / {:.3} mm / {:.3} mrad",
+                    self.final_abs_e1 * mm,
+                    self.final_abs_e2 * mm,
+                    self.final_abs_e3 * mrad
+                ),
+            ),
+            (
+                "final distance to goal",
+                format!(
+                    "{:.3} mm, heading {:.3} mrad",
+                    self.final_goal_distance * mm,
+                    self.final_goal_heading_error * mrad
+                ),
+            ),
+            ("samples at a limit", format!("{:.1} %", self.limit_active_share * 100.0)),
+            (
+                "odometry drift (end)",
+                format!(
+                    "{:.3} mm, heading {:.3} mrad (max {:.3} mm)",
+                    self.final_position_drift * mm,
+                    self.final_heading_drift * mrad,
+                    self.max_position_drift * mm
+                ),
+            ),
+        ];
+        lines.iter().map(|(k, v)| format!("{k:<26} {v}\n")).collect()
+    }
+}
