@@ -261,7 +261,8 @@ fn assert_poses(master: &str, set: &str, printed: &str, native: &agv_sim::Run) {
 fn the_shipped_ssp_runs_in_fmpy_and_libcosim_as_the_native_loop() {
     let ssp = fmu("2.0", "AgvController").with_file_name("AgvClosedLoop.ssp");
     // The sets of the SSP as native scenarios; every set runs the controller with commandDelaySamples = 1.
-    let sets: [(&str, fn(&mut Scenario)); 4] = [
+    type Set = (&'static str, fn(&mut Scenario));
+    let sets: [Set; 4] = [
         ("paper", |_| {}),
         ("wet_floor", |s| {
             s.physics_plant.tire.mu_adhesion = 0.3;

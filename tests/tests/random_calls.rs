@@ -297,10 +297,9 @@ impl Sequence<'_> {
             _ => 0.1,
         };
         let wrong_time = self.mode == Mode::Stepping && (t - self.time).abs() > 1e-9 * self.time.abs().max(1.0);
-        let must_fail = !matches!(self.mode, Mode::Stepping | Mode::Unknown)
-            || !(h > 0.0 && h.is_finite())
-            || !t.is_finite()
-            || wrong_time;
+        let callable = matches!(self.mode, Mode::Stepping | Mode::Unknown);
+        let step_valid = h > 0.0 && h.is_finite() && t.is_finite();
+        let must_fail = !callable || !step_valid || wrong_time;
         let call = format!("doStep t = {t} h = {h}");
         self.announce(&call);
         let before = logged();

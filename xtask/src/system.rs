@@ -43,7 +43,8 @@ fn has_python_venv() -> bool {
 
 /// Each needed thing: is it there, and the Debian package that brings it.
 fn missing() -> Vec<&'static str> {
-    let checks: [(fn() -> bool, &str); 2] = [(has_libclang, "libclang-dev"), (has_python_venv, "python3-venv")];
+    type Check = (fn() -> bool, &'static str);
+    let checks: [Check; 2] = [(has_libclang, "libclang-dev"), (has_python_venv, "python3-venv")];
     checks.iter().filter(|(present, _)| !present()).map(|(_, package)| *package).collect()
 }
 

@@ -94,7 +94,7 @@ impl<T, const MAGIC: u64> Tagged<T, MAGIC> {
     /// # Safety
     /// `ptr` must be NULL or point to at least 8 readable, aligned bytes.
     pub unsafe fn from_raw<'a>(ptr: *mut c_void) -> Option<&'a mut Self> {
-        if ptr.is_null() || (ptr as usize) % std::mem::align_of::<u64>() != 0 {
+        if ptr.is_null() || !(ptr as usize).is_multiple_of(std::mem::align_of::<u64>()) {
             return None;
         }
         let magic = std::ptr::read_volatile(ptr as *const u64);
