@@ -1,9 +1,9 @@
 //! PNG plots a reader of the paper recognises: the path, the tracking errors (Fig. 7), the wheel speeds (Fig. 8)
 //! and the estimated position (Fig. 9).
 
+use agv_controller::tracking::TrackingError;
 use agv_matrix::font::register_font;
 use agv_sim::Run;
-use agv_controller::tracking::TrackingError;
 use plotters::prelude::*;
 use std::path::Path;
 

@@ -3,8 +3,8 @@
 
 use agv_matrix::boundary::{self, Bracket};
 use agv_matrix::ledger::{Record, Status};
-use agv_sim::Metrics;
 use agv_matrix::{plan, NativeEngine, Spec};
+use agv_sim::Metrics;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
@@ -321,8 +321,7 @@ fn bisection_finds_a_known_threshold_and_reports_non_monotone_brackets() {
     let text = "[base]\nplant = \"ideal\"\n[criteria]\nsimulated_time = 3.0\nfinal_goal_distance = inf\nfinal_heading_error = inf\nmax_lateral_error = inf\nfinal_position_drift = inf\n[boundary]\naxis = \"stop_time\"\nlo = 1.0\nhi = 6.0\ntolerance = 0.01";
     let spec = Spec::from_toml(text).unwrap();
     let cases = plan(&spec).unwrap();
-    let evaluate =
-        |case: &agv_matrix::case::Case| Ok(agv_matrix::runner::execute(case, &NativeEngine).0);
+    let evaluate = |case: &agv_matrix::case::Case| Ok(agv_matrix::runner::execute(case, &NativeEngine).0);
     let found = boundary::search(&spec, &cases, &evaluate).unwrap();
     match found[0].bracket {
         Bracket::Found { passing, failing } => {

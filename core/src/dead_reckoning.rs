@@ -50,4 +50,3 @@ pub fn advance(pose: Pose, ds: f64, dtheta: f64, method: OdometryMethod) -> Pose
     let (s, c) = direction.sin_cos();
     Pose::new(pose.x + chord * c, pose.y + chord * s, pose.theta + dtheta)
 }
-

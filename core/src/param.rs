@@ -74,4 +74,3 @@ pub const MAX_CURVATURE: f64 = 1e3;
 pub const MAX_CURVATURE_RATE: f64 = 1e6;
 /// Largest |eta| of the eta^3 spline (m).
 pub const MAX_ETA: f64 = 1e7;
-

@@ -4,9 +4,9 @@ use crate::parameters;
 use crate::slave::{Import, Kind, Slave, Variables};
 use crate::wrappers::{FmuController, FmuPlant};
 use agv_controller::{ParamError, SampledController};
+use agv_fmu::variable::Value;
 use agv_matrix::Engine;
 use agv_sim::{run_loop, PlantKind, Run, Scenario, SimError};
-use agv_fmu::variable::Value;
 use sha2::{Digest, Sha256};
 use std::path::{Path, PathBuf};
 

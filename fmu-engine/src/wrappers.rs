@@ -6,7 +6,6 @@
 //! same encoder counts, and its limits count as inactive.
 
 use super::slave::{Kind, Slave, Variables};
-use agv_sim::closed_loop::{LoopController, LoopPlant, Observation, StepError};
 use agv_controller::kinematics::WheelSpeeds;
 use agv_controller::limits::LimitFlags;
 use agv_controller::odometry::EncoderCounts;
@@ -14,6 +13,7 @@ use agv_controller::{ControlOutput, SampledController};
 use agv_fmu::row::{Binding, Row};
 use agv_fmu::variable::Value;
 use agv_plant::physics::GroundTruth;
+use agv_sim::closed_loop::{LoopController, LoopPlant, Observation, StepError};
 
 /// The outputs of `rows` that the FMU has, with the kind it has them in, and their setters.
 struct Readback<O: 'static> {

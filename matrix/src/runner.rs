@@ -4,10 +4,10 @@
 use super::case::Case;
 use super::engine::Engine;
 use super::ledger::{Ledger, Record, Status};
-use agv_sim::Metrics;
 use super::progress::Progress;
 use super::spec::Spec;
 use agv_sim::log;
+use agv_sim::Metrics;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;

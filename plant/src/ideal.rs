@@ -2,9 +2,9 @@
 //! at the commanded speeds, encoders quantising the true wheel angles.
 
 use crate::encoder;
-use agv_core::kinematics::{DriveGeometry, WheelSpeeds};
 use agv_core::counts::EncoderCounts;
 use agv_core::dead_reckoning::{advance, OdometryMethod};
+use agv_core::kinematics::{DriveGeometry, WheelSpeeds};
 use agv_core::param::{finite, positive, ParamError};
 use agv_core::Pose;
 use serde::{Deserialize, Serialize};

@@ -11,8 +11,8 @@ pub use ideal::{IdealPlant, IdealPlantParams};
 pub use physics::params::PhysicsParams;
 pub use physics::PhysicsPlant;
 
-use agv_core::kinematics::WheelSpeeds;
 use agv_core::counts::EncoderCounts;
+use agv_core::kinematics::WheelSpeeds;
 use agv_core::Pose;
 
 /// What the closed loop needs of a plant: drive with held wheel-speed setpoints, read the encoders and the truth.

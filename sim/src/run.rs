@@ -56,7 +56,9 @@ fn divergence(row: &Row) -> Option<String> {
 /// The native plant of a resolved scenario.
 fn native_plant(scenario: &Scenario) -> Result<Box<dyn Plant>, SimError> {
     Ok(match scenario.plant {
-        PlantKind::Ideal => Box::new(IdealPlant::new(scenario.ideal_plant.clone()).map_err(|e| e.under("ideal_plant"))?),
+        PlantKind::Ideal => {
+            Box::new(IdealPlant::new(scenario.ideal_plant.clone()).map_err(|e| e.under("ideal_plant"))?)
+        }
         PlantKind::Physics => {
             Box::new(PhysicsPlant::new(scenario.physics_plant.clone()).map_err(|e| e.under("physics_plant"))?)
         }

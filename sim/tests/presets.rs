@@ -1,9 +1,9 @@
 //! Named paths and waypoint lists in the scenario: each preset is tracked on the ideal plant, `paper` is the
 //! default path to the bit, and `[[controller.waypoints]]` reads from a scenario file.
 
+use agv_controller::presets::PathPreset;
 use agv_sim::Metrics;
 use agv_sim::{run, Scenario, SimError};
-use agv_controller::presets::PathPreset;
 
 fn on_ideal_plant(preset: Option<PathPreset>) -> agv_sim::Run {
     let mut s = Scenario::paper();

@@ -1,11 +1,11 @@
 //! Speed of the plants and of the paper's scenario. `cargo xtask bench` runs this and prints the table with the
 //! real-time factors.
 
-use agv_matrix::{Engine, NativeEngine};
-use agv_sim::{run, PlantKind, Scenario};
 use agv_controller::kinematics::WheelSpeeds;
 use agv_controller::{ControllerParams, SampledController};
+use agv_matrix::{Engine, NativeEngine};
 use agv_plant::{PhysicsParams, PhysicsPlant, Plant};
+use agv_sim::{run, PlantKind, Scenario};
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use rayon::prelude::*;
 
@@ -38,10 +38,7 @@ fn benches(c: &mut Criterion) {
     group.bench_function("20 physics cases 2 jobs", |b| {
         b.iter(|| {
             pool.install(|| {
-                cases
-                    .par_iter()
-                    .map(|case| agv_matrix::runner::execute(case, &NativeEngine).0)
-                    .collect::<Vec<_>>()
+                cases.par_iter().map(|case| agv_matrix::runner::execute(case, &NativeEngine).0).collect::<Vec<_>>()
             })
         })
     });

@@ -2,13 +2,13 @@
 //! Rust through the `fmi` crate (Gauss-Seidel, as the native loop); both FMUs co-simulated by libcosim from the
 //! shipped OspSystemStructure.xml (Jacobi, against the native loop run with Jacobi coupling).
 
-use agv_sim::Coupling;
-use agv_sim::{run as native_run, Scenario};
 use agv_controller::ControlOutput;
 use agv_fmu::models::{controller, plant, system};
 use agv_fmu::variable::{Causality, VarType};
 use agv_fmu::ModelInfo;
 use agv_plant::physics::GroundTruth;
+use agv_sim::Coupling;
+use agv_sim::{run as native_run, Scenario};
 use agv_tests::{fmu, initialized_fmi2, python_script};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation as _, Common as _};

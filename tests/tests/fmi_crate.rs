@@ -1,10 +1,10 @@
 //! The FMUs loaded from Rust with the `fmi` crate (rust-fmi), in a closed loop with the ideal plant: the same
 //! numbers as the native loop, to the bit; and FMU states through the crate.
 
-use agv_sim::{run as native_run, Scenario};
 use agv_controller::kinematics::WheelSpeeds;
 use agv_fmu::models::controller::INFO;
 use agv_plant::{IdealPlant, IdealPlantParams};
+use agv_sim::{run as native_run, Scenario};
 use agv_tests::{fmu, initialized_fmi2};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation as _, Common as _};

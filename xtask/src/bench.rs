@@ -18,7 +18,7 @@ const BENCHES: &[(&str, &str, f64)] = &[
 
 /// Mean time (s) of a benchmark from criterion's estimates.
 fn mean(id: &str) -> Result<f64, String> {
-    let path = root().join("target/criterion").join(id).join("new/estimates.json");
+    let path = crate::target_dir().join("criterion").join(id).join("new/estimates.json");
     let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
     // "mean":{"confidence_interval":{...},"point_estimate":123.4,...} in ns.
     let at = text.find("\"mean\"").ok_or("no mean")?;
@@ -36,13 +36,7 @@ pub fn bench() -> Result<(), String> {
         // The fmu engine's rows load the FMUs that `cargo xtask fmu` builds.
         crate::system::ensure()?;
         crate::fmu::build(&crate::venv::ensure()?)?;
-        run(Command::new(cargo).current_dir(root()).args([
-            "bench",
-            "-p",
-            "agv-tests",
-            "--bench",
-            "closed_loop",
-        ]))?;
+        run(Command::new(cargo).current_dir(root()).args(["bench", "-p", "agv-tests", "--bench", "closed_loop"]))?;
     }
     println!("\n| benchmark | mean | real-time factor (one core; the matrix row: both) |\n| --- | --- | --- |");
     for (id, label, simulated) in BENCHES {

@@ -7,18 +7,15 @@
 //! The binaries are built against glibc 2.17 (the manylinux2014 baseline: Ubuntu 20.04, Debian 11, RHEL 7 to 9
 //! load them) with cargo-zigbuild and the zig toolchain of the `ziglang` wheel, both pinned in the venv.
 
-use crate::{root, run};
+use crate::{root, run, target_dir};
 use std::io::Write;
 use std::path::{Path, PathBuf};
+
 use std::process::Command;
 use zip::write::SimpleFileOptions;
 
 /// FMI versions: folder under target/fmu, suffix of the description files, binaries platform folder.
 const VERSIONS: [(&str, &str, &str); 2] = [("2.0", "fmi2", "linux64"), ("3.0", "fmi3", "x86_64-linux")];
-
-fn target_dir() -> PathBuf {
-    std::env::var("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|_| root().join("target"))
-}
 
 fn read(path: &Path) -> Result<Vec<u8>, String> {
     std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))
@@ -38,7 +35,7 @@ fn write_fmu(path: &Path, entries: &[(String, Vec<u8>)]) -> Result<(), String> {
     Ok(())
 }
 
-/// Writes the descriptions of every model into target/fmu/files and returns (feature, model name) pairs.
+/// Writes the descriptions of every model into target/fmu/files and returns (library package, model name) pairs.
 fn generate_files(cargo: &str, files: &Path) -> Result<Vec<(String, String)>, String> {
     run(Command::new(cargo)
         .current_dir(root())
@@ -77,8 +74,8 @@ fn zig_include(python: &Path) -> Result<PathBuf, String> {
     found.ok_or(format!("no ziglang in {}: the venv lacks the pinned ziglang", lib.display()))
 }
 
-/// `cargo zigbuild` of the library for `feature` against glibc 2.17.
-fn zigbuild(python: &Path, feature: &str) -> Result<(), String> {
+/// `cargo zigbuild` of the models' libraries (`packages`) against glibc 2.17, in one build.
+fn zigbuild(python: &Path, packages: &[&str]) -> Result<(), String> {
     let bin = python.parent().ok_or("the venv's python has no folder")?;
     let path = format!("{}:{}", bin.display(), std::env::var("PATH").unwrap_or_default());
     // bindgen (fmi-sys's types) runs on this machine's headers; zig's sysroot hides them from it.
@@ -87,18 +84,8 @@ fn zigbuild(python: &Path, feature: &str) -> Result<(), String> {
         .current_dir(root())
         .env("PATH", path)
         .env("BINDGEN_EXTRA_CLANG_ARGS_x86_64-unknown-linux-gnu", bindgen)
-        .args([
-            "zigbuild",
-            "--release",
-            "--quiet",
-            "-p",
-            "agv-fmu",
-            "--lib",
-            "--features",
-            feature,
-            "--target",
-            BASELINE,
-        ]))
+        .args(["zigbuild", "--release", "--quiet", "--lib", "--target", BASELINE])
+        .args(packages.iter().flat_map(|p| ["-p", p])))
 }
 
 /// Builds every model's release library (against glibc 2.17, with the venv of `python`) and writes its model
@@ -107,13 +94,15 @@ pub fn build(python: &Path) -> Result<(), String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let target = target_dir();
     let files = target.join("fmu/files");
-    for (feature, name) in generate_files(&cargo, &files)? {
-        zigbuild(python, &feature)?;
-        let library = read(&target.join("x86_64-unknown-linux-gnu/release/libagv_fmu.so"))?;
+    let models = generate_files(&cargo, &files)?;
+    zigbuild(python, &models.iter().map(|(package, _)| package.as_str()).collect::<Vec<_>>())?;
+    for (package, name) in &models {
+        let library = format!("lib{}.so", package.replace('-', "_"));
+        let library = read(&target.join("x86_64-unknown-linux-gnu/release").join(library))?;
         let documentation = read(&files.join(format!("{name}.html")))?;
         for (folder, suffix, platform) in VERSIONS {
             let xml = read(&files.join(format!("{name}.{suffix}.xml")))?;
-            update_shipped(&name, suffix, &xml)?;
+            update_shipped(name, suffix, &xml)?;
             let fmu = target.join("fmu").join(folder).join(format!("{name}.fmu"));
             let entries = [
                 ("modelDescription.xml".to_string(), xml),

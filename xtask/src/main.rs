@@ -1,6 +1,7 @@
 //! `cargo xtask`: project tasks that need more than cargo.
 //!
-//! - `cargo xtask test`: installs libclang-dev if it is missing (as root on Debian), makes the Python venv with
+//! - `cargo xtask test`: installs libclang-dev if it is missing (as root on Debian), checks that the tree is
+//!   rustfmt-formatted and clippy-clean (`-D warnings`, every target and feature), makes the Python venv with
 //!   the pinned FMI and Dask tools (if missing), builds the FMUs and the agv-matrix wheel (installed into the
 //!   venv), runs every test of the workspace.
 //! - `cargo xtask fmu`: builds the release FMUs into target/fmu/.
@@ -41,21 +42,43 @@ pub fn run(command: &mut Command) -> Result<(), String> {
     }
 }
 
+/// Cargo's target folder: $CARGO_TARGET_DIR, else target/ in the workspace.
+pub fn target_dir() -> std::path::PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR").map(std::path::PathBuf::from).unwrap_or_else(|| root().join("target"))
+}
+
 /// The workspace root (the parent of xtask/).
 pub fn root() -> std::path::PathBuf {
     std::path::Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
 }
 
+/// The tree's habits, checked before anything is built: rustfmt-formatted and clippy-clean with every feature.
+fn lint(cargo: &str) -> Result<(), String> {
+    run(Command::new(cargo).current_dir(root()).args(["fmt", "--all", "--check"]))
+        .map_err(|e| format!("{e}: the tree is not rustfmt-formatted; run `cargo fmt --all`"))?;
+    run(Command::new(cargo).current_dir(root()).args([
+        "clippy",
+        "--workspace",
+        "--all-targets",
+        "--all-features",
+        "--quiet",
+        "--",
+        "-D",
+        "warnings",
+    ]))
+}
+
 fn test(extra: &[String]) -> Result<(), String> {
     system::ensure()?;
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    lint(&cargo)?;
     let python = venv::ensure()?;
     fmu::build(&python)?;
     wheel::build_and_install(&python)?;
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     run(Command::new(cargo)
         .current_dir(root())
         .args(["test", "--workspace"])
         .args(extra)
         .env("AGV_PYTHON", python)
-        .env("AGV_FMU_DIR", root().join("target/fmu")))
+        .env("AGV_FMU_DIR", target_dir().join("fmu")))
 }

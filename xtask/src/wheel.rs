@@ -8,7 +8,7 @@ use std::process::Command;
 /// Builds the wheel into target/wheels and installs it into the venv of `python`.
 pub fn build_and_install(python: &Path) -> Result<(), String> {
     let bin = python.parent().ok_or("the venv's python has no folder")?;
-    let wheels = root().join("target/wheels");
+    let wheels = crate::target_dir().join("wheels");
     let _ = std::fs::remove_dir_all(&wheels);
     run(Command::new(bin.join("maturin"))
         .current_dir(root().join("python"))

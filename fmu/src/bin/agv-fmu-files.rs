@@ -1,5 +1,5 @@
 //! `agv-fmu-files DIR`: writes every model's FMI 2 and 3 model description and documentation page into DIR,
-//! with `models.tsv` (feature, model name per line), and the text files of AgvClosedLoop.ssp into DIR/ssp. `cargo xtask fmu` runs it after making sure libclang is
+//! with `models.tsv` (library package, model name per line), and the text files of AgvClosedLoop.ssp into DIR/ssp. `cargo xtask fmu` runs it after making sure libclang is
 //! there, so that xtask itself builds without it (this crate's fmi-sys runs bindgen).
 
 use agv_fmu::description::{self, FmiVersion};
@@ -9,7 +9,7 @@ use std::process::ExitCode;
 fn write_all(dir: &std::path::Path) -> std::io::Result<()> {
     std::fs::create_dir_all(dir)?;
     let mut manifest = String::new();
-    for (feature, info) in agv_fmu::models::all() {
+    for (package, info) in agv_fmu::models::all() {
         for (version, suffix) in [(FmiVersion::V2, "fmi2"), (FmiVersion::V3, "fmi3")] {
             std::fs::write(
                 dir.join(format!("{}.{suffix}.xml", info.name)),
@@ -17,7 +17,7 @@ fn write_all(dir: &std::path::Path) -> std::io::Result<()> {
             )?;
         }
         std::fs::write(dir.join(format!("{}.html", info.name)), description::documentation(info))?;
-        manifest.push_str(&format!("{feature}\t{}\n", info.name));
+        manifest.push_str(&format!("{package}\t{}\n", info.name));
     }
     std::fs::write(dir.join("models.tsv"), manifest)?;
     // A fresh folder: the package takes every file in it.

@@ -6,7 +6,7 @@ pub mod system;
 
 use crate::ModelInfo;
 
-/// Every exported model: the Cargo feature of this crate that selects it for the C ABI, and its facts.
+/// Every exported model: the package of its shared library (`fmu/export/...`), and its facts.
 pub fn all() -> [(&'static str, &'static ModelInfo); 3] {
-    [("controller", &*controller::INFO), ("plant", &*plant::INFO), ("system", &*system::INFO)]
+    [("agv-fmu-controller", &*controller::INFO), ("agv-fmu-plant", &*plant::INFO), ("agv-fmu-system", &*system::INFO)]
 }

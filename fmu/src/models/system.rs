@@ -12,9 +12,9 @@ use agv_controller::params::ParamError;
 use agv_controller::sampled::ControllerState;
 use agv_controller::tracking::TrackingError;
 use agv_controller::{ControlOutput, ControllerParams, SampledController};
-use agv_sim::{metrics, ClosedLoop, Coupling, Row as Sample};
 use agv_plant::physics::GroundTruth;
 use agv_plant::{PhysicsParams, PhysicsPlant, Plant};
+use agv_sim::{metrics, ClosedLoop, Coupling, Row as Sample};
 use serde::{Deserialize, Serialize};
 use std::sync::LazyLock;
 

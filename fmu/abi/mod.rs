@@ -6,9 +6,10 @@ mod fmi2;
 mod fmi3;
 mod state;
 
-use crate::capture::{capturing, install_panic_capture};
-use crate::instance::{Instance, Outcome, Problem, Status};
-use crate::{Exported, Model};
+use crate::Exported;
+use agv_fmu::capture::{capturing, install_panic_capture};
+use agv_fmu::instance::{Instance, Outcome, Problem, Status};
+use agv_fmu::Model;
 use std::ffi::{c_char, c_void, CStr};
 use std::ops::{Deref, DerefMut};
 

@@ -2,11 +2,11 @@
 //! Exchange, Scheduled Execution, clocks and event mode are answered with Error and a message.
 
 use super::{code, guard, refuse, slice, slice_mut, state, text, with_instance, write_out, Handle};
-use crate::description::time_vr;
-use crate::instance::{Instance, Outcome, Status};
-use crate::model::Model;
-use crate::variable::{Causality, Value, VarType};
 use crate::Exported;
+use agv_fmu::description::time_vr;
+use agv_fmu::instance::{Instance, Outcome, Status};
+use agv_fmu::model::Model;
+use agv_fmu::variable::{Causality, Value, VarType};
 use fmi_sys::fmi3::*;
 use std::ffi::{c_char, CString};
 
@@ -17,7 +17,7 @@ pub extern "C" fn fmi3GetVersion() -> *const c_char {
 const _: fmi3GetVersionTYPE = Some(fmi3GetVersion);
 
 /// A sink that forwards to the importer's logger (which may be absent: then nothing is logged).
-fn sink(logger: fmi3LogMessageCallback, environment: fmi3InstanceEnvironment) -> crate::instance::LogSink {
+fn sink(logger: fmi3LogMessageCallback, environment: fmi3InstanceEnvironment) -> agv_fmu::instance::LogSink {
     Box::new(move |status, category, message| {
         if let Some(log) = logger {
             let category = CString::new(category).unwrap_or_default();

@@ -2,10 +2,10 @@
 #![allow(non_upper_case_globals)]
 
 use super::{code, guard, refuse, slice, slice_mut, state, text, with_instance, write_out, Handle};
-use crate::instance::{Instance, Outcome, Status};
-use crate::model::Model;
-use crate::variable::{Value, VarType};
 use crate::Exported;
+use agv_fmu::instance::{Instance, Outcome, Status};
+use agv_fmu::model::Model;
+use agv_fmu::variable::{Value, VarType};
 use fmi_sys::fmi2::*;
 use std::ffi::{c_char, CString};
 
@@ -28,7 +28,7 @@ fn sink(
     logger: unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...),
     environment: fmi2ComponentEnvironment,
     name: &str,
-) -> crate::instance::LogSink {
+) -> agv_fmu::instance::LogSink {
     let name = CString::new(name.replace('\0', " ")).unwrap_or_default();
     Box::new(move |status, category, message| {
         let category = CString::new(category).unwrap_or_default();

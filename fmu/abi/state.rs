@@ -3,7 +3,7 @@
 //! foreign or garbage pointer is refused without being read, and freeInstance frees what is left.
 
 use super::{refuse, slice, slice_mut, write_out, Live};
-use crate::instance::Outcome;
+use agv_fmu::instance::Outcome;
 use std::ffi::c_void;
 
 /// The state behind `ptr` if this instance handed it out.
