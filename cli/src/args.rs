@@ -55,6 +55,9 @@ pub struct MatrixArgs {
     /// The engine that runs the cases.
     #[command(flatten)]
     pub engine: EngineArgs,
+    /// Most cases the design may have: a larger one is refused before anything is made.
+    #[arg(long, default_value_t = agv_matrix::design::DEFAULT_MAX_CASES)]
+    pub max_cases: usize,
 }
 
 /// Which engine runs a matrix's cases (for `agv matrix`, `plan` and `run` alike: the engine is part of every
@@ -94,6 +97,9 @@ pub enum MatrixStep {
         /// The engine the cases are hashed for.
         #[command(flatten)]
         engine: EngineArgs,
+        /// Most cases the design may have: a larger one is refused before anything is made.
+        #[arg(long, default_value_t = agv_matrix::design::DEFAULT_MAX_CASES)]
+        max_cases: usize,
     },
     /// Run case lines (from FILE, or stdin when FILE is absent or `-`) and print one ledger line per case as
     /// each finishes: append them to DIR/results.jsonl.
@@ -106,6 +112,14 @@ pub enum MatrixStep {
         /// The engine that runs them (the plan's).
         #[command(flatten)]
         engine: EngineArgs,
+    },
+    /// Append ledger lines (what `agv matrix run` printed, from FILE or stdin) to DIR/results.jsonl, each
+    /// case once; lines of another agv version, or that are not ledger lines, are refused.
+    Record {
+        /// The matrix folder.
+        dir: PathBuf,
+        /// The ledger lines (stdin when absent or `-`).
+        results: Option<PathBuf>,
     },
     /// Write the report of DIR (cases.csv, summary.json, report.md, heatmaps) from DIR/spec.toml and
     /// DIR/results.jsonl.

@@ -4,7 +4,7 @@ use crate::args::{EngineArg, EngineArgs, Keep, MatrixArgs, MatrixStep};
 use crate::exit::Failure;
 use agv_matrix::runner::KeepTrajectories;
 use agv_matrix::spec::DEFAULT_SPEC;
-use agv_matrix::{driver, ledger, run_matrix, steps, Engine, NativeEngine, Options, Spec};
+use agv_matrix::{driver, run_matrix, steps, Engine, NativeEngine, Options, Spec};
 use std::path::Path;
 
 /// The engine the options ask for; `controller_parameters` is the spec's `[controller_fmu]`.
@@ -45,39 +45,57 @@ fn read_spec(file: &Path) -> Result<(String, Spec), Failure> {
 }
 
 /// `agv matrix plan`: the cases still to run, as JSON lines on stdout.
-fn plan(spec_file: &Path, out: Option<&Path>, force: bool, engine: &EngineArgs) -> Result<(), Failure> {
+fn plan(
+    spec_file: &Path,
+    out: Option<&Path>,
+    force: bool,
+    engine: &EngineArgs,
+    max_cases: usize,
+) -> Result<(), Failure> {
     let (text, spec) = read_spec(spec_file)?;
     let engine = load_engine(engine, &spec.controller_fmu)?;
-    let spec = Spec { engine_tag: engine.tag().to_string(), ..spec };
-    let cases = match out {
-        None => agv_matrix::plan(&spec).map_err(Failure::input)?,
-        Some(dir) => {
-            driver::prepare(dir, force, &text)?;
-            let known = ledger::load(&dir.join("results.jsonl")).map_err(Failure::run)?;
-            steps::pending(&spec, &known).map_err(Failure::input)?
-        }
-    };
-    steps::write_plan(&cases, &mut std::io::stdout().lock()).map_err(Failure::run)
+    let spec = Spec { engine_tag: engine.tag().to_string(), max_cases, ..spec };
+    let ledger = out.map(|dir| dir.join("results.jsonl"));
+    if let Some(dir) = out {
+        driver::prepare(dir, force, &text)?;
+    }
+    steps::write_pending(&spec, ledger.as_deref(), &mut std::io::BufWriter::new(std::io::stdout().lock()))?;
+    Ok(())
 }
 
 /// `agv matrix run`: case lines in, ledger lines out.
 fn run(cases: Option<&Path>, jobs: usize, engine: &EngineArgs) -> Result<(), Failure> {
     let engine = load_engine(engine, &toml::Table::new())?;
-    let parsed = match cases.filter(|p| p.as_os_str() != "-") {
+    let input: Box<dyn std::io::BufRead> = match cases.filter(|p| p.as_os_str() != "-") {
         Some(file) => {
             let f = std::fs::File::open(file)
                 .map_err(|e| Failure::input(format!("cannot read {}: {e}", file.display())))?;
-            steps::read_cases(std::io::BufReader::new(f), engine.tag())
+            Box::new(std::io::BufReader::new(f))
         }
-        None => steps::read_cases(std::io::stdin().lock(), engine.tag()),
-    }?;
-    Ok(steps::run_cases(&parsed, engine.as_ref(), jobs, &mut std::io::stdout())?)
+        None => Box::new(std::io::stdin().lock()),
+    };
+    steps::run_cases(steps::case_lines(input, engine.tag()), engine.as_ref(), jobs, &mut std::io::stdout())?;
+    Ok(())
 }
 
 fn step(step: &MatrixStep) -> Result<(), Failure> {
     match step {
-        MatrixStep::Plan { spec, out, force, engine } => plan(spec, out.as_deref(), *force, engine),
+        MatrixStep::Plan { spec, out, force, engine, max_cases } => {
+            plan(spec, out.as_deref(), *force, engine, *max_cases)
+        }
         MatrixStep::Run { cases, jobs, engine } => run(cases.as_deref(), *jobs, engine),
+        MatrixStep::Record { dir, results } => {
+            let appended = match results.as_deref().filter(|p| p.as_os_str() != "-") {
+                Some(file) => {
+                    let f = std::fs::File::open(file)
+                        .map_err(|e| Failure::input(format!("cannot read {}: {e}", file.display())))?;
+                    steps::record(dir, std::io::BufReader::new(f))
+                }
+                None => steps::record(dir, std::io::stdin().lock()),
+            }?;
+            eprintln!("agv matrix: recorded {appended} cases in {}", dir.join("results.jsonl").display());
+            Ok(())
+        }
         MatrixStep::Report { dir } => {
             steps::report_dir(dir)?;
             println!("wrote {}", dir.display());
@@ -107,6 +125,7 @@ pub fn matrix(args: &MatrixArgs) -> Result<(), Failure> {
         Keep::Failing => KeepTrajectories::Failing,
         Keep::All => KeepTrajectories::All,
     };
+    let spec = Spec { max_cases: args.max_cases, ..spec };
     let engine = load_engine(&args.engine, &spec.controller_fmu)?;
     let options = Options { out: args.out.clone(), jobs: args.jobs, force: args.force, keep };
     run_matrix(&spec, &text, &options, engine.as_ref())?;

@@ -9,8 +9,9 @@ use rand_chacha::ChaCha8Rng;
 /// Values given to scenario keys by one case, in axis order.
 pub type Assignments = Vec<(String, toml::Value)>;
 
-/// Largest number of cases a design may expand to.
-pub const MAX_CASES: usize = 1_000_000;
+/// Largest number of cases a design may expand to unless the spec's `max_cases` (`--max-cases`) raises it:
+/// a design is refused, before anything is made, above this.
+pub const DEFAULT_MAX_CASES: usize = 10_000_000;
 
 fn level(axis: &Axis, index: usize) -> Assignments {
     axis.keys.iter().cloned().zip(axis.levels[index].iter().cloned()).collect()
@@ -24,33 +25,36 @@ fn at_unit(axis: &Axis, u: f64) -> Assignments {
     }
 }
 
-fn full(axes: &[Axis]) -> Result<Vec<Assignments>, String> {
-    let count = axes.iter().try_fold(1usize, |n, a| n.checked_mul(a.levels.len()).filter(|&n| n <= MAX_CASES));
-    let count = count.ok_or(format!("the full design has more than {MAX_CASES} cases"))?;
-    let mut cases = Vec::with_capacity(count);
-    for mut k in 0..count {
-        // Mixed-radix digits of k, the last axis varying fastest.
-        let mut indices = vec![0; axes.len()];
-        for (slot, axis) in indices.iter_mut().zip(axes).rev() {
-            *slot = k % axis.levels.len();
-            k /= axis.levels.len();
-        }
-        cases.push(axes.iter().zip(&indices).flat_map(|(a, &i)| level(a, i)).collect());
+/// The full design's case `k`: the mixed-radix digits of k, the last axis varying fastest.
+fn full_case(axes: &[Axis], mut k: usize) -> Assignments {
+    let mut indices = vec![0; axes.len()];
+    for (slot, axis) in indices.iter_mut().zip(axes).rev() {
+        *slot = k % axis.levels.len();
+        k /= axis.levels.len();
     }
-    Ok(cases)
+    axes.iter().zip(&indices).flat_map(|(a, &i)| level(a, i)).collect()
 }
 
-fn one_at_a_time(axes: &[Axis]) -> Vec<Assignments> {
-    let mut cases = vec![Vec::new()];
+/// The one-at-a-time design's case `k`: the base (no assignment), then each axis' levels in turn.
+fn one_at_a_time_case(axes: &[Axis], k: usize) -> Assignments {
+    let mut rest = k;
+    if rest == 0 {
+        return Vec::new();
+    }
+    rest -= 1;
     for axis in axes {
-        cases.extend((0..axis.levels.len()).map(|i| level(axis, i)));
+        if rest < axis.levels.len() {
+            return level(axis, rest);
+        }
+        rest -= axis.levels.len();
     }
-    cases
+    unreachable!("case {k} is past the design's count")
 }
 
-fn latin_hypercube(axes: &[Axis], samples: usize, seed: u64) -> Vec<Assignments> {
+/// The Latin hypercube's cases in order: one shuffled stratum order per axis (held, `samples` indices an
+/// axis), then a jitter inside each stratum drawn case by case.
+fn latin_hypercube(axes: &[Axis], samples: usize, seed: u64) -> impl Iterator<Item = Assignments> + '_ {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    // One shuffled stratum order per axis, then a jitter inside each stratum.
     let strata: Vec<Vec<usize>> = axes
         .iter()
         .map(|_| {
@@ -59,37 +63,54 @@ fn latin_hypercube(axes: &[Axis], samples: usize, seed: u64) -> Vec<Assignments>
             order
         })
         .collect();
-    (0..samples)
-        .map(|i| {
-            axes.iter()
-                .zip(&strata)
-                .flat_map(|(axis, order)| at_unit(axis, (order[i] as f64 + rng.random::<f64>()) / samples as f64))
-                .collect()
-        })
-        .collect()
-}
-
-fn sobol(axes: &[Axis], samples: usize, seed: u64) -> Vec<Assignments> {
-    let seed = (seed as u32) ^ ((seed >> 32) as u32);
-    (0..samples)
-        .map(|i| {
-            axes.iter()
-                .enumerate()
-                .flat_map(|(d, axis)| at_unit(axis, f64::from(sobol_burley::sample(i as u32, d as u32, seed))))
-                .collect()
-        })
-        .collect()
-}
-
-/// The assignments of every case of the spec's design, in order.
-pub fn expand(spec: &Spec) -> Result<Vec<Assignments>, String> {
-    if spec.samples > MAX_CASES {
-        return Err(format!("samples = {} is more than {MAX_CASES}", spec.samples));
-    }
-    Ok(match spec.design {
-        Design::Full => full(&spec.axes)?,
-        Design::OneAtATime => one_at_a_time(&spec.axes),
-        Design::LatinHypercube => latin_hypercube(&spec.axes, spec.samples, spec.seed),
-        Design::Sobol => sobol(&spec.axes, spec.samples, spec.seed),
+    (0..samples).map(move |i| {
+        axes.iter()
+            .zip(&strata)
+            .flat_map(|(axis, order)| at_unit(axis, (order[i] as f64 + rng.random::<f64>()) / samples as f64))
+            .collect()
     })
+}
+
+/// The scrambled Sobol design's case `i`.
+fn sobol_case(axes: &[Axis], i: usize, seed: u64) -> Assignments {
+    let seed = (seed as u32) ^ ((seed >> 32) as u32);
+    axes.iter()
+        .enumerate()
+        .flat_map(|(d, axis)| at_unit(axis, f64::from(sobol_burley::sample(i as u32, d as u32, seed))))
+        .collect()
+}
+
+/// How many cases the spec's design has, counted without making them (saturating: a count past u128 is as
+/// refused as any other above the limit).
+pub fn count(spec: &Spec) -> u128 {
+    match spec.design {
+        Design::Full => spec.axes.iter().fold(1u128, |n, a| n.saturating_mul(a.levels.len() as u128)),
+        Design::OneAtATime => 1 + spec.axes.iter().map(|a| a.levels.len() as u128).sum::<u128>(),
+        Design::LatinHypercube | Design::Sobol => spec.samples as u128,
+    }
+}
+
+/// The assignments of every case of the spec's design, in order, made one at a time as they are taken (only
+/// the Latin hypercube holds its stratum orders). A design of more than the spec's `max_cases` is refused
+/// before any case is made.
+pub fn stream(spec: &Spec) -> Result<Box<dyn Iterator<Item = Assignments> + '_>, String> {
+    let count = count(spec);
+    if count > spec.max_cases as u128 {
+        return Err(format!(
+            "the {:?} design has {count} cases, more than the limit of {}: shrink the spec, or raise the limit with --max-cases",
+            spec.design, spec.max_cases
+        ));
+    }
+    let (axes, count) = (&spec.axes, count as usize);
+    Ok(match spec.design {
+        Design::Full => Box::new((0..count).map(move |k| full_case(axes, k))),
+        Design::OneAtATime => Box::new((0..count).map(move |k| one_at_a_time_case(axes, k))),
+        Design::LatinHypercube => Box::new(latin_hypercube(axes, spec.samples, spec.seed)),
+        Design::Sobol => Box::new((0..count).map(move |i| sobol_case(axes, i, spec.seed))),
+    })
+}
+
+/// The assignments of every case of the spec's design, in order (see [`stream`]).
+pub fn expand(spec: &Spec) -> Result<Vec<Assignments>, String> {
+    Ok(stream(spec)?.collect())
 }

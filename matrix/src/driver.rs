@@ -36,15 +36,16 @@ pub enum MatrixError {
     Run(String),
 }
 
-/// The design's cases, in order.
+/// The design's cases, in order, each made as it is taken; an error is a case whose scenario is refused.
+pub fn design_cases(spec: &Spec) -> Result<impl Iterator<Item = Result<Case, String>> + '_, String> {
+    let count = design::count(spec) as usize;
+    let assignments = design::stream(spec)?;
+    Ok(assignments.enumerate().map(move |(i, a)| Case::new(design_id(i, count), &spec.base, a, &spec.engine_tag)))
+}
+
+/// The design's cases, in order, all at once (see [`design_cases`]).
 pub fn plan(spec: &Spec) -> Result<Vec<Case>, String> {
-    let assignments = design::expand(spec)?;
-    let count = assignments.len();
-    assignments
-        .into_iter()
-        .enumerate()
-        .map(|(i, a)| Case::new(design_id(i, count), &spec.base, a, &spec.engine_tag))
-        .collect()
+    design_cases(spec)?.collect()
 }
 
 /// Makes the folder `dir` and records the spec in it; refuses a folder of another spec unless `force`.
@@ -71,6 +72,32 @@ fn boundary_estimate(spec: &Spec, cases: &[Case]) -> usize {
         .map_or(0, |b| boundary::cells(b, cases).len() * (2 + ((b.hi - b.lo) / b.tolerance).log2().ceil() as usize))
 }
 
+/// Wall time (s) of one physics step and of one ideal-plant sample as measured by `cargo xtask bench` on this
+/// project's 2-core machine (1.41 us and about 2 us): what the estimate before a run assumes.
+const PHYSICS_STEP_SECONDS: f64 = 1.41e-6;
+const IDEAL_SAMPLE_SECONDS: f64 = 2e-6;
+
+/// About how long (s) `case` takes on one thread, from its simulated time and its plant.
+fn case_seconds(case: &Case) -> f64 {
+    let s = &case.scenario;
+    let stop = s.stop_time.unwrap_or_else(|| {
+        agv_controller::SampledController::new(s.controller.clone()).map_or(0.0, |c| c.trajectory().duration() + 5.0)
+    });
+    match s.plant {
+        agv_sim::PlantKind::Physics => stop / s.physics_plant.physics_step * PHYSICS_STEP_SECONDS,
+        agv_sim::PlantKind::Ideal => stop / s.controller.sample_time * IDEAL_SAMPLE_SECONDS,
+    }
+}
+
+/// "about 3 min" for `seconds`.
+fn about(seconds: f64) -> String {
+    match seconds {
+        s if s < 90.0 => format!("about {s:.0} s"),
+        s if s < 5400.0 => format!("about {:.0} min", s / 60.0),
+        s => format!("about {:.1} h", s / 3600.0),
+    }
+}
+
 /// Runs the matrix of `spec` (whose text is `spec_text`) as `options` say, and writes its report.
 pub fn run_matrix(spec: &Spec, spec_text: &str, options: &Options, engine: &dyn Engine) -> Result<(), MatrixError> {
     let spec = &Spec { engine_tag: engine.tag().to_string(), ..spec.clone() };
@@ -80,18 +107,22 @@ pub fn run_matrix(spec: &Spec, spec_text: &str, options: &Options, engine: &dyn 
     let known = ledger::load(&ledger_path).map_err(MatrixError::Run)?;
     let evaluator =
         Evaluator::new(spec, engine, known, &ledger_path, options.keep, &options.out).map_err(MatrixError::Run)?;
-    let missing = cases.iter().filter(|c| !evaluator.knows(c)).count();
-    evaluator.progress().add((missing + boundary_estimate(spec, &cases)) as u64);
-    eprintln!(
-        "agv matrix: {} cases, {} to run{}",
-        cases.len(),
-        missing,
-        if spec.boundary.is_some() { ", then the boundary search" } else { "" }
-    );
+    let missing: Vec<&Case> = cases.iter().filter(|c| !evaluator.knows(c)).collect();
+    evaluator.progress().add((missing.len() + boundary_estimate(spec, &cases)) as u64);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(options.jobs)
         .build()
         .map_err(|e| MatrixError::Run(e.to_string()))?;
+    // The first case to run stands for all: designs vary parameters, rarely the simulated time.
+    let estimate = missing.first().map_or(0.0, |c| case_seconds(c)) * missing.len() as f64;
+    eprintln!(
+        "agv matrix: {} cases, {} to run ({} on {} threads){}",
+        cases.len(),
+        missing.len(),
+        about(estimate / pool.current_num_threads() as f64),
+        pool.current_num_threads(),
+        if spec.boundary.is_some() { ", then the boundary search" } else { "" }
+    );
     let boundary = pool.install(|| -> Result<_, String> {
         cases.par_iter().try_for_each(|case| evaluator.evaluate(case).map(|_| ()))?;
         boundary::search(spec, &cases, &|case| evaluator.evaluate(case))

@@ -5,7 +5,7 @@
 use super::case::VERSION;
 use agv_sim::Metrics;
 use serde::{Deserialize, Serialize};
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 use std::fs::{File, OpenOptions};
 use std::io::{BufRead, BufReader, Seek, Write};
 use std::path::Path;
@@ -67,36 +67,61 @@ impl Record {
     }
 }
 
+/// The record on one whole line of a ledger, or what is wrong with the line.
+fn parse(line: &[u8]) -> Result<Record, String> {
+    let text = std::str::from_utf8(line).map_err(|e| format!("not UTF-8 ({e})"))?;
+    serde_json::from_str(text).map_err(|e| format!("not a ledger line ({e})"))
+}
+
 /// The records of a ledger file by hash (of this version), after dropping a torn last line from the file.
+///
+/// A whole line that is not a ledger line (an edit, a disk fault, bytes that are not UTF-8) is skipped with a
+/// warning on stderr naming its line: its case runs again, and every valid line around it is kept. A last line
+/// without its newline is a write torn by a kill: it is cut from the file, whatever its bytes.
 pub fn load(path: &Path) -> Result<HashMap<String, Record>, String> {
     let mut records = HashMap::new();
+    scan(path, &mut |record| {
+        records.insert(record.hash.clone(), record);
+    })?;
+    Ok(records)
+}
+
+/// The case hashes of a ledger file (of this version), as [`load`] reads it, without keeping the records:
+/// what a plan needs to know of a ledger.
+pub fn hashes(path: &Path) -> Result<HashSet<String>, String> {
+    let mut hashes = HashSet::new();
+    scan(path, &mut |record| {
+        hashes.insert(record.hash);
+    })?;
+    Ok(hashes)
+}
+
+/// Hands each record of this version in the ledger file to `take`, as [`load`] says.
+fn scan(path: &Path, take: &mut dyn FnMut(Record)) -> Result<(), String> {
     let Ok(file) = OpenOptions::new().read(true).write(true).open(path) else {
-        return Ok(records);
+        return Ok(());
     };
     let mut good_length = 0u64;
     let mut reader = BufReader::new(&file);
-    let mut line = String::new();
-    loop {
+    let mut line = Vec::new();
+    for number in 1.. {
         line.clear();
-        let read = reader.read_line(&mut line).map_err(|e| format!("{}: {e}", path.display()))?;
-        if read == 0 {
-            break;
+        let read = reader.read_until(b'\n', &mut line).map_err(|e| format!("{}: {e}", path.display()))?;
+        if read == 0 || line.last() != Some(&b'\n') {
+            break; // the end, or a line torn by a kill mid-write
         }
-        if !line.ends_with('\n') {
-            break; // torn by a kill mid-write
-        }
-        let record: Record = serde_json::from_str(&line)
-            .map_err(|e| format!("{}: line after byte {good_length}: {e}", path.display()))?;
         good_length += read as u64;
-        if record.version == VERSION {
-            records.insert(record.hash.clone(), record);
+        match parse(&line) {
+            Ok(record) if record.version == VERSION => take(record),
+            Ok(_) => {}
+            Err(why) => eprintln!("agv matrix: {} line {number}: {why}; skipped, its case runs again", path.display()),
         }
     }
     if file.metadata().map_err(|e| e.to_string())?.len() != good_length {
         eprintln!("agv matrix: dropping a torn last line of {}", path.display());
         file.set_len(good_length).map_err(|e| format!("{}: {e}", path.display()))?;
     }
-    Ok(records)
+    Ok(())
 }
 
 /// The ledger open for appending.

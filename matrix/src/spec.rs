@@ -105,7 +105,12 @@ pub struct Spec {
     pub controller_fmu: toml::Table,
     /// The engine's tag that case hashes carry: set by the driver once the engine is loaded ("" native).
     pub engine_tag: String,
+    /// Most cases the design may have ([`crate::design::DEFAULT_MAX_CASES`] unless `--max-cases` says more).
+    pub max_cases: usize,
 }
+
+/// Most values one `range` or `log_range` axis may have: an axis is made when the spec is read.
+pub const MAX_RANGE_VALUES: usize = 1_000_000;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -168,6 +173,9 @@ fn range_levels(name: &str, range: RawRange, log: bool) -> Result<(Vec<f64>, Con
     let RawRange { start, stop, num } = range;
     if num == 0 {
         return Err(format!("axis `{name}`: num = 0 gives an empty range"));
+    }
+    if num > MAX_RANGE_VALUES {
+        return Err(format!("axis `{name}`: num = {num} is more than the {MAX_RANGE_VALUES} values an axis may have"));
     }
     if !start.is_finite() || !stop.is_finite() {
         return Err(format!("axis `{name}`: start and stop must be finite, got {start} and {stop}"));
@@ -306,6 +314,7 @@ impl Spec {
             heatmap_metric,
             controller_fmu: raw.controller_fmu,
             engine_tag: String::new(),
+            max_cases: crate::design::DEFAULT_MAX_CASES,
         })
     }
 

@@ -4,14 +4,13 @@
 
 use super::boundary;
 use super::case::{self, Case, VERSION};
-use super::driver::{plan, MatrixError};
+use super::driver::{design_cases, plan, MatrixError};
 use super::engine::Engine;
 use super::ledger::{self, Record};
 use super::report;
 use super::runner::execute;
 use super::spec::Spec;
 use agv_sim::Scenario;
-use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
 use std::io::{BufRead, Write};
@@ -49,61 +48,151 @@ pub fn pending(spec: &Spec, known: &HashMap<String, Record>) -> Result<Vec<Case>
     boundary::pending(spec, &design, known)
 }
 
+/// Writes the cases of `spec` still to run as JSON lines (see [`pending`]), given the ledger at `ledger` (none:
+/// every case). Without a boundary search the design streams through case by case and only the ledger's case
+/// hashes are held; with one, the design and the ledger's records are, as the search needs them. Returns how
+/// many cases it wrote.
+pub fn write_pending(spec: &Spec, ledger: Option<&Path>, out: &mut impl Write) -> Result<usize, MatrixError> {
+    if spec.boundary.is_some() {
+        let known = match ledger {
+            Some(path) => ledger::load(path).map_err(MatrixError::Run)?,
+            None => HashMap::new(),
+        };
+        let cases = pending(spec, &known).map_err(MatrixError::Input)?;
+        write_plan(&cases, out).map_err(MatrixError::Run)?;
+        return Ok(cases.len());
+    }
+    let known = match ledger {
+        Some(path) => ledger::hashes(path).map_err(MatrixError::Run)?,
+        None => Default::default(),
+    };
+    let mut written = 0;
+    for case in design_cases(spec).map_err(MatrixError::Input)? {
+        let case = case.map_err(MatrixError::Input)?;
+        if !known.contains(&case.hash) {
+            write_line(&case, out).map_err(MatrixError::Run)?;
+            written += 1;
+        }
+    }
+    out.flush().map_err(|e| MatrixError::Run(e.to_string()))?;
+    Ok(written)
+}
+
+/// Writes `case` as a JSON line.
+fn write_line(case: &Case, out: &mut impl Write) -> Result<(), String> {
+    let line = serde_json::to_string(&PlannedCase::of(case)).map_err(|e| e.to_string())?;
+    writeln!(out, "{line}").map_err(|e| e.to_string())
+}
+
 /// Writes each case of `cases` as a JSON line.
 pub fn write_plan(cases: &[Case], out: &mut impl Write) -> Result<(), String> {
     for case in cases {
-        let line = serde_json::to_string(&PlannedCase::of(case)).map_err(|e| e.to_string())?;
-        writeln!(out, "{line}").map_err(|e| e.to_string())?;
+        write_line(case, out)?;
     }
     out.flush().map_err(|e| e.to_string())
 }
 
-/// Reads case lines, checking each hash against this program's for the engine of `engine_tag`: a plan made by
-/// another `agv` version, for another engine, or with an edited scenario is refused, naming the case, rather
-/// than run under the wrong key.
-pub fn read_cases(input: impl BufRead, engine_tag: &str) -> Result<Vec<Case>, MatrixError> {
-    let mut cases = Vec::new();
-    for (n, line) in input.lines().enumerate() {
-        let line = line.map_err(|e| MatrixError::Run(format!("reading the cases: {e}")))?;
-        if line.trim().is_empty() {
-            continue;
-        }
-        let planned: PlannedCase =
-            serde_json::from_str(&line).map_err(|e| MatrixError::Input(format!("case line {}: {e}", n + 1)))?;
-        let hash = case::hash(&planned.scenario, engine_tag);
-        if hash != planned.hash {
-            return Err(MatrixError::Input(format!(
-                "case {} (line {}): its hash is {} but this agv {VERSION} computes {hash}: the plan was made by another agv version or for another engine, or its scenario was changed",
-                planned.id,
-                n + 1,
-                planned.hash
-            )));
-        }
-        cases.push(Case { id: planned.id, assignments: Vec::new(), scenario: planned.scenario, hash });
+/// The case of one plan line, checked against this program's hash for the engine of `engine_tag`: a plan made
+/// by another `agv` version, for another engine, or with an edited scenario is refused, naming the case,
+/// rather than run under the wrong key.
+fn case_of(line: &str, number: usize, engine_tag: &str) -> Result<Case, MatrixError> {
+    let planned: PlannedCase =
+        serde_json::from_str(line).map_err(|e| MatrixError::Input(format!("case line {number}: {e}")))?;
+    let hash = case::hash(&planned.scenario, engine_tag);
+    if hash != planned.hash {
+        return Err(MatrixError::Input(format!(
+            "case {} (line {number}): its hash is {} but this agv {VERSION} computes {hash}: the plan was made by another agv version or for another engine, or its scenario was changed",
+            planned.id, planned.hash
+        )));
     }
-    Ok(cases)
+    Ok(Case { id: planned.id, assignments: Vec::new(), scenario: planned.scenario, hash })
 }
 
-/// Runs `cases` on `engine` on `jobs` threads (0: one per core), writing one ledger line per case to `out` as each
-/// finishes (order of finishing). A case that fails or diverges is a line too.
+/// The cases of plan lines, read and checked one at a time as they are taken (see [`case_of`]).
+pub fn case_lines<'a>(
+    input: impl BufRead + 'a,
+    engine_tag: &'a str,
+) -> impl Iterator<Item = Result<Case, MatrixError>> + 'a {
+    input.lines().enumerate().filter_map(move |(n, line)| match line {
+        Err(e) => Some(Err(MatrixError::Run(format!("reading the cases: {e}")))),
+        Ok(line) if line.trim().is_empty() => None,
+        Ok(line) => Some(case_of(&line, n + 1, engine_tag)),
+    })
+}
+
+/// Reads every case line at once (see [`case_lines`]).
+pub fn read_cases(input: impl BufRead, engine_tag: &str) -> Result<Vec<Case>, MatrixError> {
+    case_lines(input, engine_tag).collect()
+}
+
+/// Cases read ahead per thread: enough that a thread never waits for the reader on cases of a millisecond,
+/// few enough that memory stays flat (a case line is a few kB).
+const QUEUED_PER_JOB: usize = 64;
+
+/// Runs `cases` on `engine` on `jobs` threads (0: one per core) as they arrive, writing one ledger line per
+/// case to `out` as each finishes (order of finishing); a case that fails or diverges is a line too. At most
+/// [`QUEUED_PER_JOB`] cases a thread wait between the reader and the threads, so memory does not grow with the
+/// number of cases. A
+/// bad case line stops the reading: the cases before it still finish and are written, then it is refused.
 pub fn run_cases(
-    cases: &[Case],
+    cases: impl Iterator<Item = Result<Case, MatrixError>>,
     engine: &dyn Engine,
     jobs: usize,
     out: &mut (impl Write + Send),
-) -> Result<(), MatrixError> {
-    let pool =
-        rayon::ThreadPoolBuilder::new().num_threads(jobs).build().map_err(|e| MatrixError::Run(e.to_string()))?;
+) -> Result<usize, MatrixError> {
+    let jobs = if jobs == 0 { std::thread::available_parallelism().map_or(1, |n| n.get()) } else { jobs };
+    let (send, receive) = std::sync::mpsc::sync_channel::<Case>(QUEUED_PER_JOB * jobs);
+    let receive = Mutex::new(receive);
     let out = Mutex::new(out);
-    pool.install(|| {
-        cases.par_iter().try_for_each(|case| {
-            let (record, _) = execute(case, engine);
-            let line = serde_json::to_string(&record).map_err(|e| e.to_string())?;
-            let mut out = out.lock().expect("output lock");
-            writeln!(out, "{line}").and_then(|()| out.flush()).map_err(|e| format!("writing a result: {e}"))
-        })
-    })
-    .map_err(MatrixError::Run)
+    let failure = Mutex::new(None::<MatrixError>);
+    let mut done = 0;
+    std::thread::scope(|scope| {
+        let workers: Vec<_> = (0..jobs)
+            .map(|_| {
+                scope.spawn(|| -> Result<usize, MatrixError> {
+                    let mut ran = 0;
+                    loop {
+                        // The queue's lock is held for the receiving only, not through the case.
+                        let next = receive.lock().expect("queue lock").recv();
+                        let Ok(case) = next else { break };
+                        let (record, _) = execute(&case, engine);
+                        let line = serde_json::to_string(&record).map_err(|e| MatrixError::Run(e.to_string()))?;
+                        let mut out = out.lock().expect("output lock");
+                        writeln!(out, "{line}")
+                            .and_then(|()| out.flush())
+                            .map_err(|e| MatrixError::Run(format!("writing a result: {e}")))?;
+                        ran += 1;
+                    }
+                    Ok(ran)
+                })
+            })
+            .collect();
+        for case in cases {
+            match case {
+                Ok(case) => {
+                    // A send fails only when every worker stopped on a write error, which they report.
+                    if send.send(case).is_err() {
+                        break;
+                    }
+                }
+                Err(e) => {
+                    *failure.lock().expect("failure lock") = Some(e);
+                    break;
+                }
+            }
+        }
+        drop(send);
+        for worker in workers {
+            match worker.join().expect("a worker panicked outside a case") {
+                Ok(ran) => done += ran,
+                Err(e) => *failure.lock().expect("failure lock") = Some(e),
+            }
+        }
+    });
+    match failure.into_inner().expect("failure lock") {
+        Some(e) => Err(e),
+        None => Ok(done),
+    }
 }
 
 /// Writes the report of the matrix in `dir` from its `spec.toml` and `results.jsonl`; refuses when the ledger
@@ -128,4 +217,45 @@ pub fn report_dir(dir: &Path) -> Result<(), MatrixError> {
         |case: &Case| known.get(&case.hash).cloned().ok_or_else(|| format!("case {} is not in the ledger", case.id));
     let boundary = boundary::search(&spec, &cases, &lookup).map_err(MatrixError::Run)?;
     report::write(dir, &spec, &text, &cases, &boundary, &known).map_err(MatrixError::Run)
+}
+
+/// Appends the ledger lines of `input` (what `agv matrix run` printed, here or on a worker) to the ledger of
+/// the matrix in `dir`, each case once: a line whose case is recorded already is left out. Returns how many
+/// were appended. A line that is not a ledger line of this agv version is refused, naming it, before any line
+/// is written, so that the ledger stays one implementation's.
+pub fn record(dir: &Path, input: impl BufRead) -> Result<usize, MatrixError> {
+    let path = dir.join("results.jsonl");
+    if !dir.join("spec.toml").exists() {
+        return Err(MatrixError::Input(format!(
+            "{} holds no matrix: run `agv matrix plan SPEC --out DIR` first",
+            dir.display()
+        )));
+    }
+    let mut known = ledger::load(&path).map_err(MatrixError::Run)?;
+    let mut fresh = Vec::new();
+    for (n, line) in input.lines().enumerate() {
+        let line = line.map_err(|e| MatrixError::Input(format!("result line {}: {e}", n + 1)))?;
+        if line.trim().is_empty() {
+            continue;
+        }
+        let record: Record = serde_json::from_str(&line)
+            .map_err(|e| MatrixError::Input(format!("result line {}: not a ledger line: {e}", n + 1)))?;
+        if record.version != VERSION {
+            return Err(MatrixError::Input(format!(
+                "result line {}: case {} was run by agv {}, this is agv {VERSION}",
+                n + 1,
+                record.id,
+                record.version
+            )));
+        }
+        if !known.contains_key(&record.hash) {
+            known.insert(record.hash.clone(), record.clone());
+            fresh.push(record);
+        }
+    }
+    let mut ledger = ledger::Ledger::open(&path).map_err(MatrixError::Run)?;
+    for record in &fresh {
+        ledger.append(record).map_err(MatrixError::Run)?;
+    }
+    Ok(fresh.len())
 }

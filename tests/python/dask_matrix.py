@@ -15,7 +15,10 @@ from dask.distributed import Client, LocalCluster
 from helpers import fail
 
 BIN = Path(sys.executable).parent
-ENV = dict(os.environ, PATH=f"{BIN}{os.pathsep}{os.environ.get('PATH', '')}")
+# As a user who has not activated the venv: its bin folder is not on PATH, so the driver and the workers must
+# find the `agv` the wheel installed beside their interpreter.
+ENV = {k: v for k, v in os.environ.items() if k != "VIRTUAL_ENV"}
+ENV["PATH"] = os.pathsep.join(p for p in os.environ.get("PATH", "").split(os.pathsep) if p and Path(p) != BIN)
 WORK = Path(sys.argv[1]) if len(sys.argv) > 1 else Path(".")
 SPEC = WORK / "spec.toml"
 SPEC_TEXT = (

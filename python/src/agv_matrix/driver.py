@@ -3,7 +3,8 @@
 Round by round, `agv matrix plan SPEC --out DIR` lists the cases the ledger DIR/results.jsonl lacks (the design's,
 then the boundary search's next step in every cell); they go to the workers in chunks (`Client.map`,
 `pure=False`), each chunk through `agv matrix run` on the worker; the result lines stream back (`as_completed`)
-and are appended to the ledger, one whole line at a time, each case once. When `plan` prints nothing,
+and go to `agv matrix record DIR`, which appends them to the ledger, each case once: the ledger has one
+implementation, `agv`'s. When `plan` prints nothing,
 `agv matrix report DIR` writes the same files as a local `agv matrix` run. Run the same command again and only
 the missing cases go out.
 
@@ -12,11 +13,11 @@ diverges is a result like any other and is recorded, never retried. Workers must
 the driver: the driver checks `agv --version` on every worker before anything runs.
 """
 import argparse
-import json
 import os
 import shutil
 import subprocess
 import sys
+import sysconfig
 from pathlib import Path
 
 
@@ -29,10 +30,13 @@ class DriverError(Exception):
 
 
 def agv_path():
-    """The `agv` binary: $AGV, else the one on PATH (the wheel puts it there)."""
-    path = os.environ.get("AGV") or shutil.which("agv")
+    """The `agv` binary: $AGV; else the one the wheel installed beside the running interpreter (its scripts
+    directory, so that `venv/bin/python -m agv_matrix` and `venv/bin/dask worker` need no activated venv);
+    else the one on PATH."""
+    beside = Path(sysconfig.get_path("scripts")) / "agv"
+    path = os.environ.get("AGV") or (str(beside) if beside.is_file() else None) or shutil.which("agv")
     if not path:
-        raise DriverError("no `agv` on PATH: install this package's wheel, or set AGV", 2)
+        raise DriverError(f"no `agv` beside this Python ({beside}) nor on PATH: install this package's wheel, or set AGV", 2)
     return path
 
 
@@ -68,35 +72,10 @@ def run_chunk(lines, expected_version):
     return done.stdout.splitlines()
 
 
-class Ledger:
-    """DIR/results.jsonl as the driver appends to it: whole lines, each case (hash) once."""
-
-    def __init__(self, path):
-        self.path = Path(path)
-        self.hashes = set()
-        if self.path.exists():
-            data = self.path.read_bytes()
-            # A driver killed mid-write leaves a torn last line: drop it, as `agv matrix` does.
-            keep = data[: data.rfind(b"\n") + 1]
-            if len(keep) != len(data):
-                self.path.write_bytes(keep)
-            for line in keep.decode().splitlines():
-                if line.strip():
-                    self.hashes.add(json.loads(line)["hash"])
-        self.file = open(self.path, "a", encoding="utf-8")
-
-    def append(self, line):
-        """Appends a result line unless its case is recorded; True when appended."""
-        case = json.loads(line)["hash"]
-        if case in self.hashes:
-            return False
-        self.file.write(line + "\n")
-        self.file.flush()
-        self.hashes.add(case)
-        return True
-
-    def close(self):
-        self.file.close()
+def record(out, lines):
+    """Hands result lines to `agv matrix record OUT`, which appends those not yet in the ledger."""
+    if lines:
+        agv("matrix", "record", str(out), stdin="".join(line + "\n" for line in lines))
 
 
 def check_workers(client, expected):
@@ -121,20 +100,16 @@ def run_matrix(client, spec, out, chunk, force, retries, log):
     Path(out).mkdir(parents=True, exist_ok=True)
     plan_args = ["matrix", "plan", str(spec), "--out", str(out)] + (["--force"] if force else [])
     agv(*plan_args)  # records the spec in DIR, or refuses another spec's folder
-    ledger = Ledger(Path(out) / "results.jsonl")
-    try:
-        for round_number in range(1, 10_000):
-            lines = [line for line in agv(*plan_args).splitlines() if json.loads(line)["hash"] not in ledger.hashes]
-            if not lines:
-                break
-            chunks = [lines[i : i + chunk] for i in range(0, len(lines), chunk)]
-            log(f"agv-matrix: round {round_number}: {len(lines)} cases in {len(chunks)} chunks")
-            futures = client.map(run_chunk, chunks, expected_version=expected, pure=False, retries=retries)
-            for future in as_completed(futures):
-                for line in future.result():
-                    ledger.append(line)
-    finally:
-        ledger.close()
+    for round_number in range(1, 10_000):
+        # `plan --out` lists only what the ledger lacks.
+        lines = agv(*plan_args).splitlines()
+        if not lines:
+            break
+        chunks = [lines[i : i + chunk] for i in range(0, len(lines), chunk)]
+        log(f"agv-matrix: round {round_number}: {len(lines)} cases in {len(chunks)} chunks")
+        futures = client.map(run_chunk, chunks, expected_version=expected, pure=False, retries=retries)
+        for future in as_completed(futures):
+            record(out, future.result())
     agv("matrix", "report", str(out))
     log(f"agv-matrix: wrote {out}")
 
