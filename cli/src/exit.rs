@@ -32,9 +32,10 @@ impl Failure {
 
 impl From<MatrixError> for Failure {
     fn from(e: MatrixError) -> Self {
-        match e {
-            MatrixError::Input(m) => Failure::input(m),
-            MatrixError::Run(m) => Failure::run(m),
+        if e.is_input() {
+            Failure::input(e.to_string())
+        } else {
+            Failure::run(e.to_string())
         }
     }
 }

@@ -26,7 +26,7 @@ fn fmu_engine(args: &EngineArgs, controller_parameters: &toml::Table) -> Result<
         controller_fmu: args.controller_fmu.clone(),
         controller_parameters: controller_parameters.clone(),
     };
-    Ok(Box::new(agv_fmu_engine::FmuEngine::new(&options).map_err(Failure::input)?))
+    Ok(Box::new(agv_fmu_engine::FmuEngine::new(&options).map_err(|e| Failure::input(e.to_string()))?))
 }
 
 #[cfg(not(feature = "fmu-engine"))]

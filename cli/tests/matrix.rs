@@ -20,7 +20,7 @@ fn temp(name: &str) -> PathBuf {
 }
 
 fn refusal(text: &str) -> String {
-    Spec::from_toml(text).err().unwrap_or_else(|| panic!("accepted:\n{text}"))
+    Spec::from_toml(text).err().unwrap_or_else(|| panic!("accepted:\n{text}")).to_string()
 }
 
 #[test]

@@ -1,5 +1,6 @@
 //! The fmu engine: the FMUs loaded once, instantiated and run per case.
 
+use crate::error::FmuError;
 use crate::parameters;
 use crate::slave::{Import, Kind, Slave, Variables};
 use crate::wrappers::{FmuController, FmuPlant};
@@ -36,26 +37,28 @@ pub struct FmuEngine {
 }
 
 /// SHA-256 (hex) of a file.
-fn file_hash(path: &Path) -> Result<String, String> {
-    let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
+fn file_hash(path: &Path) -> Result<String, FmuError> {
+    let bytes = std::fs::read(path).map_err(|e| FmuError::from(format!("{}: {e}", path.display())))?;
     Ok(Sha256::digest(&bytes).iter().map(|b| format!("{b:02x}")).collect())
 }
 
 /// A `[controller_fmu]` value as the FMU variable's kind wants it.
-fn fmu_value(name: &str, value: &toml::Value, kind: Kind) -> Result<Value, String> {
+fn fmu_value(name: &str, value: &toml::Value, kind: Kind) -> Result<Value, FmuError> {
     match (kind, value) {
         (Kind::Real, toml::Value::Float(f)) => Ok(Value::Real(*f)),
         (Kind::Real, toml::Value::Integer(i)) => Ok(Value::Real(*i as f64)),
         (Kind::Integer, toml::Value::Integer(i)) => i32::try_from(*i)
             .map(Value::Integer)
-            .map_err(|_| format!("[controller_fmu] {name} = {i} does not fit an Int32")),
+            .map_err(|_| FmuError::from(format!("[controller_fmu] {name} = {i} does not fit an Int32"))),
         (Kind::Boolean, toml::Value::Boolean(b)) => Ok(Value::Boolean(*b)),
-        (kind, value) => Err(format!("[controller_fmu] {name} = {value}: the FMU's variable is {kind:?}")),
+        (kind, value) => {
+            Err(FmuError::from(format!("[controller_fmu] {name} = {value}: the FMU's variable is {kind:?}")))
+        }
     }
 }
 
 /// Sets `values` on `slave`, one call per kind.
-fn set_all(slave: &mut Slave, values: &[(u32, Value)]) -> Result<(), String> {
+fn set_all(slave: &mut Slave, values: &[(u32, Value)]) -> Result<(), FmuError> {
     for (vr, value) in values {
         match value {
             Value::Real(v) => slave.set_real(&[*vr], &[*v])?,
@@ -71,11 +74,14 @@ fn by_reference(
     values: Vec<(&'static str, Value)>,
     variables: &Variables,
     model: &str,
-) -> Result<Vec<(u32, Value)>, String> {
+) -> Result<Vec<(u32, Value)>, FmuError> {
     values
         .into_iter()
         .map(|(name, value)| {
-            variables.get(name).map(|&(vr, _)| (vr, value)).ok_or(format!("{model} has no parameter {name}"))
+            variables
+                .get(name)
+                .map(|&(vr, _)| (vr, value))
+                .ok_or_else(|| FmuError::from(format!("{model} has no parameter {name}")))
         })
         .collect()
 }
@@ -83,21 +89,21 @@ fn by_reference(
 impl FmuEngine {
     /// Loads the FMUs; refuses a controller FMU without the loop's interface or a `[controller_fmu]` value
     /// that does not fit it.
-    pub fn new(options: &FmuEngineOptions) -> Result<Self, String> {
+    pub fn new(options: &FmuEngineOptions) -> Result<Self, FmuError> {
         let version = match options.fmi_version {
             2 => "2.0",
             3 => "3.0",
-            other => return Err(format!("--fmi-version {other}: 2 or 3")),
+            other => return Err(FmuError::from(format!("--fmi-version {other}: 2 or 3"))),
         };
         let ours = |model: &str| options.fmu_dir.join(version).join(format!("{model}.fmu"));
         let controller_path = options.controller_fmu.clone().unwrap_or_else(|| ours("AgvController"));
         let plant_path = ours("AgvPlant");
         for path in [&controller_path, &plant_path] {
             if !path.exists() {
-                return Err(format!(
+                return Err(FmuError::from(format!(
                     "{} does not exist: build the FMUs with `cargo xtask fmu`, or point --fmu-dir at them",
                     path.display()
-                ));
+                )));
             }
         }
         let controller = Import::load(&controller_path, options.fmi_version)?;
@@ -108,9 +114,9 @@ impl FmuEngine {
         }
         let mut controller_parameters = Vec::new();
         for (name, value) in &options.controller_parameters {
-            let &(vr, kind) = controller_variables
-                .get(name)
-                .ok_or(format!("[controller_fmu] {name}: {} has no such variable", controller_path.display()))?;
+            let &(vr, kind) = controller_variables.get(name).ok_or_else(|| {
+                FmuError::from(format!("[controller_fmu] {name}: {} has no such variable", controller_path.display()))
+            })?;
             controller_parameters.push((vr, fmu_value(name, value, kind)?));
         }
         let plant = Import::load(&plant_path, options.fmi_version)?;
@@ -134,7 +140,7 @@ impl FmuEngine {
         // The observer: this project's controller with the scenario's parameters, for the reference.
         let observer = SampledController::new(scenario.controller.clone())?;
         let trajectory = observer.trajectory().clone();
-        let refuse = |what: &'static str| move |m: String| ParamError::new(what, m);
+        let refuse = |what: &'static str| move |m: FmuError| ParamError::new(what, m.0);
         let mut controller = self.controller.instantiate("controller").map_err(refuse("controller_fmu"))?;
         let controller_values = if self.foreign {
             self.controller_parameters.clone()

@@ -4,8 +4,10 @@
 //! crate's bindings need libclang to build).
 
 pub mod engine;
+pub mod error;
 pub mod parameters;
 pub mod slave;
 mod wrappers;
 
 pub use engine::{FmuEngine, FmuEngineOptions};
+pub use error::FmuError;

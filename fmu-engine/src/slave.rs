@@ -1,5 +1,6 @@
 //! One FMU instance behind one interface for FMI 2 and FMI 3 Co-Simulation, with its variables found by name.
 
+use crate::error::FmuError;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation as _, Common as _};
 use fmi::fmi3::import::Fmi3Import;
@@ -28,7 +29,7 @@ pub enum Import {
 }
 
 /// Unpacks an FMU into a temporary folder; returns it with the model description's text.
-fn unpack(path: &Path) -> Result<(tempfile::TempDir, String), String> {
+fn unpack(path: &Path) -> Result<(tempfile::TempDir, String), FmuError> {
     let what = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
     let file = std::fs::File::open(path).map_err(|e| what(&e))?;
     let mut archive = zip::ZipArchive::new(file).map_err(|e| what(&e))?;
@@ -58,7 +59,7 @@ pub type Variables = HashMap<String, (u32, Kind)>;
 
 impl Import {
     /// Unpacks the FMU at `path` (FMI 2 or 3, as its model description says).
-    pub fn load(path: &Path, version: u8) -> Result<Import, String> {
+    pub fn load(path: &Path, version: u8) -> Result<Import, FmuError> {
         let what = |e: fmi::Error| format!("{}: {e}", path.display());
         match version {
             2 => Ok(Import::V2(fmi::import::from_path(path).map_err(what)?)),
@@ -66,7 +67,7 @@ impl Import {
                 let (dir, xml) = unpack(path)?;
                 Ok(Import::V3(Fmi3Import::new(dir, &fmi_schema_spelling(&xml)).map_err(what)?))
             }
-            other => Err(format!("FMI version {other}: 2 or 3")),
+            other => Err(FmuError::from(format!("FMI version {other}: 2 or 3"))),
         }
     }
 
@@ -110,16 +111,16 @@ impl Import {
     }
 
     /// A new Co-Simulation instance.
-    pub fn instantiate(&self, name: &str) -> Result<Slave, String> {
+    pub fn instantiate(&self, name: &str) -> Result<Slave, FmuError> {
         match self {
             Import::V2(import) => import
                 .instantiate_cs(name, false, true)
                 .map(Slave::V2)
-                .map_err(|e| format!("instantiating {name}: {e}")),
+                .map_err(|e| FmuError::from(format!("instantiating {name}: {e}"))),
             Import::V3(import) => import
                 .instantiate_cs(name, false, true, false, false, &[])
                 .map(Slave::V3)
-                .map_err(|e| format!("instantiating {name}: {e}")),
+                .map_err(|e| FmuError::from(format!("instantiating {name}: {e}"))),
         }
     }
 }
@@ -134,13 +135,13 @@ pub enum Slave {
 }
 
 /// An FMI call's failure as text.
-fn failed(call: &str, e: impl std::fmt::Debug) -> String {
-    format!("{call} failed: {e:?}")
+fn failed(call: &str, e: impl std::fmt::Debug) -> FmuError {
+    FmuError(format!("{call} failed: {e:?}"))
 }
 
 impl Slave {
     /// Sets Reals.
-    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), String> {
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), FmuError> {
         match self {
             Slave::V2(i) => i.set_real(vrs, values).map(|_| ()).map_err(|e| failed("setReal", e)),
             Slave::V3(i) => i.set_float64(vrs, values).map(|_| ()).map_err(|e| failed("setFloat64", e)),
@@ -148,7 +149,7 @@ impl Slave {
     }
 
     /// Sets Integers.
-    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), String> {
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), FmuError> {
         match self {
             Slave::V2(i) => i.set_integer(vrs, values).map(|_| ()).map_err(|e| failed("setInteger", e)),
             Slave::V3(i) => i.set_int32(vrs, values).map(|_| ()).map_err(|e| failed("setInt32", e)),
@@ -156,7 +157,7 @@ impl Slave {
     }
 
     /// Sets Booleans.
-    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), String> {
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), FmuError> {
         match self {
             Slave::V2(i) => {
                 let ints: Vec<i32> = values.iter().map(|&b| b as i32).collect();
@@ -167,7 +168,7 @@ impl Slave {
     }
 
     /// Gets Reals.
-    pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
+    pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), FmuError> {
         match self {
             Slave::V2(i) => i.get_real(vrs, values).map(|_| ()).map_err(|e| failed("getReal", e)),
             Slave::V3(i) => i.get_float64(vrs, values).map(|_| ()).map_err(|e| failed("getFloat64", e)),
@@ -175,7 +176,7 @@ impl Slave {
     }
 
     /// Gets Integers.
-    pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), String> {
+    pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), FmuError> {
         match self {
             Slave::V2(i) => i.get_integer(vrs, values).map(|_| ()).map_err(|e| failed("getInteger", e)),
             Slave::V3(i) => i.get_int32(vrs, values).map(|_| ()).map_err(|e| failed("getInt32", e)),
@@ -183,7 +184,7 @@ impl Slave {
     }
 
     /// Gets Booleans.
-    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), String> {
+    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), FmuError> {
         match self {
             Slave::V2(i) => {
                 let mut ints = vec![0; values.len()];
@@ -198,7 +199,7 @@ impl Slave {
     }
 
     /// Initialises at `start` (s): the parameters are set before this.
-    pub fn initialize(&mut self, start: f64) -> Result<(), String> {
+    pub fn initialize(&mut self, start: f64) -> Result<(), FmuError> {
         match self {
             Slave::V2(i) => {
                 i.setup_experiment(None, start, None).map_err(|e| failed("setupExperiment", e))?;
@@ -213,7 +214,7 @@ impl Slave {
     }
 
     /// doStep from `t` over `h` (s).
-    pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), FmuError> {
         match self {
             Slave::V2(i) => i.do_step(t, h, true).map(|_| ()).map_err(|e| failed(&format!("doStep at t = {t}"), e)),
             Slave::V3(i) => {

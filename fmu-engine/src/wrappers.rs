@@ -6,6 +6,7 @@
 //! same encoder counts, and its limits count as inactive.
 
 use super::slave::{Kind, Slave, Variables};
+use crate::error::FmuError;
 use agv_controller::kinematics::WheelSpeeds;
 use agv_controller::limits::LimitFlags;
 use agv_controller::odometry::EncoderCounts;
@@ -48,7 +49,7 @@ impl<O: 'static> Readback<O> {
     }
 
     /// Reads them all from `slave` into `out`.
-    fn read(&self, slave: &mut Slave, out: &mut O) -> Result<(), String> {
+    fn read(&self, slave: &mut Slave, out: &mut O) -> Result<(), FmuError> {
         let mut reals = vec![0.0; self.reals.len()];
         slave.get_real(&self.reals, &mut reals)?;
         for (set, v) in self.real_setters.iter().zip(reals) {
@@ -73,11 +74,11 @@ impl<O: 'static> Readback<O> {
 }
 
 /// The value reference of `name` if the FMU has it with `kind`.
-pub fn find(variables: &Variables, name: &str, kind: Kind, model: &str) -> Result<u32, String> {
+pub fn find(variables: &Variables, name: &str, kind: Kind, model: &str) -> Result<u32, FmuError> {
     match variables.get(name) {
         Some(&(vr, k)) if k == kind => Ok(vr),
-        Some(&(_, k)) => Err(format!("{model}: {name} is {k:?}, the loop needs {kind:?}")),
-        None => Err(format!("{model}: no variable {name}, which the loop needs")),
+        Some(&(_, k)) => Err(FmuError::from(format!("{model}: {name} is {k:?}, the loop needs {kind:?}"))),
+        None => Err(FmuError::from(format!("{model}: no variable {name}, which the loop needs"))),
     }
 }
 
@@ -96,7 +97,7 @@ pub struct FmuController {
 
 impl FmuController {
     /// Wraps an initialised `slave`; `observer` is this project's controller with the scenario's parameters.
-    pub fn new(slave: Slave, observer: SampledController, variables: &Variables) -> Result<Self, String> {
+    pub fn new(slave: Slave, observer: SampledController, variables: &Variables) -> Result<Self, FmuError> {
         let model = "controller FMU";
         let counts = [
             find(variables, "encoderLeft", Kind::Integer, model)?,
@@ -113,7 +114,7 @@ impl FmuController {
     }
 
     /// The FMU's outputs for `counts` on top of what the observer computes.
-    fn outputs(&mut self, counts: EncoderCounts, observed: ControlOutput) -> Result<ControlOutput, String> {
+    fn outputs(&mut self, counts: EncoderCounts, observed: ControlOutput) -> Result<ControlOutput, FmuError> {
         self.slave.set_integer(&self.counts, &[counts.left, counts.right])?;
         let mut out = observed;
         if !self.tells_limits {
@@ -131,14 +132,14 @@ impl FmuController {
 impl LoopController for FmuController {
     fn preview(&mut self, counts: EncoderCounts) -> Result<ControlOutput, StepError> {
         let observed = self.observer.preview(counts).0;
-        self.outputs(counts, observed).map_err(StepError)
+        self.outputs(counts, observed).map_err(|e| StepError(e.0))
     }
 
     fn sample(&mut self, counts: EncoderCounts) -> Result<ControlOutput, StepError> {
         let observed = self.observer.sample(counts);
-        let out = self.outputs(counts, observed).map_err(StepError)?;
+        let out = self.outputs(counts, observed).map_err(|e| StepError(e.0))?;
         let ts = self.observer.params().sample_time;
-        self.slave.do_step(self.time, ts).map_err(StepError)?;
+        self.slave.do_step(self.time, ts).map_err(|e| StepError(e.0))?;
         self.time = self.observer.next_sample_time();
         Ok(out)
     }
@@ -154,7 +155,7 @@ pub struct FmuPlant {
 
 impl FmuPlant {
     /// Wraps an initialised plant `slave` starting at `time` (s).
-    pub fn new(slave: Slave, variables: &Variables, time: f64) -> Result<Self, String> {
+    pub fn new(slave: Slave, variables: &Variables, time: f64) -> Result<Self, FmuError> {
         let model = "plant FMU";
         let setpoints = [
             find(variables, "wheelSpeedRightCmd", Kind::Real, model)?,
@@ -174,13 +175,13 @@ impl FmuPlant {
 }
 
 impl FmuPlant {
-    fn read_truth(&mut self) -> Result<GroundTruth, String> {
+    fn read_truth(&mut self) -> Result<GroundTruth, FmuError> {
         let mut truth = GroundTruth::default();
         self.readback.read(&mut self.slave, &mut truth)?;
         Ok(truth)
     }
 
-    fn step(&mut self, dt: f64, commands: WheelSpeeds) -> Result<(), String> {
+    fn step(&mut self, dt: f64, commands: WheelSpeeds) -> Result<(), FmuError> {
         self.slave.set_real(&self.setpoints, &[commands.right, commands.left])?;
         self.slave.do_step(self.time, dt)?;
         self.time += dt;
@@ -190,11 +191,11 @@ impl FmuPlant {
 
 impl LoopPlant for FmuPlant {
     fn observe(&mut self) -> Result<Observation, StepError> {
-        let truth = self.read_truth().map_err(StepError)?;
+        let truth = self.read_truth().map_err(|e| StepError(e.0))?;
         Ok((truth.pose, truth.encoders, Some(truth)))
     }
 
     fn advance(&mut self, dt: f64, commands: WheelSpeeds) -> Result<(), StepError> {
-        self.step(dt, commands).map_err(StepError)
+        self.step(dt, commands).map_err(|e| StepError(e.0))
     }
 }

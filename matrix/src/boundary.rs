@@ -7,6 +7,7 @@ use super::keys;
 use super::ledger::Record;
 use super::runner::failed_criteria;
 use super::spec::{Boundary, Spec};
+use crate::error::MatrixError;
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -41,7 +42,7 @@ pub struct CellBoundary {
 }
 
 /// Evaluates a case: runs it or finds it in the ledger.
-pub type Evaluate<'a> = dyn Fn(&Case) -> Result<Record, String> + Sync + 'a;
+pub type Evaluate<'a> = dyn Fn(&Case) -> Result<Record, MatrixError> + Sync + 'a;
 
 fn is_boundary_key(boundary: &Boundary, key: &str) -> bool {
     key == boundary.axis || boundary.follow.iter().any(|(k, _)| k == key)
@@ -70,11 +71,11 @@ fn probe(
     cell: &Assignments,
     step: usize,
     value: f64,
-) -> Result<Case, String> {
+) -> Result<Case, MatrixError> {
     let mut assignments = cell.clone();
     assignments.push((boundary.axis.clone(), toml::Value::Float(value)));
     assignments.extend(boundary.follow.iter().map(|(k, f)| (k.clone(), toml::Value::Float(f * value))));
-    Case::new(format!("b{index:03}-{step:02}"), &spec.base, assignments, &spec.engine_tag)
+    Ok(Case::new(format!("b{index:03}-{step:02}"), &spec.base, assignments, &spec.engine_tag)?)
 }
 
 fn search_cell(
@@ -84,9 +85,9 @@ fn search_cell(
     cell: &Assignments,
     design: &[Case],
     evaluate: &Evaluate,
-) -> Result<CellBoundary, String> {
+) -> Result<CellBoundary, MatrixError> {
     let mut cases = Vec::new();
-    let passes = |value: f64, cases: &mut Vec<Case>| -> Result<bool, String> {
+    let passes = |value: f64, cases: &mut Vec<Case>| -> Result<bool, MatrixError> {
         let case = probe(spec, boundary, index, cell, cases.len(), value)?;
         let record = evaluate(&case)?;
         cases.push(case);
@@ -128,7 +129,7 @@ fn contradictions(
     design: &[Case],
     bracket: &Bracket,
     evaluate: &Evaluate,
-) -> Result<Vec<(f64, bool)>, String> {
+) -> Result<Vec<(f64, bool)>, MatrixError> {
     let mut found = Vec::new();
     for case in design {
         let in_cell = case.assignments.iter().filter(|(k, _)| !is_boundary_key(boundary, k)).eq(cell.iter());
@@ -167,7 +168,7 @@ pub fn pending(
     spec: &Spec,
     design: &[Case],
     known: &std::collections::HashMap<String, Record>,
-) -> Result<Vec<Case>, String> {
+) -> Result<Vec<Case>, MatrixError> {
     let Some(boundary) = &spec.boundary else { return Ok(Vec::new()) };
     let mut waiting = Vec::new();
     for (i, cell) in cells(boundary, design).iter().enumerate() {
@@ -175,12 +176,12 @@ pub fn pending(
         let lookup = |case: &Case| {
             known.get(&case.hash).cloned().ok_or_else(|| {
                 *wanted.lock().expect("wanted lock") = Some(case.clone());
-                WAITING.to_string()
+                MatrixError::Run(WAITING.to_string())
             })
         };
         match search_cell(spec, boundary, i, cell, design, &lookup) {
             Ok(_) => {}
-            Err(e) if e == WAITING => waiting.extend(wanted.into_inner().expect("wanted lock")),
+            Err(MatrixError::Run(e)) if e == WAITING => waiting.extend(wanted.into_inner().expect("wanted lock")),
             Err(e) => return Err(e),
         }
     }
@@ -188,7 +189,7 @@ pub fn pending(
 }
 
 /// The boundary of every cell, cells in parallel (each bisection runs in order).
-pub fn search(spec: &Spec, design: &[Case], evaluate: &Evaluate) -> Result<Vec<CellBoundary>, String> {
+pub fn search(spec: &Spec, design: &[Case], evaluate: &Evaluate) -> Result<Vec<CellBoundary>, MatrixError> {
     let Some(boundary) = &spec.boundary else { return Ok(Vec::new()) };
     let cells = cells(boundary, design);
     cells.par_iter().enumerate().map(|(i, cell)| search_cell(spec, boundary, i, cell, design, evaluate)).collect()

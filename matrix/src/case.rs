@@ -2,6 +2,7 @@
 
 use super::design::Assignments;
 use super::keys;
+use crate::error::SpecError;
 use agv_sim::Scenario;
 use sha2::{Digest, Sha256};
 
@@ -32,12 +33,12 @@ pub fn hash(scenario: &Scenario, tag: &str) -> String {
 
 impl Case {
     /// The case that sets `assignments` on `base`, for the engine of `tag`.
-    pub fn new(id: String, base: &toml::Table, assignments: Assignments, tag: &str) -> Result<Case, String> {
+    pub fn new(id: String, base: &toml::Table, assignments: Assignments, tag: &str) -> Result<Case, SpecError> {
         let mut table = base.clone();
         for (key, value) in &assignments {
-            keys::set(&mut table, key, value.clone()).map_err(|e| format!("case {id}: {e}"))?;
+            keys::set(&mut table, key, value.clone()).map_err(|e| SpecError(format!("case {id}: {e}")))?;
         }
-        let scenario = keys::scenario_of(&table).map_err(|e| format!("case {id}: {e}"))?;
+        let scenario = keys::scenario_of(&table).map_err(|e| SpecError(format!("case {id}: {e}")))?;
         Ok(Case { hash: hash(&scenario, tag), id, assignments, scenario })
     }
 

@@ -17,7 +17,7 @@ pub struct Criteria(pub Vec<(String, f64)>);
 
 impl Criteria {
     /// The defaults overridden by `table` (metric name = bound).
-    pub fn from_table(table: &toml::Table) -> Result<Criteria, String> {
+    pub(crate) fn from_table(table: &toml::Table) -> Result<Criteria, String> {
         let mut bounds: Vec<(String, f64)> = DEFAULT_CRITERIA.iter().map(|(n, b)| (n.to_string(), *b)).collect();
         let names = Metrics::names();
         for (name, value) in table {

@@ -2,6 +2,7 @@
 //! The same spec and seed always give the same assignments, in the same order.
 
 use super::spec::{Axis, Design, Spec};
+use crate::error::SpecError;
 use rand::seq::SliceRandom;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -93,13 +94,13 @@ pub fn count(spec: &Spec) -> u128 {
 /// The assignments of every case of the spec's design, in order, made one at a time as they are taken (only
 /// the Latin hypercube holds its stratum orders). A design of more than the spec's `max_cases` is refused
 /// before any case is made.
-pub fn stream(spec: &Spec) -> Result<Box<dyn Iterator<Item = Assignments> + '_>, String> {
+pub fn stream(spec: &Spec) -> Result<Box<dyn Iterator<Item = Assignments> + '_>, SpecError> {
     let count = count(spec);
     if count > spec.max_cases as u128 {
-        return Err(format!(
+        return Err(SpecError(format!(
             "the {:?} design has {count} cases, more than the limit of {}: shrink the spec, or raise the limit with --max-cases",
             spec.design, spec.max_cases
-        ));
+        )));
     }
     let (axes, count) = (&spec.axes, count as usize);
     Ok(match spec.design {
@@ -111,6 +112,6 @@ pub fn stream(spec: &Spec) -> Result<Box<dyn Iterator<Item = Assignments> + '_>,
 }
 
 /// The assignments of every case of the spec's design, in order (see [`stream`]).
-pub fn expand(spec: &Spec) -> Result<Vec<Assignments>, String> {
+pub fn expand(spec: &Spec) -> Result<Vec<Assignments>, SpecError> {
     Ok(stream(spec)?.collect())
 }

@@ -9,6 +9,8 @@ use super::ledger;
 use super::report;
 use super::runner::{Evaluator, KeepTrajectories};
 use super::spec::Spec;
+pub use crate::error::MatrixError;
+use crate::error::SpecError;
 use rayon::prelude::*;
 use std::path::PathBuf;
 
@@ -25,26 +27,15 @@ pub struct Options {
     pub keep: KeepTrajectories,
 }
 
-/// Why a matrix did not finish: bad input (exit code 2) or a failure to run or write (exit code 1).
-#[derive(Clone, Debug, PartialEq, thiserror::Error)]
-pub enum MatrixError {
-    /// The spec, the folder, a case line or an option was refused.
-    #[error("{0}")]
-    Input(String),
-    /// Running or writing failed.
-    #[error("{0}")]
-    Run(String),
-}
-
 /// The design's cases, in order, each made as it is taken; an error is a case whose scenario is refused.
-pub fn design_cases(spec: &Spec) -> Result<impl Iterator<Item = Result<Case, String>> + '_, String> {
+pub fn design_cases(spec: &Spec) -> Result<impl Iterator<Item = Result<Case, SpecError>> + '_, SpecError> {
     let count = design::count(spec) as usize;
     let assignments = design::stream(spec)?;
     Ok(assignments.enumerate().map(move |(i, a)| Case::new(design_id(i, count), &spec.base, a, &spec.engine_tag)))
 }
 
 /// The design's cases, in order, all at once (see [`design_cases`]).
-pub fn plan(spec: &Spec) -> Result<Vec<Case>, String> {
+pub fn plan(spec: &Spec) -> Result<Vec<Case>, SpecError> {
     design_cases(spec)?.collect()
 }
 
@@ -101,12 +92,11 @@ fn about(seconds: f64) -> String {
 /// Runs the matrix of `spec` (whose text is `spec_text`) as `options` say, and writes its report.
 pub fn run_matrix(spec: &Spec, spec_text: &str, options: &Options, engine: &dyn Engine) -> Result<(), MatrixError> {
     let spec = &Spec { engine_tag: engine.tag().to_string(), ..spec.clone() };
-    let cases = plan(spec).map_err(MatrixError::Input)?;
+    let cases = plan(spec)?;
     prepare(&options.out, options.force, spec_text)?;
     let ledger_path = options.out.join("results.jsonl");
-    let known = ledger::load(&ledger_path).map_err(MatrixError::Run)?;
-    let evaluator =
-        Evaluator::new(spec, engine, known, &ledger_path, options.keep, &options.out).map_err(MatrixError::Run)?;
+    let known = ledger::load(&ledger_path)?;
+    let evaluator = Evaluator::new(spec, engine, known, &ledger_path, options.keep, &options.out)?;
     let missing: Vec<&Case> = cases.iter().filter(|c| !evaluator.knows(c)).collect();
     evaluator.progress().add((missing.len() + boundary_estimate(spec, &cases)) as u64);
     let pool = rayon::ThreadPoolBuilder::new()
@@ -123,13 +113,13 @@ pub fn run_matrix(spec: &Spec, spec_text: &str, options: &Options, engine: &dyn 
         pool.current_num_threads(),
         if spec.boundary.is_some() { ", then the boundary search" } else { "" }
     );
-    let boundary = pool.install(|| -> Result<_, String> {
+    let boundary = pool.install(|| -> Result<_, MatrixError> {
         cases.par_iter().try_for_each(|case| evaluator.evaluate(case).map(|_| ()))?;
         boundary::search(spec, &cases, &|case| evaluator.evaluate(case))
     });
-    let boundary = boundary.map_err(MatrixError::Run)?;
+    let boundary = boundary?;
     let records = evaluator.into_records();
-    report::write(&options.out, spec, spec_text, &cases, &boundary, &records).map_err(MatrixError::Run)?;
+    report::write(&options.out, spec, spec_text, &cases, &boundary, &records)?;
     eprintln!("agv matrix: wrote {}", options.out.display());
     Ok(())
 }

@@ -3,6 +3,7 @@
 //! ledger is opened again.
 
 use super::case::VERSION;
+use crate::error::LedgerError;
 use agv_sim::Metrics;
 use serde::{Deserialize, Serialize};
 use std::collections::{HashMap, HashSet};
@@ -78,7 +79,7 @@ fn parse(line: &[u8]) -> Result<Record, String> {
 /// A whole line that is not a ledger line (an edit, a disk fault, bytes that are not UTF-8) is skipped with a
 /// warning on stderr naming its line: its case runs again, and every valid line around it is kept. A last line
 /// without its newline is a write torn by a kill: it is cut from the file, whatever its bytes.
-pub fn load(path: &Path) -> Result<HashMap<String, Record>, String> {
+pub fn load(path: &Path) -> Result<HashMap<String, Record>, LedgerError> {
     let mut records = HashMap::new();
     scan(path, &mut |record| {
         records.insert(record.hash.clone(), record);
@@ -88,7 +89,7 @@ pub fn load(path: &Path) -> Result<HashMap<String, Record>, String> {
 
 /// The case hashes of a ledger file (of this version), as [`load`] reads it, without keeping the records:
 /// what a plan needs to know of a ledger.
-pub fn hashes(path: &Path) -> Result<HashSet<String>, String> {
+pub fn hashes(path: &Path) -> Result<HashSet<String>, LedgerError> {
     let mut hashes = HashSet::new();
     scan(path, &mut |record| {
         hashes.insert(record.hash);
@@ -97,16 +98,18 @@ pub fn hashes(path: &Path) -> Result<HashSet<String>, String> {
 }
 
 /// Hands each record of this version in the ledger file to `take`, as [`load`] says.
-fn scan(path: &Path, take: &mut dyn FnMut(Record)) -> Result<(), String> {
-    let Ok(file) = OpenOptions::new().read(true).write(true).open(path) else {
-        return Ok(());
+fn scan(path: &Path, take: &mut dyn FnMut(Record)) -> Result<(), LedgerError> {
+    let file = match OpenOptions::new().read(true).write(true).open(path) {
+        Ok(file) => file,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(()),
+        Err(e) => return Err(LedgerError::at(path)(e)),
     };
     let mut good_length = 0u64;
     let mut reader = BufReader::new(&file);
     let mut line = Vec::new();
     for number in 1.. {
         line.clear();
-        let read = reader.read_until(b'\n', &mut line).map_err(|e| format!("{}: {e}", path.display()))?;
+        let read = reader.read_until(b'\n', &mut line).map_err(LedgerError::at(path))?;
         if read == 0 || line.last() != Some(&b'\n') {
             break; // the end, or a line torn by a kill mid-write
         }
@@ -117,9 +120,9 @@ fn scan(path: &Path, take: &mut dyn FnMut(Record)) -> Result<(), String> {
             Err(why) => eprintln!("agv matrix: {} line {number}: {why}; skipped, its case runs again", path.display()),
         }
     }
-    if file.metadata().map_err(|e| e.to_string())?.len() != good_length {
+    if file.metadata().map_err(LedgerError::at(path))?.len() != good_length {
         eprintln!("agv matrix: dropping a torn last line of {}", path.display());
-        file.set_len(good_length).map_err(|e| format!("{}: {e}", path.display()))?;
+        file.set_len(good_length).map_err(LedgerError::at(path))?;
     }
     Ok(())
 }
@@ -127,22 +130,21 @@ fn scan(path: &Path, take: &mut dyn FnMut(Record)) -> Result<(), String> {
 /// The ledger open for appending.
 pub struct Ledger {
     file: File,
+    path: std::path::PathBuf,
 }
 
 impl Ledger {
     /// Opens (or creates) the ledger for appending.
-    pub fn open(path: &Path) -> Result<Ledger, String> {
-        let mut file =
-            OpenOptions::new().create(true).append(true).open(path).map_err(|e| format!("{}: {e}", path.display()))?;
-        file.seek(std::io::SeekFrom::End(0)).map_err(|e| e.to_string())?;
-        Ok(Ledger { file })
+    pub fn open(path: &Path) -> Result<Ledger, LedgerError> {
+        let mut file = OpenOptions::new().create(true).append(true).open(path).map_err(LedgerError::at(path))?;
+        file.seek(std::io::SeekFrom::End(0)).map_err(LedgerError::at(path))?;
+        Ok(Ledger { file, path: path.to_path_buf() })
     }
 
     /// Appends one record as one line, in one write, and flushes it to the file.
-    pub fn append(&mut self, record: &Record) -> Result<(), String> {
-        let mut line = serde_json::to_string(record).map_err(|e| e.to_string())?;
+    pub fn append(&mut self, record: &Record) -> Result<(), LedgerError> {
+        let mut line = serde_json::to_string(record).expect("records serialize");
         line.push('\n');
-        self.file.write_all(line.as_bytes()).map_err(|e| format!("cannot write the ledger: {e}"))?;
-        self.file.flush().map_err(|e| e.to_string())
+        self.file.write_all(line.as_bytes()).and_then(|()| self.file.flush()).map_err(LedgerError::at(&self.path))
     }
 }

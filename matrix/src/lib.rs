@@ -9,9 +9,10 @@ pub mod criteria;
 pub mod design;
 pub mod driver;
 pub mod engine;
+pub mod error;
 pub mod font;
-pub mod heatmap;
-pub mod keys;
+pub(crate) mod heatmap;
+pub(crate) mod keys;
 pub mod ledger;
 pub mod progress;
 pub mod report;
@@ -21,4 +22,5 @@ pub mod steps;
 
 pub use driver::{plan, run_matrix, MatrixError, Options};
 pub use engine::{Engine, NativeEngine};
+pub use error::{LedgerError, SpecError};
 pub use spec::Spec;

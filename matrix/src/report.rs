@@ -9,6 +9,7 @@ use super::keys;
 use super::ledger::{Record, Status};
 use super::runner::failed_criteria;
 use super::spec::{Design, Spec};
+use crate::error::MatrixError;
 use agv_sim::Metrics;
 use serde::Serialize;
 use std::collections::HashMap;
@@ -388,6 +389,17 @@ fn markdown(spec_text: &str, s: &Summary, design: &[Outcome], heatmaps: &[String
 
 /// Writes every output file of the matrix into `dir`.
 pub fn write(
+    dir: &Path,
+    spec: &Spec,
+    spec_text: &str,
+    design: &[Case],
+    boundary: &[CellBoundary],
+    records: &HashMap<String, Record>,
+) -> Result<(), MatrixError> {
+    write_files(dir, spec, spec_text, design, boundary, records).map_err(MatrixError::Run)
+}
+
+fn write_files(
     dir: &Path,
     spec: &Spec,
     spec_text: &str,

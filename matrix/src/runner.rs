@@ -6,6 +6,7 @@ use super::engine::Engine;
 use super::ledger::{Ledger, Record, Status};
 use super::progress::Progress;
 use super::spec::Spec;
+use crate::error::MatrixError;
 use agv_sim::log;
 use agv_sim::Metrics;
 use std::collections::HashMap;
@@ -77,10 +78,10 @@ impl<'a> Evaluator<'a> {
         ledger: &Path,
         keep: KeepTrajectories,
         out: &Path,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, MatrixError> {
         let trajectories = (keep != KeepTrajectories::None).then(|| (out.join("trajectories"), keep));
         if let Some((dir, _)) = &trajectories {
-            std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+            std::fs::create_dir_all(dir).map_err(|e| MatrixError::Run(format!("{}: {e}", dir.display())))?;
         }
         Ok(Evaluator {
             spec,
@@ -103,7 +104,7 @@ impl<'a> Evaluator<'a> {
     }
 
     /// The record of `case`: from the ledger, or run now and appended to it.
-    pub fn evaluate(&self, case: &Case) -> Result<Record, String> {
+    pub fn evaluate(&self, case: &Case) -> Result<Record, MatrixError> {
         if let Some(record) = self.known.lock().expect("known lock").get(&case.hash) {
             return Ok(record.clone());
         }
@@ -112,7 +113,8 @@ impl<'a> Evaluator<'a> {
         if let (Some((dir, keep)), Some(run)) = (&self.trajectories, &run) {
             if *keep == KeepTrajectories::All || failing {
                 let file = dir.join(format!("{}.csv", case.id));
-                std::fs::write(&file, log::csv(run)).map_err(|e| format!("{}: {e}", file.display()))?;
+                std::fs::write(&file, log::csv(run))
+                    .map_err(|e| MatrixError::Run(format!("{}: {e}", file.display())))?;
             }
         }
         self.ledger.lock().expect("ledger lock").append(&record)?;

@@ -4,6 +4,7 @@
 
 use super::criteria::Criteria;
 use super::keys;
+use crate::error::SpecError;
 use serde::Deserialize;
 
 /// The built-in matrix (`agv matrix --print-default`).
@@ -255,7 +256,11 @@ fn parse_boundary(raw: RawBoundary) -> Result<Boundary, String> {
 impl Spec {
     /// Reads and checks a spec: every axis value and boundary key is tried on the base scenario, so that an
     /// unknown key, a wrong type or a NaN is refused here with the axis and key named.
-    pub fn from_toml(text: &str) -> Result<Spec, String> {
+    pub fn from_toml(text: &str) -> Result<Spec, SpecError> {
+        Self::parse(text).map_err(SpecError)
+    }
+
+    fn parse(text: &str) -> Result<Spec, String> {
         let raw: RawSpec = toml::from_str(text).map_err(|e| e.to_string())?;
         keys::scenario_of(&raw.base).map_err(|e| format!("[base]: {e}"))?;
         let mut axes = Vec::new();

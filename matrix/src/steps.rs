@@ -10,6 +10,7 @@ use super::ledger::{self, Record};
 use super::report;
 use super::runner::execute;
 use super::spec::Spec;
+use crate::error::SpecError;
 use agv_sim::Scenario;
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
@@ -39,7 +40,7 @@ impl PlannedCase {
 /// The cases of `spec` still to run given the ledger's records `known`: the design's missing cases; once the
 /// design is complete, the boundary search's next round (one step of every unfinished cell). Empty when the
 /// matrix is complete.
-pub fn pending(spec: &Spec, known: &HashMap<String, Record>) -> Result<Vec<Case>, String> {
+pub fn pending(spec: &Spec, known: &HashMap<String, Record>) -> Result<Vec<Case>, MatrixError> {
     let design = plan(spec)?;
     let missing: Vec<Case> = design.iter().filter(|c| !known.contains_key(&c.hash)).cloned().collect();
     if !missing.is_empty() {
@@ -55,20 +56,20 @@ pub fn pending(spec: &Spec, known: &HashMap<String, Record>) -> Result<Vec<Case>
 pub fn write_pending(spec: &Spec, ledger: Option<&Path>, out: &mut impl Write) -> Result<usize, MatrixError> {
     if spec.boundary.is_some() {
         let known = match ledger {
-            Some(path) => ledger::load(path).map_err(MatrixError::Run)?,
+            Some(path) => ledger::load(path)?,
             None => HashMap::new(),
         };
-        let cases = pending(spec, &known).map_err(MatrixError::Input)?;
+        let cases = pending(spec, &known)?;
         write_plan(&cases, out).map_err(MatrixError::Run)?;
         return Ok(cases.len());
     }
     let known = match ledger {
-        Some(path) => ledger::hashes(path).map_err(MatrixError::Run)?,
+        Some(path) => ledger::hashes(path)?,
         None => Default::default(),
     };
     let mut written = 0;
-    for case in design_cases(spec).map_err(MatrixError::Input)? {
-        let case = case.map_err(MatrixError::Input)?;
+    for case in design_cases(spec)? {
+        let case = case?;
         if !known.contains(&case.hash) {
             write_line(&case, out).map_err(MatrixError::Run)?;
             written += 1;
@@ -201,9 +202,9 @@ pub fn report_dir(dir: &Path) -> Result<(), MatrixError> {
     let spec_path = dir.join("spec.toml");
     let text =
         std::fs::read_to_string(&spec_path).map_err(|e| MatrixError::Input(format!("{}: {e}", spec_path.display())))?;
-    let spec = Spec::from_toml(&text).map_err(|e| MatrixError::Input(format!("{}: {e}", spec_path.display())))?;
-    let known = ledger::load(&dir.join("results.jsonl")).map_err(MatrixError::Run)?;
-    let still = pending(&spec, &known).map_err(MatrixError::Input)?;
+    let spec = Spec::from_toml(&text).map_err(|e| SpecError(format!("{}: {e}", spec_path.display())))?;
+    let known = ledger::load(&dir.join("results.jsonl"))?;
+    let still = pending(&spec, &known)?;
     if !still.is_empty() {
         return Err(MatrixError::Input(format!(
             "{}: {} cases are not in the ledger yet (the first: {}); `agv matrix plan` lists them",
@@ -212,11 +213,12 @@ pub fn report_dir(dir: &Path) -> Result<(), MatrixError> {
             still[0].id
         )));
     }
-    let cases = plan(&spec).map_err(MatrixError::Input)?;
-    let lookup =
-        |case: &Case| known.get(&case.hash).cloned().ok_or_else(|| format!("case {} is not in the ledger", case.id));
-    let boundary = boundary::search(&spec, &cases, &lookup).map_err(MatrixError::Run)?;
-    report::write(dir, &spec, &text, &cases, &boundary, &known).map_err(MatrixError::Run)
+    let cases = plan(&spec)?;
+    let lookup = |case: &Case| {
+        known.get(&case.hash).cloned().ok_or_else(|| MatrixError::Run(format!("case {} is not in the ledger", case.id)))
+    };
+    let boundary = boundary::search(&spec, &cases, &lookup)?;
+    report::write(dir, &spec, &text, &cases, &boundary, &known)
 }
 
 /// Appends the ledger lines of `input` (what `agv matrix run` printed, here or on a worker) to the ledger of
@@ -231,7 +233,7 @@ pub fn record(dir: &Path, input: impl BufRead) -> Result<usize, MatrixError> {
             dir.display()
         )));
     }
-    let mut known = ledger::load(&path).map_err(MatrixError::Run)?;
+    let mut known = ledger::load(&path)?;
     let mut fresh = Vec::new();
     for (n, line) in input.lines().enumerate() {
         let line = line.map_err(|e| MatrixError::Input(format!("result line {}: {e}", n + 1)))?;
@@ -253,9 +255,9 @@ pub fn record(dir: &Path, input: impl BufRead) -> Result<usize, MatrixError> {
             fresh.push(record);
         }
     }
-    let mut ledger = ledger::Ledger::open(&path).map_err(MatrixError::Run)?;
+    let mut ledger = ledger::Ledger::open(&path)?;
     for record in &fresh {
-        ledger.append(record).map_err(MatrixError::Run)?;
+        ledger.append(record)?;
     }
     Ok(fresh.len())
 }

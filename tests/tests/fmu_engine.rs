@@ -42,7 +42,7 @@ fn matrix(name: &str, text: &str, engine: EngineChoice) -> Result<PathBuf, Matri
                 controller_fmu,
                 controller_parameters: spec.controller_fmu.clone(),
             };
-            Box::new(FmuEngine::new(&options).map_err(MatrixError::Input)?)
+            Box::new(FmuEngine::new(&options).map_err(|e| MatrixError::Input(e.to_string()))?)
         }
     };
     let options = Options { out: out.clone(), jobs: 2, force: false, keep: KeepTrajectories::None };
@@ -131,4 +131,52 @@ fn what_the_fmus_cannot_carry_is_refused_by_its_key() {
     let ideal = "[base]\nplant = \"ideal\"\nstop_time = 5.0\n[axes]\n\"controller.k1\" = { values = [9.0] }\n";
     let dir = matrix("engine-ideal", ideal, fmu(3, None)).unwrap();
     assert!(std::fs::read_to_string(dir.join("cases.csv")).unwrap().contains("physics plant FMU"));
+}
+
+/// The FMUs of FMI `version` as an engine.
+fn fmu_engine(version: u8) -> FmuEngine {
+    let options = FmuEngineOptions {
+        fmu_dir: fmu_dir(),
+        fmi_version: version,
+        controller_fmu: None,
+        controller_parameters: Default::default(),
+    };
+    FmuEngine::new(&options).unwrap()
+}
+
+/// The metrics of ledger lines by case id.
+fn metrics_by_id(lines: &[u8]) -> std::collections::BTreeMap<String, serde_json::Value> {
+    String::from_utf8_lossy(lines)
+        .lines()
+        .map(|l| {
+            let record: serde_json::Value = serde_json::from_str(l).unwrap();
+            (record["id"].as_str().unwrap().to_string(), record["metrics"].clone())
+        })
+        .collect()
+}
+
+#[test]
+fn plan_and_run_carry_fmu_engine_cases_hashed_with_their_engine() {
+    use agv_matrix::steps::{case_lines, run_cases, write_pending};
+    let spec = Spec::from_toml(SPEC).unwrap();
+    let native_lines = {
+        let mut plan = Vec::new();
+        write_pending(&spec, None, &mut plan).unwrap();
+        let mut out = Vec::new();
+        run_cases(case_lines(plan.as_slice(), ""), &NativeEngine, 2, &mut out).unwrap();
+        out
+    };
+    let engine = fmu_engine(3);
+    let fmu_spec = Spec { engine_tag: engine.tag().to_string(), ..spec.clone() };
+    let mut plan = Vec::new();
+    assert_eq!(write_pending(&fmu_spec, None, &mut plan).unwrap(), 8);
+    // The plan's hashes are the engine's: a run on another engine refuses them.
+    let mut refused = Vec::new();
+    assert!(matches!(
+        run_cases(case_lines(plan.as_slice(), ""), &NativeEngine, 1, &mut refused),
+        Err(MatrixError::Input(m)) if m.contains("another engine")
+    ));
+    let mut out = Vec::new();
+    assert_eq!(run_cases(case_lines(plan.as_slice(), engine.tag()), &engine, 2, &mut out).unwrap(), 8);
+    assert_eq!(metrics_by_id(&out), metrics_by_id(&native_lines));
 }

@@ -231,7 +231,7 @@ impl Model for PlantModel {
     }
 
     fn load(&mut self, bytes: &[u8]) -> Result<(), String> {
-        self.plant = PhysicsPlant::load(bytes)?;
+        self.plant = PhysicsPlant::load(bytes).map_err(|e| e.to_string())?;
         Ok(())
     }
 }

@@ -17,5 +17,5 @@ pub mod tire;
 mod truth;
 
 pub use loads::NormalLoads;
-pub use plant::PhysicsPlant;
+pub use plant::{PhysicsPlant, StateError};
 pub use truth::{GroundTruth, WheelTruth};

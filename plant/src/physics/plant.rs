@@ -21,6 +21,17 @@ use serde::{Deserialize, Serialize};
 /// Rolling speed (m/s) below which the castor's rolling resistance is smoothed (tanh).
 const ROLLING_SMOOTHING: f64 = 0.005;
 
+/// Why a saved state does not restore.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum StateError {
+    /// The bytes are not a state of this plant (truncated, of another model or version).
+    #[error("not a saved physics plant state: {0}")]
+    Unreadable(String),
+    /// The state holds parameters the plant refuses.
+    #[error(transparent)]
+    Param(#[from] ParamError),
+}
+
 /// The whole plant; serializes completely (rapier world and own state) and continues bit-identically.
 #[derive(Serialize, Deserialize)]
 pub struct PhysicsPlant {
@@ -179,9 +190,9 @@ impl PhysicsPlant {
     }
 
     /// Restores a state made by [`PhysicsPlant::save`].
-    pub fn load(bytes: &[u8]) -> Result<Self, String> {
-        let mut plant: PhysicsPlant = bincode::deserialize(bytes).map_err(|e| e.to_string())?;
-        plant.params.validate().map_err(|e| e.to_string())?;
+    pub fn load(bytes: &[u8]) -> Result<Self, StateError> {
+        let mut plant: PhysicsPlant = bincode::deserialize(bytes).map_err(|e| StateError::Unreadable(e.to_string()))?;
+        plant.params.validate()?;
         plant.floor = Some(Floor::new(&plant.params.tire, &plant.params.zones));
         Ok(plant)
     }
