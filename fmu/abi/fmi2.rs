@@ -77,7 +77,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 ))
             }
         }
-        Handle::new_instance(Instance::new(name, log, logging_on != 0, None))
+        Handle::new_instance(Instance::new(name, log, logging_on != 0, agv_fmu::numbering::Numbering::Fmi2))
     })
 }
 const _: fmi2InstantiateTYPE = Some(fmi2Instantiate);

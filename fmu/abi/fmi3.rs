@@ -3,9 +3,9 @@
 
 use super::{code, guard, refuse, slice, slice_mut, state, text, with_instance, write_out, Handle};
 use crate::Exported;
-use agv_fmu::description::time_vr;
 use agv_fmu::instance::{Instance, Outcome, Status};
 use agv_fmu::model::Model;
+use agv_fmu::numbering::{Numbering, Reference};
 use agv_fmu::variable::{Causality, Value, VarType};
 use fmi_sys::fmi3::*;
 use std::ffi::{c_char, CString};
@@ -60,7 +60,7 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
         if event_mode_used {
             return fail("event mode is not supported (hasEventMode is false)".into());
         }
-        Handle::new_instance(Instance::new(name, log, logging_on, Some(time_vr(Exported::info()))))
+        Handle::new_instance(Instance::new(name, log, logging_on, Numbering::Fmi3))
     })
 }
 const _: fmi3InstantiateCoSimulationTYPE = Some(fmi3InstantiateCoSimulation);
@@ -462,11 +462,17 @@ pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
 const _: fmi3GetNumberOfVariableDependenciesTYPE = Some(fmi3GetNumberOfVariableDependencies);
 
 /// The inputs an output depends on, from the variable table.
+/// The table rows of the inputs the output `vr` depends on, from the variable table.
 fn dependencies(vr: fmi3ValueReference) -> Outcome<&'static [u32]> {
-    match Exported::info().variables.get(vr as usize) {
-        Some(v) if v.causality == Causality::Output => Ok(&v.depends_on),
-        Some(v) => refuse(format!("{} is not an output: dependencies are given for outputs", v.name)),
-        None => refuse(format!("unknown value reference {vr}")),
+    let variables = &Exported::info().variables;
+    let v = match Numbering::Fmi3.resolve(vr, variables.len()) {
+        Reference::Row(row) => &variables[row],
+        Reference::Time => return refuse("time is not an output: dependencies are given for outputs"),
+        Reference::Unknown => return refuse(format!("unknown value reference {vr}")),
+    };
+    match v.causality {
+        Causality::Output => Ok(&v.depends_on),
+        _ => refuse(format!("{} is not an output: dependencies are given for outputs", v.name)),
     }
 }
 
@@ -494,7 +500,7 @@ pub unsafe extern "C" fn fmi3GetVariableDependencies(
             slice_mut(kinds, n, "dependencyKinds")?,
         );
         for (i, &dep) in deps.iter().enumerate() {
-            (a[i], b[i], c[i], d[i]) = (0, dep, 0, fmi3DependencyKind_fmi3Dependent);
+            (a[i], b[i], c[i], d[i]) = (0, Numbering::Fmi3.vr(dep as usize), 0, fmi3DependencyKind_fmi3Dependent);
         }
         Ok(())
     })

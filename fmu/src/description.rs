@@ -1,6 +1,7 @@
 //! modelDescription.xml (FMI 2.0 and 3.0) and the documentation page, generated from a model's variable table.
 
 use crate::model::ModelInfo;
+use crate::numbering::Numbering;
 use crate::variable::{Causality, VarType, Variability, Variable, UNITS};
 use crate::xml::Document;
 use std::fmt::Write as _;
@@ -206,11 +207,6 @@ fn initial_dependencies(info: &ModelInfo, output: &Variable) -> Vec<u32> {
     deps
 }
 
-/// Value reference of the FMI 3 independent variable `time` (after the table's own).
-pub fn time_vr(info: &ModelInfo) -> u32 {
-    info.variables.len() as u32
-}
-
 /// The FMI 3.0 model description.
 pub fn fmi3(info: &ModelInfo) -> String {
     let mut doc = Document::new();
@@ -250,7 +246,7 @@ pub fn fmi3(info: &ModelInfo) -> String {
     log_categories(&mut doc);
     default_experiment(info, &mut doc);
     doc.open("ModelVariables", &[]);
-    let time = time_vr(info).to_string();
+    let time = Numbering::Fmi3.time().expect("FMI 3 has time").to_string();
     doc.empty(
         "Float64",
         &[
@@ -267,7 +263,7 @@ pub fn fmi3(info: &ModelInfo) -> String {
             VarType::Integer => "Int32",
             VarType::Boolean => "Boolean",
         };
-        let (reference, start, declared) = (vr.to_string(), start_value(v), type_name(v.unit));
+        let (reference, start, declared) = (Numbering::Fmi3.vr(vr).to_string(), start_value(v), type_name(v.unit));
         let mut attributes = vec![
             ("name", v.name),
             ("valueReference", reference.as_str()),
@@ -281,6 +277,9 @@ pub fn fmi3(info: &ModelInfo) -> String {
             attributes.push(("start", start));
         }
         if v.ty == VarType::Real && !v.unit.is_empty() {
+            // The unit through the declared type only: OMSimulator (v3.0.0-114) carries to its connectors only
+            // units on the variable itself, but fmi-schema 0.8 (the `fmi` crate) refuses `unit` on a Float64
+            // variable, which the standard allows; an FMU that the Rust importer cannot load is the worse trap.
             attributes.push(("declaredType", &declared));
         }
         attributes.push(("description", v.description));
@@ -291,8 +290,8 @@ pub fn fmi3(info: &ModelInfo) -> String {
     for (element, dependencies) in [("Output", false), ("InitialUnknown", true)] {
         for (vr, v) in outputs(info) {
             let deps = if dependencies { initial_dependencies(info, v) } else { v.depends_on.clone() };
-            let (references, kinds) = dependency_lists(&deps, 0);
-            let reference = vr.to_string();
+            let (references, kinds) = dependency_lists(&deps, Numbering::Fmi3.vr(0));
+            let reference = Numbering::Fmi3.vr(vr).to_string();
             doc.empty(
                 element,
                 &[("valueReference", &reference), ("dependencies", &references), ("dependenciesKind", &kinds)],

@@ -3,6 +3,7 @@
 
 use crate::model::Model;
 use crate::naming;
+use crate::numbering::{Numbering, Reference};
 use crate::row::{Binding, Row};
 use crate::variable::{Causality, Value, Values, VarType, Variable};
 use serde::{Deserialize, Serialize};
@@ -143,8 +144,8 @@ pub struct Instance<M: Model> {
     log: LogSink,
     /// Debug messages (category logEvents) are logged only when on.
     debug_logging: bool,
-    /// Value reference of FMI 3's independent variable `time`, which is not in the table (FMI 2 has none).
-    time_vr: Option<u32>,
+    /// How the importer's value references name the table's rows (and FMI 3's `time`).
+    numbering: Numbering,
 }
 
 fn rows<M: Model>() -> &'static [Row<M::Params, M::Inputs, M::Outputs>] {
@@ -156,8 +157,8 @@ fn table<M: Model>() -> &'static [Variable] {
 }
 
 impl<M: Model> Instance<M> {
-    /// A new instance with start values, at time 0. `time_vr`: FMI 3's value reference of `time`.
-    pub fn new(name: String, log: LogSink, debug_logging: bool, time_vr: Option<u32>) -> Self {
+    /// A new instance with start values, at time 0, its variables numbered as `numbering` says.
+    pub fn new(name: String, log: LogSink, debug_logging: bool, numbering: Numbering) -> Self {
         Instance {
             name,
             mode: Mode::Instantiated,
@@ -169,7 +170,7 @@ impl<M: Model> Instance<M> {
             outputs_stale: true,
             log,
             debug_logging,
-            time_vr,
+            numbering,
         }
     }
 
@@ -317,23 +318,27 @@ impl<M: Model> Instance<M> {
     }
 
     /// Checks that `vr` exists and has type `ty`.
-    fn variable(&self, vr: u32, ty: VarType) -> Outcome<&'static Variable> {
+    /// The row that `vr` names, and its variable, if it is of type `ty`.
+    fn variable(&self, vr: u32, ty: VarType) -> Outcome<(u32, &'static Variable)> {
         let table = table::<M>();
-        match table.get(vr as usize) {
-            None => error(format!("unknown value reference {vr} (this model has 0..{})", table.len() - 1)),
-            Some(v) if v.ty != ty => error(format!("value reference {vr} ({}) is {:?}, not {ty:?}", v.name, v.ty)),
-            Some(v) => Ok(v),
+        let unknown =
+            || error(format!("unknown value reference {vr} (this model has {})", self.numbering.range(table.len())));
+        let Reference::Row(row) = self.numbering.resolve(vr, table.len()) else { return unknown() };
+        let v = &table[row];
+        if v.ty != ty {
+            return error(format!("value reference {vr} ({}) is {:?}, not {ty:?}", v.name, v.ty));
         }
+        Ok((row as u32, v))
     }
 
     /// Sets one variable.
     pub fn set(&mut self, vr: u32, value: Value) -> Outcome<()> {
         self.usable()?;
-        if Some(vr) == self.time_vr {
+        if Some(vr) == self.numbering.time() {
             self.require(Call::SetInput)?;
             return error("time is the independent variable and cannot be set");
         }
-        let variable = self.variable(vr, value.ty())?;
+        let (row, variable) = self.variable(vr, value.ty())?;
         if let Value::Real(v) = value {
             if !v.is_finite() {
                 return error(format!("{} must be finite, got {v}", variable.name));
@@ -352,7 +357,7 @@ impl<M: Model> Instance<M> {
             }
             Causality::Input => self.require(Call::SetInput)?,
         }
-        self.values.set(vr, value);
+        self.values.set(row, value);
         self.outputs_stale = true;
         Ok(())
     }
@@ -378,17 +383,17 @@ impl<M: Model> Instance<M> {
     /// Gets one variable of type `ty`; outputs are brought up to date first.
     pub fn get(&mut self, vr: u32, ty: VarType) -> Outcome<Value> {
         self.require(Call::Get)?;
-        if Some(vr) == self.time_vr && ty == VarType::Real {
+        if Some(vr) == self.numbering.time() && ty == VarType::Real {
             return Ok(Value::Real(self.time));
         }
-        let variable = self.variable(vr, ty)?;
+        let (row, variable) = self.variable(vr, ty)?;
         if variable.causality == Causality::Output {
             if self.mode == Mode::Initialization {
                 self.ensure_model()?;
             }
             self.refresh_outputs();
         }
-        Ok(self.values.get(vr).expect("checked by variable()"))
+        Ok(self.values.get(row).expect("checked by variable()"))
     }
 
     /// The first Real output that is not finite, with its value.
@@ -535,7 +540,7 @@ mod tests {
             "x".into(),
             Box::new(move |s, _, m| sink.lock().unwrap().push((s, m.to_string()))),
             false,
-            None,
+            Numbering::Fmi2,
         );
         inst.setup_experiment(0.0).unwrap();
         inst.enter_initialization().unwrap();

@@ -13,6 +13,7 @@ pub mod instance;
 pub mod model;
 pub mod models;
 pub mod naming;
+pub mod numbering;
 pub mod row;
 pub mod ssp;
 pub mod variable;

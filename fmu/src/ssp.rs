@@ -151,6 +151,11 @@ fn component(doc: &mut Document, name: &str, info: &ModelInfo) {
     doc.close("ssd:Component");
 }
 
+/// Namespace of OMSimulator's annotations, as OMSimulator writes it.
+const OMS_NAMESPACE: &str = "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd";
+/// Namespace of the Open Simulation Platform's SSP annotations.
+const OSP_NAMESPACE: &str = "http://opensimulationplatform.com/SSP/OSPAnnotations";
+
 /// SystemStructure.ssd, with the paper's set bound by default; the default experiment is the controller's.
 fn ssd() -> String {
     let mut doc = Document::new();
@@ -159,6 +164,8 @@ fn ssd() -> String {
         &[
             ("xmlns:ssc", "http://ssp-standard.org/SSP1/SystemStructureCommon"),
             ("xmlns:ssd", "http://ssp-standard.org/SSP1/SystemStructureDescription"),
+            ("xmlns:oms", OMS_NAMESPACE),
+            ("xmlns:osp", OSP_NAMESPACE),
             ("version", "1.0"),
             ("name", "AgvClosedLoop"),
         ],
@@ -183,9 +190,34 @@ fn ssd() -> String {
         );
     }
     doc.close("ssd:Connections");
+    let (start, stop, step) = (controller::INFO.default_experiment)();
+    let step = format!("{step:?}");
+    // OMSimulator takes a system's kind only from its own annotation: a weakly coupled (co-simulation) system
+    // with a fixed master step, the sample time. SSP 1.0 allows tool annotations as the System's last child.
+    doc.open("ssd:Annotations", &[]);
+    doc.open("ssc:Annotation", &[("type", "org.openmodelica")]);
+    doc.open("oms:Annotations", &[]);
+    doc.open("oms:SimulationInformation", &[]);
+    doc.empty(
+        "oms:FixedStepMaster",
+        &[("description", "oms-ma"), ("stepSize", &step), ("relativeTolerance", "0.0001")],
+    );
+    doc.close("oms:SimulationInformation");
+    doc.close("oms:Annotations");
+    doc.close("ssc:Annotation");
+    doc.close("ssd:Annotations");
     doc.close("ssd:System");
-    let (start, stop, _) = (controller::INFO.default_experiment)();
-    doc.empty("ssd:DefaultExperiment", &[("startTime", &format!("{start:?}")), ("stopTime", &format!("{stop:?}"))]);
+    doc.open("ssd:DefaultExperiment", &[("startTime", &format!("{start:?}")), ("stopTime", &format!("{stop:?}"))]);
+    // libcosim (and cosim-cli) take the master step from OSP's annotation of the default experiment; without
+    // it libcosimpy's from_ssp_file needs a step size and crashes when given none.
+    doc.open("ssd:Annotations", &[]);
+    doc.open("ssc:Annotation", &[("type", "com.opensimulationplatform")]);
+    doc.open("osp:Algorithm", &[]);
+    doc.empty("osp:FixedStepAlgorithm", &[("baseStepSize", &step)]);
+    doc.close("osp:Algorithm");
+    doc.close("ssc:Annotation");
+    doc.close("ssd:Annotations");
+    doc.close("ssd:DefaultExperiment");
     doc.close("ssd:SystemStructureDescription");
     doc.finish()
 }

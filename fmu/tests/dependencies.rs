@@ -21,7 +21,7 @@ fn outputs<M: Model>(inst: &mut Instance<M>) -> Vec<Value> {
 /// An instance initialised and stepped `steps` times with `input` held at `history` (when given), then set
 /// to `now`: two such instances differ only in the input's value at this communication point.
 fn instance<M: Model>(input: u32, history: Option<Value>, steps: usize, now: Option<Value>) -> Instance<M> {
-    let mut inst = Instance::<M>::new("x".into(), Box::new(|_, _, _| {}), false, None);
+    let mut inst = Instance::<M>::new("x".into(), Box::new(|_, _, _| {}), false, agv_fmu::numbering::Numbering::Fmi2);
     inst.setup_experiment(0.0).unwrap();
     inst.enter_initialization().unwrap();
     inst.exit_initialization().unwrap();

@@ -101,7 +101,9 @@ elif master == "libcosim":
     zipfile.ZipFile(ssp).extractall(folder)
     # libcosim reads no parameter mapping: it warns that the plant has no encoderCountsPerWheelRev (the FMUs' own
     # encoder defaults are the package's).
-    ex = CosimExecution.from_ssp_file(ssp_path=folder, step_size=100_000_000)
+    # No step size: libcosim takes it from the SSD's OSP FixedStepAlgorithm annotation, as a cosim-cli user's run
+    # of the file as it is would.
+    ex = CosimExecution.from_ssp_file(ssp_path=folder)
     print("t,x,y,theta")
     observer = CosimObserver.create_last_value()
     ex.add_observer(observer=observer)

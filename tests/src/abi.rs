@@ -5,6 +5,7 @@
 //! foreign and garbage pointers, and the FMU must refuse them without reading more than their first word.
 #![allow(clippy::not_unsafe_ptr_arg_deref)]
 
+use agv_fmu::numbering::Numbering;
 use fmi_sys::fmi2::{self, Fmi2Binding};
 use fmi_sys::fmi3::Fmi3Binding;
 use std::cell::Cell;
@@ -61,7 +62,8 @@ unsafe extern "C" fn logger3(
 /// An instance or FMU state pointer as the importer holds it.
 pub type Ptr = *mut c_void;
 
-/// The calls of one FMI version, with statuses as numbers (OK 0 .. Fatal 4).
+/// The calls of one FMI version, with statuses as numbers (OK 0 .. Fatal 4). Value references are the table's
+/// rows as FMI 2 numbers them (one past the last: FMI 3's `time`); [`Fmi3`] turns them into FMI 3's.
 pub trait Api: Sync {
     /// A new Co-Simulation instance, or NULL.
     fn instantiate(&self, name: &CStr) -> Ptr;
@@ -236,6 +238,8 @@ impl Api for Fmi2 {
 pub struct Fmi3 {
     lib: Fmi3Binding,
     token: CString,
+    /// Rows of the model's table: the [`Api`]'s references are rows, `rows` is FMI 3's `time`.
+    rows: u32,
 }
 
 // SAFETY: as for [`Fmi2`].
@@ -247,7 +251,21 @@ impl Fmi3 {
     pub fn load(model: &str, token: &str) -> Self {
         // SAFETY: the shipped FMU binary.
         let lib = unsafe { Fmi3Binding::new(fmu_binary("3.0", model)) }.unwrap();
-        Fmi3 { lib, token: CString::new(token).unwrap() }
+        let (_, info) =
+            agv_fmu::models::all().into_iter().find(|(_, info)| info.name == model).expect("a model of ours");
+        Fmi3 { lib, token: CString::new(token).unwrap(), rows: info.variables.len() as u32 }
+    }
+
+    /// FMI 3's value references of the [`Api`]'s references (table rows; `rows` for `time`; anything else is
+    /// kept unknown).
+    fn references(&self, rows: &[u32]) -> Vec<u32> {
+        rows.iter()
+            .map(|&r| match r {
+                r if r < self.rows => Numbering::Fmi3.vr(r as usize),
+                r if r == self.rows => Numbering::Fmi3.time().expect("FMI 3 has time"),
+                r => r.saturating_add(2),
+            })
+            .collect()
     }
 }
 
@@ -284,22 +302,26 @@ impl Api for Fmi3 {
         unsafe { self.lib.fmi3ExitInitializationMode(i) }
     }
     fn set_real(&self, i: Ptr, vrs: &[u32], values: &[f64]) -> u32 {
-        unsafe { self.lib.fmi3SetFloat64(i, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len()) }
+        unsafe { self.lib.fmi3SetFloat64(i, self.references(vrs).as_ptr(), vrs.len(), values.as_ptr(), values.len()) }
     }
     fn set_integer(&self, i: Ptr, vrs: &[u32], values: &[i32]) -> u32 {
-        unsafe { self.lib.fmi3SetInt32(i, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len()) }
+        unsafe { self.lib.fmi3SetInt32(i, self.references(vrs).as_ptr(), vrs.len(), values.as_ptr(), values.len()) }
     }
     fn set_boolean(&self, i: Ptr, vrs: &[u32], values: &[bool]) -> u32 {
-        unsafe { self.lib.fmi3SetBoolean(i, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len()) }
+        unsafe { self.lib.fmi3SetBoolean(i, self.references(vrs).as_ptr(), vrs.len(), values.as_ptr(), values.len()) }
     }
     fn get_real(&self, i: Ptr, vrs: &[u32], values: &mut [f64]) -> u32 {
-        unsafe { self.lib.fmi3GetFloat64(i, vrs.as_ptr(), vrs.len(), values.as_mut_ptr(), values.len()) }
+        unsafe {
+            self.lib.fmi3GetFloat64(i, self.references(vrs).as_ptr(), vrs.len(), values.as_mut_ptr(), values.len())
+        }
     }
     fn get_integer(&self, i: Ptr, vrs: &[u32], values: &mut [i32]) -> u32 {
-        unsafe { self.lib.fmi3GetInt32(i, vrs.as_ptr(), vrs.len(), values.as_mut_ptr(), values.len()) }
+        unsafe { self.lib.fmi3GetInt32(i, self.references(vrs).as_ptr(), vrs.len(), values.as_mut_ptr(), values.len()) }
     }
     fn get_boolean(&self, i: Ptr, vrs: &[u32], values: &mut [bool]) -> u32 {
-        unsafe { self.lib.fmi3GetBoolean(i, vrs.as_ptr(), vrs.len(), values.as_mut_ptr(), values.len()) }
+        unsafe {
+            self.lib.fmi3GetBoolean(i, self.references(vrs).as_ptr(), vrs.len(), values.as_mut_ptr(), values.len())
+        }
     }
     fn do_step(&self, i: Ptr, t: f64, h: f64) -> u32 {
         let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);

@@ -2,6 +2,7 @@
 //! foreign pointers, and instances created, stepped and freed on different threads.
 
 use agv_fmu::models::controller::INFO;
+use agv_fmu::numbering::Numbering;
 use agv_tests::abi::fmu_binary;
 use fmi_sys::fmi2::*;
 use fmi_sys::fmi3::Fmi3Binding;
@@ -265,7 +266,9 @@ fn fmi3_null_pointers_are_refused() {
         );
         let mut values = [0.0; 2];
         assert_eq!(lib.fmi3GetFloat64(i, std::ptr::null(), 2, values.as_mut_ptr(), 2), 3);
-        let vrs = [INFO.vr("k1").unwrap(), INFO.vr("k2").unwrap()];
+        // FMI 3 value references are positions in ModelVariables, time first: the table's row + 2.
+        let vr3 = |name| Numbering::Fmi3.vr(INFO.vr(name).unwrap() as usize);
+        let vrs = [vr3("k1"), vr3("k2")];
         assert_eq!(lib.fmi3GetFloat64(i, vrs.as_ptr(), 2, values.as_mut_ptr(), 1), 3);
         assert_eq!(lib.fmi3GetFloat64(i, vrs.as_ptr(), 2, values.as_mut_ptr(), 2), 0);
         assert_eq!(values, [9.0, 4000.0]);
@@ -286,10 +289,19 @@ fn fmi3_null_pointers_are_refused() {
             )
             .is_null());
         let mut n = 0usize;
-        assert_eq!(lib.fmi3GetNumberOfVariableDependencies(i, INFO.vr("vCmd").unwrap(), &mut n), 0);
+        assert_eq!(lib.fmi3GetNumberOfVariableDependencies(i, vr3("vCmd"), &mut n), 0);
         assert_eq!(n, 2);
-        assert_eq!(lib.fmi3GetNumberOfVariableDependencies(i, INFO.vr("refX").unwrap(), &mut n), 0);
+        let (mut element, mut independents, mut elements) = ([9usize; 2], [0u32; 2], [9usize; 2]);
+        let mut kinds = [9; 2];
+        let (a, b, c, d) = (element.as_mut_ptr(), independents.as_mut_ptr(), elements.as_mut_ptr(), kinds.as_mut_ptr());
+        assert_eq!(lib.fmi3GetVariableDependencies(i, vr3("vCmd"), a, b, c, d, 2), 0);
+        let mut counts = [vr3("encoderLeft"), vr3("encoderRight")];
+        counts.sort_unstable();
+        independents.sort_unstable();
+        assert_eq!(independents, counts, "vCmd depends on the encoder counts, by their FMI 3 references");
+        assert_eq!(lib.fmi3GetNumberOfVariableDependencies(i, vr3("refX"), &mut n), 0);
         assert_eq!(n, 0);
+        assert_eq!(lib.fmi3GetNumberOfVariableDependencies(i, 1, &mut n), 3, "time is not an output");
         lib.fmi3FreeInstance(i);
         lib.fmi3FreeInstance(std::ptr::null_mut());
     }

@@ -3,6 +3,7 @@
 
 use agv_controller::kinematics::WheelSpeeds;
 use agv_fmu::models::controller::INFO;
+use agv_fmu::numbering::Numbering;
 use agv_plant::{IdealPlant, IdealPlantParams};
 use agv_sim::{run as native_run, Scenario};
 use agv_tests::{fmu, initialized_fmi2};
@@ -61,9 +62,11 @@ fn fmi3_closed_loop_with_the_ideal_plant_matches_native_to_the_bit() {
     let mut out = [0.0f64; 6];
     for (k, row) in native.rows.iter().enumerate() {
         let counts = plant.encoder_counts();
-        c.set_int32(&[INFO.vr("encoderLeft").unwrap(), INFO.vr("encoderRight").unwrap()], &[counts.left, counts.right])
-            .unwrap();
-        c.get_float64(&output_vrs(), &mut out).unwrap();
+        // FMI 3 numbers the variables by their position, time first.
+        let vr3 = |name| Numbering::Fmi3.vr(INFO.vr(name).unwrap() as usize);
+        c.set_int32(&[vr3("encoderLeft"), vr3("encoderRight")], &[counts.left, counts.right]).unwrap();
+        let outputs: Vec<u32> = output_vrs().iter().map(|&r| Numbering::Fmi3.vr(r as usize)).collect();
+        c.get_float64(&outputs, &mut out).unwrap();
         assert_native(k, &out, row);
         let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);
         c.do_step(k as f64 * TS, TS, true, &mut event, &mut terminate, &mut early, &mut last).unwrap();

@@ -3,13 +3,15 @@
 //! - `cargo xtask test`: installs libclang-dev if it is missing (as root on Debian), checks that the tree is
 //!   rustfmt-formatted and clippy-clean (`-D warnings`, every target and feature), makes the Python venv with
 //!   the pinned FMI and Dask tools (if missing), builds the FMUs and the agv-matrix wheel (installed into the
-//!   venv), runs every test of the workspace.
+//!   venv), builds the Compliance Checker and OMSimulator from `../shared/tools` into ~/.cache/agv-tools (once),
+//!   runs every test of the workspace.
 //! - `cargo xtask fmu`: builds the release FMUs into target/fmu/.
 //! - `cargo xtask bench`: runs the benchmarks and prints their table with real-time factors.
 
 mod bench;
 mod fmu;
 mod system;
+mod tools;
 mod venv;
 mod wheel;
 
@@ -75,10 +77,12 @@ fn test(extra: &[String]) -> Result<(), String> {
     let python = venv::ensure()?;
     fmu::build(&python)?;
     wheel::build_and_install(&python)?;
+    let tools = tools::ensure()?;
     run(Command::new(cargo)
         .current_dir(root())
         .args(["test", "--workspace"])
         .args(extra)
         .env("AGV_PYTHON", python)
-        .env("AGV_FMU_DIR", target_dir().join("fmu")))
+        .env("AGV_FMU_DIR", target_dir().join("fmu"))
+        .envs(tools))
 }

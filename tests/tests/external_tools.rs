@@ -1,0 +1,121 @@
+//! The FMUs in tools written by others, built from their pinned sources (`../shared/tools`, by
+//! `cargo xtask test`): the FMU Compliance Checker on every FMI 2 FMU, OMSimulator on the FMI 2 pair and on
+//! AgvSystem. Where the tools were not built (a clone without `../shared/tools`), each test says it is skipped.
+
+use agv_sim::{run, Coupling, Scenario, Summary};
+use agv_tests::{fmu, temp_dir};
+use std::path::PathBuf;
+use std::process::Command;
+
+/// The program in the environment variable `variable`, or None with the reason the test is skipped.
+fn tool(variable: &str) -> Option<PathBuf> {
+    match std::env::var_os(variable).map(PathBuf::from) {
+        Some(path) if path.exists() => Some(path),
+        _ => {
+            eprintln!("skipped: ${variable} names no built tool (`cargo xtask test` builds it from ../shared/tools)");
+            None
+        }
+    }
+}
+
+#[test]
+fn the_compliance_checker_finds_nothing_in_the_fmi2_fmus() {
+    let Some(checker) = tool("AGV_FCC") else { return };
+    for model in ["AgvController", "AgvPlant", "AgvSystem"] {
+        let dir = temp_dir(&format!("fcc-{model}"));
+        let out = Command::new(&checker)
+            .current_dir(&dir)
+            .args(["-o", "result.csv"])
+            .arg(fmu("2.0", model))
+            .output()
+            .unwrap();
+        let log = format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+        assert!(out.status.success(), "{model}: {log}");
+        assert!(log.contains("Simulation finished successfully"), "{model}: {log}");
+        for line in ["0 warning(s) and error(s)", "0 Warning(s)", "0 Error(s)"] {
+            assert!(log.contains(line), "{model}: no \"{line}\" in\n{log}");
+        }
+        assert!(!log.contains("[WARNING]") && !log.contains("[ERROR]"), "{model}: {log}");
+    }
+}
+
+/// Runs a Lua script in OMSimulator and returns the numbers it prints on its last line.
+fn omsimulator(name: &str, script: &str) -> Option<Vec<f64>> {
+    let program = tool("AGV_OMSIMULATOR")?;
+    let dir = temp_dir(&format!("oms-{name}"));
+    let file = dir.join("run.lua");
+    std::fs::write(&file, script).unwrap();
+    let out = Command::new(program).current_dir(&dir).arg(&file).output().unwrap();
+    let text = String::from_utf8_lossy(&out.stdout).into_owned();
+    assert!(out.status.success(), "{name}: {text}{}", String::from_utf8_lossy(&out.stderr));
+    assert!(!text.contains("error:"), "{name}: OMSimulator reported an error:\n{text}");
+    let last = text.lines().rev().find(|l| l.starts_with("result ")).unwrap_or_else(|| panic!("{name}: {text}"));
+    Some(last["result ".len()..].split(',').map(|v| v.trim().parse().unwrap()).collect())
+}
+
+/// Distance (m) of (x, y) from the paper's goal B.
+fn from_goal(position: &[f64]) -> f64 {
+    let goal = agv_controller::ControllerParams::default().path_end();
+    (position[0] - goal.x).hypot(position[1] - goal.y)
+}
+
+/// The native run's final distance to B (m) under `coupling` with `delay` samples of command delay.
+fn native(coupling: Coupling, delay: u32) -> f64 {
+    let mut scenario = Scenario { coupling, ..Default::default() };
+    scenario.controller.command_delay_samples = delay;
+    Summary::of(&run(&scenario).unwrap()).final_goal_distance
+}
+
+/// The Lua of a weakly coupled model `m` with `parts` (name, FMU), connected by `connections`, run to the
+/// native stop time with the sample time as its step, printing the plant's final x and y.
+fn weakly_coupled(parts: &[(&str, PathBuf)], connections: &[(&str, &str)], setup: &str, plant: &str) -> String {
+    let mut lua = String::from(
+        "oms_setTempDirectory(\"./temp\")\noms_newModel(\"m\")\noms_addSystem(\"m.root\", oms_system_wc)\n",
+    );
+    for (name, path) in parts {
+        lua += &format!("oms_addSubModel(\"m.root.{name}\", \"{}\")\n", path.display());
+    }
+    for (from, to) in connections {
+        lua += &format!("oms_addConnection(\"m.root.{from}\", \"m.root.{to}\")\n");
+    }
+    lua += "oms_setStopTime(\"m\", 49.0)\noms_setFixedStepSize(\"m.root\", 0.1)\noms_setResultFile(\"m\", \"result.csv\")\n";
+    lua += "oms_instantiate(\"m\")\n";
+    lua += setup;
+    lua += "oms_initialize(\"m\")\noms_simulate(\"m\")\n";
+    lua += &format!(
+        "local x = oms_getReal(\"m.root.{plant}.x\")\nlocal y = oms_getReal(\"m.root.{plant}.y\")\nprint(string.format(\"result %.17g, %.17g\", x, y))\n"
+    );
+    lua += "oms_terminate(\"m\")\noms_delete(\"m\")\n";
+    lua
+}
+
+const PAIR: [(&str, &str); 4] = [
+    ("controller.wheelSpeedRightCmd", "plant.wheelSpeedRightCmd"),
+    ("controller.wheelSpeedLeftCmd", "plant.wheelSpeedLeftCmd"),
+    ("plant.encoderRight", "controller.encoderRight"),
+    ("plant.encoderLeft", "controller.encoderLeft"),
+];
+
+#[test]
+fn omsimulator_runs_the_fmi2_pair_and_agv_system_to_the_native_figures() {
+    let reference = native(Coupling::GaussSeidel, 0);
+    let pair = [("controller", fmu("2.0", "AgvController")), ("plant", fmu("2.0", "AgvPlant"))];
+    let cases = [
+        ("pair", weakly_coupled(&pair, &PAIR, "", "plant"), reference),
+        (
+            "pair-delay",
+            weakly_coupled(&pair, &PAIR, "oms_setInteger(\"m.root.controller.commandDelaySamples\", 1)\n", "plant"),
+            native(Coupling::GaussSeidel, 1),
+        ),
+        ("system", weakly_coupled(&[("system", fmu("2.0", "AgvSystem"))], &[], "", "system.plant"), reference),
+    ];
+    for (name, script, expected) in cases {
+        let Some(position) = omsimulator(name, &script) else { return };
+        let distance = from_goal(&position);
+        eprintln!("OMSimulator {name}: {:.2} mm from B, native {:.2} mm", distance * 1e3, expected * 1e3);
+        assert!(
+            distance <= 1.2 * expected && distance >= expected / 1.2,
+            "{name}: {distance} m from B, native {expected} m"
+        );
+    }
+}

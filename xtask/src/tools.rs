@@ -1,0 +1,39 @@
+//! The external FMI tools of the test suite: the FMU Compliance Checker and OMSimulator, built from the pinned
+//! sources in `../shared/tools` (beside the clone) into a cache outside it, once per machine.
+
+use crate::{root, run};
+use std::path::PathBuf;
+use std::process::Command;
+
+/// Where the builds are kept: $AGV_TOOLS_CACHE, else ~/.cache/agv-tools.
+fn cache() -> PathBuf {
+    std::env::var_os("AGV_TOOLS_CACHE").map(PathBuf::from).unwrap_or_else(|| {
+        PathBuf::from(std::env::var_os("HOME").unwrap_or_else(|| "/tmp".into())).join(".cache/agv-tools")
+    })
+}
+
+/// The tools' programs as environment variables for the tests (`AGV_FCC`, `AGV_OMSIMULATOR`), built if need
+/// be; none where `../shared/tools` is absent (a user's clone), and the tests then say they are skipped.
+pub fn ensure() -> Result<Vec<(&'static str, PathBuf)>, String> {
+    let sources = root().join("../shared/tools");
+    if !sources.join("build-fcc.sh").exists() {
+        eprintln!(
+            "xtask: {} is absent: the Compliance Checker and OMSimulator tests will be skipped",
+            sources.display()
+        );
+        return Ok(Vec::new());
+    }
+    let cache = cache();
+    let builds = [
+        ("AGV_FCC", "build-fcc.sh", "fcc", "bin/fmuCheck.linux64"),
+        ("AGV_OMSIMULATOR", "build-omsimulator.sh", "omsimulator", "bin/OMSimulator"),
+    ];
+    let mut found = Vec::new();
+    for (variable, script, folder, program) in builds {
+        let prefix = cache.join(folder);
+        // The scripts return at once when the prefix holds a build of the same sources.
+        run(Command::new("bash").arg(sources.join(script)).arg(&prefix).stdout(std::process::Stdio::null()))?;
+        found.push((variable, prefix.join(program)));
+    }
+    Ok(found)
+}
