@@ -96,20 +96,26 @@ const PAIR: [(&str, &str); 4] = [
     ("plant.encoderLeft", "controller.encoderLeft"),
 ];
 
-#[test]
-fn omsimulator_runs_the_fmi2_pair_and_agv_system_to_the_native_figures() {
+/// OMSimulator on the pair and on AgvSystem of FMI `version` ("2.0", "3.0").
+fn omsimulator_runs(version: &str) {
     let reference = native(Coupling::GaussSeidel, 0);
-    let pair = [("controller", fmu("2.0", "AgvController")), ("plant", fmu("2.0", "AgvPlant"))];
+    let pair = [("controller", fmu(version, "AgvController")), ("plant", fmu(version, "AgvPlant"))];
+    let delay = "oms_setInteger(\"m.root.controller.commandDelaySamples\", 1)\n";
     let cases = [
-        ("pair", weakly_coupled(&pair, &PAIR, "", "plant"), reference),
+        (format!("pair-{version}"), weakly_coupled(&pair, &PAIR, "", "plant"), reference),
         (
-            "pair-delay",
-            weakly_coupled(&pair, &PAIR, "oms_setInteger(\"m.root.controller.commandDelaySamples\", 1)\n", "plant"),
+            format!("pair-delay-{version}"),
+            weakly_coupled(&pair, &PAIR, delay, "plant"),
             native(Coupling::GaussSeidel, 1),
         ),
-        ("system", weakly_coupled(&[("system", fmu("2.0", "AgvSystem"))], &[], "", "system.plant"), reference),
+        (
+            format!("system-{version}"),
+            weakly_coupled(&[("system", fmu(version, "AgvSystem"))], &[], "", "system.plant"),
+            reference,
+        ),
     ];
     for (name, script, expected) in cases {
+        let name = name.as_str();
         let Some(position) = omsimulator(name, &script) else { return };
         let distance = from_goal(&position);
         eprintln!("OMSimulator {name}: {:.2} mm from B, native {:.2} mm", distance * 1e3, expected * 1e3);
@@ -118,4 +124,15 @@ fn omsimulator_runs_the_fmi2_pair_and_agv_system_to_the_native_figures() {
             "{name}: {distance} m from B, native {expected} m"
         );
     }
+}
+
+#[test]
+fn omsimulator_runs_the_fmi2_pair_and_agv_system_to_the_native_figures() {
+    omsimulator_runs("2.0");
+}
+
+/// FMI 3 loads in OMSimulator because its value references are ModelVariables positions (fmu/src/numbering.rs).
+#[test]
+fn omsimulator_runs_the_fmi3_pair_and_agv_system_to_the_native_figures() {
+    omsimulator_runs("3.0");
 }
