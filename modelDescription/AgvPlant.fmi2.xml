@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AgvPlant" guid="{a32e6bdc-511b-5ebb-d747-fc4e466f6f17}" description="Differential-drive AGV on rapier2d: tire slip, castor, DC motors, gearboxes, speed loops, encoders" generationTool="agv cargo xtask fmu" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AgvPlant" guid="{ea0b0522-c4e8-acf3-a177-89073c945d74}" description="Differential-drive AGV on rapier2d: tire slip, castor, DC motors, gearboxes, speed loops, encoders" generationTool="agv cargo xtask fmu" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AgvPlant" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" canBeInstantiatedOnlyOncePerProcess="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -71,7 +71,7 @@
       <Real start="0.12" unit="m"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="gearRatio" valueReference="4" causality="parameter" variability="fixed" description="Gear ratio N (motor turns per wheel turn); encoderCountsPerRev of the controller = gearRatio * encoderCountsPerMotorRev">
+    <ScalarVariable name="gearRatio" valueReference="4" causality="parameter" variability="fixed" description="Gear ratio N (motor turns per wheel turn); the encoder gives encoderCountsPerRev / gearRatio counts a motor turn">
       <Real start="50.0"/>
     </ScalarVariable>
     <!-- index 6 -->
@@ -211,8 +211,8 @@
       <Real start="0.0" unit="m"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="encoderCountsPerMotorRev" valueReference="39" causality="parameter" variability="fixed" description="Encoder counts per motor revolution (x4 quadrature decoding)">
-      <Integer start="64"/>
+    <ScalarVariable name="encoderCountsPerRev" valueReference="39" causality="parameter" variability="fixed" description="Encoder counts per wheel revolution (x4 quadrature decoding on the motor shaft: a whole number of counts per motor turn), the controller&apos;s encoderCountsPerRev in the same unit">
+      <Integer start="3200"/>
     </ScalarVariable>
     <!-- index 41 -->
     <ScalarVariable name="wheelSpeedRightCmd" valueReference="40" causality="input" variability="continuous" description="Right wheel-speed setpoint, held (eq. 4 from the controller)">

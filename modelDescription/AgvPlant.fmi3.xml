@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="AgvPlant" instantiationToken="{a32e6bdc-511b-5ebb-d747-fc4e466f6f17}" description="Differential-drive AGV on rapier2d: tire slip, castor, DC motors, gearboxes, speed loops, encoders" generationTool="agv cargo xtask fmu" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="AgvPlant" instantiationToken="{ea0b0522-c4e8-acf3-a177-89073c945d74}" description="Differential-drive AGV on rapier2d: tire slip, castor, DC motors, gearboxes, speed loops, encoders" generationTool="agv cargo xtask fmu" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="AgvPlant" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" hasEventMode="false" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -75,7 +75,7 @@
     <Float64 name="wheelRadiusRight" valueReference="3" causality="parameter" variability="fixed" start="0.051" declaredType="Float64_m" description="True right wheel radius (differ from the controller&apos;s for a calibration error)"/>
     <Float64 name="wheelRadiusLeft" valueReference="4" causality="parameter" variability="fixed" start="0.051" declaredType="Float64_m" description="True left wheel radius"/>
     <Float64 name="halfTrack" valueReference="5" causality="parameter" variability="fixed" start="0.12" declaredType="Float64_m" description="True half track b"/>
-    <Float64 name="gearRatio" valueReference="6" causality="parameter" variability="fixed" start="50.0" description="Gear ratio N (motor turns per wheel turn); encoderCountsPerRev of the controller = gearRatio * encoderCountsPerMotorRev"/>
+    <Float64 name="gearRatio" valueReference="6" causality="parameter" variability="fixed" start="50.0" description="Gear ratio N (motor turns per wheel turn); the encoder gives encoderCountsPerRev / gearRatio counts a motor turn"/>
     <Float64 name="gearEfficiency" valueReference="7" causality="parameter" variability="fixed" start="0.84" description="Gearbox efficiency, motor driving (back-driven the loss is N / efficiency)"/>
     <Float64 name="frictionCoefficient" valueReference="8" causality="parameter" variability="fixed" start="0.8" description="Tire adhesion (peak) friction coefficient on the floor"/>
     <Float64 name="slidingFrictionCoefficient" valueReference="9" causality="parameter" variability="fixed" start="0.6" description="Tire sliding friction coefficient"/>
@@ -110,7 +110,7 @@
     <Float64 name="zoneSlidingFrictionCoefficient" valueReference="38" causality="parameter" variability="fixed" start="0.15" description="Sliding coefficient inside the zone"/>
     <Float64 name="gearBacklash" valueReference="39" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_rad" description="Gearbox backlash at the wheel, full width (0: rigid)"/>
     <Float64 name="comHeight" valueReference="40" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="Height of the centre of mass, for load transfer under acceleration (0: static loads)"/>
-    <Int32 name="encoderCountsPerMotorRev" valueReference="41" causality="parameter" variability="fixed" start="64" description="Encoder counts per motor revolution (x4 quadrature decoding)"/>
+    <Int32 name="encoderCountsPerRev" valueReference="41" causality="parameter" variability="fixed" start="3200" description="Encoder counts per wheel revolution (x4 quadrature decoding on the motor shaft: a whole number of counts per motor turn), the controller&apos;s encoderCountsPerRev in the same unit"/>
     <Float64 name="wheelSpeedRightCmd" valueReference="42" causality="input" variability="continuous" start="0.0" declaredType="Float64_rad_s" description="Right wheel-speed setpoint, held (eq. 4 from the controller)"/>
     <Float64 name="wheelSpeedLeftCmd" valueReference="43" causality="input" variability="continuous" start="0.0" declaredType="Float64_rad_s" description="Left wheel-speed setpoint, held"/>
     <Int32 name="encoderLeft" valueReference="44" causality="output" variability="discrete" initial="calculated" description="Cumulative left encoder count on the motor shaft (wraps around)"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AgvSystem" guid="{fcc024dd-f8aa-b05a-1c79-3479b38174b7}" description="The paper&apos;s closed loop in one FMU: the Lyapunov controller and the physics AGV coupled Gauss-Seidel" generationTool="agv cargo xtask fmu" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AgvSystem" guid="{9da73e8b-8a96-5eda-edaa-35de2f8a4025}" description="The paper&apos;s closed loop in one FMU: the Lyapunov controller and the physics AGV coupled Gauss-Seidel" generationTool="agv cargo xtask fmu" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AgvSystem" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" canBeInstantiatedOnlyOncePerProcess="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -283,7 +283,7 @@
       <Real start="0.12" unit="m"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="plant.gearRatio" valueReference="54" causality="parameter" variability="fixed" description="Gear ratio N (motor turns per wheel turn); encoderCountsPerRev of the controller = gearRatio * encoderCountsPerMotorRev">
+    <ScalarVariable name="plant.gearRatio" valueReference="54" causality="parameter" variability="fixed" description="Gear ratio N (motor turns per wheel turn); the encoder gives encoderCountsPerRev / gearRatio counts a motor turn">
       <Real start="50.0"/>
     </ScalarVariable>
     <!-- index 56 -->
@@ -423,8 +423,8 @@
       <Real start="0.0" unit="m"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="plant.encoderCountsPerMotorRev" valueReference="89" causality="parameter" variability="fixed" description="Encoder counts per motor revolution (x4 quadrature decoding)">
-      <Integer start="64"/>
+    <ScalarVariable name="plant.encoderCountsPerRev" valueReference="89" causality="parameter" variability="fixed" description="Encoder counts per wheel revolution (x4 quadrature decoding on the motor shaft: a whole number of counts per motor turn), the controller&apos;s encoderCountsPerRev in the same unit">
+      <Integer start="3200"/>
     </ScalarVariable>
     <!-- index 91 -->
     <ScalarVariable name="plant.encoderLeft" valueReference="90" causality="output" variability="discrete" initial="calculated" description="Cumulative left encoder count on the motor shaft (wraps around)">

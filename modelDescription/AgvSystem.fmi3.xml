@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="AgvSystem" instantiationToken="{fcc024dd-f8aa-b05a-1c79-3479b38174b7}" description="The paper&apos;s closed loop in one FMU: the Lyapunov controller and the physics AGV coupled Gauss-Seidel" generationTool="agv cargo xtask fmu" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="AgvSystem" instantiationToken="{9da73e8b-8a96-5eda-edaa-35de2f8a4025}" description="The paper&apos;s closed loop in one FMU: the Lyapunov controller and the physics AGV coupled Gauss-Seidel" generationTool="agv cargo xtask fmu" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="AgvSystem" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" hasEventMode="false" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -141,7 +141,7 @@
     <Float64 name="plant.wheelRadiusRight" valueReference="53" causality="parameter" variability="fixed" start="0.051" declaredType="Float64_m" description="True right wheel radius (differ from the controller&apos;s for a calibration error)"/>
     <Float64 name="plant.wheelRadiusLeft" valueReference="54" causality="parameter" variability="fixed" start="0.051" declaredType="Float64_m" description="True left wheel radius"/>
     <Float64 name="plant.halfTrack" valueReference="55" causality="parameter" variability="fixed" start="0.12" declaredType="Float64_m" description="True half track b"/>
-    <Float64 name="plant.gearRatio" valueReference="56" causality="parameter" variability="fixed" start="50.0" description="Gear ratio N (motor turns per wheel turn); encoderCountsPerRev of the controller = gearRatio * encoderCountsPerMotorRev"/>
+    <Float64 name="plant.gearRatio" valueReference="56" causality="parameter" variability="fixed" start="50.0" description="Gear ratio N (motor turns per wheel turn); the encoder gives encoderCountsPerRev / gearRatio counts a motor turn"/>
     <Float64 name="plant.gearEfficiency" valueReference="57" causality="parameter" variability="fixed" start="0.84" description="Gearbox efficiency, motor driving (back-driven the loss is N / efficiency)"/>
     <Float64 name="plant.frictionCoefficient" valueReference="58" causality="parameter" variability="fixed" start="0.8" description="Tire adhesion (peak) friction coefficient on the floor"/>
     <Float64 name="plant.slidingFrictionCoefficient" valueReference="59" causality="parameter" variability="fixed" start="0.6" description="Tire sliding friction coefficient"/>
@@ -176,7 +176,7 @@
     <Float64 name="plant.zoneSlidingFrictionCoefficient" valueReference="88" causality="parameter" variability="fixed" start="0.15" description="Sliding coefficient inside the zone"/>
     <Float64 name="plant.gearBacklash" valueReference="89" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_rad" description="Gearbox backlash at the wheel, full width (0: rigid)"/>
     <Float64 name="plant.comHeight" valueReference="90" causality="parameter" variability="fixed" start="0.0" declaredType="Float64_m" description="Height of the centre of mass, for load transfer under acceleration (0: static loads)"/>
-    <Int32 name="plant.encoderCountsPerMotorRev" valueReference="91" causality="parameter" variability="fixed" start="64" description="Encoder counts per motor revolution (x4 quadrature decoding)"/>
+    <Int32 name="plant.encoderCountsPerRev" valueReference="91" causality="parameter" variability="fixed" start="3200" description="Encoder counts per wheel revolution (x4 quadrature decoding on the motor shaft: a whole number of counts per motor turn), the controller&apos;s encoderCountsPerRev in the same unit"/>
     <Int32 name="plant.encoderLeft" valueReference="92" causality="output" variability="discrete" initial="calculated" description="Cumulative left encoder count on the motor shaft (wraps around)"/>
     <Int32 name="plant.encoderRight" valueReference="93" causality="output" variability="discrete" initial="calculated" description="Cumulative right encoder count on the motor shaft (wraps around)"/>
     <Float64 name="plant.x" valueReference="94" causality="output" variability="continuous" initial="calculated" declaredType="Float64_m" description="True x of C"/>

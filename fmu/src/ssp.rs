@@ -1,15 +1,15 @@
 //! The text files of AgvClosedLoop.ssp, the two-FMU closed loop as an SSP 1.0 package for SSP masters (libcosim,
-//! fmpy, OMSimulator): SystemStructure.ssd, parameter sets (SSV) and parameter mappings (SSM). `cargo xtask fmu`
+//! fmpy, OMSimulator): SystemStructure.ssd and parameter sets (SSV). `cargo xtask fmu`
 //! zips them with the FMI 2 FMUs. Connector kinds and types, and the defaults the package is built around, come
 //! from the controller's and the plant's variable tables.
 //!
 //! Every set runs the controller with commandDelaySamples = 1: a command acts from the sample after its counts,
 //! so Jacobi masters (libcosim, fmpy's SSP loop) and Gauss-Seidel ones give the same loop.
 //!
-//! The encoder resolution is one parameter, `encoderCountsPerWheelRev` in resources/encoder.ssv, bound to both
-//! components through a parameter mapping: 1:1 to the controller's `encoderCountsPerRev`, and through the gearbox
-//! to the plant's `encoderCountsPerMotorRev`. SSP 1.0 transforms integers by a table only
-//! (IntegerMappingTransformation), so the plant's mapping lists a catalogue of quadrature encoders.
+//! The encoder resolution is one parameter, `encoderCountsPerRev` in resources/encoder.ssv, bound as it is to both
+//! components: both FMUs take counts per wheel revolution under that name (the plant derives its motor-side
+//! resolution through its gearbox), so no parameter mapping is needed. Tools that ignore SSM transformations
+//! (OMSimulator v3.0.0-114, libcosim) read it right.
 
 use crate::model::ModelInfo;
 use crate::models::{controller, plant};
@@ -60,10 +60,6 @@ fn common() -> Vec<(&'static str, Value)> {
     vec![("controller.commandDelaySamples", Value::Integer(1))]
 }
 
-/// Counts per motor revolution of the plant's encoder catalogue (x4 quadrature of 4 to 256 lines): the
-/// resolutions the plant's mapping can take.
-const MOTOR_ENCODER_CATALOGUE: [i64; 7] = [16, 32, 64, 128, 256, 512, 1024];
-
 /// The signals between the components: (from, to, connector name, the same on both sides).
 const CONNECTIONS: [(&str, &str, &str); 4] = [
     ("plant", "controller", "encoderLeft"),
@@ -89,14 +85,12 @@ fn start(info: &ModelInfo, name: &str) -> f64 {
     variable(info, name).start
 }
 
-/// Counts per wheel revolution of a motor encoder of `counts_per_motor_rev`, through the plant's gearbox.
-fn counts_per_wheel_rev(counts_per_motor_rev: i64) -> i64 {
-    (start(&plant::INFO, "gearRatio") * counts_per_motor_rev as f64).round() as i64
-}
+/// The name both components give the encoder resolution (counts per wheel revolution).
+const ENCODER_RESOLUTION: &str = "encoderCountsPerRev";
 
-/// The package's one encoder resolution: the plant's default encoder behind its default gearbox.
+/// The package's one encoder resolution: the plant's default encoder (counts per wheel revolution).
 fn encoder_resolution() -> i64 {
-    counts_per_wheel_rev(start(&plant::INFO, "encoderCountsPerMotorRev") as i64)
+    start(&plant::INFO, ENCODER_RESOLUTION) as i64
 }
 
 /// The names a component's connectors need, in the order of its table: connected, observed, or set by a set.
@@ -108,27 +102,17 @@ fn connector_names(component: &str, info: &ModelInfo) -> Vec<&'static str> {
         .chain(common())
         .filter_map(|(n, _)| n.strip_prefix(prefix.as_str()).map(str::to_string))
         .collect();
-    let mapped = encoder_mapping_target(component);
     let used = |name: &str| {
         CONNECTIONS.iter().any(|(from, to, n)| *n == name && (*from == component || *to == component))
             || OBSERVED.contains(&(component, name))
             || set_names.iter().any(|n| n == name)
-            || name == mapped
+            || name == ENCODER_RESOLUTION
     };
     info.variables.iter().map(|v| v.name).filter(|n| used(n)).collect()
 }
 
-/// The variable of a component that the encoder resolution feeds.
-fn encoder_mapping_target(component: &str) -> &'static str {
-    if component == "controller" {
-        "encoderCountsPerRev"
-    } else {
-        "encoderCountsPerMotorRev"
-    }
-}
-
 /// A component: its connectors, the paper's values in its own names first (libcosim does not strip a binding's
-/// prefix, and applies a component's first binding only), then the encoder resolution through its mapping.
+/// prefix, and applies a component's first binding only), then the encoder resolution.
 fn component(doc: &mut Document, name: &str, info: &ModelInfo) {
     let source = format!("resources/{}.fmu", info.name);
     doc.open("ssd:Component", &[("name", name), ("type", "application/x-fmu-sharedlibrary"), ("source", &source)]);
@@ -144,9 +128,7 @@ fn component(doc: &mut Document, name: &str, info: &ModelInfo) {
     if !own_defaults(name).is_empty() {
         doc.empty("ssd:ParameterBinding", &[("source", &format!("resources/paper.{name}.ssv"))]);
     }
-    doc.open("ssd:ParameterBinding", &[("source", "resources/encoder.ssv")]);
-    doc.empty("ssd:ParameterMapping", &[("source", &format!("resources/encoder.{name}.ssm"))]);
-    doc.close("ssd:ParameterBinding");
+    doc.empty("ssd:ParameterBinding", &[("source", "resources/encoder.ssv")]);
     doc.close("ssd:ParameterBindings");
     doc.close("ssd:Component");
 }
@@ -248,36 +230,6 @@ fn ssv(name: &str, description: Option<&str>, values: &[(&str, Value)]) -> Strin
     doc.finish()
 }
 
-/// The parameter mapping of the encoder resolution onto one component (an SSM file).
-fn encoder_mapping(component: &str) -> String {
-    let mut doc = Document::new();
-    doc.open(
-        "ssm:ParameterMapping",
-        &[
-            ("xmlns:ssm", "http://ssp-standard.org/SSP1/SystemStructureParameterMapping"),
-            ("xmlns:ssc", "http://ssp-standard.org/SSP1/SystemStructureCommon"),
-            ("version", "1.0"),
-        ],
-    );
-    let entry = [("source", "encoderCountsPerWheelRev"), ("target", encoder_mapping_target(component))];
-    if component == "controller" {
-        doc.empty("ssm:MappingEntry", &entry);
-    } else {
-        doc.open("ssm:MappingEntry", &entry);
-        doc.open("ssc:IntegerMappingTransformation", &[]);
-        for motor in MOTOR_ENCODER_CATALOGUE {
-            doc.empty(
-                "ssc:MapEntry",
-                &[("source", &counts_per_wheel_rev(motor).to_string()), ("target", &motor.to_string())],
-            );
-        }
-        doc.close("ssc:IntegerMappingTransformation");
-        doc.close("ssm:MappingEntry");
-    }
-    doc.close("ssm:ParameterMapping");
-    doc.finish()
-}
-
 /// The common values of one component, without its prefix.
 fn own_defaults(component: &str) -> Vec<(&'static str, Value)> {
     let prefix = format!("{component}.");
@@ -294,14 +246,13 @@ pub fn files() -> Vec<(String, String)> {
     let description = "Encoder counts per wheel revolution, x4 quadrature, on both sides of the loop";
     files.push((
         "resources/encoder.ssv".to_string(),
-        ssv("encoder", Some(description), &[("encoderCountsPerWheelRev", Value::Integer(encoder_resolution()))]),
+        ssv("encoder", Some(description), &[(ENCODER_RESOLUTION, Value::Integer(encoder_resolution()))]),
     ));
     for (component, _) in components() {
         let own = own_defaults(component);
         if !own.is_empty() {
             files.push((format!("resources/paper.{component}.ssv"), ssv(&format!("paper.{component}"), None, &own)));
         }
-        files.push((format!("resources/encoder.{component}.ssm"), encoder_mapping(component)));
     }
     files
 }
@@ -312,15 +263,12 @@ mod tests {
     use crate::variable::Causality;
 
     #[test]
-    fn the_encoder_resolution_is_the_plants_encoder_behind_its_gearbox() {
+    fn the_encoder_resolution_is_one_value_in_one_unit_on_both_sides() {
         assert_eq!(encoder_resolution(), 3200);
-        assert_eq!(
-            start(&controller::INFO, "encoderCountsPerRev") as i64,
-            encoder_resolution(),
-            "the controller's default agrees"
-        );
-        let plant_mapping = encoder_mapping("plant");
-        assert!(plant_mapping.contains("<ssc:MapEntry source=\"3200\" target=\"64\"/>"), "{plant_mapping}");
+        assert_eq!(start(&controller::INFO, ENCODER_RESOLUTION) as i64, encoder_resolution(), "the controller agrees");
+        let ssd = ssd();
+        assert!(!ssd.contains("ParameterMapping"), "{ssd}");
+        assert_eq!(ssd.matches("<ssd:Connector name=\"encoderCountsPerRev\" kind=\"parameter\">").count(), 2, "{ssd}");
     }
 
     #[test]
@@ -337,6 +285,5 @@ mod tests {
             );
         }
         assert!(ssd.contains("<ssd:Connector name=\"frictionCoefficient\" kind=\"parameter\">"), "{ssd}");
-        assert!(ssd.contains("<ssd:Connector name=\"encoderCountsPerMotorRev\" kind=\"parameter\">"), "{ssd}");
     }
 }

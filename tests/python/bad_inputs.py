@@ -46,7 +46,7 @@ NAMES = {
         ("odometryMethod", 7, "odometryMethod: must be 0, 1 or 2"),
         ("encoderCountsPerRev", 0, "encoderCountsPerRev: must be in"),
     ]},
-    "AgvPlant": {"integer": "encoderCountsPerMotorRev", "real_parameter": "chassisMass", "output": "x", "invalid": [
+    "AgvPlant": {"integer": "encoderCountsPerRev", "real_parameter": "chassisMass", "output": "x", "invalid": [
         ("wheelRadiusLeft", -0.05, "wheelRadiusLeft: must be in"),
         ("physicsStep", 0.0, "physicsStep: must be in"),
         ("physicsStep", 5e-324, "physicsStep: must be in"),
@@ -55,7 +55,7 @@ NAMES = {
         ("frictionCoefficient", -1.0, "frictionCoefficient: must be in"),
         ("frictionCoefficient", 0.12, "slidingFrictionCoefficient: must be <= frictionCoefficient (0.12)"),
         ("zoneRadius", -1.0, "zoneRadius: must be in"),
-        ("encoderCountsPerMotorRev", 0, "encoderCountsPerMotorRev: must be in"),
+        ("encoderCountsPerRev", 0, "encoderCountsPerRev: must be a whole number"),
         ("payloadX", 2.0, "would tip"),
     ]},
 }[model]

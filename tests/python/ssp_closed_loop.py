@@ -3,8 +3,8 @@ Usage: ssp_closed_loop.py SSP SET STOP MASTER [RESOLUTION], MASTER `fmpy` (fmpy.
 bindings, then the SSV set SET) or `libcosim` (cosim_ssp_execution_create, with the components' first bindings:
 the paper set). RESOLUTION, for fmpy, rewrites the package's one encoder resolution (resources/encoder.ssv) first.
 
-fmpy reads and validates every file against the SSP 1.0 schemas, but its loop applies only the set it is given, and
-it does not read IntegerMappingTransformation: bound_values() resolves the bindings and their mappings."""
+fmpy reads and validates every file against the SSP 1.0 schemas, but its loop applies only the set it is given:
+bound_values() resolves the bindings (and any parameter mappings) into one set."""
 import os
 import sys
 import tempfile
@@ -99,8 +99,8 @@ elif master == "libcosim":
     log_output_level(CosimLogLevel.WARNING)
     folder = tempfile.mkdtemp()
     zipfile.ZipFile(ssp).extractall(folder)
-    # libcosim reads no parameter mapping: it warns that the plant has no encoderCountsPerWheelRev (the FMUs' own
-    # encoder defaults are the package's).
+    # libcosim applies a component's first binding only (the paper set); the encoder resolution stays the FMUs'
+    # own, which is the package's.
     # No step size: libcosim takes it from the SSD's OSP FixedStepAlgorithm annotation, as a cosim-cli user's run
     # of the file as it is would.
     ex = CosimExecution.from_ssp_file(ssp_path=folder)

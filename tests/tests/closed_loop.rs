@@ -284,17 +284,17 @@ fn the_shipped_ssp_runs_in_fmpy_and_libcosim_as_the_native_loop() {
         let printed = python_script("ssp_closed_loop.py", &[ssp.to_str().unwrap(), set, &format!("{stop}"), "fmpy"]);
         assert_poses("fmpy", set, &printed, &native);
     }
-    // The one encoder resolution of the package feeds both sides: 6400 counts per wheel turn is 128 per motor turn.
+    // The one encoder resolution of the package feeds both sides, in one unit: 6400 counts per wheel turn.
     let mut scenario = Scenario::default();
     scenario.controller.command_delay_samples = 1;
     scenario.controller.encoder_counts_per_rev = 6400;
-    scenario.physics_plant.encoder_counts_per_motor_rev = 128;
+    scenario.physics_plant.encoder_counts_per_rev = 6400;
     let native = native_run(&scenario).unwrap();
     let stop = native.rows.last().unwrap().control.time;
     let printed =
         python_script("ssp_closed_loop.py", &[ssp.to_str().unwrap(), "paper", &format!("{stop}"), "fmpy", "6400"]);
     let bound = printed.lines().find(|l| l.starts_with("bound:")).expect("the bound values");
-    for value in ["controller.encoderCountsPerRev=6400", "plant.encoderCountsPerMotorRev=128"] {
+    for value in ["controller.encoderCountsPerRev=6400", "plant.encoderCountsPerRev=6400"] {
         assert!(bound.split(' ').any(|v| v == value), "{value} not in {bound}");
     }
     assert_poses("fmpy", "paper at 6400 counts per wheel turn", &printed, &native);

@@ -136,3 +136,24 @@ fn omsimulator_runs_the_fmi2_pair_and_agv_system_to_the_native_figures() {
 fn omsimulator_runs_the_fmi3_pair_and_agv_system_to_the_native_figures() {
     omsimulator_runs("3.0");
 }
+
+/// The shipped SSP as it is: OMSimulator takes the system's kind from the SSD's annotation, applies the default
+/// bindings (the paper set with `commandDelaySamples = 1`, the encoder resolution in one unit on both sides, which
+/// needs no parameter mapping: OMSimulator ignores SSM transformations) and runs it.
+#[test]
+fn omsimulator_runs_the_shipped_ssp_to_the_native_delay_one_figure() {
+    let ssp = fmu("2.0", "AgvController").with_file_name("AgvClosedLoop.ssp");
+    let script = format!(
+        "oms_setTempDirectory(\"./temp\")\nmodel, status = oms_importFile(\"{}\")\noms_setResultFile(model, \"result.csv\")\n\
+         oms_setStopTime(model, 49.0)\noms_instantiate(model)\noms_initialize(model)\noms_simulate(model)\n\
+         local x = oms_getReal(model .. \".AgvClosedLoop.plant.x\")\nlocal y = oms_getReal(model .. \".AgvClosedLoop.plant.y\")\n\
+         local n = oms_getInteger(model .. \".AgvClosedLoop.plant.encoderCountsPerRev\")\n\
+         print(string.format(\"result %.17g, %.17g, %d\", x, y, n))\noms_terminate(model)\noms_delete(model)\n",
+        ssp.display()
+    );
+    let Some(result) = omsimulator("ssp", &script) else { return };
+    assert_eq!(result[2], 3200.0, "the plant's encoder resolution as bound");
+    let (distance, expected) = (from_goal(&result), native(Coupling::GaussSeidel, 1));
+    eprintln!("OMSimulator ssp: {:.2} mm from B, native {:.2} mm", distance * 1e3, expected * 1e3);
+    assert!(distance <= 1.2 * expected && distance >= expected / 1.2, "{distance} m from B, native {expected} m");
+}

@@ -86,7 +86,7 @@ pub static ROWS: &[PlantRow] = &[
     real_parameter!("wheelRadiusRight", wheel_radius_right, "m", "True right wheel radius (differ from the controller's for a calibration error)"),
     real_parameter!("wheelRadiusLeft", wheel_radius_left, "m", "True left wheel radius"),
     real_parameter!("halfTrack", half_track, "m", "True half track b"),
-    real_parameter!("gearRatio", drive.gear_ratio, "", "Gear ratio N (motor turns per wheel turn); encoderCountsPerRev of the controller = gearRatio * encoderCountsPerMotorRev"),
+    real_parameter!("gearRatio", drive.gear_ratio, "", "Gear ratio N (motor turns per wheel turn); the encoder gives encoderCountsPerRev / gearRatio counts a motor turn"),
     real_parameter!("gearEfficiency", drive.gear_efficiency, "", "Gearbox efficiency, motor driving (back-driven the loss is N / efficiency)"),
     real_parameter!("frictionCoefficient", tire.mu_adhesion, "", "Tire adhesion (peak) friction coefficient on the floor"),
     real_parameter!("slidingFrictionCoefficient", tire.mu_slide, "", "Tire sliding friction coefficient"),
@@ -121,8 +121,8 @@ pub static ROWS: &[PlantRow] = &[
     zone!("zoneSlidingFrictionCoefficient", "zones[0].mu_slide", "", "Sliding coefficient inside the zone", |z| z.mu_slide, |z, v| z.mu_slide = v),
     real_parameter!("gearBacklash", drive.backlash, "rad", "Gearbox backlash at the wheel, full width (0: rigid)"),
     real_parameter!("comHeight", body.com_height, "m", "Height of the centre of mass, for load transfer under acceleration (0: static loads)"),
-    Row::parameter("encoderCountsPerMotorRev", VarType::Integer, "", "Encoder counts per motor revolution (x4 quadrature decoding)", "encoder_counts_per_motor_rev", &|p| Value::Integer(p.encoder_counts_per_motor_rev as i32), &|p, v| {
-        p.encoder_counts_per_motor_rev = u32::try_from(v.integer()).map_err(|_| format!("must be > 0, got {}", v.integer()))?;
+    Row::parameter("encoderCountsPerRev", VarType::Integer, "", "Encoder counts per wheel revolution (x4 quadrature decoding on the motor shaft: a whole number of counts per motor turn), the controller's encoderCountsPerRev in the same unit", "encoder_counts_per_rev", &|p| Value::Integer(p.encoder_counts_per_rev as i32), &|p, v| {
+        p.encoder_counts_per_rev = u32::try_from(v.integer()).map_err(|_| format!("must be > 0, got {}", v.integer()))?;
         Ok(())
     }),
     Row::input("wheelSpeedRightCmd", VarType::Real, "rad/s", "Right wheel-speed setpoint, held (eq. 4 from the controller)", &|w| Value::Real(w.right), &|w, v| w.right = v.real()),

@@ -223,8 +223,10 @@ pub struct PhysicsParams {
     pub wheel_radius_left: f64,
     /// Half track (m): 0.12.
     pub half_track: f64,
-    /// Encoder counts per motor revolution (x4 decoding): 64, so 3200 per wheel revolution at 50:1.
-    pub encoder_counts_per_motor_rev: u32,
+    /// Encoder counts per wheel revolution (x4 decoding): 3200, the controller's `encoder_counts_per_rev` in the
+    /// same unit. The encoder sits on the motor shaft, so `drive.gear_ratio` must divide it: 64 a motor turn at
+    /// 50:1.
+    pub encoder_counts_per_rev: u32,
     /// Gravity (m/s^2) for the normal loads.
     pub gravity: f64,
     /// Chassis and payload.
@@ -250,7 +252,7 @@ impl Default for PhysicsParams {
             wheel_radius_right: 0.051,
             wheel_radius_left: 0.051,
             half_track: 0.12,
-            encoder_counts_per_motor_rev: 64,
+            encoder_counts_per_rev: 3200,
             gravity: 9.81,
             body: Body::default(),
             tire: Tire::default(),
@@ -264,9 +266,15 @@ impl Default for PhysicsParams {
 }
 
 impl PhysicsParams {
-    /// Encoder counts per wheel revolution: gear ratio times counts per motor revolution.
+    /// Encoder counts per wheel revolution.
     pub fn counts_per_wheel_rev(&self) -> f64 {
-        self.drive.gear_ratio * self.encoder_counts_per_motor_rev as f64
+        self.encoder_counts_per_rev as f64
+    }
+
+    /// Encoder counts per motor revolution: counts per wheel revolution over the gear ratio (whole, as
+    /// [`PhysicsParams::validate`] checks).
+    pub fn counts_per_motor_rev(&self) -> u32 {
+        (self.encoder_counts_per_rev as f64 / self.drive.gear_ratio).round() as u32
     }
 
     /// Checks every parameter; the first problem is returned, named as in the scenario file.
@@ -332,10 +340,17 @@ impl PhysicsParams {
             return Err(ParamError::new("tire.slide_ratio", "must be >= tire.adhesion_ratio"));
         }
         sliding_not_above_adhesion("tire.mu_slide", self.tire.mu_slide, "tire.mu_adhesion", self.tire.mu_adhesion)?;
-        if !(1..=1 << 20).contains(&self.encoder_counts_per_motor_rev) {
+        let per_motor_rev = self.encoder_counts_per_rev as f64 / self.drive.gear_ratio;
+        if !(1.0..=(1u32 << 20) as f64).contains(&per_motor_rev) || (per_motor_rev - per_motor_rev.round()).abs() > 1e-9
+        {
             return Err(ParamError::new(
-                "encoder_counts_per_motor_rev",
-                format!("must be in [1, {}], got {}", 1 << 20, self.encoder_counts_per_motor_rev),
+                "encoder_counts_per_rev",
+                format!(
+                    "must be a whole number of counts per motor turn, 1 to {} (the encoder is on the motor shaft): {} counts over drive.gear_ratio {} is {per_motor_rev}",
+                    1u32 << 20,
+                    self.encoder_counts_per_rev,
+                    self.drive.gear_ratio
+                ),
             ));
         }
         for (i, zone) in self.zones.iter().enumerate() {

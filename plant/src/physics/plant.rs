@@ -466,7 +466,7 @@ impl PhysicsPlant {
         self.truth.turn_rate = body.angvel();
         self.truth.castor_angle = (sc2 * c2 - cc2 * s2).atan2(cc2 * c2 + sc2 * s2);
         self.truth.castor_lateral_force = castor_lateral_force;
-        let cpm = self.params.encoder_counts_per_motor_rev;
+        let cpm = self.params.counts_per_motor_rev();
         let drive_params = &self.params.drive;
         self.truth.encoders = self.drives.map(|d| encoder::counts(d.motor_angle(drive_params), cpm));
         self.transfer_load(dt);
