@@ -115,21 +115,10 @@ impl<C: LoopController, P: LoopPlant> ClosedLoop<C, P> {
         self.plant.advance(dt, self.commands)
     }
 
-    /// The setpoints the plant holds (rad/s).
-    pub fn commands(&self) -> WheelSpeeds {
-        self.commands
-    }
-
-    /// Resumes a saved loop: the plant holds `commands` until the next exchange, whose Jacobi preview sees
-    /// `held_counts`.
-    pub fn resume(&mut self, held_counts: EncoderCounts, commands: WheelSpeeds) {
-        self.held_counts = held_counts;
+    /// Resumes a saved Gauss-Seidel loop: the plant holds `commands` (rad/s) until the next exchange. (A Jacobi
+    /// loop would need the counts its controller held too.)
+    pub fn hold_commands(&mut self, commands: WheelSpeeds) {
         self.commands = commands;
-    }
-
-    /// The counts the controller's inputs hold.
-    pub fn held_counts(&self) -> EncoderCounts {
-        self.held_counts
     }
 
     /// The controller.

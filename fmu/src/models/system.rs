@@ -244,9 +244,7 @@ impl Model for SystemModel {
         self.closed.controller_mut().set_state(saved.controller);
         self.last = saved.last;
         *self.closed.plant_mut() = PhysicsPlant::load(&saved.plant).map_err(|e| e.to_string())?;
-        // Gauss-Seidel: the plant holds the last sample's commands; no Jacobi preview needs the held counts.
-        let held_counts = self.closed.held_counts();
-        self.closed.resume(held_counts, saved.last.wheel_commands);
+        self.closed.hold_commands(saved.last.wheel_commands);
         Ok(())
     }
 }
