@@ -145,7 +145,7 @@ pub fn run_cases(
     let (send, receive) = std::sync::mpsc::sync_channel::<Case>(QUEUED_PER_JOB * jobs);
     let receive = Mutex::new(receive);
     let out = Mutex::new(out);
-    let failure = Mutex::new(None::<MatrixError>);
+    let mut failure = None::<MatrixError>;
     let mut done = 0;
     std::thread::scope(|scope| {
         let workers: Vec<_> = (0..jobs)
@@ -177,7 +177,7 @@ pub fn run_cases(
                     }
                 }
                 Err(e) => {
-                    *failure.lock().expect("failure lock") = Some(e);
+                    failure = Some(e);
                     break;
                 }
             }
@@ -186,11 +186,11 @@ pub fn run_cases(
         for worker in workers {
             match worker.join().expect("a worker panicked outside a case") {
                 Ok(ran) => done += ran,
-                Err(e) => *failure.lock().expect("failure lock") = Some(e),
+                Err(e) => failure = Some(e),
             }
         }
     });
-    match failure.into_inner().expect("failure lock") {
+    match failure {
         Some(e) => Err(e),
         None => Ok(done),
     }
@@ -233,7 +233,7 @@ pub fn record(dir: &Path, input: impl BufRead) -> Result<usize, MatrixError> {
             dir.display()
         )));
     }
-    let mut known = ledger::load(&path)?;
+    let mut known = ledger::hashes(&path)?;
     let mut fresh = Vec::new();
     for (n, line) in input.lines().enumerate() {
         let line = line.map_err(|e| MatrixError::Input(format!("result line {}: {e}", n + 1)))?;
@@ -250,8 +250,7 @@ pub fn record(dir: &Path, input: impl BufRead) -> Result<usize, MatrixError> {
                 record.version
             )));
         }
-        if !known.contains_key(&record.hash) {
-            known.insert(record.hash.clone(), record.clone());
+        if known.insert(record.hash.clone()) {
             fresh.push(record);
         }
     }
