@@ -22,11 +22,11 @@ pub enum Command {
     Matrix(MatrixArgs),
     /// Calibrate the odometry with Borenstein and Feng's UMBmark on the scenario's plant: drive the 4 m square
     /// both ways, measure the return errors against the ground truth, correct the wheel radii and the half
-    /// track, and check the correction by running UMBmark again; writes calibration.json, calibrated.toml and
+    /// track, and check the correction by running UMBmark again; writes calibration.json, calibrated.toml, report.html and
     /// umbmark.png.
     Calibrate(CalibrateArgs),
     /// Tune the controller's gains over a matrix with CMA-ES: SPEC is a matrix spec with a [tune] table
-    /// (bounds, seed, budget) and an optional [holdout]; writes tune.json, tuned.toml, convergence.png and the
+    /// (bounds, seed, budget) and an optional [holdout]; writes tune.json, tuned.toml, convergence.png, report.html and the
     /// ledger results.jsonl (run the same command again to resume).
     Tune(TuneArgs),
 }
@@ -173,11 +173,20 @@ pub enum MatrixStep {
         /// The ledger lines (stdin when absent or `-`).
         results: Option<PathBuf>,
     },
-    /// Write the report of DIR (cases.csv, summary.json, report.md, heatmaps) from DIR/spec.toml and
+    /// Write the report of DIR (cases.csv, summary.json, report.md, report.html, heatmaps) from DIR/spec.toml and
     /// DIR/results.jsonl.
     Report {
         /// The matrix folder.
         dir: PathBuf,
+    },
+    /// Print the scenario file of one case of a finished matrix (a design or a boundary case, by its id as
+    /// cases.csv and report.html give it): `agv matrix case DIR ID > ID.toml && agv simulate --scenario ID.toml`
+    /// runs it again.
+    Case {
+        /// The matrix folder.
+        dir: PathBuf,
+        /// The case's id, `c0042` or `b003-05`.
+        id: String,
     },
 }
 

@@ -3,6 +3,7 @@
 use crate::args::CalibrateArgs;
 use crate::exit::Failure;
 use crate::plot;
+use agv_matrix::report::page::{self, Kind};
 use agv_sim::umbmark::{self, Calibration};
 use agv_sim::Scenario;
 
@@ -50,6 +51,13 @@ fn write(args: &CalibrateArgs, calibrated: &Scenario, result: &Calibration) -> R
     let body = toml::to_string(calibrated).map_err(|e| Failure::run(e.to_string()))?;
     let head = "# The scenario with the controller geometry that agv calibrate (UMBmark) found.\n";
     std::fs::write(out.join("calibrated.toml"), format!("{head}{body}")).map_err(io)?;
+    let title = format!(
+        "agv calibrate: UMBmark {:.1} mm to {:.1} mm",
+        1e3 * result.e_max_syst_before,
+        1e3 * result.e_max_syst_after
+    );
+    page::write(&out.join("report.html"), Kind::Calibration, &title, |w| Ok(serde_json::to_writer(w, result)?))
+        .map_err(io)?;
     plot::umbmark(&out.join("umbmark.png"), &result.before, &result.after)
         .map_err(|e| Failure::run(format!("cannot draw umbmark.png: {e}")))
 }

@@ -101,6 +101,10 @@ fn step(step: &MatrixStep) -> Result<(), Failure> {
             println!("wrote {}", dir.display());
             Ok(())
         }
+        MatrixStep::Case { dir, id } => {
+            print!("{}", steps::case_scenario(dir, id)?);
+            Ok(())
+        }
     }
 }
 

@@ -4,9 +4,10 @@ use crate::args::TuneArgs;
 use crate::exit::Failure;
 use crate::matrix::load_engine;
 use crate::plot;
+use agv_matrix::report::page::{self, Kind};
 use agv_matrix::tune::{self, TuneReport, TuneSpec};
 
-/// Reads the spec, tunes, writes tune.json, tuned.toml and convergence.png.
+/// Reads the spec, tunes, writes tune.json, tuned.toml, report.html and convergence.png.
 pub fn tune(args: &TuneArgs) -> Result<(), Failure> {
     let text = std::fs::read_to_string(&args.spec)
         .map_err(|e| Failure::input(format!("cannot read {}: {e}", args.spec.display())))?;
@@ -58,6 +59,9 @@ fn write(args: &TuneArgs, spec: &TuneSpec, report: &TuneReport) -> Result<(), Fa
         format!("# The matrix's base scenario with the gains agv tune found.\n{body}"),
     )
     .map_err(io)?;
+    let title =
+        format!("agv tune: {:.1} % to {:.1} % pass", 100.0 * report.paper_pass_rate, 100.0 * report.tuned_pass_rate);
+    page::write(&out.join("report.html"), Kind::Tune, &title, |w| Ok(serde_json::to_writer(w, report)?)).map_err(io)?;
     plot::convergence(&out.join("convergence.png"), report)
         .map_err(|e| Failure::run(format!("cannot draw convergence.png: {e}")))
 }

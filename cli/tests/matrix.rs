@@ -179,6 +179,7 @@ fn a_killed_run_resumes_to_the_same_bytes_as_one_run_whatever_the_jobs() {
     // One job, killed (SIGKILL) once the ledger holds a few cases.
     let mut child = Command::new(env!("CARGO_BIN_EXE_agv"))
         .args(["matrix", spec.to_str().unwrap(), "--out", killed.to_str().unwrap(), "--jobs", "1"])
+        .args(["--keep-trajectories", "failing"])
         .stderr(Stdio::null())
         .spawn()
         .unwrap();
@@ -195,10 +196,14 @@ fn a_killed_run_resumes_to_the_same_bytes_as_one_run_whatever_the_jobs() {
     let mut torn = read(&killed, "results.jsonl");
     torn.extend_from_slice(b"{\"hash\":\"0123");
     std::fs::write(killed.join("results.jsonl"), torn).unwrap();
-    let out = agv(&["matrix", spec.to_str().unwrap(), "--out", killed.to_str().unwrap(), "--jobs", "1"]);
+    let keep = ["--keep-trajectories", "failing"];
+    let out =
+        agv(&[&["matrix", spec.to_str().unwrap(), "--out", killed.to_str().unwrap(), "--jobs", "1"], &keep[..]]
+            .concat());
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
 
-    for file in ["cases.csv", "summary.json", "report.md"] {
+    // report.html embeds the kept trajectories, which both runs keep.
+    for file in ["cases.csv", "summary.json", "report.md", "report.html"] {
         assert!(
             read(&whole, file) == read(&killed, file),
             "{file} differs between the whole run (2 jobs) and the killed and resumed one (1 job)"
@@ -300,6 +305,45 @@ fn check_report(dir: &Path) {
         simulated["final_goal_distance"].as_f64().unwrap().to_string(),
         failing[col("final_goal_distance")].parse::<f64>().unwrap().to_string()
     );
+    check_case_command(dir, &rows, &col);
+    check_page_data(dir, rows.len(), id);
+}
+
+/// `agv matrix case DIR ID` of a case (from the spec and ledger, not from its scenario file) gives its metric to
+/// the bit; an unknown id is refused with exit code 2.
+fn check_case_command(dir: &Path, rows: &[Vec<&str>], col: &dyn Fn(&str) -> usize) {
+    let passing = rows.iter().rev().find(|r| r[col("status")] == "ok" && r[0].starts_with('c')).expect("an ok case");
+    let _ = std::fs::remove_file(dir.join(format!("cases/{}.toml", passing[0])));
+    let out = agv(&["matrix", "case", dir.to_str().unwrap(), passing[0]]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let scenario = dir.join("passing.toml");
+    std::fs::write(&scenario, &out.stdout).unwrap();
+    let sim = dir.join("repro-passing");
+    let out =
+        agv(&["simulate", "--scenario", scenario.to_str().unwrap(), "--out", sim.to_str().unwrap(), "--no-plots"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let simulated: serde_json::Value = serde_json::from_slice(&read(&sim, "summary.json")).unwrap();
+    assert_eq!(
+        simulated["final_goal_distance"].as_f64().unwrap().to_string(),
+        passing[col("final_goal_distance")].parse::<f64>().unwrap().to_string()
+    );
+    let out = agv(&["matrix", "case", dir.to_str().unwrap(), "c9999"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("no case c9999"));
+}
+
+/// report.html holds every row of cases.csv and the kept trajectory of a failing case.
+fn check_page_data(dir: &Path, rows: usize, failing: &str) {
+    let page = String::from_utf8(read(dir, "report.html")).unwrap();
+    let marker = r#"<script type="application/json" id="agv-data">"#;
+    let start = page.find(marker).expect("the data script") + marker.len();
+    let end = start + page[start..].find("</script>").unwrap();
+    let data: serde_json::Value = serde_json::from_str(&page[start..end]).unwrap();
+    assert_eq!(data["rows"].as_array().unwrap().len(), rows);
+    assert_eq!(data["axes"].as_array().unwrap().len(), 3);
+    let trajectory = data["trajectories"][failing].as_array().expect("the failing case's trajectory");
+    assert_eq!(trajectory.len(), data["trajectory_columns"].as_array().unwrap().len());
+    assert!(trajectory[0].as_array().unwrap().len() > 10);
 }
 
 fn template_metrics() -> Metrics {

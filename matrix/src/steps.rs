@@ -211,35 +211,76 @@ pub fn run_cases(
     }
 }
 
+/// A matrix folder whose ledger holds every case: its spec (and text), its design, the ledger.
+struct Finished {
+    text: String,
+    spec: Spec,
+    design: Option<Vec<Case>>,
+    ledger: Mutex<Ledger>,
+}
+
+impl Finished {
+    /// Opens `dir`, refusing a folder whose ledger still lacks cases.
+    fn open(dir: &Path) -> Result<Finished, MatrixError> {
+        let spec_path = dir.join("spec.toml");
+        let text = std::fs::read_to_string(&spec_path)
+            .map_err(|e| MatrixError::Input(format!("{}: {e}", spec_path.display())))?;
+        let spec = Spec::from_toml(&text).map_err(|e| SpecError(format!("{}: {e}", spec_path.display())))?;
+        let ledger = Mutex::new(Ledger::open(&dir.join("results.jsonl"))?);
+        let design = held_design(&spec)?;
+        let mut first = None;
+        let still = each_pending(&spec, design.as_deref(), Some(&ledger), &mut |case| {
+            first.get_or_insert_with(|| case.id.clone());
+            Ok(())
+        })?;
+        if let Some(first) = first {
+            return Err(MatrixError::Input(format!(
+                "{}: {still} cases are not in the ledger yet (the first: {first}); `agv matrix plan` lists them",
+                dir.display(),
+            )));
+        }
+        Ok(Finished { text, spec, design, ledger })
+    }
+
+    /// The boundary search, replayed from the ledger.
+    fn boundary(&self, lookup: &boundary::Evaluate) -> Result<Vec<boundary::CellBoundary>, MatrixError> {
+        match &self.design {
+            Some(design) => boundary::search(&self.spec, design, lookup),
+            None => Ok(Vec::new()),
+        }
+    }
+}
+
 /// Writes the report of the matrix in `dir` from its `spec.toml` and `results.jsonl`; refuses when the ledger
 /// still lacks cases (run `plan` and `run` until `plan` prints nothing).
 pub fn report_dir(dir: &Path) -> Result<(), MatrixError> {
-    let spec_path = dir.join("spec.toml");
-    let text =
-        std::fs::read_to_string(&spec_path).map_err(|e| MatrixError::Input(format!("{}: {e}", spec_path.display())))?;
-    let spec = Spec::from_toml(&text).map_err(|e| SpecError(format!("{}: {e}", spec_path.display())))?;
-    let ledger = Mutex::new(Ledger::open(&dir.join("results.jsonl"))?);
-    let design = held_design(&spec)?;
-    let mut first = None;
-    let still = each_pending(&spec, design.as_deref(), Some(&ledger), &mut |case| {
-        first.get_or_insert_with(|| case.id.clone());
-        Ok(())
-    })?;
-    if let Some(first) = first {
-        return Err(MatrixError::Input(format!(
-            "{}: {still} cases are not in the ledger yet (the first: {first}); `agv matrix plan` lists them",
-            dir.display(),
-        )));
-    }
-    let known = known_in(&ledger);
+    let finished = Finished::open(dir)?;
+    let known = known_in(&finished.ledger);
     let lookup =
         |case: &Case| known(case)?.ok_or_else(|| MatrixError::Run(format!("case {} is not in the ledger", case.id)));
-    let boundary = match &design {
-        Some(design) => boundary::search(&spec, design, &lookup)?,
-        None => Vec::new(),
-    };
-    let cases = cases_of(&spec, design.as_deref())?;
-    report::write(dir, &spec, &text, cases, &boundary, &lookup)
+    let boundary = finished.boundary(&lookup)?;
+    let cases = cases_of(&finished.spec, finished.design.as_deref())?;
+    report::write(dir, &finished.spec, &finished.text, cases, &boundary, &lookup)
+}
+
+/// The scenario file (TOML, with the command that runs it) of case `id` of the finished matrix in `dir`, a
+/// design case or a boundary search's, as the report writes it for the failing ones.
+pub fn case_scenario(dir: &Path, id: &str) -> Result<String, MatrixError> {
+    let finished = Finished::open(dir)?;
+    for case in cases_of(&finished.spec, finished.design.as_deref())? {
+        let case = case?;
+        if case.id == id {
+            return report::scenario_text(&case);
+        }
+    }
+    let known = known_in(&finished.ledger);
+    let lookup =
+        |case: &Case| known(case)?.ok_or_else(|| MatrixError::Run(format!("case {} is not in the ledger", case.id)));
+    let boundary = finished.boundary(&lookup)?;
+    match boundary.iter().flat_map(|b| &b.cases).find(|c| c.id == id) {
+        Some(case) => report::scenario_text(case),
+        None => Err(MatrixError::Input(format!("{}: the matrix has no case {id}", dir.display()))),
+    }
 }
 
 /// Appends the ledger lines of `input` (what `agv matrix run` printed, here or on a worker) to the ledger of

@@ -122,31 +122,37 @@ pub fn running_maximum(name: &str, row: &Row) -> Option<f64> {
 impl Metrics {
     /// The metric names, in column order.
     pub fn names() -> Vec<&'static str> {
-        // Field names as serde writes them: one list, kept by the struct itself.
-        const NAMES: &[&str] = &[
-            "final_goal_distance",
-            "final_heading_error",
-            "max_lateral_error",
-            "rms_lateral_error",
-            "max_heading_error",
-            "est_max_lateral_error",
-            "est_max_heading_error",
-            "est_final_goal_distance",
-            "final_position_drift",
-            "max_position_drift",
-            "drift_per_metre",
-            "final_heading_drift",
-            "peak_slip_ratio",
-            "peak_slip_angle",
-            "limit_active_share",
-            "voltage_saturation_share",
-            "peak_motor_current",
-            "heading_oscillations",
-            "distance_travelled",
-            "simulated_time",
-        ];
-        NAMES.to_vec()
+        Self::FIELDS.iter().map(|(name, _)| *name).collect()
     }
+
+    /// The unit of the metric called `name` ("1" for a ratio, a share or a count), as its field's doc states.
+    pub fn unit(name: &str) -> Option<&'static str> {
+        Self::FIELDS.iter().find(|(n, _)| *n == name).map(|(_, unit)| *unit)
+    }
+
+    /// (field name as serde writes it, unit), in column order: one list, kept beside the struct.
+    const FIELDS: &'static [(&'static str, &'static str)] = &[
+        ("final_goal_distance", "m"),
+        ("final_heading_error", "rad"),
+        ("max_lateral_error", "m"),
+        ("rms_lateral_error", "m"),
+        ("max_heading_error", "rad"),
+        ("est_max_lateral_error", "m"),
+        ("est_max_heading_error", "rad"),
+        ("est_final_goal_distance", "m"),
+        ("final_position_drift", "m"),
+        ("max_position_drift", "m"),
+        ("drift_per_metre", "m/m"),
+        ("final_heading_drift", "rad"),
+        ("peak_slip_ratio", "1"),
+        ("peak_slip_angle", "rad"),
+        ("limit_active_share", "1"),
+        ("voltage_saturation_share", "1"),
+        ("peak_motor_current", "A"),
+        ("heading_oscillations", "1"),
+        ("distance_travelled", "m"),
+        ("simulated_time", "s"),
+    ];
 
     /// The metric called `name`.
     pub fn get(&self, name: &str) -> Option<f64> {

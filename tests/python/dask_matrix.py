@@ -32,7 +32,7 @@ keys = ["physics_plant.tire.mu_adhesion", "physics_plant.tire.mu_slide"]
 values = [[0.3, 0.22], [0.5, 0.37], [0.8, 0.6], [1.0, 0.75]]
 """
 )
-FILES = ["cases.csv", "summary.json", "report.md"]
+FILES = ["cases.csv", "summary.json", "report.md", "report.html"]
 LIMIT = 240  # s, for any one run
 
 

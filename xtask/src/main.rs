@@ -1,12 +1,14 @@
 //! `cargo xtask`: project tasks that need more than cargo.
 //!
-//! - `cargo xtask test`: installs libclang-dev if it is missing (as root on Debian), checks that the tree is
-//!   rustfmt-formatted and clippy-clean (`-D warnings`, every target and feature), makes the Python venv with
+//! - `cargo xtask test`: installs libclang-dev, Chromium and a font if missing (as root on Debian), checks that the tree is
+//!   rustfmt-formatted and clippy-clean (`-D warnings`, every target and feature), that the embedded plotly.js
+//!   is the locked package (with npm), makes the Python venv with
 //!   the pinned FMI and Dask tools (if missing), builds the FMUs and the agv-matrix wheel (installed into the
 //!   venv), builds the Compliance Checker and OMSimulator from `../shared/tools` into ~/.cache/agv-tools (once),
 //!   runs every test of the workspace.
 //! - `cargo xtask fmu`: builds the release FMUs into target/fmu/.
 //! - `cargo xtask bench`: runs the benchmarks and prints their table with real-time factors.
+//! - `cargo xtask vendor`: installs report.html's charting library from its lockfile and copies its bundle.
 
 mod bench;
 mod fmu;
@@ -14,6 +16,7 @@ mod memory;
 mod process;
 mod system;
 mod tools;
+mod vendor;
 mod venv;
 mod wheel;
 
@@ -25,7 +28,11 @@ fn main() -> ExitCode {
         Some("fmu") => system::ensure().and_then(|_| venv::ensure()).and_then(|python| fmu::build(&python)),
         Some("test") => test(&args[1..]),
         Some("bench") => bench::bench(),
-        _ => Err("usage: cargo xtask fmu | cargo xtask test [cargo test args] | cargo xtask bench".to_string()),
+        Some("vendor") => vendor::vendor(false),
+        _ => {
+            Err("usage: cargo xtask fmu | cargo xtask test [cargo test args] | cargo xtask bench | cargo xtask vendor"
+                .to_string())
+        }
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -76,6 +83,11 @@ fn test(extra: &[String]) -> Result<(), String> {
     system::ensure()?;
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     lint(&cargo)?;
+    if vendor::has_npm() {
+        vendor::vendor(true)?;
+    } else {
+        eprintln!("xtask: npm not found: the embedded plotly.js is not checked against its lockfile");
+    }
     let python = venv::ensure()?;
     fmu::build(&python)?;
     wheel::build_and_install(&python)?;
@@ -86,5 +98,6 @@ fn test(extra: &[String]) -> Result<(), String> {
         .args(extra)
         .env("AGV_PYTHON", python)
         .env("AGV_FMU_DIR", target_dir().join("fmu"))
+        .env("AGV_CHROMIUM", system::CHROMIUM)
         .envs(tools))
 }

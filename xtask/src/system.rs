@@ -1,5 +1,6 @@
 //! System packages the build and the tests need, installed on a fresh Debian or Ubuntu machine when we are
-//! root: libclang (fmi-sys runs bindgen) and Python's venv module (the venv of the pinned FMI tools).
+//! root: libclang (fmi-sys runs bindgen), Python's venv module (the venv of the pinned FMI tools), Chromium
+//! and a font for the report page's browser test.
 
 use crate::run;
 use std::path::{Path, PathBuf};
@@ -41,10 +42,27 @@ fn has_python_venv() -> bool {
         .is_ok_and(|s| s.success())
 }
 
+/// Debian's Chromium, which the report page's browser test drives (Playwright cannot fetch its own here).
+pub const CHROMIUM: &str = "/usr/bin/chromium";
+
+fn has_chromium() -> bool {
+    Path::new(CHROMIUM).exists()
+}
+
+/// The font the report page's stylesheet names first, so that its screenshots look the same on every machine.
+fn has_dejavu() -> bool {
+    Path::new("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf").exists()
+}
+
 /// Each needed thing: is it there, and the Debian package that brings it.
 fn missing() -> Vec<&'static str> {
     type Check = (fn() -> bool, &'static str);
-    let checks: [Check; 2] = [(has_libclang, "libclang-dev"), (has_python_venv, "python3-venv")];
+    let checks: [Check; 4] = [
+        (has_libclang, "libclang-dev"),
+        (has_python_venv, "python3-venv"),
+        (has_chromium, "chromium"),
+        (has_dejavu, "fonts-dejavu-core"),
+    ];
     checks.iter().filter(|(present, _)| !present()).map(|(_, package)| *package).collect()
 }
 

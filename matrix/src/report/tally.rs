@@ -4,6 +4,7 @@
 use super::summary::{AxisRate, LevelRate, Worst};
 use crate::case::Case;
 use crate::heatmap::Cell;
+use crate::keys;
 use crate::ledger::{Record, Status};
 use crate::spec::{Axis, Design, Spec};
 use std::cmp::Reverse;
@@ -144,19 +145,46 @@ impl<'a> Tally<'a> {
     }
 }
 
-/// The level of `axis` that `case` is counted under: its values, or for a sampled interval the one of five
-/// equal bins that holds its value.
+/// Bins a sampled interval is counted in.
+const BINS: usize = 5;
+
+/// The level of `axis` that `case` is counted under: its values, or for a sampled interval the one of
+/// [`BINS`] equal bins that holds its value.
 fn level_label(spec: &Spec, axis: &Axis, case: &Case) -> String {
-    let text = case.values_text(&axis.keys).join(", ");
+    match (sampled_interval(spec, axis), level_index(spec, axis, case)) {
+        (Some(_), Some(bin)) => level_labels(spec, axis).swap_remove(bin),
+        _ => case.values_text(&axis.keys).join(", "),
+    }
+}
+
+/// The interval of `axis` when the design samples it.
+fn sampled_interval(spec: &Spec, axis: &Axis) -> Option<(f64, f64)> {
     match (spec.design, axis.continuous) {
-        (Design::LatinHypercube | Design::Sobol, Some(c)) => {
-            let v: f64 = text.parse().unwrap_or(f64::NAN);
-            let (lo, hi) = (c.start.min(c.stop), c.start.max(c.stop));
-            let bin = (((v - lo) / (hi - lo) * 5.0) as usize).min(4);
-            let edge = |k: usize| lo + (hi - lo) * k as f64 / 5.0;
-            format!("[{:.4}, {:.4}]", edge(bin), edge(bin + 1))
+        (Design::LatinHypercube | Design::Sobol, Some(c)) => Some((c.start.min(c.stop), c.start.max(c.stop))),
+        _ => None,
+    }
+}
+
+/// The labels of the levels of `axis`, as [`level_index`] numbers them: its values, or for a sampled interval
+/// its bins.
+pub(super) fn level_labels(spec: &Spec, axis: &Axis) -> Vec<String> {
+    match sampled_interval(spec, axis) {
+        Some((lo, hi)) => {
+            let edge = |k: usize| lo + (hi - lo) * k as f64 / BINS as f64;
+            (0..BINS).map(|bin| format!("[{:.4}, {:.4}]", edge(bin), edge(bin + 1))).collect()
         }
-        _ => text,
+        None => axis.levels.iter().map(|l| l.iter().map(keys::display).collect::<Vec<_>>().join(", ")).collect(),
+    }
+}
+
+/// The index of the level (or, for a sampled interval, the bin) of `axis` that `case` is counted under.
+pub(super) fn level_index(spec: &Spec, axis: &Axis, case: &Case) -> Option<usize> {
+    match sampled_interval(spec, axis) {
+        Some((lo, hi)) => {
+            let v: f64 = case.values_text(&axis.keys).join(", ").parse().ok()?;
+            Some((((v - lo) / (hi - lo) * BINS as f64) as usize).min(BINS - 1))
+        }
+        None => level_of(axis, case),
     }
 }
 

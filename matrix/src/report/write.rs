@@ -1,5 +1,6 @@
 //! Writing the report: one pass over the design's cases and then the boundary's, in id order.
 
+use super::explorer::Explorer;
 use super::summary::{BoundaryRow, Summary};
 use super::tally::Tally;
 use super::{heatmaps, markdown};
@@ -30,16 +31,19 @@ pub fn write(
     lookup: &Evaluate,
 ) -> Result<(), MatrixError> {
     std::fs::create_dir_all(dir.join("cases")).map_err(failed)?;
-    let mut table = CaseTable::create(&dir.join("cases.csv"), spec)?;
+    let keys = columns(spec);
+    let mut table = CaseTable::create(&dir.join("cases.csv"), &keys)?;
     let failing_path = dir.join(".failing-cases.tmp");
     let mut failing = BufWriter::new(File::create(&failing_path).map_err(failed)?);
     let mut failing_count = 0;
     let mut tally = Tally::new(spec);
+    let mut explorer = Explorer::new(dir, spec, &keys).map_err(failed)?;
     for case in design {
         let case = case?;
         let record = lookup(&case)?;
         let failed_criteria = failed_criteria(spec, &record);
         table.row(&case, &record, &failed_criteria)?;
+        explorer.add(&case, &record, &failed_criteria, false).map_err(failed)?;
         if !failed_criteria.is_empty() {
             scenario_file(dir, &case)?;
             failing.write_all(markdown::failing_line(&case.id, &failed_criteria).as_bytes()).map_err(failed)?;
@@ -52,7 +56,9 @@ pub fn write(
     let mut boundary_cases = 0;
     for case in boundary.iter().flat_map(|b| &b.cases) {
         let record = lookup(case)?;
-        table.row(case, &record, &failed_criteria(spec, &record))?;
+        let failed_criteria = failed_criteria(spec, &record);
+        table.row(case, &record, &failed_criteria)?;
+        explorer.add(case, &record, &failed_criteria, true).map_err(failed)?;
         scenario_file(dir, case)?;
         boundary_cases += 1;
     }
@@ -60,6 +66,7 @@ pub fn write(
     let summary = summary(spec, &mut tally, boundary_cases, boundary);
     let json = serde_json::to_string_pretty(&summary).map_err(failed)? + "\n";
     std::fs::write(dir.join("summary.json"), json).map_err(failed)?;
+    explorer.finish(&summary, boundary).map_err(failed)?;
     let heatmaps = heatmaps::write(dir, spec, std::mem::take(&mut tally.grids), boundary).map_err(MatrixError::Run)?;
     let mut report = BufWriter::new(File::create(dir.join("report.md")).map_err(failed)?);
     report.write_all(markdown::head(&summary, failing_count).as_bytes()).map_err(failed)?;
@@ -90,16 +97,15 @@ fn summary(spec: &Spec, tally: &mut Tally, boundary_cases: usize, boundary: &[Ce
 }
 
 /// cases.csv, written a row at a time.
-struct CaseTable {
+struct CaseTable<'a> {
     writer: csv::Writer<File>,
-    keys: Vec<String>,
+    keys: &'a [String],
 }
 
-impl CaseTable {
+impl<'a> CaseTable<'a> {
     /// The file with its header: id, hash, every key of the axes and the boundary, the metrics, the outcome.
-    fn create(path: &Path, spec: &Spec) -> Result<Self, MatrixError> {
+    fn create(path: &Path, keys: &'a [String]) -> Result<Self, MatrixError> {
         let mut writer = csv::Writer::from_path(path).map_err(|e| failed(format!("{}: {e}", path.display())))?;
-        let keys = columns(spec);
         let mut header: Vec<String> = vec!["id".into(), "hash".into()];
         header.extend(keys.iter().cloned());
         header.extend(Metrics::names().iter().map(|s| s.to_string()));
@@ -110,7 +116,7 @@ impl CaseTable {
 
     fn row(&mut self, case: &Case, record: &Record, failed_criteria: &[String]) -> Result<(), MatrixError> {
         let mut fields = vec![case.id.clone(), case.hash.clone()];
-        fields.extend(case.values_text(&self.keys));
+        fields.extend(case.values_text(self.keys));
         match &record.metrics {
             Some(m) => fields.extend(m.values().iter().map(|(_, v)| format!("{v:?}"))),
             None => fields.extend(Metrics::names().iter().map(|_| String::new())),
@@ -144,11 +150,15 @@ fn columns(spec: &Spec) -> Vec<String> {
 
 /// The scenario file of a case, with the command that reproduces it.
 fn scenario_file(dir: &Path, case: &Case) -> Result<(), MatrixError> {
-    let body = toml::to_string(&case.scenario).map_err(|e| failed(format!("case {}: {e}", case.id)))?;
     let path = dir.join("cases").join(format!("{}.toml", case.id));
-    let text = format!(
+    std::fs::write(&path, scenario_text(case)?).map_err(|e| failed(format!("{}: {e}", path.display())))
+}
+
+/// The text of a case's scenario file: the command that runs it, then the scenario.
+pub fn scenario_text(case: &Case) -> Result<String, MatrixError> {
+    let body = toml::to_string(&case.scenario).map_err(|e| failed(format!("case {}: {e}", case.id)))?;
+    Ok(format!(
         "# agv matrix case {} ({})\n# reproduce, from the matrix folder: agv simulate --scenario cases/{}.toml\n{body}",
         case.id, case.hash, case.id
-    );
-    std::fs::write(&path, text).map_err(|e| failed(format!("{}: {e}", path.display())))
+    ))
 }

@@ -1,0 +1,179 @@
+//! report.html of a matrix: the data its page explores, gathered as the cases stream past. Each case's row is
+//! written to a temporary file as it comes; what is kept in memory is the ids of the few cases whose
+//! trajectories the page embeds.
+
+use super::page::{self, Kind};
+use super::summary::Summary;
+use super::tally::level_index;
+use crate::boundary::CellBoundary;
+use crate::case::Case;
+use crate::ledger::Record;
+use crate::spec::{Design, Spec};
+use agv_sim::Metrics;
+use serde_json::{json, Value};
+use std::fs::File;
+use std::io::{BufRead, BufReader, BufWriter, Write};
+use std::path::{Path, PathBuf};
+
+/// Most cases whose kept trajectories the page embeds (the first in id order); the rest stay in
+/// `trajectories/` and the page says how many it left out.
+pub const MAX_TRAJECTORIES: usize = 100;
+
+/// Most samples of one embedded trajectory: a longer one is thinned to every n-th sample (and the last).
+pub const MAX_SAMPLES: usize = 300;
+
+/// The trajectory columns the case detail plots: path, tracking errors (eq. 6) and odometry drift.
+const TRAJECTORY_COLUMNS: [&str; 12] =
+    ["t", "x", "y", "x_ref", "y_ref", "x_est", "y_est", "e1", "e2", "e3", "position_drift", "heading_drift"];
+
+/// The page's data, gathered case by case.
+pub(super) struct Explorer<'a> {
+    spec: &'a Spec,
+    dir: &'a Path,
+    keys: &'a [String],
+    rows_path: PathBuf,
+    rows: BufWriter<File>,
+    count: usize,
+    trajectories: Vec<String>,
+    trajectories_left_out: usize,
+}
+
+impl<'a> Explorer<'a> {
+    /// Ready for the cases of `spec`, whose report goes to `dir`, with `keys` as its value columns.
+    pub fn new(dir: &'a Path, spec: &'a Spec, keys: &'a [String]) -> std::io::Result<Self> {
+        let rows_path = dir.join(".report-rows.tmp");
+        let rows = BufWriter::new(File::create(&rows_path)?);
+        Ok(Explorer { spec, dir, keys, rows_path, rows, count: 0, trajectories: Vec::new(), trajectories_left_out: 0 })
+    }
+
+    /// One case: `[id, hash, boundary, levels, values, metrics, status, failed, message]`.
+    pub fn add(&mut self, case: &Case, record: &Record, failed: &[String], boundary: bool) -> std::io::Result<()> {
+        let levels: Vec<Option<usize>> = self.spec.axes.iter().map(|a| level_index(self.spec, a, case)).collect();
+        let metrics = record.metrics.as_ref().map(|m| m.values().into_iter().map(|(_, v)| v).collect::<Vec<_>>());
+        let row = json!([
+            case.id,
+            case.hash,
+            boundary,
+            levels,
+            case.values_text(self.keys),
+            metrics,
+            record.status.as_str(),
+            failed,
+            record.message,
+        ]);
+        if self.count > 0 {
+            self.rows.write_all(b",\n")?;
+        }
+        serde_json::to_writer(&mut self.rows, &row)?;
+        self.count += 1;
+        if self.dir.join("trajectories").join(format!("{}.csv", case.id)).exists() {
+            if self.trajectories.len() < MAX_TRAJECTORIES {
+                self.trajectories.push(case.id.clone());
+            } else {
+                self.trajectories_left_out += 1;
+            }
+        }
+        Ok(())
+    }
+
+    /// Writes `report.html` with the summary, the boundary and the rows written so far.
+    pub fn finish(mut self, summary: &Summary, boundary: &[CellBoundary]) -> std::io::Result<()> {
+        self.rows.flush()?;
+        let head = self.head(summary, boundary)?;
+        let head = serde_json::to_string(&head)?;
+        let rows_path = self.rows_path.clone();
+        let title = format!("agv matrix report: {} cases, {:.1} % pass", summary.cases, 100.0 * summary.pass_rate);
+        page::write(&self.dir.join("report.html"), Kind::Matrix, &title, |out| {
+            // The head object, reopened to append the rows that streamed to the file.
+            out.write_all(&head.as_bytes()[..head.len() - 1])?;
+            out.write_all(b",\"rows\":[\n")?;
+            std::io::copy(&mut File::open(&rows_path)?, out)?;
+            out.write_all(b"]}")
+        })?;
+        std::fs::remove_file(&self.rows_path)
+    }
+
+    /// Everything but the rows.
+    fn head(&self, summary: &Summary, boundary: &[CellBoundary]) -> std::io::Result<Value> {
+        let spec = self.spec;
+        let axes: Vec<Value> = spec
+            .axes
+            .iter()
+            .map(|a| json!({ "name": a.name(), "keys": a.keys, "levels": super::tally::level_labels(spec, a) }))
+            .collect();
+        let metrics: Vec<Value> = Metrics::names()
+            .into_iter()
+            .map(|name| json!({ "name": name, "unit": Metrics::unit(name).unwrap_or("1") }))
+            .collect();
+        let mut trajectories = serde_json::Map::new();
+        for id in &self.trajectories {
+            trajectories.insert(id.clone(), trajectory(&self.dir.join("trajectories").join(format!("{id}.csv")))?);
+        }
+        Ok(json!({
+            "kind": "matrix",
+            "summary": summary,
+            "sampled": matches!(spec.design, Design::LatinHypercube | Design::Sobol),
+            "criteria": spec.criteria.0,
+            "heatmap_metric": spec.heatmap_metric,
+            "metrics": metrics,
+            "keys": self.keys,
+            "axes": axes,
+            "boundary_axis": spec.boundary.as_ref().map(|b| b.axis.clone()),
+            "boundary_lines": super::heatmaps::boundary_lines(spec, boundary),
+            "base": toml::to_string(&spec.base).unwrap_or_default(),
+            "trajectory_columns": TRAJECTORY_COLUMNS,
+            "trajectories": trajectories,
+            "trajectories_left_out": self.trajectories_left_out,
+        }))
+    }
+}
+
+/// The plotted columns of a trajectory file, thinned to at most [`MAX_SAMPLES`] samples and rounded to six
+/// significant digits (a micrometre on these paths): `[[t...], [x...], ...]` in [`TRAJECTORY_COLUMNS`] order.
+fn trajectory(path: &Path) -> std::io::Result<Value> {
+    let mut lines = BufReader::new(File::open(path)?).lines();
+    let header = lines.next().transpose()?.unwrap_or_default();
+    let names: Vec<&str> = header.split(',').collect();
+    let at: Vec<Option<usize>> = TRAJECTORY_COLUMNS.iter().map(|c| names.iter().position(|n| n == c)).collect();
+    let rows: Vec<String> = lines.collect::<Result<_, _>>()?;
+    let stride = rows.len().div_ceil(MAX_SAMPLES).max(1);
+    let kept = rows.iter().enumerate().filter(|(i, _)| i % stride == 0 || *i + 1 == rows.len());
+    let mut columns: Vec<Vec<Value>> = vec![Vec::new(); TRAJECTORY_COLUMNS.len()];
+    for (_, row) in kept {
+        let fields: Vec<&str> = row.split(',').collect();
+        for (column, index) in columns.iter_mut().zip(&at) {
+            let value = index.and_then(|i| fields.get(i)).and_then(|f| f.parse::<f64>().ok());
+            column.push(value.map_or(Value::Null, |v| json!(six_digits(v))));
+        }
+    }
+    Ok(json!(columns))
+}
+
+fn six_digits(v: f64) -> f64 {
+    format!("{v:.5e}").parse().unwrap_or(v)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_long_trajectory_is_thinned_and_keeps_its_last_sample() {
+        let dir = std::env::temp_dir().join(format!("agv-explorer-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("c.csv");
+        let mut text = String::from("t,x,e3,y\n");
+        for i in 0..1001 {
+            text.push_str(&format!("{},{},{},{}\n", i as f64 * 0.1, i as f64 / 3.0, -1.0, 2.0));
+        }
+        std::fs::write(&path, text).unwrap();
+        let columns = trajectory(&path).unwrap();
+        std::fs::remove_dir_all(&dir).unwrap();
+        let t = columns[0].as_array().unwrap();
+        assert!(t.len() <= MAX_SAMPLES + 1 && t.len() > MAX_SAMPLES / 2, "{} samples", t.len());
+        assert_eq!(t.last().unwrap().as_f64().unwrap(), 100.0);
+        assert_eq!(columns[1][1].as_f64().unwrap(), six_digits(4.0 / 3.0));
+        assert_eq!(columns[3][0], Value::Null, "x_ref is not in the file");
+        assert_eq!(columns[9][0].as_f64().unwrap(), -1.0);
+    }
+}

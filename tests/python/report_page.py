@@ -1,0 +1,193 @@
+"""report.html in a real browser: Debian's Chromium, headless, driven by Playwright.
+
+usage: report_page.py REPORT_HTML SCREENSHOT_DIR CHROMIUM
+
+Opens the page from disk and fails on any console error, page error or request that is not the file itself.
+A matrix's page: hovers a heatmap cell and checks the tooltip's case count against the page's own data, sorts
+and filters the case table, opens a case's detail with its trajectory plots. A tune's or a calibration's page:
+counts the points its plot draws against its data. Screenshots are kept in SCREENSHOT_DIR.
+"""
+
+import json
+import pathlib
+import re
+import sys
+import tempfile
+
+from playwright.sync_api import sync_playwright
+
+# What the machine's closed network needs of Chromium (no background connections, no first-run work).
+CHROMIUM_ARGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+]
+
+
+def check(condition, message):
+    if not condition:
+        raise AssertionError(message)
+
+
+def cell_centre(page, ix, iy):
+    """The pixel centre of heatmap cell (ix, iy), from plotly's own axes."""
+    return page.evaluate(
+        """([ix, iy]) => {
+            const gd = document.getElementById('heatmap');
+            const fl = gd._fullLayout;
+            const box = gd.getBoundingClientRect();
+            return [box.left + fl._size.l + fl.xaxis.l2p(ix), box.top + fl._size.t + fl.yaxis.l2p(iy)];
+        }""",
+        [ix, iy],
+    )
+
+
+def cases_in_cell(data, a, b, ix, iy):
+    return [r for r in data["rows"] if not r[2] and r[3][a] == ix and r[3][b] == iy]
+
+
+def table_ids(page):
+    return page.eval_on_selector_all("#cases-table tbody tr", "rows => rows.map(r => r.dataset.case)")
+
+
+def column_values(page, column):
+    index = page.eval_on_selector_all(
+        "#cases-table thead tr:first-child th", "(ths, c) => ths.findIndex(th => th.dataset.column === c)", column
+    )
+    return page.eval_on_selector_all(
+        "#cases-table tbody tr", "(rows, i) => rows.map(r => r.children[i].textContent)", index
+    )
+
+
+def main(report, shots, chromium):
+    report = pathlib.Path(report).resolve()
+    shots = pathlib.Path(shots)
+    shots.mkdir(parents=True, exist_ok=True)
+    url = report.as_uri()
+    problems = []
+    with tempfile.TemporaryDirectory() as profile, sync_playwright() as p:
+        browser = p.chromium.launch_persistent_context(
+            profile, executable_path=chromium, args=CHROMIUM_ARGS, headless=True, viewport={"width": 1400, "height": 1000}
+        )
+        page = browser.new_page()
+        page.on("console", lambda m: problems.append(f"console {m.type}: {m.text}") if m.type in ("error", "warning") else None)
+        page.on("pageerror", lambda e: problems.append(f"page error: {e}"))
+        page.on("request", lambda r: None if r.url.split("#")[0] == url else problems.append(f"request: {r.url}"))
+        try:
+            done = run_checks(page, url, shots)
+        finally:
+            browser.close()
+            if problems:
+                print("the page had problems:\n" + "\n".join(problems), file=sys.stderr)
+    check(not problems, "the page had problems (above)")
+    print(f"report page ok: {done}; screenshots in {shots}")
+
+
+def run_checks(page, url, shots):
+    page.goto(url, wait_until="load")
+    page.wait_for_selector("main#app section", state="attached", timeout=20000)
+    data = json.loads(page.eval_on_selector("#agv-data", "e => e.textContent"))
+    kind = page.eval_on_selector("body", "b => b.dataset.kind")
+    return {"matrix": check_matrix, "tune": check_tune, "calibration": check_calibration}[kind](page, data, shots)
+
+
+def points(page, plot):
+    """Markers drawn per trace of a plot."""
+    return page.eval_on_selector_all(
+        f"#{plot} .scatterlayer .trace", "traces => traces.map(t => t.querySelectorAll('.point').length)"
+    )
+
+
+def check_tune(page, data, shots):
+    page.wait_for_selector("#convergence-plot .scatterlayer .trace", state="attached", timeout=20000)
+    drawn = points(page, "convergence-plot")
+    check(drawn[0] == len(data["history"]), f"{drawn[0]} evaluations drawn, {len(data['history'])} in tune.json")
+    rates = page.inner_text("#tune-rates")
+    check(f"{100 * data['tuned_pass_rate']:.1f} %" in rates, f"the tuned pass rate is not in {rates!r}")
+    page.screenshot(path=str(shots / "tune.png"), full_page=True)
+    return f"{drawn[0]} evaluations drawn"
+
+
+def check_calibration(page, data, shots):
+    page.wait_for_selector("#returns-plot .scatterlayer .trace", state="attached", timeout=20000)
+    drawn = sum(points(page, "returns-plot"))
+    expected = sum(len(data[b][d]["errors"]) + 1 for b in ("before", "after") for d in ("cw", "ccw"))
+    check(drawn == expected, f"{drawn} return positions and centres drawn, {expected} in calibration.json")
+    page.screenshot(path=str(shots / "calibration.png"), full_page=True)
+    return f"{drawn} return positions and centres drawn"
+
+
+def check_matrix(page, data, shots):
+    page.wait_for_selector("#heatmap .hm, #heatmap .heatmaplayer", state="attached", timeout=20000)
+    page.screenshot(path=str(shots / "report.png"), full_page=False)
+
+    # The first heatmap's axes, and a cell with cases in it.
+    a, b = page.evaluate("heatPairs()[0]")
+    ix, iy = 1, 1
+    expected = len(cases_in_cell(data, a, b, ix, iy))
+    check(expected > 0, f"cell ({ix}, {iy}) of axes {a}, {b} holds no case")
+    page.locator("#heatmap").scroll_into_view_if_needed()
+    x, y = cell_centre(page, ix, iy)
+    page.mouse.move(x, y)
+    page.wait_for_selector(".hoverlayer .hovertext", timeout=5000)
+    # An SVG label: its lines are tspans.
+    tooltip = page.eval_on_selector(
+        ".hoverlayer .hovertext",
+        "e => Array.from(e.querySelectorAll('tspan.line')).map(t => t.textContent).join('\\n') || e.textContent",
+    )
+    shown = re.search(r"^(\d+) cases", tooltip, re.MULTILINE)
+    check(shown is not None, f"no case count in the tooltip: {tooltip!r}")
+    check(int(shown.group(1)) == expected, f"tooltip says {shown.group(1)} cases, the data {expected}: {tooltip!r}")
+    page.screenshot(path=str(shots / "heatmap-hover.png"), clip=page.locator("#heatmaps").bounding_box())
+
+    # Sorting: the heatmap metric's column, ascending then descending.
+    metric = data["heatmap_metric"]
+    unit = next(m["unit"] for m in data["metrics"] if m["name"] == metric)
+    column = f"{metric} ({unit})"
+    page.click(f'#cases-table th[data-column="{column}"]')
+    values = [float(v) for v in column_values(page, column) if v]
+    check(values == sorted(values) and len(values) > 1, f"not sorted ascending: {values}")
+    page.click(f'#cases-table th[data-column="{column}"]')
+    values = [float(v) for v in column_values(page, column) if v]
+    check(values == sorted(values, reverse=True), f"not sorted descending: {values}")
+
+    # Filtering: the failing cases only, then a numeric filter on the metric.
+    failing = [r[0] for r in data["rows"] if r[7]]
+    page.select_option("#filter-pass", "fail")
+    check(sorted(table_ids(page)) == sorted(failing), f"the fail filter shows {table_ids(page)}, not {failing}")
+    page.select_option("#filter-pass", "")
+    index = [m["name"] for m in data["metrics"]].index(metric)
+    finite = sorted(r[5][index] for r in data["rows"] if r[5] is not None)
+    bound = finite[len(finite) // 2]
+    page.fill(f'#cases-table input[data-filter="{column}"]', f">{bound!r}")
+    page.press(f'#cases-table input[data-filter="{column}"]', "Enter")
+    above = sorted(r[0] for r in data["rows"] if r[5] is not None and r[5][index] > bound)
+    check(sorted(table_ids(page)) == above, f"the filter >{bound} shows {sorted(table_ids(page))}, not {above}")
+    page.fill(f'#cases-table input[data-filter="{column}"]', "")
+    page.press(f'#cases-table input[data-filter="{column}"]', "Enter")
+
+    # A failing case's detail, whose trajectory the matrix kept.
+    kept = sorted(data["trajectories"])
+    check(kept, "the report embeds no trajectory")
+    case = kept[0]
+    page.fill('#cases-table input[data-filter="id"]', case)
+    page.press('#cases-table input[data-filter="id"]', "Enter")
+    check(table_ids(page) == [case], f"the id filter {case} shows {table_ids(page)}")
+    page.click(f'#cases-table tr[data-case="{case}"]')
+    page.wait_for_selector("#detail-title")
+    check(case in page.inner_text("#detail-title"), f"the detail is not case {case}")
+    command = page.inner_text("#detail-command")
+    check(f"cases/{case}.toml" in command, f"the command does not name the case's scenario: {command!r}")
+    for plot in ("path", "errors", "drift"):
+        page.wait_for_selector(f"#trajectory-{plot} .scatterlayer .trace", state="attached", timeout=10000)
+    page.screenshot(path=str(shots / "case-detail.png"), clip=page.locator("#detail").bounding_box())
+    return f"hovered a cell of {expected} cases, sorted, filtered, opened {case}"
+
+
+if __name__ == "__main__":
+    main(*sys.argv[1:4])
