@@ -131,6 +131,12 @@ function caseLink(id) {
   return el("a", { href: "#case=" + id, onclick: (e) => { e.preventDefault(); showCase(id); } }, id);
 }
 
+/// An axis's name short enough for a plot's axis title: a linked axis by its first key.
+function shortName(i) {
+  const keys = DATA.axes[i].keys;
+  return keys.length > 1 ? `${keys[0]} (+${keys.length - 1} linked)` : keys[0];
+}
+
 // ---- heatmaps ------------------------------------------------------------------------------------------
 
 const heat = { pair: 0, metric: null, slice: {} };
@@ -207,14 +213,14 @@ function drawHeatmap() {
       hovertemplate: "boundary: largest passing " + DATA.boundary_axis + "<extra></extra>",
     });
   }
-  const axis = (i, title) => {
+  const axis = (i) => {
     // At most about 15 labels: every step-th level.
     const levels = DATA.axes[i].levels, step = Math.ceil(levels.length / 15);
     const ticks = levels.map((_, k) => k).filter((k) => k % step === 0);
-    return { title: { text: title }, tickmode: "array", tickvals: ticks, ticktext: ticks.map((k) => levels[k]), zeroline: false, showgrid: false };
+    return { title: { text: shortName(i) }, tickmode: "array", tickvals: ticks, ticktext: ticks.map((k) => levels[k]), zeroline: false, showgrid: false };
   };
   const layout = {
-    margin: { l: 110, r: 20, t: 30, b: 70 }, xaxis: axis(a, DATA.axes[a].name), yaxis: axis(b, DATA.axes[b].name),
+    margin: { l: 110, r: 20, t: 30, b: 70 }, xaxis: axis(a), yaxis: axis(b),
     showlegend: Boolean(line), legend: { orientation: "h", y: 1.08 }, hoverlabel: { align: "left" },
   };
   const div = document.getElementById("heatmap");

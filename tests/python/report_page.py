@@ -55,6 +55,14 @@ def table_ids(page):
     return page.eval_on_selector_all("#cases-table tbody tr", "rows => rows.map(r => r.dataset.case)")
 
 
+def check_shown(page, expected, what):
+    """The table lists exactly `expected`: its count says so and its page (of 100 rows) shows the first of them."""
+    count = page.inner_text("#cases-count")
+    check(count.startswith(f"{len(expected)} of "), f"{what}: the table counts {count!r}, not {len(expected)}")
+    shown = table_ids(page)
+    check(set(shown) <= set(expected) and len(shown) == min(len(expected), 100), f"{what} shows {shown}, not {expected}")
+
+
 def column_values(page, column):
     index = page.eval_on_selector_all(
         "#cases-table thead tr:first-child th", "(ths, c) => ths.findIndex(th => th.dataset.column === c)", column
@@ -159,7 +167,7 @@ def check_matrix(page, data, shots):
     # Filtering: the failing cases only, then a numeric filter on the metric.
     failing = [r[0] for r in data["rows"] if r[7]]
     page.select_option("#filter-pass", "fail")
-    check(sorted(table_ids(page)) == sorted(failing), f"the fail filter shows {table_ids(page)}, not {failing}")
+    check_shown(page, failing, "the fail filter")
     page.select_option("#filter-pass", "")
     index = [m["name"] for m in data["metrics"]].index(metric)
     finite = sorted(r[5][index] for r in data["rows"] if r[5] is not None)
@@ -167,7 +175,7 @@ def check_matrix(page, data, shots):
     page.fill(f'#cases-table input[data-filter="{column}"]', f">{bound!r}")
     page.press(f'#cases-table input[data-filter="{column}"]', "Enter")
     above = sorted(r[0] for r in data["rows"] if r[5] is not None and r[5][index] > bound)
-    check(sorted(table_ids(page)) == above, f"the filter >{bound} shows {sorted(table_ids(page))}, not {above}")
+    check_shown(page, above, f"the filter >{bound}")
     page.fill(f'#cases-table input[data-filter="{column}"]', "")
     page.press(f'#cases-table input[data-filter="{column}"]', "Enter")
 

@@ -1,5 +1,5 @@
 //! `cargo xtask bench`: runs the criterion benchmarks and prints their means with real-time factors, then the
-//! memory table and the whole-process table.
+//! memory table, the whole-process table and the report page's table.
 
 use crate::{root, run};
 use std::process::Command;
@@ -31,7 +31,8 @@ fn mean(id: &str) -> Result<f64, String> {
 }
 
 /// Runs the benchmarks (release build) and prints the table; `--table` prints it from the last run, `--memory`
-/// and `--process` measure and print the memory table or the whole-process table alone.
+/// `--process` and `--page` measure and print the memory table, the whole-process table or the report page's
+/// table alone.
 pub fn bench() -> Result<(), String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let only = std::env::args().nth(2);
@@ -40,6 +41,9 @@ pub fn bench() -> Result<(), String> {
     }
     if only.as_deref() == Some("--process") {
         return crate::process::table(&cargo);
+    }
+    if only.as_deref() == Some("--page") {
+        return crate::page::table(&cargo, &crate::venv::ensure()?);
     }
     if only.as_deref() != Some("--table") {
         // The fmu engine's rows load the FMUs that `cargo xtask fmu` builds.
@@ -54,5 +58,6 @@ pub fn bench() -> Result<(), String> {
         println!("| {label} | {shown} | {:.0}x |", simulated / t);
     }
     crate::memory::table(&cargo)?;
-    crate::process::table(&cargo)
+    crate::process::table(&cargo)?;
+    crate::page::table(&cargo, &crate::venv::ensure()?)
 }

@@ -13,6 +13,7 @@
 mod bench;
 mod fmu;
 mod memory;
+mod page;
 mod process;
 mod system;
 mod tools;
