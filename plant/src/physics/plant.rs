@@ -217,6 +217,12 @@ impl PhysicsPlant {
         }
     }
 
+    /// rapier's world of the plant (chassis, castor, swivel joint), read-only: for tools and tests that look at
+    /// what rapier itself does, such as the allocation test's copy of it stepped bare.
+    pub fn rapier_world(&self) -> &PhysicsWorld {
+        &self.world
+    }
+
     /// Test-rig push: sets the chassis velocity (body frame, at C: forward, lateral in m/s; yaw rate in rad/s)
     /// and the castor's to match; the wheels keep their spin.
     pub fn set_velocity(&mut self, forward: f64, lateral: f64, turn_rate: f64) {
