@@ -528,6 +528,11 @@ function detailSection() {
 }
 
 function matrixPage(app) {
+  if (DATA.rows_left_out > 0) {
+    const note = `This matrix has ${DATA.rows_left_out} cases, more than the ${DATA.max_rows} a page holds: its heatmaps and case table are left out. cases.csv, report.md and the heatmap PNGs have them all.`;
+    app.append(matrixSummary(), section("cases", "Cases", el("p", { class: "note", id: "rows-left-out" }, note)));
+    return;
+  }
   app.append(matrixSummary(), heatmapSection(), scatterSection(), casesSection(), detailSection());
   if (heatPairs().length) drawHeatmap();
   drawScatter();

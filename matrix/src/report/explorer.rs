@@ -19,6 +19,10 @@ use std::path::{Path, PathBuf};
 /// `trajectories/` and the page says how many it left out.
 pub const MAX_TRAJECTORIES: usize = 100;
 
+/// Most cases the page holds (about 90 MB of rows): a larger matrix's page has its summary only and says why,
+/// since its heatmaps and table are drawn from the rows.
+pub const MAX_ROWS: usize = 100_000;
+
 /// Most samples of one embedded trajectory: a longer one is thinned to every n-th sample (and the last).
 pub const MAX_SAMPLES: usize = 300;
 
@@ -34,20 +38,38 @@ pub(super) struct Explorer<'a> {
     rows_path: PathBuf,
     rows: BufWriter<File>,
     count: usize,
+    max_rows: usize,
+    rows_left_out: usize,
     trajectories: Vec<String>,
     trajectories_left_out: usize,
 }
 
 impl<'a> Explorer<'a> {
-    /// Ready for the cases of `spec`, whose report goes to `dir`, with `keys` as its value columns.
-    pub fn new(dir: &'a Path, spec: &'a Spec, keys: &'a [String]) -> std::io::Result<Self> {
+    /// Ready for the cases of `spec`, whose report goes to `dir`, with `keys` as its value columns and at most
+    /// `max_rows` rows ([`MAX_ROWS`] but in tests).
+    pub fn new(dir: &'a Path, spec: &'a Spec, keys: &'a [String], max_rows: usize) -> std::io::Result<Self> {
         let rows_path = dir.join(".report-rows.tmp");
         let rows = BufWriter::new(File::create(&rows_path)?);
-        Ok(Explorer { spec, dir, keys, rows_path, rows, count: 0, trajectories: Vec::new(), trajectories_left_out: 0 })
+        Ok(Explorer {
+            spec,
+            dir,
+            keys,
+            rows_path,
+            rows,
+            count: 0,
+            max_rows,
+            rows_left_out: 0,
+            trajectories: Vec::new(),
+            trajectories_left_out: 0,
+        })
     }
 
     /// One case: `[id, hash, boundary, levels, values, metrics, status, failed, message]`.
     pub fn add(&mut self, case: &Case, record: &Record, failed: &[String], boundary: bool) -> std::io::Result<()> {
+        if self.count == self.max_rows {
+            self.rows_left_out += 1;
+            return Ok(());
+        }
         let levels: Vec<Option<usize>> = self.spec.axes.iter().map(|a| level_index(self.spec, a, case)).collect();
         let metrics = record.metrics.as_ref().map(|m| m.values().into_iter().map(|(_, v)| v).collect::<Vec<_>>());
         let row = json!([
@@ -79,6 +101,11 @@ impl<'a> Explorer<'a> {
     /// Writes `report.html` with the summary, the boundary and the rows written so far.
     pub fn finish(mut self, summary: &Summary, boundary: &[CellBoundary]) -> std::io::Result<()> {
         self.rows.flush()?;
+        if self.rows_left_out > 0 {
+            // Only the summary: the rows written so far are dropped.
+            self.rows = BufWriter::new(File::create(&self.rows_path)?);
+            self.trajectories.clear();
+        }
         let head = self.head(summary, boundary)?;
         let head = serde_json::to_string(&head)?;
         let rows_path = self.rows_path.clone();
@@ -124,6 +151,8 @@ impl<'a> Explorer<'a> {
             "trajectory_columns": TRAJECTORY_COLUMNS,
             "trajectories": trajectories,
             "trajectories_left_out": self.trajectories_left_out,
+            "rows_left_out": if self.rows_left_out > 0 { self.count + self.rows_left_out } else { 0 },
+            "max_rows": self.max_rows,
         }))
     }
 }

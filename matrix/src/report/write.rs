@@ -1,6 +1,6 @@
 //! Writing the report: one pass over the design's cases and then the boundary's, in id order.
 
-use super::explorer::Explorer;
+use super::explorer::{Explorer, MAX_ROWS};
 use super::summary::{BoundaryRow, Summary};
 use super::tally::Tally;
 use super::{heatmaps, markdown};
@@ -30,6 +30,19 @@ pub fn write(
     boundary: &[CellBoundary],
     lookup: &Evaluate,
 ) -> Result<(), MatrixError> {
+    write_limited(dir, spec, spec_text, design, boundary, lookup, MAX_ROWS)
+}
+
+/// [`write`], with a page of at most `max_rows` cases.
+fn write_limited(
+    dir: &Path,
+    spec: &Spec,
+    spec_text: &str,
+    design: impl Iterator<Item = Result<Case, SpecError>>,
+    boundary: &[CellBoundary],
+    lookup: &Evaluate,
+    max_rows: usize,
+) -> Result<(), MatrixError> {
     std::fs::create_dir_all(dir.join("cases")).map_err(failed)?;
     let keys = columns(spec);
     let mut table = CaseTable::create(&dir.join("cases.csv"), &keys)?;
@@ -37,7 +50,7 @@ pub fn write(
     let mut failing = BufWriter::new(File::create(&failing_path).map_err(failed)?);
     let mut failing_count = 0;
     let mut tally = Tally::new(spec);
-    let mut explorer = Explorer::new(dir, spec, &keys).map_err(failed)?;
+    let mut explorer = Explorer::new(dir, spec, &keys, max_rows).map_err(failed)?;
     for case in design {
         let case = case?;
         let record = lookup(&case)?;
@@ -161,4 +174,39 @@ pub fn scenario_text(case: &Case) -> Result<String, MatrixError> {
         "# agv matrix case {} ({})\n# reproduce, from the matrix folder: agv simulate --scenario cases/{}.toml\n{body}",
         case.id, case.hash, case.id
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ledger::Status;
+
+    /// The rows of the page of `dir`'s report.html, and how many cases it says it left out.
+    fn page_rows(dir: &Path) -> (usize, u64) {
+        let page = std::fs::read_to_string(dir.join("report.html")).unwrap();
+        let marker = r#"<script type="application/json" id="agv-data">"#;
+        let start = page.find(marker).unwrap() + marker.len();
+        let end = start + page[start..].find("</script>").unwrap();
+        let data: serde_json::Value = serde_json::from_str(&page[start..end]).unwrap();
+        (data["rows"].as_array().unwrap().len(), data["rows_left_out"].as_u64().unwrap())
+    }
+
+    #[test]
+    fn a_matrix_larger_than_a_page_gets_a_page_of_its_summary_only() {
+        let text = "[axes]\n\"controller.k1\" = { values = [1.0, 2.0, 3.0, 4.0, 5.0] }";
+        let spec = Spec::from_toml(text).unwrap();
+        let cases = crate::plan(&spec).unwrap();
+        let refused = |case: &Case| {
+            Ok(Record::new(case.hash.clone(), case.id.clone(), Status::Refused, "test".into(), None, 0.0))
+        };
+        let dir = std::env::temp_dir().join(format!("agv-report-limit-{}", std::process::id()));
+        for (limit, rows, left_out) in [(5, 5, 0), (3, 0, 5)] {
+            let _ = std::fs::remove_dir_all(&dir);
+            std::fs::create_dir_all(&dir).unwrap();
+            write_limited(&dir, &spec, text, cases.iter().cloned().map(Ok), &[], &refused, limit).unwrap();
+            assert_eq!(page_rows(&dir), (rows, left_out), "a page of at most {limit} rows");
+            assert_eq!(std::fs::read_to_string(dir.join("cases.csv")).unwrap().lines().count(), 6);
+        }
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 }
