@@ -1,0 +1,102 @@
+// ---- the matrix ----------------------------------------------------------------------------------------
+
+// A row of DATA.rows: [id, hash, boundary, levels, values, metrics, status, failed, message].
+const ROW = { id: 0, hash: 1, boundary: 2, levels: 3, values: 4, metrics: 5, status: 6, failed: 7, message: 8 };
+
+function metricIndex(name) {
+  return DATA.metrics.findIndex((m) => m.name === name);
+}
+
+function metricLabel(name) {
+  if (name === PASS_RATE) return "pass rate";
+  const m = DATA.metrics[metricIndex(name)];
+  return m.unit === "1" ? m.name : `${m.name} (${m.unit})`;
+}
+
+function metricOf(row, name) {
+  const metrics = row[ROW.metrics];
+  return metrics ? metrics[metricIndex(name)] : null;
+}
+
+function passes(row) {
+  return row[ROW.failed].length === 0;
+}
+
+/// The metrics a reader picks first: the criteria's, the heatmap metric, then the drift and |e3|.
+function preferredMetrics() {
+  const names = [DATA.heatmap_metric, ...DATA.criteria.map((c) => c[0]), "max_heading_error", "final_position_drift"];
+  return [...new Set(names)].filter((n) => metricIndex(n) >= 0);
+}
+
+function matrixSummary() {
+  const s = DATA.summary;
+  const card = (value, label) => el("div", { class: "card" }, el("b", {}, value), el("span", {}, label));
+  const cards = el(
+    "div",
+    { class: "cards" },
+    card(percent(s.pass_rate), "pass rate"),
+    card(`${s.passed} / ${s.cases}`, "cases passed"),
+    card(s.ok, "ran to the end"),
+    card(s.diverged, "diverged"),
+    card(s.refused, "refused"),
+    card(s.stopped || 0, "stopped early"),
+    card(s.boundary_cases, "boundary cases"),
+  );
+  const criteria = el(
+    "table",
+    { id: "criteria" },
+    el("thead", {}, el("tr", {}, el("th", {}, "criterion"), el("th", {}, "bound"))),
+    el("tbody", {}, DATA.criteria.map(([n, b]) => el("tr", {}, el("td", {}, metricLabel(n)), el("td", { class: "num" }, "≤ " + number(b))))),
+  );
+  const perAxis = s.per_axis.map((axis) =>
+    el(
+      "table",
+      {},
+      el("thead", {}, el("tr", {}, el("th", {}, axis.axis), el("th", {}, "cases"), el("th", {}, "pass rate"))),
+      el("tbody", {}, axis.levels.map((l) => el("tr", {}, el("td", {}, l.value), el("td", { class: "num" }, l.cases), el("td", { class: "num" }, percent(l.pass_rate))))),
+    ),
+  );
+  const worst = el(
+    "table",
+    {},
+    el("thead", {}, el("tr", {}, el("th", {}, "worst cases"), el("th", {}, metricLabel(DATA.heatmap_metric)), el("th", {}, "status"), el("th", {}, "failed"))),
+    el("tbody", {}, s.worst.map((w) => el("tr", {}, el("td", {}, caseLink(w.id)), el("td", { class: "num" }, number(w.value)), el("td", {}, w.status), el("td", {}, w.failed_criteria.join(", "))))),
+  );
+  return section(
+    "summary",
+    "Summary",
+    el("p", {}, `agv ${s.version}, ${s.design} design. A case passes when it ran to the end and meets every criterion.`),
+    cards,
+    el("h3", {}, "Criteria"),
+    criteria,
+    el("h3", {}, "Pass rate per axis value"),
+    el("div", { class: "grid2" }, perAxis),
+    el("h3", {}, "Worst cases"),
+    worst,
+  );
+}
+
+function caseLink(id) {
+  return el("a", { href: "#case=" + id, onclick: (e) => { e.preventDefault(); showCase(id); } }, id);
+}
+
+/// An axis's name short enough for a plot's axis title: a linked axis by its first key.
+function shortName(i) {
+  const keys = DATA.axes[i].keys;
+  return keys.length > 1 ? `${keys[0]} (+${keys.length - 1} linked)` : keys[0];
+}
+
+function matrixPage(app) {
+  if (DATA.rows_left_out > 0) {
+    const note = `This matrix has ${DATA.rows_left_out} cases, more than the ${DATA.max_rows} a page holds: its heatmaps and case table are left out. cases.csv, report.md and the heatmap PNGs have them all.`;
+    app.append(matrixSummary(), section("cases", "Cases", el("p", { class: "note", id: "rows-left-out" }, note)));
+    return;
+  }
+  app.append(matrixSummary(), heatmapSection(), scatterSection(), casesSection(), detailSection());
+  if (heatPairs().length) drawHeatmap();
+  drawScatter();
+  drawTable();
+  const m = location.hash.match(/^#case=(.+)$/);
+  if (m) showCase(decodeURIComponent(m[1]));
+}
+
