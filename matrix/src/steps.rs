@@ -242,6 +242,11 @@ impl Finished {
         Ok(Finished { text, spec, design, ledger })
     }
 
+    /// The ledger's record of `case`, which a finished matrix has.
+    fn record(&self, case: &Case) -> Result<Record, MatrixError> {
+        known_in(&self.ledger)(case)?.ok_or_else(|| MatrixError::Run(format!("case {} is not in the ledger", case.id)))
+    }
+
     /// The boundary search, replayed from the ledger.
     fn boundary(&self, lookup: &boundary::Evaluate) -> Result<Vec<boundary::CellBoundary>, MatrixError> {
         match &self.design {
@@ -255,9 +260,7 @@ impl Finished {
 /// still lacks cases (run `plan` and `run` until `plan` prints nothing).
 pub fn report_dir(dir: &Path) -> Result<(), MatrixError> {
     let finished = Finished::open(dir)?;
-    let known = known_in(&finished.ledger);
-    let lookup =
-        |case: &Case| known(case)?.ok_or_else(|| MatrixError::Run(format!("case {} is not in the ledger", case.id)));
+    let lookup = |case: &Case| finished.record(case);
     let boundary = finished.boundary(&lookup)?;
     let cases = cases_of(&finished.spec, finished.design.as_deref())?;
     report::write(dir, &finished.spec, &finished.text, cases, &boundary, &lookup)
@@ -273,9 +276,7 @@ pub fn case_scenario(dir: &Path, id: &str) -> Result<String, MatrixError> {
             return report::scenario_text(&case);
         }
     }
-    let known = known_in(&finished.ledger);
-    let lookup =
-        |case: &Case| known(case)?.ok_or_else(|| MatrixError::Run(format!("case {} is not in the ledger", case.id)));
+    let lookup = |case: &Case| finished.record(case);
     let boundary = finished.boundary(&lookup)?;
     match boundary.iter().flat_map(|b| &b.cases).find(|c| c.id == id) {
         Some(case) => report::scenario_text(case),
