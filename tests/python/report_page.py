@@ -3,8 +3,9 @@
 usage: report_page.py REPORT_HTML SCREENSHOT_DIR CHROMIUM
 
 Opens the page from disk and fails on any console error, page error or request that is not the file itself.
-A matrix's page: hovers a heatmap cell and checks the tooltip's case count against the page's own data, sorts
-and filters the case table, opens a case's detail with its trajectory plots. A tune's or a calibration's page:
+A matrix's page: hovers a heatmap cell and checks the tooltip's case count against the page's own data, counts
+the scatter's traces and points by colour, sorts and filters the case table, opens a case's detail with its
+trajectory plots. A tune's or a calibration's page:
 counts the points its plot draws against its data. Screenshots are kept in SCREENSHOT_DIR.
 """
 
@@ -152,6 +153,18 @@ def check_matrix(page, data, shots):
     check(shown is not None, f"no case count in the tooltip: {tooltip!r}")
     check(int(shown.group(1)) == expected, f"tooltip says {shown.group(1)} cases, the data {expected}: {tooltip!r}")
     page.screenshot(path=str(shots / "heatmap-hover.png"), clip=page.locator("#heatmaps").bounding_box())
+
+    # The scatter: coloured by the estimator axis by default, one trace per estimator; by pass / fail on request.
+    traces = lambda: page.eval_on_selector_all("#scatter .scatterlayer .trace", "t => t.length")
+    estimator = next((i for i, axis in enumerate(data["axes"]) if "controller.estimator" in axis["keys"]), None)
+    if estimator is not None:
+        check(traces() == len(data["axes"][estimator]["levels"]), f"{traces()} scatter traces, not one per estimator")
+    page.select_option("#scatter-colour", "pass")
+    outcomes = len({bool(r[7]) for r in data["rows"]})
+    check(traces() == outcomes, f"{traces()} scatter traces coloured by outcome, not {outcomes}")
+    drawn = sum(page.eval_on_selector_all("#scatter .scatterlayer .trace", "t => t.map(x => x.querySelectorAll('.point').length)"))
+    plotted = sum(1 for r in data["rows"] if r[5] is not None)
+    check(drawn == plotted, f"the scatter draws {drawn} points for {plotted} cases with metrics")
 
     # Sorting: the heatmap metric's column, ascending then descending.
     metric = data["heatmap_metric"]
