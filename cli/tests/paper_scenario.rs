@@ -32,11 +32,11 @@ fn csv_has_the_documented_leading_columns() {
 }
 
 mod common;
-use common::agv;
+use common::{agv, temp};
 
 #[test]
 fn simulate_writes_csv_json_and_plots() {
-    let dir = std::env::temp_dir().join(format!("agv-cli-{}", std::process::id()));
+    let dir = temp("simulate");
     let out = agv(&["simulate", "--plant", "ideal", "--out", dir.to_str().unwrap()]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let stdout = String::from_utf8_lossy(&out.stdout);
@@ -61,8 +61,7 @@ fn simulate_writes_csv_json_and_plots() {
 
 #[test]
 fn bad_values_get_a_message_and_a_non_zero_exit() {
-    let dir = std::env::temp_dir().join(format!("agv-cli-bad-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = temp("bad-values");
     let cases: [(&str, &str); 9] = [
         ("[controller]\nwheel_radius = -0.05\n", "wheel_radius"),
         ("[controller]\nsample_time = 0.0\n", "sample_time"),

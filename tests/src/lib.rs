@@ -2,6 +2,7 @@
 //! and the native closed loop they are compared with.
 
 pub mod abi;
+mod scratch;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -59,12 +60,9 @@ pub fn python_script(script: &str, args: &[&str]) -> String {
     stdout
 }
 
-/// A fresh temporary folder for one test.
+/// A fresh temporary folder for one test (see [`scratch`]).
 pub fn temp_dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("agv-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    scratch::scratch_dir(name)
 }
 
 /// Reads a CSV written by fmpy: header names and rows of numbers (True/False as 1/0).

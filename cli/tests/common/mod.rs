@@ -24,13 +24,13 @@ pub fn agv_with(args: &[&str], input: &[u8]) -> Output {
     child.wait_with_output().unwrap()
 }
 
-/// An empty folder of this test process named `name`.
+/// An empty folder of this test process named `name` (see `tests/src/scratch.rs`).
 pub fn temp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("agv-cli-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    scratch::scratch_dir(name)
 }
+
+#[path = "../../../tests/src/scratch.rs"]
+mod scratch;
 
 /// What the process wrote to stderr.
 pub fn stderr(out: &Output) -> String {
