@@ -51,6 +51,24 @@ function cellText(a, b, ix, iy, rows, metric) {
   ].join("<br>");
 }
 
+/// The colour scale of a heatmap: red to green for the pass rate; for a metric with a criterion, greens up to
+/// its bound and reds beyond, so that the envelope shows; Viridis for any other metric.
+function colouring(z, metric) {
+  if (metric === PASS_RATE) {
+    return { colorscale: "RdYlGn", zmin: 0, zmax: 1, colorbar: { title: { text: "pass rate", side: "right" }, tickformat: ".0%" } };
+  }
+  const title = { text: metricLabel(metric), side: "right" };
+  const criterion = DATA.criteria.find((c) => c[0] === metric);
+  const values = z.flat().filter((v) => v !== null);
+  if (!criterion || !isFinite(criterion[1]) || values.length === 0) return { colorscale: "Viridis", colorbar: { title } };
+  const bound = criterion[1];
+  const zmin = Math.min(0, ...values), zmax = Math.max(bound * 1.0001, ...values);
+  const at = (bound - zmin) / (zmax - zmin);
+  const colorscale = [[0, "#1a7f37"], [at, "#c2e699"], [at, "#fdae61"], [1, "#b2182b"]];
+  title.text += ` (criterion ≤ ${number(bound)})`;
+  return { colorscale, zmin, zmax, colorbar: { title, tickvals: [zmin, bound, zmax], ticktext: [number(zmin), number(bound), number(zmax)] } };
+}
+
 function drawHeatmap() {
   const pairs = heatPairs();
   const [a, b] = pairs[heat.pair];
@@ -61,9 +79,7 @@ function drawHeatmap() {
   const xs = DATA.axes[a].levels.map((_, i) => i), ys = DATA.axes[b].levels.map((_, i) => i);
   const traces = [{
     type: "heatmap", x: xs, y: ys, z, text, hovertemplate: "%{text}<extra></extra>", hoverongaps: false,
-    colorscale: metric === PASS_RATE ? "RdYlGn" : "Viridis",
-    reversescale: false, zmin: metric === PASS_RATE ? 0 : undefined, zmax: metric === PASS_RATE ? 1 : undefined,
-    colorbar: { title: { text: metricLabel(metric), side: "right" } },
+    ...colouring(z, metric),
   }];
   const line = DATA.boundary_lines.find((l) => l.x === a && l.y === b);
   if (line) {
