@@ -128,7 +128,8 @@ pub fn run_matrix(spec: &Spec, spec_text: &str, options: &Options, engine: &dyn 
         }
     })?;
     evaluator.finish();
-    report::write(&options.out, spec, spec_text, cases_of(spec, design.as_deref())?, &boundary, &evaluate)?;
+    let cases = cases_of(spec, design.as_deref())?;
+    report::write(&options.out, spec, spec_text, cases, &boundary, &evaluate, report::PAGE_ROWS)?;
     eprintln!("agv matrix: wrote {}", options.out.display());
     Ok(())
 }

@@ -263,7 +263,7 @@ pub fn report_dir(dir: &Path) -> Result<(), MatrixError> {
     let lookup = |case: &Case| finished.record(case);
     let boundary = finished.boundary(&lookup)?;
     let cases = cases_of(&finished.spec, finished.design.as_deref())?;
-    report::write(dir, &finished.spec, &finished.text, cases, &boundary, &lookup)
+    report::write(dir, &finished.spec, &finished.text, cases, &boundary, &lookup, report::PAGE_ROWS)
 }
 
 /// The scenario file (TOML, with the command that runs it) of case `id` of the finished matrix in `dir`, a

@@ -21,7 +21,7 @@ pub const MAX_TRAJECTORIES: usize = 100;
 
 /// Most cases the page holds (about 90 MB of rows): a larger matrix's page has its summary only and says why,
 /// since its heatmaps and table are drawn from the rows.
-pub const MAX_ROWS: usize = 100_000;
+pub const PAGE_ROWS: usize = 100_000;
 
 /// Most samples of one embedded trajectory: a longer one is thinned to every n-th sample (and the last).
 pub const MAX_SAMPLES: usize = 300;
@@ -46,7 +46,7 @@ pub(super) struct Explorer<'a> {
 
 impl<'a> Explorer<'a> {
     /// Ready for the cases of `spec`, whose report goes to `dir`, with `keys` as its value columns and at most
-    /// `max_rows` rows ([`MAX_ROWS`] but in tests).
+    /// `max_rows` rows ([`PAGE_ROWS`] but in tests).
     pub fn new(dir: &'a Path, spec: &'a Spec, keys: &'a [String], max_rows: usize) -> std::io::Result<Self> {
         let rows_path = dir.join(".report-rows.tmp");
         let rows = BufWriter::new(File::create(&rows_path)?);

@@ -13,4 +13,5 @@ mod summary;
 mod tally;
 mod write;
 
+pub use explorer::PAGE_ROWS;
 pub use write::{scenario_text, write};

@@ -1,6 +1,6 @@
 //! Writing the report: one pass over the design's cases and then the boundary's, in id order.
 
-use super::explorer::{Explorer, MAX_ROWS};
+use super::explorer::Explorer;
 use super::summary::{BoundaryRow, Summary};
 use super::tally::Tally;
 use super::{heatmaps, markdown};
@@ -21,7 +21,8 @@ fn failed(e: impl std::fmt::Display) -> MatrixError {
 }
 
 /// Writes every output file of the matrix into `dir`: the design's cases as `design` yields them (in id order),
-/// then the boundary's, each case's record from `lookup`.
+/// then the boundary's, each case's record from `lookup`; report.html holds at most `page_rows` cases
+/// ([`PAGE_ROWS`](super::PAGE_ROWS) but in tests).
 pub fn write(
     dir: &Path,
     spec: &Spec,
@@ -29,19 +30,7 @@ pub fn write(
     design: impl Iterator<Item = Result<Case, SpecError>>,
     boundary: &[CellBoundary],
     lookup: &Evaluate,
-) -> Result<(), MatrixError> {
-    write_limited(dir, spec, spec_text, design, boundary, lookup, MAX_ROWS)
-}
-
-/// [`write`], with a page of at most `max_rows` cases.
-fn write_limited(
-    dir: &Path,
-    spec: &Spec,
-    spec_text: &str,
-    design: impl Iterator<Item = Result<Case, SpecError>>,
-    boundary: &[CellBoundary],
-    lookup: &Evaluate,
-    max_rows: usize,
+    page_rows: usize,
 ) -> Result<(), MatrixError> {
     std::fs::create_dir_all(dir.join("cases")).map_err(failed)?;
     let keys = columns(spec);
@@ -50,7 +39,7 @@ fn write_limited(
     let mut failing = BufWriter::new(File::create(&failing_path).map_err(failed)?);
     let mut failing_count = 0;
     let mut tally = Tally::new(spec);
-    let mut explorer = Explorer::new(dir, spec, &keys, max_rows).map_err(failed)?;
+    let mut explorer = Explorer::new(dir, spec, &keys, page_rows).map_err(failed)?;
     for case in design {
         let case = case?;
         let record = lookup(&case)?;
@@ -203,7 +192,7 @@ mod tests {
         for (limit, rows, left_out) in [(5, 5, 0), (3, 0, 5)] {
             let _ = std::fs::remove_dir_all(&dir);
             std::fs::create_dir_all(&dir).unwrap();
-            write_limited(&dir, &spec, text, cases.iter().cloned().map(Ok), &[], &refused, limit).unwrap();
+            write(&dir, &spec, text, cases.iter().cloned().map(Ok), &[], &refused, limit).unwrap();
             assert_eq!(page_rows(&dir), (rows, left_out), "a page of at most {limit} rows");
             assert_eq!(std::fs::read_to_string(dir.join("cases.csv")).unwrap().lines().count(), 6);
         }
