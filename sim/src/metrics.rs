@@ -99,24 +99,36 @@ fn swings(values: impl Iterator<Item = f64>, threshold: f64) -> usize {
     count
 }
 
-/// The value that a running maximum among the metrics takes from one row, by the metric's name; `None` for
-/// the metrics that are not running maxima (finals, RMS, shares, counts). A case whose row already exceeds a
-/// criterion on such a metric has failed it, whatever follows.
+/// What one row gives a metric that is the largest over the rows.
+type PerRow = fn(&Row) -> f64;
+
+/// The running maxima among the metrics, by name, each with what one row gives it: [`Metrics::of`] takes the
+/// largest over the rows, and a case whose row already exceeds a criterion on one has failed it, whatever
+/// follows (`stop_early`). One table, so that the two cannot differ.
+const RUNNING_MAXIMA: [(&str, PerRow); 8] = [
+    ("max_lateral_error", |r| row_error(r).lateral.abs()),
+    ("max_heading_error", |r| row_error(r).heading.abs()),
+    ("est_max_lateral_error", |r| r.control.error.lateral.abs()),
+    ("est_max_heading_error", |r| r.control.error.heading.abs()),
+    ("max_position_drift", |r| position_drift(&r.truth, &r.control.estimate)),
+    ("peak_slip_ratio", |r| wheel_peak(r, |w| w.slip_ratio.abs())),
+    ("peak_slip_angle", |r| wheel_peak(r, |w| w.slip_angle.abs())),
+    ("peak_motor_current", |r| wheel_peak(r, |w| w.current.abs())),
+];
+
+/// The larger of `f` over the two drive wheels' truth at `row` (0 on the ideal plant, which has none).
+fn wheel_peak(row: &Row, f: fn(&agv_plant::physics::WheelTruth) -> f64) -> f64 {
+    row.detail.map_or(0.0, |d| f(&d.wheels.right).max(f(&d.wheels.left)))
+}
+
+/// The value that the running maximum `name` takes from one row; `None` for the metrics that are not running
+/// maxima (finals, RMS, shares, counts).
 pub fn running_maximum(name: &str, row: &Row) -> Option<f64> {
-    let wheels = |f: &dyn Fn(&agv_plant::physics::WheelTruth) -> f64| {
-        row.detail.map_or(0.0, |d| f(&d.wheels.right).max(f(&d.wheels.left)))
-    };
-    Some(match name {
-        "max_lateral_error" => row_error(row).lateral.abs(),
-        "max_heading_error" => row_error(row).heading.abs(),
-        "est_max_lateral_error" => row.control.error.lateral.abs(),
-        "est_max_heading_error" => row.control.error.heading.abs(),
-        "max_position_drift" => position_drift(&row.truth, &row.control.estimate),
-        "peak_slip_ratio" => wheels(&|w| w.slip_ratio.abs()),
-        "peak_slip_angle" => wheels(&|w| w.slip_angle.abs()),
-        "peak_motor_current" => wheels(&|w| w.current.abs()),
-        _ => return None,
-    })
+    per_row(name).map(|f| f(row))
+}
+
+fn per_row(name: &str) -> Option<PerRow> {
+    RUNNING_MAXIMA.iter().find(|(n, _)| *n == name).map(|(_, f)| *f)
 }
 
 impl Metrics {
@@ -171,14 +183,14 @@ impl Metrics {
         let rows = &run.rows;
         let last = rows.last().expect("a run has at least one sample");
         let n = rows.len() as f64;
-        let max = |f: &dyn Fn(&Row) -> f64| rows.iter().map(f).fold(0.0, f64::max);
+        let peak = |name: &str| {
+            let f = per_row(name).expect("a running maximum");
+            rows.iter().map(f).fold(0.0, f64::max)
+        };
         let goal = run.scenario.controller.path_end();
         let drift = |r: &Row| position_drift(&r.truth, &r.control.estimate);
         let distance: f64 = rows.windows(2).map(|w| w[0].truth.distance(&w[1].truth)).sum();
         let supply = run.scenario.physics_plant.speed_loop.supply_voltage;
-        let wheels = |f: &dyn Fn(&agv_plant::physics::WheelTruth) -> f64| {
-            max(&|r| r.detail.map_or(0.0, |d| f(&d.wheels.right).max(f(&d.wheels.left))))
-        };
         let saturated = rows
             .iter()
             .filter(|r| r.detail.is_some_and(|d| d.wheels.iter().any(|w| w.voltage.abs() >= supply * (1.0 - 1e-9))))
@@ -186,21 +198,21 @@ impl Metrics {
         Metrics {
             final_goal_distance: last.truth.distance(&goal),
             final_heading_error: wrap_angle(last.truth.theta - goal.theta).abs(),
-            max_lateral_error: max(&|r| row_error(r).lateral.abs()),
+            max_lateral_error: peak("max_lateral_error"),
             rms_lateral_error: (rows.iter().map(|r| row_error(r).lateral.powi(2)).sum::<f64>() / n).sqrt(),
-            max_heading_error: max(&|r| row_error(r).heading.abs()),
-            est_max_lateral_error: max(&|r| r.control.error.lateral.abs()),
-            est_max_heading_error: max(&|r| r.control.error.heading.abs()),
+            max_heading_error: peak("max_heading_error"),
+            est_max_lateral_error: peak("est_max_lateral_error"),
+            est_max_heading_error: peak("est_max_heading_error"),
             est_final_goal_distance: last.control.estimate.distance(&goal),
             final_position_drift: drift(last),
-            max_position_drift: max(&drift),
+            max_position_drift: peak("max_position_drift"),
             drift_per_metre: if distance > 0.0 { drift(last) / distance } else { 0.0 },
             final_heading_drift: heading_drift(&last.truth, &last.control.estimate).abs(),
-            peak_slip_ratio: wheels(&|w| w.slip_ratio.abs()),
-            peak_slip_angle: wheels(&|w| w.slip_angle.abs()),
+            peak_slip_ratio: peak("peak_slip_ratio"),
+            peak_slip_angle: peak("peak_slip_angle"),
             limit_active_share: rows.iter().filter(|r| r.control.limits.any()).count() as f64 / n,
             voltage_saturation_share: saturated as f64 / n,
-            peak_motor_current: wheels(&|w| w.current.abs()),
+            peak_motor_current: peak("peak_motor_current"),
             heading_oscillations: swings(rows.iter().map(|r| row_error(r).heading), OSCILLATION_THRESHOLD) as f64,
             distance_travelled: distance,
             simulated_time: last.control.time,
