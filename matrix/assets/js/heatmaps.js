@@ -2,11 +2,9 @@
 
 const heat = { pair: 0, metric: null, slice: {} };
 
+/// The pairs of axes with a heatmap, as the report pairs them (more than one level each).
 function heatPairs() {
-  const multi = DATA.axes.map((a, i) => [a, i]).filter(([a]) => a.levels.length > 1).map(([, i]) => i);
-  const pairs = [];
-  for (let n = 0; n < multi.length; n++) for (let m = n + 1; m < multi.length; m++) pairs.push([multi[n], multi[m]]);
-  return pairs;
+  return DATA.pairs;
 }
 
 /// Per cell (ix, iy) of axes (a, b): the design's cases in it that match the slice of the other axes.

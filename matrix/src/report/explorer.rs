@@ -145,6 +145,7 @@ impl<'a> Explorer<'a> {
             "metrics": metrics,
             "keys": self.keys,
             "axes": axes,
+            "pairs": super::tally::axis_pairs(spec),
             "boundary_axis": spec.boundary.as_ref().map(|b| b.axis.clone()),
             "boundary_lines": super::heatmaps::boundary_lines(spec, boundary),
             "base": toml::to_string(&spec.base).unwrap_or_default(),

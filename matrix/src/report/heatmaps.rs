@@ -23,17 +23,14 @@ pub(super) fn write(
     Ok(files)
 }
 
-/// For report.html, the boundary on every pair of axes with more than one level that it can be drawn on:
+/// For report.html, the boundary on every pair of axes (as the heatmaps pair them) that it can be drawn on:
 /// `{x, y, points}`, the axes by index and the points in their level coordinates.
 pub(super) fn boundary_lines(spec: &Spec, boundary: &[CellBoundary]) -> Vec<serde_json::Value> {
-    let multi: Vec<usize> = (0..spec.axes.len()).filter(|&i| spec.axes[i].levels.len() > 1).collect();
     let mut lines = Vec::new();
-    for (n, &a) in multi.iter().enumerate() {
-        for &b in &multi[n + 1..] {
-            let points = boundary_line(spec, &spec.axes[a], &spec.axes[b], boundary);
-            if !points.is_empty() {
-                lines.push(serde_json::json!({ "x": a, "y": b, "points": points }));
-            }
+    for (a, b) in super::tally::axis_pairs(spec) {
+        let points = boundary_line(spec, &spec.axes[a], &spec.axes[b], boundary);
+        if !points.is_empty() {
+            lines.push(serde_json::json!({ "x": a, "y": b, "points": points }));
         }
     }
     lines

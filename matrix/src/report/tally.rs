@@ -44,12 +44,9 @@ impl<'a> Tally<'a> {
     pub fn new(spec: &'a Spec) -> Self {
         let mut grids = Vec::new();
         if spec.design == Design::Full {
-            let multi: Vec<usize> = (0..spec.axes.len()).filter(|&i| spec.axes[i].levels.len() > 1).collect();
-            for (n, &a) in multi.iter().enumerate() {
-                for &b in &multi[n + 1..] {
-                    let cells = vec![vec![Cell::default(); spec.axes[b].levels.len()]; spec.axes[a].levels.len()];
-                    grids.push((a, b, cells));
-                }
+            for (a, b) in axis_pairs(spec) {
+                let cells = vec![vec![Cell::default(); spec.axes[b].levels.len()]; spec.axes[a].levels.len()];
+                grids.push((a, b, cells));
             }
         }
         Tally {
@@ -152,9 +149,29 @@ const BINS: usize = 5;
 /// [`BINS`] equal bins that holds its value.
 fn level_label(spec: &Spec, axis: &Axis, case: &Case) -> String {
     match (sampled_interval(spec, axis), level_index(spec, axis, case)) {
-        (Some(_), Some(bin)) => level_labels(spec, axis).swap_remove(bin),
+        (Some(interval), Some(bin)) => bin_label(interval, bin),
         _ => case.values_text(&axis.keys).join(", "),
     }
+}
+
+/// The label of `bin` of a sampled interval: its edges.
+fn bin_label((lo, hi): (f64, f64), bin: usize) -> String {
+    let edge = |k: usize| lo + (hi - lo) * k as f64 / BINS as f64;
+    format!("[{:.4}, {:.4}]", edge(bin), edge(bin + 1))
+}
+
+/// How many levels of `axis` the report counts: its values, or for a sampled interval its bins.
+fn level_count(spec: &Spec, axis: &Axis) -> usize {
+    match sampled_interval(spec, axis) {
+        Some(_) => BINS,
+        None => axis.levels.len(),
+    }
+}
+
+/// The pairs (a, b), a < b, of the axes with more than one level the report counts: one heatmap each.
+pub(super) fn axis_pairs(spec: &Spec) -> Vec<(usize, usize)> {
+    let multi: Vec<usize> = (0..spec.axes.len()).filter(|&i| level_count(spec, &spec.axes[i]) > 1).collect();
+    multi.iter().enumerate().flat_map(|(n, &a)| multi[n + 1..].iter().map(move |&b| (a, b))).collect()
 }
 
 /// The interval of `axis` when the design samples it.
@@ -169,10 +186,7 @@ fn sampled_interval(spec: &Spec, axis: &Axis) -> Option<(f64, f64)> {
 /// its bins.
 pub(super) fn level_labels(spec: &Spec, axis: &Axis) -> Vec<String> {
     match sampled_interval(spec, axis) {
-        Some((lo, hi)) => {
-            let edge = |k: usize| lo + (hi - lo) * k as f64 / BINS as f64;
-            (0..BINS).map(|bin| format!("[{:.4}, {:.4}]", edge(bin), edge(bin + 1))).collect()
-        }
+        Some(interval) => (0..BINS).map(|bin| bin_label(interval, bin)).collect(),
         None => axis.levels.iter().map(|l| l.iter().map(keys::display).collect::<Vec<_>>().join(", ")).collect(),
     }
 }
