@@ -5,9 +5,8 @@
 use super::page::{self, Kind};
 use super::summary::Summary;
 use super::tally::level_index;
+use super::write::Line;
 use crate::boundary::CellBoundary;
-use crate::case::Case;
-use crate::ledger::Record;
 use crate::spec::{Design, Spec};
 use agv_sim::Metrics;
 use serde_json::{json, Value};
@@ -35,6 +34,8 @@ pub(super) struct Explorer<'a> {
     spec: &'a Spec,
     dir: &'a Path,
     keys: &'a [String],
+    /// `trajectories/` of the matrix folder, when the run kept any.
+    kept: Option<PathBuf>,
     rows_path: PathBuf,
     rows: BufWriter<File>,
     count: usize,
@@ -54,6 +55,7 @@ impl<'a> Explorer<'a> {
             spec,
             dir,
             keys,
+            kept: Some(dir.join("trajectories")).filter(|d| d.is_dir()),
             rows_path,
             rows,
             count: 0,
@@ -65,30 +67,30 @@ impl<'a> Explorer<'a> {
     }
 
     /// One case: `[id, hash, boundary, levels, values, metrics, status, failed, message]`.
-    pub fn add(&mut self, case: &Case, record: &Record, failed: &[String], boundary: bool) -> std::io::Result<()> {
+    pub fn add(&mut self, line: &Line, boundary: bool) -> std::io::Result<()> {
+        let case = line.case;
         if self.count == self.max_rows {
             self.rows_left_out += 1;
             return Ok(());
         }
         let levels: Vec<Option<usize>> = self.spec.axes.iter().map(|a| level_index(self.spec, a, case)).collect();
-        let metrics = record.metrics.as_ref().map(|m| m.values().into_iter().map(|(_, v)| v).collect::<Vec<_>>());
         let row = json!([
             case.id,
             case.hash,
             boundary,
             levels,
-            case.values_text(self.keys),
-            metrics,
-            record.status.as_str(),
-            failed,
-            record.message,
+            line.values,
+            line.metrics,
+            line.record.status.as_str(),
+            line.failed,
+            line.record.message,
         ]);
         if self.count > 0 {
             self.rows.write_all(b",\n")?;
         }
         serde_json::to_writer(&mut self.rows, &row)?;
         self.count += 1;
-        if self.dir.join("trajectories").join(format!("{}.csv", case.id)).exists() {
+        if self.kept.as_ref().is_some_and(|d| d.join(format!("{}.csv", case.id)).exists()) {
             if self.trajectories.len() < MAX_TRAJECTORIES {
                 self.trajectories.push(case.id.clone());
             } else {

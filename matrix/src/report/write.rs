@@ -43,24 +43,24 @@ pub fn write(
     for case in design {
         let case = case?;
         let record = lookup(&case)?;
-        let failed_criteria = failed_criteria(spec, &record);
-        table.row(&case, &record, &failed_criteria)?;
-        explorer.add(&case, &record, &failed_criteria, false).map_err(failed)?;
-        if !failed_criteria.is_empty() {
+        let line = Line::of(spec, &case, &record, &keys);
+        table.row(&line)?;
+        explorer.add(&line, false).map_err(failed)?;
+        if !line.failed.is_empty() {
             scenario_file(dir, &case)?;
-            failing.write_all(markdown::failing_line(&case.id, &failed_criteria).as_bytes()).map_err(failed)?;
+            failing.write_all(markdown::failing_line(&case.id, &line.failed).as_bytes()).map_err(failed)?;
             failing_count += 1;
         }
-        tally.add(&case, &record, &failed_criteria);
+        tally.add(&case, &record, &line.failed);
     }
     failing.flush().map_err(failed)?;
     drop(failing);
     let mut boundary_cases = 0;
     for case in boundary.iter().flat_map(|b| &b.cases) {
         let record = lookup(case)?;
-        let failed_criteria = failed_criteria(spec, &record);
-        table.row(case, &record, &failed_criteria)?;
-        explorer.add(case, &record, &failed_criteria, true).map_err(failed)?;
+        let line = Line::of(spec, case, &record, &keys);
+        table.row(&line)?;
+        explorer.add(&line, true).map_err(failed)?;
         scenario_file(dir, case)?;
         boundary_cases += 1;
     }
@@ -98,36 +98,59 @@ fn summary(spec: &Spec, tally: &mut Tally, boundary_cases: usize, boundary: &[Ce
     }
 }
 
-/// cases.csv, written a row at a time.
-struct CaseTable<'a> {
-    writer: csv::Writer<File>,
-    keys: &'a [String],
+/// What the report writes of one case, made once for cases.csv and report.html.
+pub(super) struct Line<'c> {
+    pub case: &'c Case,
+    pub record: &'c Record,
+    /// The criteria it fails (empty: it passes).
+    pub failed: Vec<String>,
+    /// Its values at the report's keys, as cases.csv writes them.
+    pub values: Vec<String>,
+    /// Its metrics in column order, when it ran to the end.
+    pub metrics: Option<Vec<f64>>,
 }
 
-impl<'a> CaseTable<'a> {
+impl<'c> Line<'c> {
+    fn of(spec: &Spec, case: &'c Case, record: &'c Record, keys: &[String]) -> Self {
+        Line {
+            case,
+            record,
+            failed: failed_criteria(spec, record),
+            values: case.values_text(keys),
+            metrics: record.metrics.as_ref().map(|m| m.values().into_iter().map(|(_, v)| v).collect()),
+        }
+    }
+}
+
+/// cases.csv, written a row at a time.
+struct CaseTable {
+    writer: csv::Writer<File>,
+}
+
+impl CaseTable {
     /// The file with its header: id, hash, every key of the axes and the boundary, the metrics, the outcome.
-    fn create(path: &Path, keys: &'a [String]) -> Result<Self, MatrixError> {
+    fn create(path: &Path, keys: &[String]) -> Result<Self, MatrixError> {
         let mut writer = csv::Writer::from_path(path).map_err(|e| failed(format!("{}: {e}", path.display())))?;
         let mut header: Vec<String> = vec!["id".into(), "hash".into()];
         header.extend(keys.iter().cloned());
         header.extend(Metrics::names().iter().map(|s| s.to_string()));
         header.extend(["status", "pass", "failed_criteria", "message"].map(String::from));
         writer.write_record(&header).map_err(failed)?;
-        Ok(CaseTable { writer, keys })
+        Ok(CaseTable { writer })
     }
 
-    fn row(&mut self, case: &Case, record: &Record, failed_criteria: &[String]) -> Result<(), MatrixError> {
-        let mut fields = vec![case.id.clone(), case.hash.clone()];
-        fields.extend(case.values_text(self.keys));
-        match &record.metrics {
-            Some(m) => fields.extend(m.values().iter().map(|(_, v)| format!("{v:?}"))),
+    fn row(&mut self, line: &Line) -> Result<(), MatrixError> {
+        let mut fields = vec![line.case.id.clone(), line.case.hash.clone()];
+        fields.extend(line.values.iter().cloned());
+        match &line.metrics {
+            Some(m) => fields.extend(m.iter().map(|v| format!("{v:?}"))),
             None => fields.extend(Metrics::names().iter().map(|_| String::new())),
         }
         fields.extend([
-            record.status.as_str().to_string(),
-            failed_criteria.is_empty().to_string(),
-            failed_criteria.join(";"),
-            record.message.clone(),
+            line.record.status.as_str().to_string(),
+            line.failed.is_empty().to_string(),
+            line.failed.join(";"),
+            line.record.message.clone(),
         ]);
         self.writer.write_record(&fields).map_err(failed)
     }
