@@ -30,6 +30,12 @@ fn mean(id: &str) -> Result<f64, String> {
     number.parse::<f64>().map(|ns| ns * 1e-9).map_err(|e| e.to_string())
 }
 
+/// Builds the release `agv`, which the memory, process and page tables run, and returns its path.
+pub fn release_agv(cargo: &str) -> Result<std::path::PathBuf, String> {
+    run(Command::new(cargo).current_dir(root()).args(["build", "--release", "-p", "agv"]))?;
+    Ok(crate::target_dir().join("release/agv"))
+}
+
 /// Runs the benchmarks (release build) and prints the table; `--table` prints it from the last run, `--memory`
 /// `--process` and `--page` measure and print the memory table, the whole-process table or the report page's
 /// table alone.

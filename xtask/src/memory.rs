@@ -2,7 +2,6 @@
 //! then report alone) on ideal-plant matrices of growing size, to show what grows with the case count and what
 //! does not.
 
-use crate::root;
 use std::path::Path;
 use std::process::Command;
 
@@ -45,8 +44,7 @@ fn peak_kb(command: &mut Command) -> Result<i64, String> {
 
 /// Builds the release `agv`, measures each size and prints the table.
 pub fn table(cargo: &str) -> Result<(), String> {
-    crate::run(Command::new(cargo).current_dir(root()).args(["build", "--release", "-p", "agv"]))?;
-    let agv = crate::target_dir().join("release/agv");
+    let agv = crate::bench::release_agv(cargo)?;
     let work = crate::target_dir().join("memory-bench");
     println!("\n| matrix (ideal plant, two axes) | `agv matrix` peak RSS | `agv matrix report` peak RSS |\n| --- | --- | --- |");
     for levels in LEVELS {

@@ -17,8 +17,7 @@ fn spec() -> String {
 
 /// Builds the release `agv`, writes the matrix and prints the table.
 pub fn table(cargo: &str, python: &std::path::Path) -> Result<(), String> {
-    crate::run(Command::new(cargo).current_dir(crate::root()).args(["build", "--release", "-p", "agv"]))?;
-    let agv = crate::target_dir().join("release/agv");
+    let agv = crate::bench::release_agv(cargo)?;
     let dir = crate::target_dir().join("page-bench");
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;

@@ -32,8 +32,7 @@ fn median_ms(agv: &std::path::Path, out: &std::path::Path, extra: &[&str]) -> Re
 
 /// Builds the release `agv` and prints the table.
 pub fn table(cargo: &str) -> Result<(), String> {
-    crate::run(Command::new(cargo).current_dir(crate::root()).args(["build", "--release", "-p", "agv"]))?;
-    let agv = crate::target_dir().join("release/agv");
+    let agv = crate::bench::release_agv(cargo)?;
     let out = crate::target_dir().join("process-bench");
     println!("\n| `agv simulate`, paper scenario, physics plant, whole process | median of {RUNS} |\n| --- | --- |");
     for (label, extra) in [("with plots", &[][..]), ("--no-plots", &["--no-plots"][..])] {
