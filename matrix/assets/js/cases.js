@@ -3,12 +3,16 @@
 const table = { sort: null, descending: false, filters: {}, status: "", pass: "", cell: null, page: 0, allMetrics: false };
 const PAGE_ROWS = 100;
 
+/// Per key: do all its values read as numbers (or are empty)? Looked at once, the first time a table is drawn.
+let keysNumeric = null;
+
 /// The table's columns: [label, value of a row, numeric].
 function columns() {
   const metrics = table.allMetrics ? DATA.metrics.map((m) => m.name) : preferredMetrics();
+  keysNumeric ??= DATA.keys.map((_, i) => DATA.rows.every((r) => typeof numberOrText(r[ROW.values][i]) === "number" || r[ROW.values][i] === ""));
   return [
     ["id", (r) => r[ROW.id], false],
-    ...DATA.keys.map((k, i) => [k, (r) => { const v = r[ROW.values][i]; const n = Number(v); return v !== "" && isFinite(n) ? n : v; }, DATA.rows.every((r) => r[ROW.values][i] === "" || isFinite(Number(r[ROW.values][i])))]),
+    ...DATA.keys.map((k, i) => [k, (r) => numberOrText(r[ROW.values][i]), keysNumeric[i]]),
     ...metrics.map((m) => [metricLabel(m), (r) => metricOf(r, m), true]),
     ["status", (r) => r[ROW.status], false],
     ["pass", (r) => (passes(r) ? "pass" : "fail"), false],

@@ -29,6 +29,12 @@ function number(v) {
   return a >= 1e-3 && a < 1e5 ? String(Number(v.toPrecision(4))) : v.toExponential(3);
 }
 
+/// A value as cases.csv writes it: the number it reads as, else the text ("" stays "").
+function numberOrText(text) {
+  const v = Number(text);
+  return text !== "" && isFinite(v) ? v : text;
+}
+
 function percent(share) {
   return (100 * share).toFixed(1) + " %";
 }

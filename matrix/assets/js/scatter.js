@@ -4,9 +4,7 @@ const scatter = { x: "0", y: null, colour: null };
 
 function axisValue(row, i) {
   const axis = DATA.axes[i];
-  const text = axis.keys.map((k) => row[ROW.values][DATA.keys.indexOf(k)]).join(", ");
-  const v = Number(text);
-  return text !== "" && isFinite(v) ? v : text;
+  return numberOrText(axis.keys.map((k) => row[ROW.values][DATA.keys.indexOf(k)]).join(", "));
 }
 
 function colourAxisDefault() {
