@@ -1,12 +1,13 @@
-//! The physics plant: a differential-drive AGV on rapier2d (top-down plane), with tire slip, a castor on a
-//! swivel joint, DC motors with gearboxes, wheel-speed PI loops and quantised encoders on the motor shafts.
+//! The physics plant: a differential-drive AGV on rapier2d (top-down plane), with tire slip, a castor that
+//! swivels on a pin with Coulomb friction, DC motors with gearboxes, wheel-speed PI loops and quantised encoders
+//! on the motor shafts.
 //!
 //! Per physics step (default 1 ms): the PI loops (at their own period) set the motor voltages; the motor
-//! currents advance exactly; the tire forces follow from the slip velocities, linearly implicit in the slip so
-//! that the stiff slip mode (tau ~ 0.6 ms) stays stable; the wheel spins advance; rapier integrates the chassis
-//! and the castor body, joined by a revolute joint whose velocity motor with bounded torque is the swivel's
-//! Coulomb friction.
+//! currents advance exactly; the tire forces and the pin's friction follow from the slip velocities, linearly
+//! implicit in the slip so that the stiff slip modes (wheels ~ 0.24 ms, the castor's swivel ~ 0.06 ms) stay
+//! stable and consistent; the wheel spins and the castor's swivel advance; rapier integrates the chassis.
 
+pub mod castor;
 mod contact;
 pub mod drive;
 pub mod floor;

@@ -1,5 +1,6 @@
 //! The physics plant itself: its state, its construction, and the physics step in its stages.
 
+use super::castor::CastorState;
 use super::contact;
 use super::drive::DriveState;
 use super::floor::Floor;
@@ -39,7 +40,7 @@ pub struct PhysicsPlant {
     params: PhysicsParams,
     world: PhysicsWorld,
     chassis: RigidBodyHandle,
-    castor: RigidBodyHandle,
+    castor: CastorState,
     drives: Wheels<DriveState>,
     setpoints: WheelSpeeds,
     /// Time since the PI loops last ran (s).
@@ -51,7 +52,7 @@ pub struct PhysicsPlant {
     static_loads: NormalLoads,
     /// Velocity of the centre of mass at the end of the last step (world frame, m/s), for the load transfer.
     com_velocity: [f64; 2],
-    /// Chassis mass and yaw inertia about its centre of mass, payload included.
+    /// Chassis mass and yaw inertia about its centre of mass, payload and the castor's mass at its pin included.
     mass: f64,
     inertia: f64,
     /// Centre of mass in the body frame (m).
@@ -73,18 +74,18 @@ impl PhysicsPlant {
     /// Builds the plant at rest at its initial pose. Refuses invalid parameters.
     pub fn new(params: PhysicsParams) -> Result<Self, ParamError> {
         params.validate()?;
-        let b = &params.body;
-        let mass = b.mass + b.payload_mass;
-        let com = [
-            (b.mass * b.com_x + b.payload_mass * b.payload_x) / mass,
-            (b.mass * b.com_y + b.payload_mass * b.payload_y) / mass,
+        let (b, c) = (&params.body, &params.castor);
+        // The castor's mass rides at its pin; its yaw inertia about the pin is the swivel's own (castor.rs).
+        let parts = [
+            (b.mass, b.com_x, b.com_y, b.inertia),
+            (b.payload_mass, b.payload_x, b.payload_y, b.payload_inertia),
+            (c.mass, c.swivel_x, c.swivel_y, 0.0),
         ];
-        // Parallel-axis theorem: both parts' inertias about the joint centre of mass.
-        let d2 = |x: f64, y: f64| (x - com[0]).powi(2) + (y - com[1]).powi(2);
-        let inertia = b.inertia
-            + b.mass * d2(b.com_x, b.com_y)
-            + b.payload_inertia
-            + b.payload_mass * d2(b.payload_x, b.payload_y);
+        let mass: f64 = parts.iter().map(|p| p.0).sum();
+        let com =
+            [parts.iter().map(|p| p.0 * p.1).sum::<f64>() / mass, parts.iter().map(|p| p.0 * p.2).sum::<f64>() / mass];
+        // Parallel-axis theorem: every part's inertia about the joint centre of mass.
+        let inertia = parts.iter().map(|p| p.3 + p.0 * ((p.1 - com[0]).powi(2) + (p.2 - com[1]).powi(2))).sum();
         let loads = loads::static_loads(&params, mass, com);
         if loads.right <= 0.0 || loads.left <= 0.0 || loads.castor <= 0.0 {
             return Err(ParamError::new(
@@ -99,8 +100,7 @@ impl PhysicsPlant {
         let mut world = PhysicsWorld::new();
         world.gravity = Vector::ZERO;
         world.integration_parameters.dt = params.physics_step;
-        // One revolute joint and no contacts: two solver iterations hold the swivel as tight as four (the
-        // step-halving test bounds the result), at two thirds of the cost.
+        // One free body, no joint and no contact: rapier's solver has nothing to iterate on.
         world.integration_parameters.num_solver_iterations = 1;
         let p = params.initial_pose;
         let chassis = world.bodies.insert(
@@ -111,29 +111,11 @@ impl PhysicsPlant {
                 .can_sleep(false)
                 .build(),
         );
-        let c = &params.castor;
-        let (s, co) = p.theta.sin_cos();
-        let swivel = Vector::new(p.x + co * c.swivel_x - s * c.swivel_y, p.y + s * c.swivel_x + co * c.swivel_y);
-        let castor = world.bodies.insert(
-            RigidBodyBuilder::dynamic()
-                .translation(swivel)
-                .rotation(p.theta + c.initial_angle)
-                .additional_mass_properties(MassProperties::new(Vector::ZERO, c.mass, c.inertia))
-                .can_sleep(false)
-                .build(),
-        );
-        let joint = RevoluteJointBuilder::new()
-            .local_anchor1(Vector::new(c.swivel_x, c.swivel_y))
-            .local_anchor2(Vector::ZERO)
-            .motor_model(MotorModel::ForceBased)
-            .motor_velocity(0.0, 1e3)
-            .motor_max_force(c.swivel_friction);
-        world.impulse_joints.insert(chassis, castor, joint, true);
         let floor = Some(Floor::new(&params.tire, &params.zones));
         Ok(PhysicsPlant {
             world,
             chassis,
-            castor,
+            castor: CastorState { angle: params.castor.initial_angle, yaw_rate: 0.0 },
             drives: Wheels::default(),
             setpoints: WheelSpeeds::default(),
             loop_elapsed: f64::INFINITY,
@@ -144,7 +126,7 @@ impl PhysicsPlant {
             mass,
             inertia,
             com,
-            truth: GroundTruth { pose: p, castor_angle: wrap_angle(c.initial_angle), ..Default::default() },
+            truth: GroundTruth { pose: p, castor_angle: wrap_angle(params.castor.initial_angle), ..Default::default() },
             gyro: Gyro::new(&params.gyro),
             time: 0.0,
             brake: false,
@@ -217,14 +199,14 @@ impl PhysicsPlant {
         }
     }
 
-    /// rapier's world of the plant (chassis, castor, swivel joint), read-only: for tools and tests that look at
+    /// rapier's world of the plant (the chassis), read-only: for tools and tests that look at
     /// what rapier itself does, such as the allocation test's copy of it stepped bare.
     pub fn rapier_world(&self) -> &PhysicsWorld {
         &self.world
     }
 
     /// Test-rig push: sets the chassis velocity (body frame, at C: forward, lateral in m/s; yaw rate in rad/s)
-    /// and the castor's to match; the wheels keep their spin.
+    /// and the castor's yaw rate to match (no swivelling); the wheels keep their spin.
     pub fn set_velocity(&mut self, forward: f64, lateral: f64, turn_rate: f64) {
         let body = &self.world.bodies[self.chassis];
         let (s, c) = body.rotation().angle().sin_cos();
@@ -233,17 +215,10 @@ impl PhysicsPlant {
         let at_c = Vector::new(c * forward - s * lateral, s * forward + c * lateral);
         // Rigid-body velocity of the centre of mass for that velocity of C.
         let linvel = Vector::new(at_c.x - turn_rate * (com.y - origin.y), at_c.y + turn_rate * (com.x - origin.x));
-        let castor_point = self.world.bodies[self.castor].translation();
-        let castor_vel = Vector::new(
-            at_c.x - turn_rate * (castor_point.y - origin.y),
-            at_c.y + turn_rate * (castor_point.x - origin.x),
-        );
         let body = &mut self.world.bodies[self.chassis];
         body.set_linvel(linvel, true);
         body.set_angvel(turn_rate, true);
-        let castor = &mut self.world.bodies[self.castor];
-        castor.set_linvel(castor_vel, true);
-        castor.set_angvel(turn_rate, true);
+        self.castor.yaw_rate = turn_rate;
     }
 
     /// Replaces the held wheel-speed setpoints (rad/s).
@@ -280,6 +255,9 @@ impl PhysicsPlant {
         self.apply_forces(&contacts, &forces, dt);
         self.world.integration_parameters.dt = dt;
         self.world.step();
+        let c = &self.params.castor;
+        let yaw_rate = self.world.bodies[self.chassis].angvel();
+        self.castor.finish_step(c.inertia, c.trail, forces.castor_lateral, forces.swivel_torque, yaw_rate, dt);
         self.time += dt;
         self.record_truth(&contacts.frame, forces.castor_lateral, dt);
     }
@@ -305,14 +283,12 @@ impl PhysicsPlant {
         // Sines and cosines straight from the rotations: no atan2 in the hot path but for the heading update.
         let frame = Frame { x: position.x, y: position.y, sin: body.rotation().sin(), cos: body.rotation().cos() };
         let drive_params = &params.drive;
-        let castor = &self.world.bodies[self.castor];
-        let (sc, cc) = (castor.rotation().sin(), castor.rotation().cos());
-        // The swivel angle beta = castor heading - chassis heading.
-        let (sb, cb) = (sc * frame.cos - cc * frame.sin, cc * frame.cos + sc * frame.sin);
         let c = &params.castor;
-        let castor_point = (c.swivel_x - c.trail * cb, c.swivel_y - c.trail * sb);
-        let castor_world = frame.to_world(castor_point.0, castor_point.1);
-        let castor_velocity = frame.to_body(castor.velocity_at_point(castor_world));
+        let pin = (c.swivel_x, c.swivel_y);
+        let castor_world = frame.to_world(pin.0, pin.1);
+        let castor_point = self.castor.contact_point(pin, c.trail);
+        let castor_contact_world = frame.to_world(castor_point.0, castor_point.1);
+        let pin_velocity = frame.to_body(body.velocity_at_point(castor_world));
         let radii = self.radii();
         let sides = self.sides();
         let loads = [self.loads.right, self.loads.left, self.loads.castor];
@@ -348,20 +324,22 @@ impl PhysicsPlant {
                 stiffness: k,
                 free_slip: vx - r * spin,
                 own_mobility: own,
+                ..Default::default()
             };
             directions[2 * i + 1] = contact::Direction {
                 lever: lever((0.0, y)),
                 unit: (0.0, 1.0),
                 stiffness: k,
                 free_slip: vy,
-                own_mobility: 0.0,
+                ..Default::default()
             };
         }
-        let along = (cb, sb);
-        let across = (-sb, cb);
-        let v_long = castor_velocity.0 * along.0 + castor_velocity.1 * along.1;
-        let v_lat = castor_velocity.0 * across.0 + castor_velocity.1 * across.1;
-        grips[2] = tire::load_adjusted(tire, floor.grip_at(castor_world.x, castor_world.y), loads[2]);
+        let (along, across) = self.castor.axes();
+        // The contact turns about the pin with the castor: only its lateral velocity sees the castor's yaw.
+        let v_long = pin_velocity.0 * along.0 + pin_velocity.1 * along.1;
+        let v_lat = pin_velocity.0 * across.0 + pin_velocity.1 * across.1 - c.trail * self.castor.yaw_rate;
+        let contact = (castor_contact_world.x, castor_contact_world.y);
+        grips[2] = tire::load_adjusted(tire, floor.grip_at(contact.0, contact.1), loads[2]);
         let resistance = c.rolling_resistance * loads[2];
         let k_long = if v_long.abs() > 1e-12 {
             resistance * (v_long.abs() / ROLLING_SMOOTHING).tanh() / v_long.abs()
@@ -370,18 +348,24 @@ impl PhysicsPlant {
         };
         let k_lat = secant_stiffness(tire, grips[2], v_lat.abs(), v_long.abs(), loads[2]);
         directions[4] = contact::Direction {
-            lever: lever(castor_point),
+            lever: lever(pin),
             unit: along,
             stiffness: k_long,
             free_slip: v_long,
-            own_mobility: 0.0,
+            ..Default::default()
         };
         directions[5] = contact::Direction {
-            lever: lever(castor_point),
+            lever: lever(pin),
             unit: across,
             stiffness: k_lat,
             free_slip: v_lat,
-            own_mobility: c.trail * c.trail / c.inertia,
+            castor_lever: -c.trail,
+            ..Default::default()
+        };
+        let swivel = contact::Swivel {
+            inertia: c.inertia,
+            friction: c.swivel_friction,
+            free_rate: self.castor.yaw_rate - body.angvel(),
         };
         Contacts {
             frame,
@@ -390,6 +374,7 @@ impl PhysicsPlant {
             grips,
             loads,
             wheel_velocity,
+            swivel,
             castor_axes: (along, across),
             castor_world,
             rolling_resistance: resistance,
@@ -400,7 +385,9 @@ impl PhysicsPlant {
     /// friction allows: the friction circle of the peak coefficient at the wheels, the rolling resistance and
     /// the lateral grip at the castor.
     fn solve_and_clamp(&self, contacts: &Contacts, dt: f64) -> ContactForces {
-        let f = contact::solve(&contacts.directions, contact::Chassis { mass: self.mass, inertia: self.inertia }, dt);
+        let chassis = contact::Chassis { mass: self.mass, inertia: self.inertia };
+        let solution = contact::solve(&contacts.directions, chassis, contacts.swivel, dt);
+        let f = solution.forces;
         let (grips, loads) = (&contacts.grips, &contacts.loads);
         let mut wheels = Wheels::new((0.0, 0.0), (0.0, 0.0));
         for i in 0..2 {
@@ -418,6 +405,7 @@ impl PhysicsPlant {
             wheels,
             castor_lateral: f[5].clamp(-grips[2].mu_adhesion * loads[2], grips[2].mu_adhesion * loads[2]),
             castor_longitudinal: f[4].clamp(-resistance, resistance),
+            swivel_torque: solution.swivel_torque,
         }
     }
 
@@ -446,10 +434,10 @@ impl PhysicsPlant {
         for (force, point) in at_points {
             chassis.add_force_at_point(force, point, false);
         }
-        let castor = &mut self.world.bodies[self.castor];
-        castor.reset_forces(false);
-        castor.reset_torques(false);
-        castor.add_force_at_point(castor_force, contacts.castor_world, false);
+        // The castor's force reaches the chassis through the pin; its friction turns the chassis against the
+        // castor.
+        chassis.add_force_at_point(castor_force, contacts.castor_world, false);
+        chassis.add_torque(-forces.swivel_torque, false);
         self.keep_joint_assembly();
     }
 
@@ -474,15 +462,13 @@ impl PhysicsPlant {
         self.heading += turned;
         self.gyro.advance(dt, turned);
         self.truth.gyro = self.gyro.counts();
-        let castor_rotation = self.world.bodies[self.castor].rotation();
-        let (sc2, cc2) = (castor_rotation.sin(), castor_rotation.cos());
         // Velocity of C (the body origin), not of the centre of mass.
         let velocity = body.velocity_at_point(body.translation());
         self.truth.pose = Pose::new(body.translation().x, body.translation().y, self.heading);
         self.truth.forward_speed = c2 * velocity.x + s2 * velocity.y;
         self.truth.lateral_speed = -s2 * velocity.x + c2 * velocity.y;
         self.truth.turn_rate = body.angvel();
-        self.truth.castor_angle = (sc2 * c2 - cc2 * s2).atan2(cc2 * c2 + sc2 * s2);
+        self.truth.castor_angle = wrap_angle(self.castor.angle);
         self.truth.castor_lateral_force = castor_lateral_force;
         let cpm = self.params.counts_per_motor_rev();
         let drive_params = &self.params.drive;
@@ -544,9 +530,11 @@ struct Contacts {
     loads: [f64; 3],
     /// Contact velocities of the wheels in the body frame (m/s).
     wheel_velocity: Wheels<(f64, f64)>,
+    /// The castor's swivel over the step.
+    swivel: contact::Swivel,
     /// Unit vectors along and across the castor wheel, in the body frame.
     castor_axes: ((f64, f64), (f64, f64)),
-    /// Castor contact point in the world (m).
+    /// The castor's pin in the world (m), where its force reaches the chassis.
     castor_world: Vector,
     /// Castor rolling resistance (N).
     rolling_resistance: f64,
@@ -560,6 +548,8 @@ struct ContactForces {
     castor_longitudinal: f64,
     /// Castor force across its wheel.
     castor_lateral: f64,
+    /// The pin's friction torque on the castor (N m).
+    swivel_torque: f64,
 }
 
 impl Plant for PhysicsPlant {

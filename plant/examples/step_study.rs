@@ -1,0 +1,50 @@
+use agv_core::kinematics::WheelSpeeds;
+use agv_plant::Plant;
+use agv_plant::{PhysicsParams, PhysicsPlant};
+
+fn run(dt: f64, mutate: &dyn Fn(&mut PhysicsParams)) -> (f64, f64, f64, f64) {
+    let mut p = PhysicsParams::default();
+    p.physics_step = dt;
+    mutate(&mut p);
+    let mut plant = PhysicsPlant::new(p.clone()).unwrap();
+    let w = 0.05 / 0.051;
+    let phases = [(2.0, w, w), (5.0, 1.3 * w, 0.7 * w), (3.0, 0.6 * w, 1.4 * w), (2.0, 0.0, 0.0)];
+    for (dur, r, l) in phases {
+        for _ in 0..(dur / 0.1_f64).round() as usize {
+            plant.step(0.1, WheelSpeeds { right: r, left: l });
+        }
+    }
+    let t = plant.truth();
+    let n = p.drive.gear_ratio;
+    let ar = t.wheels.right.motor_angle / n;
+    let al = t.wheels.left.motor_angle / n;
+    let odo_heading = (p.wheel_radius_right * ar - p.wheel_radius_left * al) / (2.0 * p.half_track);
+    let dist = 0.5 * (p.wheel_radius_right * ar + p.wheel_radius_left * al);
+    (t.pose.theta - odo_heading, t.pose.x, t.pose.y, dist)
+}
+
+fn main() {
+    let which = std::env::args().nth(1).unwrap_or_default();
+    let mutate: Box<dyn Fn(&mut PhysicsParams)> = match which.as_str() {
+        "nofric" => Box::new(|p| p.castor.swivel_friction = 0.0),
+        "soft" => Box::new(|p| p.tire.v_adhesion_min = 0.05),
+        "castor_inertia" => Box::new(|p| p.castor.inertia = 5e-3),
+        _ => Box::new(|_| {}),
+    };
+    let reference = run(1e-3 / 64.0, &*mutate);
+    for k in 0..6 {
+        let dt = 1e-3 / f64::powi(2.0, k);
+        let (h, x, y, d) = run(dt, &*mutate);
+        println!(
+            "dt {:8.4} ms heading drift {:9.5} mrad (err {:8.5})  x {:9.6} y {:9.6} (err {:7.4} mm) dist {:.6}",
+            dt * 1e3,
+            h * 1e3,
+            (h - reference.0) * 1e3,
+            x,
+            y,
+            ((x - reference.1).hypot(y - reference.2)) * 1e3,
+            d
+        );
+    }
+    println!("ref heading drift {:.5} mrad", reference.0 * 1e3);
+}
