@@ -78,6 +78,11 @@ fn probe(
     Ok(Case::new(format!("b{index:03}-{step:02}"), &spec.base, assignments, &spec.engine_tag)?)
 }
 
+/// Whether `passed` of `n` replicates reach the pass probability `level` (a share, exactly: no rounding).
+fn passes_at(passed: usize, n: usize, level: f64) -> bool {
+    passed as f64 >= level * n as f64 - 1e-9
+}
+
 fn search_cell(
     spec: &Spec,
     boundary: &Boundary,
@@ -86,12 +91,19 @@ fn search_cell(
     design: &[Case],
     evaluate: &Evaluate,
 ) -> Result<CellBoundary, MatrixError> {
-    let mut cases = Vec::new();
-    let passes = |value: f64, cases: &mut Vec<Case>| -> Result<bool, MatrixError> {
-        let case = probe(spec, boundary, index, cell, cases.len(), value)?;
-        let record = evaluate(&case)?;
-        cases.push(case);
-        Ok(failed_criteria(spec, &record).is_empty())
+    let (mut cases, mut step) = (Vec::new(), 0);
+    let reps = spec.replicates;
+    // A value passes when enough of its replicates do.
+    let mut passes = |value: f64, cases: &mut Vec<Case>| -> Result<bool, MatrixError> {
+        let case = probe(spec, boundary, index, cell, step, value)?;
+        step += 1;
+        let mut passed = 0;
+        for r in 0..reps.count {
+            let replicate = case.clone().replicate(r, &reps, &spec.engine_tag);
+            passed += usize::from(failed_criteria(spec, &evaluate(&replicate)?).is_empty());
+            cases.push(replicate);
+        }
+        Ok(passes_at(passed, reps.count, boundary.probability))
     };
     let (mut lo, mut hi) = (boundary.lo, boundary.hi);
     let lo_passes = passes(lo, &mut cases)?;
@@ -130,7 +142,8 @@ fn contradictions(
     bracket: &Bracket,
     evaluate: &Evaluate,
 ) -> Result<Vec<(f64, bool)>, MatrixError> {
-    let mut found = Vec::new();
+    // Each value's replicates: (value, passed, runs), in order of first appearance.
+    let mut values: Vec<(f64, usize, usize)> = Vec::new();
     for case in design {
         let in_cell = case.assignments.iter().filter(|(k, _)| !is_boundary_key(boundary, k)).eq(cell.iter());
         let Some(value) = case.assignments.iter().find(|(k, _)| *k == boundary.axis).and_then(|(_, v)| keys::number(v))
@@ -140,7 +153,18 @@ fn contradictions(
         if !in_cell {
             continue;
         }
-        let pass = failed_criteria(spec, &evaluate(case)?).is_empty();
+        let pass = usize::from(failed_criteria(spec, &evaluate(case)?).is_empty());
+        match values.iter_mut().find(|(v, _, _)| *v == value) {
+            Some(entry) => {
+                entry.1 += pass;
+                entry.2 += 1;
+            }
+            None => values.push((value, pass, 1)),
+        }
+    }
+    let mut found = Vec::new();
+    for (value, passed, runs) in values {
+        let pass = passes_at(passed, runs, boundary.probability);
         let expected = match bracket {
             Bracket::AllPass if (boundary.lo..=boundary.hi).contains(&value) => Some(true),
             Bracket::AllFail if (boundary.lo..=boundary.hi).contains(&value) => Some(false),

@@ -3,6 +3,7 @@
 use super::design::Assignments;
 use super::keys;
 use crate::error::SpecError;
+use crate::replicate::Replicates;
 use agv_sim::Scenario;
 use sha2::{Digest, Sha256};
 
@@ -40,6 +41,17 @@ impl Case {
         }
         let scenario = keys::scenario_of(&table).map_err(|e| SpecError(format!("case {id}: {e}")))?;
         Ok(Case { hash: hash(&scenario, tag), id, assignments, scenario })
+    }
+
+    /// Replicate `r` of this case (see [`crate::replicate`]): its id, its perturbed scenario and their hash.
+    pub fn replicate(mut self, r: usize, replicates: &Replicates, tag: &str) -> Case {
+        if r == 0 {
+            return self;
+        }
+        self.id = crate::replicate::id(&self.id, r, replicates.count);
+        replicates.perturb(&mut self.scenario, r);
+        self.hash = hash(&self.scenario, tag);
+        self
     }
 
     /// The values the case's scenario has at `keys` (as written to cases.csv), "" where the scenario leaves

@@ -91,14 +91,19 @@ pub fn count(spec: &Spec) -> u128 {
     }
 }
 
-/// The assignments of every case of the spec's design, in order, made one at a time as they are taken (only
-/// the Latin hypercube holds its stratum orders). A design of more than the spec's `max_cases` is refused
-/// before any case is made.
+/// How many cases the spec runs for its design: its cells times their replicates (saturating).
+pub fn case_count(spec: &Spec) -> u128 {
+    count(spec).saturating_mul(spec.replicates.count as u128)
+}
+
+/// The assignments of every cell of the spec's design, in order, made one at a time as they are taken (only
+/// the Latin hypercube holds its stratum orders). A design of more than the spec's `max_cases` cases
+/// (replicates counted) is refused before any case is made.
 pub fn stream(spec: &Spec) -> Result<Box<dyn Iterator<Item = Assignments> + Send + '_>, SpecError> {
-    let count = count(spec);
-    if count > spec.max_cases as u128 {
+    let (count, cases) = (count(spec), case_count(spec));
+    if cases > spec.max_cases as u128 {
         return Err(SpecError(format!(
-            "the {:?} design has {count} cases, more than the limit of {}: shrink the spec, or raise the limit with --max-cases",
+            "the {:?} design has {cases} cases, more than the limit of {}: shrink the spec, or raise the limit with --max-cases",
             spec.design, spec.max_cases
         )));
     }

@@ -27,11 +27,16 @@ pub struct Options {
     pub keep: KeepTrajectories,
 }
 
-/// The design's cases, in order, each made as it is taken; an error is a case whose scenario is refused.
+/// The design's cases, in order, each made as it is taken, each cell's replicates one after the other; an error
+/// is a case whose scenario is refused.
 pub fn design_cases(spec: &Spec) -> Result<impl Iterator<Item = Result<Case, SpecError>> + '_, SpecError> {
     let count = design::count(spec) as usize;
     let assignments = design::stream(spec)?;
-    Ok(assignments.enumerate().map(move |(i, a)| Case::new(design_id(i, count), &spec.base, a, &spec.engine_tag)))
+    let reps = spec.replicates;
+    Ok(assignments.enumerate().flat_map(move |(i, a)| {
+        let cell = Case::new(design_id(i, count), &spec.base, a, &spec.engine_tag);
+        (0..reps.count).map(move |r| cell.clone().map(|c| c.replicate(r, &reps, &spec.engine_tag)))
+    }))
 }
 
 /// The design's cases, in order, all at once (see [`design_cases`]).

@@ -15,6 +15,7 @@ pub(crate) mod heatmap;
 pub(crate) mod keys;
 pub mod ledger;
 pub mod progress;
+pub mod replicate;
 pub mod report;
 pub mod runner;
 pub mod spec;

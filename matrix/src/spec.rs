@@ -5,6 +5,7 @@
 use super::criteria::Criteria;
 use super::keys;
 use crate::error::SpecError;
+use crate::replicate::Replicates;
 use serde::Deserialize;
 
 /// The built-in matrix (`agv matrix --print-default`).
@@ -91,6 +92,9 @@ pub struct Boundary {
     pub hi: f64,
     /// Bisection stops when the bracket is this narrow.
     pub tolerance: f64,
+    /// A value passes when at least this share of its replicates pass (0 < p <= 1; default 0.5). With one
+    /// replicate any level is the case's own verdict.
+    pub probability: f64,
 }
 
 /// A checked spec.
@@ -120,6 +124,8 @@ pub struct Spec {
     pub stop_early: bool,
     /// The engine's tag that case hashes carry: set by the driver once the engine is loaded ("" native).
     pub engine_tag: String,
+    /// Runs per cell and their perturbations (`replicates`, `replicate_offset`, `seed`).
+    pub replicates: Replicates,
     /// Most cases the design may have ([`crate::design::DEFAULT_MAX_CASES`] unless `--max-cases` says more).
     pub max_cases: usize,
 }
@@ -149,6 +155,8 @@ struct RawSpec {
     controller_fmu: toml::Table,
     #[serde(default)]
     stop_early: bool,
+    replicates: Option<usize>,
+    replicate_offset: Option<f64>,
 }
 
 #[derive(Deserialize)]
@@ -183,6 +191,7 @@ struct RawBoundary {
     lo: f64,
     hi: f64,
     tolerance: f64,
+    probability: Option<f64>,
 }
 
 /// Values of a range: `num` evenly spaced, both ends exact.
@@ -266,7 +275,11 @@ fn parse_boundary(raw: RawBoundary) -> Result<Boundary, String> {
             .ok_or(format!("{name}: follow `{key}` must be a finite number"))?;
         follow.push((key, factor));
     }
-    Ok(Boundary { axis: raw.axis, follow, lo: raw.lo, hi: raw.hi, tolerance: raw.tolerance })
+    let probability = raw.probability.unwrap_or(0.5);
+    if !(probability > 0.0 && probability <= 1.0) {
+        return Err(format!("{name}: probability must be > 0 and <= 1, got {probability}"));
+    }
+    Ok(Boundary { axis: raw.axis, follow, lo: raw.lo, hi: raw.hi, tolerance: raw.tolerance, probability })
 }
 
 impl Spec {
@@ -305,6 +318,7 @@ impl Spec {
         if matches!(raw.design, Design::Sobol) && axes.len() > 256 {
             return Err("sobol takes at most 256 axes".into());
         }
+        let replicates = replicates_of(raw.replicates, raw.replicate_offset, raw.seed)?;
         let criteria = Criteria::from_table(&raw.criteria)?;
         let boundary = raw.boundary.map(parse_boundary).transpose()?;
         if let Some(b) = &boundary {
@@ -335,6 +349,7 @@ impl Spec {
             heatmap_metric,
             controller_fmu: raw.controller_fmu,
             stop_early: raw.stop_early,
+            replicates,
             engine_tag: String::new(),
             max_cases: crate::design::DEFAULT_MAX_CASES,
         })
@@ -356,6 +371,22 @@ impl Spec {
     pub fn default_spec() -> Spec {
         Spec::from_toml(DEFAULT_SPEC).expect("the built-in spec is valid")
     }
+}
+
+/// Most runs a cell may have.
+pub const MAX_REPLICATES: usize = 100_000;
+
+/// The replicates of a spec, checked: 1 to [`MAX_REPLICATES`] runs, an offset of 0 to 1 mm.
+fn replicates_of(count: Option<usize>, offset: Option<f64>, seed: Option<u64>) -> Result<Replicates, String> {
+    let count = count.unwrap_or(1);
+    if !(1..=MAX_REPLICATES).contains(&count) {
+        return Err(format!("replicates must be 1 to {MAX_REPLICATES}, got {count}"));
+    }
+    let offset = offset.unwrap_or(crate::replicate::DEFAULT_OFFSET);
+    if !(0.0..=1e-3).contains(&offset) {
+        return Err(format!("replicate_offset must be 0 to 0.001 m, got {offset}"));
+    }
+    Ok(Replicates { count, offset, seed: seed.unwrap_or(0) })
 }
 
 /// Tries every level of `axis` on the base scenario.

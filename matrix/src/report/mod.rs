@@ -5,6 +5,7 @@
 //! The cases stream through once, in id order: each row is written as it comes and only counts, the few
 //! worst cases and the heatmap cells stay in memory, so a report of ten million cases fits as one of a hundred.
 
+mod cells;
 mod explorer;
 mod heatmaps;
 mod markdown;

@@ -67,6 +67,10 @@ pub(super) struct Summary {
     pub per_axis: Vec<AxisRate>,
     pub worst: Vec<Worst>,
     pub boundary: Vec<BoundaryRow>,
+    /// With replicates: runs per cell, cells, and cells of mixed verdicts (cells.csv has each cell's pass
+    /// probability); left out of the file without, as before the option.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub replicates: Option<super::cells::CellCounts>,
 }
 
 fn is_zero(n: &usize) -> bool {

@@ -1,5 +1,6 @@
 //! Writing the report: one pass over the design's cases and then the boundary's, in id order.
 
+use super::cells::CellTable;
 use super::explorer::Explorer;
 use super::summary::{BoundaryRow, Summary};
 use super::tally::Tally;
@@ -40,11 +41,15 @@ pub fn write(
     let mut failing_count = 0;
     let mut tally = Tally::new(spec);
     let mut explorer = Explorer::new(dir, spec, &keys, page_rows).map_err(failed)?;
-    for case in design {
+    let mut cells = CellTable::create(dir, spec, &keys)?;
+    for (index, case) in design.enumerate() {
         let case = case?;
         let record = lookup(&case)?;
         let line = Line::of(spec, &case, &record, &keys);
         table.row(&line)?;
+        if let Some(cells) = &mut cells {
+            cells.add(&line, index % spec.replicates.count == 0)?;
+        }
         explorer.add(&line, false).map_err(failed)?;
         if !line.failed.is_empty() {
             scenario_file(dir, &case)?;
@@ -65,7 +70,8 @@ pub fn write(
         boundary_cases += 1;
     }
     table.finish()?;
-    let summary = summary(spec, &mut tally, boundary_cases, boundary);
+    let mut summary = summary(spec, &mut tally, boundary_cases, boundary);
+    summary.replicates = cells.map(CellTable::finish).transpose()?;
     let json = serde_json::to_string_pretty(&summary).map_err(failed)? + "\n";
     std::fs::write(dir.join("summary.json"), json).map_err(failed)?;
     explorer.finish(&summary, boundary).map_err(failed)?;
@@ -95,6 +101,7 @@ fn summary(spec: &Spec, tally: &mut Tally, boundary_cases: usize, boundary: &[Ce
         per_axis: tally.per_axis(),
         worst: tally.worst(),
         boundary: boundary.iter().map(BoundaryRow::of).collect(),
+        replicates: None,
     }
 }
 

@@ -73,7 +73,7 @@ fn evaluate(
         keys::set(&mut spec.base, key, toml::Value::Float(*value)).map_err(|e| MatrixError::Input(e.to_string()))?;
     }
     let evaluator = Evaluator::new(&spec, engine, ledger, KeepTrajectories::None, out)?;
-    evaluator.progress().add(crate::design::count(&spec).min(u64::MAX as u128) as u64);
+    evaluator.progress().add(crate::design::case_count(&spec).min(u64::MAX as u128) as u64);
     let outcomes: Vec<(bool, f64)> = pool.install(|| {
         design_cases(&spec)?
             .par_bridge()
