@@ -179,6 +179,22 @@ pub enum MatrixStep {
         /// The matrix folder.
         dir: PathBuf,
     },
+    /// Solution verification: run the spec (default: the built-in one) at its physics step and at a half and a
+    /// quarter of it, into OUT/step-1, OUT/step-2 and OUT/step-4, and compare each case's criteria metrics and
+    /// verdict (and, with replicates, each cell's pass probability and medians): OUT/verify.csv, verify.md.
+    Verify {
+        /// The spec (TOML).
+        spec: Option<PathBuf>,
+        /// Output folder.
+        #[arg(long, default_value = "verify")]
+        out: PathBuf,
+        /// Worker threads (0: one per core).
+        #[arg(long, default_value_t = 0)]
+        jobs: usize,
+        /// Run in folders that hold another spec's results.
+        #[arg(long)]
+        force: bool,
+    },
     /// Print the scenario file of one case of a finished matrix (a design or a boundary case, by its id as
     /// cases.csv and report.html give it): `agv matrix case DIR ID > ID.toml && agv simulate --scenario ID.toml`
     /// runs it again.

@@ -44,6 +44,17 @@ fn read_spec(file: &Path) -> Result<(String, Spec), Failure> {
     Ok((text, spec))
 }
 
+/// The spec of `file`, or the built-in default.
+fn spec_or_default(file: Option<&Path>) -> Result<(String, Spec), Failure> {
+    match file {
+        Some(file) => read_spec(file),
+        None => {
+            let spec = Spec::from_toml(DEFAULT_SPEC).map_err(|e| Failure::input(format!("the default spec: {e}")))?;
+            Ok((DEFAULT_SPEC.to_string(), spec))
+        }
+    }
+}
+
 /// `agv matrix plan`: the cases still to run, as JSON lines on stdout.
 fn plan(
     spec_file: &Path,
@@ -101,6 +112,13 @@ fn step(step: &MatrixStep) -> Result<(), Failure> {
             println!("wrote {}", dir.display());
             Ok(())
         }
+        MatrixStep::Verify { spec, out, jobs, force } => {
+            let (text, spec) = spec_or_default(spec.as_deref())?;
+            let options = Options { out: out.clone(), jobs: *jobs, force: *force, keep: KeepTrajectories::None };
+            print!("{}", agv_matrix::verify::verify(&spec, &text, &options, &NativeEngine)?);
+            println!("wrote {}", out.display());
+            Ok(())
+        }
         MatrixStep::Case { dir, id } => {
             print!("{}", steps::case_scenario(dir, id)?);
             Ok(())
@@ -125,13 +143,7 @@ pub fn matrix(args: &MatrixArgs) -> Result<(), Failure> {
         print!("{text}");
         return Ok(());
     }
-    let (text, spec) = match &args.spec {
-        Some(file) => read_spec(file)?,
-        None => {
-            let spec = Spec::from_toml(DEFAULT_SPEC).map_err(|e| Failure::input(format!("the default spec: {e}")))?;
-            (DEFAULT_SPEC.to_string(), spec)
-        }
-    };
+    let (text, spec) = spec_or_default(args.spec.as_deref())?;
     let keep = match args.keep_trajectories {
         Keep::None => KeepTrajectories::None,
         Keep::Failing => KeepTrajectories::Failing,

@@ -75,7 +75,7 @@ fn probe(
     let mut assignments = cell.clone();
     assignments.push((boundary.axis.clone(), toml::Value::Float(value)));
     assignments.extend(boundary.follow.iter().map(|(k, f)| (k.clone(), toml::Value::Float(f * value))));
-    Ok(Case::new(format!("b{index:03}-{step:02}"), &spec.base, assignments, &spec.engine_tag)?)
+    Ok(Case::of_spec(format!("b{index:03}-{step:02}"), spec, assignments)?)
 }
 
 /// Whether `passed` of `n` replicates reach the pass probability `level` (a share, exactly: no rounding).

@@ -43,6 +43,17 @@ impl Case {
         Ok(Case { hash: hash(&scenario, tag), id, assignments, scenario })
     }
 
+    /// The case of `spec` that sets `assignments` on its base: [`Case::new`], then the physics step divided by the
+    /// spec's `physics_step_divisor` (the solution verification's finer runs, `agv matrix verify`).
+    pub fn of_spec(id: String, spec: &crate::Spec, assignments: Assignments) -> Result<Case, SpecError> {
+        let mut case = Case::new(id, &spec.base, assignments, &spec.engine_tag)?;
+        if spec.physics_step_divisor > 1 {
+            case.scenario.physics_plant.physics_step /= spec.physics_step_divisor as f64;
+            case.hash = hash(&case.scenario, &spec.engine_tag);
+        }
+        Ok(case)
+    }
+
     /// Replicate `r` of this case (see [`crate::replicate`]): its id, its perturbed scenario and their hash.
     pub fn replicate(mut self, r: usize, replicates: &Replicates, tag: &str) -> Case {
         if r == 0 {

@@ -34,7 +34,7 @@ pub fn design_cases(spec: &Spec) -> Result<impl Iterator<Item = Result<Case, Spe
     let assignments = design::stream(spec)?;
     let reps = spec.replicates;
     Ok(assignments.enumerate().flat_map(move |(i, a)| {
-        let cell = Case::new(design_id(i, count), &spec.base, a, &spec.engine_tag);
+        let cell = Case::of_spec(design_id(i, count), spec, a);
         (0..reps.count).map(move |r| cell.clone().map(|c| c.replicate(r, &reps, &spec.engine_tag)))
     }))
 }

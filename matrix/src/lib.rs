@@ -21,6 +21,7 @@ pub mod runner;
 pub mod spec;
 pub mod steps;
 pub mod tune;
+pub mod verify;
 
 pub use driver::{plan, run_matrix, MatrixError, Options};
 pub use engine::{Engine, NativeEngine};

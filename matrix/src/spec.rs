@@ -124,6 +124,8 @@ pub struct Spec {
     pub stop_early: bool,
     /// The engine's tag that case hashes carry: set by the driver once the engine is loaded ("" native).
     pub engine_tag: String,
+    /// Every case's physics step is divided by this (default 1): `agv matrix verify` runs the spec at 2 and 4.
+    pub physics_step_divisor: u32,
     /// Runs per cell and their perturbations (`replicates`, `replicate_offset`, `seed`).
     pub replicates: Replicates,
     /// Most cases the design may have ([`crate::design::DEFAULT_MAX_CASES`] unless `--max-cases` says more).
@@ -157,6 +159,7 @@ struct RawSpec {
     stop_early: bool,
     replicates: Option<usize>,
     replicate_offset: Option<f64>,
+    physics_step_divisor: Option<u32>,
 }
 
 #[derive(Deserialize)]
@@ -319,6 +322,10 @@ impl Spec {
             return Err("sobol takes at most 256 axes".into());
         }
         let replicates = replicates_of(raw.replicates, raw.replicate_offset, raw.seed)?;
+        let physics_step_divisor = raw.physics_step_divisor.unwrap_or(1);
+        if !(1..=1024).contains(&physics_step_divisor) {
+            return Err(format!("physics_step_divisor must be 1 to 1024, got {physics_step_divisor}"));
+        }
         let criteria = Criteria::from_table(&raw.criteria)?;
         let boundary = raw.boundary.map(parse_boundary).transpose()?;
         if let Some(b) = &boundary {
@@ -350,6 +357,7 @@ impl Spec {
             controller_fmu: raw.controller_fmu,
             stop_early: raw.stop_early,
             replicates,
+            physics_step_divisor,
             engine_tag: String::new(),
             max_cases: crate::design::DEFAULT_MAX_CASES,
         })

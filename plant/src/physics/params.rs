@@ -190,13 +190,13 @@ impl Default for Castor {
     }
 }
 
-/// A floor zone with its own friction: a circle or a convex polygon.
+/// A floor zone with its own friction: a circle or a simple polygon (convex or not, its edges never crossing).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, rename_all = "snake_case")]
 pub enum ZoneShape {
     /// Circle of `radius` (m) around (x, y).
     Circle { x: f64, y: f64, radius: f64 },
-    /// Convex polygon through `points` (m), in order.
+    /// Simple polygon through `points` (m), in order (either way round), the last joined to the first.
     Polygon { points: Vec<[f64; 2]> },
 }
 
@@ -373,18 +373,63 @@ impl PhysicsParams {
                     within(&format!("zones[{i}].y"), *y, -MAX_COORDINATE, MAX_COORDINATE)?;
                     within(&format!("zones[{i}].radius"), *radius, 1e-6, MAX_COORDINATE)?;
                 }
-                ZoneShape::Polygon { points } => {
-                    if points.len() < 3 || points.iter().flatten().any(|v| !v.is_finite() || v.abs() > MAX_COORDINATE) {
-                        return Err(ParamError::new(
-                            format!("zones[{i}].points"),
-                            format!("a polygon needs at least 3 points, each coordinate within +-{MAX_COORDINATE} m"),
-                        ));
-                    }
-                }
+                ZoneShape::Polygon { points } => simple_polygon(&format!("zones[{i}].points"), points)?,
             }
         }
         Ok(())
     }
+}
+
+/// Checks that `points` make a simple polygon: at least 3 finite points within range, an area, and no two edges
+/// that meet but at a shared corner. A polygon that crosses itself has no one inside; it is refused, never
+/// replaced by its hull.
+fn simple_polygon(name: &str, points: &[[f64; 2]]) -> Result<(), ParamError> {
+    if points.len() < 3 || points.iter().flatten().any(|v| !v.is_finite() || v.abs() > MAX_COORDINATE) {
+        return Err(ParamError::new(
+            name,
+            format!("a polygon needs at least 3 points, each coordinate within +-{MAX_COORDINATE} m"),
+        ));
+    }
+    let n = points.len();
+    let edge = |k: usize| (points[k], points[(k + 1) % n]);
+    for a in 0..n {
+        for b in a + 1..n {
+            let adjacent = b == a + 1 || (a == 0 && b == n - 1);
+            if segments_meet(edge(a), edge(b), adjacent) {
+                return Err(ParamError::new(
+                    name,
+                    format!(
+                        "the polygon crosses itself: its edges {a} and {b} (from point {a} and from point {b}) meet"
+                    ),
+                ));
+            }
+        }
+    }
+    let twice_area: f64 = (0..n).map(|k| edge(k).0[0] * edge(k).1[1] - edge(k).1[0] * edge(k).0[1]).sum();
+    let extent = points.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs())).max(1.0);
+    if twice_area.abs() <= 1e-12 * extent * extent {
+        return Err(ParamError::new(name, "the polygon has no area: its points lie on a line or repeat"));
+    }
+    Ok(())
+}
+
+/// Whether two closed segments share a point; for `adjacent` edges, one other than their common corner.
+fn segments_meet((p, q): ([f64; 2], [f64; 2]), (r, s): ([f64; 2], [f64; 2]), adjacent: bool) -> bool {
+    let cross = |o: [f64; 2], a: [f64; 2], b: [f64; 2]| (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+    let on = |a: [f64; 2], b: [f64; 2], c: [f64; 2]| {
+        c[0] >= a[0].min(b[0]) && c[0] <= a[0].max(b[0]) && c[1] >= a[1].min(b[1]) && c[1] <= a[1].max(b[1])
+    };
+    let (d1, d2, d3, d4) = (cross(r, s, p), cross(r, s, q), cross(p, q, r), cross(p, q, s));
+    if adjacent {
+        // They share a corner; they overlap beyond it only when collinear and folding back.
+        let (corner, a_far, b_far) = if q == r { (q, p, s) } else { (p, q, r) };
+        let along = (a_far[0] - corner[0]) * (b_far[0] - corner[0]) + (a_far[1] - corner[1]) * (b_far[1] - corner[1]);
+        return cross(corner, a_far, b_far) == 0.0 && along > 0.0;
+    }
+    if ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0)) {
+        return true;
+    }
+    (d1 == 0.0 && on(r, s, p)) || (d2 == 0.0 && on(r, s, q)) || (d3 == 0.0 && on(p, q, r)) || (d4 == 0.0 && on(p, q, s))
 }
 
 /// The slip-velocity law falls from the adhesion peak to the sliding value: a sliding coefficient above the

@@ -1,0 +1,232 @@
+//! Solution verification (`agv matrix verify`): the spec run as written and again with every case's physics
+//! step halved and quartered, each into its own folder (`step-1`, `step-2`, `step-4`, each a whole, resumable
+//! matrix), then compared. Per case: each criterion's metric at the three steps, its change against the finest,
+//! and whether the verdict holds; per cell, with replicates: the pass probability and each metric's median at
+//! the three steps. The finest step stands for the converged solution: a 4x finer step (the step at which the
+//! physics plant's paper-case ensemble stops moving, `plant/examples/step_study.rs` and the README). The spec's
+//! boundary search is left out of the three runs: it would bisect along other paths at each step.
+
+use crate::driver::{run_matrix, Options};
+use crate::engine::Engine;
+use crate::error::{MatrixError, SpecError};
+use crate::replicate::quantile;
+use crate::spec::Spec;
+use std::collections::HashMap;
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// The physics-step divisors run, the last the reference.
+pub const DIVISORS: [u32; 3] = [1, 2, 4];
+
+/// The spec's text with `physics_step_divisor` set to `divisor` (comments are not kept).
+fn with_divisor(text: &str, divisor: u32) -> Result<String, SpecError> {
+    let mut table: toml::Table = toml::from_str(text).map_err(|e| SpecError(e.to_string()))?;
+    let base = table.get("physics_step_divisor").and_then(toml::Value::as_integer).unwrap_or(1);
+    // The comparison is of the design's cases: a boundary search would bisect along other paths at each step.
+    table.remove("boundary");
+    table.insert("physics_step_divisor".into(), toml::Value::Integer(base * i64::from(divisor)));
+    toml::to_string(&table).map_err(|e| SpecError(e.to_string()))
+}
+
+/// One report table of a finished folder (cases.csv or cells.csv): its header and rows keyed by the first column.
+struct Table {
+    header: Vec<String>,
+    rows: Vec<(String, Vec<String>)>,
+}
+
+impl Table {
+    fn read(path: &Path) -> Result<Table, MatrixError> {
+        let mut reader =
+            csv::Reader::from_path(path).map_err(|e| MatrixError::Run(format!("{}: {e}", path.display())))?;
+        let header = reader.headers().map_err(|e| MatrixError::Run(e.to_string()))?.iter().map(String::from).collect();
+        let mut rows = Vec::new();
+        for record in reader.records() {
+            let record = record.map_err(|e| MatrixError::Run(format!("{}: {e}", path.display())))?;
+            let fields: Vec<String> = record.iter().map(String::from).collect();
+            rows.push((fields[0].clone(), fields));
+        }
+        Ok(Table { header, rows })
+    }
+
+    fn column(&self, name: &str) -> Option<usize> {
+        self.header.iter().position(|h| h == name)
+    }
+
+    /// The number in `column` of every row, by its key.
+    fn numbers(&self, column: usize) -> HashMap<&str, f64> {
+        self.rows.iter().filter_map(|(k, f)| f[column].parse().ok().map(|v| (k.as_str(), v))).collect()
+    }
+}
+
+/// What the comparison found over one kind of row (cases or cells).
+struct Comparison {
+    /// Rows compared.
+    rows: usize,
+    /// Per divisor: rows whose verdict differs from the finest step's.
+    flips: Vec<usize>,
+    /// Per divisor: pass rate (cases) or mean pass probability (cells).
+    pass: Vec<f64>,
+    /// Per criterion metric, per divisor: the relative changes against the finest step, sorted by size.
+    changes: Vec<(String, Vec<Vec<f64>>)>,
+}
+
+/// Runs the spec at the three steps into `options.out/step-D` and writes `verify.csv`, `verify-cells.csv` (with
+/// replicates) and `verify.md` there; returns verify.md's text.
+pub fn verify(spec: &Spec, text: &str, options: &Options, engine: &dyn Engine) -> Result<String, MatrixError> {
+    for divisor in DIVISORS {
+        let text = with_divisor(text, divisor)?;
+        let refined = Spec { max_cases: spec.max_cases, ..Spec::from_toml(&text)? };
+        let out = options.out.join(format!("step-{divisor}"));
+        eprintln!("agv matrix verify: the physics step / {divisor} into {}", out.display());
+        run_matrix(&refined, &text, &Options { out, ..options.clone() }, engine)?;
+    }
+    let folder = |d: u32| options.out.join(format!("step-{d}"));
+    let criteria: Vec<String> = spec.criteria.0.iter().map(|(n, _)| n.clone()).collect();
+    let cases: Vec<Table> =
+        DIVISORS.iter().map(|&d| Table::read(&folder(d).join("cases.csv"))).collect::<Result<_, _>>()?;
+    let (case_table, by_case) = compare(&cases, &criteria, "pass", |v| v == "true", |m| m.to_string())?;
+    std::fs::write(options.out.join("verify.csv"), case_table).map_err(|e| MatrixError::Run(e.to_string()))?;
+    let by_cell = if spec.replicates.count > 1 {
+        let cells: Vec<Table> =
+            DIVISORS.iter().map(|&d| Table::read(&folder(d).join("cells.csv"))).collect::<Result<_, _>>()?;
+        let level = spec.boundary.as_ref().map_or(0.5, |b| b.probability);
+        let passes = move |v: &str| v.parse::<f64>().is_ok_and(|p| p >= level - 1e-9);
+        let (table, comparison) = compare(&cells, &criteria, "pass_probability", passes, |m| format!("{m}_median"))?;
+        std::fs::write(options.out.join("verify-cells.csv"), table).map_err(|e| MatrixError::Run(e.to_string()))?;
+        Some(comparison)
+    } else {
+        None
+    };
+    let md = markdown(spec, &by_case, by_cell.as_ref());
+    std::fs::write(options.out.join("verify.md"), &md).map_err(|e| MatrixError::Run(e.to_string()))?;
+    Ok(md)
+}
+
+/// Compares the rows of the tables (one per divisor, the same design) on the verdict column `verdict` and on
+/// each criterion's metric (its column named by `metric_column`); returns the comparison table and totals.
+fn compare(
+    tables: &[Table],
+    criteria: &[String],
+    verdict: &str,
+    passes: impl Fn(&str) -> bool,
+    metric_column: impl Fn(&str) -> String,
+) -> Result<(String, Comparison), MatrixError> {
+    let missing = |name: &str| MatrixError::Run(format!("the report has no column {name}"));
+    let verdicts: Vec<usize> =
+        tables.iter().map(|t| t.column(verdict).ok_or_else(|| missing(verdict))).collect::<Result<_, _>>()?;
+    let mut metrics = Vec::new();
+    for name in criteria {
+        let column = metric_column(name);
+        let values: Vec<HashMap<&str, f64>> = tables
+            .iter()
+            .map(|t| t.column(&column).map(|c| t.numbers(c)).ok_or_else(|| missing(&column)))
+            .collect::<Result<_, _>>()?;
+        metrics.push((name.clone(), values));
+    }
+    let finest = tables.len() - 1;
+    let mut out = String::from("id");
+    for (name, _) in &metrics {
+        for d in DIVISORS {
+            let _ = write!(out, ",{name}_step{d}");
+        }
+        let _ = write!(out, ",{name}_change");
+    }
+    for d in DIVISORS {
+        let _ = write!(out, ",{verdict}_step{d}");
+    }
+    out.push_str(",verdict_holds\n");
+    let n = tables.len();
+    let mut comparison = Comparison {
+        rows: 0,
+        flips: vec![0; n],
+        pass: vec![0.0; n],
+        changes: metrics.iter().map(|(name, _)| (name.clone(), vec![Vec::new(); n])).collect(),
+    };
+    // Design rows only: the boundary search's probes differ from step to step.
+    for (id, fields) in tables[finest].rows.iter().filter(|(id, _)| id.starts_with('c')) {
+        let rows: Option<Vec<&Vec<String>>> =
+            tables.iter().map(|t| t.rows.iter().find(|(k, _)| k == id).map(|(_, f)| f)).collect();
+        let Some(rows) = rows else { continue };
+        comparison.rows += 1;
+        let _ = write!(out, "{id}");
+        for ((_, values), (_, changes)) in metrics.iter().zip(&mut comparison.changes) {
+            let reference = values[finest].get(id.as_str()).copied();
+            for v in values {
+                let _ = write!(out, ",{}", v.get(id.as_str()).map(|x| format!("{x:?}")).unwrap_or_default());
+            }
+            let change = |v: Option<f64>| match (v, reference) {
+                (Some(v), Some(r)) if r != 0.0 => Some((v - r) / r.abs()),
+                (Some(v), Some(_)) if v == 0.0 => Some(0.0),
+                _ => None,
+            };
+            let _ = write!(
+                out,
+                ",{}",
+                change(values[0].get(id.as_str()).copied()).map(|c| format!("{c:?}")).unwrap_or_default()
+            );
+            for (k, v) in values.iter().enumerate() {
+                if let Some(c) = change(v.get(id.as_str()).copied()) {
+                    changes[k].push(c.abs());
+                }
+            }
+        }
+        let verdict_of: Vec<bool> = rows.iter().zip(&verdicts).map(|(f, &c)| passes(&f[c])).collect();
+        for (k, (f, &c)) in rows.iter().zip(&verdicts).enumerate() {
+            let _ = write!(out, ",{}", f[c]);
+            comparison.flips[k] += usize::from(verdict_of[k] != verdict_of[finest]);
+            comparison.pass[k] += f[c].parse::<f64>().unwrap_or(if f[c] == "true" { 1.0 } else { 0.0 });
+        }
+        let _ = writeln!(out, ",{}", verdict_of.iter().all(|&v| v == verdict_of[finest]));
+        let _ = fields;
+    }
+    for p in &mut comparison.pass {
+        *p /= comparison.rows.max(1) as f64;
+    }
+    for (_, changes) in &mut comparison.changes {
+        for c in changes {
+            c.sort_by(f64::total_cmp);
+        }
+    }
+    Ok((out, comparison))
+}
+
+/// verify.md: the tables of the comparison.
+fn markdown(spec: &Spec, cases: &Comparison, cells: Option<&Comparison>) -> String {
+    let step = spec.base.get("physics_plant").and_then(|p| p.get("physics_step")).and_then(toml::Value::as_float);
+    let step = step.unwrap_or(agv_plant::PhysicsParams::default().physics_step);
+    let mut md = format!(
+        "# Solution verification\n\nThe spec at physics steps h, h/2 and h/4 (h = {} ms unless an axis sets it); changes are \
+         relative to h/4.\n\n",
+        step * 1e3
+    );
+    section(&mut md, "Cases", "pass rate", cases);
+    if let Some(cells) = cells {
+        let level = spec.boundary.as_ref().map_or(0.5, |b| b.probability);
+        md.push_str(&format!(
+            "\nWith {} replicates a cell: its verdict is P(pass) >= {level}; the metrics are the cells' medians.\n\n",
+            spec.replicates.count
+        ));
+        section(&mut md, "Cells", "mean P(pass)", cells);
+    }
+    md
+}
+
+fn section(md: &mut String, title: &str, pass: &str, c: &Comparison) {
+    let _ = writeln!(md, "## {title} ({})\n", c.rows);
+    let _ = writeln!(md, "| | h | h/2 | h/4 |\n| --- | --- | --- | --- |");
+    let row = |v: &[String]| v.join(" | ");
+    let _ = writeln!(md, "| {pass} | {} |", row(&c.pass.iter().map(|p| format!("{:.3}", p)).collect::<Vec<_>>()));
+    let _ =
+        writeln!(md, "| verdicts unlike h/4 | {} |", row(&c.flips.iter().map(|f| f.to_string()).collect::<Vec<_>>()));
+    for (name, changes) in &c.changes {
+        let stat = |q: f64| {
+            changes
+                .iter()
+                .map(|v| quantile(v, q).map_or("-".into(), |x| format!("{:.1} %", 100.0 * x)))
+                .collect::<Vec<_>>()
+        };
+        let _ = writeln!(md, "| {name}: median change | {} |", row(&stat(0.5)));
+        let _ = writeln!(md, "| {name}: 90th percentile | {} |", row(&stat(0.9)));
+        let _ = writeln!(md, "| {name}: largest | {} |", row(&stat(1.0)));
+    }
+}
