@@ -64,7 +64,8 @@ pub fn prepare(dir: &std::path::Path, force: bool, spec_text: &str) -> Result<()
 /// About how many cases the boundary search runs (for the progress bar; those in the ledger are not run).
 fn boundary_estimate(spec: &Spec, design: Option<&[Case]>) -> usize {
     let (Some(b), Some(design)) = (&spec.boundary, design) else { return 0 };
-    boundary::cells(b, design).len() * (2 + ((b.hi - b.lo) / b.tolerance).log2().ceil() as usize)
+    let probes = boundary::cells(b, design).len() * (2 + ((b.hi - b.lo) / b.tolerance).log2().ceil() as usize);
+    probes * spec.replicates.count
 }
 
 /// Wall time (s) of one physics step and of one ideal-plant sample as measured by `cargo xtask bench` on this

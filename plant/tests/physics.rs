@@ -360,3 +360,31 @@ fn the_gyro_reads_the_true_yaw_and_its_seed_alone_changes_its_noise() {
     // 5 s of an ADIS16448-class part: 0.2 deg/s of turn-on bias (1 deg) dominates its error.
     assert!(((a - pose.theta).to_degrees() - 1.0).abs() < 0.2, "{}", (a - pose.theta).to_degrees());
 }
+
+/// The heading the encoders miss over a start, two turns and a stop (open loop, no controller to chaos): the
+/// true heading less the one the wheel angles give (rad).
+fn missed_heading(physics_step: f64) -> f64 {
+    let p = PhysicsParams { physics_step, ..PhysicsParams::default() };
+    let mut plant = PhysicsPlant::new(p.clone()).unwrap();
+    let w = 0.05 / p.wheel_radius_right;
+    for (seconds, right, left) in [(2.0, w, w), (5.0, 1.3 * w, 0.7 * w), (3.0, 0.6 * w, 1.4 * w), (2.0, 0.0, 0.0)] {
+        for _ in 0..(seconds * 10.0) as usize {
+            plant.step(0.1, WheelSpeeds { right, left });
+        }
+    }
+    let t = plant.truth();
+    let (right, left) =
+        (t.wheels.right.motor_angle / p.drive.gear_ratio, t.wheels.left.motor_angle / p.drive.gear_ratio);
+    t.pose.theta - (p.wheel_radius_right * right - p.wheel_radius_left * left) / (2.0 * p.half_track)
+}
+
+#[test]
+fn the_default_physics_step_has_converged_on_the_heading_the_encoders_miss() {
+    // The drift that the no-slip assumption hides is mostly heading: lateral and differential slip in the
+    // turns, against the castor's swivel friction. At 1 ms it must be within 4 % of a 16x finer step's (2.1 mrad
+    // here; 1.6 % measured). Before the castor's swivel joined the implicit tire solve, the castor on its own
+    // rapier joint put it 8.7 % off.
+    let (default, fine) = (missed_heading(1e-3), missed_heading(1e-3 / 16.0));
+    assert!(fine.abs() > 1e-3, "the turns slip: {fine} rad");
+    assert!(((default - fine) / fine).abs() < 0.04, "1 ms {default} rad against 1/16 ms {fine} rad");
+}
