@@ -152,7 +152,8 @@ impl Default for SpeedLoop {
     }
 }
 
-/// The castor: a swivelling wheel behind a vertical axis, on its own rapier body.
+/// The castor: a swivelling wheel behind a vertical axis; its mass rides on the chassis at the pin, its swivel is
+/// the plant's own degree of freedom (`castor.rs`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Castor {
@@ -162,9 +163,9 @@ pub struct Castor {
     pub swivel_y: f64,
     /// Trail (m): horizontal distance from the swivel axis back to the wheel contact: 0.03.
     pub trail: f64,
-    /// Castor body mass (kg): 0.3.
+    /// Castor mass (kg), carried at the pin: 0.3.
     pub mass: f64,
-    /// Castor body yaw inertia about the swivel (kg m^2): 5e-4 (the smallest that is stable at 1 ms, notes).
+    /// Castor yaw inertia about the swivel (kg m^2): 5e-4 (estimate).
     pub inertia: f64,
     /// Coulomb swivel friction torque (N m): 0.03 (estimate; Webots' Pioneer 3-DX uses 0.05).
     pub swivel_friction: f64,
