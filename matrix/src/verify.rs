@@ -143,7 +143,7 @@ fn compare(
         changes: metrics.iter().map(|(name, _)| (name.clone(), vec![Vec::new(); n])).collect(),
     };
     // Design rows only: the boundary search's probes differ from step to step.
-    for (id, fields) in tables[finest].rows.iter().filter(|(id, _)| id.starts_with('c')) {
+    for (id, _) in tables[finest].rows.iter().filter(|(id, _)| id.starts_with('c')) {
         let rows: Option<Vec<&Vec<String>>> =
             tables.iter().map(|t| t.rows.iter().find(|(k, _)| k == id).map(|(_, f)| f)).collect();
         let Some(rows) = rows else { continue };
@@ -156,7 +156,7 @@ fn compare(
             }
             let change = |v: Option<f64>| match (v, reference) {
                 (Some(v), Some(r)) if r != 0.0 => Some((v - r) / r.abs()),
-                (Some(v), Some(_)) if v == 0.0 => Some(0.0),
+                (Some(0.0), Some(_)) => Some(0.0),
                 _ => None,
             };
             let _ = write!(
@@ -177,7 +177,6 @@ fn compare(
             comparison.pass[k] += f[c].parse::<f64>().unwrap_or(if f[c] == "true" { 1.0 } else { 0.0 });
         }
         let _ = writeln!(out, ",{}", verdict_of.iter().all(|&v| v == verdict_of[finest]));
-        let _ = fields;
     }
     for p in &mut comparison.pass {
         *p /= comparison.rows.max(1) as f64;

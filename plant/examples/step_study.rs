@@ -1,10 +1,13 @@
+//! The physics step's convergence, open loop (no controller, so no chaos): a start, two turns and a stop, and the
+//! heading the encoders miss (true heading less the wheel angles'), at 1 ms down to 1/32 ms against 1/64 ms.
+//! `cargo run --release -p agv-plant --example step_study [nofric|castor_inertia]`: the last two vary the castor.
+
 use agv_core::kinematics::WheelSpeeds;
 use agv_plant::Plant;
 use agv_plant::{PhysicsParams, PhysicsPlant};
 
 fn run(dt: f64, mutate: &dyn Fn(&mut PhysicsParams)) -> (f64, f64, f64, f64) {
-    let mut p = PhysicsParams::default();
-    p.physics_step = dt;
+    let mut p = PhysicsParams { physics_step: dt, ..PhysicsParams::default() };
     mutate(&mut p);
     let mut plant = PhysicsPlant::new(p.clone()).unwrap();
     let w = 0.05 / 0.051;
@@ -27,7 +30,6 @@ fn main() {
     let which = std::env::args().nth(1).unwrap_or_default();
     let mutate: Box<dyn Fn(&mut PhysicsParams)> = match which.as_str() {
         "nofric" => Box::new(|p| p.castor.swivel_friction = 0.0),
-        "soft" => Box::new(|p| p.tire.v_adhesion_min = 0.05),
         "castor_inertia" => Box::new(|p| p.castor.inertia = 5e-3),
         _ => Box::new(|_| {}),
     };
