@@ -1,6 +1,7 @@
 //! The physics step's convergence, open loop (no controller, so no chaos): a start, two turns and a stop, and the
 //! heading the encoders miss (true heading less the wheel angles'), at 1 ms down to 1/32 ms against 1/64 ms.
-//! `cargo run --release -p agv-plant --example step_study [nofric|castor_inertia]`: the last two vary the castor.
+//! `cargo run --release -p agv-plant --example step_study [nofric|castor_inertia|no_inductance|soft_tire|no_castor_drag]`: variants that
+//! take one stiff part out at a time.
 
 use agv_core::kinematics::WheelSpeeds;
 use agv_plant::Plant;
@@ -31,6 +32,17 @@ fn main() {
     let mutate: Box<dyn Fn(&mut PhysicsParams)> = match which.as_str() {
         "nofric" => Box::new(|p| p.castor.swivel_friction = 0.0),
         "castor_inertia" => Box::new(|p| p.castor.inertia = 5e-3),
+        "heavy_rotor" => Box::new(|p| p.drive.rotor_inertia *= 10.0),
+        "slow_loop" => Box::new(|p| p.speed_loop.kp = 5.0),
+        "no_inductance" => Box::new(|p| p.drive.inductance = 0.0),
+        "soft_tire" => Box::new(|p| {
+            p.tire.v_adhesion_min = 0.05;
+            p.tire.v_slide_min = 0.15;
+        }),
+        "no_castor_drag" => Box::new(|p| {
+            p.castor.swivel_friction = 0.0;
+            p.castor.rolling_resistance = 0.0;
+        }),
         _ => Box::new(|_| {}),
     };
     let reference = run(1e-3 / 64.0, &*mutate);

@@ -388,3 +388,31 @@ fn the_default_physics_step_has_converged_on_the_heading_the_encoders_miss() {
     assert!(fine.abs() > 1e-3, "the turns slip: {fine} rad");
     assert!(((default - fine) / fine).abs() < 0.04, "1 ms {default} rad against 1/16 ms {fine} rad");
 }
+
+#[test]
+fn the_brush_tyre_holds_a_pull_at_standstill_where_the_regularised_law_creeps() {
+    use agv_plant::physics::params::TireModel;
+    // Braked wheels, 30 N forward on the chassis: below the wheels' grip (2 x 0.8 x 67 N), so a real tyre holds.
+    let moved = |model: TireModel| {
+        let mut p = PhysicsParams::default();
+        p.tire.model = model;
+        let mut plant = PhysicsPlant::new(p).unwrap();
+        plant.set_brake(true);
+        plant.set_test_force(30.0, 0.0);
+        let mut at = Vec::new();
+        for _ in 0..2 {
+            for _ in 0..50 {
+                plant.step(0.1, WheelSpeeds { right: 0.0, left: 0.0 });
+            }
+            at.push(plant.truth().pose.x);
+        }
+        (at[0], at[1])
+    };
+    let (regularised_5s, regularised_10s) = moved(TireModel::Regularised);
+    let (brush_5s, brush_10s) = moved(TireModel::Brush);
+    // The slip-velocity law has no force without slip: it creeps at F / k, about 1.4 mm/s.
+    assert!(regularised_10s - regularised_5s > 3e-3, "{regularised_5s} -> {regularised_10s}");
+    // The brush deflects its tread (about F L / C = 0.13 mm a wheel) and stays.
+    assert!(brush_5s > 0.0 && brush_5s < 5e-4, "{brush_5s}");
+    assert!((brush_10s - brush_5s).abs() < 1e-6, "creeps: {brush_5s} -> {brush_10s}");
+}

@@ -31,6 +31,9 @@ pub struct Direction {
     pub free_slip: f64,
     /// Mobility of a drive wheel's spin along this direction (1/kg): r^2 / J, 0 where there is none.
     pub own_mobility: f64,
+    /// Force (N) the contact holds whatever its slip this step: the brush tyre's tread deflection; the force is
+    /// F = -k s - preload. 0 for the regularised law.
+    pub preload: f64,
     /// Slip velocity per unit of the castor's absolute yaw rate (m/s per rad/s): -trail across the castor wheel,
     /// 0 elsewhere.
     pub castor_lever: f64,
@@ -89,6 +92,25 @@ fn swivel_mobility(d: &Direction, chassis: Chassis, swivel: &Swivel) -> f64 {
     d.castor_lever / swivel.inertia - moment(d) / chassis.inertia
 }
 
+/// Adds to each direction's free slip what an external force `force` (N, body frame) at `lever` (m from the centre
+/// of mass) does to it over a step of `dt` (s): the solve must see every force that rapier will integrate.
+pub fn add_external(
+    directions: &mut [Direction; DIRECTIONS],
+    chassis: Chassis,
+    lever: (f64, f64),
+    force: (f64, f64),
+    dt: f64,
+) {
+    let magnitude = force.0.hypot(force.1);
+    if magnitude == 0.0 {
+        return;
+    }
+    let pull = Direction { lever, unit: (force.0 / magnitude, force.1 / magnitude), ..Default::default() };
+    for d in directions.iter_mut() {
+        d.free_slip += dt * magnitude * chassis.mobility(d, &pull);
+    }
+}
+
 /// The forces over a step of `dt` (s).
 pub fn solve(directions: &[Direction; DIRECTIONS], chassis: Chassis, swivel: Swivel, dt: f64) -> Solution {
     if swivel.friction > 0.0 {
@@ -102,7 +124,7 @@ pub fn solve(directions: &[Direction; DIRECTIONS], chassis: Chassis, swivel: Swi
             system[(row, row)] += 1.0;
             system[(row, 6)] = dt * a.stiffness * swivel_mobility(a, chassis, &swivel);
             system[(6, row)] = dt * swivel_mobility(a, chassis, &swivel);
-            rhs[row] = -a.stiffness * a.free_slip;
+            rhs[row] = -a.stiffness * a.free_slip - a.preload;
         }
         system[(6, 6)] = dt * (1.0 / swivel.inertia + 1.0 / chassis.inertia);
         rhs[6] = -swivel.free_rate;
@@ -134,7 +156,7 @@ fn with_torque(
     }
     let rhs = Vector6::from_fn(|row, _| {
         let a = &directions[row];
-        -a.stiffness * (a.free_slip + dt * swivel_mobility(a, chassis, swivel) * torque)
+        -a.stiffness * (a.free_slip + dt * swivel_mobility(a, chassis, swivel) * torque) - a.preload
     });
     // I + dt K A is K-weighted positive definite, so LU succeeds; fall back to the explicit force if not.
     let solution = system.lu().solve(&rhs).unwrap_or(rhs);
@@ -179,6 +201,7 @@ mod tests {
             stiffness: 1e4,
             free_slip: pull,
             own_mobility: 0.0,
+            preload: 0.0,
             castor_lever: -0.03,
         };
         let dt = 1e-3;

@@ -7,6 +7,7 @@
 //! implicit in the slip so that the stiff slip modes (wheels ~ 0.24 ms, the castor's swivel ~ 0.06 ms) stay
 //! stable and consistent; the wheel spins and the castor's swivel advance; rapier integrates the chassis.
 
+pub mod brush;
 pub mod castor;
 mod contact;
 pub mod drive;

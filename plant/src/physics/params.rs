@@ -1,6 +1,7 @@
 //! Parameters of the physics plant, with their defaults and sources. Values marked (estimate) are engineering
 //! estimates (see `shared/design/plant-physics.md`); all are parameters so that they can be varied.
 
+pub use super::brush::BrushTire;
 use crate::gyro::GyroParams;
 use agv_core::param::{within, ParamError, MAX_COORDINATE, MAX_HEADING};
 use agv_core::Pose;
@@ -47,8 +48,22 @@ impl Default for Body {
     }
 }
 
-/// Tire-ground friction: the slip-velocity law of Modelica PlanarMechanics' SlipBasedWheelJoint, with
-/// low-speed thresholds suited to this robot (plant-physics notes).
+/// Which force law the tires follow.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TireModel {
+    /// The slip-velocity law of Modelica PlanarMechanics' SlipBasedWheelJoint (`tire.rs`): its stiffness at
+    /// small slip is 2 mu N / v_adh, so it scales with the floor's friction. The default.
+    #[default]
+    Regularised,
+    /// The brush tyre with a relaxation length (`brush.rs`): slip stiffnesses that do not depend on mu,
+    /// saturation at mu_adhesion N on the friction circle, a spring at standstill. `mu_slide`, the velocity
+    /// thresholds and ratios are not used.
+    Brush,
+}
+
+/// Tire-ground friction: by default the slip-velocity law of Modelica PlanarMechanics' SlipBasedWheelJoint, with
+/// low-speed thresholds suited to this robot (plant-physics notes); or the brush tyre.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Tire {
@@ -69,6 +84,10 @@ pub struct Tire {
     pub load_sensitivity: f64,
     /// Nominal load Fz0 (N) of the load sensitivity: a drive wheel's share of the 20 kg robot, 66.7 N.
     pub nominal_load: f64,
+    /// The force law: `"regularised"` (default) or `"brush"`.
+    pub model: TireModel,
+    /// The brush tyre's stiffnesses and relaxation length (`[physics_plant.tire.brush]`), for `model = "brush"`.
+    pub brush: BrushTire,
 }
 
 impl Default for Tire {
@@ -82,6 +101,8 @@ impl Default for Tire {
             slide_ratio: 0.12,
             load_sensitivity: 0.15,
             nominal_load: 66.7,
+            model: TireModel::Regularised,
+            brush: BrushTire::default(),
         }
     }
 }
@@ -309,6 +330,9 @@ impl PhysicsParams {
             ("tire.slide_ratio", self.tire.slide_ratio, 0.0, 10.0),
             ("tire.load_sensitivity", self.tire.load_sensitivity, 0.0, 1.0),
             ("tire.nominal_load", self.tire.nominal_load, 1e-2, 1e6),
+            ("tire.brush.longitudinal_stiffness", self.tire.brush.longitudinal_stiffness, 1e-2, 1e4),
+            ("tire.brush.cornering_stiffness", self.tire.brush.cornering_stiffness, 1e-2, 1e4),
+            ("tire.brush.relaxation_length", self.tire.brush.relaxation_length, 1e-5, 1.0),
             ("drive.resistance", self.drive.resistance, 1e-3, 1e3),
             ("drive.inductance", self.drive.inductance, 0.0, 10.0),
             ("drive.torque_constant", self.drive.torque_constant, 1e-4, 10.0),

@@ -1,11 +1,12 @@
 //! The physics plant itself: its state, its construction, and the physics step in its stages.
 
+use super::brush::{self, Tread};
 use super::castor::CastorState;
 use super::contact;
 use super::drive::DriveState;
 use super::floor::Floor;
 use super::loads::{self, NormalLoads};
-use super::params::PhysicsParams;
+use super::params::{PhysicsParams, TireModel};
 use super::tire::{self, secant_stiffness, Grip};
 use super::truth::{GroundTruth, WheelTruth};
 use crate::encoder;
@@ -63,6 +64,10 @@ pub struct PhysicsPlant {
     time: f64,
     /// Test-rig brake holding both wheels.
     brake: bool,
+    /// The brush tyre's tread deflections: right wheel, left wheel, castor (m).
+    treads: [Tread; 3],
+    /// Test-rig pull on the chassis at C, body frame (forward, lateral; N).
+    test_force: (f64, f64),
     /// Whether [`PhysicsPlant::keep_joint_assembly`] acts (always, but in the test that shows it changes nothing).
     #[serde(skip, default = "keep_assembly")]
     keep_assembly: bool,
@@ -130,6 +135,8 @@ impl PhysicsPlant {
             gyro: Gyro::new(&params.gyro),
             time: 0.0,
             brake: false,
+            treads: [Tread::default(); 3],
+            test_force: (0.0, 0.0),
             keep_assembly: true,
             floor,
             params,
@@ -221,6 +228,12 @@ impl PhysicsPlant {
         self.castor.yaw_rate = turn_rate;
     }
 
+    /// Test-rig pull: a constant force (N) on the chassis at C, forward and lateral in the body frame, until
+    /// changed; (0, 0) for none.
+    pub fn set_test_force(&mut self, forward: f64, lateral: f64) {
+        self.test_force = (forward, lateral);
+    }
+
     /// Replaces the held wheel-speed setpoints (rad/s).
     pub fn set_setpoints(&mut self, setpoints: WheelSpeeds) {
         self.setpoints = setpoints;
@@ -299,6 +312,7 @@ impl PhysicsPlant {
         let mut torques = Wheels::new(0.0, 0.0);
         let mut grips = [Grip { mu_adhesion: 0.0, mu_slide: 0.0 }; 3];
         let mut wheel_velocity = Wheels::new((0.0, 0.0), (0.0, 0.0));
+        let mut brush_secants = [0.0; contact::DIRECTIONS];
         for i in 0..2 {
             let (r, y) = (radii[i], sides[i]);
             let drive = &mut self.drives[i];
@@ -307,13 +321,25 @@ impl PhysicsPlant {
             let (vx, vy) = frame.to_body(body.velocity_at_point(point));
             wheel_velocity[i] = (vx, vy);
             grips[i] = tire::load_adjusted(tire, floor.grip_at(point.x, point.y), loads[i]);
-            let k = secant_stiffness(
-                tire,
-                grips[i],
-                (vx - r * drive.wheel_speed).hypot(vy),
-                (r * drive.wheel_speed).abs(),
-                loads[i],
-            );
+            let ((kx, px), (ky, py), secants) = match tire.model {
+                TireModel::Regularised => {
+                    let slip = (vx - r * drive.wheel_speed).hypot(vy);
+                    let k = secant_stiffness(tire, grips[i], slip, (r * drive.wheel_speed).abs(), loads[i]);
+                    ((k, 0.0), (k, 0.0), (0.0, 0.0))
+                }
+                TireModel::Brush => {
+                    let (tread, length) = (self.treads[i], tire.brush.relaxation_length);
+                    let sigma = (tread.along / length, tread.across / length);
+                    let (sx, sy) = tire.brush.secant(sigma, grips[i].mu_adhesion, loads[i]);
+                    // New tread enters the contact as the wheel rolls: the deflection relaxes with |r w|, and a
+                    // locked wheel is a spring.
+                    let rolling = r * drive.wheel_speed;
+                    let along = brush::implicit(sx, length, tread.along, rolling, dt);
+                    (along, brush::implicit(sy, length, tread.across, rolling, dt), (sx, sy))
+                }
+            };
+            brush_secants[2 * i] = secants.0;
+            brush_secants[2 * i + 1] = secants.1;
             // Without tire force the motor torque alone would spin the wheel up (a locked wheel stays still).
             let (inertia, driving) = drive.spin(drive_params, torques[i]);
             let spin = if self.brake { 0.0 } else { drive.wheel_speed + dt * driving / inertia };
@@ -321,16 +347,18 @@ impl PhysicsPlant {
             directions[2 * i] = contact::Direction {
                 lever: lever((0.0, y)),
                 unit: (1.0, 0.0),
-                stiffness: k,
+                stiffness: kx,
                 free_slip: vx - r * spin,
                 own_mobility: own,
+                preload: px,
                 ..Default::default()
             };
             directions[2 * i + 1] = contact::Direction {
                 lever: lever((0.0, y)),
                 unit: (0.0, 1.0),
-                stiffness: k,
+                stiffness: ky,
                 free_slip: vy,
+                preload: py,
                 ..Default::default()
             };
         }
@@ -346,7 +374,15 @@ impl PhysicsPlant {
         } else {
             resistance / ROLLING_SMOOTHING
         };
-        let k_lat = secant_stiffness(tire, grips[2], v_lat.abs(), v_long.abs(), loads[2]);
+        let (k_lat, lateral_preload) = match tire.model {
+            TireModel::Regularised => (secant_stiffness(tire, grips[2], v_lat.abs(), v_long.abs(), loads[2]), 0.0),
+            TireModel::Brush => {
+                let (tread, length) = (self.treads[2].across, tire.brush.relaxation_length);
+                let (_, sy) = tire.brush.secant((0.0, tread / length), grips[2].mu_adhesion, loads[2]);
+                brush_secants[5] = sy;
+                brush::implicit(sy, length, tread, v_long, dt)
+            }
+        };
         directions[4] = contact::Direction {
             lever: lever(pin),
             unit: along,
@@ -359,9 +395,12 @@ impl PhysicsPlant {
             unit: across,
             stiffness: k_lat,
             free_slip: v_lat,
+            preload: lateral_preload,
             castor_lever: -c.trail,
             ..Default::default()
         };
+        let chassis = contact::Chassis { mass: self.mass, inertia: self.inertia };
+        contact::add_external(&mut directions, chassis, lever((0.0, 0.0)), self.test_force, dt);
         let swivel = contact::Swivel {
             inertia: c.inertia,
             friction: c.swivel_friction,
@@ -375,6 +414,7 @@ impl PhysicsPlant {
             loads,
             wheel_velocity,
             swivel,
+            brush_secants,
             castor_axes: (along, across),
             castor_world,
             rolling_resistance: resistance,
@@ -438,7 +478,31 @@ impl PhysicsPlant {
         // castor.
         chassis.add_force_at_point(castor_force, contacts.castor_world, false);
         chassis.add_torque(-forces.swivel_torque, false);
+        if self.test_force != (0.0, 0.0) {
+            chassis.add_force_at_point(
+                frame.rotate(self.test_force.0, self.test_force.1),
+                frame.to_world(0.0, 0.0),
+                false,
+            );
+        }
+        self.keep_treads(contacts, forces);
         self.keep_joint_assembly();
+    }
+
+    /// The brush tyre's tread deflections after the step: those that hold the step's (clamped) forces.
+    fn keep_treads(&mut self, contacts: &Contacts, forces: &ContactForces) {
+        if self.params.tire.model != TireModel::Brush {
+            return;
+        }
+        let (length, k) = (self.params.tire.brush.relaxation_length, &contacts.brush_secants);
+        for i in 0..2 {
+            let (fx, fy) = forces.wheels[i];
+            self.treads[i] = Tread {
+                along: brush::deflection_for(fx, k[2 * i], length),
+                across: brush::deflection_for(fy, k[2 * i + 1], length),
+            };
+        }
+        self.treads[2].across = brush::deflection_for(forces.castor_lateral, k[5], length);
     }
 
     /// rapier 0.36 takes every mutable borrow of a jointed body for a possible change of its pose, mass or type,
@@ -532,6 +596,8 @@ struct Contacts {
     wheel_velocity: Wheels<(f64, f64)>,
     /// The castor's swivel over the step.
     swivel: contact::Swivel,
+    /// The brush tyre's secant stiffness of each direction (N per unit slip), 0 for the regularised law.
+    brush_secants: [f64; contact::DIRECTIONS],
     /// Unit vectors along and across the castor wheel, in the body frame.
     castor_axes: ((f64, f64), (f64, f64)),
     /// The castor's pin in the world (m), where its force reaches the chassis.
