@@ -22,7 +22,8 @@ ENV["PATH"] = os.pathsep.join(p for p in os.environ.get("PATH", "").split(os.pat
 WORK = Path(sys.argv[1]) if len(sys.argv) > 1 else Path(".")
 SPEC = WORK / "spec.toml"
 SPEC_TEXT = (
-    """[base]
+    """replicates = 2
+[base]
 plant = "physics"
 [axes]
 "physics_plant.body.payload_mass" = { values = [0.0, 10.0, 20.0, 30.0] }
@@ -32,7 +33,7 @@ keys = ["physics_plant.tire.mu_adhesion", "physics_plant.tire.mu_slide"]
 values = [[0.3, 0.22], [0.5, 0.37], [0.8, 0.6], [1.0, 0.75]]
 """
 )
-FILES = ["cases.csv", "summary.json", "report.md", "report.html"]
+FILES = ["cases.csv", "cells.csv", "summary.json", "report.md", "report.html"]
 LIMIT = 240  # s, for any one run
 
 
