@@ -1,7 +1,7 @@
 //! The matrix on Dask distributed (`python -m agv_matrix`, from the agv-matrix wheel that `cargo xtask test`
 //! installs into the venv), on the loopback interface, with two replicates a cell: byte-identical to `agv matrix`
-//! (cells.csv too), a worker killed, the
-//! driver killed and resumed, a worker with another agv refused (tests/python/dask_matrix.py).
+//! (cells.csv too), a worker killed, the driver killed and resumed, a worker with another agv refused
+//! (tests/python/dask_matrix.py).
 
 use agv_tests::{python, python_script, temp_dir};
 
