@@ -13,9 +13,9 @@ fn with_errors() -> Scenario {
 
 #[test]
 fn each_error_alone_is_found_as_its_factor() {
-    // The plant turns short on its own: in each corner's turn on the spot the castor swings round against its
-    // pin friction and the wheels slip, which UMBmark reads as a track error (E_b 1.0046 with no geometric error
-    // on agv 0.2.0's plant, 1.0028 with a frictionless pin). Each error is found as its factor over that.
+    // The plant turns short on its own: in each corner's curve the castor's pin friction and the tires' slip
+    // take some of the turn, which UMBmark reads as a track error (E_b 1.0046 with no geometric error on agv
+    // 0.2.0's plant, 1.0028 with a frictionless pin). Each error is found as its factor over that.
     let mut exact = with_errors();
     exact.physics_plant.half_track = 0.12;
     exact.physics_plant.wheel_radius_right = 0.051;
