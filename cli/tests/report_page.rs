@@ -12,6 +12,7 @@ use std::process::Command;
 /// Twelve ideal-plant cases over estimator, k2 and the plant's wheel radius, with a boundary search on the
 /// radius: some fail, so trajectories are kept.
 const SPEC: &str = r#"
+replicates = 2
 [base]
 plant = "ideal"
 [axes]

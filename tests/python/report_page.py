@@ -154,6 +154,11 @@ def check_matrix(page, data, shots):
     check(int(shown.group(1)) == expected, f"tooltip says {shown.group(1)} cases, the data {expected}: {tooltip!r}")
     page.screenshot(path=str(shots / "heatmap-hover.png"), clip=page.locator("#heatmaps").bounding_box())
 
+    # With replicates, the cells' pass share is a pass probability, and the colour picker says so.
+    first = page.eval_on_selector("#heat-metric", "s => s.options[0].textContent")
+    wanted = "P(pass)" if data["summary"].get("replicates") else "pass rate"
+    check(first == wanted, f"the colour picker offers {first!r}, not {wanted!r}")
+
     # The scatter: coloured by the estimator axis by default, one trace per estimator; by pass / fail on request.
     traces = lambda: page.eval_on_selector_all("#scatter .scatterlayer .trace", "t => t.length")
     estimator = next((i for i, axis in enumerate(data["axes"]) if "controller.estimator" in axis["keys"]), None)
@@ -198,7 +203,10 @@ def check_matrix(page, data, shots):
     case = kept[0]
     page.fill('#cases-table input[data-filter="id"]', case)
     page.press('#cases-table input[data-filter="id"]', "Enter")
-    check(table_ids(page) == [case], f"the id filter {case} shows {table_ids(page)}")
+    # The id filter matches text: the case and its replicates (`{case}r1`), nothing else.
+    replicas = {r["id"] if isinstance(r, dict) else r[0] for r in data["rows"]}
+    expected = sorted(i for i in replicas if i == case or (i.startswith(case + "r") and i[len(case) + 1:].isdigit()))
+    check(sorted(table_ids(page)) == expected, f"the id filter {case} shows {table_ids(page)}, not {expected}")
     page.click(f'#cases-table tr[data-case="{case}"]')
     page.wait_for_selector("#detail-title")
     check(case in page.inner_text("#detail-title"), f"the detail is not case {case}")

@@ -2,6 +2,9 @@
 
 const heat = { pair: 0, metric: null, slice: {} };
 
+/// What the pass share of a cell is: with replicates, the cell's pass probability over its runs.
+const PASS_LABEL = DATA.summary?.replicates ? "P(pass)" : "pass rate";
+
 /// The pairs of axes with a heatmap, as the report pairs them (more than one level each).
 function heatPairs() {
   return DATA.pairs;
@@ -38,7 +41,7 @@ function cellText(a, b, ix, iy, rows, metric) {
   const passed = rows.filter(passes).length;
   const ids = rows.slice(0, 8).map((r) => r[ROW.id]).join(", ") + (rows.length > 8 ? `, … (+${rows.length - 8})` : "");
   const value = cellValue(rows, metric);
-  const shown = metric === PASS_RATE ? "pass rate: " + (value === null ? "-" : percent(value)) : `worst ${metricLabel(metric)}: ${number(value)}`;
+  const shown = metric === PASS_RATE ? `${PASS_LABEL}: ` + (value === null ? "-" : percent(value)) : `worst ${metricLabel(metric)}: ${number(value)}`;
   const unfinished = rows.filter((r) => r[ROW.status] !== "ok").length;
   return [
     `${DATA.axes[a].name} = ${DATA.axes[a].levels[ix]}`,
@@ -53,7 +56,7 @@ function cellText(a, b, ix, iy, rows, metric) {
 /// its bound and reds beyond, so that the envelope shows; Viridis for any other metric.
 function colouring(z, metric) {
   if (metric === PASS_RATE) {
-    return { colorscale: "RdYlGn", zmin: 0, zmax: 1, colorbar: { title: { text: "pass rate", side: "right" }, tickformat: ".0%" } };
+    return { colorscale: "RdYlGn", zmin: 0, zmax: 1, colorbar: { title: { text: PASS_LABEL, side: "right" }, tickformat: ".0%" } };
   }
   const title = { text: metricLabel(metric), side: "right" };
   const criterion = DATA.criteria.find((c) => c[0] === metric);
@@ -122,7 +125,7 @@ function heatmapSection() {
   const pairs = heatPairs();
   if (pairs.length === 0) return section("heatmaps", "Heatmaps", el("p", { class: "note" }, "No two axes with more than one value: no heatmap."));
   heat.metric = DATA.heatmap_metric;
-  const metricOptions = [[PASS_RATE, "pass rate"], ...DATA.metrics.map((m) => [m.name, metricLabel(m.name)])];
+  const metricOptions = [[PASS_RATE, PASS_LABEL], ...DATA.metrics.map((m) => [m.name, metricLabel(m.name)])];
   const controls = el(
     "div",
     { class: "controls" },
