@@ -5,7 +5,8 @@
 //!
 //! - [`spline`]: the eta^3-spline path segment (Piazzi et al., IEEE T-RO 23(5), 2007) and [`path`] of several.
 //! - [`presets`]: named paths for test matrices (the paper's, UMBmark both ways, lane change, figure eight).
-//! - [`trajectory`]: the reference point moving along the path at constant speed (eq. 5).
+//! - [`trajectory`]: the reference point moving along the path (eq. 5), at constant speed or on a
+//!   [`profile`] limited in acceleration, jerk, lateral acceleration and friction.
 //! - [`tracking`]: tracking errors in the robot frame (eq. 6) and the Lyapunov function (eq. 8).
 //! - [`law`]: the control law (eq. 10) and [`limits`] on v and w.
 //! - [`kinematics`]: wheel speeds from (v, w) (eq. 4) and back (eq. 11, 12).
@@ -22,6 +23,7 @@ pub mod odometry;
 pub mod params;
 pub mod path;
 pub mod presets;
+pub mod profile;
 pub mod quadrature;
 pub mod sampled;
 pub mod spline;

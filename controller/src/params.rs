@@ -8,6 +8,7 @@ use crate::odometry::OdometryMethod;
 use crate::path::{default_eta, Path};
 use crate::pose::Pose;
 use crate::presets::PathPreset;
+use crate::profile::{ProfileLimits, SpeedPlan, SpeedProfile, GRAVITY};
 use crate::spline::{Eta3Segment, SplineEnd};
 use crate::trajectory::Trajectory;
 use serde::{Deserialize, Serialize};
@@ -93,6 +94,26 @@ pub struct ControllerParams {
     pub natural_frequency: f64,
     /// The heading loop's damping ratio zeta under the `damping` schedule. Default 0.8.
     pub damping_ratio: f64,
+    /// How the reference point moves along the path (see [`crate::profile`]): `step` (the paper's, the
+    /// default) or `limited`.
+    pub speed_profile: SpeedProfile,
+    /// Limited profile: largest acceleration along the path (m/s^2). Default 0.25.
+    pub max_acceleration: f64,
+    /// Limited profile: largest deceleration along the path (m/s^2, positive). Default 0.25.
+    pub max_deceleration: f64,
+    /// Limited profile: largest jerk (m/s^3): the S-curve at start and stop. Default 1.
+    pub max_jerk: f64,
+    /// Limited profile: largest lateral acceleration v_r^2 |kappa| (m/s^2). Default 0.5.
+    pub max_lateral_acceleration: f64,
+    /// Limited profile: the floor's friction coefficient the profile is planned for; `None` (the default): no
+    /// friction circle, only the bounds above.
+    pub design_friction: Option<f64>,
+    /// Limited profile with `design_friction`: the share of the friction circle the profile may use,
+    /// sqrt(a_t^2 + a_lat^2) <= friction_margin * design_friction * g. Default 0.5.
+    pub friction_margin: f64,
+    /// Damping schedule with a varying v_r: k2 is scheduled on max(v_r, v_floor), with
+    /// v_floor = min(schedule_floor_speed, reference_speed) (m/s). Default 0.02 (see [`GainSchedule`]).
+    pub schedule_floor_speed: f64,
 }
 
 /// How the gains of eq. 10 are chosen.
@@ -113,6 +134,14 @@ pub enum GainSchedule {
     /// omega_n Ts / 2 from the damping (measured: zeta 0.151 for 0.2 at omega_n = 1 rad/s, Ts = 0.1 s, without the
     /// second term); omega_n^2 Ts gives it back. k1 stays as given: the tangential error obeys de1/dt = -k1 e1
     /// near the path, a first-order loop with no damping to set.
+    ///
+    /// With a limited speed profile v_r varies, and k2 = (omega_n / v_r)^2 would grow without bound as v_r
+    /// falls to 0 at the start and the stop: the turn rate asked per metre of lateral error, k2 v_r =
+    /// omega_n^2 / v_r, with it. The rule: schedule on max(v_r, v_floor). At and above v_floor the loop has the
+    /// requested omega_n and zeta; below it k2 holds at (omega_n / v_floor)^2, the loop's natural frequency
+    /// v_r sqrt(k2) = omega_n v_r / v_floor falls with v_r (as it must: de2/dt = v_r e3, the lateral error has
+    /// no authority at rest), and the turn rate per metre of lateral error stays below omega_n^2 / v_floor.
+    /// Under the step profile v_r is the cruise speed whenever R moves, so the gains are the cruise ones.
     Damping,
 }
 
@@ -171,6 +200,14 @@ impl Default for ControllerParams {
             gain_schedule: GainSchedule::Fixed,
             natural_frequency: 2.0,
             damping_ratio: 0.8,
+            speed_profile: SpeedProfile::Step,
+            max_acceleration: 0.25,
+            max_deceleration: 0.25,
+            max_jerk: 1.0,
+            max_lateral_acceleration: 0.5,
+            design_friction: None,
+            friction_margin: 0.5,
+            schedule_floor_speed: 0.02,
         }
     }
 }
@@ -185,16 +222,44 @@ pub fn validate_end(name: &str, end: &SplineEnd) -> Result<(), ParamError> {
 }
 
 impl ControllerParams {
-    /// The gains of eq. 10, as the gain schedule sets them.
+    /// The gains of eq. 10 at the cruise speed, as the gain schedule sets them.
     pub fn gains(&self) -> Gains {
+        self.gains_for(self.reference_speed)
+    }
+
+    /// The gains of eq. 10 for a reference speed `v_r` (m/s): under the damping schedule k2 is scheduled on
+    /// max(v_r, v_floor) (see [`GainSchedule::Damping`]).
+    pub fn gains_at(&self, v_r: f64) -> Gains {
+        self.gains_for(v_r.max(self.floor_speed()))
+    }
+
+    /// The damping schedule's floor speed v_floor = min(schedule_floor_speed, reference_speed) (m/s): never above
+    /// the cruise speed, so that at cruise the loop is the one asked for.
+    pub fn floor_speed(&self) -> f64 {
+        self.schedule_floor_speed.min(self.reference_speed)
+    }
+
+    fn gains_for(&self, speed: f64) -> Gains {
         match self.gain_schedule {
             GainSchedule::Fixed => Gains { k1: self.k1, k2: self.k2, k3: self.k3 },
             GainSchedule::Damping => Gains {
                 k1: self.k1,
-                k2: (self.natural_frequency / self.reference_speed).powi(2),
+                k2: (self.natural_frequency / speed).powi(2),
                 k3: 2.0 * self.damping_ratio * self.natural_frequency
                     + self.natural_frequency.powi(2) * self.sample_time,
             },
+        }
+    }
+
+    /// The bounds of the limited speed profile.
+    pub fn profile_limits(&self) -> ProfileLimits {
+        ProfileLimits {
+            cruise_speed: self.reference_speed,
+            max_acceleration: self.max_acceleration,
+            max_deceleration: self.max_deceleration,
+            max_jerk: self.max_jerk,
+            max_lateral_acceleration: self.max_lateral_acceleration,
+            friction_limit: self.design_friction.map(|mu| self.friction_margin * mu * GRAVITY),
         }
     }
 
@@ -251,6 +316,13 @@ impl ControllerParams {
             ("ekf_bias_random_walk", self.ekf_bias_random_walk, 0.0, 10.0),
             ("natural_frequency", self.natural_frequency, 1e-6, 1e3),
             ("damping_ratio", self.damping_ratio, 1e-3, 100.0),
+            ("max_acceleration", self.max_acceleration, 1e-4, 100.0),
+            ("max_deceleration", self.max_deceleration, 1e-4, 100.0),
+            ("max_jerk", self.max_jerk, 1e-3, 1e4),
+            ("max_lateral_acceleration", self.max_lateral_acceleration, 1e-4, 100.0),
+            ("design_friction", self.design_friction.unwrap_or(1.0), 1e-3, 10.0),
+            ("friction_margin", self.friction_margin, 1e-3, 1.0),
+            ("schedule_floor_speed", self.schedule_floor_speed, 1e-4, 100.0),
         ] {
             within(name, value, min, max)?;
         }
@@ -333,7 +405,14 @@ impl ControllerParams {
             let name = if self.waypoints.is_empty() { "path" } else { "waypoints" };
             Path::through(&self.path_waypoints(), None).map_err(|e| ParamError::new(name, e.to_string()))?
         };
-        let trajectory = Trajectory::new(path, self.reference_speed);
+        let trajectory = match self.speed_profile {
+            SpeedProfile::Step => Trajectory::new(path, self.reference_speed),
+            SpeedProfile::Limited => {
+                let plan = SpeedPlan::new(&path, &self.profile_limits())
+                    .map_err(|e| ParamError::new(e.parameter(), e.to_string()))?;
+                Trajectory::planned(path, plan)
+            }
+        };
         check_finite(&trajectory)?;
         Ok(trajectory)
     }

@@ -8,6 +8,7 @@ use crate::limits::{apply, LimitFlags};
 use crate::odometry::{advance, EncoderCounts, Measurements, Odometry, OdometryMethod};
 use crate::params::{ControllerParams, ParamError};
 use crate::pose::Pose;
+use crate::profile::SpeedProfile;
 use crate::tracking::TrackingError;
 use crate::trajectory::{Reference, Trajectory};
 use serde::{Deserialize, Serialize};
@@ -152,7 +153,7 @@ impl SampledController {
         let (v, w) = if standing {
             (0.0, 0.0)
         } else if p.command_delay_samples == 0 {
-            control(&self.gains, &error, reference.speed, reference.turn_rate)
+            control(&self.gains_at(reference.speed), &error, reference.speed, reference.turn_rate)
         } else {
             // The command acts from the next sample: aim it at the pose the robot will have then (this
             // estimate moved by the command in flight over Ts) and at the reference there.
@@ -160,7 +161,8 @@ impl SampledController {
             let ts = p.sample_time;
             let predicted = advance(estimate, v_flight * ts, w_flight * ts, OdometryMethod::ExactArc);
             let ahead = at(on_path + ts);
-            control(&self.gains, &TrackingError::between(&predicted, &ahead.pose), ahead.speed, ahead.turn_rate)
+            let gains = self.gains_at(ahead.speed);
+            control(&gains, &TrackingError::between(&predicted, &ahead.pose), ahead.speed, ahead.turn_rate)
         };
         let (v, w, limits) = apply(p.limit_mode, v, w, p.v_max, p.w_max);
         // What acts from this instant: this sample's command, or with a delay the one sent a sample ago (this
@@ -174,7 +176,7 @@ impl SampledController {
             estimate,
             wheel_increments,
             error,
-            lyapunov: error.lyapunov(self.gains.k2),
+            lyapunov: error.lyapunov(self.gains_at(reference.speed).k2),
             speed,
             turn_rate,
             limits,
@@ -183,6 +185,15 @@ impl SampledController {
             covariance: state.gyro.covariance,
         };
         (output, state)
+    }
+
+    /// The gains for the reference speed `v_r` (m/s): the cruise gains under the step profile, scheduled on
+    /// v_r under a limited one (see [`crate::params::GainSchedule::Damping`]).
+    fn gains_at(&self, v_r: f64) -> Gains {
+        match self.params.speed_profile {
+            SpeedProfile::Step => self.gains,
+            SpeedProfile::Limited => self.params.gains_at(v_r),
+        }
     }
 
     /// A sample of the standstill: the encoders followed (the robot is still), the gyro's sum at its start kept.

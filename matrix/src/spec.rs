@@ -17,6 +17,7 @@ pub const DEFAULT_SPEC: &str = include_str!("default.toml");
 pub const PRESETS: &[(&str, &str)] = &[
     ("default", DEFAULT_SPEC),
     ("estimators", include_str!("estimators.toml")),
+    ("motion", include_str!("motion.toml")),
     ("gyro_budget", include_str!("gyro_budget.toml")),
     ("gyro_grades", include_str!("gyro_grades.toml")),
 ];

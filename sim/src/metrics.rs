@@ -55,6 +55,23 @@ pub struct Metrics {
     pub distance_travelled: f64,
     /// Simulated time (s): the last sample's instant.
     pub simulated_time: f64,
+    /// Time to finish (s): from the start of the path (after the gyro's standstill) to the first sample from
+    /// which on the reference has finished and the robot stays truly within [`ARRIVAL_DISTANCE`] of the end of
+    /// the path; the run's end if it never does.
+    pub mission_time: f64,
+}
+
+/// How near (m) the end of the path the robot must stay to have arrived, for `mission_time`: the default
+/// criterion's 2 cm.
+pub const ARRIVAL_DISTANCE: f64 = 0.02;
+
+/// The mission time of `rows` (see [`Metrics::mission_time`]) for a path ending at `goal` and starting at
+/// `delay` (s).
+fn mission_time(rows: &[Row], goal: &Pose, delay: f64) -> f64 {
+    let arrived = |r: &Row| r.control.reference.finished && r.truth.distance(goal) <= ARRIVAL_DISTANCE;
+    let first = rows.iter().rposition(|r| !arrived(r)).map_or(0, |i| i + 1);
+    let last = rows.len() - 1;
+    rows[first.min(last)].control.time - delay
 }
 
 /// Tracking error (eq. 6) of the true pose `truth` against the reference pose: what the controller would see
@@ -164,6 +181,7 @@ impl Metrics {
         ("heading_oscillations", "1"),
         ("distance_travelled", "m"),
         ("simulated_time", "s"),
+        ("mission_time", "s"),
     ];
 
     /// The metric called `name`.
@@ -216,6 +234,7 @@ impl Metrics {
             heading_oscillations: swings(rows.iter().map(|r| row_error(r).heading), OSCILLATION_THRESHOLD) as f64,
             distance_travelled: distance,
             simulated_time: last.control.time,
+            mission_time: mission_time(rows, &goal, run.scenario.controller.path_delay()),
         }
     }
 }

@@ -14,6 +14,7 @@ use agv_controller::limits::{LimitFlags, LimitMode};
 use agv_controller::odometry::{Measurements, OdometryMethod};
 use agv_controller::params::ParamError;
 use agv_controller::params::{GainSchedule, IDEAL_GYRO_SCALE};
+use agv_controller::profile::SpeedProfile;
 use agv_controller::sampled::ControllerState;
 use agv_controller::{ControlOutput, ControllerParams, SampledController};
 use std::sync::LazyLock;
@@ -176,6 +177,21 @@ pub static ROWS: &[ControllerRow] = &[
         p.wheel_radius_left = Some(v.real());
         Ok(())
     }),
+    // The speed profile: after the rows above, whose value references stay.
+    Row::parameter("speedProfile", VarType::Integer, "", "Speed profile along the path: 0 step (the paper's: vr steps to referenceSpeed and back to 0), 1 limited in acceleration, jerk, lateral acceleration and, with designFriction, the friction circle", "speed_profile", &|p| Value::Integer(p.speed_profile.code()), &|p, v| {
+        p.speed_profile = SpeedProfile::from_code(v.integer()).ok_or(format!("must be 0 or 1, got {}", v.integer()))?;
+        Ok(())
+    }),
+    real_parameter!("maxAcceleration", max_acceleration, "m/s2", "Limited profile: largest acceleration along the path"),
+    real_parameter!("maxDeceleration", max_deceleration, "m/s2", "Limited profile: largest deceleration along the path (positive)"),
+    real_parameter!("maxJerk", max_jerk, "m/s3", "Limited profile: largest jerk (the S-curve at start and stop)"),
+    real_parameter!("maxLateralAcceleration", max_lateral_acceleration, "m/s2", "Limited profile: largest lateral acceleration vr^2 |curvature|"),
+    Row::parameter("designFriction", VarType::Real, "", "Limited profile: the floor friction coefficient the profile is planned for (friction circle of radius frictionMargin designFriction g); 0: none", "design_friction", &|p| Value::Real(p.design_friction.unwrap_or(0.0)), &|p, v| {
+        p.design_friction = (v.real() != 0.0).then_some(v.real());
+        Ok(())
+    }),
+    real_parameter!("frictionMargin", friction_margin, "", "Limited profile with designFriction: the share of the friction circle the profile may use"),
+    real_parameter!("scheduleFloorSpeed", schedule_floor_speed, "m/s", "Damping schedule with the limited profile: k2 is scheduled on max(vr, min(scheduleFloorSpeed, referenceSpeed))"),
 ];
 
 fn default_experiment() -> (f64, f64, f64) {

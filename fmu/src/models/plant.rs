@@ -8,7 +8,7 @@ use crate::variable::{Value, VarType, Variability};
 use crate::{real_output, real_parameter};
 use agv_controller::kinematics::WheelSpeeds;
 use agv_controller::params::ParamError;
-use agv_plant::physics::params::{FrictionZone, ZoneShape};
+use agv_plant::physics::params::{FrictionZone, TireModel, ZoneShape};
 use agv_plant::physics::GroundTruth;
 use agv_plant::{PhysicsParams, PhysicsPlant, Plant};
 use std::sync::LazyLock;
@@ -181,6 +181,15 @@ pub static ROWS: &[PlantRow] = &[
         Ok(())
     }),
     Row::output("gyroCounts", VarType::Integer, Variability::Discrete, "", &[], "The gyro's running sum of output words (LSB, wraps around): turned angle in deg = difference / (gyroLsbPerDps gyroOutputRate)", &|t| Value::Integer(t.gyro), Some(&|t, v| t.gyro = v.integer())),
+    // The drive firmware's ramp and the tyre law: after the rows above, whose value references stay.
+    real_parameter!("setpointRamp", drive.setpoint_ramp, "rad/s2", "Drive firmware: the PI setpoint moves toward the commanded wheel speed by at most this rate (0: no ramp)"),
+    Row::parameter("tireModel", VarType::Integer, "", "Tyre force law: 0 regularised slip-velocity law (friction-scaled stiffness), 1 brush tyre with relaxation length (stiffness independent of friction)", "tire.model", &|p| Value::Integer(p.tire.model.code()), &|p, v| {
+        p.tire.model = TireModel::from_code(v.integer()).ok_or(format!("must be 0 or 1, got {}", v.integer()))?;
+        Ok(())
+    }),
+    real_parameter!("brushLongitudinalStiffness", tire.brush.longitudinal_stiffness, "", "Brush tyre: longitudinal slip stiffness per newton of load (N per unit slip per N)"),
+    real_parameter!("brushCorneringStiffness", tire.brush.cornering_stiffness, "1/rad", "Brush tyre: cornering stiffness per newton of load (N per rad per N)"),
+    real_parameter!("brushRelaxationLength", tire.brush.relaxation_length, "m", "Brush tyre: relaxation length of the slip"),
 ];
 
 fn default_experiment() -> (f64, f64, f64) {

@@ -32,6 +32,9 @@ pub struct DriveState {
     pub gap: f64,
     /// The gear's teeth touch (always without backlash).
     pub engaged: bool,
+    /// The PI loop's setpoint after the firmware's ramp (rad/s); the command itself without a ramp.
+    #[serde(default)]
+    pub ramped_setpoint: f64,
 }
 
 impl DriveState {
@@ -97,10 +100,18 @@ impl DriveState {
         self.wheel_angle += 0.5 * dt * (wheel_before + self.wheel_speed);
     }
 
-    /// One PI update toward `setpoint` (rad/s) from the measured wheel speed. The PIC18F4431 measures speed by
+    /// One PI update toward the wheel-speed `command` (rad/s), ramped by at most `ramp` (rad/s^2, 0: none), from
+    /// the measured wheel speed. The PIC18F4431 measures speed by
     /// timing encoder edges; that measurement is taken as exact here. Anti-windup: the integrator holds while
     /// the output is saturated in the direction the error pushes.
-    pub fn update_speed_loop(&mut self, setpoint: f64, gains: &SpeedLoop) {
+    pub fn update_speed_loop(&mut self, command: f64, gains: &SpeedLoop, ramp: f64) {
+        let setpoint = if ramp > 0.0 {
+            let reach = ramp * gains.period;
+            self.ramped_setpoint += (command - self.ramped_setpoint).clamp(-reach, reach);
+            self.ramped_setpoint
+        } else {
+            command
+        };
         // The encoder sits on the motor shaft: the loop sees the gear side.
         let error = setpoint - self.gear_speed;
         let integral = self.integral + gains.kp / gains.integral_time * error * gains.period;
@@ -161,12 +172,12 @@ mod tests {
         let gains = SpeedLoop::default();
         let mut state = DriveState::default();
         for _ in 0..10_000 {
-            state.update_speed_loop(1000.0, &gains);
+            state.update_speed_loop(1000.0, &gains, 0.0);
         }
         assert_eq!(state.voltage, gains.supply_voltage);
         assert!(state.integral <= gains.supply_voltage);
         // The setpoint drops: the output leaves saturation at once, not after unwinding a huge integral.
-        state.update_speed_loop(-1000.0, &gains);
+        state.update_speed_loop(-1000.0, &gains, 0.0);
         assert!(state.voltage < 0.0);
     }
 }

@@ -62,6 +62,21 @@ pub enum TireModel {
     Brush,
 }
 
+impl TireModel {
+    /// Integer code of the FMU parameter `tireModel`: 0 regularised, 1 brush.
+    pub fn code(self) -> i32 {
+        match self {
+            TireModel::Regularised => 0,
+            TireModel::Brush => 1,
+        }
+    }
+
+    /// The law of an integer code, if it is one.
+    pub fn from_code(code: i32) -> Option<Self> {
+        [TireModel::Regularised, TireModel::Brush].into_iter().find(|m| m.code() == code)
+    }
+}
+
 /// Tire-ground friction: by default the slip-velocity law of Modelica PlanarMechanics' SlipBasedWheelJoint, with
 /// low-speed thresholds suited to this robot (plant-physics notes); or the brush tyre.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -132,6 +147,10 @@ pub struct Drive {
     /// Gearbox backlash (rad at the wheel, full width): 0 (rigid). 1-2 degrees is typical of such gearboxes
     /// (estimate); 1 degree at r = 0.051 m is 0.89 mm of travel.
     pub backlash: f64,
+    /// The drive firmware's setpoint ramp (rad/s^2 at the wheel): the PI loop's setpoint moves toward the
+    /// commanded wheel speed by at most this much per second, as motor controllers' acceleration ramps do.
+    /// 0 (the default): no ramp, the setpoint is the command.
+    pub setpoint_ramp: f64,
 }
 
 impl Default for Drive {
@@ -147,6 +166,7 @@ impl Default for Drive {
             gear_efficiency: 0.84,
             wheel_inertia: 0.5 * 0.4 * 0.051 * 0.051,
             backlash: 0.0,
+            setpoint_ramp: 0.0,
         }
     }
 }
@@ -343,6 +363,7 @@ impl PhysicsParams {
             ("drive.gear_efficiency", self.drive.gear_efficiency, 0.01, 1.0),
             ("drive.wheel_inertia", self.drive.wheel_inertia, 1e-7, 100.0),
             ("drive.backlash", self.drive.backlash, 0.0, 1.0),
+            ("drive.setpoint_ramp", self.drive.setpoint_ramp, 0.0, 1e6),
             ("speed_loop.period", self.speed_loop.period, 1e-6, 1.0),
             ("speed_loop.kp", self.speed_loop.kp, 0.0, 1e6),
             ("speed_loop.integral_time", self.speed_loop.integral_time, 1e-4, 1e4),

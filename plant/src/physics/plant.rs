@@ -281,7 +281,7 @@ impl PhysicsPlant {
         if self.loop_elapsed >= self.params.speed_loop.period * (1.0 - 1e-9) {
             self.loop_elapsed = 0.0;
             for (drive, setpoint) in self.drives.iter_mut().zip(self.setpoints.into_array()) {
-                drive.update_speed_loop(setpoint, &self.params.speed_loop);
+                drive.update_speed_loop(setpoint, &self.params.speed_loop, self.params.drive.setpoint_ramp);
             }
         }
     }
