@@ -285,8 +285,12 @@ pub struct SimulateArgs {
     pub no_plots: bool,
     /// Run the scenario once with each estimator (encoders, gyrodometry, ekf) into OUT/ESTIMATOR/, and plot their
     /// position drift together in OUT/estimators_drift.png.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "compare_profiles")]
     pub compare_estimators: bool,
+    /// Run the scenario once with each speed profile (step, limited) into OUT/PROFILE/, and plot their position
+    /// drift together in OUT/profiles_drift.png.
+    #[arg(long)]
+    pub compare_profiles: bool,
 }
 
 /// A pose from "x,y,theta" (m, m, rad).

@@ -188,9 +188,9 @@ pub fn write_all(dir: &Path, run: &Run) -> Result<(), String> {
     draw(&dir.join("drift.png"), (900, 700), &drift, false)
 }
 
-/// Writes `estimators_drift.png` into `dir`: the position drift of each estimator's run of one scenario against
-/// time on the path (the gyro estimators' standstill taken off, so that the lines align).
-pub fn estimator_drift(dir: &Path, runs: &[(&'static str, Run)]) -> Result<(), String> {
+/// Draws into `file` the position drift of several runs of one scenario against time on the path (each run's
+/// gyro standstill taken off, so that the lines align).
+pub fn compared_drift(file: &Path, title: &'static str, runs: &[(&'static str, Run)]) -> Result<(), String> {
     const COLORS: [RGBColor; 3] = [TRUTH, ESTIMATE, SECOND];
     let series = runs
         .iter()
@@ -206,8 +206,8 @@ pub fn estimator_drift(dir: &Path, runs: &[(&'static str, Run)]) -> Result<(), S
             Series { label, color: *color, points }
         })
         .collect();
-    let panel = Panel { title: "Position drift by estimator", x_label: "t on the path (s)", y_label: "mm", series };
-    draw(&dir.join("estimators_drift.png"), (900, 500), &[panel], false)
+    let panel = Panel { title, x_label: "t on the path (s)", y_label: "mm", series };
+    draw(file, (900, 500), &[panel], false)
 }
 
 /// Draws the UMBmark return errors (mm) of both directions, before and after the correction, into `file`.

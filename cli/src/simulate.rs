@@ -6,6 +6,7 @@ use crate::{output, plot};
 use agv_controller::estimator::Estimator;
 use agv_controller::limits::LimitMode;
 use agv_controller::odometry::OdometryMethod;
+use agv_controller::profile::SpeedProfile;
 use agv_sim::{run, PlantKind, Scenario, Summary};
 
 /// The scenario of the file (if any) with the command line's options over it.
@@ -63,25 +64,43 @@ fn scenario(args: &SimulateArgs) -> Result<Scenario, Failure> {
     Ok(s)
 }
 
-/// Runs the scenario once per estimator and writes each run's files into OUT/ESTIMATOR/ and the drift of all
-/// three into OUT/estimators_drift.png.
-fn compare_estimators(args: &SimulateArgs, scenario: &Scenario) -> Result<(), Failure> {
+/// One run of a comparison: its name (its folder under OUT and its label) and what it changes in the scenario.
+type Variant = (&'static str, fn(&mut Scenario));
+
+const ESTIMATORS: [Variant; 3] = [
+    ("encoders", |s| s.controller.estimator = Estimator::Encoders),
+    ("gyrodometry", |s| s.controller.estimator = Estimator::Gyrodometry),
+    ("ekf", |s| s.controller.estimator = Estimator::Ekf),
+];
+
+const PROFILES: [Variant; 2] = [
+    ("step", |s| s.controller.speed_profile = SpeedProfile::Step),
+    ("limited", |s| s.controller.speed_profile = SpeedProfile::Limited),
+];
+
+/// Runs the scenario once per variant and writes each run's files into OUT/NAME/ and the drift of all of them
+/// into OUT/`plot` (titled `title`).
+fn compare(
+    args: &SimulateArgs,
+    scenario: &Scenario,
+    variants: &[Variant],
+    (plot, title): (&str, &'static str),
+) -> Result<(), Failure> {
     let mut runs = Vec::new();
-    for (name, estimator) in
-        [("encoders", Estimator::Encoders), ("gyrodometry", Estimator::Gyrodometry), ("ekf", Estimator::Ekf)]
-    {
+    for (name, change) in variants {
         let mut s = scenario.clone();
-        s.controller.estimator = estimator;
+        change(&mut s);
         let run = run(&s).map_err(|e| Failure::input(e.to_string()))?;
         let dir = args.out.join(name);
         output::write(&dir, &run, &Summary::of(&run))
             .map_err(|e| Failure::run(format!("cannot write to {}: {e}", dir.display())))?;
         println!("{name}:");
         print!("{}", Summary::of(&run).table());
-        runs.push((name, run));
+        runs.push((*name, run));
     }
     if !args.no_plots {
-        plot::estimator_drift(&args.out, &runs).map_err(|e| Failure::run(format!("cannot draw plots: {e}")))?;
+        plot::compared_drift(&args.out.join(plot), title, &runs)
+            .map_err(|e| Failure::run(format!("cannot draw plots: {e}")))?;
     }
     println!("wrote {}", args.out.display());
     Ok(())
@@ -92,7 +111,10 @@ fn compare_estimators(args: &SimulateArgs, scenario: &Scenario) -> Result<(), Fa
 pub fn simulate(args: &SimulateArgs) -> Result<(), Failure> {
     let scenario = scenario(args)?;
     if args.compare_estimators {
-        return compare_estimators(args, &scenario);
+        return compare(args, &scenario, &ESTIMATORS, ("estimators_drift.png", "Position drift by estimator"));
+    }
+    if args.compare_profiles {
+        return compare(args, &scenario, &PROFILES, ("profiles_drift.png", "Position drift by speed profile"));
     }
     let run = run(&scenario).map_err(|e| Failure::input(e.to_string()))?;
     let summary = Summary::of(&run);

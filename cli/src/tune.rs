@@ -26,19 +26,22 @@ pub fn tune(args: &TuneArgs) -> Result<(), Failure> {
         best = best.min(e.objective);
         let point: Vec<String> = e.point.iter().map(|(k, v)| format!("{k} = {v:.4}")).collect();
         eprintln!(
-            "agv tune: evaluation {count}/{}: pass {:.1} %, worst goal distance {:.4} m ({}); best objective {best:.4}",
+            "agv tune: evaluation {count}/{}: pass {:.1} %, worst goal distance {:.4} m, longest mission {:.2} s ({}); best objective {best:.6}",
             spec.budget,
             100.0 * e.pass_rate,
             e.worst_final_goal_distance,
+            e.worst_mission_time,
             point.join(", ")
         );
     };
     let report = tune::tune(&spec, engine.as_ref(), &args.out, args.jobs, &mut on_evaluation)?;
     write(args, &spec, &report)?;
     println!(
-        "paper gains: {:.1} % pass; tuned: {:.1} % pass",
+        "given: {:.1} % pass, longest mission {:.2} s; tuned: {:.1} % pass, longest mission {:.2} s",
         100.0 * report.paper_pass_rate,
-        100.0 * report.tuned_pass_rate
+        report.paper.worst_mission_time,
+        100.0 * report.tuned_pass_rate,
+        report.tuned.worst_mission_time
     );
     if let Some((paper, tuned)) = &report.holdout {
         println!("held out: paper {:.1} %, tuned {:.1} %", 100.0 * paper.pass_rate, 100.0 * tuned.pass_rate);

@@ -112,3 +112,48 @@ fn calibrate_writes_its_files_and_refuses_a_bad_scenario() {
     assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
     assert!(stderr(&out).contains("wheel_radius"), "{}", stderr(&out));
 }
+
+/// The limited profile and the damping schedule on the ideal plant, tuned for the shortest mission over its cruise speed and acceleration.
+const DURATION_SPEC: &str = r#"
+[base]
+plant = "ideal"
+controller.speed_profile = "limited"
+controller.gain_schedule = "damping"
+[axes]
+"controller.k1" = { values = [3.0, 9.0] }
+[criteria]
+final_goal_distance = 0.02
+max_lateral_error = 0.02
+[tune]
+objective = "duration"
+bounds = { "controller.reference_speed" = [0.03, 0.2], "controller.max_acceleration" = [0.02, 0.5] }
+seed = 1
+budget = 10
+"#;
+
+#[test]
+fn the_duration_objective_finds_a_quicker_mission_that_still_passes() {
+    let root = temp("tune-duration");
+    let spec = root.join("spec.toml");
+    std::fs::write(&spec, DURATION_SPEC).unwrap();
+    let out = root.join("out");
+    let result = agv(&["tune", spec.to_str().unwrap(), "--out", out.to_str().unwrap(), "--jobs", "2"]);
+    assert!(result.status.success(), "{}", stderr(&result));
+    let report: serde_json::Value = serde_json::from_slice(&std::fs::read(out.join("tune.json")).unwrap()).unwrap();
+    assert_eq!(report["objective"], "duration");
+    let mission = |e: &serde_json::Value| e["worst_mission_time"].as_f64().unwrap();
+    let (given, tuned) = (&report["paper"], &report["tuned"]);
+    assert_eq!(given["pass_rate"], 1.0, "{given}");
+    assert_eq!(tuned["pass_rate"], 1.0, "{tuned}");
+    // The paper's 0.05 m/s takes about 44 s on the path; the tuner goes faster.
+    assert!(mission(tuned) < 0.8 * mission(given), "given {} s, tuned {} s", mission(given), mission(tuned));
+    // Every passing point scores below every failing one, and by its mission time.
+    for e in report["history"].as_array().unwrap() {
+        let objective = e["objective"].as_f64().unwrap();
+        if e["pass_rate"] == 1.0 {
+            assert!((objective - mission(e) / 1e4).abs() < 1e-12, "{e}");
+        } else {
+            assert!(objective > 1.0, "{e}");
+        }
+    }
+}

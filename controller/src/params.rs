@@ -97,9 +97,11 @@ pub struct ControllerParams {
     /// How the reference point moves along the path (see [`crate::profile`]): `step` (the paper's, the
     /// default) or `limited`.
     pub speed_profile: SpeedProfile,
-    /// Limited profile: largest acceleration along the path (m/s^2). Default 0.25.
+    /// Limited profile: largest acceleration along the path (m/s^2). Default 0.15: on a floor of mu 0.2 at
+    /// 0.2 m/s it keeps the start's odometry drift under 1 mm (0.25 gives 1.4 mm; see README, "Speed
+    /// profiles"), for 1 % more mission time on the paper's path at the paper's speed.
     pub max_acceleration: f64,
-    /// Limited profile: largest deceleration along the path (m/s^2, positive). Default 0.25.
+    /// Limited profile: largest deceleration along the path (m/s^2, positive). Default 0.15.
     pub max_deceleration: f64,
     /// Limited profile: largest jerk (m/s^3): the S-curve at start and stop. Default 1.
     pub max_jerk: f64,
@@ -201,8 +203,8 @@ impl Default for ControllerParams {
             natural_frequency: 2.0,
             damping_ratio: 0.8,
             speed_profile: SpeedProfile::Step,
-            max_acceleration: 0.25,
-            max_deceleration: 0.25,
+            max_acceleration: 0.15,
+            max_deceleration: 0.15,
             max_jerk: 1.0,
             max_lateral_acceleration: 0.5,
             design_friction: None,
@@ -231,6 +233,26 @@ impl ControllerParams {
     /// max(v_r, v_floor) (see [`GainSchedule::Damping`]).
     pub fn gains_at(&self, v_r: f64) -> Gains {
         self.gains_for(v_r.max(self.floor_speed()))
+    }
+
+    /// Refuses a limited speed profile whose reference cannot reach the end of the path by `stop_time` (s) when
+    /// the controller starts at `start_time` (s); the refusal names `stop_name`, the stop time's name where it
+    /// comes from (`stop_time` in a scenario, `stopTime` in an FMU's experiment). The step profile is not
+    /// checked: stopping it early is how a run is cut short on purpose.
+    pub fn check_finishes_by(&self, start_time: f64, stop_time: f64, stop_name: &str) -> Result<(), ParamError> {
+        if self.speed_profile != SpeedProfile::Limited {
+            return Ok(());
+        }
+        let finish = start_time + self.path_delay() + self.trajectory()?.duration();
+        if finish > stop_time {
+            return Err(ParamError::new(
+                stop_name,
+                format!(
+                    "{stop_time} s is before the limited speed profile reaches the end of the path, at {finish:.3} s"
+                ),
+            ));
+        }
+        Ok(())
     }
 
     /// The damping schedule's floor speed v_floor = min(schedule_floor_speed, reference_speed) (m/s): never above
@@ -456,5 +478,26 @@ mod tests {
         let mut bad = ControllerParams::default();
         bad.goal = bad.start;
         assert_eq!(bad.validate().unwrap_err().name, "goal");
+    }
+
+    #[test]
+    fn damping_schedule_bounds_the_turn_rate_gain_below_the_floor_speed() {
+        let p = ControllerParams { gain_schedule: GainSchedule::Damping, reference_speed: 0.2, ..Default::default() };
+        let (omega_n, floor) = (p.natural_frequency, p.floor_speed());
+        assert_eq!(floor, 0.02);
+        // Turn rate per metre of lateral error, k2 v_r: omega_n^2 / v_r above the floor, at most
+        // omega_n^2 / v_floor below it, and continuous where they meet.
+        for v_r in [1e-9, 1e-4, 0.01, 0.0199, 0.02, 0.05, 0.2] {
+            let gain = p.gains_at(v_r).k2 * v_r;
+            assert!(gain <= omega_n * omega_n / floor * (1.0 + 1e-12), "{v_r}: {gain}");
+            if v_r >= floor {
+                assert!((gain - omega_n * omega_n / v_r).abs() < 1e-9 * gain, "{v_r}: {gain}");
+            }
+        }
+        // At cruise the schedule is the one asked for: omega_n = v_r sqrt(k2).
+        assert!((0.2 * p.gains_at(0.2).k2.sqrt() - omega_n).abs() < 1e-12);
+        // A cruise speed below the floor takes the floor down with it.
+        let slow = ControllerParams { reference_speed: 0.01, ..p };
+        assert_eq!(slow.floor_speed(), 0.01);
     }
 }

@@ -423,7 +423,10 @@ mod tests {
     #[test]
     fn a_curve_is_taken_within_the_lateral_bound() {
         // A quarter turn of about 0.5 m radius: at 0.2 m/s the lateral acceleration would be 0.08 m/s^2.
-        let ends = [SplineEnd::straight(Pose::new(0.0, 0.0, 0.0)), SplineEnd::straight(Pose::new(1.0, 1.0, 1.5708))];
+        let ends = [
+            SplineEnd::straight(Pose::new(0.0, 0.0, 0.0)),
+            SplineEnd::straight(Pose::new(1.0, 1.0, std::f64::consts::FRAC_PI_2)),
+        ];
         let path = Path::through(&ends, None).unwrap();
         let bound = 0.02;
         let plan = SpeedPlan::new(&path, &ProfileLimits { max_lateral_acceleration: bound, ..limits() }).unwrap();
@@ -434,7 +437,10 @@ mod tests {
 
     #[test]
     fn the_friction_circle_shares_the_grip_between_turning_and_speeding_up() {
-        let ends = [SplineEnd::straight(Pose::new(0.0, 0.0, 0.0)), SplineEnd::straight(Pose::new(1.0, 1.0, 1.5708))];
+        let ends = [
+            SplineEnd::straight(Pose::new(0.0, 0.0, 0.0)),
+            SplineEnd::straight(Pose::new(1.0, 1.0, std::f64::consts::FRAC_PI_2)),
+        ];
         let path = Path::through(&ends, None).unwrap();
         let radius = 0.1;
         let free = ProfileLimits { cruise_speed: 0.3, max_lateral_acceleration: 10.0, max_jerk: 100.0, ..limits() };

@@ -151,11 +151,12 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
     _tolerance_defined: fmi3Boolean,
     _tolerance: fmi3Float64,
     start_time: fmi3Float64,
-    _stop_time_defined: fmi3Boolean,
-    _stop_time: fmi3Float64,
+    stop_time_defined: fmi3Boolean,
+    stop_time: fmi3Float64,
 ) -> fmi3Status {
+    let stop_time = stop_time_defined.then_some(stop_time);
     with_instance(instance, "fmi3EnterInitializationMode", |inst| {
-        inst.setup_experiment(start_time)?;
+        inst.setup_experiment(start_time, stop_time)?;
         inst.enter_initialization()
     })
 }

@@ -381,6 +381,21 @@ mod tests {
         }
     }
 
+    /// A unit the XML uses but does not define fails fmpy's validation: every table's units are in [`UNITS`].
+    #[test]
+    fn every_unit_a_table_uses_is_defined() {
+        for (_, info) in crate::models::all() {
+            for v in info.variables.iter().filter(|v| !v.unit.is_empty()) {
+                assert!(
+                    UNITS.iter().any(|(name, _)| *name == v.unit),
+                    "{}: {} has no unit definition",
+                    info.name,
+                    v.unit
+                );
+            }
+        }
+    }
+
     #[test]
     fn readme_shows_the_current_variable_tables() {
         let readme = std::fs::read_to_string(

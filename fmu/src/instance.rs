@@ -136,6 +136,8 @@ pub struct Instance<M: Model> {
     values: Values,
     time: f64,
     start_time: f64,
+    /// The experiment's stop time, when the importer defined one.
+    stop_time: Option<f64>,
     model: Option<M>,
     /// Parameters changed since the model was built.
     rebuild: bool,
@@ -165,6 +167,7 @@ impl<M: Model> Instance<M> {
             values: Values::start(table::<M>()),
             time: 0.0,
             start_time: 0.0,
+            stop_time: None,
             model: None,
             rebuild: true,
             outputs_stale: true,
@@ -244,13 +247,18 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// Sets the start time (FMI 2 setupExperiment, FMI 3 enterInitializationMode).
-    pub fn setup_experiment(&mut self, start_time: f64) -> Outcome<()> {
+    /// Sets the start time and, when the importer defines it, the stop time (FMI 2 setupExperiment, FMI 3
+    /// enterInitializationMode).
+    pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Outcome<()> {
         self.require(Call::SetupExperiment)?;
         if !start_time.is_finite() {
             return error(format!("start time must be finite, got {start_time}"));
         }
+        if let Some(stop) = stop_time.filter(|&stop| stop.is_nan() || stop < start_time) {
+            return error(format!("stop time {stop} must not be before the start time {start_time}"));
+        }
         self.start_time = start_time;
+        self.stop_time = stop_time;
         self.time = start_time;
         self.rebuild = true;
         Ok(())
@@ -312,6 +320,13 @@ impl<M: Model> Instance<M> {
     pub fn exit_initialization(&mut self) -> Outcome<()> {
         self.require(Call::ExitInitialization)?;
         self.ensure_model()?;
+        if let Some(stop) = self.stop_time {
+            let model = self.model.as_ref().expect("built above");
+            model.check_stop_time(self.start_time, stop).map_err(|e| Problem {
+                status: Status::Error,
+                message: format!("invalid parameters: {}", naming::refusal(rows::<M>(), &e.name, &e.reason)),
+            })?;
+        }
         self.mode = Mode::Stepping;
         self.log(Status::Ok, "logEvents", "initialized");
         Ok(())
@@ -446,6 +461,7 @@ impl<M: Model> Instance<M> {
         self.values = Values::start(table::<M>());
         self.time = 0.0;
         self.start_time = 0.0;
+        self.stop_time = None;
         self.model = None;
         self.rebuild = true;
         self.outputs_stale = true;
@@ -542,7 +558,7 @@ mod tests {
             false,
             Numbering::Fmi2,
         );
-        inst.setup_experiment(0.0).unwrap();
+        inst.setup_experiment(0.0, None).unwrap();
         inst.enter_initialization().unwrap();
         inst.exit_initialization().unwrap();
         inst.do_step(0.0, 0.1).unwrap();

@@ -114,6 +114,12 @@ pub trait Model: Sized {
     /// parameters, naming them by their keys.
     fn build(params: Self::Params, start_time: f64) -> Result<Self, ParamError>;
 
+    /// Checks the built model against the experiment's stop time (s), when the importer gave one: a model that
+    /// cannot do its job by then refuses, naming `stopTime`. Default: nothing to check.
+    fn check_stop_time(&self, _start_time: f64, _stop_time: f64) -> Result<(), ParamError> {
+        Ok(())
+    }
+
     /// The outputs at `time` (s) for `inputs` (direct feedthrough where the table says so).
     fn outputs(&mut self, time: f64, inputs: &Self::Inputs) -> Self::Outputs;
 

@@ -33,7 +33,7 @@ fn instance<M: Model>(
     now: Option<Value>,
 ) -> Instance<M> {
     let mut inst = Instance::<M>::new("x".into(), Box::new(|_, _, _| {}), false, agv_fmu::numbering::Numbering::Fmi2);
-    inst.setup_experiment(0.0).unwrap();
+    inst.setup_experiment(0.0, None).unwrap();
     let is_input = |name: &str| M::info().variables[M::info().vr(name).unwrap() as usize].causality == Causality::Input;
     let (ramps, parameters): (Vec<_>, Vec<_>) = configuration.iter().partition(|(name, _)| is_input(name));
     for &(name, value) in parameters {

@@ -2,7 +2,6 @@
 //! TOML file; what is left out keeps the paper's values.
 
 use crate::error::SimError;
-use agv_controller::profile::SpeedProfile;
 use agv_controller::{ControllerParams, ParamError, Pose};
 use agv_plant::{IdealPlantParams, PhysicsParams};
 use serde::{Deserialize, Serialize};
@@ -63,23 +62,6 @@ impl Scenario {
         toml::from_str(text).map_err(|e| SimError::Scenario(e.to_string()))
     }
 
-    /// Refuses a limited speed profile that cannot reach the end of the path by `stop_time` (s).
-    fn check_profile_finishes(&self, stop_time: f64) -> Result<(), ParamError> {
-        if self.controller.speed_profile != SpeedProfile::Limited {
-            return Ok(());
-        }
-        let finish = self.controller.path_delay() + self.controller.trajectory()?.duration();
-        if finish > stop_time {
-            return Err(ParamError::new(
-                "stop_time",
-                format!(
-                    "{stop_time} s is before the limited speed profile reaches the end of the path, at {finish:.3} s"
-                ),
-            ));
-        }
-        Ok(())
-    }
-
     /// Applies `initial_pose` to both the plant and the estimate, then validates everything.
     pub fn resolved(&self) -> Result<Scenario, ParamError> {
         let mut s = self.clone();
@@ -100,7 +82,7 @@ impl Scenario {
         s.physics_plant.validate().map_err(|e| e.under("physics_plant"))?;
         if let Some(t) = s.stop_time {
             agv_controller::params::positive("stop_time", t)?;
-            s.check_profile_finishes(t)?;
+            s.controller.check_finishes_by(0.0, t, "stop_time")?;
         }
         Ok(s)
     }

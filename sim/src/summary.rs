@@ -39,6 +39,8 @@ pub struct Summary {
     pub final_heading_drift: f64,
     /// Largest position drift over the run.
     pub max_position_drift: f64,
+    /// Time to finish (s) from the start of the path: see [`Metrics::mission_time`].
+    pub mission_time: f64,
 }
 
 impl Summary {
@@ -66,6 +68,7 @@ impl Summary {
             final_position_drift: metrics.final_position_drift,
             final_heading_drift: metrics.final_heading_drift,
             max_position_drift: metrics.max_position_drift,
+            mission_time: metrics.mission_time,
         }
     }
 
@@ -105,6 +108,7 @@ impl Summary {
                     self.final_goal_heading_error * mrad
                 ),
             ),
+            ("mission time", format!("{:.2} s from the start of the path", self.mission_time)),
             ("samples at a limit", format!("{:.1} %", self.limit_active_share * 100.0)),
             (
                 "odometry drift (end)",

@@ -45,6 +45,11 @@ NAMES = {
         ("goalX", 0.0, "must differ from the start"),  # with goalY = 0
         ("odometryMethod", 7, "odometryMethod: must be 0, 1 or 2"),
         ("encoderCountsPerRev", 0, "encoderCountsPerRev: must be in"),
+        ("speedProfile", 2, "speedProfile: must be 0 or 1"),
+        ("maxAcceleration", -0.1, "maxAcceleration: must be in"),
+        ("frictionMargin", 1.5, "frictionMargin: must be in"),
+        # With the limited profile: an S-curve longer than the path (150 s of ramp at 0.05 m/s).
+        ("maxJerk", 0.001, "maxJerk: with maxJerk the profile needs"),
     ]},
     "AgvPlant": {"integer": "encoderCountsPerRev", "real_parameter": "chassisMass", "output": "x", "invalid": [
         ("wheelRadiusLeft", -0.05, "wheelRadiusLeft: must be in"),
@@ -57,6 +62,8 @@ NAMES = {
         ("zoneRadius", -1.0, "zoneRadius: must be in"),
         ("encoderCountsPerRev", 0, "encoderCountsPerRev: must be a whole number"),
         ("payloadX", 2.0, "would tip"),
+        ("setpointRamp", -5.0, "setpointRamp: must be in"),
+        ("tireModel", 2, "tireModel: must be 0 or 1"),
     ]},
 }[model]
 expect_error(f, "unknown value reference", getattr(f.fmu, set_real), [999], [1.0], keyword="unknown value reference 999")
@@ -67,7 +74,7 @@ expect_error(f, "doStep before initialization", f.fmu.doStep, 0.0, 0.1, keyword=
 expect_error(f, "exit before enter", f.fmu.exitInitializationMode, keyword="not allowed in mode Instantiated")
 
 # How many checks this script makes for this model, so that the caller sees none was skipped.
-print(f"checks: {7 + len(NAMES['invalid']) + 6 + (model == 'AgvController')}")
+print(f"checks: {7 + len(NAMES['invalid']) + 6 + 3 * (model == 'AgvController')}")
 
 for name, value, keyword in NAMES["invalid"]:  # each refused at exitInitializationMode, naming the field
     params = {name: value}
@@ -75,6 +82,8 @@ for name, value, keyword in NAMES["invalid"]:  # each refused at exitInitializat
         params["goalY"] = 0.0
     if name == "payloadX":
         params["payloadMass"] = 50.0
+    if name == "maxJerk" and value == 0.001:
+        params["speedProfile"] = 1
     g = fresh(**params)
     if version == 2:
         g.call(g.fmu.enterInitializationMode)
@@ -107,4 +116,25 @@ if model == "AgvController":
     if not abs(along - 3 * 0.1 * 0.05) < 1e-9:
         fail(f"start time 1e12: the reference went {along} m in 3 samples, not 0.015 m")
     print(f"ok: start time 1e12 samples from the start time ({along:.4f} m in 3 samples)")
+
+    # The limited speed profile takes 44.6 s on the paper's path: an experiment that stops at 20 s is refused,
+    # naming stopTime; one that stops at 60 s is not.
+    def limited_until(stop):
+        g = Loaded(path, version)
+        g.instantiate()
+        if version == 2:
+            g.call(g.fmu.setupExperiment, None, 0.0, stop)
+        g.set(speedProfile=1)
+        if version == 2:
+            g.call(g.fmu.enterInitializationMode)
+        else:
+            g.call(g.fmu.enterInitializationMode, None, 0.0, stop)
+        return g
+
+    short = limited_until(20.0)
+    expect_error(short, "limited profile past stopTime", short.fmu.exitInitializationMode, keyword="stopTime: 20 s is before the limited speed profile")
+    long = limited_until(60.0)
+    long.call(long.fmu.exitInitializationMode)
+    long.step(0.0, 0.1)
+    print("ok: the limited profile within stopTime initializes and steps")
 

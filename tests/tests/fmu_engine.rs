@@ -90,6 +90,35 @@ fn the_fmu_engine_gives_the_native_metrics_to_the_bit() {
     }
 }
 
+/// The limited speed profile, the drives' setpoint ramp and the brush tyre, each a row of the FMUs' tables.
+const MOTION_SPEC: &str = r#"
+[base]
+plant = "physics"
+stop_time = 15.0
+controller.reference_speed = 0.2
+controller.speed_profile = "limited"
+[axes]
+"physics_plant.drive.setpoint_ramp" = { values = [0.0, 20.0] }
+"physics_plant.tire.model" = { values = ["regularised", "brush"] }
+"#;
+
+#[test]
+fn the_fmu_engine_runs_the_speed_profile_the_ramp_and_the_brush_tyre_as_native() {
+    let native = cases_without_hashes(&matrix("engine-motion-native", MOTION_SPEC, EngineChoice::Native).unwrap());
+    assert_eq!(native.len(), 5, "{native:?}");
+    assert!(native.iter().skip(1).all(|l| l.contains(",ok,")), "{native:?}");
+    // The four cases differ from each other: each row reaches the model.
+    let distinct: std::collections::BTreeSet<String> =
+        native.iter().skip(1).map(|l| l.split(',').skip(3).collect::<Vec<_>>().join(",")).collect();
+    assert_eq!(distinct.len(), 4, "{native:?}");
+    for version in [2, 3] {
+        let fmu = cases_without_hashes(
+            &matrix(&format!("engine-motion-fmu{version}"), MOTION_SPEC, fmu(version, None)).unwrap(),
+        );
+        assert_eq!(fmu, native, "FMI {version}");
+    }
+}
+
 #[test]
 fn another_controller_fmu_takes_its_parameters_from_the_controller_fmu_table() {
     // Our own controller FMU, given as someone else's: the scenario's controller parameters are not set on it,

@@ -539,6 +539,22 @@ impl Sequence<'_> {
             let status = self.api.set_real(self.i, &[vr], &[value]);
             self.check(format!("setReal [{vr}] [{value}] ({})", v.name), before, status, false, true);
         }
+        // Half the sequences switch one of the models' options (an Integer parameter that is a code, such as
+        // speedProfile, tireModel or odometryMethod) to a code from 0 to 2, valid or not.
+        let codes: Vec<u32> = (0..self.info.variables.len() as u32)
+            .filter(|&vr| {
+                let v = &self.info.variables[vr as usize];
+                v.causality == Causality::Parameter && v.ty == VarType::Integer && v.start < 3.0
+            })
+            .collect();
+        if !codes.is_empty() && self.rng.random_bool(0.5) {
+            let vr = codes[self.rng.random_range(0..codes.len())];
+            let value = self.rng.random_range(0..3);
+            let before = logged();
+            let status = self.api.set_integer(self.i, &[vr], &[value]);
+            let name = self.info.variables[vr as usize].name;
+            self.check(format!("setInteger [{vr}] [{value}] ({name})"), before, status, false, true);
+        }
         if let Some((vr, value)) = self.extreme {
             let before = logged();
             let status = self.api.set_real(self.i, &[vr], &[value]);

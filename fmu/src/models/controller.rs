@@ -273,6 +273,10 @@ impl Model for ControllerModel {
         Ok(ControllerModel { controller, last: ControlOutput::default(), start_time })
     }
 
+    fn check_stop_time(&self, start_time: f64, stop_time: f64) -> Result<(), ParamError> {
+        self.controller.params().check_finishes_by(start_time, stop_time, "stopTime")
+    }
+
     fn outputs(&mut self, time: f64, counts: &Measurements) -> ControlOutput {
         if self.next_sample_time() <= time + self.tolerance(time) {
             // A sample is due now: what it gives for the counts set at this point.

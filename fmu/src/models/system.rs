@@ -207,6 +207,10 @@ impl Model for SystemModel {
         Ok(SystemModel { closed, last: ControlOutput::default(), start_time })
     }
 
+    fn check_stop_time(&self, start_time: f64, stop_time: f64) -> Result<(), ParamError> {
+        self.closed.controller().params().check_finishes_by(start_time, stop_time, "stopTime")
+    }
+
     fn outputs(&mut self, time: f64, _: &()) -> SystemOutputs {
         let (controller, plant) = (self.closed.controller(), self.closed.plant());
         let due = self.next_sample_time() <= time + self.tolerance(time);

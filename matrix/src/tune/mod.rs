@@ -5,4 +5,4 @@ pub mod search;
 pub mod spec;
 
 pub use search::{tune, Evaluation, TuneReport};
-pub use spec::{Bound, TuneSpec};
+pub use spec::{Bound, Objective, TuneSpec};

@@ -2,9 +2,12 @@
 //! the matrix's design cases through the ledger, so that a case already run (by this tune, a killed one, or
 //! another) is read back, not run again. The objective is the failure rate, ties broken by the worst final goal
 //! distance: (1 - pass rate) + 1e-4 min(worst, 10 m) / 1 m, which no pass-rate step of a matrix under 1000
-//! cases can overturn; a point outside the cube is evaluated at its clip, plus its squared distance.
+//! cases can overturn. With `objective = "duration"` a point that passes every case scores its slowest case's
+//! mission time, min(t, 10^4 s) / 10^4 s, in [0, 1], and any other point 1 plus the failure objective: every
+//! passing point ranks before every failing one, and among passing points the quickest wins (CMA-ES ranks,
+//! so the scale does not matter). A point outside the cube is evaluated at its clip, plus its squared distance.
 
-use super::spec::{Bound, TuneSpec};
+use super::spec::{Bound, Objective, TuneSpec};
 use crate::case::Case;
 use crate::driver::design_cases;
 use crate::engine::Engine;
@@ -21,6 +24,9 @@ use std::path::Path;
 /// Worst final goal distance (m) that the objective counts: a run that went 10 m off is as bad as any.
 const WORST_CAP: f64 = 10.0;
 
+/// Mission time (s) that the duration objective counts.
+const MISSION_CAP: f64 = 1e4;
+
 /// One evaluation: a point and how the matrix did with it.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Evaluation {
@@ -32,6 +38,8 @@ pub struct Evaluation {
     pub pass_rate: f64,
     /// The largest final goal distance (m); a case that did not run to the end counts as infinite.
     pub worst_final_goal_distance: f64,
+    /// The longest mission time (s, the `mission_time` metric); a case that did not run counts as infinite.
+    pub worst_mission_time: f64,
     /// The objective CMA-ES minimised.
     pub objective: f64,
 }
@@ -51,6 +59,8 @@ pub struct TuneReport {
     pub tuned_pass_rate: f64,
     /// The held-out matrix with the given and with the best gains, if the spec has one.
     pub holdout: Option<(Evaluation, Evaluation)>,
+    /// What the search minimised.
+    pub objective: Objective,
     /// CMA-ES seed.
     pub seed: u64,
     /// Evaluations asked for.
@@ -59,8 +69,20 @@ pub struct TuneReport {
     pub history: Vec<Evaluation>,
 }
 
-/// Runs the matrix `spec` with `point` set on its base through the ledger at `ledger` on `pool`.
+/// The value CMA-ES minimises for a point with `pass_rate` and the worst final goal distance and mission time.
+fn objective_value(objective: Objective, pass_rate: f64, worst_distance: f64, worst_mission: f64) -> f64 {
+    let failure = (1.0 - pass_rate) + 1e-4 * worst_distance.min(WORST_CAP);
+    match objective {
+        Objective::PassRate => failure,
+        Objective::Duration if pass_rate == 1.0 => worst_mission.min(MISSION_CAP) / MISSION_CAP,
+        Objective::Duration => 1.0 + failure,
+    }
+}
+
+/// Runs the matrix `spec` with `point` set on its base through the ledger at `ledger` on `pool`, scored by
+/// `objective`.
 fn evaluate(
+    objective: Objective,
     spec: &Spec,
     point: &[(String, f64)],
     engine: &dyn Engine,
@@ -74,26 +96,33 @@ fn evaluate(
     }
     let evaluator = Evaluator::new(&spec, engine, ledger, KeepTrajectories::None, out)?;
     evaluator.progress().add(crate::design::case_count(&spec).min(u64::MAX as u128) as u64);
-    let outcomes: Vec<(bool, f64)> = pool.install(|| {
+    let outcomes: Vec<(bool, f64, f64)> = pool.install(|| {
         design_cases(&spec)?
             .par_bridge()
-            .map(|case| -> Result<(bool, f64), MatrixError> {
+            .map(|case| -> Result<(bool, f64, f64), MatrixError> {
                 let case: Case = case?;
                 let record = evaluator.evaluate(&case)?;
-                let distance = match (&record.status, &record.metrics) {
-                    (Status::Ok, Some(m)) => m.final_goal_distance,
-                    _ => f64::INFINITY,
+                let (distance, mission) = match (&record.status, &record.metrics) {
+                    (Status::Ok, Some(m)) => (m.final_goal_distance, m.mission_time),
+                    _ => (f64::INFINITY, f64::INFINITY),
                 };
-                Ok((failed_criteria(&spec, &record).is_empty(), distance))
+                Ok((failed_criteria(&spec, &record).is_empty(), distance, mission))
             })
             .collect::<Result<Vec<_>, _>>()
     })?;
     let cases = outcomes.len();
-    let passed = outcomes.iter().filter(|(pass, _)| *pass).count();
+    let passed = outcomes.iter().filter(|(pass, ..)| *pass).count();
     let pass_rate = passed as f64 / cases.max(1) as f64;
-    let worst = outcomes.iter().map(|(_, d)| *d).fold(0.0, f64::max);
-    let objective = (1.0 - pass_rate) + 1e-4 * worst.min(WORST_CAP);
-    Ok(Evaluation { point: point.to_vec(), cases, pass_rate, worst_final_goal_distance: worst, objective })
+    let worst = outcomes.iter().map(|(_, d, _)| *d).fold(0.0, f64::max);
+    let mission = outcomes.iter().map(|(.., t)| *t).fold(0.0, f64::max);
+    Ok(Evaluation {
+        point: point.to_vec(),
+        cases,
+        pass_rate,
+        worst_final_goal_distance: worst,
+        worst_mission_time: mission,
+        objective: objective_value(objective, pass_rate, worst, mission),
+    })
 }
 
 /// The point of unit coordinates `z` (clipped into the cube) and the squared distance clipped away.
@@ -116,7 +145,7 @@ pub fn tune(
     let pool =
         rayon::ThreadPoolBuilder::new().num_threads(jobs).build().map_err(|e| MatrixError::Run(e.to_string()))?;
     let given: Vec<(String, f64)> = spec.bounds.iter().map(|b| b.key.clone()).zip(spec.given()?).collect();
-    let paper = evaluate(&spec.matrix, &given, engine, &ledger, out, &pool)?;
+    let paper = evaluate(spec.objective, &spec.matrix, &given, engine, &ledger, out, &pool)?;
     let mut history: Vec<Evaluation> = Vec::new();
     let mut failure: Option<MatrixError> = None;
     let start: Vec<f64> = spec.bounds.iter().zip(&given).map(|(b, (_, v))| b.unit(*v).clamp(0.05, 0.95)).collect();
@@ -125,7 +154,7 @@ pub fn tune(
             return f64::MAX;
         }
         let (point, outside) = point_of(&spec.bounds, z);
-        match evaluate(&spec.matrix, &point, engine, &ledger, out, &pool) {
+        match evaluate(spec.objective, &spec.matrix, &point, engine, &ledger, out, &pool) {
             Ok(evaluation) => {
                 on_evaluation(&evaluation);
                 let value = evaluation.objective + outside;
@@ -163,8 +192,8 @@ pub fn tune(
     let tuned = best.clone();
     let holdout = match &spec.holdout {
         Some(held) => Some((
-            evaluate(held, &given, engine, &ledger, out, &pool)?,
-            evaluate(held, &tuned.point, engine, &ledger, out, &pool)?,
+            evaluate(spec.objective, held, &given, engine, &ledger, out, &pool)?,
+            evaluate(spec.objective, held, &tuned.point, engine, &ledger, out, &pool)?,
         )),
         None => None,
     };
@@ -175,6 +204,7 @@ pub fn tune(
         paper,
         tuned,
         holdout,
+        objective: spec.objective,
         seed: spec.seed,
         budget: spec.budget,
         history,

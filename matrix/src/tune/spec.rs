@@ -11,6 +11,19 @@ use crate::spec::Spec;
 const POSITIVE: [&str; 5] =
     ["controller.k1", "controller.k2", "controller.k3", "controller.natural_frequency", "controller.damping_ratio"];
 
+/// What the search minimises (`[tune] objective`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Deserialize, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Objective {
+    /// The failure rate, ties broken by the worst final goal distance. The default.
+    #[default]
+    PassRate,
+    /// The shortest mission: among points that pass every case, the one whose slowest case finishes first
+    /// (the `mission_time` metric); a point that fails a case ranks after every point that passes all, by
+    /// pass rate first.
+    Duration,
+}
+
 /// One searched key and its interval.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Bound {
@@ -66,6 +79,8 @@ pub struct TuneSpec {
     pub population: Option<usize>,
     /// The held-out matrix, if any.
     pub holdout: Option<Spec>,
+    /// What the search minimises.
+    pub objective: Objective,
 }
 
 #[derive(serde::Deserialize)]
@@ -77,6 +92,8 @@ struct RawTune {
     #[serde(default = "default_budget")]
     budget: usize,
     population: Option<usize>,
+    #[serde(default)]
+    objective: Objective,
 }
 
 fn default_budget() -> usize {
@@ -121,6 +138,7 @@ impl TuneSpec {
             budget: raw.budget,
             population: raw.population,
             holdout,
+            objective: raw.objective,
         })
     }
 
