@@ -79,7 +79,7 @@
       <Real start="0.1" unit="s"/>
     </ScalarVariable>
     <!-- index 7 -->
-    <ScalarVariable name="referenceSpeed" valueReference="6" causality="parameter" variability="fixed" description="Constant speed vr of the reference point along the path (eq. 5)">
+    <ScalarVariable name="referenceSpeed" valueReference="6" causality="parameter" variability="fixed" description="Speed vr of the reference point along the path (eq. 5): constant with speedProfile 0, the cruise speed of the limited profile with 1">
       <Real start="0.05" unit="m/s"/>
     </ScalarVariable>
     <!-- index 8 -->

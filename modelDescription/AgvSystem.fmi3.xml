@@ -121,7 +121,7 @@
     <Float64 name="controller.wheelRadius" valueReference="5" causality="parameter" variability="fixed" start="0.051" declaredType="Float64_m" description="Nominal wheel radius r (eq. 4, 11, 12)"/>
     <Float64 name="controller.halfTrack" valueReference="6" causality="parameter" variability="fixed" start="0.12" declaredType="Float64_m" description="Nominal half track b: distance of each drive wheel from C (eq. 4, 12)"/>
     <Float64 name="controller.sampleTime" valueReference="7" causality="parameter" variability="fixed" start="0.1" declaredType="Float64_s" description="Sample time Ts of the controller and odometry (eq. 13); samples at startTime + k Ts"/>
-    <Float64 name="controller.referenceSpeed" valueReference="8" causality="parameter" variability="fixed" start="0.05" declaredType="Float64_m_s" description="Constant speed vr of the reference point along the path (eq. 5)"/>
+    <Float64 name="controller.referenceSpeed" valueReference="8" causality="parameter" variability="fixed" start="0.05" declaredType="Float64_m_s" description="Speed vr of the reference point along the path (eq. 5): constant with speedProfile 0, the cruise speed of the limited profile with 1"/>
     <Float64 name="controller.vMax" valueReference="9" causality="parameter" variability="fixed" start="0.2" declaredType="Float64_m_s" description="Limit on |v|"/>
     <Float64 name="controller.wMax" valueReference="10" causality="parameter" variability="fixed" start="0.785" declaredType="Float64_rad_s" description="Limit on |w|"/>
     <Int32 name="controller.encoderCountsPerRev" valueReference="11" causality="parameter" variability="fixed" start="3200" description="Encoder counts per wheel revolution (eq. 11, 12)"/>

@@ -52,6 +52,16 @@ fn sets() -> Vec<Set> {
             "The right wheel 0.5 % larger than the controller assumes",
             vec![("plant.wheelRadiusRight", Value::Real(nominal_radius * 1.005))],
         ),
+        (
+            "limited_profile",
+            "The limited speed profile at 0.2 m/s on a floor of adhesion 0.2, sliding 0.15",
+            vec![
+                ("controller.speedProfile", Value::Integer(1)),
+                ("controller.referenceSpeed", Value::Real(0.2)),
+                ("plant.frictionCoefficient", Value::Real(0.2)),
+                ("plant.slidingFrictionCoefficient", Value::Real(0.15)),
+            ],
+        ),
     ]
 }
 

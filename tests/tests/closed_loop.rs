@@ -2,6 +2,7 @@
 //! Rust through the `fmi` crate (Gauss-Seidel, as the native loop); both FMUs co-simulated by libcosim from the
 //! shipped OspSystemStructure.xml (Jacobi, against the native loop run with Jacobi coupling).
 
+use agv_controller::profile::SpeedProfile;
 use agv_controller::ControlOutput;
 use agv_fmu::models::{controller, plant, system};
 use agv_fmu::variable::{Causality, VarType};
@@ -268,7 +269,7 @@ fn the_shipped_ssp_runs_in_fmpy_and_libcosim_as_the_native_loop() {
     let ssp = fmu("2.0", "AgvController").with_file_name("AgvClosedLoop.ssp");
     // The sets of the SSP as native scenarios; every set runs the controller with commandDelaySamples = 1.
     type Set = (&'static str, fn(&mut Scenario));
-    let sets: [Set; 4] = [
+    let sets: [Set; 5] = [
         ("paper", |_| {}),
         ("wet_floor", |s| {
             s.physics_plant.tire.mu_adhesion = 0.3;
@@ -280,6 +281,12 @@ fn the_shipped_ssp_runs_in_fmpy_and_libcosim_as_the_native_loop() {
             s.physics_plant.body.payload_y = 0.05;
         }),
         ("wheel_radius_error", |s| s.physics_plant.wheel_radius_right = 0.051 * 1.005),
+        ("limited_profile", |s| {
+            s.controller.speed_profile = SpeedProfile::Limited;
+            s.controller.reference_speed = 0.2;
+            s.physics_plant.tire.mu_adhesion = 0.2;
+            s.physics_plant.tire.mu_slide = 0.15;
+        }),
     ];
     for (set, apply) in sets {
         let mut scenario = Scenario::default();

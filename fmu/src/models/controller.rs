@@ -76,7 +76,7 @@ pub static ROWS: &[ControllerRow] = &[
     real_parameter!("wheelRadius", wheel_radius, "m", "Nominal wheel radius r (eq. 4, 11, 12)"),
     real_parameter!("halfTrack", half_track, "m", "Nominal half track b: distance of each drive wheel from C (eq. 4, 12)"),
     real_parameter!("sampleTime", sample_time, "s", "Sample time Ts of the controller and odometry (eq. 13); samples at startTime + k Ts"),
-    real_parameter!("referenceSpeed", reference_speed, "m/s", "Constant speed vr of the reference point along the path (eq. 5)"),
+    real_parameter!("referenceSpeed", reference_speed, "m/s", "Speed vr of the reference point along the path (eq. 5): constant with speedProfile 0, the cruise speed of the limited profile with 1"),
     real_parameter!("vMax", v_max, "m/s", "Limit on |v|"),
     real_parameter!("wMax", w_max, "rad/s", "Limit on |w|"),
     Row::parameter("encoderCountsPerRev", VarType::Integer, "", "Encoder counts per wheel revolution (eq. 11, 12)", "encoder_counts_per_rev", &|p| Value::Integer(p.encoder_counts_per_rev as i32), &|p, v| {
