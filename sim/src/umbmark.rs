@@ -21,6 +21,7 @@ use crate::error::SimError;
 use crate::metrics::Metrics;
 use crate::run::run;
 use crate::scenario::Scenario;
+use agv_controller::estimator::Estimator;
 use agv_controller::presets::{PathPreset, UMBMARK_SIDE};
 use serde::Serialize;
 use std::f64::consts::FRAC_PI_2;
@@ -77,9 +78,14 @@ pub struct Correction {
     pub half_track: f64,
 }
 
-/// The end position error of one run of `scenario` on `path`: true minus odometry (m).
+/// The end position error of one run of `scenario` on `path`: true minus odometry (m). The run always
+/// estimates with the encoders, whatever estimator the scenario names: UMBmark's alpha and beta measure the
+/// encoder odometry's systematic errors, and the correction goes into the encoder geometry. With a gyro in the
+/// heading (`gyrodometry`, `ekf`) they would measure the fused heading instead, and the correction would fix in
+/// the encoders what the gyro had already taken out.
 fn return_error(scenario: &Scenario, path: PathPreset) -> Result<(f64, f64), SimError> {
     let mut s = scenario.clone();
+    s.controller.estimator = Estimator::Encoders;
     s.controller.path = Some(path);
     s.controller.waypoints.clear();
     let run = run(&s)?;

@@ -1,6 +1,7 @@
 //! UMBmark on the physics plant: a 0.5 % right-wheel radius error and a 2 % half-track error on the plant are
 //! found as Borenstein and Feng's E_d and E_b, and the corrected geometry cuts E_max,syst at least tenfold.
 
+use agv_controller::estimator::Estimator;
 use agv_sim::umbmark;
 use agv_sim::{PlantKind, Scenario};
 
@@ -45,4 +46,20 @@ fn the_correction_cuts_the_systematic_error_tenfold() {
     );
     assert!(two.e_max_syst_after < 1.5 * one.e_max_syst_after && two.passes.len() == 2);
     assert_eq!(calibrated.controller.half_track, two.half_track);
+}
+
+#[test]
+fn umbmark_measures_the_encoders_whatever_the_scenario_estimates_with() {
+    // alpha and beta are the encoder odometry's: with the EKF or gyrodometry named in the scenario the benchmark
+    // is the encoders' all the same (on the ideal plant, with a 2 % track error its encoders do not know of and
+    // its gyro sees).
+    let mut encoders = Scenario { plant: PlantKind::Ideal, ..Default::default() };
+    encoders.ideal_plant.half_track = 0.12 * 1.02;
+    let reference = umbmark::benchmark(&encoders, 1).unwrap();
+    assert!(reference.e_max_syst > 0.1, "{reference:?}");
+    for estimator in [Estimator::Gyrodometry, Estimator::Ekf] {
+        let mut fused = encoders.clone();
+        fused.controller.estimator = estimator;
+        assert_eq!(umbmark::benchmark(&fused, 1).unwrap(), reference, "{estimator:?}");
+    }
 }
