@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AgvController" guid="{1fe89644-7309-9ec8-6187-2cbc8eab6a68}" description="Lyapunov trajectory-tracking controller of a differential-drive AGV (eta^3 path, eq. 10, odometry eq. 13)" generationTool="agv cargo xtask fmu" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AgvController" guid="{c8b5774a-2ce2-27a8-29a3-68f731ef351d}" description="Lyapunov trajectory-tracking controller of a differential-drive AGV (eta^3 path, eq. 10, odometry eq. 13)" generationTool="agv cargo xtask fmu" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AgvController" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" canBeInstantiatedOnlyOncePerProcess="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -34,6 +34,9 @@
     </Unit>
     <Unit name="m2">
       <BaseUnit m="2"/>
+    </Unit>
+    <Unit name="m.rad">
+      <BaseUnit m="1" rad="1"/>
     </Unit>
     <Unit name="rad2">
       <BaseUnit rad="2"/>
@@ -370,6 +373,26 @@
     <ScalarVariable name="scheduleFloorSpeed" valueReference="78" causality="parameter" variability="fixed" description="Damping schedule with the limited profile: k2 is scheduled on max(vr, min(scheduleFloorSpeed, referenceSpeed))">
       <Real start="0.02" unit="m/s"/>
     </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="covarianceXY" valueReference="79" causality="output" variability="discrete" initial="calculated" description="EKF covariance of x and y">
+      <Real unit="m2"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="covarianceXTheta" valueReference="80" causality="output" variability="discrete" initial="calculated" description="EKF covariance of x and theta">
+      <Real unit="m.rad"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="covarianceYTheta" valueReference="81" causality="output" variability="discrete" initial="calculated" description="EKF covariance of y and theta">
+      <Real unit="m.rad"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="gyroInnovation" valueReference="82" causality="output" variability="discrete" initial="calculated" description="EKF: the gyro&apos;s angle over the sample minus the predicted one (0 for the other estimators)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="gyroInnovationVariance" valueReference="83" causality="output" variability="discrete" initial="calculated" description="EKF: the variance the filter expects of gyroInnovation; their NIS is gyroInnovation^2 / gyroInnovationVariance">
+      <Real unit="rad2"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -396,6 +419,11 @@
       <Unknown index="67" dependencies="32 33" dependenciesKind="dependent dependent"/>
       <Unknown index="68" dependencies="32 33" dependenciesKind="dependent dependent"/>
       <Unknown index="69" dependencies="32 33" dependenciesKind="dependent dependent"/>
+      <Unknown index="80" dependencies="32 33" dependenciesKind="dependent dependent"/>
+      <Unknown index="81" dependencies="32 33" dependenciesKind="dependent dependent"/>
+      <Unknown index="82" dependencies="32 33" dependenciesKind="dependent dependent"/>
+      <Unknown index="83" dependencies="32 33 53" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="84" dependencies="32 33" dependenciesKind="dependent dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 52 53 54 55 56 57 58 59 60 61 62 63 64 70 71 72 73 74 75 76 77 78 79" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -421,6 +449,11 @@
       <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 52 54 55 56 57 58 59 60 61 62 63 64 70 71 72 73 74 75 76 77 78 79" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 52 54 55 56 57 58 59 60 61 62 63 64 70 71 72 73 74 75 76 77 78 79" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 52 54 55 56 57 58 59 60 61 62 63 64 70 71 72 73 74 75 76 77 78 79" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 52 54 55 56 57 58 59 60 61 62 63 64 70 71 72 73 74 75 76 77 78 79" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 52 54 55 56 57 58 59 60 61 62 63 64 70 71 72 73 74 75 76 77 78 79" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 52 54 55 56 57 58 59 60 61 62 63 64 70 71 72 73 74 75 76 77 78 79" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 52 53 54 55 56 57 58 59 60 61 62 63 64 70 71 72 73 74 75 76 77 78 79" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 52 54 55 56 57 58 59 60 61 62 63 64 70 71 72 73 74 75 76 77 78 79" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

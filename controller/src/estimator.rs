@@ -9,6 +9,7 @@
 //! The gyro's estimators start with the robot standing for `standstill_time` (s), as a real AGV does at power-up,
 //! to measure the gyro's bias as the mean rate it reads while still.
 
+use crate::ekf::Innovation;
 use serde::{Deserialize, Serialize};
 
 /// The estimator of the pose.
@@ -57,6 +58,9 @@ pub struct GyroTrack {
     /// Covariance of the EKF's state (x m, y m, theta rad, bias rad/s), row-major; zero for the other
     /// estimators.
     pub covariance: [[f64; 4]; 4],
+    /// The EKF's last gyro innovation; zero for the other estimators and before the path.
+    #[serde(default)]
+    pub innovation: Innovation,
 }
 
 impl GyroTrack {

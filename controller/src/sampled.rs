@@ -1,6 +1,6 @@
 //! The sampled controller: once per Ts, encoder counts in, wheel-speed commands out (the paper's Fig. 3).
 
-use crate::ekf;
+use crate::ekf::{self, Innovation};
 use crate::estimator::{Estimator, GyroTrack};
 use crate::kinematics::{DriveGeometry, WheelSpeeds};
 use crate::law::{control, Gains};
@@ -41,6 +41,9 @@ pub struct ControlOutput {
     pub bias: f64,
     /// The EKF's covariance of (x m, y m, theta rad, bias rad/s); zero for the other estimators.
     pub covariance: [[f64; 4]; 4],
+    /// The EKF's gyro innovation of this sample (rad and rad^2); zero for the other estimators.
+    #[serde(default)]
+    pub innovation: Innovation,
 }
 
 /// The state that changes from sample to sample: small, `Copy`-free of heap, serializable.
@@ -183,6 +186,7 @@ impl SampledController {
             wheel_commands: self.geometry.wheel_speeds(speed, turn_rate),
             bias: state.gyro.bias,
             covariance: state.gyro.covariance,
+            innovation: state.gyro.innovation,
         };
         (output, state)
     }
@@ -241,7 +245,7 @@ impl SampledController {
                     sample_time: p.sample_time,
                 };
                 let g = &mut state.gyro;
-                ekf::step(
+                g.innovation = ekf::step(
                     &mut state.odometry.pose,
                     &mut g.bias,
                     &mut g.covariance,

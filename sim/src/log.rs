@@ -1,7 +1,9 @@
 //! The trajectory log: one CSV row per controller sample (trajectory.csv of `agv simulate`, the kept
 //! trajectories of a matrix), every number written so that it reads back to the same f64.
 
+use crate::metrics::pose_nees;
 use crate::run::Run;
+use agv_controller::estimator::Estimator;
 use std::fmt::Write as _;
 
 /// The leading columns of trajectory.csv, fixed: tools downstream read them by name and position.
@@ -53,16 +55,23 @@ pub const PHYSICS_COLUMNS: [&str; 12] = [
 /// gyrodometry.
 pub const ESTIMATOR_COLUMNS: [&str; 5] = ["gyro_bias", "var_x", "var_y", "var_theta", "var_bias"];
 
+/// Columns of the EKF (after the others; only with `estimator = "ekf"`): its gyro innovation (rad) and the
+/// variance it expects of it (rad^2), their NIS (innovation^2 / variance, 0 before the path), and the pose's
+/// NEES against the ground truth ([`crate::metrics::pose_nees`]; NaN where the covariance is singular).
+pub const EKF_COLUMNS: [&str; 4] = ["innovation", "innovation_variance", "nis", "nees"];
+
 /// The CSV text of a run, one row per sample.
 pub fn csv(run: &Run) -> String {
     let mut out = String::with_capacity(run.rows.len() * 300);
     out.push_str(&LEADING_COLUMNS.join(","));
     let physics = run.rows.first().is_some_and(|r| r.detail.is_some());
     let estimator = run.scenario.controller.estimator.uses_gyro();
+    let ekf = run.scenario.controller.estimator == Estimator::Ekf;
     let extra = EXTRA_COLUMNS
         .iter()
         .chain(if physics { PHYSICS_COLUMNS.iter() } else { [].iter() })
-        .chain(if estimator { ESTIMATOR_COLUMNS.iter() } else { [].iter() });
+        .chain(if estimator { ESTIMATOR_COLUMNS.iter() } else { [].iter() })
+        .chain(if ekf { EKF_COLUMNS.iter() } else { [].iter() });
     for c in extra {
         out.push(',');
         out.push_str(c);
@@ -124,6 +133,14 @@ pub fn csv(run: &Run) -> String {
         if estimator {
             let p = &c.covariance;
             for v in [c.bias, p[0][0], p[1][1], p[2][2], p[3][3]] {
+                let _ = write!(out, ",{v:?}");
+            }
+        }
+        if ekf {
+            let i = &c.innovation;
+            let nis = if i.variance > 0.0 { i.nis() } else { 0.0 };
+            let nees = pose_nees(&row.truth, &c.estimate, &c.covariance).unwrap_or(f64::NAN);
+            for v in [i.value, i.variance, nis, nees] {
                 let _ = write!(out, ",{v:?}");
             }
         }

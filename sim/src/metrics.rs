@@ -80,6 +80,19 @@ pub fn true_error(truth: &Pose, reference: &Pose) -> TrackingError {
     TrackingError::between(truth, reference)
 }
 
+/// The normalised estimation error squared of the pose (3 degrees of freedom): e^T P^-1 e with e the true minus
+/// the estimated (x m, y m, theta rad, wrapped) and P the estimator's covariance of them, the first 3 x 3 of
+/// `covariance`. Chi-square with 3 degrees of freedom, mean 3, when the covariance describes the error
+/// (Bar-Shalom, Li and Kirubarajan, 5.4); `None` where P is not positive definite (no EKF, or before its
+/// covariance has grown in all three directions).
+pub fn pose_nees(truth: &Pose, estimate: &Pose, covariance: &[[f64; 4]; 4]) -> Option<f64> {
+    let p = nalgebra::Matrix3::from_fn(|i, j| covariance[i][j]);
+    let e =
+        nalgebra::Vector3::new(truth.x - estimate.x, truth.y - estimate.y, wrap_angle(truth.theta - estimate.theta));
+    let solved = p.cholesky()?.solve(&e);
+    Some(e.dot(&solved))
+}
+
 /// Odometry drift: the distance (m) between the true and the estimated position.
 pub fn position_drift(truth: &Pose, estimate: &Pose) -> f64 {
     truth.distance(estimate)

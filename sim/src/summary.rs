@@ -1,7 +1,8 @@
 //! Figures of merit of a run.
 
-use crate::metrics::Metrics;
+use crate::metrics::{pose_nees, Metrics};
 use crate::run::{Row, Run};
+use agv_controller::estimator::Estimator;
 use serde::Serialize;
 
 /// What a run achieved. Distances in m, angles in rad, times in s.
@@ -41,6 +42,36 @@ pub struct Summary {
     pub max_position_drift: f64,
     /// Time to finish (s) from the start of the path: see [`Metrics::mission_time`].
     pub mission_time: f64,
+    /// The EKF's consistency on the path: the mean of its pose NEES ([`pose_nees`], 3 for a consistent filter)
+    /// and of its gyro NIS (1 for one) over the samples where they are defined; absent for the other
+    /// estimators.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub ekf_consistency: Option<Consistency>,
+}
+
+/// Means of the EKF's consistency statistics over one run (one draw: their 95 % band over N runs is
+/// chi-square's over N).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Consistency {
+    /// Mean pose NEES (3 degrees of freedom).
+    pub mean_nees: f64,
+    /// Mean gyro NIS (1 degree of freedom).
+    pub mean_nis: f64,
+}
+
+impl Consistency {
+    /// The means over the rows of `run` on the path, for an EKF run; `None` for the other estimators.
+    fn of(run: &Run) -> Option<Consistency> {
+        if run.scenario.controller.estimator != Estimator::Ekf {
+            return None;
+        }
+        let delay = run.scenario.controller.path_delay();
+        let on_path = || run.rows.iter().filter(move |r| r.control.time > delay && r.control.innovation.variance > 0.0);
+        let mean = |values: Vec<f64>| values.iter().sum::<f64>() / values.len().max(1) as f64;
+        let nees = on_path().filter_map(|r| pose_nees(&r.truth, &r.control.estimate, &r.control.covariance)).collect();
+        let nis = on_path().map(|r| r.control.innovation.nis()).collect();
+        Some(Consistency { mean_nees: mean(nees), mean_nis: mean(nis) })
+    }
 }
 
 impl Summary {
@@ -69,6 +100,7 @@ impl Summary {
             final_heading_drift: metrics.final_heading_drift,
             max_position_drift: metrics.max_position_drift,
             mission_time: metrics.mission_time,
+            ekf_consistency: Consistency::of(run),
         }
     }
 
@@ -120,6 +152,13 @@ impl Summary {
                 ),
             ),
         ];
+        let mut lines = lines.to_vec();
+        if let Some(c) = self.ekf_consistency {
+            lines.push((
+                "EKF consistency",
+                format!("mean NEES {:.2} (3 if consistent), mean NIS {:.2} (1)", c.mean_nees, c.mean_nis),
+            ));
+        }
         lines.iter().map(|(k, v)| format!("{k:<26} {v}\n")).collect()
     }
 }

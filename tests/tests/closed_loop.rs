@@ -43,6 +43,11 @@ fn controller_expected(c: &ControlOutput) -> Vec<(&'static str, f64)> {
         ("varianceY", c.covariance[1][1]),
         ("varianceTheta", c.covariance[2][2]),
         ("varianceBias", c.covariance[3][3]),
+        ("covarianceXY", c.covariance[0][1]),
+        ("covarianceXTheta", c.covariance[0][2]),
+        ("covarianceYTheta", c.covariance[1][2]),
+        ("gyroInnovation", c.innovation.value),
+        ("gyroInnovationVariance", c.innovation.variance),
     ]
 }
 

@@ -45,7 +45,7 @@ fn matrix(name: &str, text: &str, engine: EngineChoice) -> Result<PathBuf, Matri
             Box::new(FmuEngine::new(&options).map_err(|e| MatrixError::Input(e.to_string()))?)
         }
     };
-    let options = Options { out: out.clone(), jobs: 2, force: false, keep: KeepTrajectories::None };
+    let options = Options { out: out.clone(), jobs: 2, force: false, keep: KeepTrajectories::All };
     run_matrix(&spec, text, &options, engine.as_ref()).map(|()| out)
 }
 
@@ -116,6 +116,21 @@ fn the_fmu_engine_runs_the_speed_profile_the_ramp_and_the_brush_tyre_as_native()
             &matrix(&format!("engine-motion-fmu{version}"), MOTION_SPEC, fmu(version, None)).unwrap(),
         );
         assert_eq!(fmu, native, "FMI {version}");
+    }
+}
+
+#[test]
+fn the_fmu_engine_logs_the_ekf_consistency_as_native() {
+    // The EKF's innovation and its whole pose covariance are FMU outputs: the kept trajectory, with its NIS and
+    // NEES columns, is the native one to the byte.
+    let text = "[base]\nplant = \"physics\"\nstop_time = 12.0\ncontroller.estimator = \"ekf\"\n[axes]\n\"physics_plant.body.payload_mass\" = { values = [0.0] }\n";
+    let native = matrix("engine-ekf-native", text, EngineChoice::Native).unwrap();
+    let trajectory = |dir: &Path| std::fs::read_to_string(dir.join("trajectories/c0000.csv")).unwrap();
+    let expected = trajectory(&native);
+    assert!(expected.lines().next().unwrap().ends_with(",nis,nees"), "{}", expected.lines().next().unwrap());
+    for version in [2, 3] {
+        let fmu = matrix(&format!("engine-ekf-fmu{version}"), text, fmu(version, None)).unwrap();
+        assert!(trajectory(&fmu) == expected, "FMI {version}: the kept trajectory differs from the native one");
     }
 }
 

@@ -65,6 +65,25 @@ macro_rules! covariance {
     };
 }
 
+/// An output row of one off-diagonal element of the EKF's pose covariance (symmetric: both halves set).
+macro_rules! cross_covariance {
+    ($name:literal, $i:literal, $j:literal, $unit:literal, $description:literal) => {
+        Row::output(
+            $name,
+            VarType::Real,
+            Variability::Discrete,
+            $unit,
+            ENCODERS,
+            $description,
+            &|o| Value::Real(o.covariance[$i][$j]),
+            Some(&|o, v| {
+                o.covariance[$i][$j] = v.real();
+                o.covariance[$j][$i] = v.real();
+            }),
+        )
+    };
+}
+
 /// A row of AgvController's table.
 type ControllerRow = Row<ControllerParams, Measurements, ControlOutput>;
 
@@ -192,6 +211,13 @@ pub static ROWS: &[ControllerRow] = &[
     }),
     real_parameter!("frictionMargin", friction_margin, "", "Limited profile with designFriction: the share of the friction circle the profile may use"),
     real_parameter!("scheduleFloorSpeed", schedule_floor_speed, "m/s", "Damping schedule with the limited profile: k2 is scheduled on max(vr, min(scheduleFloorSpeed, referenceSpeed))"),
+    // The EKF's consistency: the pose covariance's off-diagonal elements (with the variances above, the whole
+    // block a NEES needs) and the gyro innovation with its variance (a NIS).
+    cross_covariance!("covarianceXY", 0, 1, "m2", "EKF covariance of x and y"),
+    cross_covariance!("covarianceXTheta", 0, 2, "m.rad", "EKF covariance of x and theta"),
+    cross_covariance!("covarianceYTheta", 1, 2, "m.rad", "EKF covariance of y and theta"),
+    real_output!("gyroInnovation", Discrete, "rad", FEEDTHROUGH, innovation.value, "EKF: the gyro's angle over the sample minus the predicted one (0 for the other estimators)"),
+    real_output!("gyroInnovationVariance", Discrete, "rad2", ENCODERS, innovation.variance, "EKF: the variance the filter expects of gyroInnovation; their NIS is gyroInnovation^2 / gyroInnovationVariance"),
 ];
 
 fn default_experiment() -> (f64, f64, f64) {
