@@ -49,24 +49,8 @@ macro_rules! eta {
     };
 }
 
-/// An output row of one diagonal element of the EKF's covariance.
+/// An output row of element (i, j) of the EKF's covariance; setting it sets both halves of the symmetric matrix.
 macro_rules! covariance {
-    ($name:literal, $i:literal, $unit:literal, $description:literal) => {
-        Row::output(
-            $name,
-            VarType::Real,
-            Variability::Discrete,
-            $unit,
-            ENCODERS,
-            $description,
-            &|o| Value::Real(o.covariance[$i][$i]),
-            Some(&|o, v| o.covariance[$i][$i] = v.real()),
-        )
-    };
-}
-
-/// An output row of one off-diagonal element of the EKF's pose covariance (symmetric: both halves set).
-macro_rules! cross_covariance {
     ($name:literal, $i:literal, $j:literal, $unit:literal, $description:literal) => {
         Row::output(
             $name,
@@ -183,10 +167,10 @@ pub static ROWS: &[ControllerRow] = &[
     real_parameter!("naturalFrequency", natural_frequency, "rad/s", "Damping schedule: natural frequency of the lateral-heading loop"),
     real_parameter!("dampingRatio", damping_ratio, "", "Damping schedule: damping ratio of the lateral-heading loop"),
     real_output!("gyroBias", Discrete, "rad/s", FEEDTHROUGH, bias, "The estimator's gyro bias: from the standstill, then the EKF's"),
-    covariance!("varianceX", 0, "m2", "EKF covariance of x"),
-    covariance!("varianceY", 1, "m2", "EKF covariance of y"),
-    covariance!("varianceTheta", 2, "rad2", "EKF covariance of theta"),
-    covariance!("varianceBias", 3, "rad2/s2", "EKF covariance of the gyro bias"),
+    covariance!("varianceX", 0, 0, "m2", "EKF covariance of x"),
+    covariance!("varianceY", 1, 1, "m2", "EKF covariance of y"),
+    covariance!("varianceTheta", 2, 2, "rad2", "EKF covariance of theta"),
+    covariance!("varianceBias", 3, 3, "rad2/s2", "EKF covariance of the gyro bias"),
     // Calibrated wheel radii (for example from agv calibrate): after the rows above, whose value references stay.
     Row::parameter("wheelRadiusRight", VarType::Real, "m", "Right wheel radius r_R as calibrated (start: wheelRadius's default; set, it overrides wheelRadius for the right wheel)", "wheel_radius_right", &|p| Value::Real(p.geometry().radius_right), &|p, v| {
         p.wheel_radius_right = Some(v.real());
@@ -213,9 +197,9 @@ pub static ROWS: &[ControllerRow] = &[
     real_parameter!("scheduleFloorSpeed", schedule_floor_speed, "m/s", "Damping schedule with the limited profile: k2 is scheduled on max(vr, min(scheduleFloorSpeed, referenceSpeed))"),
     // The EKF's consistency: the pose covariance's off-diagonal elements (with the variances above, the whole
     // block a NEES needs) and the gyro innovation with its variance (a NIS).
-    cross_covariance!("covarianceXY", 0, 1, "m2", "EKF covariance of x and y"),
-    cross_covariance!("covarianceXTheta", 0, 2, "m.rad", "EKF covariance of x and theta"),
-    cross_covariance!("covarianceYTheta", 1, 2, "m.rad", "EKF covariance of y and theta"),
+    covariance!("covarianceXY", 0, 1, "m2", "EKF covariance of x and y"),
+    covariance!("covarianceXTheta", 0, 2, "m.rad", "EKF covariance of x and theta"),
+    covariance!("covarianceYTheta", 1, 2, "m.rad", "EKF covariance of y and theta"),
     real_output!("gyroInnovation", Discrete, "rad", FEEDTHROUGH, innovation.value, "EKF: the gyro's angle over the sample minus the predicted one (0 for the other estimators)"),
     real_output!("gyroInnovationVariance", Discrete, "rad2", ENCODERS, innovation.variance, "EKF: the variance the filter expects of gyroInnovation; their NIS is gyroInnovation^2 / gyroInnovationVariance"),
 ];
