@@ -3,6 +3,7 @@
 use agv_controller::estimator::Estimator;
 use agv_controller::odometry::{EncoderCounts, Measurements};
 use agv_controller::params::GainSchedule;
+use agv_controller::profile::SpeedProfile;
 use agv_controller::{ControllerParams, SampledController};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -25,9 +26,13 @@ unsafe impl GlobalAlloc for Counting {
 static GLOBAL: Counting = Counting;
 
 #[test]
-fn sampling_allocates_nothing_with_any_estimator() {
-    for estimator in [Estimator::Encoders, Estimator::Gyrodometry, Estimator::Ekf] {
-        let params = ControllerParams { estimator, gain_schedule: GainSchedule::Damping, ..Default::default() };
+fn sampling_allocates_nothing_with_any_estimator_and_profile() {
+    let estimators = [Estimator::Encoders, Estimator::Gyrodometry, Estimator::Ekf];
+    for (estimator, speed_profile) in
+        estimators.into_iter().flat_map(|e| [(e, SpeedProfile::Step), (e, SpeedProfile::Limited)])
+    {
+        let params =
+            ControllerParams { estimator, speed_profile, gain_schedule: GainSchedule::Damping, ..Default::default() };
         let mut controller = SampledController::new(params).unwrap();
         // The first sample may initialise the shared quadrature table; count from the second.
         controller.sample(EncoderCounts::default());
@@ -38,6 +43,10 @@ fn sampling_allocates_nothing_with_any_estimator() {
             let out = controller.sample(Measurements { encoders, gyro: 7 * k });
             assert!(out.speed.is_finite() && out.covariance[2][2].is_finite());
         }
-        assert_eq!(ALLOCATIONS.load(Ordering::SeqCst) - before, 0, "{estimator:?}: the sampled step allocated");
+        assert_eq!(
+            ALLOCATIONS.load(Ordering::SeqCst) - before,
+            0,
+            "{estimator:?}, {speed_profile:?}: the sampled step allocated"
+        );
     }
 }

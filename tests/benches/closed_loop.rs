@@ -2,6 +2,7 @@
 //! real-time factors.
 
 use agv_controller::kinematics::WheelSpeeds;
+use agv_controller::profile::SpeedProfile;
 use agv_controller::{ControllerParams, SampledController};
 use agv_matrix::{Engine, NativeEngine};
 use agv_plant::{PhysicsParams, PhysicsPlant, Plant};
@@ -18,6 +19,15 @@ fn benches(c: &mut Criterion) {
     let controller = SampledController::new(ControllerParams::default()).unwrap();
     let counts = plant.encoder_counts();
     c.bench_function("controller sample", |b| b.iter(|| black_box(controller.preview(black_box(counts)))));
+    // The limited speed profile: planned once when the controller is built, then only interpolated per sample.
+    let limited = ControllerParams { speed_profile: SpeedProfile::Limited, ..Default::default() };
+    c.bench_function("limited profile plan, paper path", |b| {
+        b.iter(|| SampledController::new(black_box(limited.clone())).unwrap())
+    });
+    let on_profile = SampledController::new(limited).unwrap();
+    c.bench_function("controller sample, limited profile", |b| {
+        b.iter(|| black_box(on_profile.preview(black_box(counts))))
+    });
 
     let mut group = c.benchmark_group("paper scenario 49 s");
     group.sample_size(10);

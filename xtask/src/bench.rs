@@ -8,6 +8,8 @@ use std::process::Command;
 const BENCHES: &[(&str, &str, f64)] = &[
     ("physics plant step 1 ms", "one physics step (1 ms)", 1e-3),
     ("controller sample", "one controller sample (0.1 s)", 0.1),
+    ("controller sample, limited profile", "one controller sample, limited speed profile (0.1 s)", 0.1),
+    ("limited profile plan, paper path", "planning the limited profile of the paper's path (44.6 s of motion)", 44.6),
     ("paper scenario 49 s/physics plant", "paper scenario, physics plant", 49.0),
     ("paper scenario 49 s/ideal plant", "paper scenario, ideal plant", 49.0),
     ("matrix/20 physics cases 2 jobs", "matrix: 20 paper-path physics cases, 2 jobs", 20.0 * 49.0),
