@@ -47,9 +47,9 @@ pub struct Innovation {
 impl Innovation {
     /// The normalised innovation squared, value^2 / S: chi-square with 1 degree of freedom, mean 1, when the
     /// filter's model is the sensors' (Bar-Shalom, Li and Kirubarajan, "Estimation with Applications to
-    /// Tracking and Navigation", 5.4).
-    pub fn nis(&self) -> f64 {
-        self.value * self.value / self.variance
+    /// Tracking and Navigation", 5.4). `None` before the filter's first correction (no variance yet).
+    pub fn nis(&self) -> Option<f64> {
+        (self.variance > 0.0).then(|| self.value * self.value / self.variance)
     }
 }
 
@@ -216,7 +216,8 @@ mod tests {
                 true_bias += n.bias_random_walk * n.sample_time.sqrt() * gauss();
                 let r = n.gyro_noise_density.powi(2) * n.sample_time + n.gyro_word_angle.powi(2) / 12.0;
                 let gyro = turn + true_bias * n.sample_time + r.sqrt() * gauss();
-                nis_sum += step(&mut pose, &mut bias, &mut p, measured, &geometry, gyro, &n).nis();
+                nis_sum +=
+                    step(&mut pose, &mut bias, &mut p, measured, &geometry, gyro, &n).nis().expect("a correction");
                 if let Some(c) = checkpoints.iter().position(|&at| at == k) {
                     let e = Vector3::new(truth.x - pose.x, truth.y - pose.y, truth.theta - pose.theta);
                     let block = Matrix3::from_fn(|i, j| p[i][j]);

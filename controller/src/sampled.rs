@@ -153,10 +153,11 @@ impl SampledController {
         };
         let reference = at(on_path);
         let error = TrackingError::between(&estimate, &reference.pose);
+        let gains = self.gains_at(reference.speed);
         let (v, w) = if standing {
             (0.0, 0.0)
         } else if p.command_delay_samples == 0 {
-            control(&self.gains_at(reference.speed), &error, reference.speed, reference.turn_rate)
+            control(&gains, &error, reference.speed, reference.turn_rate)
         } else {
             // The command acts from the next sample: aim it at the pose the robot will have then (this
             // estimate moved by the command in flight over Ts) and at the reference there.
@@ -164,8 +165,8 @@ impl SampledController {
             let ts = p.sample_time;
             let predicted = advance(estimate, v_flight * ts, w_flight * ts, OdometryMethod::ExactArc);
             let ahead = at(on_path + ts);
-            let gains = self.gains_at(ahead.speed);
-            control(&gains, &TrackingError::between(&predicted, &ahead.pose), ahead.speed, ahead.turn_rate)
+            let ahead_gains = self.gains_at(ahead.speed);
+            control(&ahead_gains, &TrackingError::between(&predicted, &ahead.pose), ahead.speed, ahead.turn_rate)
         };
         let (v, w, limits) = apply(p.limit_mode, v, w, p.v_max, p.w_max);
         // What acts from this instant: this sample's command, or with a delay the one sent a sample ago (this
@@ -179,7 +180,7 @@ impl SampledController {
             estimate,
             wheel_increments,
             error,
-            lyapunov: error.lyapunov(self.gains_at(reference.speed).k2),
+            lyapunov: error.lyapunov(gains.k2),
             speed,
             turn_rate,
             limits,

@@ -138,7 +138,7 @@ pub fn csv(run: &Run) -> String {
         }
         if ekf {
             let i = &c.innovation;
-            let nis = if i.variance > 0.0 { i.nis() } else { 0.0 };
+            let nis = i.nis().unwrap_or(0.0);
             let nees = pose_nees(&row.truth, &c.estimate, &c.covariance).unwrap_or(f64::NAN);
             for v in [i.value, i.variance, nis, nees] {
                 let _ = write!(out, ",{v:?}");

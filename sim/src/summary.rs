@@ -66,10 +66,11 @@ impl Consistency {
             return None;
         }
         let delay = run.scenario.controller.path_delay();
-        let on_path = || run.rows.iter().filter(move |r| r.control.time > delay && r.control.innovation.variance > 0.0);
+        let on_path =
+            || run.rows.iter().filter(move |r| r.control.time > delay && r.control.innovation.nis().is_some());
         let mean = |values: Vec<f64>| values.iter().sum::<f64>() / values.len().max(1) as f64;
         let nees = on_path().filter_map(|r| pose_nees(&r.truth, &r.control.estimate, &r.control.covariance)).collect();
-        let nis = on_path().map(|r| r.control.innovation.nis()).collect();
+        let nis = on_path().filter_map(|r| r.control.innovation.nis()).collect();
         Some(Consistency { mean_nees: mean(nees), mean_nis: mean(nis) })
     }
 }
