@@ -1,10 +1,8 @@
-//! `agv matrix`: spec refusals, design expansion, resume after a kill, jobs-independence, the boundary search,
-//! the report and the reproduce command.
+//! `agv matrix`: spec refusals, resume after a kill, jobs-independence, the report and the reproduce command.
+//! The library's own planning and search are tested in matrix/tests.
 
-use agv_matrix::boundary::{self, Bracket};
-use agv_matrix::ledger::{Record, Status};
-use agv_matrix::{plan, NativeEngine, Spec};
-use agv_sim::Metrics;
+use agv_matrix::ledger::Record;
+use agv_matrix::Spec;
 use std::path::Path;
 use std::process::{Command, Stdio};
 
@@ -51,77 +49,7 @@ fn bad_specs_are_refused_naming_the_axis_and_key() {
 }
 
 #[test]
-fn designs_expand_as_specified() {
-    let grid = "[axes]\n\"controller.k1\" = { values = [1.0, 2.0] }\n\"controller.k3\" = { range = { start = 0.5, stop = 1.5, num = 3 } }\n[[linked]]\nkeys = [\"controller.wheel_radius\", \"ideal_plant.wheel_radius\"]\nvalues = [[0.05, 0.05], [0.051, 0.052]]";
-    let full = plan(&Spec::from_toml(grid).unwrap()).unwrap();
-    assert_eq!(full.len(), 12);
-    // The last axis varies fastest; linked keys move together.
-    assert_eq!(full[1].scenario.controller.wheel_radius, 0.051);
-    assert_eq!(full[1].scenario.ideal_plant.wheel_radius, 0.052);
-    assert_eq!(full[2].scenario.controller.k3, 1.0);
-    assert_eq!(full[11].scenario.controller.k1, 2.0);
-    let oat = plan(&Spec::from_toml(&format!("design = \"one_at_a_time\"\n{grid}")).unwrap()).unwrap();
-    assert_eq!(oat.len(), 1 + 2 + 3 + 2);
-    assert_eq!(oat[0].scenario, agv_sim::Scenario::default());
-
-    let sampled = |design: &str, n: usize, seed: u64| {
-        let text = format!("design = \"{design}\"\nsamples = {n}\nseed = {seed}\n[axes]\n\"controller.k1\" = {{ range = {{ start = 0.0, stop = 1.0, num = 2 }} }}\n\"controller.k3\" = {{ range = {{ start = 0.0, stop = 1.0, num = 2 }} }}");
-        plan(&Spec::from_toml(&text).unwrap())
-            .unwrap()
-            .iter()
-            .map(|c| (c.scenario.controller.k1, c.scenario.controller.k3))
-            .collect::<Vec<_>>()
-    };
-    let lhs = sampled("latin_hypercube", 50, 7);
-    for axis in [0, 1] {
-        let mut strata: Vec<usize> =
-            lhs.iter().map(|p| ((if axis == 0 { p.0 } else { p.1 }) * 50.0) as usize).collect();
-        strata.sort();
-        assert_eq!(strata, (0..50).collect::<Vec<_>>(), "each of 50 strata hit once");
-    }
-    assert_eq!(lhs, sampled("latin_hypercube", 50, 7));
-    assert_ne!(lhs, sampled("latin_hypercube", 50, 8));
-    let sobol = sampled("sobol", 64, 3);
-    for quarter in 0..4 {
-        let count = |f: &dyn Fn(&(f64, f64)) -> f64| sobol.iter().filter(|p| (f(p) * 4.0) as usize == quarter).count();
-        assert_eq!(count(&|p| p.0), 16, "Sobol balance on k1, quarter {quarter}");
-        assert_eq!(count(&|p| p.1), 16, "Sobol balance on k3, quarter {quarter}");
-    }
-    assert_eq!(sobol, sampled("sobol", 64, 3));
-    assert_ne!(sobol, sampled("sobol", 64, 4));
-}
-
-#[test]
-fn the_issue_spec_and_the_default_spec_plan() {
-    let issue = r#"
-design = "full"
-[base]
-plant = "physics"
-[axes]
-"controller.reference_speed" = { range = { start = 0.05, stop = 0.2, num = 4 } }
-[[linked]]
-keys = ["physics_plant.tire.mu_adhesion", "physics_plant.tire.mu_slide"]
-values = [[0.15, 0.11], [0.3, 0.22], [0.8, 0.6]]
-[[linked]]
-keys = ["physics_plant.body.payload_mass", "physics_plant.body.payload_y"]
-values = [[0.0, 0.0], [20.0, 0.1]]
-[criteria]
-final_goal_distance = 0.02
-max_lateral_error = 0.05
-[boundary]
-axis = "physics_plant.tire.mu_adhesion"
-follow = { "physics_plant.tire.mu_slide" = 0.75 }
-lo = 0.05
-hi = 1.0
-tolerance = 0.01
-"#;
-    let spec = Spec::from_toml(issue).unwrap();
-    let cases = plan(&spec).unwrap();
-    assert_eq!(cases.len(), 24);
-    assert_eq!(boundary::cells(spec.boundary.as_ref().unwrap(), &cases).len(), 8);
-    assert_eq!(cases[23].scenario.physics_plant.body.payload_y, 0.1);
-    let default = Spec::default_spec();
-    assert_eq!(plan(&default).unwrap().len(), 6 * 3 * 3 * 2);
+fn print_default_prints_the_default_spec() {
     let printed = agv(&["matrix", "--print-default"]);
     assert_eq!(String::from_utf8_lossy(&printed.stdout), agv_matrix::spec::DEFAULT_SPEC);
 }
@@ -344,64 +272,4 @@ fn check_page_data(dir: &Path, rows: usize, failing: &str) {
     let trajectory = data["trajectories"][failing].as_array().expect("the failing case's trajectory");
     assert_eq!(trajectory.len(), data["trajectory_columns"].as_array().unwrap().len());
     assert!(trajectory[0].as_array().unwrap().len() > 10);
-}
-
-fn template_metrics() -> Metrics {
-    let run = agv_sim::run(&agv_sim::Scenario { stop_time: Some(0.5), ..agv_sim::Scenario::paper() }).unwrap();
-    Metrics::of(&run)
-}
-
-#[test]
-fn bisection_finds_a_known_threshold_and_reports_non_monotone_brackets() {
-    // On the ideal plant the last sample is at floor(stop / Ts) Ts: simulated_time <= 3 passes for stop < 3.1.
-    let text = "[base]\nplant = \"ideal\"\n[criteria]\nsimulated_time = 3.0\nfinal_goal_distance = inf\nfinal_heading_error = inf\nmax_lateral_error = inf\nfinal_position_drift = inf\n[boundary]\naxis = \"stop_time\"\nlo = 1.0\nhi = 6.0\ntolerance = 0.01";
-    let spec = Spec::from_toml(text).unwrap();
-    let cases = plan(&spec).unwrap();
-    let evaluate = |case: &agv_matrix::case::Case| Ok(agv_matrix::runner::execute(case, &NativeEngine, None).0);
-    let found = boundary::search(&spec, &cases, &evaluate).unwrap();
-    match found[0].bracket {
-        Bracket::Found { passing, failing } => {
-            assert!(passing < 3.1 && failing >= 3.1 - 1e-9 && failing - passing <= 0.01, "{passing} .. {failing}");
-        }
-        ref other => panic!("{other:?}"),
-    }
-    // A synthetic case law: passes below 0.3 and between 0.8 and 0.95; the grid's 0.9 contradicts the bracket.
-    let text = "[axes]\n\"controller.k1\" = { values = [0.1, 0.55, 0.9] }\n[criteria]\nsimulated_time = 1.0\n[boundary]\naxis = \"controller.k1\"\nlo = 0.05\nhi = 1.0\ntolerance = 0.01";
-    let spec = Spec::from_toml(text).unwrap();
-    let cases = plan(&spec).unwrap();
-    let template = template_metrics();
-    let evaluate = |case: &agv_matrix::case::Case| {
-        let k1 = case.scenario.controller.k1;
-        let pass = k1 < 0.3 || (0.8..0.95).contains(&k1);
-        let metrics = Metrics {
-            simulated_time: if pass { 0.0 } else { 2.0 },
-            final_goal_distance: 0.0,
-            final_heading_error: 0.0,
-            max_lateral_error: 0.0,
-            final_position_drift: 0.0,
-            ..template.clone()
-        };
-        Ok(Record::new(case.hash.clone(), case.id.clone(), Status::Ok, String::new(), Some(metrics), 0.0))
-    };
-    let found = boundary::search(&spec, &cases, &evaluate).unwrap();
-    assert!(
-        matches!(found[0].bracket, Bracket::Found { passing, failing } if (0.28..0.3).contains(&passing) && failing >= 0.3),
-        "{:?}",
-        found[0].bracket
-    );
-    assert_eq!(found[0].non_monotone, vec![(0.9, true)]);
-}
-
-#[test]
-fn a_run_that_blows_up_is_diverged_not_a_crash() {
-    let text = "[base]\nplant = \"ideal\"\ninitial_pose = { x = -0.01 }\n[base.controller]\nv_max = 100.0\nw_max = 1000.0\n[axes]\n\"controller.k1\" = { values = [9.0, 1000.0] }";
-    let spec = Spec::from_toml(text).unwrap();
-    let cases = plan(&spec).unwrap();
-    let (calm, wild) = (
-        agv_matrix::runner::execute(&cases[0], &NativeEngine, None).0,
-        agv_matrix::runner::execute(&cases[1], &NativeEngine, None).0,
-    );
-    assert_eq!(calm.status, Status::Ok);
-    assert_eq!(wild.status, Status::Diverged, "{wild:?}");
-    assert!(wild.message.contains("ran away") || wild.message.contains("non-finite"), "{}", wild.message);
 }

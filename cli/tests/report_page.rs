@@ -47,7 +47,9 @@ fn browser() -> Option<(PathBuf, PathBuf)> {
     match (python, chromium) {
         (Some(p), Some(c)) if p.exists() && c.exists() => Some((p, c)),
         _ => {
-            eprintln!("skipped: $AGV_PYTHON and $AGV_CHROMIUM name no Playwright venv and Chromium (`cargo xtask test` sets them)");
+            common::required::missing(
+                "$AGV_PYTHON and $AGV_CHROMIUM name no Playwright venv and Chromium (`cargo xtask test` sets them)",
+            );
             None
         }
     }

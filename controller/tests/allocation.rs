@@ -1,26 +1,11 @@
 //! The per-sample step allocates nothing: counted with a global allocator that tallies every allocation.
 
+use agv_alloc_count::{allocations, Counting};
 use agv_controller::estimator::Estimator;
 use agv_controller::odometry::{EncoderCounts, Measurements};
 use agv_controller::params::GainSchedule;
 use agv_controller::profile::SpeedProfile;
 use agv_controller::{ControllerParams, SampledController};
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
-
-struct Counting;
-
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
-        System.alloc(layout)
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        System.dealloc(ptr, layout)
-    }
-}
 
 #[global_allocator]
 static GLOBAL: Counting = Counting;
@@ -36,17 +21,13 @@ fn sampling_allocates_nothing_with_any_estimator_and_profile() {
         let mut controller = SampledController::new(params).unwrap();
         // The first sample may initialise the shared quadrature table; count from the second.
         controller.sample(EncoderCounts::default());
-        let before = ALLOCATIONS.load(Ordering::SeqCst);
+        let before = allocations();
         // Through the standstill (5 s) and well onto the path.
         for k in 1..600 {
             let encoders = EncoderCounts { left: 30 * k, right: 31 * k };
             let out = controller.sample(Measurements { encoders, gyro: 7 * k });
             assert!(out.speed.is_finite() && out.covariance[2][2].is_finite());
         }
-        assert_eq!(
-            ALLOCATIONS.load(Ordering::SeqCst) - before,
-            0,
-            "{estimator:?}, {speed_profile:?}: the sampled step allocated"
-        );
+        assert_eq!(allocations() - before, 0, "{estimator:?}, {speed_profile:?}: the sampled step allocated");
     }
 }

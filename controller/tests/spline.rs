@@ -46,8 +46,11 @@ fn assert_ends(seg: &Eta3Segment, a: &SplineEnd, b: &SplineEnd, tol: f64) {
 fn paper_path_meets_its_end_conditions() {
     let (seg, a, b) = paper_segment();
     assert_ends(&seg, &a, &b, 1e-9);
-    // The paper's path is about 2.2 m long (chord 1.98 m).
-    assert!(seg.length() > 1.98 && seg.length() < 2.5, "{}", seg.length());
+    // The length against a polyline of 20,000 chords, a lower bound that converges as the chords' number
+    // squared: its gap is some 1e-10 m here, so 1e-8 m tells a wrong quadrature from the path's own length.
+    let points: Vec<(f64, f64)> = (0..=20_000).map(|i| seg.position(i as f64 / 20_000.0)).collect();
+    let polyline: f64 = points.windows(2).map(|w| (w[1].0 - w[0].0).hypot(w[1].1 - w[0].1)).sum();
+    assert!((seg.length() - polyline).abs() < 1e-8, "{} against the polyline's {polyline}", seg.length());
 }
 
 /// The derivatives 0..3 that the end conditions prescribe, written from the definition (T-RO 2007, eq. 4-7).

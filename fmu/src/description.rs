@@ -364,7 +364,7 @@ mod tests {
     use super::*;
 
     /// The model descriptions shipped in modelDescription/ are what the tables generate (run
-    /// `cargo xtask fmu` and commit when a table changes).
+    /// `cargo xtask fmu --bless` and commit when a table changes).
     #[test]
     fn shipped_model_descriptions_match_the_tables() {
         let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().join("modelDescription");
@@ -374,7 +374,7 @@ mod tests {
                 let shipped = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
                 assert!(
                     shipped == model_description(info, version),
-                    "{} differs from its table: run `cargo xtask fmu`",
+                    "{} differs from its table: run `cargo xtask fmu --bless`",
                     path.display()
                 );
             }

@@ -308,11 +308,12 @@ mod tests {
 
     #[test]
     fn the_ideal_gyro_integrates_the_true_rate() {
-        // Each word is off by at most half an LSB (0.0005 deg/s): over 10 s at most 0.005 deg.
-        let quantisation = (0.5f64 / 1000.0 * 10.0).to_radians();
+        // Each word is the rate rounded to the LSB: 0.3 rad/s is 17188.73 LSB, read 17189 times ten seconds.
+        let m = GyroParams::default().model();
+        let word = (0.3f64.to_degrees() * m.lsb_per_dps).round();
         let angle = turned_by(&GyroParams::default(), 10.0, 0.3);
-        assert!((angle - 3.0).abs() <= quantisation, "{angle}");
-        assert!((angle - 3.0).abs() > 0.0, "a rate between two LSB shows its rounding");
+        assert!((angle - (word / m.lsb_per_dps * 10.0).to_radians()).abs() < 1e-12, "{angle}");
+        assert!((angle - 3.0).abs() > 1e-5, "a rate between two LSB shows its rounding: {angle}");
     }
 
     #[test]

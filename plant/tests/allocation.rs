@@ -3,25 +3,10 @@
 //! `dynamics/solver/staged_island_solver/init.rs`, `self.sync = StageSync::new(num_workers)`; debug builds add
 //! its solver-graph validation. Both are rapier's; the plant's share is what this test holds at zero.)
 
+use agv_alloc_count::{allocations, Counting};
 use agv_core::kinematics::WheelSpeeds;
 use agv_plant::{PhysicsParams, PhysicsPlant, Plant};
 use rapier2d_f64::prelude::*;
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
-
-struct Counting;
-
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
 
 #[global_allocator]
 static GLOBAL: Counting = Counting;
@@ -31,11 +16,11 @@ fn count(warm_up: usize, steps: usize, mut step: impl FnMut(usize)) -> usize {
     for k in 0..warm_up {
         step(k);
     }
-    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    let before = allocations();
     for k in warm_up..warm_up + steps {
         step(k);
     }
-    ALLOCATIONS.load(Ordering::SeqCst) - before
+    allocations() - before
 }
 
 /// Allocations per step of a copy of the plant's own rapier world, stepped bare for `steps` steps with a force

@@ -2,6 +2,7 @@
 //! and the native closed loop they are compared with.
 
 pub mod abi;
+pub mod required;
 mod scratch;
 
 use std::path::{Path, PathBuf};

@@ -1,6 +1,7 @@
 //! The FMUs in tools written by others, built from their pinned sources (`../shared/tools`, by
 //! `cargo xtask test`): the FMU Compliance Checker on every FMI 2 FMU, OMSimulator on the FMI 2 pair and on
-//! AgvSystem. Where the tools were not built (a clone without `../shared/tools`), each test says it is skipped.
+//! AgvSystem. Where the tools were not built (a clone without `../shared/tools`), each test says it is skipped, or
+//! fails under `AGV_REQUIRE_TOOLS=1` (CI).
 
 use agv_sim::{run, Coupling, Scenario, Summary};
 use agv_tests::{fmu, temp_dir};
@@ -12,7 +13,9 @@ fn tool(variable: &str) -> Option<PathBuf> {
     match std::env::var_os(variable).map(PathBuf::from) {
         Some(path) if path.exists() => Some(path),
         _ => {
-            eprintln!("skipped: ${variable} names no built tool (`cargo xtask test` builds it from ../shared/tools)");
+            agv_tests::required::missing(&format!(
+                "${variable} names no built tool (`cargo xtask test` builds it from ../shared/tools)"
+            ));
             None
         }
     }

@@ -56,7 +56,7 @@ pub fn bench() -> Result<(), String> {
     if only.as_deref() != Some("--table") {
         // The fmu engine's rows load the FMUs that `cargo xtask fmu` builds.
         crate::system::ensure()?;
-        crate::fmu::build(&crate::venv::ensure()?)?;
+        crate::fmu::build(&crate::venv::ensure()?, crate::fmu::Shipped::Check)?;
         run(Command::new(&cargo).current_dir(root()).args(["bench", "-p", "agv-tests", "--bench", "closed_loop"]))?;
     }
     println!("\n| benchmark | mean | real-time factor (one core; the matrix row: both) |\n| --- | --- | --- |");

@@ -50,14 +50,28 @@ fn generate_files(cargo: &str, files: &Path) -> Result<Vec<(String, String)>, St
         .collect()
 }
 
-/// Updates modelDescription/<name>.<suffix>.xml when the table changed.
-fn update_shipped(name: &str, suffix: &str, xml: &[u8]) -> Result<(), String> {
-    let shipped = root().join("modelDescription").join(format!("{name}.{suffix}.xml"));
-    if std::fs::read(&shipped).ok().as_deref() != Some(xml) {
-        std::fs::write(&shipped, xml).map_err(|e| e.to_string())?;
-        eprintln!("xtask: updated {} (commit it)", shipped.display());
+/// What to do with modelDescription/<name>.<suffix>.xml, the descriptions committed beside the tables.
+#[derive(Clone, Copy, PartialEq)]
+pub enum Shipped {
+    /// Fail when one differs from what its table generates (`cargo xtask test`, `cargo xtask fmu`).
+    Check,
+    /// Rewrite the ones that differ (`cargo xtask fmu --bless`).
+    Bless,
+}
+
+/// Checks (or, blessing, rewrites) modelDescription/<name>.<suffix>.xml against the XML its table generates;
+/// returns the shipped file's path when it differs and is left as it is.
+fn shipped(name: &str, suffix: &str, xml: &[u8], mode: Shipped) -> Result<Option<PathBuf>, String> {
+    let path = root().join("modelDescription").join(format!("{name}.{suffix}.xml"));
+    if std::fs::read(&path).ok().as_deref() == Some(xml) {
+        return Ok(None);
     }
-    Ok(())
+    if mode == Shipped::Check {
+        return Ok(Some(path));
+    }
+    std::fs::write(&path, xml).map_err(|e| format!("{}: {e}", path.display()))?;
+    eprintln!("xtask: blessed {} (commit it)", path.display());
+    Ok(None)
 }
 
 /// The target triple with the glibc version cargo-zigbuild links against.
@@ -89,12 +103,13 @@ fn zigbuild(python: &Path, packages: &[&str]) -> Result<(), String> {
 }
 
 /// Builds every model's release library (against glibc 2.17, with the venv of `python`) and writes its model
-/// descriptions and FMUs.
-pub fn build(python: &Path) -> Result<(), String> {
+/// descriptions and FMUs; then fails if a shipped description differs from its table, unless `mode` blesses it.
+pub fn build(python: &Path, mode: Shipped) -> Result<(), String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let target = target_dir();
     let files = target.join("fmu/files");
     let models = generate_files(&cargo, &files)?;
+    let mut stale = Vec::new();
     zigbuild(python, &models.iter().map(|(package, _)| package.as_str()).collect::<Vec<_>>())?;
     for (package, name) in &models {
         let library = format!("lib{}.so", package.replace('-', "_"));
@@ -102,7 +117,7 @@ pub fn build(python: &Path) -> Result<(), String> {
         let documentation = read(&files.join(format!("{name}.html")))?;
         for (folder, suffix, platform) in VERSIONS {
             let xml = read(&files.join(format!("{name}.{suffix}.xml")))?;
-            update_shipped(name, suffix, &xml)?;
+            stale.extend(shipped(name, suffix, &xml, mode)?);
             let fmu = target.join("fmu").join(folder).join(format!("{name}.fmu"));
             let entries = [
                 ("modelDescription.xml".to_string(), xml),
@@ -118,7 +133,15 @@ pub fn build(python: &Path) -> Result<(), String> {
     let structure = root().join("cosim/OspSystemStructure.xml");
     std::fs::copy(&structure, target.join("fmu/2.0/OspSystemStructure.xml"))
         .map_err(|e| format!("{}: {e}", structure.display()))?;
-    Ok(())
+    if stale.is_empty() {
+        return Ok(());
+    }
+    let list: Vec<String> = stale.iter().map(|p| p.display().to_string()).collect();
+    Err(format!(
+        "the shipped model descriptions differ from their tables: {}; \
+         if the table's change is meant, run `cargo xtask fmu --bless` and commit them",
+        list.join(", ")
+    ))
 }
 
 /// Every file under `dir` as (path under `prefix`, bytes).

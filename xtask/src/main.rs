@@ -6,7 +6,8 @@
 //!   the pinned FMI and Dask tools (if missing), builds the FMUs and the agv-matrix wheel (installed into the
 //!   venv), builds the Compliance Checker and OMSimulator from `../shared/tools` into ~/.cache/agv-tools (once),
 //!   runs every test of the workspace.
-//! - `cargo xtask fmu`: builds the release FMUs into target/fmu/.
+//! - `cargo xtask fmu`: builds the release FMUs into target/fmu/ and fails if a shipped model description
+//!   (modelDescription/) differs from its table; `cargo xtask fmu --bless` rewrites the ones that differ.
 //! - `cargo xtask bench`: runs the benchmarks and prints their table with real-time factors.
 //! - `cargo xtask vendor`: installs report.html's charting library from its lockfile and copies its bundle.
 
@@ -26,12 +27,19 @@ use std::process::{Command, ExitCode};
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
-        Some("fmu") => system::ensure().and_then(|_| venv::ensure()).and_then(|python| fmu::build(&python)),
+        Some("fmu") => {
+            let mode = match args.get(1).map(String::as_str) {
+                None => Ok(fmu::Shipped::Check),
+                Some("--bless") => Ok(fmu::Shipped::Bless),
+                Some(other) => Err(format!("cargo xtask fmu takes --bless or nothing, not {other:?}")),
+            };
+            mode.and_then(|mode| system::ensure().and_then(|_| venv::ensure()).and_then(|p| fmu::build(&p, mode)))
+        }
         Some("test") => test(&args[1..]),
         Some("bench") => bench::bench(),
         Some("vendor") => vendor::vendor(false),
         _ => {
-            Err("usage: cargo xtask fmu | cargo xtask test [cargo test args] | cargo xtask bench | cargo xtask vendor"
+            Err("usage: cargo xtask fmu [--bless] | cargo xtask test [cargo test args] | cargo xtask bench | cargo xtask vendor"
                 .to_string())
         }
     };
@@ -90,7 +98,7 @@ fn test(extra: &[String]) -> Result<(), String> {
         eprintln!("xtask: npm not found: the embedded plotly.js is not checked against its lockfile");
     }
     let python = venv::ensure()?;
-    fmu::build(&python)?;
+    fmu::build(&python, fmu::Shipped::Check)?;
     wheel::build_and_install(&python)?;
     let tools = tools::ensure()?;
     run(Command::new(cargo)

@@ -13,10 +13,14 @@ fn cache() -> PathBuf {
 }
 
 /// The tools' programs as environment variables for the tests (`AGV_FCC`, `AGV_OMSIMULATOR`), built if need
-/// be; none where `../shared/tools` is absent (a user's clone), and the tests then say they are skipped.
+/// be; none where `../shared/tools` is absent (a user's clone), and the tests then say they are skipped; an
+/// error there under `AGV_REQUIRE_TOOLS=1` (CI).
 pub fn ensure() -> Result<Vec<(&'static str, PathBuf)>, String> {
     let sources = root().join("../shared/tools");
     if !sources.join("build-fcc.sh").exists() {
+        if std::env::var_os("AGV_REQUIRE_TOOLS").is_some_and(|v| v == "1") {
+            return Err(format!("{} is absent, and AGV_REQUIRE_TOOLS=1 requires the tools", sources.display()));
+        }
         eprintln!(
             "xtask: {} is absent: the Compliance Checker and OMSimulator tests will be skipped",
             sources.display()

@@ -32,6 +32,9 @@ pub fn temp(name: &str) -> PathBuf {
 #[path = "../../../tests/src/scratch.rs"]
 mod scratch;
 
+#[path = "../../../tests/src/required.rs"]
+pub mod required;
+
 /// What the process wrote to stderr.
 pub fn stderr(out: &Output) -> String {
     String::from_utf8_lossy(&out.stderr).into_owned()
