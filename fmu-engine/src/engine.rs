@@ -5,7 +5,7 @@ use crate::parameters;
 use crate::slave::{Import, Kind, Slave, Variables};
 use crate::wrappers::{FmuController, FmuPlant};
 use agv_controller::{ParamError, SampledController};
-use agv_fmu::variable::Value;
+use agv_fmi::variable::Value;
 use agv_matrix::Engine;
 use agv_sim::{run_loop_watched, PlantKind, Run, Scenario, SimError, Watch};
 use sha2::{Digest, Sha256};

@@ -3,8 +3,8 @@
 //! that sets a field the FMU does not expose is refused rather than run with the FMU's default.
 
 use agv_controller::{ControllerParams, ParamError};
-use agv_fmu::row::{Binding, Row};
-use agv_fmu::variable::Value;
+use agv_fmi::row::{Binding, Row};
+use agv_fmi::variable::Value;
 use agv_plant::gyro::{GyroGrade, GyroParams};
 use agv_plant::PhysicsParams;
 use serde::Serialize;
@@ -38,7 +38,7 @@ fn values<P: Serialize + Default, I, O>(
     for row in rows {
         if let Binding::Parameter { get, set, key } = &row.binding {
             let value = get(params);
-            set(&mut rebuilt, value).map_err(|e| ParamError::new(format!("{section}.{key}"), e))?;
+            set(&mut rebuilt, value).map_err(|e| ParamError::new(format!("{section}.{key}"), e.to_string()))?;
             values.push((row.name, value));
         }
     }
@@ -75,7 +75,7 @@ pub fn controller(params: &ControllerParams) -> Result<Vec<(&'static str, Value)
         wheel_radius_left: Some(geometry.radius_left),
         ..params.clone()
     };
-    values(agv_fmu::models::controller::ROWS, params, &expected, |p| p, "controller", "AgvController")
+    values(agv_fmu_controller_model::ROWS, params, &expected, |p| p, "controller", "AgvController")
 }
 
 /// The gyro as the FMU carries it: every value of the grade's model set, on the ideal grade (the FMU has no
@@ -98,7 +98,7 @@ fn gyro_as_carried(gyro: &GyroParams) -> GyroParams {
 
 /// AgvPlant's parameter values for the scenario's physics plant.
 pub fn plant(params: &PhysicsParams) -> Result<Vec<(&'static str, Value)>, ParamError> {
-    use agv_fmu::models::plant::{without_empty_zone, ROWS};
+    use agv_fmu_plant_model::{without_empty_zone, ROWS};
     let expected = PhysicsParams { gyro: gyro_as_carried(&params.gyro), ..params.clone() };
     values(ROWS, params, &expected, without_empty_zone, "physics_plant", "AgvPlant")
 }

@@ -11,19 +11,19 @@ use agv_controller::kinematics::WheelSpeeds;
 use agv_controller::limits::LimitFlags;
 use agv_controller::odometry::Measurements;
 use agv_controller::{ControlOutput, SampledController};
-use agv_fmu::row::{Binding, Row};
-use agv_fmu::variable::Value;
+use agv_fmi::row::{Binding, Row};
+use agv_fmi::variable::Value;
 use agv_plant::physics::GroundTruth;
 use agv_sim::closed_loop::{LoopController, LoopPlant, Observation, StepError};
 
 /// The outputs of `rows` that the FMU has, with the kind it has them in, and their setters.
 struct Readback<O: 'static> {
     reals: Vec<u32>,
-    real_setters: Vec<agv_fmu::row::Put<O>>,
+    real_setters: Vec<agv_fmi::row::Put<O>>,
     integers: Vec<u32>,
-    integer_setters: Vec<agv_fmu::row::Put<O>>,
+    integer_setters: Vec<agv_fmi::row::Put<O>>,
     booleans: Vec<u32>,
-    boolean_setters: Vec<agv_fmu::row::Put<O>>,
+    boolean_setters: Vec<agv_fmi::row::Put<O>>,
 }
 
 impl<O: 'static> Readback<O> {
@@ -108,7 +108,7 @@ impl FmuController {
         for name in ["wheelSpeedRightCmd", "wheelSpeedLeftCmd"] {
             find(variables, name, Kind::Real, model)?;
         }
-        let readback = Readback::new(agv_fmu::models::controller::ROWS, variables);
+        let readback = Readback::new(agv_fmu_controller_model::ROWS, variables);
         let present = |name: &str| variables.get(name).is_some_and(|(vr, _)| readback.has(*vr));
         let (tells_limits, tells_velocity) = (present("limitActive"), present("vCmd") && present("wCmd"));
         let time = observer.next_sample_time();
@@ -177,7 +177,7 @@ impl FmuPlant {
         ] {
             find(variables, name, kind, model)?;
         }
-        Ok(FmuPlant { slave, readback: Readback::new(agv_fmu::models::plant::ROWS, variables), setpoints, time })
+        Ok(FmuPlant { slave, readback: Readback::new(agv_fmu_plant_model::ROWS, variables), setpoints, time })
     }
 }
 

@@ -2,6 +2,6 @@
 
 fn main() {
     for (_, info) in agv_fmu::models::all() {
-        println!("### {}\n\n{}", info.name, agv_fmu::description::markdown_table(info));
+        println!("### {}\n\n{}", info.name, agv_fmi::description::markdown_table(info));
     }
 }

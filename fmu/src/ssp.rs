@@ -11,10 +11,11 @@
 //! resolution through its gearbox), so no parameter mapping is needed. Tools that ignore SSM transformations
 //! (OMSimulator v3.0.0-114, libcosim) read it right.
 
-use crate::model::ModelInfo;
-use crate::models::{controller, plant};
-use crate::variable::Variable;
-use crate::xml::Document;
+use agv_fmi::model::ModelInfo;
+use agv_fmi::variable::Variable;
+use agv_fmi::xml::Document;
+use agv_fmu_controller_model as controller;
+use agv_fmu_plant_model as plant;
 
 /// A parameter value of a set, under its SSP name (`plant.frictionCoefficient`).
 enum Value {
@@ -271,7 +272,7 @@ pub fn files() -> Vec<(String, String)> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::variable::Causality;
+    use agv_fmi::variable::Causality;
 
     #[test]
     fn the_encoder_resolution_is_one_value_in_one_unit_on_both_sides() {

@@ -2,10 +2,11 @@
 //! what the models read: an output that does not list an input does not change when only that input changes,
 //! at initialisation or at a later communication point; an output that lists it does change at some point.
 
-use agv_fmu::instance::Instance;
-use agv_fmu::models::{controller::ControllerModel, plant::PlantModel};
-use agv_fmu::variable::{Causality, Value, VarType};
-use agv_fmu::Model;
+use agv_fmi::instance::Instance;
+use agv_fmi::variable::{Causality, Value, VarType};
+use agv_fmi::Model;
+use agv_fmu_controller_model::ControllerModel;
+use agv_fmu_plant_model::PlantModel;
 
 /// Every output of `inst` now.
 fn outputs<M: Model>(inst: &mut Instance<M>) -> Vec<Value> {
@@ -32,7 +33,7 @@ fn instance<M: Model>(
     steps: usize,
     now: Option<Value>,
 ) -> Instance<M> {
-    let mut inst = Instance::<M>::new("x".into(), Box::new(|_, _, _| {}), false, agv_fmu::numbering::Numbering::Fmi2);
+    let mut inst = Instance::<M>::new("x".into(), Box::new(|_, _, _| {}), false, agv_fmi::numbering::Numbering::Fmi2);
     inst.setup_experiment(0.0, None).unwrap();
     let is_input = |name: &str| M::info().variables[M::info().vr(name).unwrap() as usize].causality == Causality::Input;
     let (ramps, parameters): (Vec<_>, Vec<_>) = configuration.iter().partition(|(name, _)| is_input(name));
@@ -75,7 +76,7 @@ fn value(ty: VarType, k: i32) -> Value {
 /// with it in at least one (the EKF's outputs move with the counts only when the EKF runs).
 fn declared_dependencies_hold<M: Model>(configurations: &[Configuration]) {
     let table = &M::info().variables;
-    let outputs_of: Vec<&agv_fmu::variable::Variable> =
+    let outputs_of: Vec<&agv_fmi::variable::Variable> =
         table.iter().filter(|v| v.causality == Causality::Output).collect();
     for (input, v) in table.iter().enumerate().filter(|(_, v)| v.causality == Causality::Input) {
         let mut changed = vec![false; outputs_of.len()];
@@ -131,6 +132,6 @@ fn the_controller_reads_the_counts_its_commands_list_and_nothing_else() {
 #[test]
 fn no_plant_output_depends_directly_on_its_setpoints() {
     declared_dependencies_hold::<PlantModel>(&[&[]]);
-    let info = &*agv_fmu::models::plant::INFO;
+    let info = &*agv_fmu_plant_model::INFO;
     assert!(info.variables.iter().all(|v| v.depends_on.is_empty()));
 }

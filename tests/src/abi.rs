@@ -5,7 +5,7 @@
 //! foreign and garbage pointers, and the FMU must refuse them without reading more than their first word.
 #![allow(clippy::not_unsafe_ptr_arg_deref)]
 
-use agv_fmu::numbering::Numbering;
+use agv_fmi::numbering::Numbering;
 use fmi_sys::fmi2::{self, Fmi2Binding};
 use fmi_sys::fmi3::Fmi3Binding;
 use std::cell::Cell;

@@ -1,8 +1,8 @@
 //! The C ABI driven directly (fmi-sys bindings on the shipped binary): NULL pointers, calls out of order,
 //! foreign pointers, and instances created, stepped and freed on different threads.
 
-use agv_fmu::models::controller::INFO;
-use agv_fmu::numbering::Numbering;
+use agv_fmi::numbering::Numbering;
+use agv_fmu_controller_model::INFO;
 use agv_tests::abi::fmu_binary;
 use fmi_sys::fmi2::*;
 use fmi_sys::fmi3::Fmi3Binding;

@@ -4,9 +4,11 @@
 
 use agv_controller::profile::SpeedProfile;
 use agv_controller::ControlOutput;
-use agv_fmu::models::{controller, plant, system};
-use agv_fmu::variable::{Causality, VarType};
-use agv_fmu::ModelInfo;
+use agv_fmi::variable::{Causality, VarType};
+use agv_fmi::ModelInfo;
+use agv_fmu_controller_model as controller;
+use agv_fmu_plant_model as plant;
+use agv_fmu_system_model as system;
 use agv_plant::physics::GroundTruth;
 use agv_sim::Coupling;
 use agv_sim::{run as native_run, Scenario};

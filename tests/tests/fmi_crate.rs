@@ -2,8 +2,8 @@
 //! numbers as the native loop, to the bit; and FMU states through the crate.
 
 use agv_controller::kinematics::WheelSpeeds;
-use agv_fmu::models::controller::INFO;
-use agv_fmu::numbering::Numbering;
+use agv_fmi::numbering::Numbering;
+use agv_fmu_controller_model::INFO;
 use agv_plant::{IdealPlant, IdealPlantParams};
 use agv_sim::{run as native_run, Scenario};
 use agv_tests::{fmu, initialized_fmi2};

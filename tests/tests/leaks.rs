@@ -3,7 +3,8 @@
 //! memory over thousands of lifecycles (its own test binary, so that no other test allocates meanwhile),
 //! against what the states would take if they leaked.
 
-use agv_fmu::models::{controller, plant};
+use agv_fmu_controller_model as controller;
+use agv_fmu_plant_model as plant;
 use agv_tests::abi::{Api, Fmi2, Fmi3, Ptr};
 
 /// Resident memory of this process (bytes), from /proc.

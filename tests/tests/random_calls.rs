@@ -5,9 +5,11 @@
 //! only an internal error gives), on an error without a log message, and on OK where the standard demands an
 //! error. Any OK get of a Real must give finite values.
 
-use agv_fmu::models::{controller, plant, system};
-use agv_fmu::variable::{Causality, VarType};
-use agv_fmu::ModelInfo;
+use agv_fmi::variable::{Causality, VarType};
+use agv_fmi::ModelInfo;
+use agv_fmu_controller_model as controller;
+use agv_fmu_plant_model as plant;
+use agv_fmu_system_model as system;
 use agv_tests::abi::{logged, Api, Fmi2, Fmi3, Ptr};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;

@@ -2,7 +2,7 @@
 //! the variable table of each as README.md shows it (`NAME.md`), with `models.tsv` (library package, model name per line), and the text files of AgvClosedLoop.ssp into DIR/ssp. `cargo xtask fmu` runs it after making sure libclang is
 //! there, so that xtask itself builds without it (this crate's fmi-sys runs bindgen).
 
-use agv_fmu::description::{self, FmiVersion};
+use agv_fmi::description::{self, FmiVersion};
 use std::path::PathBuf;
 use std::process::ExitCode;
 

@@ -1,9 +1,5 @@
-//! AgvSystem as an FMU's shared library: the closed loop of controller and physics plant in one FMU. The C ABI is agv-fmu's one, compiled here for this model
-//! (`fmu/abi`, the only code with `extern "C"`); `cargo xtask fmu` packages this library with the model
-//! description that agv-fmu writes from the same table.
+//! AgvSystem as an FMU's shared library: the closed loop of controller and physics plant.
+//! The C symbols are agv-fmi's, exported for this model by its macro; `cargo xtask fmu` packages this library
+//! with the model description that agv-fmu writes from the same table.
 
-/// The model this library exports.
-type Exported = agv_fmu::models::system::SystemModel;
-
-#[path = "../../../abi/mod.rs"]
-mod abi;
+agv_fmi::export_fmu!(agv_fmu_system_model::SystemModel);

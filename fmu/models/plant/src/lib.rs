@@ -2,14 +2,14 @@
 //! setpoints (held over each step, as the slave controllers hold the main CPU's). Outputs: encoder counts and
 //! the ground truth. No output depends directly on an input: the setpoints act through the speed loops.
 
-use crate::model::{Model, ModelInfo};
-use crate::row::Row;
-use crate::variable::{Value, VarType, Variability};
-use crate::{real_output, real_parameter};
-use agv_controller::kinematics::WheelSpeeds;
-use agv_controller::params::ParamError;
+use agv_core::kinematics::WheelSpeeds;
+use agv_core::ParamError;
+use agv_fmi::model::{Model, ModelInfo, StepTooLong};
+use agv_fmi::row::Row;
+use agv_fmi::variable::{Value, VarType, Variability};
+use agv_fmi::{count_parameter, option_parameter, real_output, real_parameter};
 use agv_plant::physics::params::{FrictionZone, TireModel, ZoneShape};
-use agv_plant::physics::GroundTruth;
+use agv_plant::physics::{GroundTruth, StateError};
 use agv_plant::{PhysicsParams, PhysicsPlant, Plant};
 use std::sync::LazyLock;
 
@@ -139,10 +139,7 @@ pub static ROWS: &[PlantRow] = &[
     zone!("zoneSlidingFrictionCoefficient", "zones[0].mu_slide", "", "Sliding coefficient inside the zone", |z| z.mu_slide, |z, v| z.mu_slide = v),
     real_parameter!("gearBacklash", drive.backlash, "rad", "Gearbox backlash at the wheel, full width (0: rigid)"),
     real_parameter!("comHeight", body.com_height, "m", "Height of the centre of mass, for load transfer under acceleration (0: static loads)"),
-    Row::parameter("encoderCountsPerRev", VarType::Integer, "", "Encoder counts per wheel revolution (x4 quadrature decoding on the motor shaft: a whole number of counts per motor turn), the controller's encoderCountsPerRev in the same unit", "encoder_counts_per_rev", &|p| Value::Integer(p.encoder_counts_per_rev as i32), &|p, v| {
-        p.encoder_counts_per_rev = u32::try_from(v.integer()).map_err(|_| format!("must be > 0, got {}", v.integer()))?;
-        Ok(())
-    }),
+    count_parameter!("encoderCountsPerRev", encoder_counts_per_rev, u32, "> 0", "Encoder counts per wheel revolution (x4 quadrature decoding on the motor shaft: a whole number of counts per motor turn), the controller's encoderCountsPerRev in the same unit"),
     Row::input("wheelSpeedRightCmd", VarType::Real, "rad/s", "Right wheel-speed setpoint, held (eq. 4 from the controller)", &|w| Value::Real(w.right), &|w, v| w.right = v.real()),
     Row::input("wheelSpeedLeftCmd", VarType::Real, "rad/s", "Left wheel-speed setpoint, held", &|w| Value::Real(w.left), &|w, v| w.left = v.real()),
     Row::output("encoderLeft", VarType::Integer, Variability::Discrete, "", &[], "Cumulative left encoder count on the motor shaft (wraps around)", &|t| Value::Integer(t.encoders.left), Some(&|t, v| t.encoders.left = v.integer())),
@@ -176,17 +173,11 @@ pub static ROWS: &[PlantRow] = &[
     gyro!("gyroRange", range, "", "Gyro full-scale range (deg/s): rates beyond it saturate"),
     gyro!("gyroLsbPerDps", lsb_per_dps, "", "Gyro output scale (LSB per deg/s): the controller's gyroLsbPerDps"),
     gyro!("gyroOutputRate", output_rate, "Hz", "Gyro output data rate: the controller's gyroOutputRate"),
-    Row::parameter("gyroSeed", VarType::Integer, "", "Seed of the gyro's noise generator (>= 0)", "gyro.seed", &|p| Value::Integer(p.gyro.seed as i32), &|p, v| {
-        p.gyro.seed = u64::try_from(v.integer()).map_err(|_| format!("must be >= 0, got {}", v.integer()))?;
-        Ok(())
-    }),
+    count_parameter!("gyroSeed", gyro.seed, u64, ">= 0", "Seed of the gyro's noise generator (>= 0)"),
     Row::output("gyroCounts", VarType::Integer, Variability::Discrete, "", &[], "The gyro's running sum of output words (LSB, wraps around): turned angle in deg = difference / (gyroLsbPerDps gyroOutputRate)", &|t| Value::Integer(t.gyro), Some(&|t, v| t.gyro = v.integer())),
     // The drive firmware's ramp and the tyre law: after the rows above, whose value references stay.
     real_parameter!("setpointRamp", drive.setpoint_ramp, "rad/s2", "Drive firmware: the PI setpoint moves toward the commanded wheel speed by at most this rate (0: no ramp)"),
-    Row::parameter("tireModel", VarType::Integer, "", "Tyre force law: 0 regularised slip-velocity law (friction-scaled stiffness), 1 brush tyre with relaxation length (stiffness independent of friction)", "tire.model", &|p| Value::Integer(p.tire.model.code()), &|p, v| {
-        p.tire.model = TireModel::from_code(v.integer()).ok_or(format!("must be 0 or 1, got {}", v.integer()))?;
-        Ok(())
-    }),
+    option_parameter!("tireModel", tire.model, TireModel, "0 or 1", "Tyre force law: 0 regularised slip-velocity law (friction-scaled stiffness), 1 brush tyre with relaxation length (stiffness independent of friction)"),
     real_parameter!("brushLongitudinalStiffness", tire.brush.longitudinal_stiffness, "", "Brush tyre: longitudinal slip stiffness per newton of load (N per unit slip per N)"),
     real_parameter!("brushCorneringStiffness", tire.brush.cornering_stiffness, "1/rad", "Brush tyre: cornering stiffness per newton of load (N per rad per N)"),
     real_parameter!("brushRelaxationLength", tire.brush.relaxation_length, "m", "Brush tyre: relaxation length of the slip"),
@@ -231,14 +222,19 @@ const MAX_PHYSICS_STEPS_PER_STEP: f64 = 2e5;
 
 /// Refuses a communication step of `step` (s) that spans more than [`MAX_PHYSICS_STEPS_PER_STEP`] physics steps
 /// of `physics_step` (s), the parameter called `name`.
-pub fn check_physics_steps(step: f64, physics_step: f64, name: &str) -> Result<(), String> {
-    let steps = step / physics_step;
-    if steps > MAX_PHYSICS_STEPS_PER_STEP {
-        return Err(format!(
-            "it spans {steps:.3e} physics steps of {name} {physics_step} s, more than the {MAX_PHYSICS_STEPS_PER_STEP:e} one doStep takes"
-        ));
-    }
-    Ok(())
+pub fn check_physics_steps(step: f64, physics_step: f64, name: &'static str) -> Result<(), StepTooLong> {
+    StepTooLong::check(step, physics_step, MAX_PHYSICS_STEPS_PER_STEP, "physics steps", name)
+}
+
+/// Why AgvPlant refuses a step or a saved state.
+#[derive(Debug, thiserror::Error)]
+pub enum PlantModelError {
+    /// The step spans too many physics steps.
+    #[error(transparent)]
+    StepTooLong(#[from] StepTooLong),
+    /// The saved state does not decode.
+    #[error(transparent)]
+    State(#[from] StateError),
 }
 
 impl Model for PlantModel {
@@ -246,6 +242,7 @@ impl Model for PlantModel {
     type Params = PhysicsParams;
     type Inputs = WheelSpeeds;
     type Outputs = GroundTruth;
+    type Error = PlantModelError;
 
     fn info() -> &'static ModelInfo {
         &INFO
@@ -263,7 +260,7 @@ impl Model for PlantModel {
         *self.plant.truth()
     }
 
-    fn do_step(&mut self, _time: f64, step: f64, setpoints: &WheelSpeeds) -> Result<(), String> {
+    fn do_step(&mut self, _time: f64, step: f64, setpoints: &WheelSpeeds) -> Result<(), PlantModelError> {
         check_physics_steps(step, self.plant.params().physics_step, "physicsStep")?;
         self.plant.step(step, *setpoints);
         Ok(())
@@ -273,8 +270,8 @@ impl Model for PlantModel {
         self.plant.save()
     }
 
-    fn load(&mut self, bytes: &[u8]) -> Result<(), String> {
-        self.plant = PhysicsPlant::load(bytes).map_err(|e| e.to_string())?;
+    fn load(&mut self, bytes: &[u8]) -> Result<(), PlantModelError> {
+        self.plant = PhysicsPlant::load(bytes)?;
         Ok(())
     }
 }
@@ -285,11 +282,11 @@ mod tests {
 
     fn refusal(name: &str, value: f64) -> String {
         let row = &ROWS[INFO.vr(name).unwrap() as usize];
-        let crate::row::Binding::Parameter { set, .. } = &row.binding else { panic!("{name} is not a parameter") };
+        let agv_fmi::row::Binding::Parameter { set, .. } = &row.binding else { panic!("{name} is not a parameter") };
         let mut params = PhysicsParams::default();
         set(&mut params, Value::Real(value)).unwrap();
         let e = PlantModel::build(params, 0.0).err().unwrap_or_else(|| panic!("{name} = {value} was accepted"));
-        crate::naming::refusal(ROWS, &e.name, &e.reason)
+        agv_fmi::naming::refusal(ROWS, &e.name, &e.reason)
     }
 
     #[test]
@@ -336,7 +333,7 @@ mod tests {
         // The start values build the default plant, without a zone.
         let mut params = PhysicsParams::default();
         for row in ROWS {
-            if let crate::row::Binding::Parameter { set, get, .. } = &row.binding {
+            if let agv_fmi::row::Binding::Parameter { set, get, .. } = &row.binding {
                 set(&mut params, get(&PhysicsParams::default())).unwrap();
             }
         }
@@ -360,7 +357,7 @@ mod tests {
         params.body.payload_mass = 80.0;
         params.body.payload_x = 1.0;
         let e = PlantModel::build(params, 0.0).err().unwrap();
-        let tip = crate::naming::refusal(ROWS, &e.name, &e.reason);
+        let tip = agv_fmi::naming::refusal(ROWS, &e.name, &e.reason);
         assert!(tip.contains("payloadMass") && tip.contains("tip"), "{tip}");
     }
 }

@@ -3,19 +3,19 @@
 //! (`controller.k2`, `plant.frictionCoefficient`, `plant.x`): its table is the parts' tables, not a copy. Its
 //! own outputs are the true tracking errors and the odometry drift, which need both parts.
 
-use crate::model::{Model, ModelInfo};
-use crate::models::controller::{check_clock, ControllerModel, ROWS as CONTROLLER_ROWS};
-use crate::models::plant::{check_physics_steps, without_empty_zone, ROWS as PLANT_ROWS};
-use crate::row::{Binding, Get, Put, Row};
-use crate::variable::{Value, VarType, Variability};
 use agv_controller::odometry::Measurements;
 use agv_controller::params::ParamError;
 use agv_controller::sampled::ControllerState;
 use agv_controller::tracking::TrackingError;
 use agv_controller::{ControlOutput, ControllerParams, SampledController};
-use agv_plant::physics::GroundTruth;
+use agv_fmi::model::{Model, ModelInfo, StepTooLong};
+use agv_fmi::row::{Binding, Get, Put, Row};
+use agv_fmi::variable::{Value, VarType, Variability};
+use agv_fmu_controller_model::{check_clock, ControllerModel, ROWS as CONTROLLER_ROWS};
+use agv_fmu_plant_model::{check_physics_steps, without_empty_zone, ROWS as PLANT_ROWS};
+use agv_plant::physics::{GroundTruth, StateError};
 use agv_plant::{PhysicsParams, PhysicsPlant, Plant};
-use agv_sim::{metrics, ClosedLoop, Coupling, Row as Sample};
+use agv_sim::{metrics, ClosedLoop, Coupling, Row as Sample, StepError};
 use serde::{Deserialize, Serialize};
 use std::sync::LazyLock;
 
@@ -185,11 +185,29 @@ impl SystemModel {
     }
 }
 
+/// Why AgvSystem refuses a step or a saved state.
+#[derive(Debug, thiserror::Error)]
+pub enum SystemModelError {
+    /// The step spans too many physics steps.
+    #[error(transparent)]
+    StepTooLong(#[from] StepTooLong),
+    /// The closed loop could not go on (the native parts never fail a step).
+    #[error(transparent)]
+    Loop(#[from] StepError),
+    /// The saved state does not decode.
+    #[error("{0}")]
+    State(#[from] bincode::Error),
+    /// The saved plant state does not decode.
+    #[error(transparent)]
+    PlantState(#[from] StateError),
+}
+
 impl Model for SystemModel {
     const NAME: &'static str = "AgvSystem";
     type Params = SystemParams;
     type Inputs = ();
     type Outputs = SystemOutputs;
+    type Error = SystemModelError;
 
     fn info() -> &'static ModelInfo {
         &INFO
@@ -226,14 +244,14 @@ impl Model for SystemModel {
         }
     }
 
-    fn do_step(&mut self, time: f64, step: f64, _: &()) -> Result<(), String> {
+    fn do_step(&mut self, time: f64, step: f64, _: &()) -> Result<(), SystemModelError> {
         let end = time + step;
         check_physics_steps(step, self.closed.plant().params().physics_step, "plant.physicsStep")?;
         let tolerance = self.tolerance(end);
         let last = &mut self.last;
         let mut on_sample = |sample: &Sample| *last = sample.control;
         // The native plant and controller never fail a step.
-        self.closed.advance_to((self.start_time, time, end), tolerance, &mut on_sample).map_err(|e| e.to_string())
+        Ok(self.closed.advance_to((self.start_time, time, end), tolerance, &mut on_sample)?)
     }
 
     fn save(&self) -> Vec<u8> {
@@ -245,11 +263,11 @@ impl Model for SystemModel {
         bincode::serialize(&saved).expect("plain data serializes")
     }
 
-    fn load(&mut self, bytes: &[u8]) -> Result<(), String> {
-        let saved: SavedLoop = bincode::deserialize(bytes).map_err(|e| e.to_string())?;
+    fn load(&mut self, bytes: &[u8]) -> Result<(), SystemModelError> {
+        let saved: SavedLoop = bincode::deserialize(bytes)?;
         self.closed.controller_mut().set_state(saved.controller);
         self.last = saved.last;
-        *self.closed.plant_mut() = PhysicsPlant::load(&saved.plant).map_err(|e| e.to_string())?;
+        *self.closed.plant_mut() = PhysicsPlant::load(&saved.plant)?;
         self.closed.hold_commands(saved.last.wheel_commands);
         Ok(())
     }
@@ -286,6 +304,6 @@ mod tests {
         )
         .err()
         .unwrap();
-        assert!(crate::naming::refusal(&ROWS, &e.name, &e.reason).starts_with("plant.physicsStep: must be in"));
+        assert!(agv_fmi::naming::refusal(&ROWS, &e.name, &e.reason).starts_with("plant.physicsStep: must be in"));
     }
 }

@@ -2,17 +2,19 @@
 //! keeps the list of the states it handed out: a pointer is used only if it is on that list, so a freed,
 //! foreign or garbage pointer is refused without being read, and freeInstance frees what is left.
 
-use super::{refuse, slice, slice_mut, write_out, Live};
-use agv_fmu::instance::Outcome;
+use super::call::{refuse, slice, slice_mut, write_out};
+use super::handle::Live;
+use crate::instance::Outcome;
+use crate::Model;
 use std::ffi::c_void;
 
 /// The state behind `ptr` if this instance handed it out.
-fn find(live: &Live, ptr: *mut c_void) -> Option<*mut Vec<u8>> {
+fn find<M: Model>(live: &Live<M>, ptr: *mut c_void) -> Option<*mut Vec<u8>> {
     live.states.iter().copied().find(|s| *s as *mut c_void == ptr)
 }
 
 /// The bytes of a state of this instance.
-fn bytes(live: &Live, ptr: *mut c_void) -> Outcome<&Vec<u8>> {
+fn bytes<M: Model>(live: &Live<M>, ptr: *mut c_void) -> Outcome<&Vec<u8>> {
     match find(live, ptr) {
         // SAFETY: on the list, so made by Box::into_raw and not freed.
         Some(state) => Ok(unsafe { &*state }),
@@ -24,7 +26,7 @@ fn bytes(live: &Live, ptr: *mut c_void) -> Outcome<&Vec<u8>> {
 ///
 /// # Safety
 /// `state` NULL or writable.
-unsafe fn store(live: &mut Live, state: *mut *mut c_void, data: Vec<u8>) -> Outcome<()> {
+unsafe fn store<M: Model>(live: &mut Live<M>, state: *mut *mut c_void, data: Vec<u8>) -> Outcome<()> {
     if state.is_null() {
         return refuse("FMU state pointer is NULL");
     }
@@ -46,13 +48,13 @@ unsafe fn store(live: &mut Live, state: *mut *mut c_void, data: Vec<u8>) -> Outc
 ///
 /// # Safety
 /// `state` NULL or writable.
-pub(crate) unsafe fn get(live: &mut Live, state: *mut *mut c_void) -> Outcome<()> {
+pub(crate) unsafe fn get<M: Model>(live: &mut Live<M>, state: *mut *mut c_void) -> Outcome<()> {
     let data = live.snapshot()?;
     store(live, state, data)
 }
 
 /// Restores the instance from `state`.
-pub(crate) fn set(live: &mut Live, state: *mut c_void) -> Outcome<()> {
+pub(crate) fn set<M: Model>(live: &mut Live<M>, state: *mut c_void) -> Outcome<()> {
     let data = bytes(live, state)?.clone();
     live.restore(&data)
 }
@@ -61,7 +63,7 @@ pub(crate) fn set(live: &mut Live, state: *mut c_void) -> Outcome<()> {
 ///
 /// # Safety
 /// `state` NULL or writable.
-pub(crate) unsafe fn free(live: &mut Live, state: *mut *mut c_void) -> Outcome<()> {
+pub(crate) unsafe fn free<M: Model>(live: &mut Live<M>, state: *mut *mut c_void) -> Outcome<()> {
     if state.is_null() || (*state).is_null() {
         return Ok(());
     }
@@ -79,7 +81,7 @@ pub(crate) unsafe fn free(live: &mut Live, state: *mut *mut c_void) -> Outcome<(
 ///
 /// # Safety
 /// `size` NULL or writable.
-pub(crate) unsafe fn size(live: &Live, state: *mut c_void, size: *mut usize) -> Outcome<()> {
+pub(crate) unsafe fn size<M: Model>(live: &Live<M>, state: *mut c_void, size: *mut usize) -> Outcome<()> {
     write_out(size, bytes(live, state)?.len(), "size")
 }
 
@@ -87,7 +89,7 @@ pub(crate) unsafe fn size(live: &Live, state: *mut c_void, size: *mut usize) -> 
 ///
 /// # Safety
 /// `out` NULL or writable for `size` bytes.
-pub(crate) unsafe fn serialize(live: &Live, state: *mut c_void, out: *mut u8, size: usize) -> Outcome<()> {
+pub(crate) unsafe fn serialize<M: Model>(live: &Live<M>, state: *mut c_void, out: *mut u8, size: usize) -> Outcome<()> {
     let data = bytes(live, state)?;
     if size < data.len() {
         return refuse(format!("buffer of {size} bytes is smaller than the state's {}", data.len()));
@@ -100,8 +102,8 @@ pub(crate) unsafe fn serialize(live: &Live, state: *mut c_void, out: *mut u8, si
 ///
 /// # Safety
 /// `data` NULL or readable for `size` bytes; `state` NULL or writable.
-pub(crate) unsafe fn deserialize(
-    live: &mut Live,
+pub(crate) unsafe fn deserialize<M: Model>(
+    live: &mut Live<M>,
     data: *const u8,
     size: usize,
     state: *mut *mut c_void,

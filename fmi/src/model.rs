@@ -2,7 +2,7 @@
 
 use crate::row::{Binding, Row};
 use crate::variable::Variable;
-use agv_controller::params::ParamError;
+use agv_core::param::ParamError;
 
 /// Static facts about a model, for the model description and the checks of the FMI layer.
 #[derive(Debug)]
@@ -103,6 +103,8 @@ pub trait Model: Sized {
     type Inputs: Default + 'static;
     /// What the model computes at a communication point.
     type Outputs: 'static;
+    /// Why the model refuses a step or a saved state; its text goes to the importer's log.
+    type Error: std::error::Error;
 
     /// The model's static facts.
     fn info() -> &'static ModelInfo;
@@ -125,11 +127,40 @@ pub trait Model: Sized {
 
     /// Advances from `time` over `step` (s), `inputs` held. Refuses a step it will not take before changing
     /// anything.
-    fn do_step(&mut self, time: f64, step: f64, inputs: &Self::Inputs) -> Result<(), String>;
+    fn do_step(&mut self, time: f64, step: f64, inputs: &Self::Inputs) -> Result<(), Self::Error>;
 
     /// The model's changing state as bytes.
     fn save(&self) -> Vec<u8>;
 
     /// Restores a state from [`Model::save`] of a model built with the same parameters.
-    fn load(&mut self, bytes: &[u8]) -> Result<(), String>;
+    fn load(&mut self, bytes: &[u8]) -> Result<(), Self::Error>;
+}
+
+/// A communication step that would take more of the model's own steps than one doStep does: refused rather
+/// than left to run for minutes.
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+#[error("it spans {count:.3e} {unit} of {name} {size} s, more than the {limit:e} one doStep takes")]
+pub struct StepTooLong {
+    /// The model's steps the communication step spans.
+    pub count: f64,
+    /// What the model's steps are (`"physics steps"`, `"samples"`).
+    pub unit: &'static str,
+    /// The parameter that sets their size, as the FMU names it (`physicsStep`).
+    pub name: &'static str,
+    /// Their size (s).
+    pub size: f64,
+    /// Most of them one doStep takes.
+    pub limit: f64,
+}
+
+impl StepTooLong {
+    /// Refuses a step of `step` (s) that spans more than `limit` of the model's `unit` of `size` (s), set by
+    /// the parameter `name`.
+    pub fn check(step: f64, size: f64, limit: f64, unit: &'static str, name: &'static str) -> Result<(), Self> {
+        let count = step / size;
+        if count > limit {
+            return Err(StepTooLong { count, unit, name, size, limit });
+        }
+        Ok(())
+    }
 }

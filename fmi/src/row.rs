@@ -11,7 +11,17 @@ pub type Get<T> = &'static (dyn Fn(&T) -> Value + Sync);
 /// Writes a value into a `T`.
 pub type Put<T> = &'static (dyn Fn(&mut T, Value) + Sync);
 /// Writes a value into a `T`, refusing one the field cannot hold.
-pub type TryPut<T> = &'static (dyn Fn(&mut T, Value) -> Result<(), String> + Sync);
+pub type TryPut<T> = &'static (dyn Fn(&mut T, Value) -> Result<(), FieldError> + Sync);
+
+/// An Integer value that a parameter's field cannot hold: a negative count, an option code outside its set.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("must be {allowed}, got {got}")]
+pub struct FieldError {
+    /// What the field holds, as the message says it (`"> 0"`, `"0, 1 or 2"`).
+    pub allowed: &'static str,
+    /// The value refused.
+    pub got: i32,
+}
 
 /// How a row's value reaches the model: through a field of its parameters `P`, its inputs `I` or its outputs `O`.
 pub enum Binding<P: 'static, I: 'static, O: 'static> {
@@ -145,6 +155,50 @@ macro_rules! real_parameter {
             &|p| $crate::variable::Value::Real(p.$head $(.$tail)*),
             &|p, v| {
                 p.$head $(.$tail)* = v.real();
+                Ok(())
+            },
+        )
+    };
+}
+
+/// An Integer parameter row of an option that the model codes as a number (`code()` and `from_code()` of
+/// `$option`): `option_parameter!("tireModel", tire.model, TireModel, "0 or 1", "...")`. A code outside the
+/// set is refused with `must be $allowed`.
+#[macro_export]
+macro_rules! option_parameter {
+    ($name:literal, $head:ident $(. $tail:ident)*, $option:ty, $allowed:literal, $description:literal) => {
+        $crate::row::Row::parameter(
+            $name,
+            $crate::variable::VarType::Integer,
+            "",
+            $description,
+            concat!(stringify!($head) $(, ".", stringify!($tail))*),
+            &|p| $crate::variable::Value::Integer(p.$head $(.$tail)*.code()),
+            &|p, v| {
+                let refused = $crate::row::FieldError { allowed: $allowed, got: v.integer() };
+                p.$head $(.$tail)* = <$option>::from_code(v.integer()).ok_or(refused)?;
+                Ok(())
+            },
+        )
+    };
+}
+
+/// An Integer parameter row of a count held in an unsigned field (`$int`: `u32`, `u64`):
+/// `count_parameter!("gyroSeed", gyro.seed, u64, ">= 0", "...")`. A negative value is refused with
+/// `must be $allowed`.
+#[macro_export]
+macro_rules! count_parameter {
+    ($name:literal, $head:ident $(. $tail:ident)*, $int:ty, $allowed:literal, $description:literal) => {
+        $crate::row::Row::parameter(
+            $name,
+            $crate::variable::VarType::Integer,
+            "",
+            $description,
+            concat!(stringify!($head) $(, ".", stringify!($tail))*),
+            &|p| $crate::variable::Value::Integer(p.$head $(.$tail)* as i32),
+            &|p, v| {
+                let refused = $crate::row::FieldError { allowed: $allowed, got: v.integer() };
+                p.$head $(.$tail)* = <$int>::try_from(v.integer()).map_err(|_| refused)?;
                 Ok(())
             },
         )

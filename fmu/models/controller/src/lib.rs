@@ -5,10 +5,6 @@
 //! instants they hold the last sample's values. A doStep takes every sample instant in [t, t + h), using the
 //! inputs set at t for instants after t.
 
-use crate::model::{Model, ModelInfo};
-use crate::row::Row;
-use crate::variable::{Value, VarType, Variability};
-use crate::{real_output, real_parameter};
 use agv_controller::ekf::{BIAS, RADIUS_RATIO, SCALE, THETA, X, Y};
 use agv_controller::estimator::Estimator;
 use agv_controller::limits::{LimitFlags, LimitMode};
@@ -18,6 +14,10 @@ use agv_controller::params::{GainSchedule, IDEAL_GYRO_SCALE};
 use agv_controller::profile::SpeedProfile;
 use agv_controller::sampled::ControllerState;
 use agv_controller::{ControlOutput, ControllerParams, SampledController};
+use agv_fmi::model::{Model, ModelInfo, StepTooLong};
+use agv_fmi::row::Row;
+use agv_fmi::variable::{Value, VarType, Variability};
+use agv_fmi::{count_parameter, option_parameter, real_output, real_parameter};
 use std::sync::LazyLock;
 
 /// Outputs computed from the sensor readings set at a sample instant.
@@ -99,10 +99,7 @@ pub static ROWS: &[ControllerRow] = &[
     real_parameter!("referenceSpeed", reference_speed, "m/s", "Speed vr of the reference point along the path (eq. 5): constant with speedProfile 0, the cruise speed of the limited profile with 1"),
     real_parameter!("vMax", v_max, "m/s", "Limit on |v|"),
     real_parameter!("wMax", w_max, "rad/s", "Limit on |w|"),
-    Row::parameter("encoderCountsPerRev", VarType::Integer, "", "Encoder counts per wheel revolution (eq. 11, 12)", "encoder_counts_per_rev", &|p| Value::Integer(p.encoder_counts_per_rev as i32), &|p, v| {
-        p.encoder_counts_per_rev = u32::try_from(v.integer()).map_err(|_| format!("must be > 0, got {}", v.integer()))?;
-        Ok(())
-    }),
+    count_parameter!("encoderCountsPerRev", encoder_counts_per_rev, u32, "> 0", "Encoder counts per wheel revolution (eq. 11, 12)"),
     real_parameter!("startX", start.x, "m", "Path start A, x"),
     real_parameter!("startY", start.y, "m", "Path start A, y"),
     real_parameter!("startTheta", start.theta, "rad", "Path start A, heading"),
@@ -122,14 +119,8 @@ pub static ROWS: &[ControllerRow] = &[
     real_parameter!("initialX", initial_estimate.x, "m", "Initial pose estimate of the odometry, x (eq. 13)"),
     real_parameter!("initialY", initial_estimate.y, "m", "Initial pose estimate of the odometry, y (eq. 13)"),
     real_parameter!("initialTheta", initial_estimate.theta, "rad", "Initial pose estimate of the odometry, heading (eq. 13)"),
-    Row::parameter("odometryMethod", VarType::Integer, "", "Odometry update: 0 Euler (eq. 13), 1 midpoint, 2 exact arc", "odometry_method", &|p| Value::Integer(p.odometry_method.code()), &|p, v| {
-        p.odometry_method = OdometryMethod::from_code(v.integer()).ok_or(format!("must be 0, 1 or 2, got {}", v.integer()))?;
-        Ok(())
-    }),
-    Row::parameter("limitMode", VarType::Integer, "", "Limits: 0 clip v and w each, 1 scale (v, w) together (keeps w/v)", "limit_mode", &|p| Value::Integer(p.limit_mode.code()), &|p, v| {
-        p.limit_mode = LimitMode::from_code(v.integer()).ok_or(format!("must be 0 or 1, got {}", v.integer()))?;
-        Ok(())
-    }),
+    option_parameter!("odometryMethod", odometry_method, OdometryMethod, "0, 1 or 2", "Odometry update: 0 Euler (eq. 13), 1 midpoint, 2 exact arc"),
+    option_parameter!("limitMode", limit_mode, LimitMode, "0 or 1", "Limits: 0 clip v and w each, 1 scale (v, w) together (keeps w/v)"),
     Row::input("encoderLeft", VarType::Integer, "", "Cumulative encoder count of the left wheel (wraps around)", &|c| Value::Integer(c.encoders.left), &|c, v| c.encoders.left = v.integer()),
     Row::input("encoderRight", VarType::Integer, "", "Cumulative encoder count of the right wheel (wraps around)", &|c| Value::Integer(c.encoders.right), &|c, v| c.encoders.right = v.integer()),
     real_output!("wheelSpeedRightCmd", Discrete, "rad/s", FEEDTHROUGH, wheel_commands.right, "Right wheel speed command, (v + b w) / r (eq. 4)"),
@@ -154,16 +145,10 @@ pub static ROWS: &[ControllerRow] = &[
     })),
     Row::output("finished", VarType::Boolean, Variability::Discrete, "", &[], "True once the reference has reached the goal", &|o| Value::Boolean(o.reference.finished), Some(&|o, v| o.reference.finished = v.boolean())),
     // Last, so that the value references of the variables before it stay those of earlier releases.
-    Row::parameter("commandDelaySamples", VarType::Integer, "", "Samples before a command acts: 0 the paper's timing; 1 it acts from the next sample (a Jacobi master, a bus), and the controller aims it at its pose predicted one sample ahead: outputs then no longer change with the counts set at that point", "command_delay_samples", &|p| Value::Integer(p.command_delay_samples as i32), &|p, v| {
-        p.command_delay_samples = u32::try_from(v.integer()).map_err(|_| format!("must be 0 or 1, got {}", v.integer()))?;
-        Ok(())
-    }),
+    count_parameter!("commandDelaySamples", command_delay_samples, u32, "0 or 1", "Samples before a command acts: 0 the paper's timing; 1 it acts from the next sample (a Jacobi master, a bus), and the controller aims it at its pose predicted one sample ahead: outputs then no longer change with the counts set at that point"),
     // The gyro, the estimators and the gain schedule: after the rows above, whose value references stay.
     Row::input("gyroCounts", VarType::Integer, "", "The gyro's running sum of output words (LSB, wraps around): AgvPlant's gyroCounts", &|c| Value::Integer(c.gyro), &|c, v| c.gyro = v.integer()),
-    Row::parameter("estimator", VarType::Integer, "", "Pose estimator: 0 encoders (eq. 11-13), 1 gyrodometry (Borenstein and Feng 1996), 2 EKF over (x, y, theta, gyro bias and scale error, the counts' quantisation)", "estimator", &|p| Value::Integer(p.estimator.code()), &|p, v| {
-        p.estimator = Estimator::from_code(v.integer()).ok_or(format!("must be 0, 1 or 2, got {}", v.integer()))?;
-        Ok(())
-    }),
+    option_parameter!("estimator", estimator, Estimator, "0, 1 or 2", "Pose estimator: 0 encoders (eq. 11-13), 1 gyrodometry (Borenstein and Feng 1996), 2 EKF over (x, y, theta, gyro bias and scale error, the counts' quantisation)"),
     Row::parameter("gyroLsbPerDps", VarType::Real, "", "The gyro's output scale (LSB per deg/s), as AgvPlant's gyroLsbPerDps", "gyro_lsb_per_dps", &|p| Value::Real(p.gyro_lsb_per_dps.unwrap_or(IDEAL_GYRO_SCALE.0)), &|p, v| {
         p.gyro_lsb_per_dps = Some(v.real());
         Ok(())
@@ -177,10 +162,7 @@ pub static ROWS: &[ControllerRow] = &[
     real_parameter!("ekfEncoderNoise", ekf_encoder_noise, "m", "EKF: slip, the variance of a wheel's ground travel against its encoder's per metre travelled (m2/m)"),
     gyro_noise!("ekfGyroNoiseDensity", ekf_gyro_noise_density, noise_density, "EKF: the gyro's angle random walk (deg/s/sqrt(Hz)), as AgvPlant's gyroNoiseDensity"),
     gyro_noise!("ekfBiasRandomWalk", ekf_bias_random_walk, bias_random_walk, "EKF: the gyro bias's random walk (deg/s/sqrt(s)): AgvPlant's gyroBiasInstability / 0.6174 * sqrt(2 / gyroBiasCorrelationTime)"),
-    Row::parameter("gainSchedule", VarType::Integer, "", "Gains: 0 k1, k2, k3 as given; 1 damping: k2 and k3 that place the sampled loop's poles at naturalFrequency and dampingRatio", "gain_schedule", &|p| Value::Integer(p.gain_schedule.code()), &|p, v| {
-        p.gain_schedule = GainSchedule::from_code(v.integer()).ok_or(format!("must be 0 or 1, got {}", v.integer()))?;
-        Ok(())
-    }),
+    option_parameter!("gainSchedule", gain_schedule, GainSchedule, "0 or 1", "Gains: 0 k1, k2, k3 as given; 1 damping: k2 and k3 that place the sampled loop's poles at naturalFrequency and dampingRatio"),
     real_parameter!("naturalFrequency", natural_frequency, "rad/s", "Damping schedule: natural frequency of the lateral-heading loop"),
     real_parameter!("dampingRatio", damping_ratio, "", "Damping schedule: damping ratio of the lateral-heading loop"),
     real_output!("gyroBias", Discrete, "rad/s", FEEDTHROUGH, bias, "The estimator's gyro bias: from the standstill, then the EKF's"),
@@ -198,10 +180,7 @@ pub static ROWS: &[ControllerRow] = &[
         Ok(())
     }),
     // The speed profile: after the rows above, whose value references stay.
-    Row::parameter("speedProfile", VarType::Integer, "", "Speed profile along the path: 0 step (the paper's: vr steps to referenceSpeed and back to 0), 1 limited in acceleration, jerk, lateral acceleration and, with designFriction, the friction circle", "speed_profile", &|p| Value::Integer(p.speed_profile.code()), &|p, v| {
-        p.speed_profile = SpeedProfile::from_code(v.integer()).ok_or(format!("must be 0 or 1, got {}", v.integer()))?;
-        Ok(())
-    }),
+    option_parameter!("speedProfile", speed_profile, SpeedProfile, "0 or 1", "Speed profile along the path: 0 step (the paper's: vr steps to referenceSpeed and back to 0), 1 limited in acceleration, jerk, lateral acceleration and, with designFriction, the friction circle"),
     real_parameter!("maxAcceleration", max_acceleration, "m/s2", "Limited profile: largest acceleration along the path"),
     real_parameter!("maxDeceleration", max_deceleration, "m/s2", "Limited profile: largest deceleration along the path (positive)"),
     real_parameter!("maxJerk", max_jerk, "m/s3", "Limited profile: largest jerk (the S-curve at start and stop)"),
@@ -289,11 +268,23 @@ pub fn check_clock(params: &ControllerParams, start_time: f64) -> Result<(), Par
     Ok(())
 }
 
+/// Why AgvController refuses a step or a saved state.
+#[derive(Debug, thiserror::Error)]
+pub enum ControllerModelError {
+    /// The step spans too many samples.
+    #[error(transparent)]
+    StepTooLong(#[from] StepTooLong),
+    /// The saved state does not decode.
+    #[error("{0}")]
+    State(#[from] bincode::Error),
+}
+
 impl Model for ControllerModel {
     const NAME: &'static str = "AgvController";
     type Params = ControllerParams;
     type Inputs = Measurements;
     type Outputs = ControlOutput;
+    type Error = ControllerModelError;
 
     fn info() -> &'static ModelInfo {
         &INFO
@@ -322,13 +313,11 @@ impl Model for ControllerModel {
         }
     }
 
-    fn do_step(&mut self, time: f64, step: f64, counts: &Measurements) -> Result<(), String> {
+    fn do_step(&mut self, time: f64, step: f64, counts: &Measurements) -> Result<(), ControllerModelError> {
         let end = time + step;
         let sample_time = self.controller.params().sample_time;
-        let due = (end - self.next_sample_time()) / sample_time;
-        if due > MAX_SAMPLES_PER_STEP {
-            return Err(format!("it spans {due:.3e} samples of sampleTime {sample_time} s, more than the {MAX_SAMPLES_PER_STEP:e} one doStep takes"));
-        }
+        let due = end - self.next_sample_time();
+        StepTooLong::check(due, sample_time, MAX_SAMPLES_PER_STEP, "samples", "sampleTime")?;
         let tolerance = self.tolerance(end);
         while self.next_sample_time() < end - tolerance {
             self.last = self.controller.sample(*counts);
@@ -340,8 +329,8 @@ impl Model for ControllerModel {
         bincode::serialize(&(self.controller.state(), &self.last)).expect("plain data serializes")
     }
 
-    fn load(&mut self, bytes: &[u8]) -> Result<(), String> {
-        let (state, last): (ControllerState, ControlOutput) = bincode::deserialize(bytes).map_err(|e| e.to_string())?;
+    fn load(&mut self, bytes: &[u8]) -> Result<(), ControllerModelError> {
+        let (state, last): (ControllerState, ControlOutput) = bincode::deserialize(bytes)?;
         self.controller.set_state(state);
         self.last = last;
         Ok(())
@@ -355,12 +344,12 @@ mod tests {
     fn refusal(name: &str, value: f64) -> String {
         let vr = INFO.vr(name).unwrap() as usize;
         let mut params = ControllerParams::default();
-        let crate::row::Binding::Parameter { set, key, .. } = &ROWS[vr].binding else {
+        let agv_fmi::row::Binding::Parameter { set, key, .. } = &ROWS[vr].binding else {
             panic!("{name} is not a parameter")
         };
         set(&mut params, Value::Real(value)).unwrap();
         let e = ControllerModel::build(params, 0.0).err().unwrap_or_else(|| panic!("{key} = {value} was accepted"));
-        crate::naming::refusal(ROWS, &e.name, &e.reason)
+        agv_fmi::naming::refusal(ROWS, &e.name, &e.reason)
     }
 
     #[test]
@@ -388,8 +377,8 @@ mod tests {
         let mut params = ControllerParams::default();
         params.goal = params.start;
         let e = ControllerModel::build(params, 0.0).err().unwrap();
-        assert!(crate::naming::refusal(ROWS, &e.name, &e.reason).starts_with("goalX, goalY"));
+        assert!(agv_fmi::naming::refusal(ROWS, &e.name, &e.reason).starts_with("goalX, goalY"));
         let e = ControllerModel::build(ControllerParams::default(), 1e15).err().unwrap();
-        assert!(crate::naming::refusal(ROWS, &e.name, &e.reason).starts_with("sampleTime: "));
+        assert!(agv_fmi::naming::refusal(ROWS, &e.name, &e.reason).starts_with("sampleTime: "));
     }
 }

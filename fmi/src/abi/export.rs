@@ -1,0 +1,361 @@
+//! `export_fmu!`: a model's shared library in one line. The macro defines every FMI 2.0 and FMI 3.0
+//! Co-Simulation function as a C symbol that forwards to its namesake in [`crate::abi::fmi2`] or
+//! [`crate::abi::fmi3`] for the model given, and checks each symbol's type against the standard's headers
+//! (fmi-sys's `...TYPE` definitions). This list is the only place that names the C symbols; their bodies are
+//! written once, generic over the model.
+
+/// Exports `$model` (a type implementing [`crate::Model`]) as an FMU's shared library, in a `cdylib` crate:
+///
+/// ```ignore
+/// agv_fmi::export_fmu!(agv_fmu_plant_model::PlantModel);
+/// ```
+///
+/// The crate's build script should limit the exported symbols to `fmi2*` and `fmi3*` (see
+/// `fmi/cdylib/build.rs`).
+#[macro_export]
+macro_rules! export_fmu {
+    ($model:ty) => {
+        const _: () = {
+            use ::std::ffi::c_char;
+            use $crate::abi::fmi_sys::fmi2::*;
+            use $crate::abi::fmi_sys::fmi3::*;
+            type Exported = $model;
+            $crate::forward_plain! { $crate::abi::fmi2; Exported;
+                fmi2GetTypesPlatform: fmi2GetTypesPlatformTYPE () -> *const c_char;
+                fmi2GetVersion: fmi2GetVersionTYPE () -> *const c_char;
+            }
+            $crate::forward_generic! { $crate::abi::fmi2; Exported;
+                fmi2Instantiate: fmi2InstantiateTYPE (
+                    instance_name: fmi2String, fmu_type: fmi2Type, guid: fmi2String, resource_location: fmi2String,
+                    functions: *const fmi2CallbackFunctions, visible: fmi2Boolean, logging_on: fmi2Boolean
+                ) -> fmi2Component;
+                fmi2FreeInstance: fmi2FreeInstanceTYPE (c: fmi2Component) -> ();
+                fmi2SetDebugLogging: fmi2SetDebugLoggingTYPE (
+                    c: fmi2Component, logging_on: fmi2Boolean, n: usize, categories: *const fmi2String
+                ) -> fmi2Status;
+                fmi2SetupExperiment: fmi2SetupExperimentTYPE (
+                    c: fmi2Component, tolerance_defined: fmi2Boolean, tolerance: fmi2Real, start_time: fmi2Real,
+                    stop_time_defined: fmi2Boolean, stop_time: fmi2Real
+                ) -> fmi2Status;
+                fmi2EnterInitializationMode: fmi2EnterInitializationModeTYPE (c: fmi2Component) -> fmi2Status;
+                fmi2ExitInitializationMode: fmi2ExitInitializationModeTYPE (c: fmi2Component) -> fmi2Status;
+                fmi2Terminate: fmi2TerminateTYPE (c: fmi2Component) -> fmi2Status;
+                fmi2Reset: fmi2ResetTYPE (c: fmi2Component) -> fmi2Status;
+                fmi2GetReal: fmi2GetRealTYPE (
+                    c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Real
+                ) -> fmi2Status;
+                fmi2GetInteger: fmi2GetIntegerTYPE (
+                    c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Integer
+                ) -> fmi2Status;
+                fmi2GetBoolean: fmi2GetBooleanTYPE (
+                    c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Boolean
+                ) -> fmi2Status;
+                fmi2GetString: fmi2GetStringTYPE (
+                    c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2String
+                ) -> fmi2Status;
+                fmi2SetReal: fmi2SetRealTYPE (
+                    c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2Real
+                ) -> fmi2Status;
+                fmi2SetInteger: fmi2SetIntegerTYPE (
+                    c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2Integer
+                ) -> fmi2Status;
+                fmi2SetBoolean: fmi2SetBooleanTYPE (
+                    c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2Boolean
+                ) -> fmi2Status;
+                fmi2SetString: fmi2SetStringTYPE (
+                    c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2String
+                ) -> fmi2Status;
+                fmi2GetFMUstate: fmi2GetFMUstateTYPE (c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status;
+                fmi2SetFMUstate: fmi2SetFMUstateTYPE (c: fmi2Component, state: fmi2FMUstate) -> fmi2Status;
+                fmi2FreeFMUstate: fmi2FreeFMUstateTYPE (c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status;
+                fmi2SerializedFMUstateSize: fmi2SerializedFMUstateSizeTYPE (
+                    c: fmi2Component, state: fmi2FMUstate, size: *mut usize
+                ) -> fmi2Status;
+                fmi2SerializeFMUstate: fmi2SerializeFMUstateTYPE (
+                    c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize
+                ) -> fmi2Status;
+                fmi2DeSerializeFMUstate: fmi2DeSerializeFMUstateTYPE (
+                    c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate
+                ) -> fmi2Status;
+                fmi2GetDirectionalDerivative: fmi2GetDirectionalDerivativeTYPE (
+                    c: fmi2Component, unknown: *const fmi2ValueReference, n_unknown: usize,
+                    known: *const fmi2ValueReference, n_known: usize, dv_known: *const fmi2Real,
+                    dv_unknown: *mut fmi2Real
+                ) -> fmi2Status;
+                fmi2SetRealInputDerivatives: fmi2SetRealInputDerivativesTYPE (
+                    c: fmi2Component, vr: *const fmi2ValueReference, n: usize, order: *const fmi2Integer,
+                    value: *const fmi2Real
+                ) -> fmi2Status;
+                fmi2GetRealOutputDerivatives: fmi2GetRealOutputDerivativesTYPE (
+                    c: fmi2Component, vr: *const fmi2ValueReference, n: usize, order: *const fmi2Integer,
+                    value: *mut fmi2Real
+                ) -> fmi2Status;
+                fmi2DoStep: fmi2DoStepTYPE (
+                    c: fmi2Component, current: fmi2Real, step: fmi2Real, no_set_prior: fmi2Boolean
+                ) -> fmi2Status;
+                fmi2CancelStep: fmi2CancelStepTYPE (c: fmi2Component) -> fmi2Status;
+                fmi2GetStatus: fmi2GetStatusTYPE (
+                    c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Status
+                ) -> fmi2Status;
+                fmi2GetRealStatus: fmi2GetRealStatusTYPE (
+                    c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Real
+                ) -> fmi2Status;
+                fmi2GetIntegerStatus: fmi2GetIntegerStatusTYPE (
+                    c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Integer
+                ) -> fmi2Status;
+                fmi2GetBooleanStatus: fmi2GetBooleanStatusTYPE (
+                    c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean
+                ) -> fmi2Status;
+                fmi2GetStringStatus: fmi2GetStringStatusTYPE (
+                    c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2String
+                ) -> fmi2Status;
+            }
+            $crate::forward_plain! { $crate::abi::fmi3; Exported;
+                fmi3GetVersion: fmi3GetVersionTYPE () -> *const c_char;
+                fmi3InstantiateModelExchange: fmi3InstantiateModelExchangeTYPE (
+                    name: fmi3String, token: fmi3String, resource_path: fmi3String, visible: fmi3Boolean,
+                    logging_on: fmi3Boolean, environment: fmi3InstanceEnvironment,
+                    log_message: fmi3LogMessageCallback
+                ) -> fmi3Instance;
+                fmi3InstantiateScheduledExecution: fmi3InstantiateScheduledExecutionTYPE (
+                    name: fmi3String, token: fmi3String, resource_path: fmi3String, visible: fmi3Boolean,
+                    logging_on: fmi3Boolean, environment: fmi3InstanceEnvironment,
+                    log_message: fmi3LogMessageCallback, clock_update: fmi3ClockUpdateCallback,
+                    lock: fmi3LockPreemptionCallback, unlock: fmi3UnlockPreemptionCallback
+                ) -> fmi3Instance;
+            }
+            $crate::forward_generic! { $crate::abi::fmi3; Exported;
+                fmi3InstantiateCoSimulation: fmi3InstantiateCoSimulationTYPE (
+                    instance_name: fmi3String, token: fmi3String, resource_path: fmi3String, visible: fmi3Boolean,
+                    logging_on: fmi3Boolean, event_mode_used: fmi3Boolean, early_return_allowed: fmi3Boolean,
+                    required_intermediate: *const fmi3ValueReference, n_required_intermediate: usize,
+                    environment: fmi3InstanceEnvironment, log_message: fmi3LogMessageCallback,
+                    intermediate_update: fmi3IntermediateUpdateCallback
+                ) -> fmi3Instance;
+                fmi3FreeInstance: fmi3FreeInstanceTYPE (instance: fmi3Instance) -> ();
+                fmi3SetDebugLogging: fmi3SetDebugLoggingTYPE (
+                    instance: fmi3Instance, logging_on: fmi3Boolean, n: usize, categories: *const fmi3String
+                ) -> fmi3Status;
+                fmi3EnterInitializationMode: fmi3EnterInitializationModeTYPE (
+                    instance: fmi3Instance, tolerance_defined: fmi3Boolean, tolerance: fmi3Float64,
+                    start_time: fmi3Float64, stop_time_defined: fmi3Boolean, stop_time: fmi3Float64
+                ) -> fmi3Status;
+                fmi3ExitInitializationMode: fmi3ExitInitializationModeTYPE (instance: fmi3Instance) -> fmi3Status;
+                fmi3Terminate: fmi3TerminateTYPE (instance: fmi3Instance) -> fmi3Status;
+                fmi3Reset: fmi3ResetTYPE (instance: fmi3Instance) -> fmi3Status;
+                fmi3GetFloat64: fmi3GetFloat64TYPE (
+                    instance: fmi3Instance, vr: *const fmi3ValueReference, n_vr: usize, values: *mut fmi3Float64,
+                    n_values: usize
+                ) -> fmi3Status;
+                fmi3GetInt32: fmi3GetInt32TYPE (
+                    instance: fmi3Instance, vr: *const fmi3ValueReference, n_vr: usize, values: *mut fmi3Int32,
+                    n_values: usize
+                ) -> fmi3Status;
+                fmi3GetBoolean: fmi3GetBooleanTYPE (
+                    instance: fmi3Instance, vr: *const fmi3ValueReference, n_vr: usize, values: *mut fmi3Boolean,
+                    n_values: usize
+                ) -> fmi3Status;
+                fmi3SetFloat64: fmi3SetFloat64TYPE (
+                    instance: fmi3Instance, vr: *const fmi3ValueReference, n_vr: usize, values: *const fmi3Float64,
+                    n_values: usize
+                ) -> fmi3Status;
+                fmi3SetInt32: fmi3SetInt32TYPE (
+                    instance: fmi3Instance, vr: *const fmi3ValueReference, n_vr: usize, values: *const fmi3Int32,
+                    n_values: usize
+                ) -> fmi3Status;
+                fmi3SetBoolean: fmi3SetBooleanTYPE (
+                    instance: fmi3Instance, vr: *const fmi3ValueReference, n_vr: usize, values: *const fmi3Boolean,
+                    n_values: usize
+                ) -> fmi3Status;
+                fmi3DoStep: fmi3DoStepTYPE (
+                    instance: fmi3Instance, current: fmi3Float64, step: fmi3Float64, no_set_prior: fmi3Boolean,
+                    event_handling_needed: *mut fmi3Boolean, terminate_simulation: *mut fmi3Boolean,
+                    early_return: *mut fmi3Boolean, last_successful_time: *mut fmi3Float64
+                ) -> fmi3Status;
+                fmi3GetNumberOfVariableDependencies: fmi3GetNumberOfVariableDependenciesTYPE (
+                    instance: fmi3Instance, vr: fmi3ValueReference, n: *mut usize
+                ) -> fmi3Status;
+                fmi3GetVariableDependencies: fmi3GetVariableDependenciesTYPE (
+                    instance: fmi3Instance, dependent: fmi3ValueReference, element_dependent: *mut usize,
+                    independents: *mut fmi3ValueReference, element_independent: *mut usize,
+                    kinds: *mut fmi3DependencyKind, n: usize
+                ) -> fmi3Status;
+                fmi3GetFMUState: fmi3GetFMUStateTYPE (instance: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status;
+                fmi3SetFMUState: fmi3SetFMUStateTYPE (instance: fmi3Instance, state: fmi3FMUState) -> fmi3Status;
+                fmi3FreeFMUState: fmi3FreeFMUStateTYPE (instance: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status;
+                fmi3SerializedFMUStateSize: fmi3SerializedFMUStateSizeTYPE (
+                    instance: fmi3Instance, state: fmi3FMUState, size: *mut usize
+                ) -> fmi3Status;
+                fmi3SerializeFMUState: fmi3SerializeFMUStateTYPE (
+                    instance: fmi3Instance, state: fmi3FMUState, bytes: *mut fmi3Byte, size: usize
+                ) -> fmi3Status;
+                fmi3DeserializeFMUState: fmi3DeserializeFMUStateTYPE (
+                    instance: fmi3Instance, bytes: *const fmi3Byte, size: usize, state: *mut fmi3FMUState
+                ) -> fmi3Status;
+            }
+            $crate::forward_absent_type! { Exported;
+                fmi3GetFloat32: fmi3GetFloat32TYPE, "Float32" (values: *mut fmi3Float32, n: usize);
+                fmi3GetInt8: fmi3GetInt8TYPE, "Int8" (values: *mut fmi3Int8, n: usize);
+                fmi3GetUInt8: fmi3GetUInt8TYPE, "UInt8" (values: *mut fmi3UInt8, n: usize);
+                fmi3GetInt16: fmi3GetInt16TYPE, "Int16" (values: *mut fmi3Int16, n: usize);
+                fmi3GetUInt16: fmi3GetUInt16TYPE, "UInt16" (values: *mut fmi3UInt16, n: usize);
+                fmi3GetUInt32: fmi3GetUInt32TYPE, "UInt32" (values: *mut fmi3UInt32, n: usize);
+                fmi3GetInt64: fmi3GetInt64TYPE, "Int64" (values: *mut fmi3Int64, n: usize);
+                fmi3GetUInt64: fmi3GetUInt64TYPE, "UInt64" (values: *mut fmi3UInt64, n: usize);
+                fmi3GetString: fmi3GetStringTYPE, "String" (values: *mut fmi3String, n: usize);
+                fmi3GetBinary: fmi3GetBinaryTYPE, "Binary" (sizes: *mut usize, values: *mut fmi3Binary, n: usize);
+                fmi3GetClock: fmi3GetClockTYPE, "Clock" (values: *mut fmi3Clock);
+                fmi3SetFloat32: fmi3SetFloat32TYPE, "Float32" (values: *const fmi3Float32, n: usize);
+                fmi3SetInt8: fmi3SetInt8TYPE, "Int8" (values: *const fmi3Int8, n: usize);
+                fmi3SetUInt8: fmi3SetUInt8TYPE, "UInt8" (values: *const fmi3UInt8, n: usize);
+                fmi3SetInt16: fmi3SetInt16TYPE, "Int16" (values: *const fmi3Int16, n: usize);
+                fmi3SetUInt16: fmi3SetUInt16TYPE, "UInt16" (values: *const fmi3UInt16, n: usize);
+                fmi3SetUInt32: fmi3SetUInt32TYPE, "UInt32" (values: *const fmi3UInt32, n: usize);
+                fmi3SetInt64: fmi3SetInt64TYPE, "Int64" (values: *const fmi3Int64, n: usize);
+                fmi3SetUInt64: fmi3SetUInt64TYPE, "UInt64" (values: *const fmi3UInt64, n: usize);
+                fmi3SetString: fmi3SetStringTYPE, "String" (values: *const fmi3String, n: usize);
+                fmi3SetBinary: fmi3SetBinaryTYPE, "Binary" (sizes: *const usize, values: *const fmi3Binary, n: usize);
+                fmi3SetClock: fmi3SetClockTYPE, "Clock" (values: *const fmi3Clock);
+                fmi3GetIntervalDecimal: fmi3GetIntervalDecimalTYPE, "Clock" (
+                    intervals: *mut fmi3Float64, qualifiers: *mut fmi3IntervalQualifier
+                );
+                fmi3GetIntervalFraction: fmi3GetIntervalFractionTYPE, "Clock" (
+                    counters: *mut fmi3UInt64, resolutions: *mut fmi3UInt64, qualifiers: *mut fmi3IntervalQualifier
+                );
+                fmi3GetShiftDecimal: fmi3GetShiftDecimalTYPE, "Clock" (shifts: *mut fmi3Float64);
+                fmi3GetShiftFraction: fmi3GetShiftFractionTYPE, "Clock" (
+                    counters: *mut fmi3UInt64, resolutions: *mut fmi3UInt64
+                );
+                fmi3SetIntervalDecimal: fmi3SetIntervalDecimalTYPE, "Clock" (intervals: *const fmi3Float64);
+                fmi3SetIntervalFraction: fmi3SetIntervalFractionTYPE, "Clock" (
+                    counters: *const fmi3UInt64, resolutions: *const fmi3UInt64
+                );
+                fmi3SetShiftDecimal: fmi3SetShiftDecimalTYPE, "Clock" (shifts: *const fmi3Float64);
+                fmi3SetShiftFraction: fmi3SetShiftFractionTYPE, "Clock" (
+                    counters: *const fmi3UInt64, resolutions: *const fmi3UInt64
+                );
+            }
+            $crate::forward_unsupported! { Exported;
+                fmi3EnterEventMode: fmi3EnterEventModeTYPE () => "event mode is not supported (hasEventMode is false)";
+                fmi3EnterStepMode: fmi3EnterStepModeTYPE () => "only needed with event mode, which is not supported";
+                fmi3EnterConfigurationMode: fmi3EnterConfigurationModeTYPE () => "there are no structural parameters";
+                fmi3ExitConfigurationMode: fmi3ExitConfigurationModeTYPE () => "there are no structural parameters";
+                fmi3EvaluateDiscreteStates: fmi3EvaluateDiscreteStatesTYPE () => "event mode is not supported";
+                fmi3UpdateDiscreteStates: fmi3UpdateDiscreteStatesTYPE (
+                    a: *mut fmi3Boolean, b: *mut fmi3Boolean, c: *mut fmi3Boolean, d: *mut fmi3Boolean,
+                    e: *mut fmi3Boolean, t: *mut fmi3Float64
+                ) => "event mode is not supported";
+                fmi3EnterContinuousTimeMode: fmi3EnterContinuousTimeModeTYPE () => "Model Exchange is not supported";
+                fmi3CompletedIntegratorStep: fmi3CompletedIntegratorStepTYPE (
+                    n: fmi3Boolean, e: *mut fmi3Boolean, t: *mut fmi3Boolean
+                ) => "Model Exchange is not supported";
+                fmi3SetTime: fmi3SetTimeTYPE (t: fmi3Float64) => "Model Exchange is not supported";
+                fmi3SetContinuousStates: fmi3SetContinuousStatesTYPE (
+                    x: *const fmi3Float64, n: usize
+                ) => "Model Exchange is not supported";
+                fmi3GetContinuousStateDerivatives: fmi3GetContinuousStateDerivativesTYPE (
+                    x: *mut fmi3Float64, n: usize
+                ) => "Model Exchange is not supported";
+                fmi3GetEventIndicators: fmi3GetEventIndicatorsTYPE (
+                    x: *mut fmi3Float64, n: usize
+                ) => "Model Exchange is not supported";
+                fmi3GetContinuousStates: fmi3GetContinuousStatesTYPE (
+                    x: *mut fmi3Float64, n: usize
+                ) => "Model Exchange is not supported";
+                fmi3GetNominalsOfContinuousStates: fmi3GetNominalsOfContinuousStatesTYPE (
+                    x: *mut fmi3Float64, n: usize
+                ) => "Model Exchange is not supported";
+                fmi3GetNumberOfEventIndicators: fmi3GetNumberOfEventIndicatorsTYPE (
+                    n: *mut usize
+                ) => "Model Exchange is not supported";
+                fmi3GetNumberOfContinuousStates: fmi3GetNumberOfContinuousStatesTYPE (
+                    n: *mut usize
+                ) => "Model Exchange is not supported";
+                fmi3GetDirectionalDerivative: fmi3GetDirectionalDerivativeTYPE (
+                    u: *const fmi3ValueReference, nu: usize, k: *const fmi3ValueReference, nk: usize,
+                    s: *const fmi3Float64, ns: usize, v: *mut fmi3Float64, nv: usize
+                ) => "directional derivatives are not provided";
+                fmi3GetAdjointDerivative: fmi3GetAdjointDerivativeTYPE (
+                    u: *const fmi3ValueReference, nu: usize, k: *const fmi3ValueReference, nk: usize,
+                    s: *const fmi3Float64, ns: usize, v: *mut fmi3Float64, nv: usize
+                ) => "adjoint derivatives are not provided";
+                fmi3GetOutputDerivatives: fmi3GetOutputDerivativesTYPE (
+                    v: *const fmi3ValueReference, n: usize, o: *const fmi3Int32, x: *mut fmi3Float64, nx: usize
+                ) => "output derivatives are not provided (maxOutputDerivativeOrder is 0)";
+                fmi3ActivateModelPartition: fmi3ActivateModelPartitionTYPE (
+                    c: fmi3ValueReference, t: fmi3Float64
+                ) => "Scheduled Execution is not supported";
+            }
+        };
+    };
+}
+
+/// C symbols `$name` that forward to `$path::$name::<$model>`.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! forward_generic {
+    ($path:path; $model:ty; $($name:ident : $ty:ident ($($arg:ident : $argty:ty),*) -> $ret:ty;)*) => {$(
+        /// # Safety
+        /// Pointers as the FMI standard requires of an importer.
+        #[no_mangle]
+        pub unsafe extern "C" fn $name($($arg: $argty),*) -> $ret {
+            use $path as abi;
+            unsafe { abi::$name::<$model>($($arg),*) }
+        }
+        const _: $ty = Some($name);
+    )*};
+}
+
+/// C symbols `$name` that forward to `$path::$name`, which needs no model.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! forward_plain {
+    ($path:path; $model:ty; $($name:ident : $ty:ident ($($arg:ident : $argty:ty),*) -> $ret:ty;)*) => {$(
+        /// # Safety
+        /// Pointers as the FMI standard requires of an importer.
+        #[no_mangle]
+        pub unsafe extern "C" fn $name($($arg: $argty),*) -> $ret {
+            use $path as abi;
+            #[allow(unused_unsafe)]
+            unsafe { abi::$name($($arg),*) }
+        }
+        const _: $ty = Some($name);
+    )*};
+}
+
+/// FMI 3 get and set functions of types the models have no variables of: [`crate::abi::fmi3::absent_type`].
+#[doc(hidden)]
+#[macro_export]
+macro_rules! forward_absent_type {
+    ($model:ty; $($name:ident : $ty:ident, $what:literal ($($arg:ident : $argty:ty),*);)*) => {$(
+        /// # Safety
+        /// `instance` from fmi3InstantiateCoSimulation.
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            instance: fmi3Instance,
+            vr: *const fmi3ValueReference,
+            n_vr: usize
+            $(, $arg: $argty)*
+        ) -> fmi3Status {
+            $(let _ = $arg;)*
+            unsafe { $crate::abi::fmi3::absent_type::<$model>(instance, vr, n_vr, stringify!($name), $what) }
+        }
+        const _: $ty = Some($name);
+    )*};
+}
+
+/// FMI 3 functions of interfaces the FMUs do not provide: [`crate::abi::fmi3::unsupported`].
+#[doc(hidden)]
+#[macro_export]
+macro_rules! forward_unsupported {
+    ($model:ty; $($name:ident : $ty:ident ($($arg:ident : $argty:ty),*) => $why:literal;)*) => {$(
+        /// # Safety
+        /// `instance` from fmi3InstantiateCoSimulation.
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(instance: fmi3Instance $(, $arg: $argty)*) -> fmi3Status {
+            $(let _ = $arg;)*
+            unsafe { $crate::abi::fmi3::unsupported::<$model>(instance, stringify!($name), $why) }
+        }
+        const _: $ty = Some($name);
+    )*};
+}
