@@ -298,15 +298,31 @@ pub struct SimulateArgs {
     pub monte_carlo: Option<usize>,
 }
 
+/// Why a pose argument is refused.
+#[derive(Debug, thiserror::Error)]
+pub enum PoseError {
+    /// Not three comma-separated parts.
+    #[error("expected x,y,theta, got {0:?}")]
+    Shape(String),
+    /// A part that is not a number.
+    #[error("{part:?}: {source}")]
+    Number {
+        /// The part as given.
+        part: String,
+        /// What the number parser said.
+        source: std::num::ParseFloatError,
+    },
+}
+
 /// A pose from "x,y,theta" (m, m, rad).
-fn parse_pose(text: &str) -> Result<Pose, String> {
+fn parse_pose(text: &str) -> Result<Pose, PoseError> {
     let parts: Vec<&str> = text.split(',').map(str::trim).collect();
     if parts.len() != 3 {
-        return Err(format!("expected x,y,theta, got {text:?}"));
+        return Err(PoseError::Shape(text.to_string()));
     }
     let mut v = [0.0; 3];
     for (slot, part) in v.iter_mut().zip(&parts) {
-        *slot = part.parse::<f64>().map_err(|e| format!("{part:?}: {e}"))?;
+        *slot = part.parse::<f64>().map_err(|source| PoseError::Number { part: part.to_string(), source })?;
     }
     Ok(Pose::new(v[0], v[1], v[2]))
 }

@@ -2,8 +2,8 @@
 
 use crate::args::CalibrateArgs;
 use crate::exit::Failure;
-use crate::plot;
-use agv_matrix::report::page::{self, Kind};
+use agv_report::page::{self, Kind};
+use agv_report::umbmark::umbmark;
 use agv_sim::umbmark::{self, Calibration};
 use agv_sim::Scenario;
 
@@ -58,6 +58,6 @@ fn write(args: &CalibrateArgs, calibrated: &Scenario, result: &Calibration) -> R
     );
     page::write(&out.join("report.html"), Kind::Calibration, &title, |w| Ok(serde_json::to_writer(w, result)?))
         .map_err(io)?;
-    plot::umbmark(&out.join("umbmark.png"), &result.before, &result.after)
+    umbmark(&out.join("umbmark.png"), &result.before, &result.after)
         .map_err(|e| Failure::run(format!("cannot draw umbmark.png: {e}")))
 }

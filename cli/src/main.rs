@@ -7,7 +7,6 @@ mod exit;
 mod matrix;
 mod monte_carlo;
 mod output;
-mod plot;
 mod simulate;
 mod tune;
 

@@ -5,11 +5,11 @@
 
 use crate::args::SimulateArgs;
 use crate::exit::Failure;
-use crate::plot;
 use agv_controller::estimator::Estimator;
 use agv_matrix::replicate::{Replicates, DEFAULT_OFFSET};
+use agv_report::run_plots;
 use agv_sim::ensemble::Ensemble;
-use agv_sim::{run, Metrics, Run, Scenario};
+use agv_sim::{run, Metrics, Run, Scenario, SimError};
 
 /// Most draws: a bound that keeps a mistyped count from running for hours.
 const MAX_DRAWS: usize = 10_000;
@@ -38,7 +38,7 @@ pub fn monte_carlo(args: &SimulateArgs, scenario: &Scenario, draws: usize) -> Re
 fn run_draws(scenario: &Scenario, draws: usize) -> Result<Vec<Run>, Failure> {
     let replicates = Replicates { count: draws, offset: DEFAULT_OFFSET, seed: 0 };
     let workers = std::thread::available_parallelism().map_or(1, |n| n.get()).min(draws);
-    let results: Vec<Result<Run, String>> = std::thread::scope(|scope| {
+    let results: Vec<Result<Run, SimError>> = std::thread::scope(|scope| {
         let handles: Vec<_> = (0..workers)
             .map(|w| {
                 scope.spawn(move || {
@@ -47,7 +47,7 @@ fn run_draws(scenario: &Scenario, draws: usize) -> Result<Vec<Run>, Failure> {
                         .map(|r| {
                             let mut s = scenario.clone();
                             replicates.perturb(&mut s, r);
-                            run(&s).map_err(|e| e.to_string())
+                            run(&s)
                         })
                         .collect::<Vec<_>>()
                 })
@@ -56,7 +56,7 @@ fn run_draws(scenario: &Scenario, draws: usize) -> Result<Vec<Run>, Failure> {
         let per_worker: Vec<Vec<_>> = handles.into_iter().map(|h| h.join().expect("a draw panicked")).collect();
         (0..draws).map(|r| per_worker[r % workers][r / workers].clone()).collect()
     });
-    results.into_iter().collect::<Result<Vec<_>, _>>().map_err(Failure::input)
+    results.into_iter().collect::<Result<Vec<_>, _>>().map_err(|e| Failure::input(e.to_string()))
 }
 
 /// What the draws give, computed once for the JSON and the table.
@@ -129,7 +129,7 @@ fn write(args: &SimulateArgs, ensemble: &Ensemble, figures: &Figures) -> Result<
     std::fs::write(args.out.join("consistency.csv"), ensemble.csv()).map_err(failed)?;
     std::fs::write(args.out.join("consistency.json"), figures.json(ensemble.runs)).map_err(failed)?;
     if !args.no_plots {
-        plot::consistency(&args.out.join("consistency.png"), ensemble)
+        run_plots::consistency(&args.out.join("consistency.png"), ensemble)
             .map_err(|e| Failure::run(format!("cannot draw plots: {e}")))?;
     }
     Ok(())

@@ -2,11 +2,12 @@
 
 use crate::args::{Limit, Odometry, PlantChoice, SimulateArgs};
 use crate::exit::Failure;
-use crate::{output, plot};
+use crate::output;
 use agv_controller::estimator::Estimator;
 use agv_controller::limits::LimitMode;
 use agv_controller::odometry::OdometryMethod;
 use agv_controller::profile::SpeedProfile;
+use agv_report::run_plots;
 use agv_sim::{run, PlantKind, Scenario, Summary};
 
 /// The scenario of the file (if any) with the command line's options over it.
@@ -99,7 +100,7 @@ fn compare(
         runs.push((*name, run));
     }
     if !args.no_plots {
-        plot::compared_drift(&args.out.join(plot), title, &runs)
+        run_plots::compared_drift(&args.out.join(plot), title, &runs)
             .map_err(|e| Failure::run(format!("cannot draw plots: {e}")))?;
     }
     println!("wrote {}", args.out.display());
@@ -124,7 +125,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<(), Failure> {
     output::write(&args.out, &run, &summary)
         .map_err(|e| Failure::run(format!("cannot write to {}: {e}", args.out.display())))?;
     if !args.no_plots {
-        plot::write_all(&args.out, &run).map_err(|e| Failure::run(format!("cannot draw plots: {e}")))?;
+        run_plots::write_all(&args.out, &run).map_err(|e| Failure::run(format!("cannot draw plots: {e}")))?;
     }
     print!("{}", summary.table());
     println!("wrote {}", args.out.display());

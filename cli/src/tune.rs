@@ -3,9 +3,9 @@
 use crate::args::TuneArgs;
 use crate::exit::Failure;
 use crate::matrix::load_engine;
-use crate::plot;
-use agv_matrix::report::page::{self, Kind};
 use agv_matrix::tune::{self, TuneReport, TuneSpec};
+use agv_report::convergence::convergence;
+use agv_report::page::{self, Kind};
 
 /// Reads the spec, tunes, writes tune.json, tuned.toml, report.html and convergence.png.
 pub fn tune(args: &TuneArgs) -> Result<(), Failure> {
@@ -65,6 +65,7 @@ fn write(args: &TuneArgs, spec: &TuneSpec, report: &TuneReport) -> Result<(), Fa
     let title =
         format!("agv tune: {:.1} % to {:.1} % pass", 100.0 * report.paper_pass_rate, 100.0 * report.tuned_pass_rate);
     page::write(&out.join("report.html"), Kind::Tune, &title, |w| Ok(serde_json::to_writer(w, report)?)).map_err(io)?;
-    plot::convergence(&out.join("convergence.png"), report)
+    let pass_rates: Vec<f64> = report.history.iter().map(|e| e.pass_rate).collect();
+    convergence(&out.join("convergence.png"), &pass_rates, report.paper_pass_rate)
         .map_err(|e| Failure::run(format!("cannot draw convergence.png: {e}")))
 }

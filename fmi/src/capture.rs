@@ -29,13 +29,22 @@ pub fn install_panic_capture() {
     });
 }
 
-/// Runs `f` with this thread's panics captured; a panic's message comes back as the error.
-pub fn capturing<R>(f: impl FnOnce() -> R) -> Result<R, String> {
+/// A panic caught inside an FMI call: its message and place, for the importer's log.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("{message}")]
+pub struct Panic {
+    /// What the panic said, and where (`file:line`) when the hook saw it.
+    pub message: String,
+}
+
+/// Runs `f` with this thread's panics captured; a panic comes back as the error.
+pub fn capturing<R>(f: impl FnOnce() -> R) -> Result<R, Panic> {
     CAPTURING.with(|c| c.set(true));
     let result = catch_unwind(AssertUnwindSafe(f));
     CAPTURING.with(|c| c.set(false));
-    result
-        .map_err(|payload| CAPTURED.with(|c| c.borrow_mut().take()).unwrap_or_else(|| panic_message(payload.as_ref())))
+    result.map_err(|payload| Panic {
+        message: CAPTURED.with(|c| c.borrow_mut().take()).unwrap_or_else(|| panic_message(payload.as_ref())),
+    })
 }
 
 /// The text of a panic payload.
@@ -55,7 +64,7 @@ mod tests {
     fn a_panic_comes_back_as_its_message_and_place() {
         install_panic_capture();
         let caught = capturing(|| -> u32 { panic!("the spline's {} is NaN", "length") });
-        let message = caught.unwrap_err();
+        let message = caught.unwrap_err().message;
         assert!(message.starts_with("the spline's length is NaN at "), "{message}");
         assert!(message.contains("capture.rs:"), "{message}");
         assert_eq!(capturing(|| 7), Ok(7));

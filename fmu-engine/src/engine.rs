@@ -38,7 +38,7 @@ pub struct FmuEngine {
 
 /// SHA-256 (hex) of a file.
 fn file_hash(path: &Path) -> Result<String, FmuError> {
-    let bytes = std::fs::read(path).map_err(|e| FmuError::from(format!("{}: {e}", path.display())))?;
+    let bytes = std::fs::read(path).map_err(|e| FmuError::File { path: path.to_path_buf(), source: e.into() })?;
     Ok(Sha256::digest(&bytes).iter().map(|b| format!("{b:02x}")).collect())
 }
 
@@ -49,11 +49,9 @@ fn fmu_value(name: &str, value: &toml::Value, kind: Kind) -> Result<Value, FmuEr
         (Kind::Real, toml::Value::Integer(i)) => Ok(Value::Real(*i as f64)),
         (Kind::Integer, toml::Value::Integer(i)) => i32::try_from(*i)
             .map(Value::Integer)
-            .map_err(|_| FmuError::from(format!("[controller_fmu] {name} = {i} does not fit an Int32"))),
+            .map_err(|_| FmuError::ControllerTable(format!("{name} = {i} does not fit an Int32"))),
         (Kind::Boolean, toml::Value::Boolean(b)) => Ok(Value::Boolean(*b)),
-        (kind, value) => {
-            Err(FmuError::from(format!("[controller_fmu] {name} = {value}: the FMU's variable is {kind:?}")))
-        }
+        (kind, value) => Err(FmuError::ControllerTable(format!("{name} = {value}: the FMU's variable is {kind:?}"))),
     }
 }
 
@@ -81,7 +79,7 @@ fn by_reference(
             variables
                 .get(name)
                 .map(|&(vr, _)| (vr, value))
-                .ok_or_else(|| FmuError::from(format!("{model} has no parameter {name}")))
+                .ok_or_else(|| FmuError::Variable { model: model.into(), reason: format!("has no parameter {name}") })
         })
         .collect()
 }
@@ -93,29 +91,30 @@ impl FmuEngine {
         let version = match options.fmi_version {
             2 => "2.0",
             3 => "3.0",
-            other => return Err(FmuError::from(format!("--fmi-version {other}: 2 or 3"))),
+            other => return Err(FmuError::Version { what: "--fmi-version", version: other }),
         };
         let ours = |model: &str| options.fmu_dir.join(version).join(format!("{model}.fmu"));
         let controller_path = options.controller_fmu.clone().unwrap_or_else(|| ours("AgvController"));
         let plant_path = ours("AgvPlant");
         for path in [&controller_path, &plant_path] {
             if !path.exists() {
-                return Err(FmuError::from(format!(
-                    "{} does not exist: build the FMUs with `cargo xtask fmu`, or point --fmu-dir at them",
-                    path.display()
-                )));
+                return Err(FmuError::Missing(path.clone()));
             }
         }
         let controller = Import::load(&controller_path, options.fmi_version)?;
         let controller_variables = controller.variables();
         let foreign = options.controller_fmu.is_some();
         if !foreign && !options.controller_parameters.is_empty() {
-            return Err("[controller_fmu] sets the parameters of a controller FMU given with --controller-fmu; AgvController takes the scenario's controller parameters".into());
+            return Err(FmuError::ControllerTable(
+                "sets the parameters of a controller FMU given with --controller-fmu; AgvController takes the \
+                 scenario's controller parameters"
+                    .into(),
+            ));
         }
         let mut controller_parameters = Vec::new();
         for (name, value) in &options.controller_parameters {
             let &(vr, kind) = controller_variables.get(name).ok_or_else(|| {
-                FmuError::from(format!("[controller_fmu] {name}: {} has no such variable", controller_path.display()))
+                FmuError::ControllerTable(format!("{name}: {} has no such variable", controller_path.display()))
             })?;
             controller_parameters.push((vr, fmu_value(name, value, kind)?));
         }
@@ -140,7 +139,7 @@ impl FmuEngine {
         // The observer: this project's controller with the scenario's parameters, for the reference.
         let observer = SampledController::new(scenario.controller.clone())?;
         let trajectory = observer.trajectory().clone();
-        let refuse = |what: &'static str| move |m: FmuError| ParamError::new(what, m.0);
+        let refuse = |what: &'static str| move |m: FmuError| ParamError::new(what, m.to_string());
         let mut controller = self.controller.instantiate("controller").map_err(refuse("controller_fmu"))?;
         let controller_values = if self.foreign {
             self.controller_parameters.clone()

@@ -30,12 +30,12 @@ pub enum Import {
 
 /// Unpacks an FMU into a temporary folder; returns it with the model description's text.
 fn unpack(path: &Path) -> Result<(tempfile::TempDir, String), FmuError> {
-    let what = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
-    let file = std::fs::File::open(path).map_err(|e| what(&e))?;
-    let mut archive = zip::ZipArchive::new(file).map_err(|e| what(&e))?;
-    let dir = tempfile::Builder::new().prefix("agv-fmu-engine").tempdir().map_err(|e| what(&e))?;
-    archive.extract(dir.path()).map_err(|e| what(&e))?;
-    let xml = std::fs::read_to_string(dir.path().join("modelDescription.xml")).map_err(|e| what(&e))?;
+    let what = |e: Box<dyn std::error::Error + Send + Sync>| FmuError::File { path: path.to_path_buf(), source: e };
+    let file = std::fs::File::open(path).map_err(|e| what(e.into()))?;
+    let mut archive = zip::ZipArchive::new(file).map_err(|e| what(e.into()))?;
+    let dir = tempfile::Builder::new().prefix("agv-fmu-engine").tempdir().map_err(|e| what(e.into()))?;
+    archive.extract(dir.path()).map_err(|e| what(e.into()))?;
+    let xml = std::fs::read_to_string(dir.path().join("modelDescription.xml")).map_err(|e| what(e.into()))?;
     Ok((dir, xml))
 }
 
@@ -60,14 +60,14 @@ pub type Variables = HashMap<String, (u32, Kind)>;
 impl Import {
     /// Unpacks the FMU at `path` (FMI 2 or 3, as its model description says).
     pub fn load(path: &Path, version: u8) -> Result<Import, FmuError> {
-        let what = |e: fmi::Error| format!("{}: {e}", path.display());
+        let what = |e: fmi::Error| FmuError::File { path: path.to_path_buf(), source: e.into() };
         match version {
             2 => Ok(Import::V2(fmi::import::from_path(path).map_err(what)?)),
             3 => {
                 let (dir, xml) = unpack(path)?;
                 Ok(Import::V3(Fmi3Import::new(dir, &fmi_schema_spelling(&xml)).map_err(what)?))
             }
-            other => Err(FmuError::from(format!("FMI version {other}: 2 or 3"))),
+            other => Err(FmuError::Version { what: "FMI version", version: other }),
         }
     }
 
@@ -116,11 +116,11 @@ impl Import {
             Import::V2(import) => import
                 .instantiate_cs(name, false, true)
                 .map(Slave::V2)
-                .map_err(|e| FmuError::from(format!("instantiating {name}: {e}"))),
+                .map_err(|source| FmuError::Instantiate { name: name.to_string(), source }),
             Import::V3(import) => import
                 .instantiate_cs(name, false, true, false, false, &[])
                 .map(Slave::V3)
-                .map_err(|e| FmuError::from(format!("instantiating {name}: {e}"))),
+                .map_err(|source| FmuError::Instantiate { name: name.to_string(), source }),
         }
     }
 }
@@ -136,7 +136,7 @@ pub enum Slave {
 
 /// An FMI call's failure as text.
 fn failed(call: &str, e: impl std::fmt::Debug) -> FmuError {
-    FmuError(format!("{call} failed: {e:?}"))
+    FmuError::Call { call: call.to_string(), status: format!("{e:?}") }
 }
 
 impl Slave {

@@ -77,8 +77,12 @@ impl<O: 'static> Readback<O> {
 pub fn find(variables: &Variables, name: &str, kind: Kind, model: &str) -> Result<u32, FmuError> {
     match variables.get(name) {
         Some(&(vr, k)) if k == kind => Ok(vr),
-        Some(&(_, k)) => Err(FmuError::from(format!("{model}: {name} is {k:?}, the loop needs {kind:?}"))),
-        None => Err(FmuError::from(format!("{model}: no variable {name}, which the loop needs"))),
+        Some(&(_, k)) => {
+            Err(FmuError::Variable { model: model.into(), reason: format!("{name} is {k:?}, the loop needs {kind:?}") })
+        }
+        None => {
+            Err(FmuError::Variable { model: model.into(), reason: format!("no variable {name}, which the loop needs") })
+        }
     }
 }
 
@@ -139,14 +143,14 @@ impl FmuController {
 impl LoopController for FmuController {
     fn preview(&mut self, measured: Measurements) -> Result<ControlOutput, StepError> {
         let observed = self.observer.preview(measured).0;
-        self.outputs(measured, observed).map_err(|e| StepError(e.0))
+        self.outputs(measured, observed).map_err(|e| StepError::Controller(e.into()))
     }
 
     fn sample(&mut self, measured: Measurements) -> Result<ControlOutput, StepError> {
         let observed = self.observer.sample(measured);
-        let out = self.outputs(measured, observed).map_err(|e| StepError(e.0))?;
+        let out = self.outputs(measured, observed).map_err(|e| StepError::Controller(e.into()))?;
         let ts = self.observer.params().sample_time;
-        self.slave.do_step(self.time, ts).map_err(|e| StepError(e.0))?;
+        self.slave.do_step(self.time, ts).map_err(|e| StepError::Controller(e.into()))?;
         self.time = self.observer.next_sample_time();
         Ok(out)
     }
@@ -198,11 +202,11 @@ impl FmuPlant {
 
 impl LoopPlant for FmuPlant {
     fn observe(&mut self) -> Result<Observation, StepError> {
-        let truth = self.read_truth().map_err(|e| StepError(e.0))?;
+        let truth = self.read_truth().map_err(|e| StepError::Plant(e.into()))?;
         Ok((truth.pose, Measurements { encoders: truth.encoders, gyro: truth.gyro }, Some(truth)))
     }
 
     fn advance(&mut self, dt: f64, commands: WheelSpeeds) -> Result<(), StepError> {
-        self.step(dt, commands).map_err(|e| StepError(e.0))
+        self.step(dt, commands).map_err(|e| StepError::Plant(e.into()))
     }
 }

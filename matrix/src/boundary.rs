@@ -182,9 +182,6 @@ fn contradictions(
     Ok(found)
 }
 
-/// What [`pending`]'s lookup answers for a case the ledger lacks: this cell waits for it.
-const WAITING: &str = "the boundary search waits for this case";
-
 /// Finds a case's record in a ledger: none when the ledger lacks it.
 pub type Known<'a> = dyn Fn(&Case) -> Result<Option<Record>, MatrixError> + Sync + 'a;
 
@@ -199,12 +196,12 @@ pub fn pending(spec: &Spec, design: &[Case], known: &Known) -> Result<Vec<Case>,
         let lookup = |case: &Case| {
             known(case)?.ok_or_else(|| {
                 *wanted.lock().expect("wanted lock") = Some(case.clone());
-                MatrixError::Run(WAITING.to_string())
+                MatrixError::Waiting
             })
         };
         match search_cell(spec, boundary, i, cell, design, &lookup) {
             Ok(_) => {}
-            Err(MatrixError::Run(e)) if e == WAITING => waiting.extend(wanted.into_inner().expect("wanted lock")),
+            Err(MatrixError::Waiting) => waiting.extend(wanted.into_inner().expect("wanted lock")),
             Err(e) => return Err(e),
         }
     }

@@ -37,9 +37,11 @@ impl Case {
     pub fn new(id: String, base: &toml::Table, assignments: Assignments, tag: &str) -> Result<Case, SpecError> {
         let mut table = base.clone();
         for (key, value) in &assignments {
-            keys::set(&mut table, key, value.clone()).map_err(|e| SpecError(format!("case {id}: {e}")))?;
+            keys::set(&mut table, key, value.clone())
+                .map_err(|source| SpecError::Key { field: format!("case {id}"), source })?;
         }
-        let scenario = keys::scenario_of(&table).map_err(|e| SpecError(format!("case {id}: {e}")))?;
+        let scenario =
+            keys::scenario_of(&table).map_err(|source| SpecError::Key { field: format!("case {id}"), source })?;
         Ok(Case { hash: hash(&scenario, tag), id, assignments, scenario })
     }
 

@@ -1,6 +1,7 @@
 //! Pass criteria: an upper bound on named metrics. Defaults below; a spec's `[criteria]` overrides them one by
 //! one (`= inf` turns one off) and may bound any other metric.
 
+use crate::error::SpecError;
 use agv_sim::Metrics;
 
 /// Defaults (m, rad): end within 2 cm and 0.05 rad of the goal, never 5 cm off the path, odometry within 5 cm.
@@ -17,16 +18,20 @@ pub struct Criteria(pub Vec<(String, f64)>);
 
 impl Criteria {
     /// The defaults overridden by `table` (metric name = bound).
-    pub(crate) fn from_table(table: &toml::Table) -> Result<Criteria, String> {
+    pub(crate) fn from_table(table: &toml::Table) -> Result<Criteria, SpecError> {
         let mut bounds: Vec<(String, f64)> = DEFAULT_CRITERIA.iter().map(|(n, b)| (n.to_string(), *b)).collect();
         let names = Metrics::names();
         for (name, value) in table {
             if !names.contains(&name.as_str()) {
-                return Err(format!("criteria: `{name}` is not a metric; metrics: {}", names.join(", ")));
+                return Err(SpecError::field(
+                    format!("criteria: `{name}`"),
+                    format!("is not a metric; metrics: {}", names.join(", ")),
+                ));
             }
-            let bound = super::keys::number(value).ok_or(format!("criteria: `{name}` must be a number"))?;
+            let bound = super::keys::number(value)
+                .ok_or_else(|| SpecError::field(format!("criteria: `{name}`"), "must be a number"))?;
             if bound.is_nan() || bound < 0.0 {
-                return Err(format!("criteria: `{name}` must be >= 0, got {bound}"));
+                return Err(SpecError::field(format!("criteria: `{name}`"), format!("must be >= 0, got {bound}")));
             }
             match bounds.iter_mut().find(|(n, _)| n == name) {
                 Some(slot) => slot.1 = bound,

@@ -102,10 +102,13 @@ pub fn case_count(spec: &Spec) -> u128 {
 pub fn stream(spec: &Spec) -> Result<Box<dyn Iterator<Item = Assignments> + Send + '_>, SpecError> {
     let (count, cases) = (count(spec), case_count(spec));
     if cases > spec.max_cases as u128 {
-        return Err(SpecError(format!(
-            "the {:?} design has {cases} cases, more than the limit of {}: shrink the spec, or raise the limit with --max-cases",
-            spec.design, spec.max_cases
-        )));
+        return Err(SpecError::field(
+            format!("the {:?} design", spec.design),
+            format!(
+                "it has {cases} cases, more than the limit of {}: shrink the spec, or raise the limit with --max-cases",
+                spec.max_cases
+            ),
+        ));
     }
     let (axes, count) = (&spec.axes, count as usize);
     Ok(match spec.design {

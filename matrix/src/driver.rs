@@ -46,19 +46,21 @@ pub fn plan(spec: &Spec) -> Result<Vec<Case>, SpecError> {
 
 /// Makes the folder `dir` and records the spec in it; refuses a folder of another spec unless `force`.
 pub fn prepare(dir: &std::path::Path, force: bool, spec_text: &str) -> Result<(), MatrixError> {
-    std::fs::create_dir_all(dir).map_err(|e| MatrixError::Run(format!("{}: {e}", dir.display())))?;
+    std::fs::create_dir_all(dir).map_err(MatrixError::io(dir.display()))?;
     let recorded = dir.join("spec.toml");
     if let Ok(previous) = std::fs::read_to_string(&recorded) {
         let same = toml::from_str::<toml::Table>(&previous).ok() == toml::from_str::<toml::Table>(spec_text).ok();
         if !same && !force {
-            return Err(MatrixError::Input(format!(
-                "{} holds the results of another spec ({}): use another --out, or --force to run this spec there",
+            return Err(MatrixError::input(
                 dir.display(),
-                recorded.display()
-            )));
+                format!(
+                    "holds the results of another spec ({}): use another --out, or --force to run this spec there",
+                    recorded.display()
+                ),
+            ));
         }
     }
-    std::fs::write(&recorded, spec_text).map_err(|e| MatrixError::Run(format!("{}: {e}", recorded.display())))
+    std::fs::write(&recorded, spec_text).map_err(MatrixError::io(recorded.display()))
 }
 
 /// About how many cases the boundary search runs (for the progress bar; those in the ledger are not run).
@@ -113,10 +115,7 @@ pub fn run_matrix(spec: &Spec, spec_text: &str, options: &Options, engine: &dyn 
         }
     }
     evaluator.progress().add((missing + boundary_estimate(spec, design.as_deref())) as u64);
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(options.jobs)
-        .build()
-        .map_err(|e| MatrixError::Run(e.to_string()))?;
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(options.jobs).build()?;
     // The first case to run stands for all: designs vary parameters, rarely the simulated time.
     let estimate = first.unwrap_or(0.0) * missing as f64;
     eprintln!(

@@ -1,20 +1,20 @@
 //! Dotted scenario keys (`physics_plant.tire.mu_adhesion`) set on a TOML table, and the scenario it makes.
 
+use crate::error::KeyError;
 use agv_sim::Scenario;
 use serde::Deserialize;
 
 /// Sets `key` (dot-separated table names, then the field) in `table`, making the tables on the way.
-pub fn set(table: &mut toml::Table, key: &str, value: toml::Value) -> Result<(), String> {
+pub fn set(table: &mut toml::Table, key: &str, value: toml::Value) -> Result<(), KeyError> {
     let parts: Vec<&str> = key.split('.').collect();
     if parts.iter().any(|p| p.is_empty()) {
-        return Err(format!("`{key}` is not a dotted key"));
+        return Err(KeyError::NotDotted(key.to_string()));
     }
     let (field, path) = parts.split_last().expect("split gives at least one part");
     let mut current = table;
     for (depth, part) in path.iter().enumerate() {
         let entry = current.entry(part.to_string()).or_insert_with(|| toml::Value::Table(toml::Table::new()));
-        current =
-            entry.as_table_mut().ok_or_else(|| format!("`{}` is a value, not a table", parts[..=depth].join(".")))?;
+        current = entry.as_table_mut().ok_or_else(|| KeyError::ValueNotTable(parts[..=depth].join(".")))?;
     }
     current.insert(field.to_string(), value);
     Ok(())
@@ -42,8 +42,8 @@ pub fn has_nan(value: &toml::Value) -> bool {
 
 /// The scenario a table describes, in exactly the schema of `agv simulate --scenario` (unknown keys and wrong
 /// types are errors; values are validated when the case runs).
-pub fn scenario_of(table: &toml::Table) -> Result<Scenario, String> {
-    Scenario::deserialize(toml::Value::Table(table.clone())).map_err(|e| e.message().to_string())
+pub fn scenario_of(table: &toml::Table) -> Result<Scenario, KeyError> {
+    Scenario::deserialize(toml::Value::Table(table.clone())).map_err(KeyError::Scenario)
 }
 
 /// A value as text for tables and file names: numbers as they read back, strings bare.
@@ -73,8 +73,11 @@ mod tests {
         set(&mut t, "stop_time", toml::Value::Float(10.0)).unwrap();
         assert_eq!(scenario_of(&t).unwrap().physics_plant.tire.mu_adhesion, 0.3);
         assert_eq!(get(&t, "physics_plant.tire.mu_adhesion"), Some(&toml::Value::Float(0.3)));
-        assert!(set(&mut t, "stop_time.x", toml::Value::Float(1.0)).unwrap_err().contains("`stop_time` is a value"));
+        assert!(set(&mut t, "stop_time.x", toml::Value::Float(1.0))
+            .unwrap_err()
+            .to_string()
+            .contains("`stop_time` is a value"));
         set(&mut t, "physics_plant.tire.mu_adhesio", toml::Value::Float(0.3)).unwrap();
-        assert!(scenario_of(&t).unwrap_err().contains("mu_adhesio"));
+        assert!(scenario_of(&t).unwrap_err().to_string().contains("mu_adhesio"));
     }
 }

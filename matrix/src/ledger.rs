@@ -71,10 +71,20 @@ impl Record {
     }
 }
 
+/// What is wrong with a line of a ledger.
+#[derive(Debug, thiserror::Error)]
+enum LineError {
+    /// Its bytes are not text.
+    #[error("not UTF-8 ({0})")]
+    NotUtf8(#[from] std::str::Utf8Error),
+    /// Its text is not a record.
+    #[error("not a ledger line ({0})")]
+    NotARecord(#[from] serde_json::Error),
+}
+
 /// The record on one whole line of a ledger, or what is wrong with the line.
-fn parse(line: &[u8]) -> Result<Record, String> {
-    let text = std::str::from_utf8(line).map_err(|e| format!("not UTF-8 ({e})"))?;
-    serde_json::from_str(text).map_err(|e| format!("not a ledger line ({e})"))
+fn parse(line: &[u8]) -> Result<Record, LineError> {
+    Ok(serde_json::from_str(std::str::from_utf8(line)?)?)
 }
 
 /// The key a record is indexed by: the first 128 bits of its SHA-256, enough to tell 10^15 cases apart, in a

@@ -10,8 +10,6 @@ pub mod design;
 pub mod driver;
 pub mod engine;
 pub mod error;
-pub mod font;
-pub(crate) mod heatmap;
 pub(crate) mod keys;
 pub mod ledger;
 pub mod progress;
@@ -25,5 +23,5 @@ pub mod verify;
 
 pub use driver::{plan, run_matrix, MatrixError, Options};
 pub use engine::{Engine, NativeEngine};
-pub use error::{LedgerError, SpecError};
+pub use error::{KeyError, LedgerError, SpecError};
 pub use spec::Spec;

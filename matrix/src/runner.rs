@@ -84,7 +84,7 @@ impl<'a> Evaluator<'a> {
     ) -> Result<Self, MatrixError> {
         let trajectories = (keep != KeepTrajectories::None).then(|| (out.join("trajectories"), keep));
         if let Some((dir, _)) = &trajectories {
-            std::fs::create_dir_all(dir).map_err(|e| MatrixError::Run(format!("{}: {e}", dir.display())))?;
+            std::fs::create_dir_all(dir).map_err(MatrixError::io(dir.display()))?;
         }
         Ok(Evaluator {
             spec,
@@ -116,8 +116,7 @@ impl<'a> Evaluator<'a> {
         if let (Some((dir, keep)), Some(run)) = (&self.trajectories, &run) {
             if *keep == KeepTrajectories::All || failing {
                 let file = dir.join(format!("{}.csv", case.id));
-                std::fs::write(&file, log::csv(run))
-                    .map_err(|e| MatrixError::Run(format!("{}: {e}", file.display())))?;
+                std::fs::write(&file, log::csv(run)).map_err(MatrixError::io(file.display()))?;
             }
         }
         self.ledger.lock().expect("ledger lock").append(&record)?;

@@ -199,40 +199,42 @@ struct RawBoundary {
 }
 
 /// Values of a range: `num` evenly spaced, both ends exact.
-fn range_levels(name: &str, range: RawRange, log: bool) -> Result<(Vec<f64>, Continuous), String> {
+fn range_levels(name: &str, range: RawRange, log: bool) -> Result<(Vec<f64>, Continuous), SpecError> {
     let RawRange { start, stop, num } = range;
+    let refuse = |reason: String| SpecError::field(format!("axis `{name}`"), reason);
     if num == 0 {
-        return Err(format!("axis `{name}`: num = 0 gives an empty range"));
+        return Err(refuse("num = 0 gives an empty range".into()));
     }
     if num > MAX_RANGE_VALUES {
-        return Err(format!("axis `{name}`: num = {num} is more than the {MAX_RANGE_VALUES} values an axis may have"));
+        return Err(refuse(format!("num = {num} is more than the {MAX_RANGE_VALUES} values an axis may have")));
     }
     if !start.is_finite() || !stop.is_finite() {
-        return Err(format!("axis `{name}`: start and stop must be finite, got {start} and {stop}"));
+        return Err(refuse(format!("start and stop must be finite, got {start} and {stop}")));
     }
     if num > 1 && start == stop {
-        return Err(format!("axis `{name}`: start = stop = {start} with num = {num}: an empty range"));
+        return Err(refuse(format!("start = stop = {start} with num = {num}: an empty range")));
     }
     if log && (start <= 0.0 || stop <= 0.0) {
-        return Err(format!("axis `{name}`: log_range needs start and stop > 0, got {start} and {stop}"));
+        return Err(refuse(format!("log_range needs start and stop > 0, got {start} and {stop}")));
     }
     let continuous = Continuous { start, stop, log };
     let levels = (0..num).map(|i| if num == 1 { start } else { continuous.at(i as f64 / (num - 1) as f64) }).collect();
     Ok((levels, continuous))
 }
 
-fn parse_axis(name: &str, value: &toml::Value) -> Result<Axis, String> {
-    let raw = RawAxis::deserialize(value.clone()).map_err(|e| format!("axis `{name}`: {}", e.message()))?;
+fn parse_axis(name: &str, value: &toml::Value) -> Result<Axis, SpecError> {
+    let refuse = |reason: &str| SpecError::field(format!("axis `{name}`"), reason);
+    let raw = RawAxis::deserialize(value.clone()).map_err(|e| refuse(e.message()))?;
     let (levels, continuous) = match (raw.values, raw.range, raw.log_range) {
         (Some(values), None, None) => {
             if values.is_empty() {
-                return Err(format!("axis `{name}`: values is empty"));
+                return Err(refuse("values is empty"));
             }
             (values.into_iter().map(|v| vec![v]).collect(), None)
         }
         (None, Some(range), None) => float_levels(range_levels(name, range, false)?),
         (None, None, Some(range)) => float_levels(range_levels(name, range, true)?),
-        _ => return Err(format!("axis `{name}`: give exactly one of values, range, log_range")),
+        _ => return Err(refuse("give exactly one of values, range, log_range")),
     };
     Ok(Axis { keys: vec![name.to_string()], levels, continuous })
 }
@@ -241,34 +243,33 @@ fn float_levels((levels, continuous): (Vec<f64>, Continuous)) -> (Vec<Vec<toml::
     (levels.into_iter().map(|v| vec![toml::Value::Float(v)]).collect(), Some(continuous))
 }
 
-fn parse_linked(i: usize, raw: RawLinked) -> Result<Axis, String> {
+fn parse_linked(i: usize, raw: RawLinked) -> Result<Axis, SpecError> {
     let name = format!("linked[{i}]");
     if raw.keys.is_empty() {
-        return Err(format!("{name}: keys is empty"));
+        return Err(SpecError::field(name, "keys is empty"));
     }
     if raw.values.is_empty() {
-        return Err(format!("{name} ({}): values is empty", raw.keys.join(", ")));
+        return Err(SpecError::field(format!("{name} ({})", raw.keys.join(", ")), "values is empty"));
     }
     for (j, tuple) in raw.values.iter().enumerate() {
         if tuple.len() != raw.keys.len() {
-            return Err(format!(
-                "{name} ({}): values[{j}] has {} values for {} keys",
-                raw.keys.join(", "),
-                tuple.len(),
-                raw.keys.len()
+            return Err(SpecError::field(
+                format!("{name} ({})", raw.keys.join(", ")),
+                format!("values[{j}] has {} values for {} keys", tuple.len(), raw.keys.len()),
             ));
         }
     }
     Ok(Axis { keys: raw.keys, levels: raw.values, continuous: None })
 }
 
-fn parse_boundary(raw: RawBoundary) -> Result<Boundary, String> {
+fn parse_boundary(raw: RawBoundary) -> Result<Boundary, SpecError> {
     let name = format!("boundary (axis `{}`)", raw.axis);
+    let refuse = |reason: String| SpecError::field(name.clone(), reason);
     if !(raw.lo.is_finite() && raw.hi.is_finite() && raw.lo < raw.hi) {
-        return Err(format!("{name}: needs finite lo < hi, got lo = {} and hi = {}", raw.lo, raw.hi));
+        return Err(refuse(format!("needs finite lo < hi, got lo = {} and hi = {}", raw.lo, raw.hi)));
     }
     if !(raw.tolerance > 0.0 && raw.tolerance < raw.hi - raw.lo) {
-        return Err(format!("{name}: tolerance must be > 0 and < hi - lo, got {}", raw.tolerance));
+        return Err(refuse(format!("tolerance must be > 0 and < hi - lo, got {}", raw.tolerance)));
     }
     let mut follow = Vec::new();
     for (key, factor) in raw.follow {
@@ -276,12 +277,12 @@ fn parse_boundary(raw: RawBoundary) -> Result<Boundary, String> {
             .as_float()
             .or(factor.as_integer().map(|i| i as f64))
             .filter(|f| f.is_finite())
-            .ok_or(format!("{name}: follow `{key}` must be a finite number"))?;
+            .ok_or_else(|| refuse(format!("follow `{key}` must be a finite number")))?;
         follow.push((key, factor));
     }
     let probability = raw.probability.unwrap_or(0.5);
     if !(probability > 0.0 && probability <= 1.0) {
-        return Err(format!("{name}: probability must be > 0 and <= 1, got {probability}"));
+        return Err(refuse(format!("probability must be > 0 and <= 1, got {probability}")));
     }
     Ok(Boundary { axis: raw.axis, follow, lo: raw.lo, hi: raw.hi, tolerance: raw.tolerance, probability })
 }
@@ -290,12 +291,8 @@ impl Spec {
     /// Reads and checks a spec: every axis value and boundary key is tried on the base scenario, so that an
     /// unknown key, a wrong type or a NaN is refused here with the axis and key named.
     pub fn from_toml(text: &str) -> Result<Spec, SpecError> {
-        Self::parse(text).map_err(SpecError)
-    }
-
-    fn parse(text: &str) -> Result<Spec, String> {
-        let raw: RawSpec = toml::from_str(text).map_err(|e| e.to_string())?;
-        keys::scenario_of(&raw.base).map_err(|e| format!("[base]: {e}"))?;
+        let raw: RawSpec = toml::from_str(text)?;
+        keys::scenario_of(&raw.base).map_err(|source| SpecError::Key { field: "[base]".into(), source })?;
         let mut axes = Vec::new();
         for (name, value) in &raw.axes {
             axes.push(parse_axis(name, value)?);
@@ -309,41 +306,46 @@ impl Spec {
         let mut all_keys: Vec<&String> = axes.iter().flat_map(|a| &a.keys).collect();
         all_keys.sort();
         if let Some(w) = all_keys.windows(2).find(|w| w[0] == w[1]) {
-            return Err(format!("key `{}` is on more than one axis", w[0]));
+            return Err(SpecError::field(format!("key `{}`", w[0]), "is on more than one axis"));
         }
         let (samples, seed) = match (raw.design, raw.samples) {
             (Design::LatinHypercube | Design::Sobol, Some(n)) if n > 0 => (n, raw.seed.unwrap_or(0)),
             (Design::LatinHypercube | Design::Sobol, _) => {
-                return Err("design latin_hypercube and sobol need samples = N > 0".into())
+                return Err(SpecError::field("samples", "design latin_hypercube and sobol need samples = N > 0"))
             }
-            (_, Some(_)) => return Err("samples is for the latin_hypercube and sobol designs only".into()),
+            (_, Some(_)) => {
+                return Err(SpecError::field("samples", "is for the latin_hypercube and sobol designs only"))
+            }
             (_, None) => (0, 0),
         };
         if matches!(raw.design, Design::Sobol) && axes.len() > 256 {
-            return Err("sobol takes at most 256 axes".into());
+            return Err(SpecError::field("design", "sobol takes at most 256 axes"));
         }
         let replicates = replicates_of(raw.replicates, raw.replicate_offset, raw.seed)?;
         let physics_step_divisor = raw.physics_step_divisor.unwrap_or(1);
         if !(1..=1024).contains(&physics_step_divisor) {
-            return Err(format!("physics_step_divisor must be 1 to 1024, got {physics_step_divisor}"));
+            return Err(SpecError::field(
+                "physics_step_divisor",
+                format!("must be 1 to 1024, got {physics_step_divisor}"),
+            ));
         }
         let criteria = Criteria::from_table(&raw.criteria)?;
         let boundary = raw.boundary.map(parse_boundary).transpose()?;
         if let Some(b) = &boundary {
             let mut probe = raw.base.clone();
-            keys::set(&mut probe, &b.axis, toml::Value::Float(b.lo))
-                .map_err(|e| format!("boundary axis `{}`: {e}", b.axis))?;
+            let at_axis = |source| SpecError::Key { field: format!("boundary axis `{}`", b.axis), source };
+            keys::set(&mut probe, &b.axis, toml::Value::Float(b.lo)).map_err(at_axis)?;
             for (key, factor) in &b.follow {
                 keys::set(&mut probe, key, toml::Value::Float(factor * b.lo))
-                    .map_err(|e| format!("boundary follow `{key}`: {e}"))?;
+                    .map_err(|source| SpecError::Key { field: format!("boundary follow `{key}`"), source })?;
             }
-            keys::scenario_of(&probe).map_err(|e| format!("boundary axis `{}`: {e}", b.axis))?;
+            keys::scenario_of(&probe).map_err(at_axis)?;
         }
         let heatmap_metric = raw.heatmap_metric.unwrap_or_else(|| "final_goal_distance".into());
         if !agv_sim::Metrics::names().contains(&heatmap_metric.as_str()) {
-            return Err(format!(
-                "heatmap_metric `{heatmap_metric}` is not a metric; metrics: {}",
-                agv_sim::Metrics::names().join(", ")
+            return Err(SpecError::field(
+                format!("heatmap_metric `{heatmap_metric}`"),
+                format!("is not a metric; metrics: {}", agv_sim::Metrics::names().join(", ")),
             ));
         }
         Ok(Spec {
@@ -386,30 +388,31 @@ impl Spec {
 pub const MAX_REPLICATES: usize = 100_000;
 
 /// The replicates of a spec, checked: 1 to [`MAX_REPLICATES`] runs, an offset of 0 to 1 mm.
-fn replicates_of(count: Option<usize>, offset: Option<f64>, seed: Option<u64>) -> Result<Replicates, String> {
+fn replicates_of(count: Option<usize>, offset: Option<f64>, seed: Option<u64>) -> Result<Replicates, SpecError> {
     let count = count.unwrap_or(1);
     if !(1..=MAX_REPLICATES).contains(&count) {
-        return Err(format!("replicates must be 1 to {MAX_REPLICATES}, got {count}"));
+        return Err(SpecError::field("replicates", format!("must be 1 to {MAX_REPLICATES}, got {count}")));
     }
     let offset = offset.unwrap_or(crate::replicate::DEFAULT_OFFSET);
     if !(0.0..=1e-3).contains(&offset) {
-        return Err(format!("replicate_offset must be 0 to 0.001 m, got {offset}"));
+        return Err(SpecError::field("replicate_offset", format!("must be 0 to 0.001 m, got {offset}")));
     }
     Ok(Replicates { count, offset, seed: seed.unwrap_or(0) })
 }
 
 /// Tries every level of `axis` on the base scenario.
-fn check_axis(base: &toml::Table, axis: &Axis) -> Result<(), String> {
+fn check_axis(base: &toml::Table, axis: &Axis) -> Result<(), SpecError> {
     for level in &axis.levels {
         let mut probe = base.clone();
         for (key, value) in axis.keys.iter().zip(level) {
             if keys::has_nan(value) {
-                return Err(format!("axis `{}`: key `{key}`: NaN is not a value", axis.name()));
+                return Err(SpecError::field(format!("axis `{}`: key `{key}`", axis.name()), "NaN is not a value"));
             }
             keys::set(&mut probe, key, value.clone())
-                .map_err(|e| format!("axis `{}`: key `{key}`: {e}", axis.name()))?;
+                .map_err(|source| SpecError::Key { field: format!("axis `{}`: key `{key}`", axis.name()), source })?;
         }
-        keys::scenario_of(&probe).map_err(|e| format!("axis `{}`: {e}", axis.name()))?;
+        keys::scenario_of(&probe)
+            .map_err(|source| SpecError::Key { field: format!("axis `{}`", axis.name()), source })?;
     }
     Ok(())
 }

@@ -89,23 +89,25 @@ pub fn each_pending(
 /// boundary search needs the design whole. Returns how many cases it wrote.
 pub fn write_pending(spec: &Spec, ledger: Option<&Path>, out: &mut impl Write) -> Result<usize, MatrixError> {
     if spec.stop_early {
-        return Err(MatrixError::Input(
-            "stop_early is for agv matrix SPEC and agv tune: cases planned for agv matrix run run whole".into(),
+        return Err(MatrixError::input(
+            "stop_early",
+            "is for agv matrix SPEC and agv tune: cases planned for agv matrix run run whole",
         ));
     }
     let ledger = ledger.map(Ledger::open).transpose()?.map(Mutex::new);
     let design = held_design(spec)?;
     let written = each_pending(spec, design.as_deref(), ledger.as_ref(), &mut |case| {
-        write_line(case, out).map_err(MatrixError::Run)
+        write_line(case, out).map_err(MatrixError::io("writing the cases"))
     })?;
-    out.flush().map_err(|e| MatrixError::Run(e.to_string()))?;
+    out.flush().map_err(MatrixError::io("writing the cases"))?;
     Ok(written)
 }
 
 /// Writes `case` as a JSON line.
-fn write_line(case: &Case, out: &mut impl Write) -> Result<(), String> {
-    let line = serde_json::to_string(&PlannedCase::of(case)).map_err(|e| e.to_string())?;
-    writeln!(out, "{line}").map_err(|e| e.to_string())
+fn write_line(case: &Case, out: &mut impl Write) -> std::io::Result<()> {
+    // A planned case is plain data: serde_json's writer fails only as its output does.
+    serde_json::to_writer(&mut *out, &PlannedCase::of(case))?;
+    writeln!(out)
 }
 
 /// The case of one plan line, checked against this program's hash for the engine of `engine_tag`: a plan made
@@ -113,13 +115,17 @@ fn write_line(case: &Case, out: &mut impl Write) -> Result<(), String> {
 /// rather than run under the wrong key.
 fn case_of(line: &str, number: usize, engine_tag: &str) -> Result<Case, MatrixError> {
     let planned: PlannedCase =
-        serde_json::from_str(line).map_err(|e| MatrixError::Input(format!("case line {number}: {e}")))?;
+        serde_json::from_str(line).map_err(|e| MatrixError::input(format!("case line {number}"), e.to_string()))?;
     let hash = case::hash(&planned.scenario, engine_tag);
     if hash != planned.hash {
-        return Err(MatrixError::Input(format!(
-            "case {} (line {number}): its hash is {} but this agv {VERSION} computes {hash}: the plan was made by another agv version or for another engine, or its scenario was changed",
-            planned.id, planned.hash
-        )));
+        return Err(MatrixError::input(
+            format!("case {} (line {number})", planned.id),
+            format!(
+                "its hash is {} but this agv {VERSION} computes {hash}: the plan was made by another agv version or \
+                 for another engine, or its scenario was changed",
+                planned.hash
+            ),
+        ));
     }
     Ok(Case { id: planned.id, assignments: Vec::new(), scenario: planned.scenario, hash })
 }
@@ -130,7 +136,7 @@ pub fn case_lines<'a>(
     engine_tag: &'a str,
 ) -> impl Iterator<Item = Result<Case, MatrixError>> + 'a {
     input.lines().enumerate().filter_map(move |(n, line)| match line {
-        Err(e) => Some(Err(MatrixError::Run(format!("reading the cases: {e}")))),
+        Err(e) => Some(Err(MatrixError::io("reading the cases")(e))),
         Ok(line) if line.trim().is_empty() => None,
         Ok(line) => Some(case_of(&line, n + 1, engine_tag)),
     })
@@ -172,11 +178,11 @@ pub fn run_cases(
                         let next = receive.lock().expect("queue lock").recv();
                         let Ok(case) = next else { break };
                         let (record, _) = execute(&case, engine, None);
-                        let line = serde_json::to_string(&record).map_err(|e| MatrixError::Run(e.to_string()))?;
+                        let line = serde_json::to_string(&record).map_err(MatrixError::io("a result"))?;
                         let mut out = out.lock().expect("output lock");
                         writeln!(out, "{line}")
                             .and_then(|()| out.flush())
-                            .map_err(|e| MatrixError::Run(format!("writing a result: {e}")))?;
+                            .map_err(MatrixError::io("writing a result"))?;
                         ran += 1;
                     }
                     Ok(ran)
@@ -223,9 +229,9 @@ impl Finished {
     /// Opens `dir`, refusing a folder whose ledger still lacks cases.
     fn open(dir: &Path) -> Result<Finished, MatrixError> {
         let spec_path = dir.join("spec.toml");
-        let text = std::fs::read_to_string(&spec_path)
-            .map_err(|e| MatrixError::Input(format!("{}: {e}", spec_path.display())))?;
-        let spec = Spec::from_toml(&text).map_err(|e| SpecError(format!("{}: {e}", spec_path.display())))?;
+        let text =
+            std::fs::read_to_string(&spec_path).map_err(|e| MatrixError::input(spec_path.display(), e.to_string()))?;
+        let spec = Spec::from_toml(&text).map_err(|e| e.in_part(spec_path.display().to_string()))?;
         let ledger = Mutex::new(Ledger::open(&dir.join("results.jsonl"))?);
         let design = held_design(&spec)?;
         let mut first = None;
@@ -234,17 +240,17 @@ impl Finished {
             Ok(())
         })?;
         if let Some(first) = first {
-            return Err(MatrixError::Input(format!(
-                "{}: {still} cases are not in the ledger yet (the first: {first}); `agv matrix plan` lists them",
+            return Err(MatrixError::input(
                 dir.display(),
-            )));
+                format!("{still} cases are not in the ledger yet (the first: {first}); `agv matrix plan` lists them"),
+            ));
         }
         Ok(Finished { text, spec, design, ledger })
     }
 
     /// The ledger's record of `case`, which a finished matrix has.
     fn record(&self, case: &Case) -> Result<Record, MatrixError> {
-        known_in(&self.ledger)(case)?.ok_or_else(|| MatrixError::Run(format!("case {} is not in the ledger", case.id)))
+        known_in(&self.ledger)(case)?.ok_or_else(|| MatrixError::MissingCase(case.id.clone()))
     }
 
     /// The boundary search, replayed from the ledger.
@@ -280,7 +286,7 @@ pub fn case_scenario(dir: &Path, id: &str) -> Result<String, MatrixError> {
     let boundary = finished.boundary(&lookup)?;
     match boundary.iter().flat_map(|b| &b.cases).find(|c| c.id == id) {
         Some(case) => report::scenario_text(case),
-        None => Err(MatrixError::Input(format!("{}: the matrix has no case {id}", dir.display()))),
+        None => Err(MatrixError::input(dir.display(), format!("the matrix has no case {id}"))),
     }
 }
 
@@ -291,28 +297,23 @@ pub fn case_scenario(dir: &Path, id: &str) -> Result<String, MatrixError> {
 pub fn record(dir: &Path, input: impl BufRead) -> Result<usize, MatrixError> {
     let path = dir.join("results.jsonl");
     if !dir.join("spec.toml").exists() {
-        return Err(MatrixError::Input(format!(
-            "{} holds no matrix: run `agv matrix plan SPEC --out DIR` first",
-            dir.display()
-        )));
+        return Err(MatrixError::input(dir.display(), "holds no matrix: run `agv matrix plan SPEC --out DIR` first"));
     }
     let mut ledger = Ledger::open(&path)?;
     let mut fresh = Vec::new();
     let mut seen = HashSet::new();
     for (n, line) in input.lines().enumerate() {
-        let line = line.map_err(|e| MatrixError::Input(format!("result line {}: {e}", n + 1)))?;
+        let line = line.map_err(|e| MatrixError::input(format!("result line {}", n + 1), e.to_string()))?;
         if line.trim().is_empty() {
             continue;
         }
         let record: Record = serde_json::from_str(&line)
-            .map_err(|e| MatrixError::Input(format!("result line {}: not a ledger line: {e}", n + 1)))?;
+            .map_err(|e| MatrixError::input(format!("result line {}", n + 1), format!("not a ledger line: {e}")))?;
         if record.version != VERSION {
-            return Err(MatrixError::Input(format!(
-                "result line {}: case {} was run by agv {}, this is agv {VERSION}",
-                n + 1,
-                record.id,
-                record.version
-            )));
+            return Err(MatrixError::input(
+                format!("result line {}", n + 1),
+                format!("case {} was run by agv {}, this is agv {VERSION}", record.id, record.version),
+            ));
         }
         if !ledger.contains(&record.hash) && seen.insert(record.hash.clone()) {
             fresh.push(record);

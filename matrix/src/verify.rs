@@ -20,12 +20,12 @@ pub const DIVISORS: [u32; 3] = [1, 2, 4];
 
 /// The spec's text with `physics_step_divisor` set to `divisor` (comments are not kept).
 fn with_divisor(text: &str, divisor: u32) -> Result<String, SpecError> {
-    let mut table: toml::Table = toml::from_str(text).map_err(|e| SpecError(e.to_string()))?;
+    let mut table: toml::Table = toml::from_str(text)?;
     let base = table.get("physics_step_divisor").and_then(toml::Value::as_integer).unwrap_or(1);
     // The comparison is of the design's cases: a boundary search would bisect along other paths at each step.
     table.remove("boundary");
     table.insert("physics_step_divisor".into(), toml::Value::Integer(base * i64::from(divisor)));
-    toml::to_string(&table).map_err(|e| SpecError(e.to_string()))
+    Ok(toml::to_string(&table)?)
 }
 
 /// One report table of a finished folder (cases.csv or cells.csv): its header and rows keyed by the first column.
@@ -36,12 +36,11 @@ struct Table {
 
 impl Table {
     fn read(path: &Path) -> Result<Table, MatrixError> {
-        let mut reader =
-            csv::Reader::from_path(path).map_err(|e| MatrixError::Run(format!("{}: {e}", path.display())))?;
-        let header = reader.headers().map_err(|e| MatrixError::Run(e.to_string()))?.iter().map(String::from).collect();
+        let mut reader = csv::Reader::from_path(path).map_err(MatrixError::io(path.display()))?;
+        let header = reader.headers().map_err(MatrixError::io(path.display()))?.iter().map(String::from).collect();
         let mut rows = Vec::new();
         for record in reader.records() {
-            let record = record.map_err(|e| MatrixError::Run(format!("{}: {e}", path.display())))?;
+            let record = record.map_err(MatrixError::io(path.display()))?;
             let fields: Vec<String> = record.iter().map(String::from).collect();
             rows.push((fields[0].clone(), fields));
         }
@@ -85,20 +84,23 @@ pub fn verify(spec: &Spec, text: &str, options: &Options, engine: &dyn Engine) -
     let cases: Vec<Table> =
         DIVISORS.iter().map(|&d| Table::read(&folder(d).join("cases.csv"))).collect::<Result<_, _>>()?;
     let (case_table, by_case) = compare(&cases, &criteria, "pass", |v| v == "true", |m| m.to_string())?;
-    std::fs::write(options.out.join("verify.csv"), case_table).map_err(|e| MatrixError::Run(e.to_string()))?;
+    let file = options.out.join("verify.csv");
+    std::fs::write(&file, case_table).map_err(MatrixError::io(file.display()))?;
     let by_cell = if spec.replicates.count > 1 {
         let cells: Vec<Table> =
             DIVISORS.iter().map(|&d| Table::read(&folder(d).join("cells.csv"))).collect::<Result<_, _>>()?;
         let level = spec.boundary.as_ref().map_or(0.5, |b| b.probability);
         let passes = move |v: &str| v.parse::<f64>().is_ok_and(|p| p >= level - 1e-9);
         let (table, comparison) = compare(&cells, &criteria, "pass_probability", passes, |m| format!("{m}_median"))?;
-        std::fs::write(options.out.join("verify-cells.csv"), table).map_err(|e| MatrixError::Run(e.to_string()))?;
+        let file = options.out.join("verify-cells.csv");
+        std::fs::write(&file, table).map_err(MatrixError::io(file.display()))?;
         Some(comparison)
     } else {
         None
     };
     let md = markdown(spec, &by_case, by_cell.as_ref());
-    std::fs::write(options.out.join("verify.md"), &md).map_err(|e| MatrixError::Run(e.to_string()))?;
+    let file = options.out.join("verify.md");
+    std::fs::write(&file, &md).map_err(MatrixError::io(file.display()))?;
     Ok(md)
 }
 
@@ -111,7 +113,7 @@ fn compare(
     passes: impl Fn(&str) -> bool,
     metric_column: impl Fn(&str) -> String,
 ) -> Result<(String, Comparison), MatrixError> {
-    let missing = |name: &str| MatrixError::Run(format!("the report has no column {name}"));
+    let missing = |name: &str| MatrixError::MissingColumn(name.to_string());
     let verdicts: Vec<usize> =
         tables.iter().map(|t| t.column(verdict).ok_or_else(|| missing(verdict))).collect::<Result<_, _>>()?;
     let mut metrics = Vec::new();

@@ -12,9 +12,15 @@ use agv_plant::physics::GroundTruth;
 use agv_plant::{PhysicsPlant, Plant};
 
 /// A controller or plant call that failed (an FMU that answered an error): the loop cannot go on.
-#[derive(Clone, Debug, PartialEq, thiserror::Error)]
-#[error("{0}")]
-pub struct StepError(pub String);
+#[derive(Debug, thiserror::Error)]
+pub enum StepError {
+    /// The controller's sample failed.
+    #[error("{0}")]
+    Controller(Box<dyn std::error::Error + Send + Sync>),
+    /// The plant's step or its observation failed.
+    #[error("{0}")]
+    Plant(Box<dyn std::error::Error + Send + Sync>),
+}
 
 /// What the closed loop needs of a controller: its output at the current sample instant for some sensor
 /// readings, and taking that sample. The native [`SampledController`] is one; a controller FMU is another.

@@ -42,7 +42,7 @@ fn matrix(name: &str, text: &str, engine: EngineChoice) -> Result<PathBuf, Matri
                 controller_fmu,
                 controller_parameters: spec.controller_fmu.clone(),
             };
-            Box::new(FmuEngine::new(&options).map_err(|e| MatrixError::Input(e.to_string()))?)
+            Box::new(FmuEngine::new(&options).map_err(|e| MatrixError::input("the fmu engine", e.to_string()))?)
         }
     };
     let options = Options { out: out.clone(), jobs: 2, force: false, keep: KeepTrajectories::All };
@@ -153,14 +153,14 @@ fn another_controller_fmu_takes_its_parameters_from_the_controller_fmu_table() {
     // Unknown variables and values of the wrong type are refused before anything runs.
     for (table, expected) in [("bogus = 1.0", "no such variable"), ("encoderCountsPerRev = 2.5", "Integer")] {
         match matrix("engine-foreign-bad", &format!("{base}[controller_fmu]\n{table}\n"), fmu(2, Some(own.clone()))) {
-            Err(MatrixError::Input(m)) => assert!(m.contains(expected), "{m}"),
+            Err(MatrixError::Input { reason, .. }) => assert!(reason.contains(expected), "{reason}"),
             other => panic!("{table}: {:?}", other.map(|_| ())),
         }
     }
     // [controller_fmu] with AgvController is refused too.
     assert!(matches!(
         matrix("engine-table-own", &format!("{base}[controller_fmu]\nk2 = 2000.0\n"), fmu(2, None)),
-        Err(MatrixError::Input(_))
+        Err(MatrixError::Input { .. })
     ));
 }
 
@@ -219,7 +219,7 @@ fn plan_and_run_carry_fmu_engine_cases_hashed_with_their_engine() {
     let mut refused = Vec::new();
     assert!(matches!(
         run_cases(case_lines(plan.as_slice(), ""), &NativeEngine, 1, &mut refused),
-        Err(MatrixError::Input(m)) if m.contains("another engine")
+        Err(MatrixError::Input { reason, .. }) if reason.contains("another engine")
     ));
     let mut out = Vec::new();
     assert_eq!(run_cases(case_lines(plan.as_slice(), engine.tag()), &engine, 2, &mut out).unwrap(), 8);

@@ -1,5 +1,5 @@
 //! The charting library that report.html embeds: plotly.js's cartesian bundle, pinned by
-//! `matrix/assets/vendor/package-lock.json`. `cargo xtask vendor` installs it with npm from that lockfile (its
+//! `report/assets/vendor/package-lock.json`. `cargo xtask vendor` installs it with npm from that lockfile (its
 //! integrity hash checked by npm) and copies the bundle and its licence beside the lockfile; `cargo xtask test`
 //! checks that the committed copy is byte for byte what the lockfile names.
 
@@ -12,7 +12,7 @@ const FILES: [&str; 2] = ["plotly-cartesian.min.js", "LICENSE"];
 const PACKAGE: &str = "node_modules/plotly.js-cartesian-dist-min";
 
 fn vendor_dir() -> PathBuf {
-    root().join("matrix/assets/vendor")
+    root().join("report/assets/vendor")
 }
 
 /// Installs the locked package into a fresh folder and returns it.
@@ -37,7 +37,7 @@ fn read(path: &Path) -> Result<Vec<u8>, String> {
     std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))
 }
 
-/// Copies the locked bundle into matrix/assets/vendor (`check`: only compares, failing on a difference).
+/// Copies the locked bundle into report/assets/vendor (`check`: only compares, failing on a difference).
 pub fn vendor(check: bool) -> Result<(), String> {
     let work = install()?;
     let mut differ = Vec::new();
@@ -57,7 +57,7 @@ pub fn vendor(check: bool) -> Result<(), String> {
         Ok(())
     } else {
         Err(format!(
-            "matrix/assets/vendor: {} differ from the locked package; run `cargo xtask vendor`",
+            "report/assets/vendor: {} differ from the locked package; run `cargo xtask vendor`",
             differ.join(", ")
         ))
     }

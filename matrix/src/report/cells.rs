@@ -50,8 +50,7 @@ impl CellTable {
             return Ok(None);
         }
         let path = dir.join("cells.csv");
-        let mut writer =
-            csv::Writer::from_path(&path).map_err(|e| MatrixError::Run(format!("{}: {e}", path.display())))?;
+        let mut writer = csv::Writer::from_path(&path).map_err(MatrixError::io(path.display()))?;
         let names = agv_sim::Metrics::names();
         let columns: Vec<usize> =
             spec.criteria.0.iter().filter_map(|(name, _)| names.iter().position(|n| n == name)).collect();
@@ -123,6 +122,6 @@ impl CellTable {
     }
 }
 
-fn run_error(e: impl std::fmt::Display) -> MatrixError {
-    MatrixError::Run(e.to_string())
+fn run_error<E: Into<Box<dyn std::error::Error + Send + Sync>>>(e: E) -> MatrixError {
+    MatrixError::io("cells.csv")(e)
 }

@@ -2,12 +2,12 @@
 //! written to a temporary file as it comes; what is kept in memory is the ids of the few cases whose
 //! trajectories the page embeds.
 
-use super::page::{self, Kind};
 use super::summary::Summary;
 use super::tally::level_index;
 use super::write::Line;
 use crate::boundary::CellBoundary;
 use crate::spec::{Design, Spec};
+use agv_report::page::{self, Kind};
 use agv_sim::Metrics;
 use serde_json::{json, Value};
 use std::fs::File;

@@ -1,8 +1,9 @@
 //! The heatmap files of a full design, from the cells the tally kept, with the boundary drawn on them.
 
 use crate::boundary::{Bracket, CellBoundary};
-use crate::heatmap::{self, Cell, Grid};
 use crate::spec::{Axis, Spec};
+use crate::MatrixError;
+use agv_report::heatmap::{self, Cell, Grid, HeatmapAxis};
 use std::path::Path;
 
 /// Draws one heatmap per `(a, b, cells)` of `grids` into `dir`; returns the file names.
@@ -11,13 +12,14 @@ pub(super) fn write(
     spec: &Spec,
     grids: Vec<(usize, usize, Vec<Vec<Cell>>)>,
     boundary: &[CellBoundary],
-) -> Result<Vec<String>, String> {
+) -> Result<Vec<String>, MatrixError> {
     let mut files = Vec::new();
     for (a, b, cells) in grids {
         let (x, y) = (&spec.axes[a], &spec.axes[b]);
         let name = format!("heatmap_{}__{}.png", file_stem(&x.name()), file_stem(&y.name()));
-        let grid = Grid { x, y, cells, boundary: boundary_line(spec, x, y, boundary) };
-        heatmap::draw(&dir.join(&name), &grid, &spec.heatmap_metric)?;
+        let (x_axis, y_axis) = (labelled(x), labelled(y));
+        let grid = Grid { x: &x_axis, y: &y_axis, cells, boundary: boundary_line(spec, x, y, boundary) };
+        heatmap::draw(&dir.join(&name), &grid, &spec.heatmap_metric).map_err(MatrixError::io(&name))?;
         files.push(name);
     }
     Ok(files)
@@ -61,9 +63,33 @@ fn boundary_line(spec: &Spec, x: &Axis, y: &Axis, boundary: &[CellBoundary]) -> 
             Bracket::Found { passing, .. } => Some(passing),
             _ => None,
         });
-        if let Some(coordinate) = passing.reduce(f64::max).and_then(|v| heatmap::level_coordinate(searched, v)) {
+        if let Some(coordinate) = passing.reduce(f64::max).and_then(|v| level_coordinate(searched, v)) {
             points.push(if swap { (i as f64, coordinate) } else { (coordinate, i as f64) });
         }
     }
     points
+}
+
+/// An axis as the heatmap shows it: its name and its levels' labels.
+fn labelled(axis: &Axis) -> HeatmapAxis {
+    let label = |level: &Vec<toml::Value>| level.iter().map(crate::keys::display).collect::<Vec<_>>().join(", ");
+    HeatmapAxis { name: axis.name(), levels: axis.levels.iter().map(label).collect() }
+}
+
+/// Where `value` falls in level coordinates of a numeric single-key axis (piecewise linear between levels).
+fn level_coordinate(axis: &Axis, value: f64) -> Option<f64> {
+    let numbers: Vec<f64> = axis.levels.iter().map(|l| crate::keys::number(&l[0])).collect::<Option<_>>()?;
+    let ascending = numbers.windows(2).all(|w| w[0] < w[1]);
+    if !ascending || numbers.is_empty() {
+        return None;
+    }
+    if value <= numbers[0] {
+        return Some(-0.5_f64.max((value - numbers[0]) / (numbers.get(1).map_or(1.0, |n| n - numbers[0])).max(1e-300)));
+    }
+    for (i, w) in numbers.windows(2).enumerate() {
+        if value <= w[1] {
+            return Some(i as f64 + (value - w[0]) / (w[1] - w[0]));
+        }
+    }
+    Some(numbers.len() as f64 - 0.5)
 }

@@ -9,7 +9,6 @@ mod cells;
 mod explorer;
 mod heatmaps;
 mod markdown;
-pub mod page;
 mod summary;
 mod tally;
 mod write;

@@ -3,10 +3,10 @@
 
 use super::summary::{AxisRate, LevelRate, Worst};
 use crate::case::Case;
-use crate::heatmap::Cell;
 use crate::keys;
 use crate::ledger::{Record, Status};
 use crate::spec::{Axis, Design, Spec};
+use agv_report::heatmap::Cell;
 use std::cmp::Reverse;
 use std::collections::HashMap;
 

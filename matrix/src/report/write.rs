@@ -16,9 +16,9 @@ use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::Path;
 
-/// A failure to write a report file, as the matrix reports it.
-fn failed(e: impl std::fmt::Display) -> MatrixError {
-    MatrixError::Run(e.to_string())
+/// A failure to write the report's files, as the matrix reports it.
+fn failed<E: Into<Box<dyn std::error::Error + Send + Sync>>>(e: E) -> MatrixError {
+    MatrixError::io("writing the report")(e)
 }
 
 /// Writes every output file of the matrix into `dir`: the design's cases as `design` yields them (in id order),
@@ -75,7 +75,7 @@ pub fn write(
     let json = serde_json::to_string_pretty(&summary).map_err(failed)? + "\n";
     std::fs::write(dir.join("summary.json"), json).map_err(failed)?;
     explorer.finish(&summary, boundary).map_err(failed)?;
-    let heatmaps = heatmaps::write(dir, spec, std::mem::take(&mut tally.grids), boundary).map_err(MatrixError::Run)?;
+    let heatmaps = heatmaps::write(dir, spec, std::mem::take(&mut tally.grids), boundary)?;
     let mut report = BufWriter::new(File::create(dir.join("report.md")).map_err(failed)?);
     report.write_all(markdown::head(&summary, failing_count).as_bytes()).map_err(failed)?;
     std::io::copy(&mut File::open(&failing_path).map_err(failed)?, &mut report).map_err(failed)?;
@@ -137,7 +137,7 @@ struct CaseTable {
 impl CaseTable {
     /// The file with its header: id, hash, every key of the axes and the boundary, the metrics, the outcome.
     fn create(path: &Path, keys: &[String]) -> Result<Self, MatrixError> {
-        let mut writer = csv::Writer::from_path(path).map_err(|e| failed(format!("{}: {e}", path.display())))?;
+        let mut writer = csv::Writer::from_path(path).map_err(MatrixError::io(path.display()))?;
         let mut header: Vec<String> = vec!["id".into(), "hash".into()];
         header.extend(keys.iter().cloned());
         header.extend(Metrics::names().iter().map(|s| s.to_string()));
@@ -183,12 +183,12 @@ fn columns(spec: &Spec) -> Vec<String> {
 /// The scenario file of a case, with the command that reproduces it.
 fn scenario_file(dir: &Path, case: &Case) -> Result<(), MatrixError> {
     let path = dir.join("cases").join(format!("{}.toml", case.id));
-    std::fs::write(&path, scenario_text(case)?).map_err(|e| failed(format!("{}: {e}", path.display())))
+    std::fs::write(&path, scenario_text(case)?).map_err(MatrixError::io(path.display()))
 }
 
 /// The text of a case's scenario file: the command that runs it, then the scenario.
 pub fn scenario_text(case: &Case) -> Result<String, MatrixError> {
-    let body = toml::to_string(&case.scenario).map_err(|e| failed(format!("case {}: {e}", case.id)))?;
+    let body = toml::to_string(&case.scenario).map_err(MatrixError::io(format!("case {}", case.id)))?;
     Ok(format!(
         "# agv matrix case {} ({})\n# reproduce, from the matrix folder: agv simulate --scenario cases/{}.toml\n{body}",
         case.id, case.hash, case.id

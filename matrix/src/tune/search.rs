@@ -92,7 +92,7 @@ fn evaluate(
 ) -> Result<Evaluation, MatrixError> {
     let mut spec = spec.for_engine(engine);
     for (key, value) in point {
-        keys::set(&mut spec.base, key, toml::Value::Float(*value)).map_err(|e| MatrixError::Input(e.to_string()))?;
+        keys::set(&mut spec.base, key, toml::Value::Float(*value))?;
     }
     let evaluator = Evaluator::new(&spec, engine, ledger, KeepTrajectories::None, out)?;
     evaluator.progress().add(crate::design::case_count(&spec).min(u64::MAX as u128) as u64);
@@ -140,10 +140,9 @@ pub fn tune(
     jobs: usize,
     on_evaluation: &mut dyn FnMut(&Evaluation),
 ) -> Result<TuneReport, MatrixError> {
-    std::fs::create_dir_all(out).map_err(|e| MatrixError::Run(format!("{}: {e}", out.display())))?;
+    std::fs::create_dir_all(out).map_err(MatrixError::io(out.display()))?;
     let ledger = out.join("results.jsonl");
-    let pool =
-        rayon::ThreadPoolBuilder::new().num_threads(jobs).build().map_err(|e| MatrixError::Run(e.to_string()))?;
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(jobs).build()?;
     let given: Vec<(String, f64)> = spec.bounds.iter().map(|b| b.key.clone()).zip(spec.given()?).collect();
     let paper = evaluate(spec.objective, &spec.matrix, &given, engine, &ledger, out, &pool)?;
     let mut history: Vec<Evaluation> = Vec::new();
@@ -171,7 +170,7 @@ pub fn tune(
     if let Some(population) = spec.population {
         options = options.population_size(population);
     }
-    let mut search = options.build(objective).map_err(|e| MatrixError::Input(format!("[tune]: {e:?}")))?;
+    let mut search = options.build(objective).map_err(MatrixError::Tuner)?;
     while search.next().is_none() {}
     drop(search);
     if let Some(e) = failure {

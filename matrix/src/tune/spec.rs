@@ -104,31 +104,35 @@ impl TuneSpec {
     /// Parses a tune spec; refuses a missing `[tune]`, an empty or inverted bound, a key that is no scenario
     /// field, a gain bound that reaches zero, and whatever the matrix spec refuses.
     pub fn from_toml(text: &str) -> Result<TuneSpec, SpecError> {
-        let mut table: toml::Table = toml::from_str(text).map_err(|e| SpecError(e.to_string()))?;
-        let tune = table.remove("tune").ok_or_else(|| SpecError("a tune spec needs a [tune] table".into()))?;
-        let raw: RawTune = tune.try_into().map_err(|e| SpecError(format!("[tune]: {e}")))?;
+        let mut table: toml::Table = toml::from_str(text)?;
+        let tune =
+            table.remove("tune").ok_or_else(|| SpecError::field("[tune]", "a tune spec needs a [tune] table"))?;
+        let raw: RawTune = tune.try_into().map_err(|e| SpecError::from(e).in_part("[tune]"))?;
         let holdout = table.remove("holdout");
-        let matrix_text = toml::to_string(&table).map_err(|e| SpecError(e.to_string()))?;
+        let matrix_text = toml::to_string(&table)?;
         let matrix = Spec::from_toml(&matrix_text)?;
         let bounds = raw.bounds.iter().map(|(key, value)| bound(&matrix, key, value)).collect::<Result<Vec<_>, _>>()?;
         if bounds.is_empty() {
-            return Err(SpecError("[tune] bounds: name at least one key".into()));
+            return Err(SpecError::field("[tune] bounds", "name at least one key"));
         }
         if raw.budget == 0 || raw.budget > 100_000 {
-            return Err(SpecError(format!("[tune] budget: must be 1 to 100000 evaluations, got {}", raw.budget)));
+            return Err(SpecError::field(
+                "[tune] budget",
+                format!("must be 1 to 100000 evaluations, got {}", raw.budget),
+            ));
         }
         if raw.population.is_some_and(|p| !(2..=1000).contains(&p)) {
-            return Err(SpecError("[tune] population: must be 2 to 1000".into()));
+            return Err(SpecError::field("[tune] population", "must be 2 to 1000"));
         }
         let holdout = match holdout {
             None => None,
             Some(toml::Value::Table(replace)) => {
                 let mut held = table.clone();
                 held.extend(replace);
-                let text = toml::to_string(&held).map_err(|e| SpecError(e.to_string()))?;
-                Some(Spec::from_toml(&text).map_err(|e| SpecError(format!("[holdout]: {e}")))?)
+                let text = toml::to_string(&held)?;
+                Some(Spec::from_toml(&text).map_err(|e| e.in_part("[holdout]"))?)
             }
-            Some(_) => return Err(SpecError("[holdout] must be a table".into())),
+            Some(_) => return Err(SpecError::field("[holdout]", "must be a table")),
         };
         Ok(TuneSpec {
             matrix,
@@ -144,14 +148,15 @@ impl TuneSpec {
 
     /// The value each searched key has in the matrix's base scenario (or the scenario's default).
     pub fn given(&self) -> Result<Vec<f64>, SpecError> {
-        let scenario = keys::scenario_of(&self.matrix.base).map_err(SpecError)?;
-        let table = toml::Table::try_from(&scenario).map_err(|e| SpecError(e.to_string()))?;
+        let scenario =
+            keys::scenario_of(&self.matrix.base).map_err(|source| SpecError::Key { field: "[base]".into(), source })?;
+        let table = toml::Table::try_from(&scenario)?;
         self.bounds
             .iter()
             .map(|b| {
-                keys::get(&table, &b.key)
-                    .and_then(keys::number)
-                    .ok_or_else(|| SpecError(format!("[tune] bounds: {} has no number in the base scenario", b.key)))
+                keys::get(&table, &b.key).and_then(keys::number).ok_or_else(|| {
+                    SpecError::field("[tune] bounds", format!("{} has no number in the base scenario", b.key))
+                })
             })
             .collect()
     }
@@ -160,17 +165,18 @@ impl TuneSpec {
 impl TuneSpec {
     /// The matrix's base scenario with `point` (scenario key, value) set: what `tuned.toml` holds.
     pub fn tuned_scenario(&self, point: &[(String, f64)]) -> Result<agv_sim::Scenario, SpecError> {
+        let tuned = |source| SpecError::Key { field: "the tuned scenario".into(), source };
         let mut base = self.matrix.base.clone();
         for (key, value) in point {
-            keys::set(&mut base, key, toml::Value::Float(*value)).map_err(SpecError)?;
+            keys::set(&mut base, key, toml::Value::Float(*value)).map_err(tuned)?;
         }
-        keys::scenario_of(&base).map_err(SpecError)
+        keys::scenario_of(&base).map_err(tuned)
     }
 }
 
 /// One `[tune] bounds` entry, checked.
 fn bound(matrix: &Spec, key: &str, value: &toml::Value) -> Result<Bound, SpecError> {
-    let refuse = |why: String| SpecError(format!("[tune] bounds `{key}`: {why}"));
+    let refuse = |why: String| SpecError::field(format!("[tune] bounds `{key}`"), why);
     let pair = value.as_array().filter(|a| a.len() == 2).ok_or_else(|| refuse("must be [lo, hi]".into()))?;
     let number = |v: &toml::Value| keys::number(v).filter(|x| x.is_finite());
     let (Some(lo), Some(hi)) = (number(&pair[0]), number(&pair[1])) else {
@@ -183,7 +189,8 @@ fn bound(matrix: &Spec, key: &str, value: &toml::Value) -> Result<Bound, SpecErr
         return Err(refuse(format!("must stay above 0 (the Lyapunov conditions k1, k2, k3 > 0), got lo = {lo}")));
     }
     let mut probe = matrix.base.clone();
-    keys::set(&mut probe, key, toml::Value::Float(lo)).map_err(refuse)?;
-    keys::scenario_of(&probe).map_err(|e| refuse(e.to_string()))?;
+    let at_key = |source| SpecError::Key { field: format!("[tune] bounds `{key}`"), source };
+    keys::set(&mut probe, key, toml::Value::Float(lo)).map_err(at_key)?;
+    keys::scenario_of(&probe).map_err(at_key)?;
     Ok(Bound { key: key.to_string(), lo, hi })
 }

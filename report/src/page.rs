@@ -6,21 +6,21 @@ use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::Path;
 
-const TEMPLATE: &str = include_str!("../../assets/page.html");
-const STYLE: &str = include_str!("../../assets/report.css");
+const TEMPLATE: &str = include_str!("../assets/page.html");
+const STYLE: &str = include_str!("../assets/report.css");
 /// Our script, one file a view; `start.js` last, since it runs the page.
 const SCRIPT: &str = concat!(
-    include_str!("../../assets/js/common.js"),
-    include_str!("../../assets/js/matrix.js"),
-    include_str!("../../assets/js/heatmaps.js"),
-    include_str!("../../assets/js/scatter.js"),
-    include_str!("../../assets/js/cases.js"),
-    include_str!("../../assets/js/detail.js"),
-    include_str!("../../assets/js/tune.js"),
-    include_str!("../../assets/js/calibration.js"),
-    include_str!("../../assets/js/start.js"),
+    include_str!("../assets/js/common.js"),
+    include_str!("../assets/js/matrix.js"),
+    include_str!("../assets/js/heatmaps.js"),
+    include_str!("../assets/js/scatter.js"),
+    include_str!("../assets/js/cases.js"),
+    include_str!("../assets/js/detail.js"),
+    include_str!("../assets/js/tune.js"),
+    include_str!("../assets/js/calibration.js"),
+    include_str!("../assets/js/start.js"),
 );
-const PLOTLY: &str = include_str!("../../assets/vendor/plotly-cartesian.min.js");
+const PLOTLY: &str = include_str!("../assets/vendor/plotly-cartesian.min.js");
 
 /// What a page shows; its script picks the view by it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -1,17 +1,26 @@
-//! Heatmaps of a full-grid matrix: for each pair of axes, the worst value of one metric over the other axes in
-//! each cell (log colour scale), the pass/fail contour along the cell edges and the boundary line.
+//! A heatmap over a pair of axes: per cell the worst value of one metric (log colour scale) and how many cases
+//! pass, the pass/fail contour along the cell edges, and a boundary line. It draws what it is given: the
+//! matrix fills the cells (agv-matrix's report/heatmaps.rs).
 
-use super::spec::Axis;
+use crate::chart::PlotError;
 use plotters::prelude::*;
 use std::path::Path;
+
+/// One axis of a heatmap: its name and its levels' labels, in level order.
+pub struct HeatmapAxis {
+    /// The axis's name, for the axis title.
+    pub name: String,
+    /// Each level's label.
+    pub levels: Vec<String>,
+}
 
 /// One heatmap's data: the pair of axes and, per cell (x level, y level), the worst metric value and whether
 /// every case in the cell passes.
 pub struct Grid<'a> {
     /// Axis along x.
-    pub x: &'a Axis,
+    pub x: &'a HeatmapAxis,
     /// Axis along y.
-    pub y: &'a Axis,
+    pub y: &'a HeatmapAxis,
     /// `cells[ix][iy]`: the worst metric value over the cases that ran to the end there (`None`: none did),
     /// and how many of the cell's cases pass, of how many.
     pub cells: Vec<Vec<Cell>>,
@@ -48,29 +57,23 @@ fn ramp(t: f64) -> RGBColor {
     RGBColor(mix(c0.0, c1.0), mix(c0.1, c1.1), mix(c0.2, c1.2))
 }
 
-fn level_label(axis: &Axis, i: usize) -> String {
-    axis.levels[i].iter().map(super::keys::display).collect::<Vec<_>>().join(", ")
-}
-
 /// Draws `grid` coloured by `metric` into `file`.
-pub fn draw(file: &Path, grid: &Grid, metric: &str) -> Result<(), String> {
+pub fn draw(file: &Path, grid: &Grid, metric: &str) -> Result<(), PlotError> {
     crate::font::register_font();
-    let err = |e: &dyn std::fmt::Display| e.to_string();
     let (nx, ny) = (grid.x.levels.len(), grid.y.levels.len());
     let values: Vec<f64> = grid.cells.iter().flatten().filter_map(|c| c.worst).map(|v| v.max(1e-12)).collect();
     let (lo, hi) =
         values.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v.log10()), b.max(v.log10())));
     let span = if hi > lo { hi - lo } else { 1.0 };
     let root = BitMapBackend::new(file, (900, 720)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| err(&e))?;
+    root.fill(&WHITE)?;
     let title = format!("{metric}: worst over the other axes (log colour), cases passing; black: all-pass edge");
     let mut chart = ChartBuilder::on(&root)
         .caption(title, ("sans-serif", 16))
         .margin(14)
         .x_label_area_size(50)
         .y_label_area_size(110)
-        .build_cartesian_2d(-0.5..nx as f64 - 0.5, -0.5..ny as f64 - 0.5)
-        .map_err(|e| err(&e))?;
+        .build_cartesian_2d(-0.5..nx as f64 - 0.5, -0.5..ny as f64 - 0.5)?;
     chart
         .configure_mesh()
         .disable_mesh()
@@ -78,23 +81,22 @@ pub fn draw(file: &Path, grid: &Grid, metric: &str) -> Result<(), String> {
         .y_labels(ny)
         .x_label_formatter(&|v| {
             if (v - v.round()).abs() < 1e-6 && (0..nx as i64).contains(&(v.round() as i64)) {
-                level_label(grid.x, v.round() as usize)
+                grid.x.levels[v.round() as usize].clone()
             } else {
                 String::new()
             }
         })
         .y_label_formatter(&|v| {
             if (v - v.round()).abs() < 1e-6 && (0..ny as i64).contains(&(v.round() as i64)) {
-                level_label(grid.y, v.round() as usize)
+                grid.y.levels[v.round() as usize].clone()
             } else {
                 String::new()
             }
         })
-        .x_desc(grid.x.name())
-        .y_desc(grid.y.name())
+        .x_desc(&grid.x.name)
+        .y_desc(&grid.y.name)
         .label_style(("sans-serif", 13))
-        .draw()
-        .map_err(|e| err(&e))?;
+        .draw()?;
     for (ix, column) in grid.cells.iter().enumerate() {
         for (iy, cell) in column.iter().enumerate() {
             let (x, y) = (ix as f64, iy as f64);
@@ -103,16 +105,15 @@ pub fn draw(file: &Path, grid: &Grid, metric: &str) -> Result<(), String> {
                 (Some(t), Some(v)) => (ramp(t), format!("{v:.4}")),
                 _ => (RGBColor(200, 200, 200), "no run".to_string()),
             };
-            chart
-                .draw_series(std::iter::once(Rectangle::new([(x - 0.5, y - 0.5), (x + 0.5, y + 0.5)], fill.filled())))
-                .map_err(|e| err(&e))?;
+            chart.draw_series(std::iter::once(Rectangle::new(
+                [(x - 0.5, y - 0.5), (x + 0.5, y + 0.5)],
+                fill.filled(),
+            )))?;
             let ink = if shade.is_some_and(|t| t > 0.6) { BLACK } else { WHITE };
             let font = ("sans-serif", 14).into_font().color(&ink);
             let lines = [(text, 0.12), (format!("{}/{} pass", cell.passed, cell.cases), -0.08)];
             for (line, dy) in lines {
-                chart
-                    .draw_series(std::iter::once(Text::new(line, (x - 0.3, y + dy), font.clone())))
-                    .map_err(|e| err(&e))?;
+                chart.draw_series(std::iter::once(Text::new(line, (x - 0.3, y + dy), font.clone())))?;
             }
         }
     }
@@ -129,7 +130,7 @@ pub fn draw(file: &Path, grid: &Grid, metric: &str) -> Result<(), String> {
         }
     }
     for edge in edges {
-        chart.draw_series(std::iter::once(PathElement::new(edge, BLACK.stroke_width(4)))).map_err(|e| err(&e))?;
+        chart.draw_series(std::iter::once(PathElement::new(edge, BLACK.stroke_width(4))))?;
     }
     if !grid.boundary.is_empty() {
         // Markers at each level where a boundary was found, joined only between neighbouring levels.
@@ -138,14 +139,11 @@ pub fn draw(file: &Path, grid: &Grid, metric: &str) -> Result<(), String> {
             let neighbours =
                 (pair[1].0.round() - pair[0].0.round()).abs() + (pair[1].1.round() - pair[0].1.round()).abs();
             if step > 0.0 && neighbours <= 2.0 {
-                chart
-                    .draw_series(std::iter::once(PathElement::new(pair.to_vec(), RED.stroke_width(3))))
-                    .map_err(|e| err(&e))?;
+                chart.draw_series(std::iter::once(PathElement::new(pair.to_vec(), RED.stroke_width(3))))?;
             }
         }
         chart
-            .draw_series(grid.boundary.iter().map(|&p| Circle::new(p, 6, RED.filled())))
-            .map_err(|e| err(&e))?
+            .draw_series(grid.boundary.iter().map(|&p| Circle::new(p, 6, RED.filled())))?
             .label("boundary (bisection, most demanding cell)")
             .legend(|(x, y)| Circle::new((x + 10, y), 6, RED.filled()));
         chart
@@ -153,26 +151,7 @@ pub fn draw(file: &Path, grid: &Grid, metric: &str) -> Result<(), String> {
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)
             .label_font(("sans-serif", 13))
-            .draw()
-            .map_err(|e| err(&e))?;
+            .draw()?;
     }
-    root.present().map_err(|e| err(&e))
-}
-
-/// Where `value` falls in level coordinates of a numeric single-key axis (piecewise linear between levels).
-pub fn level_coordinate(axis: &Axis, value: f64) -> Option<f64> {
-    let numbers: Vec<f64> = axis.levels.iter().map(|l| super::keys::number(&l[0])).collect::<Option<_>>()?;
-    let ascending = numbers.windows(2).all(|w| w[0] < w[1]);
-    if !ascending || numbers.is_empty() {
-        return None;
-    }
-    if value <= numbers[0] {
-        return Some(-0.5_f64.max((value - numbers[0]) / (numbers.get(1).map_or(1.0, |n| n - numbers[0])).max(1e-300)));
-    }
-    for (i, w) in numbers.windows(2).enumerate() {
-        if value <= w[1] {
-            return Some(i as f64 + (value - w[0]) / (w[1] - w[0]));
-        }
-    }
-    Some(numbers.len() as f64 - 0.5)
+    root.present()
 }
