@@ -20,14 +20,13 @@ pub enum Command {
     /// boundary search; writes results.jsonl, cases.csv, summary.json, report.md and heatmaps. Run the same
     /// command again to resume.
     Matrix(MatrixArgs),
-    /// Calibrate the odometry with Borenstein and Feng's UMBmark on the scenario's plant: drive the 4 m square
-    /// both ways, measure the return errors against the ground truth, correct the wheel radii and the half
-    /// track, and check the correction by running UMBmark again; writes calibration.json, calibrated.toml, report.html and
-    /// umbmark.png.
+    /// Calibrate the odometry with Borenstein and Feng's UMBmark on the scenario's plant: drive the 4 m square both
+    /// ways, measure the return errors against the ground truth, correct the wheel radii and the half track, and check
+    /// the correction by running UMBmark again; writes calibration.json, calibrated.toml, report.html and umbmark.png.
     Calibrate(CalibrateArgs),
-    /// Tune the controller's gains over a matrix with CMA-ES: SPEC is a matrix spec with a [tune] table
-    /// (bounds, seed, budget) and an optional [holdout]; writes tune.json, tuned.toml, convergence.png, report.html and the
-    /// ledger results.jsonl (run the same command again to resume).
+    /// Tune the controller's gains over a matrix with CMA-ES: SPEC is a matrix spec with a [tune] table (bounds, seed,
+    /// budget) and an optional [holdout]; writes tune.json, tuned.toml, convergence.png, report.html and the ledger
+    /// results.jsonl (run the same command again to resume).
     Tune(TuneArgs),
 }
 

@@ -32,7 +32,8 @@ fn fmu_engine(args: &EngineArgs, controller_parameters: &toml::Table) -> Result<
 #[cfg(not(feature = "fmu-engine"))]
 fn fmu_engine(_: &EngineArgs, _: &toml::Table) -> Result<Box<dyn Engine>, Failure> {
     Err(Failure::input(
-        "this agv was built without the fmu engine: build it with `--features fmu-engine` (its FMI bindings need libclang)",
+        "this agv was built without the fmu engine: build it with `--features fmu-engine` (its FMI bindings need \
+            libclang)",
     ))
 }
 

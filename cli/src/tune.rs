@@ -26,7 +26,8 @@ pub fn tune(args: &TuneArgs) -> Result<(), Failure> {
         best = best.min(e.objective);
         let point: Vec<String> = e.point.iter().map(|(k, v)| format!("{k} = {v:.4}")).collect();
         eprintln!(
-            "agv tune: evaluation {count}/{}: pass {:.1} %, worst goal distance {:.4} m, longest mission {:.2} s ({}); best objective {best:.6}",
+            "agv tune: evaluation {count}/{}: pass {:.1} %, worst goal distance {:.4} m, longest mission {:.2} s \
+                ({}); best objective {best:.6}",
             spec.budget,
             100.0 * e.pass_rate,
             e.worst_final_goal_distance,

@@ -5,7 +5,8 @@ mod common;
 use common::{agv, agv_with, stderr, temp};
 
 /// 3 x 3 ideal-plant cases of 2 s.
-const SMALL: &str = "[base]\nplant = \"ideal\"\nstop_time = 2.0\n[axes]\n\"controller.k1\" = { values = [5.0, 9.0, 12.0] }\n\"initial_pose.y\" = { values = [0.0, 0.01, 0.02] }\n";
+const SMALL: &str = "[base]\nplant = \"ideal\"\nstop_time = 2.0\n[axes]\n\"controller.k1\" = { values = [5.0, 9.0, \
+    12.0] }\n\"initial_pose.y\" = { values = [0.0, 0.01, 0.02] }\n";
 
 #[test]
 fn a_design_above_the_limit_is_refused_before_it_is_made() {

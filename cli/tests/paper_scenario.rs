@@ -20,7 +20,10 @@ fn csv_has_the_documented_leading_columns() {
     let run = run(&Scenario::paper()).unwrap();
     let text = log::csv(&run);
     let header = text.lines().next().unwrap();
-    assert!(header.starts_with("t,x_ref,y_ref,theta_ref,v_ref,w_ref,x,y,theta,x_est,y_est,theta_est,e1,e2,e3,v_cmd,w_cmd,w_right_cmd,w_left_cmd,lyapunov"));
+    assert!(header.starts_with(
+        "t,x_ref,y_ref,theta_ref,v_ref,w_ref,x,y,theta,x_est,y_est,theta_est,e1,e2,e3,v_cmd,w_cmd,w_right_cmd,\
+         w_left_cmd,lyapunov"
+    ));
     let second: Vec<f64> = text.lines().nth(2).unwrap().split(',').map(|v| v.parse().unwrap()).collect();
     assert_eq!(second[0], 0.1);
     // w_right_cmd = (v + b w) / r (eq. 4) on every written row.

@@ -103,7 +103,8 @@ fn the_boundary_search_passes_a_value_on_its_share_of_replicates() {
     // beyond the bound. At a level of 0.25 one passing replicate of four is enough, at 1.0 all must pass.
     let text = |p: f64| {
         format!(
-            "{SPEC}\n[boundary]\naxis = \"controller.reference_speed\"\nlo = 0.02\nhi = 0.2\ntolerance = 0.01\nprobability = {p}\n"
+            "{SPEC}\n[boundary]\naxis = \"controller.reference_speed\"\nlo = 0.02\nhi = 0.2\ntolerance = \
+                0.01\nprobability = {p}\n"
         )
         .replace("[axes]\n\"controller.reference_speed\" = { values = [0.05, 0.1] }", "")
     };

@@ -113,7 +113,8 @@ fn calibrate_writes_its_files_and_refuses_a_bad_scenario() {
     assert!(stderr(&out).contains("wheel_radius"), "{}", stderr(&out));
 }
 
-/// The limited profile and the damping schedule on the ideal plant, tuned for the shortest mission over its cruise speed and acceleration.
+/// The limited profile and the damping schedule on the ideal plant, tuned for the shortest mission over its cruise
+/// speed and acceleration.
 const DURATION_SPEC: &str = r#"
 [base]
 plant = "ideal"

@@ -5,23 +5,22 @@
 //! the left's (the right wheel travels (1 + rho) times what the controller's radius says), and the quantisation
 //! errors q_r, q_l (m of travel) of the last encoder reading of each wheel.
 //!
-//! Why these states. The bias is the gyro's largest error after the standstill's calibration. The scale error
-//! is not small against what the encoders resolve: a consumer part's 1 % over the paper path's 2.35 rad of
-//! turning is 23 mrad, a hundred times a count's heading quantum, and the path's turns make it observable
-//! against the encoders, so it is a state, its prior the part's tolerance. The radius ratio is the encoders'
-//! largest systematic error (0.5 % turns 1 mrad/s at 0.05 m/s on the paper's robot) and is separable from the
-//! gyro's scale: it turns the heading in proportion to the distance driven, the scale error in proportion to
-//! the turn, so the straight parts of a path measure one and the turns the other. The track's error scales the
-//! turn as the gyro's scale does, and is not separable from it; it is left out (`agv calibrate` measures it). The
-//! mean radius is not observable without a position fix. The counts' quantisation is in the state because it is not white: a wheel's
-//! travel over a sample is (counts now - counts before) x count travel, so its error e_k - e_(k-1) is
-//! correlated with the next sample's (-c^2 / 12), and the odometry's error from quantisation stays bounded
-//! (one count) rather than walking. Holding e_(k-1) as a state models that exactly (colored process noise by
-//! state augmentation: Simon, "Optimal State Estimation", 7.2).
+//! Why these states. The bias is the gyro's largest error after the standstill's calibration. The scale error is not
+//! small against what the encoders resolve: a consumer part's 1 % over the paper path's 2.35 rad of turning is 23 mrad,
+//! a hundred times a count's heading quantum, and the path's turns make it observable against the encoders, so it is a
+//! state, its prior the part's tolerance. The radius ratio is the encoders' largest systematic error (0.5 % turns 1
+//! mrad/s at 0.05 m/s on the paper's robot) and is separable from the gyro's scale: it turns the heading in proportion
+//! to the distance driven, the scale error in proportion to the turn, so the straight parts of a path measure one and
+//! the turns the other. The track's error scales the turn as the gyro's scale does, and is not separable from it; it is
+//! left out (`agv calibrate` measures it). The mean radius is not observable without a position fix. The counts'
+//! quantisation is in the state because it is not white: a wheel's travel over a sample is (counts now - counts before)
+//! x count travel, so its error e_k - e_(k-1) is correlated with the next sample's (-c^2 / 12), and the odometry's
+//! error from quantisation stays bounded (one count) rather than walking. Holding e_(k-1) as a state models that
+//! exactly (colored process noise by state augmentation: Simon, "Optimal State Estimation", 7.2).
 //!
-//! Prediction, from the encoder travels of one sample, corrected by the estimated last quantisation and radius
-//! ratio: d_r = (d_m,r + q_r) (1 + rho), d_l = d_m,l + q_l, then (eq. 11, 12) ds = (d_r + d_l) / 2, dtheta = (d_r - d_l) / (2 b_half) on the midpoint
-//! heading theta_m = theta + dtheta / 2:
+//! Prediction, from the encoder travels of one sample, corrected by the estimated last quantisation and radius ratio:
+//! d_r = (d_m,r + q_r) (1 + rho), d_l = d_m,l + q_l, then (eq. 11, 12) ds = (d_r + d_l) / 2,
+//! dtheta = (d_r - d_l) / (2 b_half) on the midpoint heading theta_m = theta + dtheta / 2:
 //!   x += ds cos theta_m,  y += ds sin theta_m,  theta += dtheta,  b += (random walk),  q := 0 (a new reading).
 //! Each wheel's true travel is d_m - e_k + e_(k-1) + w: e_k the new reading's quantisation (variance c^2 / 12, c
 //! one count's travel) and w the slip of the contact against the wheel (variance `encoder_noise` |d| m^2,

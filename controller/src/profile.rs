@@ -88,7 +88,10 @@ pub struct ProfileLimits {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ProfileError {
     /// The cruise speed cannot be reached and left again within the path.
-    #[error("with {bound} the profile needs {needed:.4} m to reach the cruise speed {cruise} m/s and stop again, but the path is {length:.4} m long")]
+    #[error(
+        "with {bound} the profile needs {needed:.4} m to reach the cruise speed {cruise} m/s and stop again, but \
+        the path is {length:.4} m long"
+    )]
     CruiseUnreachable {
         /// The bound that is too tight: `max_jerk` or `max_acceleration`.
         bound: &'static str,

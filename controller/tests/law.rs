@@ -99,7 +99,8 @@ fn sampled_loop_converges_from_unsaturated_offsets() {
         }
         let initial = [first.tangential.abs(), first.lateral.abs(), first.heading.abs()];
         // Converged: in the last 10 s of the trajectory, each error is a small fraction of its start value, or at
-        // the level that sampling the paper's path leaves from a perfect start (e1 < 0.1 mm, e2 < 0.1 mm, e3 < 10 mrad).
+        // the level that sampling the paper's path leaves from a perfect start (e1 < 0.1 mm, e2 < 0.1 mm, e3 < 10
+        // mrad).
         let floor = [1e-4, 1e-4, 1e-2];
         for i in 0..3 {
             assert!(

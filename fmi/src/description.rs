@@ -306,13 +306,22 @@ pub fn fmi3(info: &ModelInfo) -> String {
 /// documentation/index.html: the interface as a table.
 pub fn documentation(info: &ModelInfo) -> String {
     let mut out = String::new();
-    let _ = write!(out, "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{0}</title></head><body>\n<h1>{0}</h1>\n<p>{1}</p>\n", info.name, xml(info.description));
+    let _ = write!(
+        out,
+        "<!DOCTYPE html>\n<html><head><meta \
+        charset=\"utf-8\"><title>{0}</title></head><body>\n<h1>{0}</h1>\n<p>{1}</p>\n",
+        info.name,
+        xml(info.description)
+    );
     for paragraph in info.documentation {
         let _ = writeln!(out, "<p>{}</p>", xml(paragraph));
     }
     let (start, stop, step) = (info.default_experiment)();
     let _ = writeln!(out, "<p>Default experiment: start {start} s, stop {stop} s, step {step} s.</p>");
-    out.push_str("<table border=\"1\" cellpadding=\"3\">\n<tr><th>name</th><th>vr</th><th>causality</th><th>type</th><th>start</th><th>unit</th><th>description</th></tr>\n");
+    out.push_str(
+        "<table border=\"1\" cellpadding=\"3\">\n<tr><th>name</th><th>vr</th><th>causality</th><th>type</th>\
+         <th>start</th><th>unit</th><th>description</th></tr>\n",
+    );
     for (vr, v) in info.variables.iter().enumerate() {
         let start = start_value(v).unwrap_or_default();
         let _ = writeln!(

@@ -442,7 +442,11 @@ impl<M: Model> Instance<M> {
         self.refresh_outputs();
         if let Some((name, value)) = self.non_finite_output() {
             self.mode = Mode::StepFailed;
-            return error(format!("the step to t = {} made output {name} {value}: the model's state is lost; reset or restore an earlier FMU state", self.time));
+            return error(format!(
+                "the step to t = {} made output {name} {value}: the model's state is lost; reset or \
+                restore an earlier FMU state",
+                self.time
+            ));
         }
         Ok(())
     }

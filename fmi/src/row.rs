@@ -208,7 +208,14 @@ macro_rules! count_parameter {
 /// A Real output row read from the field at a dotted path of the outputs.
 #[macro_export]
 macro_rules! real_output {
-    ($name:literal, $variability:ident, $unit:literal, $depends_on:expr, $head:ident $(. $tail:ident)*, $description:literal) => {
+    (
+        $name:literal,
+        $variability:ident,
+        $unit:literal,
+        $depends_on:expr,
+        $head:ident $(. $tail:ident)*,
+        $description:literal
+    ) => {
         $crate::row::Row::output(
             $name,
             $crate::variable::VarType::Real,

@@ -1,9 +1,9 @@
-//! A controller FMU and the plant FMU as the closed loop's controller and plant. Their outputs come back into
-//! the native types (`ControlOutput`, `GroundTruth`) through the FMU tables' output rows, by name: an output
-//! the FMU has sets its field, so that our FMUs give the native numbers to the bit. A controller FMU that is
-//! not ours needs only `encoderLeft`, `encoderRight` (and `gyroCounts`, if it has it) in and `wheelSpeedRightCmd`, `wheelSpeedLeftCmd` out;
-//! what it does not output (reference, estimate, errors) comes from this project's controller observing the
-//! same encoder counts, and its limits count as inactive.
+//! A controller FMU and the plant FMU as the closed loop's controller and plant. Their outputs come back into the
+//! native types (`ControlOutput`, `GroundTruth`) through the FMU tables' output rows, by name: an output the FMU has
+//! sets its field, so that our FMUs give the native numbers to the bit. A controller FMU that is not ours needs only
+//! `encoderLeft`, `encoderRight` (and `gyroCounts`, if it has it) in and `wheelSpeedRightCmd`, `wheelSpeedLeftCmd` out;
+//! what it does not output (reference, estimate, errors) comes from this project's controller observing the same
+//! encoder counts, and its limits count as inactive.
 
 use super::slave::{Kind, Slave, Variables};
 use crate::error::FmuError;

@@ -1,5 +1,5 @@
-//! Running cases: each one on the engine (native in process, or through the FMUs), in parallel with rayon, each result appended to the ledger as
-//! it finishes; cases already in the ledger are not run again.
+//! Running cases: each one on the engine (native in process, or through the FMUs), in parallel with rayon, each result
+//! appended to the ledger as it finishes; cases already in the ledger are not run again.
 
 use super::case::Case;
 use super::criteria::Criteria;

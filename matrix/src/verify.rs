@@ -196,8 +196,8 @@ fn markdown(spec: &Spec, cases: &Comparison, cells: Option<&Comparison>) -> Stri
     let step = spec.base.get("physics_plant").and_then(|p| p.get("physics_step")).and_then(toml::Value::as_float);
     let step = step.unwrap_or(agv_plant::PhysicsParams::default().physics_step);
     let mut md = format!(
-        "# Solution verification\n\nThe spec at physics steps h, h/2 and h/4 (h = {} ms unless an axis sets it); changes are \
-         relative to h/4.\n\n",
+        "# Solution verification\n\nThe spec at physics steps h, h/2 and h/4 (h = {} ms unless an axis sets it); \
+         changes are relative to h/4.\n\n",
         step * 1e3
     );
     section(&mut md, "Cases", "pass rate", cases);

@@ -13,7 +13,9 @@ fn template_metrics() -> Metrics {
 #[test]
 fn bisection_finds_a_known_threshold_and_reports_non_monotone_brackets() {
     // On the ideal plant the last sample is at floor(stop / Ts) Ts: simulated_time <= 3 passes for stop < 3.1.
-    let text = "[base]\nplant = \"ideal\"\n[criteria]\nsimulated_time = 3.0\nfinal_goal_distance = inf\nfinal_heading_error = inf\nmax_lateral_error = inf\nfinal_position_drift = inf\n[boundary]\naxis = \"stop_time\"\nlo = 1.0\nhi = 6.0\ntolerance = 0.01";
+    let text = "[base]\nplant = \"ideal\"\n[criteria]\nsimulated_time = 3.0\nfinal_goal_distance = \
+        inf\nfinal_heading_error = inf\nmax_lateral_error = inf\nfinal_position_drift = inf\n[boundary]\naxis = \
+        \"stop_time\"\nlo = 1.0\nhi = 6.0\ntolerance = 0.01";
     let spec = Spec::from_toml(text).unwrap();
     let cases = plan(&spec).unwrap();
     let evaluate = |case: &agv_matrix::case::Case| Ok(agv_matrix::runner::execute(case, &NativeEngine, None).0);
@@ -25,7 +27,8 @@ fn bisection_finds_a_known_threshold_and_reports_non_monotone_brackets() {
         ref other => panic!("{other:?}"),
     }
     // A synthetic case law: passes below 0.3 and between 0.8 and 0.95; the grid's 0.9 contradicts the bracket.
-    let text = "[axes]\n\"controller.k1\" = { values = [0.1, 0.55, 0.9] }\n[criteria]\nsimulated_time = 1.0\n[boundary]\naxis = \"controller.k1\"\nlo = 0.05\nhi = 1.0\ntolerance = 0.01";
+    let text = "[axes]\n\"controller.k1\" = { values = [0.1, 0.55, 0.9] }\n[criteria]\nsimulated_time = \
+        1.0\n[boundary]\naxis = \"controller.k1\"\nlo = 0.05\nhi = 1.0\ntolerance = 0.01";
     let spec = Spec::from_toml(text).unwrap();
     let cases = plan(&spec).unwrap();
     let template = template_metrics();
@@ -44,7 +47,10 @@ fn bisection_finds_a_known_threshold_and_reports_non_monotone_brackets() {
     };
     let found = boundary::search(&spec, &cases, &evaluate).unwrap();
     assert!(
-        matches!(found[0].bracket, Bracket::Found { passing, failing } if (0.28..0.3).contains(&passing) && failing >= 0.3),
+        matches!(
+            found[0].bracket,
+            Bracket::Found { passing, failing } if (0.28..0.3).contains(&passing) && failing >= 0.3
+        ),
         "{:?}",
         found[0].bracket
     );
@@ -53,7 +59,8 @@ fn bisection_finds_a_known_threshold_and_reports_non_monotone_brackets() {
 
 #[test]
 fn a_run_that_blows_up_is_diverged_not_a_crash() {
-    let text = "[base]\nplant = \"ideal\"\ninitial_pose = { x = -0.01 }\n[base.controller]\nv_max = 100.0\nw_max = 1000.0\n[axes]\n\"controller.k1\" = { values = [9.0, 1000.0] }";
+    let text = "[base]\nplant = \"ideal\"\ninitial_pose = { x = -0.01 }\n[base.controller]\nv_max = 100.0\nw_max = \
+        1000.0\n[axes]\n\"controller.k1\" = { values = [9.0, 1000.0] }";
     let spec = Spec::from_toml(text).unwrap();
     let cases = plan(&spec).unwrap();
     let (calm, wild) = (

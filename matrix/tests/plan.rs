@@ -5,7 +5,9 @@ use agv_matrix::{boundary, plan, Spec};
 
 #[test]
 fn designs_expand_as_specified() {
-    let grid = "[axes]\n\"controller.k1\" = { values = [1.0, 2.0] }\n\"controller.k3\" = { range = { start = 0.5, stop = 1.5, num = 3 } }\n[[linked]]\nkeys = [\"controller.wheel_radius\", \"ideal_plant.wheel_radius\"]\nvalues = [[0.05, 0.05], [0.051, 0.052]]";
+    let grid = "[axes]\n\"controller.k1\" = { values = [1.0, 2.0] }\n\"controller.k3\" = { range = { start = 0.5, \
+        stop = 1.5, num = 3 } }\n[[linked]]\nkeys = [\"controller.wheel_radius\", \
+            \"ideal_plant.wheel_radius\"]\nvalues = [[0.05, 0.05], [0.051, 0.052]]";
     let full = plan(&Spec::from_toml(grid).unwrap()).unwrap();
     assert_eq!(full.len(), 12);
     // The last axis varies fastest; linked keys move together.
@@ -18,7 +20,11 @@ fn designs_expand_as_specified() {
     assert_eq!(oat[0].scenario, agv_sim::Scenario::default());
 
     let sampled = |design: &str, n: usize, seed: u64| {
-        let text = format!("design = \"{design}\"\nsamples = {n}\nseed = {seed}\n[axes]\n\"controller.k1\" = {{ range = {{ start = 0.0, stop = 1.0, num = 2 }} }}\n\"controller.k3\" = {{ range = {{ start = 0.0, stop = 1.0, num = 2 }} }}");
+        let text = format!(
+            "design = \"{design}\"\nsamples = {n}\nseed = {seed}\n[axes]\n\"controller.k1\" = {{ range \
+            = {{ start = 0.0, stop = 1.0, num = 2 }} }}\n\"controller.k3\" = {{ range = {{ start = 0.0, stop = 1.0, \
+                num = 2 }} }}"
+        );
         plan(&Spec::from_toml(&text).unwrap())
             .unwrap()
             .iter()

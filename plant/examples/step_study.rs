@@ -1,7 +1,7 @@
 //! The physics step's convergence, open loop (no controller, so no chaos): a start, two turns and a stop, and the
-//! heading the encoders miss (true heading less the wheel angles'), at 1 ms down to 1/32 ms against 1/64 ms.
-//! `cargo run --release -p agv-plant --example step_study [nofric|castor_inertia|no_inductance|soft_tire|no_castor_drag]`: variants that
-//! take one stiff part out at a time.
+//! heading the encoders miss (true heading less the wheel angles'), at 1 ms down to 1/32 ms against 1/64 ms. With
+//! an argument, `cargo run --release -p agv-plant --example step_study VARIANT`, one stiff part is taken out at a
+//! time: VARIANT is one of nofric, castor_inertia, no_inductance, soft_tire, no_castor_drag.
 
 use agv_core::kinematics::WheelSpeeds;
 use agv_plant::Plant;

@@ -1,5 +1,6 @@
 //! Over a whole case, the physics plant allocates nothing beyond what rapier's own step does: its allocations
-//! per physics step, counted with a global allocator, equal those of a copy of its rapier world stepped bare. (rapier2d 0.36.1 rebuilds its `StageSync` cursors, one small `Vec`, on every step:
+//! per physics step, counted with a global allocator, equal those of a copy of its rapier world stepped bare. (rapier2d
+//! 0.36.1 rebuilds its `StageSync` cursors, one small `Vec`, on every step:
 //! `dynamics/solver/staged_island_solver/init.rs`, `self.sync = StageSync::new(num_workers)`; debug builds add
 //! its solver-graph validation. Both are rapier's; the plant's share is what this test holds at zero.)
 

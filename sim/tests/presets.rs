@@ -40,7 +40,8 @@ fn every_preset_is_tracked_to_its_end_on_the_ideal_plant() {
 fn the_paper_preset_is_the_default_path_and_waypoints_read_from_toml() {
     let (a, b) = (on_ideal_plant(None), on_ideal_plant(Some(PathPreset::Paper)));
     assert_eq!(a.rows, b.rows);
-    let text = "plant = \"ideal\"\n[[controller.waypoints]]\nx = 0.0\n[[controller.waypoints]]\nx = 1.0\ny = 0.5\ntheta = 0.3\n[[controller.waypoints]]\nx = 2.0\ny = 0.5";
+    let text = "plant = \"ideal\"\n[[controller.waypoints]]\nx = 0.0\n[[controller.waypoints]]\nx = 1.0\ny = \
+        0.5\ntheta = 0.3\n[[controller.waypoints]]\nx = 2.0\ny = 0.5";
     let s = Scenario::from_toml(text).unwrap();
     assert_eq!(s.controller.waypoints.len(), 3);
     let run = run(&s).unwrap();

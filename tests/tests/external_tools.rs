@@ -85,12 +85,14 @@ fn weakly_coupled(parts: &[(&str, PathBuf)], connections: &[(&str, &str)], setup
     for (from, to) in connections {
         lua += &format!("oms_addConnection(\"m.root.{from}\", \"m.root.{to}\")\n");
     }
-    lua += "oms_setStopTime(\"m\", 49.0)\noms_setFixedStepSize(\"m.root\", 0.1)\noms_setResultFile(\"m\", \"result.csv\")\n";
+    lua += "oms_setStopTime(\"m\", 49.0)\noms_setFixedStepSize(\"m.root\", 0.1)\noms_setResultFile(\"m\", \
+        \"result.csv\")\n";
     lua += "oms_instantiate(\"m\")\n";
     lua += setup;
     lua += "oms_initialize(\"m\")\noms_simulate(\"m\")\n";
     lua += &format!(
-        "local x = oms_getReal(\"m.root.{plant}.x\")\nlocal y = oms_getReal(\"m.root.{plant}.y\")\nprint(string.format(\"result %.17g, %.17g\", x, y))\n"
+        "local x = oms_getReal(\"m.root.{plant}.x\")\nlocal y = \
+            oms_getReal(\"m.root.{plant}.y\")\nprint(string.format(\"result %.17g, %.17g\", x, y))\n"
     );
     lua += "oms_terminate(\"m\")\noms_delete(\"m\")\n";
     lua
@@ -152,8 +154,10 @@ fn shipped_ssp(setup: &str, extra: &str) -> String {
     format!(
         "oms_setTempDirectory(\"./temp\")\nmodel, status = oms_importFile(\"{}\")\n{setup}\n\
          oms_setStopTime(model, 49.0)\noms_instantiate(model)\noms_initialize(model)\noms_simulate(model)\n\
-         local x = oms_getReal(model .. \".AgvClosedLoop.plant.x\")\nlocal y = oms_getReal(model .. \".AgvClosedLoop.plant.y\")\n\
-         print(string.format(\"result %.17g, %.17g, %.17g\", x, y, {extra}))\noms_terminate(model)\noms_delete(model)\n",
+         local x = oms_getReal(model .. \".AgvClosedLoop.plant.x\")\nlocal y = oms_getReal(model .. \
+         \".AgvClosedLoop.plant.y\")\n\
+         print(string.format(\"result %.17g, %.17g, %.17g\", x, y, \
+             {extra}))\noms_terminate(model)\noms_delete(model)\n",
         ssp.display()
     )
 }
@@ -162,7 +166,8 @@ fn shipped_ssp(setup: &str, extra: &str) -> String {
 /// `oms_referenceResources` on the system with the set's file. The wet-floor set gives the native wet-floor run.
 #[test]
 fn omsimulator_applies_the_shipped_wet_floor_set_to_the_native_wet_floor_figure() {
-    let setup = "if oms_referenceResources(model .. \".AgvClosedLoop:wet_floor.ssv\") ~= 0 then error(\"the set did not bind\") end";
+    let setup = "if oms_referenceResources(model .. \".AgvClosedLoop:wet_floor.ssv\") ~= 0 then error(\"the set did \
+        not bind\") end";
     let script = shipped_ssp(setup, "oms_getReal(model .. \".AgvClosedLoop.plant.frictionCoefficient\")");
     let Some(result) = omsimulator("ssp-wet", &script) else { return };
     assert_eq!(result[2], 0.3, "the set's adhesion coefficient");

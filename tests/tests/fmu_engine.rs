@@ -124,7 +124,9 @@ fn the_fmu_engine_logs_the_ekf_consistency_as_native() {
     // The EKF's innovation and its whole pose covariance are FMU outputs: the kept trajectory, with its NIS and
     // NEES columns, is the native one to the byte.
     // With a gyro that has noise, so that the bias, scale and radius states and the slip gate all act.
-    let text = "[base]\nplant = \"physics\"\nstop_time = 12.0\ncontroller.estimator = \"ekf\"\nphysics_plant.gyro.grade = \"mpu6050\"\n[axes]\n\"physics_plant.body.payload_mass\" = { values = [0.0] }\n";
+    let text = "[base]\nplant = \"physics\"\nstop_time = 12.0\ncontroller.estimator = \
+        \"ekf\"\nphysics_plant.gyro.grade = \"mpu6050\"\n[axes]\n\"physics_plant.body.payload_mass\" = { values = \
+            [0.0] }\n";
     let native = matrix("engine-ekf-native", text, EngineChoice::Native).unwrap();
     let trajectory = |dir: &Path| std::fs::read_to_string(dir.join("trajectories/c0000.csv")).unwrap();
     let expected = trajectory(&native);
@@ -140,7 +142,8 @@ fn another_controller_fmu_takes_its_parameters_from_the_controller_fmu_table() {
     // Our own controller FMU, given as someone else's: the scenario's controller parameters are not set on it,
     // [controller_fmu] is; with k2 = 2000 there it runs as the native controller with k2 = 2000.
     let own = fmu_dir().join("2.0/AgvController.fmu");
-    let base = "[base]\nplant = \"physics\"\nstop_time = 15.0\n[axes]\n\"physics_plant.body.payload_mass\" = { values = [0.0, 30.0] }\n";
+    let base = "[base]\nplant = \"physics\"\nstop_time = 15.0\n[axes]\n\"physics_plant.body.payload_mass\" = { values \
+        = [0.0, 30.0] }\n";
     let native = cases_without_hashes(
         &matrix("engine-foreign-native", &format!("{base}[base.controller]\nk2 = 2000.0\n"), EngineChoice::Native)
             .unwrap(),
@@ -166,7 +169,8 @@ fn another_controller_fmu_takes_its_parameters_from_the_controller_fmu_table() {
 
 #[test]
 fn what_the_fmus_cannot_carry_is_refused_by_its_key() {
-    let text = "[base]\nplant = \"physics\"\nstop_time = 5.0\n[axes]\n\"physics_plant.tire.nominal_load\" = { values = [66.7, 80.0] }\n\"controller.path\" = { values = [\"paper\"] }\n";
+    let text = "[base]\nplant = \"physics\"\nstop_time = 5.0\n[axes]\n\"physics_plant.tire.nominal_load\" = { values \
+        = [66.7, 80.0] }\n\"controller.path\" = { values = [\"paper\"] }\n";
     let dir = matrix("engine-carry", text, fmu(2, None)).unwrap();
     let cases = std::fs::read_to_string(dir.join("cases.csv")).unwrap();
     assert!(

@@ -57,8 +57,15 @@ fn free_instance_frees_the_states_it_handed_out() {
             }
             let grown = resident().saturating_sub(before);
             let leak = (LIFECYCLES * STATES * size) as u64;
-            println!("{model} FMI {version}: {LIFECYCLES} lifecycles of {STATES} unfreed states of {size} B: resident memory grew {grown} B (a leak would be {leak} B)");
-            assert!(grown < leak / 5, "{model} FMI {version}: resident memory grew {grown} B over {LIFECYCLES} lifecycles; leaking the states would be {leak} B");
+            println!(
+                "{model} FMI {version}: {LIFECYCLES} lifecycles of {STATES} unfreed states of {size} B: resident \
+                memory grew {grown} B (a leak would be {leak} B)"
+            );
+            assert!(
+                grown < leak / 5,
+                "{model} FMI {version}: resident memory grew {grown} B over {LIFECYCLES} \
+                lifecycles; leaking the states would be {leak} B"
+            );
         }
     }
 }

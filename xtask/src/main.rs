@@ -1,11 +1,11 @@
 //! `cargo xtask`: project tasks that need more than cargo.
 //!
-//! - `cargo xtask test`: installs libclang-dev, Chromium and a font if missing (as root on Debian), checks that the tree is
-//!   rustfmt-formatted and clippy-clean (`-D warnings`, every target and feature), that the embedded plotly.js
-//!   is the locked package (with npm), makes the Python venv with
-//!   the pinned FMI and Dask tools (if missing), builds the FMUs and the agv-matrix wheel (installed into the
-//!   venv), builds the Compliance Checker and OMSimulator from `../shared/tools` into ~/.cache/agv-tools (once),
-//!   runs every test of the workspace.
+//! - `cargo xtask test`: installs libclang-dev, Chromium and a font if missing (as root on Debian), checks that
+//!   the tree is rustfmt-formatted and clippy-clean (`-D warnings`, every target and feature), that the embedded
+//!   plotly.js is the locked package (with npm), makes the Python venv with the pinned FMI and Dask tools (if
+//!   missing), builds the FMUs and the agv-matrix wheel (installed into the venv), builds the Compliance Checker
+//!   and OMSimulator from `../shared/tools` into ~/.cache/agv-tools (once), checks the shipped model
+//!   descriptions against their tables, and runs every test of the workspace.
 //! - `cargo xtask fmu`: builds the release FMUs into target/fmu/ and fails if a shipped model description
 //!   (modelDescription/) differs from its table; `cargo xtask fmu --bless` rewrites the ones that differ.
 //! - `cargo xtask bench`: runs the benchmarks and prints their table with real-time factors.
@@ -38,10 +38,9 @@ fn main() -> ExitCode {
         Some("test") => test(&args[1..]),
         Some("bench") => bench::bench(),
         Some("vendor") => vendor::vendor(false),
-        _ => {
-            Err("usage: cargo xtask fmu [--bless] | cargo xtask test [cargo test args] | cargo xtask bench | cargo xtask vendor"
-                .to_string())
-        }
+        _ => Err("usage: cargo xtask fmu [--bless] | cargo xtask test [cargo test args] | cargo xtask bench | cargo \
+                xtask vendor"
+            .to_string()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

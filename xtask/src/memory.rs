@@ -12,9 +12,11 @@ const LEVELS: [usize; 2] = [45, 142];
 /// A matrix of `levels` x `levels` short ideal-plant cases that all pass (no scenario file per case to write).
 fn spec(levels: usize) -> String {
     format!(
-        "[base]\nstop_time = 0.3\n[axes]\n\"controller.k1\" = {{ range = {{ start = 1.0, stop = 20.0, num = {levels} }} }}\n\
+        "[base]\nstop_time = 0.3\n[axes]\n\
+         \"controller.k1\" = {{ range = {{ start = 1.0, stop = 20.0, num = {levels} }} }}\n\
          \"controller.k3\" = {{ range = {{ start = 0.5, stop = 3.0, num = {levels} }} }}\n\
-         [criteria]\nfinal_goal_distance = inf\nfinal_heading_error = inf\nmax_lateral_error = inf\nfinal_position_drift = inf\n"
+         [criteria]\nfinal_goal_distance = inf\nfinal_heading_error = inf\nmax_lateral_error = \
+         inf\nfinal_position_drift = inf\n"
     )
 }
 
@@ -46,7 +48,10 @@ fn peak_kb(command: &mut Command) -> Result<i64, String> {
 pub fn table(cargo: &str) -> Result<(), String> {
     let agv = crate::bench::release_agv(cargo)?;
     let work = crate::target_dir().join("memory-bench");
-    println!("\n| matrix (ideal plant, two axes) | `agv matrix` peak RSS | `agv matrix report` peak RSS |\n| --- | --- | --- |");
+    println!(
+        "\n| matrix (ideal plant, two axes) | `agv matrix` peak RSS | `agv matrix report` peak RSS |\n| --- | \
+        --- | --- |"
+    );
     for levels in LEVELS {
         let cases = levels * levels;
         let dir = work.join(cases.to_string());

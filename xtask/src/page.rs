@@ -9,7 +9,8 @@ fn spec() -> String {
     let k2: Vec<String> = (0..100).map(|i| format!("{:.1}", 100.0 + 40.0 * i as f64)).collect();
     let radius: Vec<String> = (0..100).map(|i| format!("{:.5}", 0.0505 + 0.00002 * i as f64)).collect();
     format!(
-        "[base]\nplant = \"ideal\"\nstop_time = 20.0\n[axes]\n\"controller.k2\" = {{ values = [{}] }}\n\"ideal_plant.wheel_radius\" = {{ values = [{}] }}\n[criteria]\nfinal_position_drift = 0.0001\n",
+        "[base]\nplant = \"ideal\"\nstop_time = 20.0\n[axes]\n\"controller.k2\" = {{ values = [{}] \
+            }}\n\"ideal_plant.wheel_radius\" = {{ values = [{}] }}\n[criteria]\nfinal_position_drift = 0.0001\n",
         k2.join(", "),
         radius.join(", ")
     )

@@ -93,7 +93,8 @@ pub fn ensure() -> Result<(), String> {
         };
     }
     Err(format!(
-        "the build and tests need {}: install it (Debian/Ubuntu: `sudo apt-get install {}`; for libclang elsewhere set LIBCLANG_PATH)",
+        "the build and tests need {}: install it (Debian/Ubuntu: `sudo apt-get install {}`; for libclang elsewhere \
+            set LIBCLANG_PATH)",
         packages.join(" and "),
         packages.join(" ")
     ))

@@ -1,5 +1,6 @@
 //! `agv-fmu-files DIR`: writes every model's FMI 2 and 3 model description and documentation page into DIR,
-//! the variable table of each as README.md shows it (`NAME.md`), with `models.tsv` (library package, model name per line), and the text files of AgvClosedLoop.ssp into DIR/ssp. `cargo xtask fmu` runs it after making sure libclang is
+//! the variable table of each as README.md shows it (`NAME.md`), with `models.tsv` (library package, model name per
+//! line), and the text files of AgvClosedLoop.ssp into DIR/ssp. `cargo xtask fmu` runs it after making sure libclang is
 //! there, so that xtask itself builds without it (this crate's fmi-sys runs bindgen).
 
 use agv_fmi::description::{self, FmiVersion};

@@ -9,7 +9,19 @@ use std::fmt::Write as _;
 pub(super) fn head(s: &Summary, failing: usize) -> String {
     let mut md = String::new();
     let stopped = if s.stopped > 0 { format!(", {} stopped early", s.stopped) } else { String::new() };
-    let _ = writeln!(md, "# Slip-robustness matrix\n\nagv {VERSION}, design `{}`: {} cases ({} ok, {} refused, {} diverged{stopped}), {} pass ({:.1} %); {} boundary cases.\n", s.design, s.cases, s.ok, s.refused, s.diverged, s.passed, 100.0 * s.pass_rate, s.boundary_cases);
+    let _ = writeln!(
+        md,
+        "# Slip-robustness matrix\n\nagv {VERSION}, design `{}`: {} cases ({} ok, {} refused, {} \
+        diverged{stopped}), {} pass ({:.1} %); {} boundary cases.\n",
+        s.design,
+        s.cases,
+        s.ok,
+        s.refused,
+        s.diverged,
+        s.passed,
+        100.0 * s.pass_rate,
+        s.boundary_cases
+    );
     let _ = writeln!(md, "## Criteria (true values, m and rad)\n\n| metric | at most |\n| --- | --- |");
     for (name, bound) in &s.criteria {
         let _ = writeln!(md, "| `{name}` | {bound} |");

@@ -397,7 +397,8 @@ impl PhysicsParams {
             return Err(ParamError::new(
                 "encoder_counts_per_rev",
                 format!(
-                    "must be a whole number of counts per motor turn, 1 to {} (the encoder is on the motor shaft): {} counts over drive.gear_ratio {} is {per_motor_rev}",
+                    "must be a whole number of counts per motor turn, 1 to {} (the encoder is on the motor shaft): {} \
+                        counts over drive.gear_ratio {} is {per_motor_rev}",
                     1u32 << 20,
                     self.encoder_counts_per_rev,
                     self.drive.gear_ratio

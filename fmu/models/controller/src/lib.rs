@@ -94,12 +94,37 @@ pub static ROWS: &[ControllerRow] = &[
     real_parameter!("k2", k2, "1/m2", "Gain k2 of the control law (eq. 10): lateral error times vr to turn rate"),
     real_parameter!("k3", k3, "1/s", "Gain k3 of the control law (eq. 10): heading error to turn rate"),
     real_parameter!("wheelRadius", wheel_radius, "m", "Nominal wheel radius r (eq. 4, 11, 12)"),
-    real_parameter!("halfTrack", half_track, "m", "Nominal half track b: distance of each drive wheel from C (eq. 4, 12)"),
-    real_parameter!("sampleTime", sample_time, "s", "Sample time Ts of the controller and odometry (eq. 13); samples at startTime + k Ts"),
-    real_parameter!("referenceSpeed", reference_speed, "m/s", "Speed vr of the reference point along the path (eq. 5): constant with speedProfile 0, the cruise speed of the limited profile with 1"),
+    real_parameter!(
+        "halfTrack",
+        half_track,
+        "m",
+        "Nominal half track b: distance of each drive wheel from C (eq. 4, \
+        12)"
+    ),
+    real_parameter!(
+        "sampleTime",
+        sample_time,
+        "s",
+        "Sample time Ts of the controller and odometry (eq. 13); samples \
+        at startTime + k Ts"
+    ),
+    real_parameter!(
+        "referenceSpeed",
+        reference_speed,
+        "m/s",
+        "Speed vr of the reference point along the path (eq. \
+        5): constant with speedProfile 0, the cruise speed of the limited profile with 1"
+    ),
     real_parameter!("vMax", v_max, "m/s", "Limit on |v|"),
     real_parameter!("wMax", w_max, "rad/s", "Limit on |w|"),
-    count_parameter!("encoderCountsPerRev", encoder_counts_per_rev, u32, "> 0", "Encoder counts per wheel revolution (eq. 11, 12)"),
+    count_parameter!(
+        "encoderCountsPerRev",
+        encoder_counts_per_rev,
+        u32,
+        "> 0",
+        "Encoder counts per wheel revolution \
+        (eq. 11, 12)"
+    ),
     real_parameter!("startX", start.x, "m", "Path start A, x"),
     real_parameter!("startY", start.y, "m", "Path start A, y"),
     real_parameter!("startTheta", start.theta, "rad", "Path start A, heading"),
@@ -118,95 +143,429 @@ pub static ROWS: &[ControllerRow] = &[
     real_parameter!("goalCurvatureRate", goal.curvature_rate, "1/m2", "Path curvature derivative dkappa/ds at B"),
     real_parameter!("initialX", initial_estimate.x, "m", "Initial pose estimate of the odometry, x (eq. 13)"),
     real_parameter!("initialY", initial_estimate.y, "m", "Initial pose estimate of the odometry, y (eq. 13)"),
-    real_parameter!("initialTheta", initial_estimate.theta, "rad", "Initial pose estimate of the odometry, heading (eq. 13)"),
-    option_parameter!("odometryMethod", odometry_method, OdometryMethod, "0, 1 or 2", "Odometry update: 0 Euler (eq. 13), 1 midpoint, 2 exact arc"),
-    option_parameter!("limitMode", limit_mode, LimitMode, "0 or 1", "Limits: 0 clip v and w each, 1 scale (v, w) together (keeps w/v)"),
-    Row::input("encoderLeft", VarType::Integer, "", "Cumulative encoder count of the left wheel (wraps around)", &|c| Value::Integer(c.encoders.left), &|c, v| c.encoders.left = v.integer()),
-    Row::input("encoderRight", VarType::Integer, "", "Cumulative encoder count of the right wheel (wraps around)", &|c| Value::Integer(c.encoders.right), &|c, v| c.encoders.right = v.integer()),
-    real_output!("wheelSpeedRightCmd", Discrete, "rad/s", FEEDTHROUGH, wheel_commands.right, "Right wheel speed command, (v + b w) / r (eq. 4)"),
-    real_output!("wheelSpeedLeftCmd", Discrete, "rad/s", FEEDTHROUGH, wheel_commands.left, "Left wheel speed command, (v - b w) / r (eq. 4)"),
+    real_parameter!(
+        "initialTheta",
+        initial_estimate.theta,
+        "rad",
+        "Initial pose estimate of the odometry, heading \
+        (eq. 13)"
+    ),
+    option_parameter!(
+        "odometryMethod",
+        odometry_method,
+        OdometryMethod,
+        "0, 1 or 2",
+        "Odometry update: 0 Euler (eq. \
+        13), 1 midpoint, 2 exact arc"
+    ),
+    option_parameter!(
+        "limitMode",
+        limit_mode,
+        LimitMode,
+        "0 or 1",
+        "Limits: 0 clip v and w each, 1 scale (v, w) \
+        together (keeps w/v)"
+    ),
+    Row::input(
+        "encoderLeft",
+        VarType::Integer,
+        "",
+        "Cumulative encoder count of the left wheel (wraps \
+        around)",
+        &|c| Value::Integer(c.encoders.left),
+        &|c, v| c.encoders.left = v.integer(),
+    ),
+    Row::input(
+        "encoderRight",
+        VarType::Integer,
+        "",
+        "Cumulative encoder count of the right wheel (wraps \
+        around)",
+        &|c| Value::Integer(c.encoders.right),
+        &|c, v| c.encoders.right = v.integer(),
+    ),
+    real_output!(
+        "wheelSpeedRightCmd",
+        Discrete,
+        "rad/s",
+        FEEDTHROUGH,
+        wheel_commands.right,
+        "Right wheel speed \
+        command, (v + b w) / r (eq. 4)"
+    ),
+    real_output!(
+        "wheelSpeedLeftCmd",
+        Discrete,
+        "rad/s",
+        FEEDTHROUGH,
+        wheel_commands.left,
+        "Left wheel speed command, \
+        (v - b w) / r (eq. 4)"
+    ),
     real_output!("vCmd", Discrete, "m/s", FEEDTHROUGH, speed, "Speed command v after the limits (eq. 10)"),
     real_output!("wCmd", Discrete, "rad/s", FEEDTHROUGH, turn_rate, "Turn-rate command w after the limits (eq. 10)"),
     real_output!("xEst", Discrete, "m", FEEDTHROUGH, estimate.x, "Odometry estimate x (eq. 13)"),
     real_output!("yEst", Discrete, "m", FEEDTHROUGH, estimate.y, "Odometry estimate y (eq. 13)"),
-    real_output!("thetaEst", Discrete, "rad", FEEDTHROUGH, estimate.theta, "Odometry estimate of the heading, unwrapped (eq. 13)"),
+    real_output!(
+        "thetaEst",
+        Discrete,
+        "rad",
+        FEEDTHROUGH,
+        estimate.theta,
+        "Odometry estimate of the heading, \
+        unwrapped (eq. 13)"
+    ),
     real_output!("refX", Discrete, "m", &[], reference.pose.x, "Reference point R, x (eq. 5)"),
     real_output!("refY", Discrete, "m", &[], reference.pose.y, "Reference point R, y (eq. 5)"),
-    real_output!("refTheta", Discrete, "rad", &[], reference.pose.theta, "Reference heading theta_r: the path tangent (eq. 5)"),
-    real_output!("refV", Discrete, "m/s", &[], reference.speed, "Reference speed vr; 0 once the goal is reached (eq. 5)"),
-    real_output!("refW", Discrete, "rad/s", &[], reference.turn_rate, "Reference turn rate wr = curvature * vr (eq. 5)"),
+    real_output!(
+        "refTheta",
+        Discrete,
+        "rad",
+        &[],
+        reference.pose.theta,
+        "Reference heading theta_r: the path tangent \
+        (eq. 5)"
+    ),
+    real_output!(
+        "refV",
+        Discrete,
+        "m/s",
+        &[],
+        reference.speed,
+        "Reference speed vr; 0 once the goal is reached (eq. \
+        5)"
+    ),
+    real_output!(
+        "refW",
+        Discrete,
+        "rad/s",
+        &[],
+        reference.turn_rate,
+        "Reference turn rate wr = curvature * vr (eq. \
+        5)"
+    ),
     real_output!("e1", Discrete, "m", FEEDTHROUGH, error.tangential, "Tangential tracking error (eq. 6)"),
     real_output!("e2", Discrete, "m", FEEDTHROUGH, error.lateral, "Lateral tracking error (eq. 6)"),
-    real_output!("e3", Discrete, "rad", FEEDTHROUGH, error.heading, "Heading tracking error, wrapped to (-pi, pi] (eq. 6)"),
+    real_output!(
+        "e3",
+        Discrete,
+        "rad",
+        FEEDTHROUGH,
+        error.heading,
+        "Heading tracking error, wrapped to (-pi, pi] \
+        (eq. 6)"
+    ),
     real_output!("lyapunov", Discrete, "m2", FEEDTHROUGH, lyapunov, "Lyapunov function V (eq. 8)"),
-    Row::output("limitActive", VarType::Boolean, Variability::Discrete, "", FEEDTHROUGH, "True when |v| > vMax or |w| > wMax before the limits", &|o| Value::Boolean(o.limits.any()), Some(&|o, v| {
-        // The FMU tells only whether either limit was active.
-        o.limits = LimitFlags { speed: v.boolean(), turn_rate: v.boolean() }
-    })),
-    Row::output("finished", VarType::Boolean, Variability::Discrete, "", &[], "True once the reference has reached the goal", &|o| Value::Boolean(o.reference.finished), Some(&|o, v| o.reference.finished = v.boolean())),
+    Row::output(
+        "limitActive",
+        VarType::Boolean,
+        Variability::Discrete,
+        "",
+        FEEDTHROUGH,
+        "True when |v| > vMax or |w| \
+        > wMax before the limits",
+        &|o| Value::Boolean(o.limits.any()),
+        Some(&|o, v| {
+            // The FMU tells only whether either limit was active.
+            o.limits = LimitFlags { speed: v.boolean(), turn_rate: v.boolean() }
+        }),
+    ),
+    Row::output(
+        "finished",
+        VarType::Boolean,
+        Variability::Discrete,
+        "",
+        &[],
+        "True once the reference has reached \
+        the goal",
+        &|o| Value::Boolean(o.reference.finished),
+        Some(&|o, v| o.reference.finished = v.boolean()),
+    ),
     // Last, so that the value references of the variables before it stay those of earlier releases.
-    count_parameter!("commandDelaySamples", command_delay_samples, u32, "0 or 1", "Samples before a command acts: 0 the paper's timing; 1 it acts from the next sample (a Jacobi master, a bus), and the controller aims it at its pose predicted one sample ahead: outputs then no longer change with the counts set at that point"),
+    count_parameter!(
+        "commandDelaySamples",
+        command_delay_samples,
+        u32,
+        "0 or 1",
+        "Samples before a command acts: 0 \
+        the paper's timing; 1 it acts from the next sample (a Jacobi master, a bus), and the controller aims it at its \
+        pose predicted one sample ahead: outputs then no longer change with the counts set at that point"
+    ),
     // The gyro, the estimators and the gain schedule: after the rows above, whose value references stay.
-    Row::input("gyroCounts", VarType::Integer, "", "The gyro's running sum of output words (LSB, wraps around): AgvPlant's gyroCounts", &|c| Value::Integer(c.gyro), &|c, v| c.gyro = v.integer()),
-    option_parameter!("estimator", estimator, Estimator, "0, 1 or 2", "Pose estimator: 0 encoders (eq. 11-13), 1 gyrodometry (Borenstein and Feng 1996), 2 EKF over (x, y, theta, gyro bias and scale error, the counts' quantisation)"),
-    Row::parameter("gyroLsbPerDps", VarType::Real, "", "The gyro's output scale (LSB per deg/s), as AgvPlant's gyroLsbPerDps", "gyro_lsb_per_dps", &|p| Value::Real(p.gyro_lsb_per_dps.unwrap_or(IDEAL_GYRO_SCALE.0)), &|p, v| {
-        p.gyro_lsb_per_dps = Some(v.real());
-        Ok(())
-    }),
-    Row::parameter("gyroOutputRate", VarType::Real, "Hz", "The gyro's output data rate, as AgvPlant's gyroOutputRate", "gyro_output_rate", &|p| Value::Real(p.gyro_output_rate.unwrap_or(IDEAL_GYRO_SCALE.1)), &|p, v| {
-        p.gyro_output_rate = Some(v.real());
-        Ok(())
-    }),
-    real_parameter!("gyrodometryThreshold", gyrodometry_threshold, "rad/s", "Gyrodometry: the gyro's heading increment replaces the encoders' over a sample in which their turn rates differ by more"),
-    real_parameter!("standstillTime", standstill_time, "s", "Time the robot stands before the path when the estimator reads the gyro, measuring its bias"),
-    real_parameter!("ekfEncoderNoise", ekf_encoder_noise, "m", "EKF: slip, the variance of a wheel's ground travel against its encoder's per metre travelled (m2/m)"),
-    gyro_noise!("ekfGyroNoiseDensity", ekf_gyro_noise_density, noise_density, "EKF: the gyro's angle random walk (deg/s/sqrt(Hz)), as AgvPlant's gyroNoiseDensity"),
-    gyro_noise!("ekfBiasRandomWalk", ekf_bias_random_walk, bias_random_walk, "EKF: the gyro bias's random walk (deg/s/sqrt(s)): AgvPlant's gyroBiasInstability / 0.6174 * sqrt(2 / gyroBiasCorrelationTime)"),
-    option_parameter!("gainSchedule", gain_schedule, GainSchedule, "0 or 1", "Gains: 0 k1, k2, k3 as given; 1 damping: k2 and k3 that place the sampled loop's poles at naturalFrequency and dampingRatio"),
-    real_parameter!("naturalFrequency", natural_frequency, "rad/s", "Damping schedule: natural frequency of the lateral-heading loop"),
+    Row::input(
+        "gyroCounts",
+        VarType::Integer,
+        "",
+        "The gyro's running sum of output words (LSB, wraps around): \
+        AgvPlant's gyroCounts",
+        &|c| Value::Integer(c.gyro),
+        &|c, v| c.gyro = v.integer(),
+    ),
+    option_parameter!(
+        "estimator",
+        estimator,
+        Estimator,
+        "0, 1 or 2",
+        "Pose estimator: 0 encoders (eq. 11-13), 1 \
+        gyrodometry (Borenstein and Feng 1996), 2 EKF over (x, y, theta, gyro bias and scale error, the counts' \
+        quantisation)"
+    ),
+    Row::parameter(
+        "gyroLsbPerDps",
+        VarType::Real,
+        "",
+        "The gyro's output scale (LSB per deg/s), as AgvPlant's \
+        gyroLsbPerDps",
+        "gyro_lsb_per_dps",
+        &|p| Value::Real(p.gyro_lsb_per_dps.unwrap_or(IDEAL_GYRO_SCALE.0)),
+        &|p, v| {
+            p.gyro_lsb_per_dps = Some(v.real());
+            Ok(())
+        },
+    ),
+    Row::parameter(
+        "gyroOutputRate",
+        VarType::Real,
+        "Hz",
+        "The gyro's output data rate, as AgvPlant's \
+        gyroOutputRate",
+        "gyro_output_rate",
+        &|p| Value::Real(p.gyro_output_rate.unwrap_or(IDEAL_GYRO_SCALE.1)),
+        &|p, v| {
+            p.gyro_output_rate = Some(v.real());
+            Ok(())
+        },
+    ),
+    real_parameter!(
+        "gyrodometryThreshold",
+        gyrodometry_threshold,
+        "rad/s",
+        "Gyrodometry: the gyro's heading \
+        increment replaces the encoders' over a sample in which their turn rates differ by more"
+    ),
+    real_parameter!(
+        "standstillTime",
+        standstill_time,
+        "s",
+        "Time the robot stands before the path when the estimator \
+        reads the gyro, measuring its bias"
+    ),
+    real_parameter!(
+        "ekfEncoderNoise",
+        ekf_encoder_noise,
+        "m",
+        "EKF: slip, the variance of a wheel's ground travel \
+        against its encoder's per metre travelled (m2/m)"
+    ),
+    gyro_noise!(
+        "ekfGyroNoiseDensity",
+        ekf_gyro_noise_density,
+        noise_density,
+        "EKF: the gyro's angle random walk \
+        (deg/s/sqrt(Hz)), as AgvPlant's gyroNoiseDensity"
+    ),
+    gyro_noise!(
+        "ekfBiasRandomWalk",
+        ekf_bias_random_walk,
+        bias_random_walk,
+        "EKF: the gyro bias's random walk \
+        (deg/s/sqrt(s)): AgvPlant's gyroBiasInstability / 0.6174 * sqrt(2 / gyroBiasCorrelationTime)"
+    ),
+    option_parameter!(
+        "gainSchedule",
+        gain_schedule,
+        GainSchedule,
+        "0 or 1",
+        "Gains: 0 k1, k2, k3 as given; 1 \
+        damping: k2 and k3 that place the sampled loop's poles at naturalFrequency and dampingRatio"
+    ),
+    real_parameter!(
+        "naturalFrequency",
+        natural_frequency,
+        "rad/s",
+        "Damping schedule: natural frequency of the \
+        lateral-heading loop"
+    ),
     real_parameter!("dampingRatio", damping_ratio, "", "Damping schedule: damping ratio of the lateral-heading loop"),
-    real_output!("gyroBias", Discrete, "rad/s", FEEDTHROUGH, bias, "The estimator's gyro bias: from the standstill, then the EKF's"),
+    real_output!(
+        "gyroBias",
+        Discrete,
+        "rad/s",
+        FEEDTHROUGH,
+        bias,
+        "The estimator's gyro bias: from the standstill, \
+        then the EKF's"
+    ),
     covariance!("varianceX", X, X, "m2", "EKF covariance of x"),
     covariance!("varianceY", Y, Y, "m2", "EKF covariance of y"),
     covariance!("varianceTheta", THETA, THETA, "rad2", "EKF covariance of theta"),
     covariance!("varianceBias", BIAS, BIAS, "rad2/s2", "EKF covariance of the gyro bias"),
     // Calibrated wheel radii (for example from agv calibrate): after the rows above, whose value references stay.
-    Row::parameter("wheelRadiusRight", VarType::Real, "m", "Right wheel radius r_R as calibrated (start: wheelRadius's default; set, it overrides wheelRadius for the right wheel)", "wheel_radius_right", &|p| Value::Real(p.geometry().radius_right), &|p, v| {
-        p.wheel_radius_right = Some(v.real());
-        Ok(())
-    }),
-    Row::parameter("wheelRadiusLeft", VarType::Real, "m", "Left wheel radius r_L as calibrated (start: wheelRadius's default; set, it overrides wheelRadius for the left wheel)", "wheel_radius_left", &|p| Value::Real(p.geometry().radius_left), &|p, v| {
-        p.wheel_radius_left = Some(v.real());
-        Ok(())
-    }),
+    Row::parameter(
+        "wheelRadiusRight",
+        VarType::Real,
+        "m",
+        "Right wheel radius r_R as calibrated (start: \
+        wheelRadius's default; set, it overrides wheelRadius for the right \
+        wheel)",
+        "wheel_radius_right",
+        &|p| Value::Real(p.geometry().radius_right),
+        &|p, v| {
+            p.wheel_radius_right = Some(v.real());
+            Ok(())
+        },
+    ),
+    Row::parameter(
+        "wheelRadiusLeft",
+        VarType::Real,
+        "m",
+        "Left wheel radius r_L as calibrated (start: wheelRadius's \
+        default; set, it overrides wheelRadius for the left \
+        wheel)",
+        "wheel_radius_left",
+        &|p| Value::Real(p.geometry().radius_left),
+        &|p, v| {
+            p.wheel_radius_left = Some(v.real());
+            Ok(())
+        },
+    ),
     // The speed profile: after the rows above, whose value references stay.
-    option_parameter!("speedProfile", speed_profile, SpeedProfile, "0 or 1", "Speed profile along the path: 0 step (the paper's: vr steps to referenceSpeed and back to 0), 1 limited in acceleration, jerk, lateral acceleration and, with designFriction, the friction circle"),
-    real_parameter!("maxAcceleration", max_acceleration, "m/s2", "Limited profile: largest acceleration along the path"),
-    real_parameter!("maxDeceleration", max_deceleration, "m/s2", "Limited profile: largest deceleration along the path (positive)"),
+    option_parameter!(
+        "speedProfile",
+        speed_profile,
+        SpeedProfile,
+        "0 or 1",
+        "Speed profile along the path: 0 step \
+        (the paper's: vr steps to referenceSpeed and back to 0), 1 limited in acceleration, jerk, lateral acceleration \
+        and, with designFriction, the friction circle"
+    ),
+    real_parameter!(
+        "maxAcceleration",
+        max_acceleration,
+        "m/s2",
+        "Limited profile: largest acceleration along the \
+        path"
+    ),
+    real_parameter!(
+        "maxDeceleration",
+        max_deceleration,
+        "m/s2",
+        "Limited profile: largest deceleration along the \
+        path (positive)"
+    ),
     real_parameter!("maxJerk", max_jerk, "m/s3", "Limited profile: largest jerk (the S-curve at start and stop)"),
-    real_parameter!("maxLateralAcceleration", max_lateral_acceleration, "m/s2", "Limited profile: largest lateral acceleration vr^2 |curvature|"),
-    Row::parameter("designFriction", VarType::Real, "", "Limited profile: the floor friction coefficient the profile is planned for (friction circle of radius frictionMargin designFriction g); 0: none", "design_friction", &|p| Value::Real(p.design_friction.unwrap_or(0.0)), &|p, v| {
-        p.design_friction = (v.real() != 0.0).then_some(v.real());
-        Ok(())
-    }),
-    real_parameter!("frictionMargin", friction_margin, "", "Limited profile with designFriction: the share of the friction circle the profile may use"),
-    real_parameter!("scheduleFloorSpeed", schedule_floor_speed, "m/s", "Damping schedule with the limited profile: k2 is scheduled on max(vr, min(scheduleFloorSpeed, referenceSpeed))"),
+    real_parameter!(
+        "maxLateralAcceleration",
+        max_lateral_acceleration,
+        "m/s2",
+        "Limited profile: largest lateral \
+        acceleration vr^2 |curvature|"
+    ),
+    Row::parameter(
+        "designFriction",
+        VarType::Real,
+        "",
+        "Limited profile: the floor friction coefficient the profile \
+        is planned for (friction circle of radius frictionMargin designFriction g); 0: \
+        none",
+        "design_friction",
+        &|p| Value::Real(p.design_friction.unwrap_or(0.0)),
+        &|p, v| {
+            p.design_friction = (v.real() != 0.0).then_some(v.real());
+            Ok(())
+        },
+    ),
+    real_parameter!(
+        "frictionMargin",
+        friction_margin,
+        "",
+        "Limited profile with designFriction: the share of the \
+        friction circle the profile may use"
+    ),
+    real_parameter!(
+        "scheduleFloorSpeed",
+        schedule_floor_speed,
+        "m/s",
+        "Damping schedule with the limited profile: k2 \
+        is scheduled on max(vr, min(scheduleFloorSpeed, referenceSpeed))"
+    ),
     // The EKF's consistency: the pose covariance's off-diagonal elements (with the variances above, the whole
     // block a NEES needs) and the gyro innovation with its variance (a NIS).
     covariance!("covarianceXY", X, Y, "m2", "EKF covariance of x and y"),
     covariance!("covarianceXTheta", X, THETA, "m.rad", "EKF covariance of x and theta"),
     covariance!("covarianceYTheta", Y, THETA, "m.rad", "EKF covariance of y and theta"),
-    real_output!("gyroInnovation", Discrete, "rad", FEEDTHROUGH, innovation.value, "EKF: the gyro's angle over the sample minus the predicted one (0 for the other estimators)"),
-    real_output!("gyroInnovationVariance", Discrete, "rad2", FEEDTHROUGH, innovation.variance, "EKF: the variance the filter expects of gyroInnovation; their NIS is gyroInnovation^2 / gyroInnovationVariance"),
+    real_output!(
+        "gyroInnovation",
+        Discrete,
+        "rad",
+        FEEDTHROUGH,
+        innovation.value,
+        "EKF: the gyro's angle over the \
+        sample minus the predicted one (0 for the other estimators)"
+    ),
+    real_output!(
+        "gyroInnovationVariance",
+        Discrete,
+        "rad2",
+        FEEDTHROUGH,
+        innovation.variance,
+        "EKF: the variance the \
+        filter expects of gyroInnovation; their NIS is gyroInnovation^2 / gyroInnovationVariance"
+    ),
     // The EKF's gyro scale and slip gate: after the rows above, whose value references stay.
-    gyro_noise!("ekfGyroScaleSigma", ekf_gyro_scale_sigma, scale_sigma, "EKF: prior standard deviation of the gyro's scale error (fraction), as AgvPlant's |gyroScaleError|"),
-    real_parameter!("ekfSlipGate", ekf_slip_gate, "", "EKF: NIS above which a sample is taken as slip and its slip noise inflated (6.63: chi-square(1)'s 99 % point)"),
-    real_output!("gyroScaleError", Discrete, "", FEEDTHROUGH, scale, "EKF: the gyro's scale error as estimated (the gyro reads 1 + this times the rate)"),
+    gyro_noise!(
+        "ekfGyroScaleSigma",
+        ekf_gyro_scale_sigma,
+        scale_sigma,
+        "EKF: prior standard deviation of the gyro's \
+        scale error (fraction), as AgvPlant's |gyroScaleError|"
+    ),
+    real_parameter!(
+        "ekfSlipGate",
+        ekf_slip_gate,
+        "",
+        "EKF: NIS above which a sample is taken as slip and its slip \
+        noise inflated (6.63: chi-square(1)'s 99 % point)"
+    ),
+    real_output!(
+        "gyroScaleError",
+        Discrete,
+        "",
+        FEEDTHROUGH,
+        scale,
+        "EKF: the gyro's scale error as estimated (the \
+        gyro reads 1 + this times the rate)"
+    ),
     covariance!("varianceScale", SCALE, SCALE, "", "EKF covariance of the gyro scale error"),
-    real_parameter!("ekfRadiusRatioSigma", ekf_radius_ratio_sigma, "", "EKF: prior standard deviation of the right wheel's radius error against the left's (fraction)"),
-    real_output!("radiusRatioError", Discrete, "", FEEDTHROUGH, radius_ratio, "EKF: the right wheel's radius error against the left's as estimated (fraction)"),
+    real_parameter!(
+        "ekfRadiusRatioSigma",
+        ekf_radius_ratio_sigma,
+        "",
+        "EKF: prior standard deviation of the right \
+        wheel's radius error against the left's (fraction)"
+    ),
+    real_output!(
+        "radiusRatioError",
+        Discrete,
+        "",
+        FEEDTHROUGH,
+        radius_ratio,
+        "EKF: the right wheel's radius error \
+        against the left's as estimated (fraction)"
+    ),
     covariance!("varianceRadiusRatio", RADIUS_RATIO, RADIUS_RATIO, "", "EKF covariance of the radius ratio error"),
-    Row::output("slipGated", VarType::Boolean, Variability::Discrete, "", FEEDTHROUGH, "EKF: true when the sample's innovation failed the slip gate", &|o| Value::Boolean(o.innovation.slip_gated), Some(&|o, v| o.innovation.slip_gated = v.boolean())),
+    Row::output(
+        "slipGated",
+        VarType::Boolean,
+        Variability::Discrete,
+        "",
+        FEEDTHROUGH,
+        "EKF: true when the sample's \
+        innovation failed the slip \
+        gate",
+        &|o| Value::Boolean(o.innovation.slip_gated),
+        Some(&|o, v| o.innovation.slip_gated = v.boolean()),
+    ),
 ];
 
 fn default_experiment() -> (f64, f64, f64) {
@@ -226,9 +585,13 @@ pub static INFO: LazyLock<ModelInfo> = LazyLock::new(|| {
 
 /// Paragraphs of the documentation page.
 const DOCUMENTATION: &[&str] = &[
-        "Inputs: cumulative encoder counts of both wheels and the gyro's running sum of output words. Outputs: wheel-speed commands (eq. 4) and the controller's internals.",
-        "The controller samples at startTime + k sampleTime. At a communication point that is a sample instant, the outputs are computed from the encoder counts set at that point (direct feedthrough): a Gauss-Seidel master sees no delay, a Jacobi master one communication step. Between sample instants the outputs hold. Choose the communication step equal to sampleTime (or a divisor of it) so that every sample sees fresh counts.",
-        "Parameters are fixed: set them before exitInitializationMode, where they are checked.",
+    "Inputs: cumulative encoder counts of both wheels and the gyro's running sum of output words. Outputs: \
+            wheel-speed commands (eq. 4) and the controller's internals.",
+    "The controller samples at startTime + k sampleTime. At a communication point that is a sample instant, the \
+            outputs are computed from the encoder counts set at that point (direct feedthrough): a Gauss-Seidel master \
+            sees no delay, a Jacobi master one communication step. Between sample instants the outputs hold. Choose \
+            the communication step equal to sampleTime (or a divisor of it) so that every sample sees fresh counts.",
+    "Parameters are fixed: set them before exitInitializationMode, where they are checked.",
 ];
 
 /// AgvController's state: the sampled controller, the output of its last sample and where its clock starts.

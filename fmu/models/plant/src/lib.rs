@@ -101,14 +101,44 @@ type PlantRow = Row<PhysicsParams, WheelSpeeds, GroundTruth>;
 /// The variable table of AgvPlant, in value-reference order.
 pub static ROWS: &[PlantRow] = &[
     real_parameter!("physicsStep", physics_step, "s", "Physics step; halving it changes a 10 s turn by < 0.05 mm"),
-    real_parameter!("wheelRadiusRight", wheel_radius_right, "m", "True right wheel radius (differ from the controller's for a calibration error)"),
+    real_parameter!(
+        "wheelRadiusRight",
+        wheel_radius_right,
+        "m",
+        "True right wheel radius (differ from the \
+        controller's for a calibration error)"
+    ),
     real_parameter!("wheelRadiusLeft", wheel_radius_left, "m", "True left wheel radius"),
     real_parameter!("halfTrack", half_track, "m", "True half track b"),
-    real_parameter!("gearRatio", drive.gear_ratio, "", "Gear ratio N (motor turns per wheel turn); the encoder gives encoderCountsPerRev / gearRatio counts a motor turn"),
-    real_parameter!("gearEfficiency", drive.gear_efficiency, "", "Gearbox efficiency, motor driving (back-driven the loss is N / efficiency)"),
-    real_parameter!("frictionCoefficient", tire.mu_adhesion, "", "Tire adhesion (peak) friction coefficient on the floor"),
+    real_parameter!(
+        "gearRatio",
+        drive.gear_ratio,
+        "",
+        "Gear ratio N (motor turns per wheel turn); the encoder gives \
+        encoderCountsPerRev / gearRatio counts a motor turn"
+    ),
+    real_parameter!(
+        "gearEfficiency",
+        drive.gear_efficiency,
+        "",
+        "Gearbox efficiency, motor driving (back-driven the \
+        loss is N / efficiency)"
+    ),
+    real_parameter!(
+        "frictionCoefficient",
+        tire.mu_adhesion,
+        "",
+        "Tire adhesion (peak) friction coefficient on the \
+        floor"
+    ),
     real_parameter!("slidingFrictionCoefficient", tire.mu_slide, "", "Tire sliding friction coefficient"),
-    real_parameter!("loadSensitivity", tire.load_sensitivity, "", "Friction load sensitivity c: mu = mu0 (1 - c (Fz / Fz0 - 1))"),
+    real_parameter!(
+        "loadSensitivity",
+        tire.load_sensitivity,
+        "",
+        "Friction load sensitivity c: mu = mu0 (1 - c (Fz / \
+        Fz0 - 1))"
+    ),
     real_parameter!("chassisMass", body.mass, "kg", "Chassis mass without payload"),
     real_parameter!("chassisInertia", body.inertia, "kg.m2", "Chassis yaw inertia about its centre of mass"),
     real_parameter!("comX", body.com_x, "m", "Chassis centre of mass ahead of the axle"),
@@ -118,7 +148,13 @@ pub static ROWS: &[PlantRow] = &[
     real_parameter!("payloadY", body.payload_y, "m", "Payload centre of mass left of the axle centre"),
     real_parameter!("motorResistance", drive.resistance, "Ohm", "Armature resistance R"),
     real_parameter!("motorInductance", drive.inductance, "H", "Armature inductance L"),
-    real_parameter!("torqueConstant", drive.torque_constant, "N.m/A", "Motor torque constant Kt = back-EMF constant Ke"),
+    real_parameter!(
+        "torqueConstant",
+        drive.torque_constant,
+        "N.m/A",
+        "Motor torque constant Kt = back-EMF constant \
+        Ke"
+    ),
     real_parameter!("rotorInertia", drive.rotor_inertia, "kg.m2", "Motor rotor inertia"),
     real_parameter!("motorCoulombFriction", drive.coulomb_friction, "N.m", "Motor shaft Coulomb friction"),
     real_parameter!("speedLoopPeriod", speed_loop.period, "s", "Period of the wheel-speed PI loops"),
@@ -128,27 +164,125 @@ pub static ROWS: &[PlantRow] = &[
     real_parameter!("castorX", castor.swivel_x, "m", "Castor swivel axis ahead of the axle"),
     real_parameter!("castorTrail", castor.trail, "m", "Castor trail"),
     real_parameter!("castorSwivelFriction", castor.swivel_friction, "N.m", "Castor swivel Coulomb friction"),
-    real_parameter!("castorInitialAngle", castor.initial_angle, "rad", "Castor swivel angle at t = 0 (0 trailing, pi reversed)"),
+    real_parameter!(
+        "castorInitialAngle",
+        castor.initial_angle,
+        "rad",
+        "Castor swivel angle at t = 0 (0 trailing, pi \
+        reversed)"
+    ),
     real_parameter!("initialX", initial_pose.x, "m", "Pose of C at t = 0, x"),
     real_parameter!("initialY", initial_pose.y, "m", "Pose of C at t = 0, y"),
     real_parameter!("initialTheta", initial_pose.theta, "rad", "Pose of C at t = 0, heading"),
-    zone!("zoneX", "zones[0].x", "m", "Centre x of a circular zone of other friction (a wet patch)", |z| circle(z).0, |z, v| *circle_mut(z).0 = v),
+    zone!(
+        "zoneX",
+        "zones[0].x",
+        "m",
+        "Centre x of a circular zone of other friction (a wet \
+        patch)",
+        |z| circle(z).0,
+        |z, v| *circle_mut(z).0 = v
+    ),
     zone!("zoneY", "zones[0].y", "m", "Centre y of the zone", |z| circle(z).1, |z, v| *circle_mut(z).1 = v),
-    zone!("zoneRadius", "zones[0].radius", "m", "Radius of the zone; 0: no zone", |z| circle(z).2, |z, v| *circle_mut(z).2 = v),
-    zone!("zoneFrictionCoefficient", "zones[0].mu_adhesion", "", "Adhesion coefficient inside the zone", |z| z.mu_adhesion, |z, v| z.mu_adhesion = v),
-    zone!("zoneSlidingFrictionCoefficient", "zones[0].mu_slide", "", "Sliding coefficient inside the zone", |z| z.mu_slide, |z, v| z.mu_slide = v),
+    zone!(
+        "zoneRadius",
+        "zones[0].radius",
+        "m",
+        "Radius of the zone; 0: no \
+        zone",
+        |z| circle(z).2,
+        |z, v| *circle_mut(z).2 = v
+    ),
+    zone!(
+        "zoneFrictionCoefficient",
+        "zones[0].mu_adhesion",
+        "",
+        "Adhesion coefficient inside the \
+        zone",
+        |z| z.mu_adhesion,
+        |z, v| z.mu_adhesion = v
+    ),
+    zone!(
+        "zoneSlidingFrictionCoefficient",
+        "zones[0].mu_slide",
+        "",
+        "Sliding coefficient inside the \
+        zone",
+        |z| z.mu_slide,
+        |z, v| z.mu_slide = v
+    ),
     real_parameter!("gearBacklash", drive.backlash, "rad", "Gearbox backlash at the wheel, full width (0: rigid)"),
-    real_parameter!("comHeight", body.com_height, "m", "Height of the centre of mass, for load transfer under acceleration (0: static loads)"),
-    count_parameter!("encoderCountsPerRev", encoder_counts_per_rev, u32, "> 0", "Encoder counts per wheel revolution (x4 quadrature decoding on the motor shaft: a whole number of counts per motor turn), the controller's encoderCountsPerRev in the same unit"),
-    Row::input("wheelSpeedRightCmd", VarType::Real, "rad/s", "Right wheel-speed setpoint, held (eq. 4 from the controller)", &|w| Value::Real(w.right), &|w, v| w.right = v.real()),
-    Row::input("wheelSpeedLeftCmd", VarType::Real, "rad/s", "Left wheel-speed setpoint, held", &|w| Value::Real(w.left), &|w, v| w.left = v.real()),
-    Row::output("encoderLeft", VarType::Integer, Variability::Discrete, "", &[], "Cumulative left encoder count on the motor shaft (wraps around)", &|t| Value::Integer(t.encoders.left), Some(&|t, v| t.encoders.left = v.integer())),
-    Row::output("encoderRight", VarType::Integer, Variability::Discrete, "", &[], "Cumulative right encoder count on the motor shaft (wraps around)", &|t| Value::Integer(t.encoders.right), Some(&|t, v| t.encoders.right = v.integer())),
+    real_parameter!(
+        "comHeight",
+        body.com_height,
+        "m",
+        "Height of the centre of mass, for load transfer under \
+        acceleration (0: static loads)"
+    ),
+    count_parameter!(
+        "encoderCountsPerRev",
+        encoder_counts_per_rev,
+        u32,
+        "> 0",
+        "Encoder counts per wheel revolution \
+        (x4 quadrature decoding on the motor shaft: a whole number of counts per motor turn), the controller's \
+        encoderCountsPerRev in the same unit"
+    ),
+    Row::input(
+        "wheelSpeedRightCmd",
+        VarType::Real,
+        "rad/s",
+        "Right wheel-speed setpoint, held (eq. 4 from the \
+        controller)",
+        &|w| Value::Real(w.right),
+        &|w, v| w.right = v.real(),
+    ),
+    Row::input(
+        "wheelSpeedLeftCmd",
+        VarType::Real,
+        "rad/s",
+        "Left wheel-speed setpoint, \
+        held",
+        &|w| Value::Real(w.left),
+        &|w, v| w.left = v.real(),
+    ),
+    Row::output(
+        "encoderLeft",
+        VarType::Integer,
+        Variability::Discrete,
+        "",
+        &[],
+        "Cumulative left encoder count on \
+        the motor shaft (wraps \
+        around)",
+        &|t| Value::Integer(t.encoders.left),
+        Some(&|t, v| t.encoders.left = v.integer()),
+    ),
+    Row::output(
+        "encoderRight",
+        VarType::Integer,
+        Variability::Discrete,
+        "",
+        &[],
+        "Cumulative right encoder count on \
+        the motor shaft (wraps \
+        around)",
+        &|t| Value::Integer(t.encoders.right),
+        Some(&|t, v| t.encoders.right = v.integer()),
+    ),
     real_output!("x", Continuous, "m", &[], pose.x, "True x of C"),
     real_output!("y", Continuous, "m", &[], pose.y, "True y of C"),
     real_output!("theta", Continuous, "rad", &[], pose.theta, "True heading, unwrapped"),
     real_output!("forwardSpeed", Continuous, "m/s", &[], forward_speed, "Velocity of C along the heading"),
-    real_output!("lateralSpeed", Continuous, "m/s", &[], lateral_speed, "Velocity of C across the heading (0 without slip, eq. 1)"),
+    real_output!(
+        "lateralSpeed",
+        Continuous,
+        "m/s",
+        &[],
+        lateral_speed,
+        "Velocity of C across the heading (0 without \
+        slip, eq. 1)"
+    ),
     real_output!("turnRate", Continuous, "rad/s", &[], turn_rate, "Yaw rate"),
     wheel_output!("wheelSpeedRight", right, speed, "rad/s", "Right wheel speed"),
     wheel_output!("wheelSpeedLeft", left, speed, "rad/s", "Left wheel speed"),
@@ -162,25 +296,87 @@ pub static ROWS: &[PlantRow] = &[
     wheel_output!("currentLeft", left, current, "A", "Left motor current"),
     wheel_output!("voltageRight", right, voltage, "V", "Right motor voltage"),
     wheel_output!("voltageLeft", left, voltage, "V", "Left motor voltage"),
-    real_output!("castorAngle", Continuous, "rad", &[], castor_angle, "Castor swivel angle relative to the chassis (0 trailing)"),
+    real_output!(
+        "castorAngle",
+        Continuous,
+        "rad",
+        &[],
+        castor_angle,
+        "Castor swivel angle relative to the chassis (0 \
+        trailing)"
+    ),
     // The gyro: after the rows above, whose value references stay. Start values: the ideal grade (see the docs
     // for the MPU-6050 and ADIS16448 grades' values).
-    gyro!("gyroNoiseDensity", noise_density, "", "Gyro white rate-noise density, the angle random walk (deg/s/sqrt(Hz))"),
+    gyro!(
+        "gyroNoiseDensity",
+        noise_density,
+        "",
+        "Gyro white rate-noise density, the angle random walk \
+        (deg/s/sqrt(Hz))"
+    ),
     gyro!("gyroTurnOnBias", turn_on_bias, "", "Gyro bias at power-up (deg/s)"),
-    gyro!("gyroBiasInstability", bias_instability, "", "Gyro in-run bias stability, the Allan curve's floor (deg/s): the wandering bias is first-order Gauss-Markov of standard deviation this / 0.6174"),
+    gyro!(
+        "gyroBiasInstability",
+        bias_instability,
+        "",
+        "Gyro in-run bias stability, the Allan curve's floor (deg/s): \
+        the wandering bias is first-order Gauss-Markov of standard deviation this / 0.6174"
+    ),
     gyro!("gyroBiasCorrelationTime", bias_correlation_time, "s", "Correlation time of the gyro's wandering bias"),
     gyro!("gyroScaleError", scale_error, "", "Gyro scale-factor error (fraction)"),
     gyro!("gyroRange", range, "", "Gyro full-scale range (deg/s): rates beyond it saturate"),
     gyro!("gyroLsbPerDps", lsb_per_dps, "", "Gyro output scale (LSB per deg/s): the controller's gyroLsbPerDps"),
     gyro!("gyroOutputRate", output_rate, "Hz", "Gyro output data rate: the controller's gyroOutputRate"),
     count_parameter!("gyroSeed", gyro.seed, u64, ">= 0", "Seed of the gyro's noise generator (>= 0)"),
-    Row::output("gyroCounts", VarType::Integer, Variability::Discrete, "", &[], "The gyro's running sum of output words (LSB, wraps around): turned angle in deg = difference / (gyroLsbPerDps gyroOutputRate)", &|t| Value::Integer(t.gyro), Some(&|t, v| t.gyro = v.integer())),
+    Row::output(
+        "gyroCounts",
+        VarType::Integer,
+        Variability::Discrete,
+        "",
+        &[],
+        "The gyro's running sum of output \
+        words (LSB, wraps around): turned angle in deg = difference / (gyroLsbPerDps \
+        gyroOutputRate)",
+        &|t| Value::Integer(t.gyro),
+        Some(&|t, v| t.gyro = v.integer()),
+    ),
     // The drive firmware's ramp and the tyre law: after the rows above, whose value references stay.
-    real_parameter!("setpointRamp", drive.setpoint_ramp, "rad/s2", "Drive firmware: the PI setpoint moves toward the commanded wheel speed by at most this rate (0: no ramp)"),
-    option_parameter!("tireModel", tire.model, TireModel, "0 or 1", "Tyre force law: 0 regularised slip-velocity law (friction-scaled stiffness), 1 brush tyre with relaxation length (stiffness independent of friction)"),
-    real_parameter!("brushLongitudinalStiffness", tire.brush.longitudinal_stiffness, "", "Brush tyre: longitudinal slip stiffness per newton of load (N per unit slip per N)"),
-    real_parameter!("brushCorneringStiffness", tire.brush.cornering_stiffness, "1/rad", "Brush tyre: cornering stiffness per newton of load (N per rad per N)"),
-    real_parameter!("brushRelaxationLength", tire.brush.relaxation_length, "m", "Brush tyre: relaxation length of the slip"),
+    real_parameter!(
+        "setpointRamp",
+        drive.setpoint_ramp,
+        "rad/s2",
+        "Drive firmware: the PI setpoint moves toward the \
+        commanded wheel speed by at most this rate (0: no ramp)"
+    ),
+    option_parameter!(
+        "tireModel",
+        tire.model,
+        TireModel,
+        "0 or 1",
+        "Tyre force law: 0 regularised slip-velocity law \
+        (friction-scaled stiffness), 1 brush tyre with relaxation length (stiffness independent of friction)"
+    ),
+    real_parameter!(
+        "brushLongitudinalStiffness",
+        tire.brush.longitudinal_stiffness,
+        "",
+        "Brush tyre: longitudinal \
+        slip stiffness per newton of load (N per unit slip per N)"
+    ),
+    real_parameter!(
+        "brushCorneringStiffness",
+        tire.brush.cornering_stiffness,
+        "1/rad",
+        "Brush tyre: cornering \
+        stiffness per newton of load (N per rad per N)"
+    ),
+    real_parameter!(
+        "brushRelaxationLength",
+        tire.brush.relaxation_length,
+        "m",
+        "Brush tyre: relaxation length of the \
+        slip"
+    ),
 ];
 
 fn default_experiment() -> (f64, f64, f64) {
@@ -198,10 +394,18 @@ pub static INFO: LazyLock<ModelInfo> = LazyLock::new(|| {
 
 /// Paragraphs of the documentation page.
 const DOCUMENTATION: &[&str] = &[
-        "Inputs: wheel-speed setpoints (rad/s), held over each step as the paper's slave controllers hold them. Outputs: cumulative encoder counts on the motor shafts, the yaw-rate gyro's running sum of output words, and the ground truth the controller cannot see.",
-        "The gyro's parameters start at the ideal grade (no error but quantisation: 1000 LSB per deg/s at 1 kHz). An MPU-6050-class part: gyroNoiseDensity 0.005, gyroTurnOnBias 1, gyroBiasInstability 0.002, gyroBiasCorrelationTime 30, gyroScaleError 0.01, gyroRange 250, gyroLsbPerDps 131, gyroOutputRate 1000; an ADIS16448-class part: 0.011, 0.2, 0.0040278, 40, 0.002, 1000, 25, 819.2. Give the controller the same gyroLsbPerDps and gyroOutputRate.",
-        "Each doStep is divided into equal physics steps of at most physicsStep. Outputs do not depend directly on the inputs.",
-        "With constant setpoints (for example --start-values wheelSpeedRightCmd 2 wheelSpeedLeftCmd 1) the robot drives a circle.",
+    "Inputs: wheel-speed setpoints (rad/s), held over each step as the paper's slave controllers hold them. \
+            Outputs: cumulative encoder counts on the motor shafts, the yaw-rate gyro's running sum of output words, \
+            and the ground truth the controller cannot see.",
+    "The gyro's parameters start at the ideal grade (no error but quantisation: 1000 LSB per deg/s at 1 kHz). An \
+            MPU-6050-class part: gyroNoiseDensity 0.005, gyroTurnOnBias 1, gyroBiasInstability 0.002, \
+            gyroBiasCorrelationTime 30, gyroScaleError 0.01, gyroRange 250, gyroLsbPerDps 131, gyroOutputRate 1000; an \
+            ADIS16448-class part: 0.011, 0.2, 0.0040278, 40, 0.002, 1000, 25, 819.2. Give the controller the same \
+            gyroLsbPerDps and gyroOutputRate.",
+    "Each doStep is divided into equal physics steps of at most physicsStep. Outputs do not depend directly on \
+            the inputs.",
+    "With constant setpoints (for example --start-values wheelSpeedRightCmd 2 wheelSpeedLeftCmd 1) the robot \
+            drives a circle.",
 ];
 
 /// `params` as the FMU builds its plant: a zone of radius 0 is no zone.

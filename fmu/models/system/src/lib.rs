@@ -161,8 +161,12 @@ pub static INFO: LazyLock<ModelInfo> = LazyLock::new(|| {
 
 /// Paragraphs of the documentation page.
 const DOCUMENTATION: &[&str] = &[
-    "AgvController and AgvPlant coupled inside one FMU, exchanging encoder counts and wheel-speed commands at every sample instant (Gauss-Seidel), as agv simulate does: its rows at the sample instants equal the native loop's to the bit.",
-    "Every parameter of both parts is here under its part's name (controller.k2, plant.frictionCoefficient); the outputs are both parts' (controller.xEst, plant.x, plant.slipRatioRight...) and the loop's own: the true tracking errors and the odometry drift.",
+    "AgvController and AgvPlant coupled inside one FMU, exchanging encoder counts and wheel-speed commands at every \
+        sample instant (Gauss-Seidel), as agv simulate does: its rows at the sample instants equal the native loop's \
+        to the bit.",
+    "Every parameter of both parts is here under its part's name (controller.k2, plant.frictionCoefficient); the \
+        outputs are both parts' (controller.xEst, plant.x, plant.slipRatioRight...) and the loop's own: the true \
+        tracking errors and the odometry drift.",
     "Each doStep takes the controller's samples in it and advances the plant between them. It has no inputs.",
 ];
 
