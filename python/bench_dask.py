@@ -1,5 +1,6 @@
 """Wall time of a 200-case spec: `agv matrix --jobs 2` against the Dask driver with 2 LocalCluster workers on
 this machine, for a few chunk sizes. Usage: python bench_dask.py WORKDIR (with the agv-matrix wheel installed)."""
+
 import os
 import shutil
 import subprocess
@@ -32,7 +33,20 @@ def main():
     local = timed([agv, "matrix", str(spec), "--out", str(work / "local"), "--jobs", "2"])
     print(f"| 200 physics cases, agv matrix --jobs 2 | {local:.1f} s | 1.00x |")
     for chunk in [1, 5, 25]:
-        dask = timed([sys.executable, "-m", "agv_matrix", str(spec), "--out", str(work / f"dask-{chunk}"), "--local-workers", "2", "--chunk", str(chunk)])
+        dask = timed(
+            [
+                sys.executable,
+                "-m",
+                "agv_matrix",
+                str(spec),
+                "--out",
+                str(work / f"dask-{chunk}"),
+                "--local-workers",
+                "2",
+                "--chunk",
+                str(chunk),
+            ]
+        )
         print(f"| 200 physics cases, Dask, 2 local workers, --chunk {chunk} | {dask:.1f} s | {dask / local:.2f}x |")
 
 

@@ -1,5 +1,6 @@
 """Every bad input driven through fmpy gets an error status and a log message saying what was wrong.
 Usage: bad_inputs.py FMU VERSION"""
+
 import math
 import sys
 from helpers import Loaded, expect_error, fail
@@ -34,50 +35,69 @@ vr = f.vr
 model = f.md.modelName
 # Names of this model's variables for each kind of bad input.
 NAMES = {
-    "AgvController": {"integer": "encoderLeft", "real_parameter": "k1", "output": "vCmd", "invalid": [
-        ("wheelRadius", -0.05, "wheelRadius: must be in [0.001, 10]"),
-        ("sampleTime", 0.0, "sampleTime: must be in"),
-        ("sampleTime", 5e-324, "sampleTime: must be in"),
-        ("eta1", 0.0, "eta1: must be in"),
-        ("eta3", 1e308, "eta3: must be in"),
-        ("startCurvature", 1e308, "startCurvature: must be in"),
-        ("goalX", -1e308, "goalX: must be in"),
-        ("goalX", 0.0, "must differ from the start"),  # with goalY = 0
-        ("odometryMethod", 7, "odometryMethod: must be 0, 1 or 2"),
-        ("encoderCountsPerRev", 0, "encoderCountsPerRev: must be in"),
-        ("speedProfile", 2, "speedProfile: must be 0 or 1"),
-        ("maxAcceleration", -0.1, "maxAcceleration: must be in"),
-        ("frictionMargin", 1.5, "frictionMargin: must be in"),
-        # With the limited profile: an S-curve longer than the path (150 s of ramp at 0.05 m/s).
-        ("maxJerk", 0.001, "maxJerk: with maxJerk the profile needs"),
-        ("ekfEncoderNoise", -1e-5, "ekfEncoderNoise: must be in"),
-        ("ekfGyroNoiseDensity", -0.01, "ekfGyroNoiseDensity: must be in"),
-        ("ekfBiasRandomWalk", -1.0, "ekfBiasRandomWalk: must be in"),
-        ("ekfGyroScaleSigma", 0.9, "ekfGyroScaleSigma: must be in"),
-        ("ekfRadiusRatioSigma", -0.001, "ekfRadiusRatioSigma: must be in"),
-        ("ekfSlipGate", 0.0, "ekfSlipGate: must be in"),
-    ]},
-    "AgvPlant": {"integer": "encoderCountsPerRev", "real_parameter": "chassisMass", "output": "x", "invalid": [
-        ("wheelRadiusLeft", -0.05, "wheelRadiusLeft: must be in"),
-        ("physicsStep", 0.0, "physicsStep: must be in"),
-        ("physicsStep", 5e-324, "physicsStep: must be in"),
-        ("chassisMass", 1e308, "chassisMass: must be in"),
-        ("motorResistance", 1e-300, "motorResistance: must be in"),
-        ("frictionCoefficient", -1.0, "frictionCoefficient: must be in"),
-        ("frictionCoefficient", 0.12, "slidingFrictionCoefficient: must be <= frictionCoefficient (0.12)"),
-        ("zoneRadius", -1.0, "zoneRadius: must be in"),
-        ("encoderCountsPerRev", 0, "encoderCountsPerRev: must be a whole number"),
-        ("payloadX", 2.0, "would tip"),
-        ("setpointRamp", -5.0, "setpointRamp: must be in"),
-        ("tireModel", 2, "tireModel: must be 0 or 1"),
-        ("gyroBiasCorrelationTime", 0.0, "gyroBiasCorrelationTime: must be in"),
-        ("gyroNoiseDensity", -0.01, "gyroNoiseDensity: must be in"),
-        ("gyroBiasInstability", -1.0, "gyroBiasInstability: must be in"),
-    ]},
+    "AgvController": {
+        "integer": "encoderLeft",
+        "real_parameter": "k1",
+        "output": "vCmd",
+        "invalid": [
+            ("wheelRadius", -0.05, "wheelRadius: must be in [0.001, 10]"),
+            ("sampleTime", 0.0, "sampleTime: must be in"),
+            ("sampleTime", 5e-324, "sampleTime: must be in"),
+            ("eta1", 0.0, "eta1: must be in"),
+            ("eta3", 1e308, "eta3: must be in"),
+            ("startCurvature", 1e308, "startCurvature: must be in"),
+            ("goalX", -1e308, "goalX: must be in"),
+            ("goalX", 0.0, "must differ from the start"),  # with goalY = 0
+            ("odometryMethod", 7, "odometryMethod: must be 0, 1 or 2"),
+            ("encoderCountsPerRev", 0, "encoderCountsPerRev: must be in"),
+            ("speedProfile", 2, "speedProfile: must be 0 or 1"),
+            ("maxAcceleration", -0.1, "maxAcceleration: must be in"),
+            ("frictionMargin", 1.5, "frictionMargin: must be in"),
+            # With the limited profile: an S-curve longer than the path (150 s of ramp at 0.05 m/s).
+            ("maxJerk", 0.001, "maxJerk: with maxJerk the profile needs"),
+            ("ekfEncoderNoise", -1e-5, "ekfEncoderNoise: must be in"),
+            ("ekfGyroNoiseDensity", -0.01, "ekfGyroNoiseDensity: must be in"),
+            ("ekfBiasRandomWalk", -1.0, "ekfBiasRandomWalk: must be in"),
+            ("ekfGyroScaleSigma", 0.9, "ekfGyroScaleSigma: must be in"),
+            ("ekfRadiusRatioSigma", -0.001, "ekfRadiusRatioSigma: must be in"),
+            ("ekfSlipGate", 0.0, "ekfSlipGate: must be in"),
+        ],
+    },
+    "AgvPlant": {
+        "integer": "encoderCountsPerRev",
+        "real_parameter": "chassisMass",
+        "output": "x",
+        "invalid": [
+            ("wheelRadiusLeft", -0.05, "wheelRadiusLeft: must be in"),
+            ("physicsStep", 0.0, "physicsStep: must be in"),
+            ("physicsStep", 5e-324, "physicsStep: must be in"),
+            ("chassisMass", 1e308, "chassisMass: must be in"),
+            ("motorResistance", 1e-300, "motorResistance: must be in"),
+            ("frictionCoefficient", -1.0, "frictionCoefficient: must be in"),
+            ("frictionCoefficient", 0.12, "slidingFrictionCoefficient: must be <= frictionCoefficient (0.12)"),
+            ("zoneRadius", -1.0, "zoneRadius: must be in"),
+            ("encoderCountsPerRev", 0, "encoderCountsPerRev: must be a whole number"),
+            ("payloadX", 2.0, "would tip"),
+            ("setpointRamp", -5.0, "setpointRamp: must be in"),
+            ("tireModel", 2, "tireModel: must be 0 or 1"),
+            ("gyroBiasCorrelationTime", 0.0, "gyroBiasCorrelationTime: must be in"),
+            ("gyroNoiseDensity", -0.01, "gyroNoiseDensity: must be in"),
+            ("gyroBiasInstability", -1.0, "gyroBiasInstability: must be in"),
+        ],
+    },
 }[model]
-expect_error(f, "unknown value reference", getattr(f.fmu, set_real), [999], [1.0], keyword="unknown value reference 999")
+expect_error(
+    f, "unknown value reference", getattr(f.fmu, set_real), [999], [1.0], keyword="unknown value reference 999"
+)
 expect_error(f, "wrong type", getattr(f.fmu, set_real), [vr[NAMES["integer"]]], [1.0], keyword="not Real")
-expect_error(f, "NaN parameter", getattr(f.fmu, set_real), [vr[NAMES["real_parameter"]]], [math.nan], keyword=f"{NAMES['real_parameter']} must be finite")
+expect_error(
+    f,
+    "NaN parameter",
+    getattr(f.fmu, set_real),
+    [vr[NAMES["real_parameter"]]],
+    [math.nan],
+    keyword=f"{NAMES['real_parameter']} must be finite",
+)
 expect_error(f, "setting an output", getattr(f.fmu, set_real), [vr[NAMES["output"]]], [1.0], keyword="is an output")
 expect_error(f, "doStep before initialization", f.fmu.doStep, 0.0, 0.1, keyword="not allowed in mode Instantiated")
 expect_error(f, "exit before enter", f.fmu.exitInitializationMode, keyword="not allowed in mode Instantiated")
@@ -102,7 +122,14 @@ for name, value, keyword in NAMES["invalid"]:  # each refused at exitInitializat
 
 h = Loaded(path, version)
 h.init()
-expect_error(h, "fixed parameter after initialization", getattr(h.fmu, set_real), [vr[NAMES["real_parameter"]]], [5.0], keyword="fixed parameter")
+expect_error(
+    h,
+    "fixed parameter after initialization",
+    getattr(h.fmu, set_real),
+    [vr[NAMES["real_parameter"]]],
+    [5.0],
+    keyword="fixed parameter",
+)
 h.step(0.0, 0.1)
 expect_error(h, "doStep at a wrong communication point", h.fmu.doStep, 0.5, 0.1, keyword="not the end of the last step")
 expect_error(h, "doStep with h = 0", h.fmu.doStep, 0.1, 0.0, keyword="must be > 0")
@@ -141,9 +168,13 @@ if model == "AgvController":
         return g
 
     short = limited_until(20.0)
-    expect_error(short, "limited profile past stopTime", short.fmu.exitInitializationMode, keyword="stopTime: 20 s is before the limited speed profile")
+    expect_error(
+        short,
+        "limited profile past stopTime",
+        short.fmu.exitInitializationMode,
+        keyword="stopTime: 20 s is before the limited speed profile",
+    )
     long = limited_until(60.0)
     long.call(long.fmu.exitInitializationMode)
     long.step(0.0, 0.1)
     print("ok: the limited profile within stopTime initializes and steps")
-

@@ -2,6 +2,7 @@
 a LocalCluster of 2 worker processes gives byte-identical files; a worker killed mid-run, or the driver killed
 mid-run and started again, still gives every case exactly once and the same files; a worker with another agv is
 refused. Every wait is bounded. Usage: dask_matrix.py WORKDIR"""
+
 import filecmp
 import json
 import os
@@ -21,8 +22,7 @@ ENV = {k: v for k, v in os.environ.items() if k != "VIRTUAL_ENV"}
 ENV["PATH"] = os.pathsep.join(p for p in os.environ.get("PATH", "").split(os.pathsep) if p and Path(p) != BIN)
 WORK = Path(sys.argv[1]) if len(sys.argv) > 1 else Path(".")
 SPEC = WORK / "spec.toml"
-SPEC_TEXT = (
-    """replicates = 2
+SPEC_TEXT = """replicates = 2
 [base]
 plant = "physics"
 [axes]
@@ -32,21 +32,31 @@ plant = "physics"
 keys = ["physics_plant.tire.mu_adhesion", "physics_plant.tire.mu_slide"]
 values = [[0.3, 0.22], [0.5, 0.37], [0.8, 0.6], [1.0, 0.75]]
 """
-)
 FILES = ["cases.csv", "cells.csv", "summary.json", "report.md", "report.html"]
 LIMIT = 240  # s, for any one run
 
 
 def local():
     out = WORK / "local"
-    done = subprocess.run([str(BIN / "agv"), "matrix", str(SPEC), "--out", str(out), "--jobs", "2"], env=ENV, capture_output=True, text=True, timeout=LIMIT)
+    done = subprocess.run(
+        [str(BIN / "agv"), "matrix", str(SPEC), "--out", str(out), "--jobs", "2"],
+        env=ENV,
+        capture_output=True,
+        text=True,
+        timeout=LIMIT,
+    )
     if done.returncode != 0:
         fail(f"agv matrix: {done.stderr}")
     return out
 
 
 def driver(out, *args):
-    return subprocess.Popen([sys.executable, "-m", "agv_matrix", str(SPEC), "--out", str(out), *args], env=ENV, stderr=subprocess.PIPE, text=True)
+    return subprocess.Popen(
+        [sys.executable, "-m", "agv_matrix", str(SPEC), "--out", str(out), *args],
+        env=ENV,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
 
 
 def finish(process, what):
@@ -137,7 +147,14 @@ def main():
     fake = WORK / "fake-agv"
     fake.write_text("#!/bin/sh\necho 'agv 9.9.9'\n")
     fake.chmod(0o755)
-    with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None, env={"AGV": str(fake)}) as other, Client(other):
+    with LocalCluster(
+        n_workers=1,
+        threads_per_worker=1,
+        processes=True,
+        host="127.0.0.1",
+        dashboard_address=None,
+        env={"AGV": str(fake)},
+    ) as other, Client(other):
         out = WORK / "mismatch"
         process = driver(out, "--scheduler", other.scheduler_address)
         try:

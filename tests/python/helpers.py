@@ -1,4 +1,5 @@
 """Helpers for the end-to-end scripts: load an FMU with fmpy, capture its log, check outcomes."""
+
 import contextlib
 import io
 import sys
@@ -18,16 +19,22 @@ class Loaded:
         self.messages = []
         directory = extract(path)
         cls = FMU2Slave if version == 2 else FMU3Slave
-        self.fmu = cls(guid=self.md.guid, unzipDirectory=directory,
-                       modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
+        self.fmu = cls(
+            guid=self.md.guid,
+            unzipDirectory=directory,
+            modelIdentifier=self.md.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
 
     def instantiate(self):
         if self.version == 2:
             with self.captured():
                 self.fmu.instantiate(loggingOn=False)
         else:
+
             def log(env, status, category, message):
                 self.messages.append(message.decode())
+
             self.fmu.instantiate(loggingOn=False, logMessage=log)
 
     @contextlib.contextmanager

@@ -1,5 +1,6 @@
 """libcosim runs the closed loop of both FMI 2 FMUs from the shipped OspSystemStructure.xml and prints the
 plant's and the controller's values at each 0.1 s as CSV. Usage: libcosim_closed_loop.py OspSystemStructure.xml STOP"""
+
 import sys
 from fmpy import read_model_description
 from libcosimpy.CosimExecution import CosimExecution
@@ -24,6 +25,10 @@ for k in range(steps + 1):
     if k > 0 and not ex.step(step_count=1):
         fail(f"step {k} failed")
     p = observer.last_real_values(slave_index=index["plant"], variable_references=[pv["x"], pv["y"], pv["theta"]])
-    e = observer.last_integer_values(slave_index=index["plant"], variable_references=[pv["encoderLeft"], pv["encoderRight"]])
-    c = observer.last_real_values(slave_index=index["controller"], variable_references=[cv["xEst"], cv["yEst"], cv["thetaEst"]])
+    e = observer.last_integer_values(
+        slave_index=index["plant"], variable_references=[pv["encoderLeft"], pv["encoderRight"]]
+    )
+    c = observer.last_real_values(
+        slave_index=index["controller"], variable_references=[cv["xEst"], cv["yEst"], cv["thetaEst"]]
+    )
     print(",".join(repr(float(v)) for v in [k * 0.1, *p]) + f",{e[0]},{e[1]}," + ",".join(repr(float(v)) for v in c))

@@ -1,5 +1,6 @@
 """libcosim (libcosimpy) runs the FMI 2 AgvController for its default experiment; instances with different
 parameters in one execution stay independent. Usage: libcosim_run.py FMU"""
+
 import sys
 from fmpy import read_model_description
 from libcosimpy.CosimExecution import CosimExecution
@@ -37,7 +38,10 @@ if not ex.simulate_until(target_time=int(stop * 1e9)):
 status = ex.status()
 ref = observer.last_real_values(slave_index=idx["controller"], variable_references=[vr["refX"], vr["refY"]])
 finished = observer.last_boolean_values(slave_index=idx["controller"], variable_references=[vr["finished"]])
-print(f"ok: default experiment to t = {status.current_time / 1e9:.2f} s, reference at ({ref[0]:.4f}, {ref[1]:.4f}), finished {finished[0]}")
+print(
+    f"ok: default experiment to t = {status.current_time / 1e9:.2f} s, "
+    f"reference at ({ref[0]:.4f}, {ref[1]:.4f}), finished {finished[0]}"
+)
 if abs(status.current_time / 1e9 - stop) > step or not finished[0]:
     fail("did not reach the end of the default experiment")
 if abs(ref[0] - 1.4) > 1e-9 or abs(ref[1] - 1.4) > 1e-9:

@@ -61,7 +61,9 @@ def check_shown(page, expected, what):
     count = page.inner_text("#cases-count")
     check(count.startswith(f"{len(expected)} of "), f"{what}: the table counts {count!r}, not {len(expected)}")
     shown = table_ids(page)
-    check(set(shown) <= set(expected) and len(shown) == min(len(expected), 100), f"{what} shows {shown}, not {expected}")
+    check(
+        set(shown) <= set(expected) and len(shown) == min(len(expected), 100), f"{what} shows {shown}, not {expected}"
+    )
 
 
 def column_values(page, column):
@@ -81,10 +83,17 @@ def main(report, shots, chromium):
     problems = []
     with tempfile.TemporaryDirectory() as profile, sync_playwright() as p:
         browser = p.chromium.launch_persistent_context(
-            profile, executable_path=chromium, args=CHROMIUM_ARGS, headless=True, viewport={"width": 1400, "height": 1000}
+            profile,
+            executable_path=chromium,
+            args=CHROMIUM_ARGS,
+            headless=True,
+            viewport={"width": 1400, "height": 1000},
         )
         page = browser.new_page()
-        page.on("console", lambda m: problems.append(f"console {m.type}: {m.text}") if m.type in ("error", "warning") else None)
+        page.on(
+            "console",
+            lambda m: problems.append(f"console {m.type}: {m.text}") if m.type in ("error", "warning") else None,
+        )
         page.on("pageerror", lambda e: problems.append(f"page error: {e}"))
         page.on("request", lambda r: None if r.url.split("#")[0] == url else problems.append(f"request: {r.url}"))
         try:
@@ -167,7 +176,11 @@ def check_matrix(page, data, shots):
     page.select_option("#scatter-colour", "pass")
     outcomes = len({bool(r[7]) for r in data["rows"]})
     check(traces() == outcomes, f"{traces()} scatter traces coloured by outcome, not {outcomes}")
-    drawn = sum(page.eval_on_selector_all("#scatter .scatterlayer .trace", "t => t.map(x => x.querySelectorAll('.point').length)"))
+    drawn = sum(
+        page.eval_on_selector_all(
+            "#scatter .scatterlayer .trace", "t => t.map(x => x.querySelectorAll('.point').length)"
+        )
+    )
     plotted = sum(1 for r in data["rows"] if r[5] is not None)
     check(drawn == plotted, f"the scatter draws {drawn} points for {plotted} cases with metrics")
 
@@ -205,7 +218,7 @@ def check_matrix(page, data, shots):
     page.press('#cases-table input[data-filter="id"]', "Enter")
     # The id filter matches text: the case and its replicates (`{case}r1`), nothing else.
     replicas = {r["id"] if isinstance(r, dict) else r[0] for r in data["rows"]}
-    expected = sorted(i for i in replicas if i == case or (i.startswith(case + "r") and i[len(case) + 1:].isdigit()))
+    expected = sorted(i for i in replicas if i == case or (i.startswith(case + "r") and i[len(case) + 1 :].isdigit()))
     check(sorted(table_ids(page)) == expected, f"the id filter {case} shows {table_ids(page)}, not {expected}")
     page.click(f'#cases-table tr[data-case="{case}"]')
     page.wait_for_selector("#detail-title")

@@ -19,7 +19,9 @@ def main(report, chromium, n=5):
     report = pathlib.Path(report).resolve()
     times = []
     with tempfile.TemporaryDirectory() as profile, sync_playwright() as p:
-        browser = p.chromium.launch_persistent_context(profile, executable_path=chromium, args=CHROMIUM_ARGS, headless=True)
+        browser = p.chromium.launch_persistent_context(
+            profile, executable_path=chromium, args=CHROMIUM_ARGS, headless=True
+        )
         page = browser.new_page()
         for _ in range(int(n)):
             start = time.perf_counter()
@@ -29,7 +31,10 @@ def main(report, chromium, n=5):
             times.append(1e3 * (time.perf_counter() - start))
         cases = page.evaluate("DATA.rows.length")
         browser.close()
-    print(f"bytes {report.stat().st_size} cases {cases} open_ms median {statistics.median(times):.0f} min {min(times):.0f} max {max(times):.0f}")
+    print(
+        f"bytes {report.stat().st_size} cases {cases} open_ms median {statistics.median(times):.0f} "
+        f"min {min(times):.0f} max {max(times):.0f}"
+    )
 
 
 if __name__ == "__main__":

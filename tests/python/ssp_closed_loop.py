@@ -5,6 +5,7 @@ the paper set). RESOLUTION, for fmpy, rewrites the package's one encoder resolut
 
 fmpy reads and validates every file against the SSP 1.0 schemas, but its loop applies only the set it is given:
 bound_values() resolves the bindings (and any parameter mappings) into one set."""
+
 import os
 import sys
 import tempfile
@@ -14,7 +15,10 @@ from lxml import etree
 
 from helpers import fail
 
-NS = {"ssm": "http://ssp-standard.org/SSP1/SystemStructureParameterMapping", "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon"}
+NS = {
+    "ssm": "http://ssp-standard.org/SSP1/SystemStructureParameterMapping",
+    "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
+}
 
 
 def with_resolution(ssp, resolution):
@@ -59,14 +63,18 @@ def bound_values(ssp):
     d = "{http://ssp-standard.org/SSP1/SystemStructureDescription}"
     values = {}
     for component, element in zip(ssd.system.elements, ssd_root.find(f"{d}System/{d}Elements")):
-        for binding, xml_binding in zip(component.parameterBindings, element.findall(f"{d}ParameterBindings/{d}ParameterBinding")):
+        for binding, xml_binding in zip(
+            component.parameterBindings, element.findall(f"{d}ParameterBindings/{d}ParameterBinding")
+        ):
             mappings = [m.get("source") for m in xml_binding.findall(f"{d}ParameterMapping")]
             for parameter_set in binding.parameterValues:
                 for p in parameter_set.parameters:
                     name, value = p.name, p.value
                     for source in mappings:
                         name, value = mapped(ssp, source, name, value)
-                    values[f"{component.name}.{name}"] = Parameter(name=f"{component.name}.{name}", type=p.type, value=value)
+                    values[f"{component.name}.{name}"] = Parameter(
+                        name=f"{component.name}.{name}", type=p.type, value=value
+                    )
     result = ParameterSet(name="bindings")
     result.parameters = list(values.values())
     return result

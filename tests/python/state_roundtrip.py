@@ -1,5 +1,6 @@
 """FMU state through fmpy: get, set, serialize, deserialize into a fresh instance; garbage bytes refused.
 Usage: state_roundtrip.py FMU VERSION"""
+
 import math
 import sys
 from helpers import Loaded, expect_error, fail

@@ -1,11 +1,11 @@
 //! `cargo xtask`: project tasks that need more than cargo.
 //!
 //! - `cargo xtask test`: installs libclang-dev, Chromium and a font if missing (as root on Debian), checks that
-//!   the tree is rustfmt-formatted and clippy-clean (`-D warnings`, every target and feature), that the embedded
-//!   plotly.js is the locked package (with npm), makes the Python venv with the pinned FMI and Dask tools (if
-//!   missing), builds the FMUs and the agv-matrix wheel (installed into the venv), builds the Compliance Checker
-//!   and OMSimulator from `../shared/tools` into ~/.cache/agv-tools (once), checks the shipped model
-//!   descriptions against their tables, and runs every test of the workspace.
+//!   the tree is rustfmt-formatted, 120 columns wide at most and clippy-clean (`-D warnings`, every target and
+//!   feature), that the embedded plotly.js is the locked package (with npm), makes the Python venv with the
+//!   pinned FMI and Dask tools (if missing), builds the FMUs and the agv-matrix wheel (installed into the
+//!   venv), builds the Compliance Checker and OMSimulator from `../shared/tools` into ~/.cache/agv-tools
+//!   (once), checks the shipped model descriptions against their tables, and runs every test of the workspace.
 //! - `cargo xtask fmu`: builds the release FMUs into target/fmu/ and fails if a shipped model description
 //!   (modelDescription/) differs from its table; `cargo xtask fmu --bless` rewrites the ones that differ.
 //! - `cargo xtask bench`: runs the benchmarks and prints their table with real-time factors.
@@ -21,6 +21,7 @@ mod tools;
 mod vendor;
 mod venv;
 mod wheel;
+mod width;
 
 use std::process::{Command, ExitCode};
 
@@ -75,6 +76,7 @@ pub fn root() -> std::path::PathBuf {
 fn lint(cargo: &str) -> Result<(), String> {
     run(Command::new(cargo).current_dir(root()).args(["fmt", "--all", "--check"]))
         .map_err(|e| format!("{e}: the tree is not rustfmt-formatted; run `cargo fmt --all`"))?;
+    width::check()?;
     run(Command::new(cargo).current_dir(root()).args([
         "clippy",
         "--workspace",

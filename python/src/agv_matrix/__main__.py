@@ -1,4 +1,5 @@
 """`python -m agv_matrix`: see `agv_matrix.driver`."""
+
 import sys
 
 from agv_matrix.driver import main

@@ -12,6 +12,7 @@ A worker lost mid-chunk (killed, crashed) gets its chunk rerun by Dask elsewhere
 diverges is a result like any other and is recorded, never retried. Workers must run the same `agv` version as
 the driver: the driver checks `agv --version` on every worker before anything runs.
 """
+
 import argparse
 import os
 import shutil
@@ -36,7 +37,9 @@ def agv_path():
     beside = Path(sysconfig.get_path("scripts")) / "agv"
     path = os.environ.get("AGV") or (str(beside) if beside.is_file() else None) or shutil.which("agv")
     if not path:
-        raise DriverError(f"no `agv` beside this Python ({beside}) nor on PATH: install this package's wheel, or set AGV", 2)
+        raise DriverError(
+            f"no `agv` beside this Python ({beside}) nor on PATH: install this package's wheel, or set AGV", 2
+        )
     return path
 
 
@@ -66,7 +69,12 @@ def run_chunk(lines, expected_version):
     found = worker_version()
     if found != expected_version:
         raise DriverError(f"this worker runs {found}, the driver {expected_version}", 2)
-    done = subprocess.run([agv_path(), "matrix", "run", "--jobs", "1"], input="".join(line + "\n" for line in lines), capture_output=True, text=True)
+    done = subprocess.run(
+        [agv_path(), "matrix", "run", "--jobs", "1"],
+        input="".join(line + "\n" for line in lines),
+        capture_output=True,
+        text=True,
+    )
     if done.returncode != 0:
         raise RuntimeError(f"agv matrix run failed ({done.returncode}): {done.stderr.strip()}")
     return done.stdout.splitlines()
@@ -86,7 +94,10 @@ def check_workers(client, expected):
         raise DriverError("the cluster has no workers", 2)
     if wrong:
         listed = ", ".join(f"{worker}: {v}" for worker, v in sorted(wrong.items()))
-        raise DriverError(f"workers run another agv than this driver's {expected}: {listed}; install the same wheel on every machine", 2)
+        raise DriverError(
+            f"workers run another agv than this driver's {expected}: {listed}; install the same wheel on every machine",
+            2,
+        )
     return len(found)
 
 
@@ -115,12 +126,17 @@ def run_matrix(client, spec, out, chunk, force, retries, log):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(prog="python -m agv_matrix", description="Run an agv matrix spec on Dask distributed, with the files of a local `agv matrix` run.")
+    parser = argparse.ArgumentParser(
+        prog="python -m agv_matrix",
+        description="Run an agv matrix spec on Dask distributed, with the files of a local `agv matrix` run.",
+    )
     parser.add_argument("spec", help="the matrix spec (TOML)")
     parser.add_argument("--out", required=True, help="the matrix folder (resumed if it holds this spec's ledger)")
     where = parser.add_mutually_exclusive_group(required=True)
     where.add_argument("--scheduler", help="address of a running Dask scheduler, tcp://HOST:8786")
-    where.add_argument("--local-workers", type=int, help="start a LocalCluster of N single-threaded worker processes on 127.0.0.1")
+    where.add_argument(
+        "--local-workers", type=int, help="start a LocalCluster of N single-threaded worker processes on 127.0.0.1"
+    )
     parser.add_argument("--chunk", type=int, default=4, help="cases per task (default 4)")
     parser.add_argument("--retries", type=int, default=3, help="reruns of a chunk whose worker failed (default 3)")
     parser.add_argument("--force", action="store_true", help="use a folder that holds another spec's results")
@@ -134,7 +150,13 @@ def main(argv=None):
         if args.local_workers is not None:
             if args.local_workers < 1:
                 parser.error("--local-workers must be >= 1")
-            with LocalCluster(n_workers=args.local_workers, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None) as cluster, Client(cluster) as client:
+            with LocalCluster(
+                n_workers=args.local_workers,
+                threads_per_worker=1,
+                processes=True,
+                host="127.0.0.1",
+                dashboard_address=None,
+            ) as cluster, Client(cluster) as client:
                 run_matrix(client, args.spec, args.out, args.chunk, args.force, args.retries, log)
         else:
             with Client(args.scheduler, timeout="30s") as client:

@@ -1,6 +1,15 @@
 // ---- the case table ------------------------------------------------------------------------------------
 
-const table = { sort: null, descending: false, filters: {}, status: "", pass: "", cell: null, page: 0, allMetrics: false };
+const table = {
+  sort: null,
+  descending: false,
+  filters: {},
+  status: "",
+  pass: "",
+  cell: null,
+  page: 0,
+  allMetrics: false,
+};
 const PAGE_ROWS = 100;
 
 /// Per key: do all its values read as numbers (or are empty)? Looked at once, the first time a table is drawn.
@@ -9,7 +18,9 @@ let keysNumeric = null;
 /// The table's columns: [label, value of a row, numeric].
 function columns() {
   const metrics = table.allMetrics ? DATA.metrics.map((m) => m.name) : preferredMetrics();
-  keysNumeric ??= DATA.keys.map((_, i) => DATA.rows.every((r) => typeof numberOrText(r[ROW.values][i]) === "number" || r[ROW.values][i] === ""));
+  keysNumeric ??= DATA.keys.map((_, i) =>
+    DATA.rows.every((r) => typeof numberOrText(r[ROW.values][i]) === "number" || r[ROW.values][i] === ""),
+  );
   return [
     ["id", (r) => r[ROW.id], false],
     ...DATA.keys.map((k, i) => [k, (r) => numberOrText(r[ROW.values][i]), keysNumeric[i]]),
@@ -34,7 +45,9 @@ function matches(value, filter, numeric) {
       return { "<": value < b, ">": value > b, "<=": value <= b, ">=": value >= b, "=": value === b }[cmp[1]];
     }
   }
-  return String(value ?? "").toLowerCase().includes(filter.toLowerCase());
+  return String(value ?? "")
+    .toLowerCase()
+    .includes(filter.toLowerCase());
 }
 
 function visibleRows() {
@@ -50,13 +63,16 @@ function visibleRows() {
     if (col) {
       const value = col[1];
       const sign = table.descending ? -1 : 1;
-      rows = rows.map((r, i) => [value(r), i, r]).sort((p, q) => {
-        const [a, b] = [p[0], q[0]];
-        if (a === b) return p[1] - q[1];
-        if (a === null || a === "") return 1;
-        if (b === null || b === "") return -1;
-        return (a < b ? -1 : 1) * sign;
-      }).map((t) => t[2]);
+      rows = rows
+        .map((r, i) => [value(r), i, r])
+        .sort((p, q) => {
+          const [a, b] = [p[0], q[0]];
+          if (a === b) return p[1] - q[1];
+          if (a === null || a === "") return 1;
+          if (b === null || b === "") return -1;
+          return (a < b ? -1 : 1) * sign;
+        })
+        .map((t) => t[2]);
     }
   }
   return rows;
@@ -68,32 +84,74 @@ function drawTable() {
   const pages = Math.max(1, Math.ceil(rows.length / PAGE_ROWS));
   table.page = Math.min(table.page, pages - 1);
   const shown = rows.slice(table.page * PAGE_ROWS, (table.page + 1) * PAGE_ROWS);
-  const head = el("tr", {}, cols.map(([label]) => {
-    const cls = "sortable" + (table.sort === label ? (table.descending ? " sorted-desc" : " sorted-asc") : "");
-    return el("th", { class: cls, "data-column": label, onclick: () => sortBy(label) }, label);
-  }));
-  const filters = el("tr", {}, cols.map(([label, , numeric]) => {
-    const input = el("input", { type: "search", "data-filter": label, placeholder: numeric ? ">0.02, a..b" : "contains", value: table.filters[label] || "" });
-    input.addEventListener("change", () => { table.filters[label] = input.value; table.page = 0; drawTable(); });
-    return el("th", {}, input);
-  }));
-  const body = el("tbody", {}, shown.map((r) => el(
+  const head = el(
     "tr",
-    { "data-case": r[ROW.id], onclick: () => showCase(r[ROW.id]) },
-    cols.map(([label, value, numeric]) => {
-      const v = value(r);
-      const cls = label === "pass" ? (v === "pass" ? "pass" : "fail") : numeric ? "num" : "";
-      return el("td", { class: cls }, numeric ? number(v) : v);
+    {},
+    cols.map(([label]) => {
+      const cls = "sortable" + (table.sort === label ? (table.descending ? " sorted-desc" : " sorted-asc") : "");
+      return el("th", { class: cls, "data-column": label, onclick: () => sortBy(label) }, label);
     }),
-  )));
+  );
+  const filters = el(
+    "tr",
+    {},
+    cols.map(([label, , numeric]) => {
+      const input = el("input", {
+        type: "search",
+        "data-filter": label,
+        placeholder: numeric ? ">0.02, a..b" : "contains",
+        value: table.filters[label] || "",
+      });
+      input.addEventListener("change", () => {
+        table.filters[label] = input.value;
+        table.page = 0;
+        drawTable();
+      });
+      return el("th", {}, input);
+    }),
+  );
+  const body = el(
+    "tbody",
+    {},
+    shown.map((r) =>
+      el(
+        "tr",
+        { "data-case": r[ROW.id], onclick: () => showCase(r[ROW.id]) },
+        cols.map(([label, value, numeric]) => {
+          const v = value(r);
+          const cls = label === "pass" ? (v === "pass" ? "pass" : "fail") : numeric ? "num" : "";
+          return el("td", { class: cls }, numeric ? number(v) : v);
+        }),
+      ),
+    ),
+  );
   document.getElementById("cases-table").replaceChildren(el("thead", {}, head, filters), body);
   const first = rows.length === 0 ? 0 : table.page * PAGE_ROWS + 1;
-  document.getElementById("cases-count").textContent = `${rows.length} of ${DATA.rows.length} cases; rows ${first}–${table.page * PAGE_ROWS + shown.length}`;
+  document.getElementById("cases-count").textContent =
+    `${rows.length} of ${DATA.rows.length} cases; rows ${first}–${table.page * PAGE_ROWS + shown.length}`;
   document.getElementById("cases-prev").disabled = table.page === 0;
   document.getElementById("cases-next").disabled = table.page >= pages - 1;
   const chip = document.getElementById("cases-cell");
   chip.replaceChildren();
-  if (table.cell) chip.append(el("span", { class: "chip" }, table.cell.label + " ", el("button", { title: "show every cell", onclick: () => { table.cell = null; drawTable(); } }, "×")));
+  if (table.cell)
+    chip.append(
+      el(
+        "span",
+        { class: "chip" },
+        table.cell.label + " ",
+        el(
+          "button",
+          {
+            title: "show every cell",
+            onclick: () => {
+              table.cell = null;
+              drawTable();
+            },
+          },
+          "×",
+        ),
+      ),
+    );
 }
 
 function sortBy(label) {
@@ -116,15 +174,76 @@ function casesSection() {
   const controls = el(
     "div",
     { class: "controls" },
-    el("label", {}, "status"), select("filter-status", [["", "any"], ...statuses.map((s) => [s, s])], "", (v) => { table.status = v; table.page = 0; drawTable(); }),
-    el("label", {}, "outcome"), select("filter-pass", [["", "any"], ["pass", "pass"], ["fail", "fail"]], "", (v) => { table.pass = v; table.page = 0; drawTable(); }),
-    el("label", {}, el("input", { type: "checkbox", id: "all-metrics", onchange: (e) => { table.allMetrics = e.target.checked; drawTable(); } }), " every metric"),
+    el("label", {}, "status"),
+    select("filter-status", [["", "any"], ...statuses.map((s) => [s, s])], "", (v) => {
+      table.status = v;
+      table.page = 0;
+      drawTable();
+    }),
+    el("label", {}, "outcome"),
+    select(
+      "filter-pass",
+      [
+        ["", "any"],
+        ["pass", "pass"],
+        ["fail", "fail"],
+      ],
+      "",
+      (v) => {
+        table.pass = v;
+        table.page = 0;
+        drawTable();
+      },
+    ),
+    el(
+      "label",
+      {},
+      el("input", {
+        type: "checkbox",
+        id: "all-metrics",
+        onchange: (e) => {
+          table.allMetrics = e.target.checked;
+          drawTable();
+        },
+      }),
+      " every metric",
+    ),
     el("span", { id: "cases-cell" }),
-    el("button", { id: "cases-prev", onclick: () => { table.page--; drawTable(); } }, "◀"),
-    el("button", { id: "cases-next", onclick: () => { table.page++; drawTable(); } }, "▶"),
+    el(
+      "button",
+      {
+        id: "cases-prev",
+        onclick: () => {
+          table.page--;
+          drawTable();
+        },
+      },
+      "◀",
+    ),
+    el(
+      "button",
+      {
+        id: "cases-next",
+        onclick: () => {
+          table.page++;
+          drawTable();
+        },
+      },
+      "▶",
+    ),
     el("span", { id: "cases-count" }),
   );
-  const note = el("p", { class: "note" }, "Click a header to sort (again to reverse). Filters: text contains; numbers `>0.02`, `<=1e-3`, `=0.3` or `0.01..0.05`. Click a row for the case.");
-  return section("cases", "Cases", controls, note, el("div", { class: "table-wrap" }, el("table", { id: "cases-table" })));
+  const note = el(
+    "p",
+    { class: "note" },
+    "Click a header to sort (again to reverse). Filters: text contains; numbers `>0.02`, `<=1e-3`, `=0.3` or " +
+      "`0.01..0.05`. Click a row for the case.",
+  );
+  return section(
+    "cases",
+    "Cases",
+    controls,
+    note,
+    el("div", { class: "table-wrap" }, el("table", { id: "cases-table" })),
+  );
 }
-

@@ -53,6 +53,13 @@ function section(id, title, ...children) {
 }
 
 function keyValueTable(rows) {
-  return el("table", {}, el("tbody", {}, rows.map(([k, v]) => el("tr", {}, el("th", {}, k), el("td", {}, v)))));
+  return el(
+    "table",
+    {},
+    el(
+      "tbody",
+      {},
+      rows.map(([k, v]) => el("tr", {}, el("th", {}, k), el("td", {}, v))),
+    ),
+  );
 }
-

@@ -20,11 +20,24 @@ function showCase(id) {
   const metricRows = DATA.metrics.map((m, i) => {
     const v = row[ROW.metrics] ? row[ROW.metrics][i] : null;
     const b = bounds.get(m.name);
-    const verdict = b === undefined ? "" : row[ROW.failed].includes(m.name) ? el("span", { class: "fail" }, "fails ≤ " + number(b)) : el("span", { class: "pass" }, "meets ≤ " + number(b));
-    return el("tr", {}, el("td", {}, metricLabel(m.name)), el("td", { class: "num" }, number(v)), el("td", {}, verdict));
+    const verdict =
+      b === undefined
+        ? ""
+        : row[ROW.failed].includes(m.name)
+          ? el("span", { class: "fail" }, "fails ≤ " + number(b))
+          : el("span", { class: "pass" }, "meets ≤ " + number(b));
+    return el(
+      "tr",
+      {},
+      el("td", {}, metricLabel(m.name)),
+      el("td", { class: "num" }, number(v)),
+      el("td", {}, verdict),
+    );
   });
   const values = DATA.keys.map((k, i) => [k, row[ROW.values][i]]);
-  const outcome = passes(row) ? el("span", { class: "pass" }, "pass") : el("span", { class: "fail" }, "fail: " + (row[ROW.failed].join(", ") || row[ROW.status]));
+  const outcome = passes(row)
+    ? el("span", { class: "pass" }, "pass")
+    : el("span", { class: "fail" }, "fail: " + (row[ROW.failed].join(", ") || row[ROW.status]));
   box.replaceChildren(
     el("h3", { id: "detail-title" }, `Case ${id} `, outcome),
     el("pre", { id: "detail-command", title: "reproduce, from the matrix folder" }, reproduce(row)),
@@ -35,7 +48,12 @@ function showCase(id) {
       el(
         "div",
         {},
-        keyValueTable([["status", row[ROW.status]], ["hash", row[ROW.hash]], ["kind", row[ROW.boundary] ? "boundary search" : "design"], ...(row[ROW.message] ? [["message", row[ROW.message]]] : [])]),
+        keyValueTable([
+          ["status", row[ROW.status]],
+          ["hash", row[ROW.hash]],
+          ["kind", row[ROW.boundary] ? "boundary search" : "design"],
+          ...(row[ROW.message] ? [["message", row[ROW.message]]] : []),
+        ]),
         el("h3", {}, "Scenario: the spec's base with these values"),
         keyValueTable(values),
         el("details", {}, el("summary", {}, "the base scenario"), el("pre", {}, DATA.base)),
@@ -50,15 +68,50 @@ function showCase(id) {
 function trajectoryPlots(id) {
   const t = DATA.trajectories[id];
   if (!t) {
-    const left = DATA.trajectories_left_out ? ` (${DATA.trajectories_left_out} kept trajectories were left out of the page: see trajectories/)` : "";
-    return el("p", { class: "note", id: "detail-trajectory" }, "No trajectory of this case in the page: run the matrix with --keep-trajectories failing or all" + left + ".");
+    const left = DATA.trajectories_left_out
+      ? ` (${DATA.trajectories_left_out} kept trajectories were left out of the page: see trajectories/)`
+      : "";
+    return el(
+      "p",
+      { class: "note", id: "detail-trajectory" },
+      "No trajectory of this case in the page: run the matrix with --keep-trajectories failing or all" + left + ".",
+    );
   }
   const col = Object.fromEntries(DATA.trajectory_columns.map((c, i) => [c, t[i]]));
   const box = el("div", { class: "grid2", id: "detail-trajectory" });
   const plots = [
-    ["path", [["reference", col.x_ref, col.y_ref], ["true", col.x, col.y], ["estimate", col.x_est, col.y_est]], "x (m)", "y (m)", true],
-    ["errors", [["e1", col.t, col.e1], ["e2", col.t, col.e2], ["e3 (rad)", col.t, col.e3]], "t (s)", "e1, e2 (m); e3 (rad)", false],
-    ["drift", [["position drift (m)", col.t, col.position_drift], ["heading drift (rad)", col.t, col.heading_drift]], "t (s)", "drift", false],
+    [
+      "path",
+      [
+        ["reference", col.x_ref, col.y_ref],
+        ["true", col.x, col.y],
+        ["estimate", col.x_est, col.y_est],
+      ],
+      "x (m)",
+      "y (m)",
+      true,
+    ],
+    [
+      "errors",
+      [
+        ["e1", col.t, col.e1],
+        ["e2", col.t, col.e2],
+        ["e3 (rad)", col.t, col.e3],
+      ],
+      "t (s)",
+      "e1, e2 (m); e3 (rad)",
+      false,
+    ],
+    [
+      "drift",
+      [
+        ["position drift (m)", col.t, col.position_drift],
+        ["heading drift (rad)", col.t, col.heading_drift],
+      ],
+      "t (s)",
+      "drift",
+      false,
+    ],
   ];
   // Drawn once the boxes are in the page, so that plotly can measure them.
   requestAnimationFrame(() => {
@@ -66,7 +119,18 @@ function trajectoryPlots(id) {
       const div = document.getElementById("trajectory-" + name);
       const traces = lines.map(([label, x, y]) => ({ type: "scatter", mode: "lines", name: label, x, y }));
       const yaxis = equal ? { title: { text: yTitle }, scaleanchor: "x" } : { title: { text: yTitle } };
-      Plotly.newPlot(div, traces, { margin: { l: 70, r: 10, t: 30, b: 50 }, title: { text: name }, xaxis: { title: { text: xTitle } }, yaxis, legend: { orientation: "h", y: -0.25 } }, PLOT_CONFIG);
+      Plotly.newPlot(
+        div,
+        traces,
+        {
+          margin: { l: 70, r: 10, t: 30, b: 50 },
+          title: { text: name },
+          xaxis: { title: { text: xTitle } },
+          yaxis,
+          legend: { orientation: "h", y: -0.25 },
+        },
+        PLOT_CONFIG,
+      );
     }
   });
   for (const [name] of plots) box.append(el("div", { id: "trajectory-" + name, class: "plot" }));
@@ -74,6 +138,13 @@ function trajectoryPlots(id) {
 }
 
 function detailSection() {
-  return section("detail", "Case detail", el("div", { id: "detail-body" }, el("p", { class: "note" }, "Click a case in the table, a heatmap's list or the scatter.")));
+  return section(
+    "detail",
+    "Case detail",
+    el(
+      "div",
+      { id: "detail-body" },
+      el("p", { class: "note" }, "Click a case in the table, a heatmap's list or the scatter."),
+    ),
+  );
 }
-

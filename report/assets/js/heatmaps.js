@@ -12,14 +12,16 @@ function heatPairs() {
 
 /// Per cell (ix, iy) of axes (a, b): the design's cases in it that match the slice of the other axes.
 function heatCells(a, b) {
-  const nx = DATA.axes[a].levels.length, ny = DATA.axes[b].levels.length;
+  const nx = DATA.axes[a].levels.length,
+    ny = DATA.axes[b].levels.length;
   const cells = Array.from({ length: ny }, () => Array.from({ length: nx }, () => []));
   for (const row of DATA.rows) {
     if (row[ROW.boundary]) continue;
     const lv = row[ROW.levels];
     if (lv[a] === null || lv[b] === null) continue;
     let inSlice = true;
-    for (const [axis, level] of Object.entries(heat.slice)) if (level !== "" && lv[axis] !== Number(level)) inSlice = false;
+    for (const [axis, level] of Object.entries(heat.slice))
+      if (level !== "" && lv[axis] !== Number(level)) inSlice = false;
     if (inSlice) cells[lv[b]][lv[a]].push(row);
   }
   return cells;
@@ -39,9 +41,16 @@ function cellValue(rows, metric) {
 
 function cellText(a, b, ix, iy, rows, metric) {
   const passed = rows.filter(passes).length;
-  const ids = rows.slice(0, 8).map((r) => r[ROW.id]).join(", ") + (rows.length > 8 ? `, … (+${rows.length - 8})` : "");
+  const ids =
+    rows
+      .slice(0, 8)
+      .map((r) => r[ROW.id])
+      .join(", ") + (rows.length > 8 ? `, … (+${rows.length - 8})` : "");
   const value = cellValue(rows, metric);
-  const shown = metric === PASS_RATE ? `${PASS_LABEL}: ` + (value === null ? "-" : percent(value)) : `worst ${metricLabel(metric)}: ${number(value)}`;
+  const shown =
+    metric === PASS_RATE
+      ? `${PASS_LABEL}: ` + (value === null ? "-" : percent(value))
+      : `worst ${metricLabel(metric)}: ${number(value)}`;
   const unfinished = rows.filter((r) => r[ROW.status] !== "ok").length;
   return [
     `${DATA.axes[a].name} = ${DATA.axes[a].levels[ix]}`,
@@ -56,18 +65,35 @@ function cellText(a, b, ix, iy, rows, metric) {
 /// its bound and reds beyond, so that the envelope shows; Viridis for any other metric.
 function colouring(z, metric) {
   if (metric === PASS_RATE) {
-    return { colorscale: "RdYlGn", zmin: 0, zmax: 1, colorbar: { title: { text: PASS_LABEL, side: "right" }, tickformat: ".0%" } };
+    return {
+      colorscale: "RdYlGn",
+      zmin: 0,
+      zmax: 1,
+      colorbar: { title: { text: PASS_LABEL, side: "right" }, tickformat: ".0%" },
+    };
   }
   const title = { text: metricLabel(metric), side: "right" };
   const criterion = DATA.criteria.find((c) => c[0] === metric);
   const values = z.flat().filter((v) => v !== null);
-  if (!criterion || !isFinite(criterion[1]) || values.length === 0) return { colorscale: "Viridis", colorbar: { title } };
+  if (!criterion || !isFinite(criterion[1]) || values.length === 0)
+    return { colorscale: "Viridis", colorbar: { title } };
   const bound = criterion[1];
-  const zmin = Math.min(0, ...values), zmax = Math.max(bound * 1.0001, ...values);
+  const zmin = Math.min(0, ...values),
+    zmax = Math.max(bound * 1.0001, ...values);
   const at = (bound - zmin) / (zmax - zmin);
-  const colorscale = [[0, "#1a7f37"], [at, "#c2e699"], [at, "#fdae61"], [1, "#b2182b"]];
+  const colorscale = [
+    [0, "#1a7f37"],
+    [at, "#c2e699"],
+    [at, "#fdae61"],
+    [1, "#b2182b"],
+  ];
   title.text += ` (criterion ≤ ${number(bound)})`;
-  return { colorscale, zmin, zmax, colorbar: { title, tickvals: [zmin, bound, zmax], ticktext: [number(zmin), number(bound), number(zmax)] } };
+  return {
+    colorscale,
+    zmin,
+    zmax,
+    colorbar: { title, tickvals: [zmin, bound, zmax], ticktext: [number(zmin), number(bound), number(zmax)] },
+  };
 }
 
 function drawHeatmap() {
@@ -77,29 +103,54 @@ function drawHeatmap() {
   const metric = heat.metric;
   const z = cells.map((line) => line.map((rows) => cellValue(rows, metric)));
   const text = cells.map((line, iy) => line.map((rows, ix) => cellText(a, b, ix, iy, rows, metric)));
-  const xs = DATA.axes[a].levels.map((_, i) => i), ys = DATA.axes[b].levels.map((_, i) => i);
-  const traces = [{
-    type: "heatmap", x: xs, y: ys, z, text, hovertemplate: "%{text}<extra></extra>", hoverongaps: false,
-    ...colouring(z, metric),
-  }];
+  const xs = DATA.axes[a].levels.map((_, i) => i),
+    ys = DATA.axes[b].levels.map((_, i) => i);
+  const traces = [
+    {
+      type: "heatmap",
+      x: xs,
+      y: ys,
+      z,
+      text,
+      hovertemplate: "%{text}<extra></extra>",
+      hoverongaps: false,
+      ...colouring(z, metric),
+    },
+  ];
   const line = DATA.boundary_lines.find((l) => l.x === a && l.y === b);
   if (line) {
     traces.push({
-      type: "scatter", mode: "lines+markers", name: "boundary: " + DATA.boundary_axis,
-      x: line.points.map((p) => p[0]), y: line.points.map((p) => p[1]),
-      line: { color: "white", width: 3, dash: "dash" }, marker: { color: "white", size: 7 },
+      type: "scatter",
+      mode: "lines+markers",
+      name: "boundary: " + DATA.boundary_axis,
+      x: line.points.map((p) => p[0]),
+      y: line.points.map((p) => p[1]),
+      line: { color: "white", width: 3, dash: "dash" },
+      marker: { color: "white", size: 7 },
       hovertemplate: "boundary: largest passing " + DATA.boundary_axis + "<extra></extra>",
     });
   }
   const axis = (i) => {
     // At most about 15 labels: every step-th level.
-    const levels = DATA.axes[i].levels, step = Math.ceil(levels.length / 15);
+    const levels = DATA.axes[i].levels,
+      step = Math.ceil(levels.length / 15);
     const ticks = levels.map((_, k) => k).filter((k) => k % step === 0);
-    return { title: { text: shortName(i) }, tickmode: "array", tickvals: ticks, ticktext: ticks.map((k) => levels[k]), zeroline: false, showgrid: false };
+    return {
+      title: { text: shortName(i) },
+      tickmode: "array",
+      tickvals: ticks,
+      ticktext: ticks.map((k) => levels[k]),
+      zeroline: false,
+      showgrid: false,
+    };
   };
   const layout = {
-    margin: { l: 110, r: 20, t: 30, b: 70 }, xaxis: axis(a), yaxis: axis(b),
-    showlegend: Boolean(line), legend: { orientation: "h", y: 1.08 }, hoverlabel: { align: "left" },
+    margin: { l: 110, r: 20, t: 30, b: 70 },
+    xaxis: axis(a),
+    yaxis: axis(b),
+    showlegend: Boolean(line),
+    legend: { orientation: "h", y: 1.08 },
+    hoverlabel: { align: "left" },
   };
   const div = document.getElementById("heatmap");
   Plotly.react(div, traces, layout, PLOT_CONFIG);
@@ -117,25 +168,53 @@ function drawSliceControls(a, b) {
   DATA.axes.forEach((axis, i) => {
     if (i === a || i === b || axis.levels.length < 2) return;
     const options = [["", "worst over all"], ...axis.levels.map((l, k) => [String(k), l])];
-    box.append(el("label", {}, axis.name + " "), select(`slice-${i}`, options, heat.slice[i] ?? "", (v) => { heat.slice[i] = v; drawHeatmap(); }));
+    box.append(
+      el("label", {}, axis.name + " "),
+      select(`slice-${i}`, options, heat.slice[i] ?? "", (v) => {
+        heat.slice[i] = v;
+        drawHeatmap();
+      }),
+    );
   });
 }
 
 function heatmapSection() {
   const pairs = heatPairs();
-  if (pairs.length === 0) return section("heatmaps", "Heatmaps", el("p", { class: "note" }, "No two axes with more than one value: no heatmap."));
+  if (pairs.length === 0)
+    return section(
+      "heatmaps",
+      "Heatmaps",
+      el("p", { class: "note" }, "No two axes with more than one value: no heatmap."),
+    );
   heat.metric = DATA.heatmap_metric;
   const metricOptions = [[PASS_RATE, PASS_LABEL], ...DATA.metrics.map((m) => [m.name, metricLabel(m.name)])];
   const controls = el(
     "div",
     { class: "controls" },
     el("label", {}, "axes"),
-    select("heat-pair", pairs.map(([a, b], i) => [String(i), `${DATA.axes[a].name} × ${DATA.axes[b].name}`]), "0", (v) => { heat.pair = Number(v); heat.slice = {}; drawHeatmap(); }),
+    select(
+      "heat-pair",
+      pairs.map(([a, b], i) => [String(i), `${DATA.axes[a].name} × ${DATA.axes[b].name}`]),
+      "0",
+      (v) => {
+        heat.pair = Number(v);
+        heat.slice = {};
+        drawHeatmap();
+      },
+    ),
     el("label", {}, "colour"),
-    select("heat-metric", metricOptions, heat.metric, (v) => { heat.metric = v; drawHeatmap(); }),
+    select("heat-metric", metricOptions, heat.metric, (v) => {
+      heat.metric = v;
+      drawHeatmap();
+    }),
     el("span", { id: "heat-slice", class: "controls" }),
   );
-  const note = el("p", { class: "note" }, "Each cell: the worst value over the cases in it (over every value of the other axes, or the slice picked). Hover for its cases, click to list them in the table." + (DATA.sampled ? " A sampled design's values are counted in five equal bins." : ""));
+  const note = el(
+    "p",
+    { class: "note" },
+    "Each cell: the worst value over the cases in it (over every value of the other axes, or the slice picked). " +
+      "Hover for its cases, click to list them in the table." +
+      (DATA.sampled ? " A sampled design's values are counted in five equal bins." : ""),
+  );
   return section("heatmaps", "Heatmaps", controls, note, el("div", { id: "heatmap", class: "plot" }));
 }
-

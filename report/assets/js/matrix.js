@@ -46,26 +46,72 @@ function matrixSummary() {
     "table",
     { id: "criteria" },
     el("thead", {}, el("tr", {}, el("th", {}, "criterion"), el("th", {}, "bound"))),
-    el("tbody", {}, DATA.criteria.map(([n, b]) => el("tr", {}, el("td", {}, metricLabel(n)), el("td", { class: "num" }, "≤ " + number(b))))),
+    el(
+      "tbody",
+      {},
+      DATA.criteria.map(([n, b]) =>
+        el("tr", {}, el("td", {}, metricLabel(n)), el("td", { class: "num" }, "≤ " + number(b))),
+      ),
+    ),
   );
   const perAxis = s.per_axis.map((axis) =>
     el(
       "table",
       {},
       el("thead", {}, el("tr", {}, el("th", {}, axis.axis), el("th", {}, "cases"), el("th", {}, "pass rate"))),
-      el("tbody", {}, axis.levels.map((l) => el("tr", {}, el("td", {}, l.value), el("td", { class: "num" }, l.cases), el("td", { class: "num" }, percent(l.pass_rate))))),
+      el(
+        "tbody",
+        {},
+        axis.levels.map((l) =>
+          el(
+            "tr",
+            {},
+            el("td", {}, l.value),
+            el("td", { class: "num" }, l.cases),
+            el("td", { class: "num" }, percent(l.pass_rate)),
+          ),
+        ),
+      ),
     ),
   );
   const worst = el(
     "table",
     {},
-    el("thead", {}, el("tr", {}, el("th", {}, "worst cases"), el("th", {}, metricLabel(DATA.heatmap_metric)), el("th", {}, "status"), el("th", {}, "failed"))),
-    el("tbody", {}, s.worst.map((w) => el("tr", {}, el("td", {}, caseLink(w.id)), el("td", { class: "num" }, number(w.value)), el("td", {}, w.status), el("td", {}, w.failed_criteria.join(", "))))),
+    el(
+      "thead",
+      {},
+      el(
+        "tr",
+        {},
+        el("th", {}, "worst cases"),
+        el("th", {}, metricLabel(DATA.heatmap_metric)),
+        el("th", {}, "status"),
+        el("th", {}, "failed"),
+      ),
+    ),
+    el(
+      "tbody",
+      {},
+      s.worst.map((w) =>
+        el(
+          "tr",
+          {},
+          el("td", {}, caseLink(w.id)),
+          el("td", { class: "num" }, number(w.value)),
+          el("td", {}, w.status),
+          el("td", {}, w.failed_criteria.join(", ")),
+        ),
+      ),
+    ),
   );
   return section(
     "summary",
     "Summary",
-    el("p", {}, `agv ${s.version}, ${s.design} design. A case passes when it ran to the end and meets every criterion.`),
+    el(
+      "p",
+      {},
+      `agv ${s.version}, ${s.design} design. A case passes when it ran to the end and meets every criterion.`,
+    ),
     cards,
     el("h3", {}, "Criteria"),
     criteria,
@@ -77,7 +123,17 @@ function matrixSummary() {
 }
 
 function caseLink(id) {
-  return el("a", { href: "#case=" + id, onclick: (e) => { e.preventDefault(); showCase(id); } }, id);
+  return el(
+    "a",
+    {
+      href: "#case=" + id,
+      onclick: (e) => {
+        e.preventDefault();
+        showCase(id);
+      },
+    },
+    id,
+  );
 }
 
 /// An axis's name short enough for a plot's axis title: a linked axis by its first key.
@@ -88,7 +144,9 @@ function shortName(i) {
 
 function matrixPage(app) {
   if (DATA.rows_left_out > 0) {
-    const note = `This matrix has ${DATA.rows_left_out} cases, more than the ${DATA.max_rows} a page holds: its heatmaps and case table are left out. cases.csv, report.md and the heatmap PNGs have them all.`;
+    const note =
+      `This matrix has ${DATA.rows_left_out} cases, more than the ${DATA.max_rows} a page holds: its heatmaps and ` +
+      "case table are left out. cases.csv, report.md and the heatmap PNGs have them all.";
     app.append(matrixSummary(), section("cases", "Cases", el("p", { class: "note", id: "rows-left-out" }, note)));
     return;
   }
@@ -99,4 +157,3 @@ function matrixPage(app) {
   const m = location.hash.match(/^#case=(.+)$/);
   if (m) showCase(decodeURIComponent(m[1]));
 }
-

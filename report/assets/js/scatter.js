@@ -8,7 +8,9 @@ function axisValue(row, i) {
 }
 
 function colourAxisDefault() {
-  const i = DATA.axes.findIndex((a) => a.keys.some((k) => k === "controller.estimator" || k === "controller.gain_schedule"));
+  const i = DATA.axes.findIndex((a) =>
+    a.keys.some((k) => k === "controller.estimator" || k === "controller.gain_schedule"),
+  );
   return i >= 0 ? "axis:" + i : "pass";
 }
 
@@ -28,14 +30,38 @@ function drawScatter() {
     groups.get(g).push(r);
   }
   const traces = [...groups.entries()].map(([name, rs]) => ({
-    type: "scatter", mode: "markers", name, x: rs.map(xOf), y: rs.map((r) => metricOf(r, scatter.y)),
-    text: rs.map((r) => r[ROW.id]), hovertemplate: "%{text}: %{y}<extra>%{fullData.name}</extra>",
+    type: "scatter",
+    mode: "markers",
+    name,
+    x: rs.map(xOf),
+    y: rs.map((r) => metricOf(r, scatter.y)),
+    text: rs.map((r) => r[ROW.id]),
+    hovertemplate: "%{text}: %{y}<extra>%{fullData.name}</extra>",
     marker: { size: 6, opacity: 0.75 },
   }));
   const bound = DATA.criteria.find((c) => c[0] === scatter.y);
-  const shapes = bound && isFinite(bound[1]) ? [{ type: "line", xref: "paper", x0: 0, x1: 1, y0: bound[1], y1: bound[1], line: { color: "#c62828", dash: "dot" } }] : [];
+  const shapes =
+    bound && isFinite(bound[1])
+      ? [
+          {
+            type: "line",
+            xref: "paper",
+            x0: 0,
+            x1: 1,
+            y0: bound[1],
+            y1: bound[1],
+            line: { color: "#c62828", dash: "dot" },
+          },
+        ]
+      : [];
   const xTitle = xAxis === null ? metricLabel(scatter.x.slice(2)) : DATA.axes[xAxis].name;
-  const layout = { margin: { l: 80, r: 20, t: 20, b: 60 }, xaxis: { title: { text: xTitle } }, yaxis: { title: { text: metricLabel(scatter.y) } }, shapes, legend: { orientation: "h", y: -0.2 } };
+  const layout = {
+    margin: { l: 80, r: 20, t: 20, b: 60 },
+    xaxis: { title: { text: xTitle } },
+    yaxis: { title: { text: metricLabel(scatter.y) } },
+    shapes,
+    legend: { orientation: "h", y: -0.2 },
+  };
   const div = document.getElementById("scatter");
   Plotly.react(div, traces, layout, PLOT_CONFIG);
   div.removeAllListeners && div.removeAllListeners("plotly_click");
@@ -45,15 +71,40 @@ function drawScatter() {
 function scatterSection() {
   scatter.y = DATA.heatmap_metric;
   scatter.colour = colourAxisDefault();
-  const xOptions = [...DATA.axes.map((a, i) => [String(i), a.name]), ...DATA.metrics.map((m) => ["m:" + m.name, metricLabel(m.name)])];
+  const xOptions = [
+    ...DATA.axes.map((a, i) => [String(i), a.name]),
+    ...DATA.metrics.map((m) => ["m:" + m.name, metricLabel(m.name)]),
+  ];
   const colourOptions = [["pass", "pass / fail"], ...DATA.axes.map((a, i) => ["axis:" + i, a.name])];
   const controls = el(
     "div",
     { class: "controls" },
-    el("label", {}, "x"), select("scatter-x", xOptions, scatter.x, (v) => { scatter.x = v; drawScatter(); }),
-    el("label", {}, "y"), select("scatter-y", DATA.metrics.map((m) => [m.name, metricLabel(m.name)]), scatter.y, (v) => { scatter.y = v; drawScatter(); }),
-    el("label", {}, "colour"), select("scatter-colour", colourOptions, scatter.colour, (v) => { scatter.colour = v; drawScatter(); }),
+    el("label", {}, "x"),
+    select("scatter-x", xOptions, scatter.x, (v) => {
+      scatter.x = v;
+      drawScatter();
+    }),
+    el("label", {}, "y"),
+    select(
+      "scatter-y",
+      DATA.metrics.map((m) => [m.name, metricLabel(m.name)]),
+      scatter.y,
+      (v) => {
+        scatter.y = v;
+        drawScatter();
+      },
+    ),
+    el("label", {}, "colour"),
+    select("scatter-colour", colourOptions, scatter.colour, (v) => {
+      scatter.colour = v;
+      drawScatter();
+    }),
   );
-  return section("scatter-section", "One axis against one metric", controls, el("p", { class: "note" }, "Every case; the dotted line is the metric's criterion. Click a point for its case."), el("div", { id: "scatter", class: "plot" }));
+  return section(
+    "scatter-section",
+    "One axis against one metric",
+    controls,
+    el("p", { class: "note" }, "Every case; the dotted line is the metric's criterion. Click a point for its case."),
+    el("div", { id: "scatter", class: "plot" }),
+  );
 }
-
