@@ -1,8 +1,11 @@
 //! The command line of `agv`, as clap reads it.
 
 use agv_controller::Pose;
+use agv_matrix::spec::PRESETS;
+use clap::builder::PossibleValuesParser;
 use clap::{Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
+use std::str::FromStr;
 
 #[derive(Parser)]
 #[command(name = "agv", version, about = "Lyapunov trajectory tracking of a differential-drive AGV")]
@@ -98,10 +101,9 @@ pub struct MatrixArgs {
     /// Print the built-in default spec and exit.
     #[arg(long)]
     pub print_default: bool,
-    /// Print a built-in spec and exit: default, estimators (the default matrix times estimator and gain
-    /// schedule), gyro_budget (the gyro's error sources one at a time), gyro_grades (the gyro grade against the
-    /// estimator).
-    #[arg(long, value_name = "NAME")]
+    /// Print a built-in spec and exit: the default, or a preset of README's tables (estimators, gyro_budget,
+    /// gyro_grades, motion, ...).
+    #[arg(long, value_name = "NAME", value_parser = PossibleValuesParser::new(PRESETS.iter().map(|(n, _)| *n)))]
     pub print_preset: Option<String>,
     /// The engine that runs the cases.
     #[command(flatten)]
@@ -264,7 +266,7 @@ pub struct SimulateArgs {
     #[arg(long)]
     pub w_max: Option<f64>,
     /// Initial pose of the robot and of the estimate, "x,y,theta" (m, m, rad).
-    #[arg(long, value_parser = parse_pose, allow_hyphen_values = true)]
+    #[arg(long, value_parser = Pose::from_str, allow_hyphen_values = true)]
     pub initial_pose: Option<Pose>,
     /// Odometry update rule.
     #[arg(long, value_enum)]
@@ -295,33 +297,4 @@ pub struct SimulateArgs {
     /// bands: OUT/consistency.csv, consistency.json, consistency.png.
     #[arg(long, value_name = "N", conflicts_with = "compare_estimators")]
     pub monte_carlo: Option<usize>,
-}
-
-/// Why a pose argument is refused.
-#[derive(Debug, thiserror::Error)]
-pub enum PoseError {
-    /// Not three comma-separated parts.
-    #[error("expected x,y,theta, got {0:?}")]
-    Shape(String),
-    /// A part that is not a number.
-    #[error("{part:?}: {source}")]
-    Number {
-        /// The part as given.
-        part: String,
-        /// What the number parser said.
-        source: std::num::ParseFloatError,
-    },
-}
-
-/// A pose from "x,y,theta" (m, m, rad).
-fn parse_pose(text: &str) -> Result<Pose, PoseError> {
-    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
-    if parts.len() != 3 {
-        return Err(PoseError::Shape(text.to_string()));
-    }
-    let mut v = [0.0; 3];
-    for (slot, part) in v.iter_mut().zip(&parts) {
-        *slot = part.parse::<f64>().map_err(|source| PoseError::Number { part: part.to_string(), source })?;
-    }
-    Ok(Pose::new(v[0], v[1], v[2]))
 }

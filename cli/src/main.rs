@@ -4,9 +4,9 @@
 mod args;
 mod calibrate;
 mod exit;
+mod input;
 mod matrix;
 mod monte_carlo;
-mod output;
 mod simulate;
 mod tune;
 

@@ -39,8 +39,7 @@ fn fmu_engine(_: &EngineArgs, _: &toml::Table) -> Result<Box<dyn Engine>, Failur
 
 /// A spec file's text and its parsed spec.
 fn read_spec(file: &Path) -> Result<(String, Spec), Failure> {
-    let text =
-        std::fs::read_to_string(file).map_err(|e| Failure::input(format!("cannot read {}: {e}", file.display())))?;
+    let text = crate::input::read(file)?;
     let spec = Spec::from_toml(&text).map_err(|e| Failure::input(format!("{}: {e}", file.display())))?;
     Ok((text, spec))
 }
@@ -79,11 +78,7 @@ fn plan(
 fn run(cases: Option<&Path>, jobs: usize, engine: &EngineArgs) -> Result<(), Failure> {
     let engine = load_engine(engine, &toml::Table::new())?;
     let input: Box<dyn std::io::BufRead> = match cases.filter(|p| p.as_os_str() != "-") {
-        Some(file) => {
-            let f = std::fs::File::open(file)
-                .map_err(|e| Failure::input(format!("cannot read {}: {e}", file.display())))?;
-            Box::new(std::io::BufReader::new(f))
-        }
+        Some(file) => Box::new(crate::input::open(file)?),
         None => Box::new(std::io::stdin().lock()),
     };
     steps::run_cases(steps::case_lines(input, engine.tag()), engine.as_ref(), jobs, &mut std::io::stdout())?;
@@ -98,11 +93,7 @@ fn step(step: &MatrixStep) -> Result<(), Failure> {
         MatrixStep::Run { cases, jobs, engine } => run(cases.as_deref(), *jobs, engine),
         MatrixStep::Record { dir, results } => {
             let appended = match results.as_deref().filter(|p| p.as_os_str() != "-") {
-                Some(file) => {
-                    let f = std::fs::File::open(file)
-                        .map_err(|e| Failure::input(format!("cannot read {}: {e}", file.display())))?;
-                    steps::record(dir, std::io::BufReader::new(f))
-                }
+                Some(file) => steps::record(dir, crate::input::open(file)?),
                 None => steps::record(dir, std::io::stdin().lock()),
             }?;
             eprintln!("agv matrix: recorded {appended} cases in {}", dir.join("results.jsonl").display());
@@ -137,10 +128,7 @@ pub fn matrix(args: &MatrixArgs) -> Result<(), Failure> {
         return Ok(());
     }
     if let Some(name) = &args.print_preset {
-        let Some((_, text)) = PRESETS.iter().find(|(n, _)| n == name) else {
-            let names: Vec<&str> = PRESETS.iter().map(|(n, _)| *n).collect();
-            return Err(Failure::input(format!("no preset {name}: the presets are {}", names.join(", "))));
-        };
+        let (_, text) = PRESETS.iter().find(|(n, _)| n == name).expect("clap takes only the presets' names");
         print!("{text}");
         return Ok(());
     }

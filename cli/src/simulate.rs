@@ -2,24 +2,16 @@
 
 use crate::args::{Limit, Odometry, PlantChoice, SimulateArgs};
 use crate::exit::Failure;
-use crate::output;
 use agv_controller::estimator::Estimator;
 use agv_controller::limits::LimitMode;
 use agv_controller::odometry::OdometryMethod;
 use agv_controller::profile::SpeedProfile;
 use agv_report::run_plots;
-use agv_sim::{run, PlantKind, Scenario, Summary};
+use agv_sim::{log, run, PlantKind, Scenario, Summary};
 
 /// The scenario of the file (if any) with the command line's options over it.
 fn scenario(args: &SimulateArgs) -> Result<Scenario, Failure> {
-    let mut s = match &args.scenario {
-        Some(file) => {
-            let text = std::fs::read_to_string(file)
-                .map_err(|e| Failure::input(format!("cannot read {}: {e}", file.display())))?;
-            Scenario::from_toml(&text).map_err(|e| Failure::input(format!("{}: {e}", file.display())))?
-        }
-        None => Scenario::default(),
-    };
+    let mut s = crate::input::scenario(args.scenario.as_deref())?;
     let c = &mut s.controller;
     let overrides = [
         (&mut c.k1, args.k1),
@@ -93,7 +85,7 @@ fn compare(
         change(&mut s);
         let run = run(&s).map_err(|e| Failure::input(e.to_string()))?;
         let dir = args.out.join(name);
-        output::write(&dir, &run, &Summary::of(&run))
+        log::write_files(&dir, &run, &Summary::of(&run))
             .map_err(|e| Failure::run(format!("cannot write to {}: {e}", dir.display())))?;
         println!("{name}:");
         print!("{}", Summary::of(&run).table());
@@ -122,7 +114,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<(), Failure> {
     }
     let run = run(&scenario).map_err(|e| Failure::input(e.to_string()))?;
     let summary = Summary::of(&run);
-    output::write(&args.out, &run, &summary)
+    log::write_files(&args.out, &run, &summary)
         .map_err(|e| Failure::run(format!("cannot write to {}: {e}", args.out.display())))?;
     if !args.no_plots {
         run_plots::write_all(&args.out, &run).map_err(|e| Failure::run(format!("cannot draw plots: {e}")))?;

@@ -3,14 +3,11 @@
 use crate::args::TuneArgs;
 use crate::exit::Failure;
 use crate::matrix::load_engine;
-use agv_matrix::tune::{self, TuneReport, TuneSpec};
-use agv_report::convergence::convergence;
-use agv_report::page::{self, Kind};
+use agv_tune::{files, Evaluation, TuneError, TuneSpec};
 
 /// Reads the spec, tunes, writes tune.json, tuned.toml, report.html and convergence.png.
 pub fn tune(args: &TuneArgs) -> Result<(), Failure> {
-    let text = std::fs::read_to_string(&args.spec)
-        .map_err(|e| Failure::input(format!("cannot read {}: {e}", args.spec.display())))?;
+    let text = crate::input::read(&args.spec)?;
     let mut spec = TuneSpec::from_toml(&text).map_err(|e| Failure::input(format!("{}: {e}", args.spec.display())))?;
     if let Some(budget) = args.budget {
         if budget == 0 {
@@ -21,7 +18,7 @@ pub fn tune(args: &TuneArgs) -> Result<(), Failure> {
     let engine = load_engine(&args.engine, &spec.matrix.controller_fmu)?;
     let mut best = f64::INFINITY;
     let mut count = 0;
-    let mut on_evaluation = |e: &tune::Evaluation| {
+    let mut on_evaluation = |e: &Evaluation| {
         count += 1;
         best = best.min(e.objective);
         let point: Vec<String> = e.point.iter().map(|(k, v)| format!("{k} = {v:.4}")).collect();
@@ -35,8 +32,9 @@ pub fn tune(args: &TuneArgs) -> Result<(), Failure> {
             point.join(", ")
         );
     };
-    let report = tune::tune(&spec, engine.as_ref(), &args.out, args.jobs, &mut on_evaluation)?;
-    write(args, &spec, &report)?;
+    let failed = |e: TuneError| if e.is_input() { Failure::input(e.to_string()) } else { Failure::run(e.to_string()) };
+    let report = agv_tune::tune(&spec, engine.as_ref(), &args.out, args.jobs, &mut on_evaluation).map_err(failed)?;
+    files::write(&args.out, &spec, &report).map_err(|e| Failure::run(e.to_string()))?;
     println!(
         "given: {:.1} % pass, longest mission {:.2} s; tuned: {:.1} % pass, longest mission {:.2} s",
         100.0 * report.paper_pass_rate,
@@ -49,24 +47,4 @@ pub fn tune(args: &TuneArgs) -> Result<(), Failure> {
     }
     println!("wrote {}", args.out.display());
     Ok(())
-}
-
-fn write(args: &TuneArgs, spec: &TuneSpec, report: &TuneReport) -> Result<(), Failure> {
-    let out = &args.out;
-    let io = |e: std::io::Error| Failure::run(format!("cannot write to {}: {e}", out.display()));
-    let json = serde_json::to_string_pretty(report).map_err(|e| Failure::run(e.to_string()))? + "\n";
-    std::fs::write(out.join("tune.json"), json).map_err(io)?;
-    let tuned = spec.tuned_scenario(&report.best).map_err(|e| Failure::run(e.to_string()))?;
-    let body = toml::to_string(&tuned).map_err(|e| Failure::run(e.to_string()))?;
-    std::fs::write(
-        out.join("tuned.toml"),
-        format!("# The matrix's base scenario with the gains agv tune found.\n{body}"),
-    )
-    .map_err(io)?;
-    let title =
-        format!("agv tune: {:.1} % to {:.1} % pass", 100.0 * report.paper_pass_rate, 100.0 * report.tuned_pass_rate);
-    page::write(&out.join("report.html"), Kind::Tune, &title, |w| Ok(serde_json::to_writer(w, report)?)).map_err(io)?;
-    let pass_rates: Vec<f64> = report.history.iter().map(|e| e.pass_rate).collect();
-    convergence(&out.join("convergence.png"), &pass_rates, report.paper_pass_rate)
-        .map_err(|e| Failure::run(format!("cannot draw convergence.png: {e}")))
 }

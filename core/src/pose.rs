@@ -1,6 +1,7 @@
 //! A planar pose.
 
 use serde::{Deserialize, Serialize};
+use std::str::FromStr;
 
 /// A planar pose: position (m) and heading (rad, from the x axis, counter-clockwise). Fields left out of a
 /// scenario file are 0.
@@ -29,5 +30,38 @@ impl Pose {
     /// True when every component is finite.
     pub fn is_finite(&self) -> bool {
         self.x.is_finite() && self.y.is_finite() && self.theta.is_finite()
+    }
+}
+
+/// Why a pose's text (`x,y,theta`) is refused.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum PoseError {
+    /// Not three comma-separated parts.
+    #[error("expected x,y,theta, got {0:?}")]
+    Shape(String),
+    /// A part that is not a number.
+    #[error("{part:?}: {source}")]
+    Number {
+        /// The part as given.
+        part: String,
+        /// What the number parser said.
+        source: std::num::ParseFloatError,
+    },
+}
+
+impl FromStr for Pose {
+    type Err = PoseError;
+
+    /// A pose from "x,y,theta" (m, m, rad), as the command line gives it.
+    fn from_str(text: &str) -> Result<Pose, PoseError> {
+        let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+        if parts.len() != 3 {
+            return Err(PoseError::Shape(text.to_string()));
+        }
+        let mut v = [0.0; 3];
+        for (slot, part) in v.iter_mut().zip(&parts) {
+            *slot = part.parse::<f64>().map_err(|source| PoseError::Number { part: part.to_string(), source })?;
+        }
+        Ok(Pose::new(v[0], v[1], v[2]))
     }
 }

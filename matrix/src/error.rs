@@ -116,9 +116,6 @@ pub enum MatrixError {
     /// The worker threads could not be started.
     #[error("cannot start the worker threads: {0}")]
     Threads(#[from] rayon::ThreadPoolBuildError),
-    /// The tuner's optimiser refused its settings.
-    #[error("[tune]: {0:?}")]
-    Tuner(cmaes::options::InvalidOptionsError),
     /// A finished matrix's ledger lacks a case it must hold.
     #[error("case {0} is not in the ledger")]
     MissingCase(String),

@@ -10,7 +10,7 @@ pub mod design;
 pub mod driver;
 pub mod engine;
 pub mod error;
-pub(crate) mod keys;
+pub mod keys;
 pub mod ledger;
 pub mod progress;
 pub mod replicate;
@@ -18,7 +18,6 @@ pub mod report;
 pub mod runner;
 pub mod spec;
 pub mod steps;
-pub mod tune;
 pub mod verify;
 
 pub use driver::{plan, run_matrix, MatrixError, Options};

@@ -32,6 +32,20 @@ impl Default for Replicates {
 }
 
 impl Replicates {
+    /// Runs replicates 0 to `count` - 1 of `scenario` on all cores (rayon: the runs do not depend on their
+    /// number), in replicate order; the first refused scenario is the error.
+    pub fn run_all(&self, scenario: &Scenario) -> Result<Vec<agv_sim::Run>, agv_sim::SimError> {
+        use rayon::prelude::*;
+        (0..self.count)
+            .into_par_iter()
+            .map(|r| {
+                let mut s = scenario.clone();
+                self.perturb(&mut s, r);
+                agv_sim::run(&s)
+            })
+            .collect()
+    }
+
     /// Replicate `r` of `scenario`: unchanged for r = 0; else the true start offset and the noise seeds drawn.
     pub fn perturb(&self, scenario: &mut Scenario, r: usize) {
         if r == 0 {
@@ -85,15 +99,6 @@ pub fn wilson(passed: usize, n: usize, z: f64) -> (f64, f64) {
     ((centre - half).max(0.0), (centre + half).min(1.0))
 }
 
-/// The `q` quantile (0..=1) of sorted finite values, interpolated linearly between order statistics (type 7,
-/// numpy's default); `None` for no values.
-pub fn quantile(sorted: &[f64], q: f64) -> Option<f64> {
-    let last = sorted.len().checked_sub(1)?;
-    let h = q * last as f64;
-    let (lo, frac) = (h.floor() as usize, h - h.floor());
-    Some(if lo >= last { sorted[last] } else { sorted[lo] + frac * (sorted[lo + 1] - sorted[lo]) })
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -107,15 +112,6 @@ mod tests {
         assert!(hi == 1.0 && lo > 0.8 && lo < 0.85, "{lo} {hi}");
         let (lo, hi) = wilson(0, 20, 1.96);
         assert!(lo == 0.0 && hi > 0.15 && hi < 0.2, "{lo} {hi}");
-    }
-
-    #[test]
-    fn quantiles_interpolate_between_order_statistics() {
-        let v = [1.0, 2.0, 3.0, 4.0, 5.0];
-        assert_eq!(quantile(&v, 0.5), Some(3.0));
-        assert_eq!(quantile(&v, 0.05), Some(1.2));
-        assert_eq!(quantile(&v, 1.0), Some(5.0));
-        assert_eq!(quantile(&[], 0.5), None);
     }
 
     #[test]

@@ -9,8 +9,8 @@
 use crate::driver::{run_matrix, Options};
 use crate::engine::Engine;
 use crate::error::{MatrixError, SpecError};
-use crate::replicate::quantile;
 use crate::spec::Spec;
+use agv_sim::statistics::quantile;
 use std::collections::HashMap;
 use std::fmt::Write as _;
 use std::path::Path;

@@ -7,20 +7,20 @@
 //! - [`metrics`]: the figures of merit of a run, from the ground truth and from the controller's view.
 //! - [`summary`]: `agv simulate`'s summary; [`log`]: the trajectory CSV.
 //! - [`ensemble`]: the EKF's Monte Carlo consistency over N runs (mean NEES and NIS against their bands).
-//! - [`umbmark`]: Borenstein and Feng's UMBmark test and the geometry correction it gives.
 //! - [`error`]: why a scenario cannot run.
 //!
 //! Units are SI: m, s, rad, A, V.
 
 pub mod closed_loop;
+pub mod consistency;
 pub mod ensemble;
 pub mod error;
 pub mod log;
 pub mod metrics;
 pub mod run;
 pub mod scenario;
+pub mod statistics;
 pub mod summary;
-pub mod umbmark;
 
 pub use closed_loop::{ClosedLoop, LoopController, LoopPlant, StepError};
 pub use error::SimError;

@@ -162,3 +162,11 @@ pub fn csv(run: &Run) -> String {
     }
     out
 }
+
+/// Writes a run's files into `dir` (made if missing): trajectory.csv ([`csv`]) and summary.json (`summary`).
+pub fn write_files(dir: &std::path::Path, run: &Run, summary: &crate::summary::Summary) -> std::io::Result<()> {
+    std::fs::create_dir_all(dir)?;
+    std::fs::write(dir.join("trajectory.csv"), csv(run))?;
+    let json = serde_json::to_string_pretty(summary).map_err(std::io::Error::other)?;
+    std::fs::write(dir.join("summary.json"), json + "\n")
+}

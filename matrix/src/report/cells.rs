@@ -4,8 +4,9 @@
 
 use super::write::Line;
 use crate::error::MatrixError;
-use crate::replicate::{quantile, wilson};
+use crate::replicate::wilson;
 use crate::spec::Spec;
+use agv_sim::statistics::quantile;
 use serde::Serialize;
 use std::fs::File;
 use std::path::Path;

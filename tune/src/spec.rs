@@ -2,9 +2,7 @@
 //! and an optional `[holdout]` table whose keys replace the matrix's own for a second matrix that the search
 //! never sees, on which the tuned and the given gains are compared.
 
-use crate::error::SpecError;
-use crate::keys;
-use crate::spec::Spec;
+use agv_matrix::{keys, Spec, SpecError};
 
 /// Keys whose values must stay positive: eq. 10's Lyapunov conditions k1, k2, k3 > 0, and the damping schedule's
 /// omega_n and zeta, from which it makes k2 and k3.

@@ -7,15 +7,15 @@
 //! passing point ranks before every failing one, and among passing points the quickest wins (CMA-ES ranks,
 //! so the scale does not matter). A point outside the cube is evaluated at its clip, plus its squared distance.
 
-use super::spec::{Bound, Objective, TuneSpec};
-use crate::case::Case;
-use crate::driver::design_cases;
-use crate::engine::Engine;
-use crate::error::MatrixError;
-use crate::keys;
-use crate::ledger::Status;
-use crate::runner::{failed_criteria, Evaluator, KeepTrajectories};
-use crate::spec::Spec;
+use crate::error::TuneError;
+use crate::spec::{Bound, Objective, TuneSpec};
+use agv_matrix::case::Case;
+use agv_matrix::driver::design_cases;
+use agv_matrix::engine::Engine;
+use agv_matrix::keys;
+use agv_matrix::ledger::Status;
+use agv_matrix::runner::{failed_criteria, Evaluator, KeepTrajectories};
+use agv_matrix::{MatrixError, Spec};
 use cmaes::{CMAESOptions, DVector};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -95,7 +95,7 @@ fn evaluate(
         keys::set(&mut spec.base, key, toml::Value::Float(*value))?;
     }
     let evaluator = Evaluator::new(&spec, engine, ledger, KeepTrajectories::None, out)?;
-    evaluator.progress().add(crate::design::case_count(&spec).min(u64::MAX as u128) as u64);
+    evaluator.progress().add(agv_matrix::design::case_count(&spec).min(u64::MAX as u128) as u64);
     let outcomes: Vec<(bool, f64, f64)> = pool.install(|| {
         design_cases(&spec)?
             .par_bridge()
@@ -139,10 +139,10 @@ pub fn tune(
     out: &Path,
     jobs: usize,
     on_evaluation: &mut dyn FnMut(&Evaluation),
-) -> Result<TuneReport, MatrixError> {
+) -> Result<TuneReport, TuneError> {
     std::fs::create_dir_all(out).map_err(MatrixError::io(out.display()))?;
     let ledger = out.join("results.jsonl");
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(jobs).build()?;
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(jobs).build().map_err(MatrixError::from)?;
     let given: Vec<(String, f64)> = spec.bounds.iter().map(|b| b.key.clone()).zip(spec.given()?).collect();
     let paper = evaluate(spec.objective, &spec.matrix, &given, engine, &ledger, out, &pool)?;
     let mut history: Vec<Evaluation> = Vec::new();
@@ -170,11 +170,11 @@ pub fn tune(
     if let Some(population) = spec.population {
         options = options.population_size(population);
     }
-    let mut search = options.build(objective).map_err(MatrixError::Tuner)?;
+    let mut search = options.build(objective).map_err(TuneError::Optimiser)?;
     while search.next().is_none() {}
     drop(search);
     if let Some(e) = failure {
-        return Err(e);
+        return Err(e.into());
     }
     // The best evaluation; the given gains when none beats them. Ties go to the earliest.
     let best =

@@ -1,8 +1,8 @@
 //! The plot of `agv calibrate`: UMBmark's return errors before and after the correction.
 
-use crate::chart::{PlotError, ESTIMATE, REFERENCE, SECOND, TRUTH};
-use crate::font::register_font;
-use agv_sim::umbmark::Benchmark;
+use crate::umbmark::Benchmark;
+use agv_report::chart::{PlotError, ESTIMATE, REFERENCE, SECOND, TRUTH};
+use agv_report::font::register_font;
 use plotters::prelude::*;
 use std::path::Path;
 

@@ -17,12 +17,9 @@
 //! the curve (the formulas assume straight legs and point turns); and a simulated plant without noise gives the
 //! same return error on every run, so the runs of one direction agree unless the scenario varies them.
 
-use crate::error::SimError;
-use crate::metrics::Metrics;
-use crate::run::run;
-use crate::scenario::Scenario;
 use agv_controller::estimator::Estimator;
 use agv_controller::presets::{PathPreset, UMBMARK_SIDE};
+use agv_sim::{run, Metrics, Scenario, SimError};
 use serde::Serialize;
 use std::f64::consts::FRAC_PI_2;
 

@@ -1,8 +1,8 @@
 //! UMBmark on the physics plant: a 0.5 % right-wheel radius error and a 2 % half-track error on the plant are
 //! found as Borenstein and Feng's E_d and E_b, and the corrected geometry cuts E_max,syst at least tenfold.
 
+use agv_calibrate::umbmark;
 use agv_controller::estimator::Estimator;
-use agv_sim::umbmark;
 use agv_sim::{PlantKind, Scenario};
 
 fn with_errors() -> Scenario {
