@@ -43,7 +43,7 @@ impl Criteria {
 
     /// The first criterion on a running maximum that `row` already breaks, said as why the case stops: what
     /// follows cannot bring the maximum back under its bound.
-    pub fn broken_at(&self, row: &agv_sim::Row) -> Option<String> {
+    pub fn broken_at(&self, row: &agv_sim::Sample) -> Option<String> {
         self.0.iter().find_map(|(name, bound)| {
             agv_sim::metrics::running_maximum(name, row).filter(|v| v > bound).map(|v| {
                 format!("stopped early at t = {} s: {name} is {v:.6}, above its bound {bound}", row.control.time)

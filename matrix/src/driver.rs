@@ -2,15 +2,13 @@
 //! boundary, write the report. Run it again and it resumes; a different spec in the same folder is refused.
 
 use super::boundary;
-use super::case::{design_id, Case};
-use super::design;
+use super::case::Case;
 use super::engine::Engine;
+use super::planning::{cases_of, held_design};
 use super::report;
 use super::runner::{Evaluator, KeepTrajectories};
 use super::spec::Spec;
-use super::steps::held_design;
-pub use crate::error::MatrixError;
-use crate::error::SpecError;
+use crate::error::MatrixError;
 use rayon::prelude::*;
 use std::path::PathBuf;
 
@@ -25,23 +23,6 @@ pub struct Options {
     pub force: bool,
     /// Which trajectories to keep.
     pub keep: KeepTrajectories,
-}
-
-/// The design's cases, in order, each made as it is taken, each cell's replicates one after the other; an error
-/// is a case whose scenario is refused.
-pub fn design_cases(spec: &Spec) -> Result<impl Iterator<Item = Result<Case, SpecError>> + '_, SpecError> {
-    let count = design::count(spec) as usize;
-    let assignments = design::stream(spec)?;
-    let reps = spec.replicates;
-    Ok(assignments.enumerate().flat_map(move |(i, a)| {
-        let cell = Case::of_spec(design_id(i, count), spec, a);
-        (0..reps.count).map(move |r| cell.clone().map(|c| c.replicate(r, &reps, &spec.engine_tag)))
-    }))
-}
-
-/// The design's cases, in order, all at once (see [`design_cases`]).
-pub fn plan(spec: &Spec) -> Result<Vec<Case>, SpecError> {
-    design_cases(spec)?.collect()
 }
 
 /// Makes the folder `dir` and records the spec in it; refuses a folder of another spec unless `force`.
@@ -137,15 +118,4 @@ pub fn run_matrix(spec: &Spec, spec_text: &str, options: &Options, engine: &dyn 
     report::write(&options.out, spec, spec_text, cases, &boundary, &evaluate, report::PAGE_ROWS)?;
     eprintln!("agv matrix: wrote {}", options.out.display());
     Ok(())
-}
-
-/// The design's cases: those held, or made one at a time.
-pub(crate) fn cases_of<'a>(
-    spec: &'a Spec,
-    held: Option<&'a [Case]>,
-) -> Result<Box<dyn Iterator<Item = Result<Case, SpecError>> + Send + 'a>, SpecError> {
-    Ok(match held {
-        Some(cases) => Box::new(cases.iter().cloned().map(Ok)),
-        None => Box::new(design_cases(spec)?),
-    })
 }

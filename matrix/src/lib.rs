@@ -12,6 +12,7 @@ pub mod engine;
 pub mod error;
 pub mod keys;
 pub mod ledger;
+pub mod planning;
 pub mod progress;
 pub mod replicate;
 pub mod report;
@@ -20,7 +21,9 @@ pub mod spec;
 pub mod steps;
 pub mod verify;
 
-pub use driver::{plan, run_matrix, MatrixError, Options};
+pub use driver::{run_matrix, Options};
 pub use engine::{Engine, NativeEngine};
+pub use error::MatrixError;
 pub use error::{KeyError, LedgerError, SpecError};
+pub use planning::plan;
 pub use spec::Spec;

@@ -4,13 +4,13 @@
 
 use super::boundary;
 use super::case::{self, Case, VERSION};
-use super::driver::{cases_of, design_cases, plan, MatrixError};
 use super::engine::Engine;
+use super::error::MatrixError;
 use super::ledger::{Ledger, Record};
+use super::planning::{cases_of, design_cases, held_design};
 use super::report;
 use super::runner::execute;
 use super::spec::Spec;
-use crate::error::SpecError;
 use agv_sim::Scenario;
 use serde::{Deserialize, Serialize};
 use std::collections::HashSet;
@@ -35,12 +35,6 @@ impl PlannedCase {
     pub fn of(case: &Case) -> Self {
         PlannedCase { id: case.id.clone(), hash: case.hash.clone(), scenario: case.scenario.clone() }
     }
-}
-
-/// The design's cases all at once when the boundary search needs them (it looks across cells), else none:
-/// they stream, made one at a time.
-pub fn held_design(spec: &Spec) -> Result<Option<Vec<Case>>, SpecError> {
-    spec.boundary.is_some().then(|| plan(spec)).transpose()
 }
 
 /// The record of `case` in `ledger`, none when it lacks it.

@@ -8,7 +8,7 @@ use agv_sim::Run;
 use plotters::style::RGBColor;
 use std::path::Path;
 
-fn series(run: &Run, label: &'static str, color: RGBColor, f: impl Fn(&agv_sim::Row) -> (f64, f64)) -> Series {
+fn series(run: &Run, label: &'static str, color: RGBColor, f: impl Fn(&agv_sim::Sample) -> (f64, f64)) -> Series {
     Series { label, color, points: run.rows.iter().map(f).collect() }
 }
 
@@ -26,7 +26,7 @@ pub fn write_all(dir: &Path, run: &Run) -> Result<(), PlotError> {
     };
     draw(&dir.join("path.png"), (800, 800), &[path], true)?;
 
-    let t = |r: &agv_sim::Row| r.control.time;
+    let t = |r: &agv_sim::Sample| r.control.time;
     let errors = [
         ("Tangential error e1", "e1 (mm)", 1000.0, 0usize),
         ("Lateral error e2", "e2 (mm)", 1000.0, 1),

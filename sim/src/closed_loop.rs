@@ -3,7 +3,7 @@
 //! at the controller's sample instants, Gauss-Seidel or Jacobi, the plant holding its setpoints in between.
 //! `agv simulate`, the matrix's engines and the AgvSystem FMU all step this one loop.
 
-use crate::run::Row;
+use crate::sample::Sample;
 use crate::scenario::Coupling;
 use agv_controller::kinematics::WheelSpeeds;
 use agv_controller::odometry::Measurements;
@@ -100,7 +100,7 @@ impl<C: LoopController, P: LoopPlant> ClosedLoop<C, P> {
     /// commands reach the plant at once. Jacobi: the plant takes the commands the controller computes from the
     /// readings it held before (one step of delay), as a master that reads both sides' outputs before setting either's
     /// inputs. The row is the sample as logged.
-    pub fn exchange(&mut self) -> Result<Row, StepError> {
+    pub fn exchange(&mut self) -> Result<Sample, StepError> {
         let (truth, measured, detail) = self.plant.observe()?;
         let stale = match self.coupling {
             Coupling::Jacobi => Some(self.controller.preview(self.held)?),
@@ -109,7 +109,7 @@ impl<C: LoopController, P: LoopPlant> ClosedLoop<C, P> {
         let control = self.controller.sample(measured)?;
         self.held = measured;
         self.commands = stale.map_or(control.wheel_commands, |s| s.wheel_commands);
-        Ok(Row { control, truth, detail })
+        Ok(Sample { control, truth, detail })
     }
 
     /// Advances the plant by `dt` (s) with the setpoints of the last exchange held.
@@ -153,7 +153,7 @@ impl<P: LoopPlant> ClosedLoop<SampledController, P> {
         &mut self,
         (start_time, now, end): (f64, f64, f64),
         tolerance: f64,
-        on_sample: &mut dyn FnMut(&Row),
+        on_sample: &mut dyn FnMut(&Sample),
     ) -> Result<(), StepError> {
         let mut now = now;
         while now < end - tolerance {

@@ -1,7 +1,8 @@
 //! Figures of merit of one case, from the ground truth that the simulation knows and from what the controller
 //! sees. Metres, radians, seconds, amperes; shares are 0..1.
 
-use crate::run::{Row, Run};
+use crate::run::Run;
+use crate::sample::Sample;
 use agv_controller::angle::wrap_angle;
 use agv_controller::tracking::TrackingError;
 use agv_controller::Pose;
@@ -67,8 +68,8 @@ pub const ARRIVAL_DISTANCE: f64 = 0.02;
 
 /// The mission time of `rows` (see [`Metrics::mission_time`]) for a path ending at `goal` and starting at
 /// `delay` (s).
-fn mission_time(rows: &[Row], goal: &Pose, delay: f64) -> f64 {
-    let arrived = |r: &Row| r.control.reference.finished && r.truth.distance(goal) <= ARRIVAL_DISTANCE;
+fn mission_time(rows: &[Sample], goal: &Pose, delay: f64) -> f64 {
+    let arrived = |r: &Sample| r.control.reference.finished && r.truth.distance(goal) <= ARRIVAL_DISTANCE;
     let first = rows.iter().rposition(|r| !arrived(r)).map_or(0, |i| i + 1);
     let last = rows.len() - 1;
     rows[first.min(last)].control.time - delay
@@ -103,7 +104,7 @@ pub fn heading_drift(truth: &Pose, estimate: &Pose) -> f64 {
     wrap_angle(truth.theta - estimate.theta)
 }
 
-fn row_error(row: &Row) -> TrackingError {
+fn row_error(row: &Sample) -> TrackingError {
     true_error(&row.truth, &row.control.reference.pose)
 }
 
@@ -130,7 +131,7 @@ fn swings(values: impl Iterator<Item = f64>, threshold: f64) -> usize {
 }
 
 /// What one row gives a metric that is the largest over the rows.
-type PerRow = fn(&Row) -> f64;
+type PerRow = fn(&Sample) -> f64;
 
 /// The running maxima among the metrics, by name, each with what one row gives it: [`Metrics::of`] takes the
 /// largest over the rows, and a case whose row already exceeds a criterion on one has failed it, whatever
@@ -147,13 +148,13 @@ const RUNNING_MAXIMA: [(&str, PerRow); 8] = [
 ];
 
 /// The larger of `f` over the two drive wheels' truth at `row` (0 on the ideal plant, which has none).
-fn wheel_peak(row: &Row, f: fn(&agv_plant::physics::WheelTruth) -> f64) -> f64 {
+fn wheel_peak(row: &Sample, f: fn(&agv_plant::physics::WheelTruth) -> f64) -> f64 {
     row.detail.map_or(0.0, |d| f(&d.wheels.right).max(f(&d.wheels.left)))
 }
 
 /// The value that the running maximum `name` takes from one row; `None` for the metrics that are not running
 /// maxima (finals, RMS, shares, counts).
-pub fn running_maximum(name: &str, row: &Row) -> Option<f64> {
+pub fn running_maximum(name: &str, row: &Sample) -> Option<f64> {
     per_row(name).map(|f| f(row))
 }
 
@@ -219,7 +220,7 @@ impl Metrics {
             rows.iter().map(f).fold(0.0, f64::max)
         };
         let goal = run.scenario.controller.path_end();
-        let drift = |r: &Row| position_drift(&r.truth, &r.control.estimate);
+        let drift = |r: &Sample| position_drift(&r.truth, &r.control.estimate);
         let distance: f64 = rows.windows(2).map(|w| w[0].truth.distance(&w[1].truth)).sum();
         let supply = run.scenario.physics_plant.speed_loop.supply_voltage;
         let saturated = rows

@@ -2,22 +2,11 @@
 
 use crate::closed_loop::{ClosedLoop, LoopController, LoopPlant};
 use crate::error::SimError;
+use crate::sample::Sample;
 use crate::scenario::{PlantKind, Scenario};
 use agv_controller::trajectory::Trajectory;
-use agv_controller::{ControlOutput, Pose, SampledController};
-use agv_plant::physics::GroundTruth;
+use agv_controller::SampledController;
 use agv_plant::{IdealPlant, PhysicsPlant, Plant};
-
-/// One logged controller sample.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Row {
-    /// What the controller computed.
-    pub control: ControlOutput,
-    /// The plant's true pose at the sample instant.
-    pub truth: Pose,
-    /// The physics plant's ground truth at the sample instant.
-    pub detail: Option<GroundTruth>,
-}
 
 /// A finished run.
 #[derive(Clone, Debug)]
@@ -29,7 +18,7 @@ pub struct Run {
     /// Time (s) the reference takes to the goal.
     pub duration: f64,
     /// One row per sample, t = 0, Ts, 2 Ts, ... up to the stop time, or up to the sample that diverged.
-    pub rows: Vec<Row>,
+    pub rows: Vec<Sample>,
     /// Why the run stopped early: a non-finite state, or the robot more than [`RUNAWAY_DISTANCE`] from the
     /// reference. `None`: it ran to its stop time.
     pub diverged: Option<String>,
@@ -39,13 +28,13 @@ pub struct Run {
 }
 
 /// Watches each row of a run as it is logged: `Some(why)` stops the run there.
-pub type Watch<'a> = &'a mut dyn FnMut(&Row) -> Option<String>;
+pub type Watch<'a> = &'a mut dyn FnMut(&Sample) -> Option<String>;
 
 /// Distance (m) between the true pose and the reference beyond which a run has run away.
 pub const RUNAWAY_DISTANCE: f64 = 10.0;
 
 /// Why `row` ends the run, if it does.
-fn divergence(row: &Row) -> Option<String> {
+fn divergence(row: &Sample) -> Option<String> {
     let c = &row.control;
     let t = c.time;
     let commands_finite = c.wheel_commands.right.is_finite() && c.wheel_commands.left.is_finite();

@@ -1,7 +1,8 @@
 //! Figures of merit of a run.
 
 use crate::metrics::{pose_nees, Metrics};
-use crate::run::{Row, Run};
+use crate::run::Run;
+use crate::sample::Sample;
 use agv_controller::estimator::Estimator;
 use serde::Serialize;
 
@@ -80,7 +81,7 @@ impl Summary {
     pub fn of(run: &Run) -> Summary {
         let rows = &run.rows;
         let last = rows.last().expect("a run has at least one sample");
-        let max = |f: &dyn Fn(&Row) -> f64| rows.iter().map(f).fold(0.0, f64::max);
+        let max = |f: &dyn Fn(&Sample) -> f64| rows.iter().map(f).fold(0.0, f64::max);
         // The figures it shares with a matrix case are the case's metrics.
         let metrics = Metrics::of(run);
         Summary {

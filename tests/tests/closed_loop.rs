@@ -150,7 +150,7 @@ fn fmi_crate_co_simulation_of_both_fmus_matches_native_to_the_bit_in_every_outpu
 }
 
 /// AgvSystem's own outputs, by name, from the native row.
-fn system_expected(row: &agv_sim::Row) -> Vec<(&'static str, f64)> {
+fn system_expected(row: &agv_sim::Sample) -> Vec<(&'static str, f64)> {
     let (truth, c) = (row.truth, &row.control);
     let e = agv_controller::tracking::TrackingError::between(&truth, &c.reference.pose);
     let prefixed = |prefix: &str, list: Vec<(&'static str, f64)>| {

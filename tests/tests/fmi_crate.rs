@@ -15,7 +15,7 @@ use fmi::fmi3::{CoSimulation as _, Common as _, Fmi3Model as _, GetSet as _};
 const TS: f64 = 0.1;
 
 /// The FMU's outputs (in the order of [`output_vrs`]) equal the native sample's, to the bit.
-fn assert_native(k: usize, out: &[f64; 6], row: &agv_sim::Row) {
+fn assert_native(k: usize, out: &[f64; 6], row: &agv_sim::Sample) {
     let n = &row.control;
     let expected =
         [n.wheel_commands.right, n.wheel_commands.left, n.estimate.x, n.estimate.y, n.estimate.theta, n.lyapunov];

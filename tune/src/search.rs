@@ -10,10 +10,10 @@
 use crate::error::TuneError;
 use crate::spec::{Bound, Objective, TuneSpec};
 use agv_matrix::case::Case;
-use agv_matrix::driver::design_cases;
 use agv_matrix::engine::Engine;
 use agv_matrix::keys;
 use agv_matrix::ledger::Status;
+use agv_matrix::planning::design_cases;
 use agv_matrix::runner::{failed_criteria, Evaluator, KeepTrajectories};
 use agv_matrix::{MatrixError, Spec};
 use cmaes::{CMAESOptions, DVector};

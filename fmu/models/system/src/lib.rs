@@ -15,7 +15,7 @@ use agv_fmu_controller_model::{check_clock, ControllerModel, ROWS as CONTROLLER_
 use agv_fmu_plant_model::{check_physics_steps, without_empty_zone, ROWS as PLANT_ROWS};
 use agv_plant::physics::{GroundTruth, StateError};
 use agv_plant::{PhysicsParams, PhysicsPlant, Plant};
-use agv_sim::{metrics, ClosedLoop, Coupling, Row as Sample, StepError};
+use agv_sim::{metrics, ClosedLoop, Coupling, Sample, StepError};
 use serde::{Deserialize, Serialize};
 use std::sync::LazyLock;
 
