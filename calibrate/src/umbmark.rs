@@ -18,7 +18,7 @@
 //! same return error on every run, so the runs of one direction agree unless the scenario varies them.
 
 use agv_controller::estimator::Estimator;
-use agv_controller::presets::{PathPreset, UMBMARK_SIDE};
+use agv_controller::{presets::PathPreset, presets::UMBMARK_SIDE};
 use agv_sim::{run, Metrics, Scenario, SimError};
 use serde::Serialize;
 use std::f64::consts::FRAC_PI_2;

@@ -1,6 +1,6 @@
 //! The command line of `agv`, as clap reads it.
 
-use agv_controller::Pose;
+use agv_core::Pose;
 use agv_matrix::spec::PRESETS;
 use clap::builder::PossibleValuesParser;
 use clap::{Parser, Subcommand, ValueEnum};

@@ -4,8 +4,8 @@ use crate::args::{Limit, Odometry, PlantChoice, SimulateArgs};
 use crate::exit::Failure;
 use agv_controller::estimator::Estimator;
 use agv_controller::limits::LimitMode;
-use agv_controller::odometry::OdometryMethod;
 use agv_controller::profile::SpeedProfile;
+use agv_core::dead_reckoning::OdometryMethod;
 use agv_report::run_plots;
 use agv_sim::{log, run, PlantKind, Scenario, Summary};
 

@@ -37,8 +37,9 @@
 //! slip noise of that sample is inflated until the NIS is 1, so that the gyro carries the heading, and the
 //! sample is flagged.
 
-use crate::kinematics::{DriveGeometry, WheelSpeeds};
-use crate::pose::Pose;
+use agv_core::kinematics::DriveGeometry;
+use agv_core::kinematics::WheelSpeeds;
+use agv_core::pose::Pose;
 use nalgebra::{SMatrix, SVector};
 
 /// The number of states.

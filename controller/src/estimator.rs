@@ -10,7 +10,7 @@
 //! The gyro's estimators start with the robot standing for `standstill_time` (s), as a real AGV does at power-up,
 //! to measure the gyro's bias as the mean rate it reads while still.
 
-use crate::ekf::{FilterState, Innovation};
+use crate::{ekf::FilterState, ekf::Innovation};
 use serde::{Deserialize, Serialize};
 
 /// The estimator of the pose.

@@ -30,7 +30,5 @@ pub mod spline;
 pub mod tracking;
 pub mod trajectory;
 
-pub use agv_core::{angle, kinematics, pose, wheels};
-pub use params::{ControllerParams, ParamError};
-pub use pose::Pose;
+pub use params::ControllerParams;
 pub use sampled::{ControlOutput, SampledController};

@@ -1,12 +1,13 @@
 //! Dead-reckoning odometry from cumulative encoder counts (eq. 11-13).
 
-use crate::kinematics::{DriveGeometry, WheelSpeeds};
-use crate::pose::Pose;
+use agv_core::kinematics::DriveGeometry;
+use agv_core::kinematics::WheelSpeeds;
+use agv_core::pose::Pose;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
 
-pub use agv_core::counts::{EncoderCounts, Measurements};
-pub use agv_core::dead_reckoning::{advance, OdometryMethod};
+use agv_core::counts::EncoderCounts;
+use agv_core::dead_reckoning::{advance, OdometryMethod};
 
 /// The pose estimate and what it needs to advance: the last counts seen.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

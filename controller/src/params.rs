@@ -1,22 +1,20 @@
 //! The controller's parameters, their defaults (the paper's values) and their validation.
 
 use crate::estimator::Estimator;
-use crate::kinematics::DriveGeometry;
 use crate::law::Gains;
 use crate::limits::LimitMode;
-use crate::odometry::OdometryMethod;
-use crate::path::{default_eta, Path};
-use crate::pose::Pose;
 use crate::presets::PathPreset;
-use crate::profile::{ProfileLimits, SpeedPlan, SpeedProfile, GRAVITY};
-use crate::spline::{Eta3Segment, SplineEnd};
 use crate::trajectory::Trajectory;
+use crate::{path::default_eta, path::Path};
+use crate::{profile::ProfileLimits, profile::SpeedPlan, profile::SpeedProfile, profile::GRAVITY};
+use crate::{spline::Eta3Segment, spline::SplineEnd};
+use agv_core::dead_reckoning::OdometryMethod;
+use agv_core::kinematics::DriveGeometry;
+use agv_core::pose::Pose;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
-pub use agv_core::param::{
-    finite, positive, within, ParamError, MAX_COORDINATE, MAX_CURVATURE, MAX_CURVATURE_RATE, MAX_ETA, MAX_HEADING,
-};
+use agv_core::param::{within, ParamError, MAX_COORDINATE, MAX_CURVATURE, MAX_CURVATURE_RATE, MAX_ETA, MAX_HEADING};
 
 /// Every parameter of the sampled controller. `Default` gives the paper's values (section 4.2).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

@@ -1,7 +1,7 @@
 //! A path of one or more eta^3 segments, parametrised by arc length.
 
-use crate::pose::Pose;
-use crate::spline::{Eta3Segment, SplineEnd, SplineError};
+use crate::{spline::Eta3Segment, spline::SplineEnd, spline::SplineError};
+use agv_core::pose::Pose;
 
 /// The geometry of the path at one arc length.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

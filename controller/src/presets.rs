@@ -1,8 +1,8 @@
 //! Named reference paths for test matrices: the paper's, the UMBmark square both ways, a lane change and a
 //! figure eight. Each starts at the origin heading along +x, so that the default initial pose is on the path.
 
-use crate::pose::Pose;
 use crate::spline::SplineEnd;
+use agv_core::pose::Pose;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 

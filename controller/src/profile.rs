@@ -377,8 +377,8 @@ fn average(speed: &[f64], taps: usize, step: f64, length: f64) -> SpeedPlan {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::pose::Pose;
     use crate::spline::SplineEnd;
+    use agv_core::pose::Pose;
 
     fn straight(length: f64) -> Path {
         let ends = [SplineEnd::straight(Pose::new(0.0, 0.0, 0.0)), SplineEnd::straight(Pose::new(length, 0.0, 0.0))];

@@ -1,16 +1,22 @@
 //! The sampled controller: once per Ts, encoder counts in, wheel-speed commands out (the paper's Fig. 3).
 
-use crate::ekf::{self, Innovation};
-use crate::estimator::{Estimator, GyroTrack};
-use crate::kinematics::{DriveGeometry, WheelSpeeds};
-use crate::law::{control, Gains};
-use crate::limits::{apply, LimitFlags};
-use crate::odometry::{advance, EncoderCounts, Measurements, Odometry, OdometryMethod};
-use crate::params::{ControllerParams, ParamError};
-use crate::pose::Pose;
+use crate::odometry::Odometry;
+use crate::params::ControllerParams;
 use crate::profile::SpeedProfile;
 use crate::tracking::TrackingError;
-use crate::trajectory::{Reference, Trajectory};
+use crate::{ekf, ekf::Innovation};
+use crate::{estimator::Estimator, estimator::GyroTrack};
+use crate::{law::control, law::Gains};
+use crate::{limits::apply, limits::LimitFlags};
+use crate::{trajectory::Reference, trajectory::Trajectory};
+use agv_core::counts::EncoderCounts;
+use agv_core::counts::Measurements;
+use agv_core::dead_reckoning::advance;
+use agv_core::dead_reckoning::OdometryMethod;
+use agv_core::kinematics::DriveGeometry;
+use agv_core::kinematics::WheelSpeeds;
+use agv_core::param::ParamError;
+use agv_core::pose::Pose;
 use serde::{Deserialize, Serialize};
 
 /// Everything one sample computes, for the plant and for the log.

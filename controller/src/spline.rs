@@ -10,8 +10,8 @@
 //! p'(0) = eta1 t_A, p''(0) = eta3 t_A + eta1^2 kappa_A n_A,
 //! p'''(0) = eta5 t_A + (eta1^3 kappa'_A + 3 eta1 eta3 kappa_A) n_A, and alike at u = 1 with eta2, eta4, eta6.
 
-use crate::pose::Pose;
 use crate::quadrature::GaussLegendre;
+use agv_core::pose::Pose;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 

@@ -1,7 +1,7 @@
 //! Tracking errors in the robot frame (eq. 6), their dynamics (eq. 7) and the Lyapunov function (eq. 8).
 
-use crate::angle::wrap_angle;
-use crate::pose::Pose;
+use agv_core::angle::wrap_angle;
+use agv_core::pose::Pose;
 
 /// The tracking error of the robot C with respect to the reference R, in the robot frame (eq. 6).
 #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]

@@ -5,8 +5,8 @@
 //! x_r = x(s(t)), y_r = y(s(t)), theta_r = heading(s(t)), w_r(t) = kappa(s(t)) v_r(t).
 
 use crate::path::Path;
-use crate::pose::Pose;
 use crate::profile::SpeedPlan;
+use agv_core::pose::Pose;
 
 /// The reference at one instant: pose of R and its velocities.
 #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]

@@ -2,10 +2,11 @@
 
 use agv_alloc_count::{allocations, Counting};
 use agv_controller::estimator::Estimator;
-use agv_controller::odometry::{EncoderCounts, Measurements};
 use agv_controller::params::GainSchedule;
 use agv_controller::profile::SpeedProfile;
 use agv_controller::{ControllerParams, SampledController};
+use agv_core::counts::EncoderCounts;
+use agv_core::counts::Measurements;
 
 #[global_allocator]
 static GLOBAL: Counting = Counting;

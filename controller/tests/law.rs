@@ -1,8 +1,9 @@
 //! The control law on the continuous-time loop (dV/dt <= 0) and in the sampled loop (convergence).
 
-use agv_controller::law::{control, lyapunov_rate};
 use agv_controller::tracking::TrackingError;
-use agv_controller::{ControllerParams, Pose, SampledController};
+use agv_controller::{law::control, law::lyapunov_rate};
+use agv_controller::{ControllerParams, SampledController};
+use agv_core::Pose;
 
 /// Robot velocity of the unicycle (eq. 3) under the continuous, unlimited law of eq. 10.
 fn closed_loop_rate(
@@ -79,14 +80,14 @@ fn sampled_loop_converges_from_unsaturated_offsets() {
         let samples = (controller.trajectory().duration() / ts) as usize;
         for k in 0..samples {
             odometry_free(&mut controller, &pose);
-            let counts = agv_controller::odometry::EncoderCounts::default();
+            let counts = agv_core::counts::EncoderCounts::default();
             let out = controller.sample(counts);
             assert!(!out.limits.any(), "a limit was active at t = {} from offset {dx},{dy},{dtheta}", out.time);
-            pose = agv_controller::odometry::advance(
+            pose = agv_core::dead_reckoning::advance(
                 pose,
                 out.speed * ts,
                 out.turn_rate * ts,
-                agv_controller::odometry::OdometryMethod::ExactArc,
+                agv_core::dead_reckoning::OdometryMethod::ExactArc,
             );
             if k as f64 * ts > controller.trajectory().duration() - 10.0 {
                 let e = out.error;

@@ -1,8 +1,11 @@
 //! Odometry update rules: exactness of the arc rule, the leading error of Euler's (eq. 13), encoder wrap-around.
 
-use agv_controller::kinematics::DriveGeometry;
-use agv_controller::odometry::{advance, EncoderCounts, Odometry, OdometryMethod};
-use agv_controller::Pose;
+use agv_controller::odometry::Odometry;
+use agv_core::counts::EncoderCounts;
+use agv_core::dead_reckoning::advance;
+use agv_core::dead_reckoning::OdometryMethod;
+use agv_core::kinematics::DriveGeometry;
+use agv_core::Pose;
 
 #[test]
 fn exact_arc_reproduces_constant_curvature_arcs() {

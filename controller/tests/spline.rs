@@ -3,8 +3,9 @@
 mod common;
 
 use agv_controller::path::default_eta;
-use agv_controller::spline::{Eta3Segment, SplineEnd, SplineError};
-use agv_controller::{ControllerParams, Pose};
+use agv_controller::ControllerParams;
+use agv_controller::{spline::Eta3Segment, spline::SplineEnd, spline::SplineError};
+use agv_core::Pose;
 use common::Rng;
 use nalgebra::{SMatrix, SVector};
 
@@ -15,7 +16,7 @@ fn paper_segment() -> (Eta3Segment, SplineEnd, SplineEnd) {
 }
 
 fn angle_diff(a: f64, b: f64) -> f64 {
-    agv_controller::angle::wrap_angle(a - b).abs()
+    agv_core::angle::wrap_angle(a - b).abs()
 }
 
 fn assert_ends(seg: &Eta3Segment, a: &SplineEnd, b: &SplineEnd, tol: f64) {

@@ -2,7 +2,8 @@
 //! field of the controller's or the plant's parameters), so that no name or field is written here. A scenario
 //! that sets a field the FMU does not expose is refused rather than run with the FMU's default.
 
-use agv_controller::{ControllerParams, ParamError};
+use agv_controller::ControllerParams;
+use agv_core::ParamError;
 use agv_fmi::row::{Binding, Row};
 use agv_fmi::variable::Value;
 use agv_plant::gyro::{GyroGrade, GyroParams};

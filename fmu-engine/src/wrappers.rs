@@ -7,10 +7,10 @@
 
 use super::slave::{Kind, Slave, Variables};
 use crate::error::FmuError;
-use agv_controller::kinematics::WheelSpeeds;
 use agv_controller::limits::LimitFlags;
-use agv_controller::odometry::Measurements;
 use agv_controller::{ControlOutput, SampledController};
+use agv_core::counts::Measurements;
+use agv_core::kinematics::WheelSpeeds;
 use agv_fmi::row::{Binding, Row};
 use agv_fmi::variable::Value;
 use agv_plant::physics::GroundTruth;

@@ -5,9 +5,10 @@
 
 use crate::sample::Sample;
 use crate::scenario::Coupling;
-use agv_controller::kinematics::WheelSpeeds;
-use agv_controller::odometry::Measurements;
-use agv_controller::{ControlOutput, Pose, SampledController};
+use agv_controller::{ControlOutput, SampledController};
+use agv_core::counts::Measurements;
+use agv_core::kinematics::WheelSpeeds;
+use agv_core::Pose;
 use agv_plant::physics::GroundTruth;
 use agv_plant::{PhysicsPlant, Plant};
 

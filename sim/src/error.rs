@@ -1,6 +1,6 @@
 //! What can go wrong before a run starts.
 
-use agv_controller::ParamError;
+use agv_core::ParamError;
 
 /// Why a scenario could not be run: its text is not a scenario, or a parameter is refused. Both are the user's
 /// input (the CLI answers exit code 2); a run that starts and then diverges is not an error but a [`crate::Run`]

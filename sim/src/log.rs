@@ -3,8 +3,8 @@
 
 use crate::metrics::pose_nees;
 use crate::run::Run;
-use agv_controller::ekf::{BIAS, RADIUS_RATIO, SCALE, THETA, X, Y};
 use agv_controller::estimator::Estimator;
+use agv_controller::{ekf::BIAS, ekf::RADIUS_RATIO, ekf::SCALE, ekf::THETA, ekf::X, ekf::Y};
 use std::fmt::Write as _;
 
 /// The leading columns of trajectory.csv, fixed: tools downstream read them by name and position.

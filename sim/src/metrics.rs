@@ -3,9 +3,9 @@
 
 use crate::run::Run;
 use crate::sample::Sample;
-use agv_controller::angle::wrap_angle;
 use agv_controller::tracking::TrackingError;
-use agv_controller::Pose;
+use agv_core::angle::wrap_angle;
+use agv_core::Pose;
 use serde::{Deserialize, Serialize};
 
 /// Heading-error excursion (rad) that counts as a swing in [`Metrics::heading_oscillations`].

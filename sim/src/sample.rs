@@ -1,7 +1,8 @@
 //! One controller sample as the closed loop logs it: what the controller computed and what the plant truly did
 //! at that instant. A run is a list of them; the metrics, the summary and the trajectory log read them.
 
-use agv_controller::{ControlOutput, Pose};
+use agv_controller::ControlOutput;
+use agv_core::Pose;
 use agv_plant::physics::GroundTruth;
 
 /// One logged controller sample.

@@ -2,7 +2,9 @@
 //! TOML file; what is left out keeps the paper's values.
 
 use crate::error::SimError;
-use agv_controller::{ControllerParams, ParamError, Pose};
+use agv_controller::ControllerParams;
+use agv_core::ParamError;
+use agv_core::Pose;
 use agv_plant::{IdealPlantParams, PhysicsParams};
 use serde::{Deserialize, Serialize};
 
@@ -86,7 +88,7 @@ impl Scenario {
         s.controller.ekf_gyro_scale_sigma.get_or_insert(gyro.scale_error.abs());
         s.controller.validate()?;
         if let Some(t) = s.stop_time {
-            agv_controller::params::positive("stop_time", t)?;
+            agv_core::param::positive("stop_time", t)?;
             s.controller.check_finishes_by(0.0, t, "stop_time")?;
         }
         Ok(s)

@@ -8,7 +8,7 @@
 
 use agv_controller::params::GainSchedule;
 use agv_controller::spline::SplineEnd;
-use agv_controller::Pose;
+use agv_core::Pose;
 use agv_sim::{run, Scenario};
 use nalgebra::Complex;
 

@@ -2,7 +2,7 @@
 //! quantum level at high friction, and grows, measurably, with lower friction, higher speed, a payload offset
 //! and a wheel-radius mismatch.
 
-use agv_controller::odometry::OdometryMethod;
+use agv_core::dead_reckoning::OdometryMethod;
 use agv_sim::{run, Scenario, Summary};
 
 fn scenario(edit: impl FnOnce(&mut Scenario)) -> Scenario {

@@ -46,7 +46,7 @@ fn the_paper_preset_is_the_default_path_and_waypoints_read_from_toml() {
     assert_eq!(s.controller.waypoints.len(), 3);
     let run = run(&s).unwrap();
     let last = run.rows.last().unwrap();
-    assert!(last.truth.distance(&agv_controller::Pose::new(2.0, 0.5, 0.0)) < 5e-3);
+    assert!(last.truth.distance(&agv_core::Pose::new(2.0, 0.5, 0.0)) < 5e-3);
     let mut both = s.clone();
     both.controller.path = Some(PathPreset::Paper);
     assert_eq!(

@@ -1,9 +1,9 @@
 //! Speed of the plants and of the paper's scenario. `cargo xtask bench` runs this and prints the table with the
 //! real-time factors.
 
-use agv_controller::kinematics::WheelSpeeds;
 use agv_controller::profile::SpeedProfile;
 use agv_controller::{ControllerParams, SampledController};
+use agv_core::kinematics::WheelSpeeds;
 use agv_matrix::{Engine, NativeEngine};
 use agv_plant::{PhysicsParams, PhysicsPlant, Plant};
 use agv_sim::{run, PlantKind, Scenario};

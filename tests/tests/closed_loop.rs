@@ -163,7 +163,7 @@ fn system_expected(row: &agv_sim::Sample) -> Vec<(&'static str, f64)> {
         ("e2True", e.lateral),
         ("e3True", e.heading),
         ("drift", truth.distance(&c.estimate)),
-        ("headingDrift", agv_controller::angle::wrap_angle(truth.theta - c.estimate.theta)),
+        ("headingDrift", agv_core::angle::wrap_angle(truth.theta - c.estimate.theta)),
     ]);
     all
 }

@@ -1,7 +1,7 @@
 //! The FMUs loaded from Rust with the `fmi` crate (rust-fmi), in a closed loop with the ideal plant: the same
 //! numbers as the native loop, to the bit; and FMU states through the crate.
 
-use agv_controller::kinematics::WheelSpeeds;
+use agv_core::kinematics::WheelSpeeds;
 use agv_fmi::numbering::Numbering;
 use agv_fmu_controller_model::INFO;
 use agv_plant::{IdealPlant, IdealPlantParams};

@@ -5,15 +5,16 @@
 //! instants they hold the last sample's values. A doStep takes every sample instant in [t, t + h), using the
 //! inputs set at t for instants after t.
 
-use agv_controller::ekf::{BIAS, RADIUS_RATIO, SCALE, THETA, X, Y};
 use agv_controller::estimator::Estimator;
-use agv_controller::limits::{LimitFlags, LimitMode};
-use agv_controller::odometry::{Measurements, OdometryMethod};
-use agv_controller::params::ParamError;
-use agv_controller::params::{GainSchedule, IDEAL_GYRO_SCALE};
 use agv_controller::profile::SpeedProfile;
 use agv_controller::sampled::ControllerState;
+use agv_controller::{ekf::BIAS, ekf::RADIUS_RATIO, ekf::SCALE, ekf::THETA, ekf::X, ekf::Y};
+use agv_controller::{limits::LimitFlags, limits::LimitMode};
+use agv_controller::{params::GainSchedule, params::IDEAL_GYRO_SCALE};
 use agv_controller::{ControlOutput, ControllerParams, SampledController};
+use agv_core::counts::Measurements;
+use agv_core::dead_reckoning::OdometryMethod;
+use agv_core::param::ParamError;
 use agv_fmi::model::{Model, ModelInfo, StepTooLong};
 use agv_fmi::row::Row;
 use agv_fmi::variable::{Value, VarType, Variability};

@@ -3,11 +3,11 @@
 //! (`controller.k2`, `plant.frictionCoefficient`, `plant.x`): its table is the parts' tables, not a copy. Its
 //! own outputs are the true tracking errors and the odometry drift, which need both parts.
 
-use agv_controller::odometry::Measurements;
-use agv_controller::params::ParamError;
 use agv_controller::sampled::ControllerState;
 use agv_controller::tracking::TrackingError;
 use agv_controller::{ControlOutput, ControllerParams, SampledController};
+use agv_core::counts::Measurements;
+use agv_core::param::ParamError;
 use agv_fmi::model::{Model, ModelInfo, StepTooLong};
 use agv_fmi::row::{Binding, Get, Put, Row};
 use agv_fmi::variable::{Value, VarType, Variability};
