@@ -4,6 +4,7 @@
 use super::handle::{Handle, Live};
 use crate::capture::capturing;
 use crate::instance::{Outcome, Problem, Status};
+use crate::variable::{Value, VarType};
 use crate::Model;
 use std::ffi::{c_char, c_void, CStr};
 
@@ -104,4 +105,41 @@ pub(crate) unsafe fn write_out<T>(ptr: *mut T, value: T, what: &str) -> Outcome<
     }
     ptr.write(value);
     Ok(())
+}
+
+/// Reads the variables `vrs` of type `ty` into `out`, one each, converted by `convert`: the getters of both
+/// FMI versions.
+pub(crate) fn read_values<M: Model, T>(
+    live: &mut Live<M>,
+    vrs: &[u32],
+    out: &mut [T],
+    ty: VarType,
+    convert: fn(Value) -> T,
+) -> Outcome<()> {
+    for (slot, &r) in out.iter_mut().zip(vrs) {
+        *slot = convert(live.get(r, ty)?);
+    }
+    Ok(())
+}
+
+/// Sets the variables `vrs` to `values`, one each, converted by `convert`: the setters of both FMI versions.
+pub(crate) fn write_values<M: Model, T: Copy>(
+    live: &mut Live<M>,
+    vrs: &[u32],
+    values: &[T],
+    convert: fn(T) -> Value,
+) -> Outcome<()> {
+    for (&r, &v) in vrs.iter().zip(values) {
+        live.set(r, convert(v))?;
+    }
+    Ok(())
+}
+
+/// A function of an interface the FMU does not provide (`function`, of either FMI version): Error with the
+/// reason `why`.
+///
+/// # Safety
+/// `instance` NULL or from the library's instantiate.
+pub unsafe fn unsupported<M: Model>(instance: *mut c_void, function: &str, why: &'static str) -> u32 {
+    with_instance::<M>(instance, function, |_| refuse(why))
 }

@@ -77,23 +77,9 @@ macro_rules! export_fmu {
                 fmi2DeSerializeFMUstate: fmi2DeSerializeFMUstateTYPE (
                     c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate
                 ) -> fmi2Status;
-                fmi2GetDirectionalDerivative: fmi2GetDirectionalDerivativeTYPE (
-                    c: fmi2Component, unknown: *const fmi2ValueReference, n_unknown: usize,
-                    known: *const fmi2ValueReference, n_known: usize, dv_known: *const fmi2Real,
-                    dv_unknown: *mut fmi2Real
-                ) -> fmi2Status;
-                fmi2SetRealInputDerivatives: fmi2SetRealInputDerivativesTYPE (
-                    c: fmi2Component, vr: *const fmi2ValueReference, n: usize, order: *const fmi2Integer,
-                    value: *const fmi2Real
-                ) -> fmi2Status;
-                fmi2GetRealOutputDerivatives: fmi2GetRealOutputDerivativesTYPE (
-                    c: fmi2Component, vr: *const fmi2ValueReference, n: usize, order: *const fmi2Integer,
-                    value: *mut fmi2Real
-                ) -> fmi2Status;
                 fmi2DoStep: fmi2DoStepTYPE (
                     c: fmi2Component, current: fmi2Real, step: fmi2Real, no_set_prior: fmi2Boolean
                 ) -> fmi2Status;
-                fmi2CancelStep: fmi2CancelStepTYPE (c: fmi2Component) -> fmi2Status;
                 fmi2GetStatus: fmi2GetStatusTYPE (
                     c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Status
                 ) -> fmi2Status;
@@ -235,7 +221,21 @@ macro_rules! export_fmu {
                     counters: *const fmi3UInt64, resolutions: *const fmi3UInt64
                 );
             }
-            $crate::forward_unsupported! { Exported;
+            $crate::forward_unsupported! { Exported; fmi2Component, fmi2Status;
+                fmi2GetDirectionalDerivative: fmi2GetDirectionalDerivativeTYPE (
+                    unknown: *const fmi2ValueReference, n_unknown: usize, known: *const fmi2ValueReference,
+                    n_known: usize, dv_known: *const fmi2Real, dv_unknown: *mut fmi2Real
+                ) => "directional derivatives are not provided (providesDirectionalDerivative is false)";
+                fmi2SetRealInputDerivatives: fmi2SetRealInputDerivativesTYPE (
+                    vr: *const fmi2ValueReference, n: usize, order: *const fmi2Integer, value: *const fmi2Real
+                ) => "input derivatives are not supported (canInterpolateInputs is false)";
+                fmi2GetRealOutputDerivatives: fmi2GetRealOutputDerivativesTYPE (
+                    vr: *const fmi2ValueReference, n: usize, order: *const fmi2Integer, value: *mut fmi2Real
+                ) => "output derivatives are not provided (maxOutputDerivativeOrder is 0)";
+                fmi2CancelStep: fmi2CancelStepTYPE ()
+                    => "doStep always completes synchronously: there is no step to cancel";
+            }
+            $crate::forward_unsupported! { Exported; fmi3Instance, fmi3Status;
                 fmi3EnterEventMode: fmi3EnterEventModeTYPE () => "event mode is not supported (hasEventMode is false)";
                 fmi3EnterStepMode: fmi3EnterStepModeTYPE () => "only needed with event mode, which is not supported";
                 fmi3EnterConfigurationMode: fmi3EnterConfigurationModeTYPE () => "there are no structural parameters";
@@ -344,17 +344,20 @@ macro_rules! forward_absent_type {
     )*};
 }
 
-/// FMI 3 functions of interfaces the FMUs do not provide: [`crate::abi::fmi3::unsupported`].
+/// Functions of interfaces the FMUs do not provide, of either version: [`crate::abi::call::unsupported`].
 #[doc(hidden)]
 #[macro_export]
 macro_rules! forward_unsupported {
-    ($model:ty; $($name:ident : $ty:ident ($($arg:ident : $argty:ty),*) => $why:literal;)*) => {$(
+    (
+        $model:ty; $instance:ty, $status:ty;
+        $($name:ident : $ty:ident ($($arg:ident : $argty:ty),*) => $why:literal;)*
+    ) => {$(
         /// # Safety
-        /// `instance` from fmi3InstantiateCoSimulation.
+        /// `instance` from the library's instantiate.
         #[no_mangle]
-        pub unsafe extern "C" fn $name(instance: fmi3Instance $(, $arg: $argty)*) -> fmi3Status {
+        pub unsafe extern "C" fn $name(instance: $instance $(, $arg: $argty)*) -> $status {
             $(let _ = $arg;)*
-            unsafe { $crate::abi::fmi3::unsupported::<$model>(instance, stringify!($name), $why) }
+            unsafe { $crate::abi::call::unsupported::<$model>(instance, stringify!($name), $why) }
         }
         const _: $ty = Some($name);
     )*};

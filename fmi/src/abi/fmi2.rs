@@ -4,7 +4,7 @@
 // The signatures are the standard's.
 #![allow(clippy::too_many_arguments)]
 
-use super::call::{code, guard, refuse, slice, slice_mut, text, with_instance, write_out};
+use super::call::{code, guard, read_values, refuse, slice, slice_mut, text, with_instance, write_out, write_values};
 use super::handle::Handle;
 use super::state;
 use crate::instance::{Instance, Outcome, Status};
@@ -150,12 +150,7 @@ unsafe fn get<M: Model, T>(
     convert: fn(Value) -> T,
 ) -> fmi2Status {
     with_instance::<M>(c, function, |inst| {
-        let vrs = slice(vr, n, "vr")?;
-        let out = slice_mut(values, n, "value")?;
-        for (slot, &r) in out.iter_mut().zip(vrs) {
-            *slot = convert(inst.get(r, ty)?);
-        }
-        Ok(())
+        read_values(inst, slice(vr, n, "vr")?, slice_mut(values, n, "value")?, ty, convert)
     })
 }
 
@@ -168,14 +163,7 @@ unsafe fn set<M: Model, T: Copy>(
     values: *const T,
     convert: fn(T) -> Value,
 ) -> fmi2Status {
-    with_instance::<M>(c, function, |inst| {
-        let vrs = slice(vr, n, "vr")?;
-        let input = slice(values, n, "value")?;
-        for (&r, &v) in vrs.iter().zip(input) {
-            inst.set(r, convert(v))?;
-        }
-        Ok(())
-    })
+    with_instance::<M>(c, function, |inst| write_values(inst, slice(vr, n, "vr")?, slice(values, n, "value")?, convert))
 }
 
 /// # Safety
@@ -186,7 +174,7 @@ pub unsafe fn fmi2GetReal<M: Model>(
     n: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    get::<M, _>(c, "fmi2GetReal", vr, n, value, VarType::Real, |v| if let Value::Real(r) = v { r } else { f64::NAN })
+    get::<M, _>(c, "fmi2GetReal", vr, n, value, VarType::Real, Value::real)
 }
 
 /// # Safety
@@ -197,7 +185,7 @@ pub unsafe fn fmi2GetInteger<M: Model>(
     n: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    get::<M, _>(c, "fmi2GetInteger", vr, n, value, VarType::Integer, |v| if let Value::Integer(i) = v { i } else { 0 })
+    get::<M, _>(c, "fmi2GetInteger", vr, n, value, VarType::Integer, Value::integer)
 }
 
 /// # Safety
@@ -208,9 +196,7 @@ pub unsafe fn fmi2GetBoolean<M: Model>(
     n: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    get::<M, _>(c, "fmi2GetBoolean", vr, n, value, VarType::Boolean, |v| {
-        matches!(v, Value::Boolean(true)) as fmi2Boolean
-    })
+    get::<M, _>(c, "fmi2GetBoolean", vr, n, value, VarType::Boolean, |v| v.boolean() as fmi2Boolean)
 }
 
 /// # Safety
@@ -327,50 +313,6 @@ pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(
 
 /// # Safety
 /// `c` from fmi2Instantiate.
-pub unsafe fn fmi2GetDirectionalDerivative<M: Model>(
-    c: fmi2Component,
-    _unknown: *const fmi2ValueReference,
-    _n_unknown: usize,
-    _known: *const fmi2ValueReference,
-    _n_known: usize,
-    _dv_known: *const fmi2Real,
-    _dv_unknown: *mut fmi2Real,
-) -> fmi2Status {
-    with_instance::<M>(c, "fmi2GetDirectionalDerivative", |_| {
-        refuse("directional derivatives are not provided (providesDirectionalDerivative is false)")
-    })
-}
-
-/// # Safety
-/// `c` from fmi2Instantiate.
-pub unsafe fn fmi2SetRealInputDerivatives<M: Model>(
-    c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _n: usize,
-    _order: *const fmi2Integer,
-    _value: *const fmi2Real,
-) -> fmi2Status {
-    with_instance::<M>(c, "fmi2SetRealInputDerivatives", |_| {
-        refuse("input derivatives are not supported (canInterpolateInputs is false)")
-    })
-}
-
-/// # Safety
-/// `c` from fmi2Instantiate.
-pub unsafe fn fmi2GetRealOutputDerivatives<M: Model>(
-    c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _n: usize,
-    _order: *const fmi2Integer,
-    _value: *mut fmi2Real,
-) -> fmi2Status {
-    with_instance::<M>(c, "fmi2GetRealOutputDerivatives", |_| {
-        refuse("output derivatives are not provided (maxOutputDerivativeOrder is 0)")
-    })
-}
-
-/// # Safety
-/// `c` from fmi2Instantiate.
 pub unsafe fn fmi2DoStep<M: Model>(
     c: fmi2Component,
     current: fmi2Real,
@@ -378,14 +320,6 @@ pub unsafe fn fmi2DoStep<M: Model>(
     _no_set_prior: fmi2Boolean,
 ) -> fmi2Status {
     with_instance::<M>(c, "fmi2DoStep", |inst| inst.do_step(current, step))
-}
-
-/// # Safety
-/// `c` from fmi2Instantiate.
-pub unsafe fn fmi2CancelStep<M: Model>(c: fmi2Component) -> fmi2Status {
-    with_instance::<M>(c, "fmi2CancelStep", |_| {
-        refuse("doStep always completes synchronously: there is no step to cancel")
-    })
 }
 
 /// # Safety

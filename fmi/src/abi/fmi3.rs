@@ -6,7 +6,7 @@
 // The signatures are the standard's.
 #![allow(clippy::too_many_arguments)]
 
-use super::call::{code, guard, refuse, slice, slice_mut, text, with_instance, write_out};
+use super::call::{code, guard, read_values, refuse, slice, slice_mut, text, with_instance, write_out, write_values};
 use super::handle::Handle;
 use super::state;
 use crate::instance::{Instance, Outcome, Status};
@@ -190,14 +190,7 @@ pub unsafe fn fmi3GetFloat64<M: Model>(
     values: *mut fmi3Float64,
     n_values: usize,
 ) -> fmi3Status {
-    with_instance::<M>(instance, "fmi3GetFloat64", |inst| {
-        same_count(n_vr, n_values)?;
-        let out = slice_mut(values, n_values, "values")?;
-        for (slot, &r) in out.iter_mut().zip(slice(vr, n_vr, "valueReferences")?) {
-            *slot = inst.get(r, VarType::Real)?.real();
-        }
-        Ok(())
-    })
+    get::<M, _>(instance, "fmi3GetFloat64", vr, n_vr, values, n_values, VarType::Real, Value::real)
 }
 
 /// Gets `n_vr` values of type `ty` converted by `convert` (the FMI 3 getter's arguments, passed through).
@@ -214,11 +207,7 @@ unsafe fn get<M: Model, T>(
 ) -> fmi3Status {
     with_instance::<M>(instance, function, |inst| {
         same_count(n_vr, n_values)?;
-        let out = slice_mut(values, n_values, "values")?;
-        for (slot, &r) in out.iter_mut().zip(slice(vr, n_vr, "valueReferences")?) {
-            *slot = convert(inst.get(r, ty)?);
-        }
-        Ok(())
+        read_values(inst, slice(vr, n_vr, "valueReferences")?, slice_mut(values, n_values, "values")?, ty, convert)
     })
 }
 
@@ -231,13 +220,7 @@ pub unsafe fn fmi3GetInt32<M: Model>(
     values: *mut fmi3Int32,
     n_values: usize,
 ) -> fmi3Status {
-    get::<M, _>(instance, "fmi3GetInt32", vr, n_vr, values, n_values, VarType::Integer, |v| {
-        if let Value::Integer(i) = v {
-            i
-        } else {
-            0
-        }
-    })
+    get::<M, _>(instance, "fmi3GetInt32", vr, n_vr, values, n_values, VarType::Integer, Value::integer)
 }
 
 /// # Safety
@@ -249,9 +232,7 @@ pub unsafe fn fmi3GetBoolean<M: Model>(
     values: *mut fmi3Boolean,
     n_values: usize,
 ) -> fmi3Status {
-    get::<M, _>(instance, "fmi3GetBoolean", vr, n_vr, values, n_values, VarType::Boolean, |v| {
-        matches!(v, Value::Boolean(true))
-    })
+    get::<M, _>(instance, "fmi3GetBoolean", vr, n_vr, values, n_values, VarType::Boolean, Value::boolean)
 }
 
 /// Sets `values` converted by `convert`; the time variable cannot be set.
@@ -266,10 +247,7 @@ unsafe fn set<M: Model, T: Copy>(
 ) -> fmi3Status {
     with_instance::<M>(instance, function, |inst| {
         same_count(n_vr, n_values)?;
-        for (&r, &v) in slice(vr, n_vr, "valueReferences")?.iter().zip(slice(values, n_values, "values")?) {
-            inst.set(r, convert(v))?;
-        }
-        Ok(())
+        write_values(inst, slice(vr, n_vr, "valueReferences")?, slice(values, n_values, "values")?, convert)
     })
 }
 
@@ -325,14 +303,6 @@ pub unsafe fn absent_type<M: Model>(
         None => Ok(()),
         Some(r) => refuse(format!("value reference {r} is not a {what}: this model has no {what} variables")),
     })
-}
-
-/// A function of an interface this FMU does not provide (`function`): Error with the reason `why`.
-///
-/// # Safety
-/// `instance` from fmi3InstantiateCoSimulation.
-pub unsafe fn unsupported<M: Model>(instance: fmi3Instance, function: &str, why: &'static str) -> fmi3Status {
-    with_instance::<M>(instance, function, |_| refuse(why))
 }
 
 /// # Safety

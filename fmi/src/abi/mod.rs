@@ -3,7 +3,7 @@
 //! pointers; what goes wrong is answered with a status code and a message through the importer's logger.
 #![allow(unsafe_code)] // the C calls take raw pointers: this module is the crate's only unsafe code
 
-mod call;
+pub mod call;
 mod export;
 pub mod fmi2;
 pub mod fmi3;
