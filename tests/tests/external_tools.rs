@@ -155,8 +155,7 @@ fn shipped_ssp(setup: &str, extra: &str) -> String {
         "oms_setTempDirectory(\"./temp\")\nmodel, status = oms_importFile(\"{}\")\n{setup}\n\
          oms_setStopTime(model, 49.0)\noms_instantiate(model)\noms_initialize(model)\noms_simulate(model)\n\
          local x = oms_getReal(model .. \".AgvClosedLoop.plant.x\")\nlocal y = oms_getReal(model .. \
-         \".AgvClosedLoop.plant.y\")\n\
-         print(string.format(\"result %.17g, %.17g, %.17g\", x, y, \
+         \".AgvClosedLoop.plant.y\")\nprint(string.format(\"result %.17g, %.17g, %.17g\", x, y, \
              {extra}))\noms_terminate(model)\noms_delete(model)\n",
         ssp.display()
     )

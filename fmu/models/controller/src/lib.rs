@@ -99,15 +99,13 @@ pub static ROWS: &[ControllerRow] = &[
         "halfTrack",
         half_track,
         "m",
-        "Nominal half track b: distance of each drive wheel from C (eq. 4, \
-        12)"
+        "Nominal half track b: distance of each drive wheel from C (eq. 4, 12)"
     ),
     real_parameter!(
         "sampleTime",
         sample_time,
         "s",
-        "Sample time Ts of the controller and odometry (eq. 13); samples \
-        at startTime + k Ts"
+        "Sample time Ts of the controller and odometry (eq. 13); samples at startTime + k Ts"
     ),
     real_parameter!(
         "referenceSpeed",
@@ -123,8 +121,7 @@ pub static ROWS: &[ControllerRow] = &[
         encoder_counts_per_rev,
         u32,
         "> 0",
-        "Encoder counts per wheel revolution \
-        (eq. 11, 12)"
+        "Encoder counts per wheel revolution (eq. 11, 12)"
     ),
     real_parameter!("startX", start.x, "m", "Path start A, x"),
     real_parameter!("startY", start.y, "m", "Path start A, y"),
@@ -148,31 +145,27 @@ pub static ROWS: &[ControllerRow] = &[
         "initialTheta",
         initial_estimate.theta,
         "rad",
-        "Initial pose estimate of the odometry, heading \
-        (eq. 13)"
+        "Initial pose estimate of the odometry, heading (eq. 13)"
     ),
     option_parameter!(
         "odometryMethod",
         odometry_method,
         OdometryMethod,
         "0, 1 or 2",
-        "Odometry update: 0 Euler (eq. \
-        13), 1 midpoint, 2 exact arc"
+        "Odometry update: 0 Euler (eq. 13), 1 midpoint, 2 exact arc"
     ),
     option_parameter!(
         "limitMode",
         limit_mode,
         LimitMode,
         "0 or 1",
-        "Limits: 0 clip v and w each, 1 scale (v, w) \
-        together (keeps w/v)"
+        "Limits: 0 clip v and w each, 1 scale (v, w) together (keeps w/v)"
     ),
     Row::input(
         "encoderLeft",
         VarType::Integer,
         "",
-        "Cumulative encoder count of the left wheel (wraps \
-        around)",
+        "Cumulative encoder count of the left wheel (wraps around)",
         &|c| Value::Integer(c.encoders.left),
         &|c, v| c.encoders.left = v.integer(),
     ),
@@ -180,8 +173,7 @@ pub static ROWS: &[ControllerRow] = &[
         "encoderRight",
         VarType::Integer,
         "",
-        "Cumulative encoder count of the right wheel (wraps \
-        around)",
+        "Cumulative encoder count of the right wheel (wraps around)",
         &|c| Value::Integer(c.encoders.right),
         &|c, v| c.encoders.right = v.integer(),
     ),
@@ -191,8 +183,7 @@ pub static ROWS: &[ControllerRow] = &[
         "rad/s",
         FEEDTHROUGH,
         wheel_commands.right,
-        "Right wheel speed \
-        command, (v + b w) / r (eq. 4)"
+        "Right wheel speed command, (v + b w) / r (eq. 4)"
     ),
     real_output!(
         "wheelSpeedLeftCmd",
@@ -200,8 +191,7 @@ pub static ROWS: &[ControllerRow] = &[
         "rad/s",
         FEEDTHROUGH,
         wheel_commands.left,
-        "Left wheel speed command, \
-        (v - b w) / r (eq. 4)"
+        "Left wheel speed command, (v - b w) / r (eq. 4)"
     ),
     real_output!("vCmd", Discrete, "m/s", FEEDTHROUGH, speed, "Speed command v after the limits (eq. 10)"),
     real_output!("wCmd", Discrete, "rad/s", FEEDTHROUGH, turn_rate, "Turn-rate command w after the limits (eq. 10)"),
@@ -213,8 +203,7 @@ pub static ROWS: &[ControllerRow] = &[
         "rad",
         FEEDTHROUGH,
         estimate.theta,
-        "Odometry estimate of the heading, \
-        unwrapped (eq. 13)"
+        "Odometry estimate of the heading, unwrapped (eq. 13)"
     ),
     real_output!("refX", Discrete, "m", &[], reference.pose.x, "Reference point R, x (eq. 5)"),
     real_output!("refY", Discrete, "m", &[], reference.pose.y, "Reference point R, y (eq. 5)"),
@@ -224,8 +213,7 @@ pub static ROWS: &[ControllerRow] = &[
         "rad",
         &[],
         reference.pose.theta,
-        "Reference heading theta_r: the path tangent \
-        (eq. 5)"
+        "Reference heading theta_r: the path tangent (eq. 5)"
     ),
     real_output!(
         "refV",
@@ -233,8 +221,7 @@ pub static ROWS: &[ControllerRow] = &[
         "m/s",
         &[],
         reference.speed,
-        "Reference speed vr; 0 once the goal is reached (eq. \
-        5)"
+        "Reference speed vr; 0 once the goal is reached (eq. 5)"
     ),
     real_output!(
         "refW",
@@ -242,8 +229,7 @@ pub static ROWS: &[ControllerRow] = &[
         "rad/s",
         &[],
         reference.turn_rate,
-        "Reference turn rate wr = curvature * vr (eq. \
-        5)"
+        "Reference turn rate wr = curvature * vr (eq. 5)"
     ),
     real_output!("e1", Discrete, "m", FEEDTHROUGH, error.tangential, "Tangential tracking error (eq. 6)"),
     real_output!("e2", Discrete, "m", FEEDTHROUGH, error.lateral, "Lateral tracking error (eq. 6)"),
@@ -253,8 +239,7 @@ pub static ROWS: &[ControllerRow] = &[
         "rad",
         FEEDTHROUGH,
         error.heading,
-        "Heading tracking error, wrapped to (-pi, pi] \
-        (eq. 6)"
+        "Heading tracking error, wrapped to (-pi, pi] (eq. 6)"
     ),
     real_output!("lyapunov", Discrete, "m2", FEEDTHROUGH, lyapunov, "Lyapunov function V (eq. 8)"),
     Row::output(
@@ -263,8 +248,7 @@ pub static ROWS: &[ControllerRow] = &[
         Variability::Discrete,
         "",
         FEEDTHROUGH,
-        "True when |v| > vMax or |w| \
-        > wMax before the limits",
+        "True when |v| > vMax or |w| > wMax before the limits",
         &|o| Value::Boolean(o.limits.any()),
         Some(&|o, v| {
             // The FMU tells only whether either limit was active.
@@ -277,8 +261,7 @@ pub static ROWS: &[ControllerRow] = &[
         Variability::Discrete,
         "",
         &[],
-        "True once the reference has reached \
-        the goal",
+        "True once the reference has reached the goal",
         &|o| Value::Boolean(o.reference.finished),
         Some(&|o, v| o.reference.finished = v.boolean()),
     ),
@@ -297,8 +280,7 @@ pub static ROWS: &[ControllerRow] = &[
         "gyroCounts",
         VarType::Integer,
         "",
-        "The gyro's running sum of output words (LSB, wraps around): \
-        AgvPlant's gyroCounts",
+        "The gyro's running sum of output words (LSB, wraps around): AgvPlant's gyroCounts",
         &|c| Value::Integer(c.gyro),
         &|c, v| c.gyro = v.integer(),
     ),
@@ -315,8 +297,7 @@ pub static ROWS: &[ControllerRow] = &[
         "gyroLsbPerDps",
         VarType::Real,
         "",
-        "The gyro's output scale (LSB per deg/s), as AgvPlant's \
-        gyroLsbPerDps",
+        "The gyro's output scale (LSB per deg/s), as AgvPlant's gyroLsbPerDps",
         "gyro_lsb_per_dps",
         &|p| Value::Real(p.gyro_lsb_per_dps.unwrap_or(IDEAL_GYRO_SCALE.0)),
         &|p, v| {
@@ -328,8 +309,7 @@ pub static ROWS: &[ControllerRow] = &[
         "gyroOutputRate",
         VarType::Real,
         "Hz",
-        "The gyro's output data rate, as AgvPlant's \
-        gyroOutputRate",
+        "The gyro's output data rate, as AgvPlant's gyroOutputRate",
         "gyro_output_rate",
         &|p| Value::Real(p.gyro_output_rate.unwrap_or(IDEAL_GYRO_SCALE.1)),
         &|p, v| {
@@ -348,22 +328,19 @@ pub static ROWS: &[ControllerRow] = &[
         "standstillTime",
         standstill_time,
         "s",
-        "Time the robot stands before the path when the estimator \
-        reads the gyro, measuring its bias"
+        "Time the robot stands before the path when the estimator reads the gyro, measuring its bias"
     ),
     real_parameter!(
         "ekfEncoderNoise",
         ekf_encoder_noise,
         "m",
-        "EKF: slip, the variance of a wheel's ground travel \
-        against its encoder's per metre travelled (m2/m)"
+        "EKF: slip, the variance of a wheel's ground travel against its encoder's per metre travelled (m2/m)"
     ),
     gyro_noise!(
         "ekfGyroNoiseDensity",
         ekf_gyro_noise_density,
         noise_density,
-        "EKF: the gyro's angle random walk \
-        (deg/s/sqrt(Hz)), as AgvPlant's gyroNoiseDensity"
+        "EKF: the gyro's angle random walk (deg/s/sqrt(Hz)), as AgvPlant's gyroNoiseDensity"
     ),
     gyro_noise!(
         "ekfBiasRandomWalk",
@@ -384,8 +361,7 @@ pub static ROWS: &[ControllerRow] = &[
         "naturalFrequency",
         natural_frequency,
         "rad/s",
-        "Damping schedule: natural frequency of the \
-        lateral-heading loop"
+        "Damping schedule: natural frequency of the lateral-heading loop"
     ),
     real_parameter!("dampingRatio", damping_ratio, "", "Damping schedule: damping ratio of the lateral-heading loop"),
     real_output!(
@@ -394,8 +370,7 @@ pub static ROWS: &[ControllerRow] = &[
         "rad/s",
         FEEDTHROUGH,
         bias,
-        "The estimator's gyro bias: from the standstill, \
-        then the EKF's"
+        "The estimator's gyro bias: from the standstill, then the EKF's"
     ),
     covariance!("varianceX", X, X, "m2", "EKF covariance of x"),
     covariance!("varianceY", Y, Y, "m2", "EKF covariance of y"),
@@ -420,8 +395,7 @@ pub static ROWS: &[ControllerRow] = &[
         "wheelRadiusLeft",
         VarType::Real,
         "m",
-        "Left wheel radius r_L as calibrated (start: wheelRadius's \
-        default; set, it overrides wheelRadius for the left \
+        "Left wheel radius r_L as calibrated (start: wheelRadius's default; set, it overrides wheelRadius for the left \
         wheel)",
         "wheel_radius_left",
         &|p| Value::Real(p.geometry().radius_left),
@@ -444,23 +418,20 @@ pub static ROWS: &[ControllerRow] = &[
         "maxAcceleration",
         max_acceleration,
         "m/s2",
-        "Limited profile: largest acceleration along the \
-        path"
+        "Limited profile: largest acceleration along the path"
     ),
     real_parameter!(
         "maxDeceleration",
         max_deceleration,
         "m/s2",
-        "Limited profile: largest deceleration along the \
-        path (positive)"
+        "Limited profile: largest deceleration along the path (positive)"
     ),
     real_parameter!("maxJerk", max_jerk, "m/s3", "Limited profile: largest jerk (the S-curve at start and stop)"),
     real_parameter!(
         "maxLateralAcceleration",
         max_lateral_acceleration,
         "m/s2",
-        "Limited profile: largest lateral \
-        acceleration vr^2 |curvature|"
+        "Limited profile: largest lateral acceleration vr^2 |curvature|"
     ),
     Row::parameter(
         "designFriction",
@@ -480,15 +451,13 @@ pub static ROWS: &[ControllerRow] = &[
         "frictionMargin",
         friction_margin,
         "",
-        "Limited profile with designFriction: the share of the \
-        friction circle the profile may use"
+        "Limited profile with designFriction: the share of the friction circle the profile may use"
     ),
     real_parameter!(
         "scheduleFloorSpeed",
         schedule_floor_speed,
         "m/s",
-        "Damping schedule with the limited profile: k2 \
-        is scheduled on max(vr, min(scheduleFloorSpeed, referenceSpeed))"
+        "Damping schedule with the limited profile: k2 is scheduled on max(vr, min(scheduleFloorSpeed, referenceSpeed))"
     ),
     // The EKF's consistency: the pose covariance's off-diagonal elements (with the variances above, the whole
     // block a NEES needs) and the gyro innovation with its variance (a NIS).
@@ -501,8 +470,7 @@ pub static ROWS: &[ControllerRow] = &[
         "rad",
         FEEDTHROUGH,
         innovation.value,
-        "EKF: the gyro's angle over the \
-        sample minus the predicted one (0 for the other estimators)"
+        "EKF: the gyro's angle over the sample minus the predicted one (0 for the other estimators)"
     ),
     real_output!(
         "gyroInnovationVariance",
@@ -510,23 +478,20 @@ pub static ROWS: &[ControllerRow] = &[
         "rad2",
         FEEDTHROUGH,
         innovation.variance,
-        "EKF: the variance the \
-        filter expects of gyroInnovation; their NIS is gyroInnovation^2 / gyroInnovationVariance"
+        "EKF: the variance the filter expects of gyroInnovation; their NIS is gyroInnovation^2 / gyroInnovationVariance"
     ),
     // The EKF's gyro scale and slip gate: after the rows above, whose value references stay.
     gyro_noise!(
         "ekfGyroScaleSigma",
         ekf_gyro_scale_sigma,
         scale_sigma,
-        "EKF: prior standard deviation of the gyro's \
-        scale error (fraction), as AgvPlant's |gyroScaleError|"
+        "EKF: prior standard deviation of the gyro's scale error (fraction), as AgvPlant's |gyroScaleError|"
     ),
     real_parameter!(
         "ekfSlipGate",
         ekf_slip_gate,
         "",
-        "EKF: NIS above which a sample is taken as slip and its slip \
-        noise inflated (6.63: chi-square(1)'s 99 % point)"
+        "EKF: NIS above which a sample is taken as slip and its slip noise inflated (6.63: chi-square(1)'s 99 % point)"
     ),
     real_output!(
         "gyroScaleError",
@@ -534,16 +499,14 @@ pub static ROWS: &[ControllerRow] = &[
         "",
         FEEDTHROUGH,
         scale,
-        "EKF: the gyro's scale error as estimated (the \
-        gyro reads 1 + this times the rate)"
+        "EKF: the gyro's scale error as estimated (the gyro reads 1 + this times the rate)"
     ),
     covariance!("varianceScale", SCALE, SCALE, "", "EKF covariance of the gyro scale error"),
     real_parameter!(
         "ekfRadiusRatioSigma",
         ekf_radius_ratio_sigma,
         "",
-        "EKF: prior standard deviation of the right \
-        wheel's radius error against the left's (fraction)"
+        "EKF: prior standard deviation of the right wheel's radius error against the left's (fraction)"
     ),
     real_output!(
         "radiusRatioError",
@@ -551,8 +514,7 @@ pub static ROWS: &[ControllerRow] = &[
         "",
         FEEDTHROUGH,
         radius_ratio,
-        "EKF: the right wheel's radius error \
-        against the left's as estimated (fraction)"
+        "EKF: the right wheel's radius error against the left's as estimated (fraction)"
     ),
     covariance!("varianceRadiusRatio", RADIUS_RATIO, RADIUS_RATIO, "", "EKF covariance of the radius ratio error"),
     Row::output(
@@ -561,9 +523,7 @@ pub static ROWS: &[ControllerRow] = &[
         Variability::Discrete,
         "",
         FEEDTHROUGH,
-        "EKF: true when the sample's \
-        innovation failed the slip \
-        gate",
+        "EKF: true when the sample's innovation failed the slip gate",
         &|o| Value::Boolean(o.innovation.slip_gated),
         Some(&|o, v| o.innovation.slip_gated = v.boolean()),
     ),

@@ -105,8 +105,7 @@ pub static ROWS: &[PlantRow] = &[
         "wheelRadiusRight",
         wheel_radius_right,
         "m",
-        "True right wheel radius (differ from the \
-        controller's for a calibration error)"
+        "True right wheel radius (differ from the controller's for a calibration error)"
     ),
     real_parameter!("wheelRadiusLeft", wheel_radius_left, "m", "True left wheel radius"),
     real_parameter!("halfTrack", half_track, "m", "True half track b"),
@@ -121,23 +120,20 @@ pub static ROWS: &[PlantRow] = &[
         "gearEfficiency",
         drive.gear_efficiency,
         "",
-        "Gearbox efficiency, motor driving (back-driven the \
-        loss is N / efficiency)"
+        "Gearbox efficiency, motor driving (back-driven the loss is N / efficiency)"
     ),
     real_parameter!(
         "frictionCoefficient",
         tire.mu_adhesion,
         "",
-        "Tire adhesion (peak) friction coefficient on the \
-        floor"
+        "Tire adhesion (peak) friction coefficient on the floor"
     ),
     real_parameter!("slidingFrictionCoefficient", tire.mu_slide, "", "Tire sliding friction coefficient"),
     real_parameter!(
         "loadSensitivity",
         tire.load_sensitivity,
         "",
-        "Friction load sensitivity c: mu = mu0 (1 - c (Fz / \
-        Fz0 - 1))"
+        "Friction load sensitivity c: mu = mu0 (1 - c (Fz / Fz0 - 1))"
     ),
     real_parameter!("chassisMass", body.mass, "kg", "Chassis mass without payload"),
     real_parameter!("chassisInertia", body.inertia, "kg.m2", "Chassis yaw inertia about its centre of mass"),
@@ -152,8 +148,7 @@ pub static ROWS: &[PlantRow] = &[
         "torqueConstant",
         drive.torque_constant,
         "N.m/A",
-        "Motor torque constant Kt = back-EMF constant \
-        Ke"
+        "Motor torque constant Kt = back-EMF constant Ke"
     ),
     real_parameter!("rotorInertia", drive.rotor_inertia, "kg.m2", "Motor rotor inertia"),
     real_parameter!("motorCoulombFriction", drive.coulomb_friction, "N.m", "Motor shaft Coulomb friction"),
@@ -168,8 +163,7 @@ pub static ROWS: &[PlantRow] = &[
         "castorInitialAngle",
         castor.initial_angle,
         "rad",
-        "Castor swivel angle at t = 0 (0 trailing, pi \
-        reversed)"
+        "Castor swivel angle at t = 0 (0 trailing, pi reversed)"
     ),
     real_parameter!("initialX", initial_pose.x, "m", "Pose of C at t = 0, x"),
     real_parameter!("initialY", initial_pose.y, "m", "Pose of C at t = 0, y"),
@@ -178,8 +172,7 @@ pub static ROWS: &[PlantRow] = &[
         "zoneX",
         "zones[0].x",
         "m",
-        "Centre x of a circular zone of other friction (a wet \
-        patch)",
+        "Centre x of a circular zone of other friction (a wet patch)",
         |z| circle(z).0,
         |z, v| *circle_mut(z).0 = v
     ),
@@ -188,8 +181,7 @@ pub static ROWS: &[PlantRow] = &[
         "zoneRadius",
         "zones[0].radius",
         "m",
-        "Radius of the zone; 0: no \
-        zone",
+        "Radius of the zone; 0: no zone",
         |z| circle(z).2,
         |z, v| *circle_mut(z).2 = v
     ),
@@ -197,8 +189,7 @@ pub static ROWS: &[PlantRow] = &[
         "zoneFrictionCoefficient",
         "zones[0].mu_adhesion",
         "",
-        "Adhesion coefficient inside the \
-        zone",
+        "Adhesion coefficient inside the zone",
         |z| z.mu_adhesion,
         |z, v| z.mu_adhesion = v
     ),
@@ -206,8 +197,7 @@ pub static ROWS: &[PlantRow] = &[
         "zoneSlidingFrictionCoefficient",
         "zones[0].mu_slide",
         "",
-        "Sliding coefficient inside the \
-        zone",
+        "Sliding coefficient inside the zone",
         |z| z.mu_slide,
         |z, v| z.mu_slide = v
     ),
@@ -216,8 +206,7 @@ pub static ROWS: &[PlantRow] = &[
         "comHeight",
         body.com_height,
         "m",
-        "Height of the centre of mass, for load transfer under \
-        acceleration (0: static loads)"
+        "Height of the centre of mass, for load transfer under acceleration (0: static loads)"
     ),
     count_parameter!(
         "encoderCountsPerRev",
@@ -232,8 +221,7 @@ pub static ROWS: &[PlantRow] = &[
         "wheelSpeedRightCmd",
         VarType::Real,
         "rad/s",
-        "Right wheel-speed setpoint, held (eq. 4 from the \
-        controller)",
+        "Right wheel-speed setpoint, held (eq. 4 from the controller)",
         &|w| Value::Real(w.right),
         &|w, v| w.right = v.real(),
     ),
@@ -241,8 +229,7 @@ pub static ROWS: &[PlantRow] = &[
         "wheelSpeedLeftCmd",
         VarType::Real,
         "rad/s",
-        "Left wheel-speed setpoint, \
-        held",
+        "Left wheel-speed setpoint, held",
         &|w| Value::Real(w.left),
         &|w, v| w.left = v.real(),
     ),
@@ -252,9 +239,7 @@ pub static ROWS: &[PlantRow] = &[
         Variability::Discrete,
         "",
         &[],
-        "Cumulative left encoder count on \
-        the motor shaft (wraps \
-        around)",
+        "Cumulative left encoder count on the motor shaft (wraps around)",
         &|t| Value::Integer(t.encoders.left),
         Some(&|t, v| t.encoders.left = v.integer()),
     ),
@@ -264,9 +249,7 @@ pub static ROWS: &[PlantRow] = &[
         Variability::Discrete,
         "",
         &[],
-        "Cumulative right encoder count on \
-        the motor shaft (wraps \
-        around)",
+        "Cumulative right encoder count on the motor shaft (wraps around)",
         &|t| Value::Integer(t.encoders.right),
         Some(&|t, v| t.encoders.right = v.integer()),
     ),
@@ -280,8 +263,7 @@ pub static ROWS: &[PlantRow] = &[
         "m/s",
         &[],
         lateral_speed,
-        "Velocity of C across the heading (0 without \
-        slip, eq. 1)"
+        "Velocity of C across the heading (0 without slip, eq. 1)"
     ),
     real_output!("turnRate", Continuous, "rad/s", &[], turn_rate, "Yaw rate"),
     wheel_output!("wheelSpeedRight", right, speed, "rad/s", "Right wheel speed"),
@@ -302,8 +284,7 @@ pub static ROWS: &[PlantRow] = &[
         "rad",
         &[],
         castor_angle,
-        "Castor swivel angle relative to the chassis (0 \
-        trailing)"
+        "Castor swivel angle relative to the chassis (0 trailing)"
     ),
     // The gyro: after the rows above, whose value references stay. Start values: the ideal grade (see the docs
     // for the MPU-6050 and ADIS16448 grades' values).
@@ -311,8 +292,7 @@ pub static ROWS: &[PlantRow] = &[
         "gyroNoiseDensity",
         noise_density,
         "",
-        "Gyro white rate-noise density, the angle random walk \
-        (deg/s/sqrt(Hz))"
+        "Gyro white rate-noise density, the angle random walk (deg/s/sqrt(Hz))"
     ),
     gyro!("gyroTurnOnBias", turn_on_bias, "", "Gyro bias at power-up (deg/s)"),
     gyro!(
@@ -334,8 +314,7 @@ pub static ROWS: &[PlantRow] = &[
         Variability::Discrete,
         "",
         &[],
-        "The gyro's running sum of output \
-        words (LSB, wraps around): turned angle in deg = difference / (gyroLsbPerDps \
+        "The gyro's running sum of output words (LSB, wraps around): turned angle in deg = difference / (gyroLsbPerDps \
         gyroOutputRate)",
         &|t| Value::Integer(t.gyro),
         Some(&|t, v| t.gyro = v.integer()),
@@ -345,8 +324,7 @@ pub static ROWS: &[PlantRow] = &[
         "setpointRamp",
         drive.setpoint_ramp,
         "rad/s2",
-        "Drive firmware: the PI setpoint moves toward the \
-        commanded wheel speed by at most this rate (0: no ramp)"
+        "Drive firmware: the PI setpoint moves toward the commanded wheel speed by at most this rate (0: no ramp)"
     ),
     option_parameter!(
         "tireModel",
@@ -360,22 +338,19 @@ pub static ROWS: &[PlantRow] = &[
         "brushLongitudinalStiffness",
         tire.brush.longitudinal_stiffness,
         "",
-        "Brush tyre: longitudinal \
-        slip stiffness per newton of load (N per unit slip per N)"
+        "Brush tyre: longitudinal slip stiffness per newton of load (N per unit slip per N)"
     ),
     real_parameter!(
         "brushCorneringStiffness",
         tire.brush.cornering_stiffness,
         "1/rad",
-        "Brush tyre: cornering \
-        stiffness per newton of load (N per rad per N)"
+        "Brush tyre: cornering stiffness per newton of load (N per rad per N)"
     ),
     real_parameter!(
         "brushRelaxationLength",
         tire.brush.relaxation_length,
         "m",
-        "Brush tyre: relaxation length of the \
-        slip"
+        "Brush tyre: relaxation length of the slip"
     ),
 ];
 
