@@ -161,6 +161,27 @@ macro_rules! real_parameter {
     };
 }
 
+/// A Real parameter row of an `Option<f64>` field (at a dotted path), `None` until set: it reads as `$read` (a closure of the
+/// parameters: the field's value or what stands in for it unset) and a value set makes it `Some`:
+/// `optional_parameter!("gyroOutputRate", gyro_output_rate, "Hz", |p| p.gyro_output_rate.unwrap_or(1000.0), "...")`.
+#[macro_export]
+macro_rules! optional_parameter {
+    ($name:literal, $head:ident $(. $tail:ident)*, $unit:literal, |$p:ident| $read:expr, $description:literal) => {
+        $crate::row::Row::parameter(
+            $name,
+            $crate::variable::VarType::Real,
+            $unit,
+            $description,
+            concat!(stringify!($head) $(, ".", stringify!($tail))*),
+            &|$p| $crate::variable::Value::Real($read),
+            &|p, v| {
+                p.$head $(.$tail)* = Some(v.real());
+                Ok(())
+            },
+        )
+    };
+}
+
 /// An Integer parameter row of an option that the model codes as a number (`code()` and `from_code()` of
 /// `$option`): `option_parameter!("tireModel", tire.model, TireModel, "0 or 1", "...")`. A code outside the
 /// set is refused with `must be $allowed`.

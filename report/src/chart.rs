@@ -2,6 +2,7 @@
 //! font, so that a plot renders the same on any machine.
 
 use crate::font::register_font;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use std::path::Path;
 
@@ -86,12 +87,19 @@ pub fn draw(file: &Path, size: (u32, u32), panels: &[Panel], equal_aspect: bool)
                     .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
             }
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 13))
-            .draw()?;
+        legend(&mut chart)?;
     }
     root.present()
+}
+
+/// Draws the legend of `chart`'s labelled series, as every plot here shows it.
+pub fn legend<'a>(
+    chart: &mut ChartContext<'a, BitMapBackend<'a>, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+) -> Result<(), PlotError> {
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 13))
+        .draw()
 }

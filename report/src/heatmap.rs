@@ -146,12 +146,7 @@ pub fn draw(file: &Path, grid: &Grid, metric: &str) -> Result<(), PlotError> {
             .draw_series(grid.boundary.iter().map(|&p| Circle::new(p, 6, RED.filled())))?
             .label("boundary (bisection, most demanding cell)")
             .legend(|(x, y)| Circle::new((x + 10, y), 6, RED.filled()));
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 13))
-            .draw()?;
+        crate::chart::legend(&mut chart)?;
     }
     root.present()
 }

@@ -20,11 +20,9 @@ macro_rules! export_fmu {
             use $crate::abi::fmi_sys::fmi2::*;
             use $crate::abi::fmi_sys::fmi3::*;
             type Exported = $model;
-            $crate::forward_plain! { $crate::abi::fmi2; Exported;
+            $crate::forward_generic! { $crate::abi::fmi2; Exported;
                 fmi2GetTypesPlatform: fmi2GetTypesPlatformTYPE () -> *const c_char;
                 fmi2GetVersion: fmi2GetVersionTYPE () -> *const c_char;
-            }
-            $crate::forward_generic! { $crate::abi::fmi2; Exported;
                 fmi2Instantiate: fmi2InstantiateTYPE (
                     instance_name: fmi2String, fmu_type: fmi2Type, guid: fmi2String, resource_location: fmi2String,
                     functions: *const fmi2CallbackFunctions, visible: fmi2Boolean, logging_on: fmi2Boolean
@@ -96,7 +94,7 @@ macro_rules! export_fmu {
                     c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2String
                 ) -> fmi2Status;
             }
-            $crate::forward_plain! { $crate::abi::fmi3; Exported;
+            $crate::forward_generic! { $crate::abi::fmi3; Exported;
                 fmi3GetVersion: fmi3GetVersionTYPE () -> *const c_char;
                 fmi3InstantiateModelExchange: fmi3InstantiateModelExchangeTYPE (
                     name: fmi3String, token: fmi3String, resource_path: fmi3String, visible: fmi3Boolean,
@@ -109,8 +107,6 @@ macro_rules! export_fmu {
                     log_message: fmi3LogMessageCallback, clock_update: fmi3ClockUpdateCallback,
                     lock: fmi3LockPreemptionCallback, unlock: fmi3UnlockPreemptionCallback
                 ) -> fmi3Instance;
-            }
-            $crate::forward_generic! { $crate::abi::fmi3; Exported;
                 fmi3InstantiateCoSimulation: fmi3InstantiateCoSimulationTYPE (
                     instance_name: fmi3String, token: fmi3String, resource_path: fmi3String, visible: fmi3Boolean,
                     logging_on: fmi3Boolean, event_mode_used: fmi3Boolean, early_return_allowed: fmi3Boolean,
@@ -301,23 +297,6 @@ macro_rules! forward_generic {
         pub unsafe extern "C" fn $name($($arg: $argty),*) -> $ret {
             use $path as abi;
             unsafe { abi::$name::<$model>($($arg),*) }
-        }
-        const _: $ty = Some($name);
-    )*};
-}
-
-/// C symbols `$name` that forward to `$path::$name`, which needs no model.
-#[doc(hidden)]
-#[macro_export]
-macro_rules! forward_plain {
-    ($path:path; $model:ty; $($name:ident : $ty:ident ($($arg:ident : $argty:ty),*) -> $ret:ty;)*) => {$(
-        /// # Safety
-        /// Pointers as the FMI standard requires of an importer.
-        #[no_mangle]
-        pub unsafe extern "C" fn $name($($arg: $argty),*) -> $ret {
-            use $path as abi;
-            #[allow(unused_unsafe)]
-            unsafe { abi::$name($($arg),*) }
         }
         const _: $ty = Some($name);
     )*};

@@ -1,8 +1,9 @@
 //! FMI 2.0 Co-Simulation: the 34 common and co-simulation functions.
 // The functions keep the standard's names: the export macro gives each C symbol the body of its namesake.
 #![allow(non_upper_case_globals, non_snake_case)]
-// The signatures are the standard's.
-#![allow(clippy::too_many_arguments)]
+// The signatures are the standard's, and every entry point is generic over the model so that the export
+// macro treats them alike, those that need no model too.
+#![allow(clippy::too_many_arguments, clippy::extra_unused_type_parameters)]
 
 use super::call::{code, guard, read_values, refuse, slice, slice_mut, text, with_instance, write_out, write_values};
 use super::handle::Handle;
@@ -15,11 +16,11 @@ use std::ffi::{c_char, CString};
 
 const OK: fmi2Status = fmi2Status_fmi2OK;
 
-pub fn fmi2GetTypesPlatform() -> *const c_char {
+pub fn fmi2GetTypesPlatform<M: Model>() -> *const c_char {
     c"default".as_ptr()
 }
 
-pub fn fmi2GetVersion() -> *const c_char {
+pub fn fmi2GetVersion<M: Model>() -> *const c_char {
     c"2.0".as_ptr()
 }
 

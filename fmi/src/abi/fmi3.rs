@@ -3,8 +3,9 @@
 
 // The functions keep the standard's names: the export macro gives each C symbol the body of its namesake.
 #![allow(non_snake_case)]
-// The signatures are the standard's.
-#![allow(clippy::too_many_arguments)]
+// The signatures are the standard's, and every entry point is generic over the model so that the export
+// macro treats them alike, those that need no model too.
+#![allow(clippy::too_many_arguments, clippy::extra_unused_type_parameters)]
 
 use super::call::{code, guard, read_values, refuse, slice, slice_mut, text, with_instance, write_out, write_values};
 use super::handle::Handle;
@@ -16,7 +17,7 @@ use crate::variable::{Causality, Value, VarType};
 use fmi_sys::fmi3::*;
 use std::ffi::{c_char, CString};
 
-pub fn fmi3GetVersion() -> *const c_char {
+pub fn fmi3GetVersion<M: Model>() -> *const c_char {
     c"3.0".as_ptr()
 }
 
@@ -67,11 +68,24 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
     })
 }
 
+/// An instantiation of an interface other than Co-Simulation (`function`): logged, and NULL.
+fn co_simulation_only(
+    log_message: fmi3LogMessageCallback,
+    environment: fmi3InstanceEnvironment,
+    function: &str,
+) -> fmi3Instance {
+    guard(std::ptr::null_mut(), || {
+        let message = format!("{function}: this FMU supports Co-Simulation only");
+        sink(log_message, environment)(Status::Error, "logStatusError", &message);
+        std::ptr::null_mut()
+    })
+}
+
 /// Model Exchange is not provided: logs and returns NULL.
 ///
 /// # Safety
 /// Pointers as the standard requires.
-pub unsafe fn fmi3InstantiateModelExchange(
+pub unsafe fn fmi3InstantiateModelExchange<M: Model>(
     _name: fmi3String,
     _token: fmi3String,
     _resource_path: fmi3String,
@@ -80,21 +94,14 @@ pub unsafe fn fmi3InstantiateModelExchange(
     environment: fmi3InstanceEnvironment,
     log_message: fmi3LogMessageCallback,
 ) -> fmi3Instance {
-    guard(std::ptr::null_mut(), || {
-        sink(log_message, environment)(
-            Status::Error,
-            "logStatusError",
-            "fmi3InstantiateModelExchange: this FMU supports Co-Simulation only",
-        );
-        std::ptr::null_mut()
-    })
+    co_simulation_only(log_message, environment, "fmi3InstantiateModelExchange")
 }
 
 /// Scheduled Execution is not provided: logs and returns NULL.
 ///
 /// # Safety
 /// Pointers as the standard requires.
-pub unsafe fn fmi3InstantiateScheduledExecution(
+pub unsafe fn fmi3InstantiateScheduledExecution<M: Model>(
     _name: fmi3String,
     _token: fmi3String,
     _resource_path: fmi3String,
@@ -106,14 +113,7 @@ pub unsafe fn fmi3InstantiateScheduledExecution(
     _lock: fmi3LockPreemptionCallback,
     _unlock: fmi3UnlockPreemptionCallback,
 ) -> fmi3Instance {
-    guard(std::ptr::null_mut(), || {
-        sink(log_message, environment)(
-            Status::Error,
-            "logStatusError",
-            "fmi3InstantiateScheduledExecution: this FMU supports Co-Simulation only",
-        );
-        std::ptr::null_mut()
-    })
+    co_simulation_only(log_message, environment, "fmi3InstantiateScheduledExecution")
 }
 
 /// # Safety

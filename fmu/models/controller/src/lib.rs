@@ -18,7 +18,7 @@ use agv_core::param::ParamError;
 use agv_fmi::model::{Model, ModelInfo, StepTooLong};
 use agv_fmi::row::Row;
 use agv_fmi::variable::{Value, VarType, Variability};
-use agv_fmi::{count_parameter, option_parameter, real_output, real_parameter};
+use agv_fmi::{count_parameter, option_parameter, optional_parameter, real_output, real_parameter};
 use std::sync::LazyLock;
 
 /// Outputs computed from the sensor readings set at a sample instant.
@@ -41,25 +41,6 @@ macro_rules! eta {
                 let mut eta = p.eta_or_default();
                 eta[$i] = v.real();
                 p.eta = Some(eta);
-                Ok(())
-            },
-        )
-    };
-}
-
-/// A parameter row of one of the EKF's gyro noises: an `Option` of the controller's, `$field`, that reads as its
-/// resolved value `$resolved` of [`ControllerParams::ekf_gyro_noise`] (the ideal grade's when unset).
-macro_rules! gyro_noise {
-    ($name:literal, $field:ident, $resolved:ident, $description:literal) => {
-        Row::parameter(
-            $name,
-            VarType::Real,
-            "",
-            $description,
-            stringify!($field),
-            &|p| Value::Real(p.ekf_gyro_noise().$resolved),
-            &|p, v| {
-                p.$field = Some(v.real());
                 Ok(())
             },
         )
@@ -293,30 +274,8 @@ pub static ROWS: &[ControllerRow] = &[
         gyrodometry (Borenstein and Feng 1996), 2 EKF over (x, y, theta, gyro bias and scale error, the counts' \
         quantisation)"
     ),
-    Row::parameter(
-        "gyroLsbPerDps",
-        VarType::Real,
-        "",
-        "The gyro's output scale (LSB per deg/s), as AgvPlant's gyroLsbPerDps",
-        "gyro_lsb_per_dps",
-        &|p| Value::Real(p.gyro_lsb_per_dps.unwrap_or(IDEAL_GYRO_SCALE.0)),
-        &|p, v| {
-            p.gyro_lsb_per_dps = Some(v.real());
-            Ok(())
-        },
-    ),
-    Row::parameter(
-        "gyroOutputRate",
-        VarType::Real,
-        "Hz",
-        "The gyro's output data rate, as AgvPlant's gyroOutputRate",
-        "gyro_output_rate",
-        &|p| Value::Real(p.gyro_output_rate.unwrap_or(IDEAL_GYRO_SCALE.1)),
-        &|p, v| {
-            p.gyro_output_rate = Some(v.real());
-            Ok(())
-        },
-    ),
+    optional_parameter!("gyroLsbPerDps", gyro_lsb_per_dps, "", |p| p.gyro_lsb_per_dps.unwrap_or(IDEAL_GYRO_SCALE.0), "The gyro's output scale (LSB per deg/s), as AgvPlant's gyroLsbPerDps"),
+    optional_parameter!("gyroOutputRate", gyro_output_rate, "Hz", |p| p.gyro_output_rate.unwrap_or(IDEAL_GYRO_SCALE.1), "The gyro's output data rate, as AgvPlant's gyroOutputRate"),
     real_parameter!(
         "gyrodometryThreshold",
         gyrodometry_threshold,
@@ -336,19 +295,9 @@ pub static ROWS: &[ControllerRow] = &[
         "m",
         "EKF: slip, the variance of a wheel's ground travel against its encoder's per metre travelled (m2/m)"
     ),
-    gyro_noise!(
-        "ekfGyroNoiseDensity",
-        ekf_gyro_noise_density,
-        noise_density,
-        "EKF: the gyro's angle random walk (deg/s/sqrt(Hz)), as AgvPlant's gyroNoiseDensity"
-    ),
-    gyro_noise!(
-        "ekfBiasRandomWalk",
-        ekf_bias_random_walk,
-        bias_random_walk,
-        "EKF: the gyro bias's random walk \
-        (deg/s/sqrt(s)): AgvPlant's gyroBiasInstability / 0.6174 * sqrt(2 / gyroBiasCorrelationTime)"
-    ),
+    optional_parameter!("ekfGyroNoiseDensity", ekf_gyro_noise_density, "", |p| p.ekf_gyro_noise().noise_density, "EKF: the gyro's angle random walk (deg/s/sqrt(Hz)), as AgvPlant's gyroNoiseDensity"),
+    optional_parameter!("ekfBiasRandomWalk", ekf_bias_random_walk, "", |p| p.ekf_gyro_noise().bias_random_walk, "EKF: the gyro bias's random walk \
+        (deg/s/sqrt(s)): AgvPlant's gyroBiasInstability / 0.6174 * sqrt(2 / gyroBiasCorrelationTime)"),
     option_parameter!(
         "gainSchedule",
         gain_schedule,
@@ -377,33 +326,11 @@ pub static ROWS: &[ControllerRow] = &[
     covariance!("varianceTheta", THETA, THETA, "rad2", "EKF covariance of theta"),
     covariance!("varianceBias", BIAS, BIAS, "rad2/s2", "EKF covariance of the gyro bias"),
     // Calibrated wheel radii (for example from agv calibrate): after the rows above, whose value references stay.
-    Row::parameter(
-        "wheelRadiusRight",
-        VarType::Real,
-        "m",
-        "Right wheel radius r_R as calibrated (start: \
+    optional_parameter!("wheelRadiusRight", wheel_radius_right, "m", |p| p.geometry().radius_right, "Right wheel radius r_R as calibrated (start: \
         wheelRadius's default; set, it overrides wheelRadius for the right \
-        wheel)",
-        "wheel_radius_right",
-        &|p| Value::Real(p.geometry().radius_right),
-        &|p, v| {
-            p.wheel_radius_right = Some(v.real());
-            Ok(())
-        },
-    ),
-    Row::parameter(
-        "wheelRadiusLeft",
-        VarType::Real,
-        "m",
-        "Left wheel radius r_L as calibrated (start: wheelRadius's default; set, it overrides wheelRadius for the left \
-        wheel)",
-        "wheel_radius_left",
-        &|p| Value::Real(p.geometry().radius_left),
-        &|p, v| {
-            p.wheel_radius_left = Some(v.real());
-            Ok(())
-        },
-    ),
+        wheel)"),
+    optional_parameter!("wheelRadiusLeft", wheel_radius_left, "m", |p| p.geometry().radius_left, "Left wheel radius r_L as calibrated (start: wheelRadius's default; set, it overrides wheelRadius for the left \
+        wheel)"),
     // The speed profile: after the rows above, whose value references stay.
     option_parameter!(
         "speedProfile",
@@ -481,12 +408,7 @@ pub static ROWS: &[ControllerRow] = &[
         "EKF: the variance the filter expects of gyroInnovation; their NIS is gyroInnovation^2 / gyroInnovationVariance"
     ),
     // The EKF's gyro scale and slip gate: after the rows above, whose value references stay.
-    gyro_noise!(
-        "ekfGyroScaleSigma",
-        ekf_gyro_scale_sigma,
-        scale_sigma,
-        "EKF: prior standard deviation of the gyro's scale error (fraction), as AgvPlant's |gyroScaleError|"
-    ),
+    optional_parameter!("ekfGyroScaleSigma", ekf_gyro_scale_sigma, "", |p| p.ekf_gyro_noise().scale_sigma, "EKF: prior standard deviation of the gyro's scale error (fraction), as AgvPlant's |gyroScaleError|"),
     real_parameter!(
         "ekfSlipGate",
         ekf_slip_gate,

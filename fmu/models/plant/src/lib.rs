@@ -7,7 +7,7 @@ use agv_core::ParamError;
 use agv_fmi::model::{Model, ModelInfo, StepTooLong};
 use agv_fmi::row::Row;
 use agv_fmi::variable::{Value, VarType, Variability};
-use agv_fmi::{count_parameter, option_parameter, real_output, real_parameter};
+use agv_fmi::{count_parameter, option_parameter, optional_parameter, real_output, real_parameter};
 use agv_plant::physics::params::{FrictionZone, TireModel, ZoneShape};
 use agv_plant::physics::{GroundTruth, StateError};
 use agv_plant::{PhysicsParams, PhysicsPlant, Plant};
@@ -80,18 +80,7 @@ fn circle_mut(zone: &mut FrictionZone) -> (&mut f64, &mut f64, &mut f64) {
 /// A parameter of the gyro's model (`gyro.$field`): its value as the plant resolves it, set as an override.
 macro_rules! gyro {
     ($name:literal, $field:ident, $unit:literal, $description:literal) => {
-        Row::parameter(
-            $name,
-            VarType::Real,
-            $unit,
-            $description,
-            concat!("gyro.", stringify!($field)),
-            &|p| Value::Real(p.gyro.model().$field),
-            &|p, v| {
-                p.gyro.$field = Some(v.real());
-                Ok(())
-            },
-        )
+        optional_parameter!($name, gyro.$field, $unit, |p| p.gyro.model().$field, $description)
     };
 }
 
