@@ -161,12 +161,18 @@ macro_rules! real_parameter {
     };
 }
 
-/// A Real parameter row of an `Option<f64>` field (at a dotted path), `None` until set: it reads as `$read` (a closure of the
-/// parameters: the field's value or what stands in for it unset) and a value set makes it `Some`:
+/// A Real parameter row of an `Option<f64>` field (at a dotted path), `None` until set: it reads as `$read` (a closure
+/// of the parameters: the field's value or what stands in for it unset) and a value set makes it `Some`:
 /// `optional_parameter!("gyroOutputRate", gyro_output_rate, "Hz", |p| p.gyro_output_rate.unwrap_or(1000.0), "...")`.
 #[macro_export]
 macro_rules! optional_parameter {
-    ($name:literal, $head:ident $(. $tail:ident)*, $unit:literal, |$p:ident| $read:expr, $description:literal) => {
+    (
+        $name:literal,
+        $head:ident $(. $tail:ident)*,
+        $unit:literal,
+        |$p:ident| $read:expr,
+        $description:literal $(,)?
+    ) => {
         $crate::row::Row::parameter(
             $name,
             $crate::variable::VarType::Real,

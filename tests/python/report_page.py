@@ -30,6 +30,10 @@ CHROMIUM_ARGS = [
 ]
 
 
+# A case row's columns by name, as the page's data names them (`row_columns`): set by check_matrix.
+COL = {}
+
+
 def check(condition, message):
     if not condition:
         raise AssertionError(message)
@@ -49,7 +53,9 @@ def cell_centre(page, ix, iy):
 
 
 def cases_in_cell(data, a, b, ix, iy):
-    return [r for r in data["rows"] if not r[2] and r[3][a] == ix and r[3][b] == iy]
+    return [
+        r for r in data["rows"] if not r[COL["boundary"]] and r[COL["levels"]][a] == ix and r[COL["levels"]][b] == iy
+    ]
 
 
 def table_ids(page):
@@ -141,6 +147,7 @@ def check_calibration(page, data, shots):
 
 
 def check_matrix(page, data, shots):
+    COL.update({name: i for i, name in enumerate(data["row_columns"])})
     page.wait_for_selector("#heatmap .hm, #heatmap .heatmaplayer", state="attached", timeout=20000)
     page.screenshot(path=str(shots / "report.png"), full_page=False)
 
@@ -174,14 +181,14 @@ def check_matrix(page, data, shots):
     if estimator is not None:
         check(traces() == len(data["axes"][estimator]["levels"]), f"{traces()} scatter traces, not one per estimator")
     page.select_option("#scatter-colour", "pass")
-    outcomes = len({bool(r[7]) for r in data["rows"]})
+    outcomes = len({bool(r[COL["failed"]]) for r in data["rows"]})
     check(traces() == outcomes, f"{traces()} scatter traces coloured by outcome, not {outcomes}")
     drawn = sum(
         page.eval_on_selector_all(
             "#scatter .scatterlayer .trace", "t => t.map(x => x.querySelectorAll('.point').length)"
         )
     )
-    plotted = sum(1 for r in data["rows"] if r[5] is not None)
+    plotted = sum(1 for r in data["rows"] if r[COL["metrics"]] is not None)
     check(drawn == plotted, f"the scatter draws {drawn} points for {plotted} cases with metrics")
 
     # Sorting: the heatmap metric's column, ascending then descending.
@@ -196,16 +203,18 @@ def check_matrix(page, data, shots):
     check(values == sorted(values, reverse=True), f"not sorted descending: {values}")
 
     # Filtering: the failing cases only, then a numeric filter on the metric.
-    failing = [r[0] for r in data["rows"] if r[7]]
+    failing = [r[COL["id"]] for r in data["rows"] if r[COL["failed"]]]
     page.select_option("#filter-pass", "fail")
     check_shown(page, failing, "the fail filter")
     page.select_option("#filter-pass", "")
     index = [m["name"] for m in data["metrics"]].index(metric)
-    finite = sorted(r[5][index] for r in data["rows"] if r[5] is not None)
+    finite = sorted(r[COL["metrics"]][index] for r in data["rows"] if r[COL["metrics"]] is not None)
     bound = finite[len(finite) // 2]
     page.fill(f'#cases-table input[data-filter="{column}"]', f">{bound!r}")
     page.press(f'#cases-table input[data-filter="{column}"]', "Enter")
-    above = sorted(r[0] for r in data["rows"] if r[5] is not None and r[5][index] > bound)
+    above = sorted(
+        r[COL["id"]] for r in data["rows"] if r[COL["metrics"]] is not None and r[COL["metrics"]][index] > bound
+    )
     check_shown(page, above, f"the filter >{bound}")
     page.fill(f'#cases-table input[data-filter="{column}"]', "")
     page.press(f'#cases-table input[data-filter="{column}"]', "Enter")
@@ -217,7 +226,7 @@ def check_matrix(page, data, shots):
     page.fill('#cases-table input[data-filter="id"]', case)
     page.press('#cases-table input[data-filter="id"]', "Enter")
     # The id filter matches text: the case and its replicates (`{case}r1`), nothing else.
-    replicas = {r["id"] if isinstance(r, dict) else r[0] for r in data["rows"]}
+    replicas = {r[COL["id"]] for r in data["rows"]}
     expected = sorted(i for i in replicas if i == case or (i.startswith(case + "r") and i[len(case) + 1 :].isdigit()))
     check(sorted(table_ids(page)) == expected, f"the id filter {case} shows {table_ids(page)}, not {expected}")
     page.click(f'#cases-table tr[data-case="{case}"]')

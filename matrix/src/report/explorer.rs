@@ -25,6 +25,49 @@ pub const PAGE_ROWS: usize = 100_000;
 /// Most samples of one embedded trajectory: a longer one is thinned to every n-th sample (and the last).
 pub const MAX_SAMPLES: usize = 300;
 
+/// A case as report.html's script reads it: written as an array, to keep a page of a hundred thousand rows small,
+/// in the order of [`PageRow::COLUMNS`], which the page's data carries as `row_columns`: the script and its test
+/// find each field by that name, never by a position of their own.
+struct PageRow<'a> {
+    id: &'a str,
+    hash: &'a str,
+    /// A case of the boundary search rather than of the design.
+    boundary: bool,
+    /// The level of each axis, by index (none for a boundary case between levels).
+    levels: Vec<Option<usize>>,
+    /// Its values at the report's keys, as cases.csv writes them.
+    values: &'a [String],
+    /// Its metrics in `metrics` order, when it ran to the end.
+    metrics: Option<&'a [f64]>,
+    status: &'a str,
+    /// The criteria it fails.
+    failed: &'a [String],
+    message: &'a str,
+}
+
+impl PageRow<'_> {
+    /// The fields' names, in the order they are written.
+    const COLUMNS: [&'static str; 9] =
+        ["id", "hash", "boundary", "levels", "values", "metrics", "status", "failed", "message"];
+}
+
+impl serde::Serialize for PageRow<'_> {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeTuple;
+        let mut row = serializer.serialize_tuple(Self::COLUMNS.len())?;
+        row.serialize_element(self.id)?;
+        row.serialize_element(self.hash)?;
+        row.serialize_element(&self.boundary)?;
+        row.serialize_element(&self.levels)?;
+        row.serialize_element(self.values)?;
+        row.serialize_element(&self.metrics)?;
+        row.serialize_element(self.status)?;
+        row.serialize_element(self.failed)?;
+        row.serialize_element(self.message)?;
+        row.end()
+    }
+}
+
 /// The trajectory columns the case detail plots: path, tracking errors (eq. 6) and odometry drift.
 const TRAJECTORY_COLUMNS: [&str; 12] =
     ["t", "x", "y", "x_ref", "y_ref", "x_est", "y_est", "e1", "e2", "e3", "position_drift", "heading_drift"];
@@ -66,7 +109,7 @@ impl<'a> Explorer<'a> {
         })
     }
 
-    /// One case: `[id, hash, boundary, levels, values, metrics, status, failed, message]`.
+    /// One case, as a [`PageRow`].
     pub fn add(&mut self, line: &Line, boundary: bool) -> std::io::Result<()> {
         let case = line.case;
         if self.count == self.max_rows {
@@ -74,17 +117,17 @@ impl<'a> Explorer<'a> {
             return Ok(());
         }
         let levels: Vec<Option<usize>> = self.spec.axes.iter().map(|a| level_index(self.spec, a, case)).collect();
-        let row = json!([
-            case.id,
-            case.hash,
+        let row = PageRow {
+            id: &case.id,
+            hash: &case.hash,
             boundary,
             levels,
-            line.values,
-            line.metrics,
-            line.record.status.as_str(),
-            line.failed,
-            line.record.message,
-        ]);
+            values: &line.values,
+            metrics: line.metrics.as_deref(),
+            status: line.record.status.as_str(),
+            failed: &line.failed,
+            message: &line.record.message,
+        };
         if self.count > 0 {
             self.rows.write_all(b",\n")?;
         }
@@ -154,6 +197,7 @@ impl<'a> Explorer<'a> {
             "trajectory_columns": TRAJECTORY_COLUMNS,
             "trajectories": trajectories,
             "trajectories_left_out": self.trajectories_left_out,
+            "row_columns": PageRow::COLUMNS,
             "rows_left_out": if self.rows_left_out > 0 { self.count + self.rows_left_out } else { 0 },
             "max_rows": self.max_rows,
         }))
@@ -188,6 +232,34 @@ fn six_digits(v: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_page_row_holds_each_field_at_its_named_column() {
+        let (values, metrics, failed) = (vec!["0.2".to_string()], [0.5, 1.5], vec!["max_lateral_error".to_string()]);
+        let row = PageRow {
+            id: "c0003",
+            hash: "ab12",
+            boundary: true,
+            levels: vec![Some(2), None],
+            values: &values,
+            metrics: Some(&metrics),
+            status: "ok",
+            failed: &failed,
+            message: "why",
+        };
+        let written = serde_json::to_value(&row).unwrap();
+        let at = |name: &str| &written[PageRow::COLUMNS.iter().position(|c| *c == name).unwrap()];
+        assert_eq!(written.as_array().unwrap().len(), PageRow::COLUMNS.len());
+        assert_eq!((at("id"), at("hash"), at("boundary")), (&json!("c0003"), &json!("ab12"), &json!(true)));
+        assert_eq!(
+            (at("levels"), at("values"), at("metrics")),
+            (&json!([2, null]), &json!(["0.2"]), &json!([0.5, 1.5]))
+        );
+        assert_eq!(
+            (at("status"), at("failed"), at("message")),
+            (&json!("ok"), &json!(["max_lateral_error"]), &json!("why"))
+        );
+    }
 
     #[test]
     fn a_long_trajectory_is_thinned_and_keeps_its_last_sample() {

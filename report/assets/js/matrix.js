@@ -1,7 +1,9 @@
 // ---- the matrix ----------------------------------------------------------------------------------------
 
 // A row of DATA.rows: [id, hash, boundary, levels, values, metrics, status, failed, message].
-const ROW = { id: 0, hash: 1, boundary: 2, levels: 3, values: 4, metrics: 5, status: 6, failed: 7, message: 8 };
+// A case row's fields by name, at the columns the page's data names (`row_columns`, written by the matrix's
+// report/explorer.rs): the one place their order is set.
+const ROW = Object.fromEntries((DATA.row_columns || []).map((name, i) => [name, i]));
 
 function metricIndex(name) {
   return DATA.metrics.findIndex((m) => m.name === name);

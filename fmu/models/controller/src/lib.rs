@@ -274,8 +274,20 @@ pub static ROWS: &[ControllerRow] = &[
         gyrodometry (Borenstein and Feng 1996), 2 EKF over (x, y, theta, gyro bias and scale error, the counts' \
         quantisation)"
     ),
-    optional_parameter!("gyroLsbPerDps", gyro_lsb_per_dps, "", |p| p.gyro_lsb_per_dps.unwrap_or(IDEAL_GYRO_SCALE.0), "The gyro's output scale (LSB per deg/s), as AgvPlant's gyroLsbPerDps"),
-    optional_parameter!("gyroOutputRate", gyro_output_rate, "Hz", |p| p.gyro_output_rate.unwrap_or(IDEAL_GYRO_SCALE.1), "The gyro's output data rate, as AgvPlant's gyroOutputRate"),
+    optional_parameter!(
+        "gyroLsbPerDps",
+        gyro_lsb_per_dps,
+        "",
+        |p| p.gyro_lsb_per_dps.unwrap_or(IDEAL_GYRO_SCALE.0),
+        "The gyro's output scale (LSB per deg/s), as AgvPlant's gyroLsbPerDps",
+    ),
+    optional_parameter!(
+        "gyroOutputRate",
+        gyro_output_rate,
+        "Hz",
+        |p| p.gyro_output_rate.unwrap_or(IDEAL_GYRO_SCALE.1),
+        "The gyro's output data rate, as AgvPlant's gyroOutputRate",
+    ),
     real_parameter!(
         "gyrodometryThreshold",
         gyrodometry_threshold,
@@ -295,9 +307,21 @@ pub static ROWS: &[ControllerRow] = &[
         "m",
         "EKF: slip, the variance of a wheel's ground travel against its encoder's per metre travelled (m2/m)"
     ),
-    optional_parameter!("ekfGyroNoiseDensity", ekf_gyro_noise_density, "", |p| p.ekf_gyro_noise().noise_density, "EKF: the gyro's angle random walk (deg/s/sqrt(Hz)), as AgvPlant's gyroNoiseDensity"),
-    optional_parameter!("ekfBiasRandomWalk", ekf_bias_random_walk, "", |p| p.ekf_gyro_noise().bias_random_walk, "EKF: the gyro bias's random walk \
-        (deg/s/sqrt(s)): AgvPlant's gyroBiasInstability / 0.6174 * sqrt(2 / gyroBiasCorrelationTime)"),
+    optional_parameter!(
+        "ekfGyroNoiseDensity",
+        ekf_gyro_noise_density,
+        "",
+        |p| p.ekf_gyro_noise().noise_density,
+        "EKF: the gyro's angle random walk (deg/s/sqrt(Hz)), as AgvPlant's gyroNoiseDensity",
+    ),
+    optional_parameter!(
+        "ekfBiasRandomWalk",
+        ekf_bias_random_walk,
+        "",
+        |p| p.ekf_gyro_noise().bias_random_walk,
+        "EKF: the gyro bias's random walk (deg/s/sqrt(s)): AgvPlant's gyroBiasInstability / 0.6174 * sqrt(2 / \
+        gyroBiasCorrelationTime)",
+    ),
     option_parameter!(
         "gainSchedule",
         gain_schedule,
@@ -326,11 +350,22 @@ pub static ROWS: &[ControllerRow] = &[
     covariance!("varianceTheta", THETA, THETA, "rad2", "EKF covariance of theta"),
     covariance!("varianceBias", BIAS, BIAS, "rad2/s2", "EKF covariance of the gyro bias"),
     // Calibrated wheel radii (for example from agv calibrate): after the rows above, whose value references stay.
-    optional_parameter!("wheelRadiusRight", wheel_radius_right, "m", |p| p.geometry().radius_right, "Right wheel radius r_R as calibrated (start: \
-        wheelRadius's default; set, it overrides wheelRadius for the right \
-        wheel)"),
-    optional_parameter!("wheelRadiusLeft", wheel_radius_left, "m", |p| p.geometry().radius_left, "Left wheel radius r_L as calibrated (start: wheelRadius's default; set, it overrides wheelRadius for the left \
-        wheel)"),
+    optional_parameter!(
+        "wheelRadiusRight",
+        wheel_radius_right,
+        "m",
+        |p| p.geometry().radius_right,
+        "Right wheel radius r_R as calibrated (start: wheelRadius's default; set, it overrides wheelRadius for the \
+        right wheel)",
+    ),
+    optional_parameter!(
+        "wheelRadiusLeft",
+        wheel_radius_left,
+        "m",
+        |p| p.geometry().radius_left,
+        "Left wheel radius r_L as calibrated (start: wheelRadius's default; set, it overrides wheelRadius for the \
+        left wheel)",
+    ),
     // The speed profile: after the rows above, whose value references stay.
     option_parameter!(
         "speedProfile",
@@ -408,7 +443,13 @@ pub static ROWS: &[ControllerRow] = &[
         "EKF: the variance the filter expects of gyroInnovation; their NIS is gyroInnovation^2 / gyroInnovationVariance"
     ),
     // The EKF's gyro scale and slip gate: after the rows above, whose value references stay.
-    optional_parameter!("ekfGyroScaleSigma", ekf_gyro_scale_sigma, "", |p| p.ekf_gyro_noise().scale_sigma, "EKF: prior standard deviation of the gyro's scale error (fraction), as AgvPlant's |gyroScaleError|"),
+    optional_parameter!(
+        "ekfGyroScaleSigma",
+        ekf_gyro_scale_sigma,
+        "",
+        |p| p.ekf_gyro_noise().scale_sigma,
+        "EKF: prior standard deviation of the gyro's scale error (fraction), as AgvPlant's |gyroScaleError|",
+    ),
     real_parameter!(
         "ekfSlipGate",
         ekf_slip_gate,
