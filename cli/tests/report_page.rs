@@ -9,8 +9,9 @@ use common::{agv, stderr, temp};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// Twelve ideal-plant cases over estimator, k2 and the plant's wheel radius, with a boundary search on the
-/// radius: some fail, so trajectories are kept.
+/// Twenty-four ideal-plant cells over estimator, k2, the plant's wheel radius and the floor (a linked axis
+/// with a long name, which the ideal plant does not feel), with a boundary search on the radius: some fail, so trajectories are
+/// kept.
 const SPEC: &str = r#"
 replicates = 2
 [base]
@@ -19,6 +20,10 @@ plant = "ideal"
 "controller.estimator" = { values = ["encoders", "ekf"] }
 "controller.k2" = { values = [500.0, 4000.0] }
 "ideal_plant.wheel_radius" = { values = [0.051, 0.0512, 0.0515] }
+# A linked axis's name is long: its pass-rate table must still fit its column.
+[[linked]]
+keys = ["physics_plant.tire.mu_adhesion", "physics_plant.tire.mu_slide"]
+values = [[0.8, 0.6], [0.3, 0.22]]
 [criteria]
 final_goal_distance = 0.01
 final_position_drift = 0.01

@@ -47,11 +47,13 @@ fn a_seeded_tune_repeats_and_a_killed_one_resumes_to_the_same_result() {
     assert_eq!(report["history"].as_array().unwrap().len(), 12);
     let (paper, tuned) = (report["paper_pass_rate"].as_f64().unwrap(), report["tuned_pass_rate"].as_f64().unwrap());
     assert!(tuned >= paper && tuned > 0.0, "paper {paper}, tuned {tuned}");
-    let best = report["best"].as_array().unwrap();
-    assert_eq!(best.len(), 2);
+    // The best point and every evaluation's point are objects by scenario key, in the bounds' order.
+    let best = report["best"].as_object().unwrap();
+    assert_eq!(best.keys().collect::<Vec<_>>(), ["controller.k2", "controller.k3"]);
+    assert!(report["history"].as_array().unwrap().iter().all(|e| e["point"].as_object().is_some_and(|p| p.len() == 2)));
     assert!(report["holdout"].as_array().is_some_and(|h| h.len() == 2), "{}", report["holdout"]);
     let tuned_toml = std::fs::read_to_string(whole.join("tuned.toml")).unwrap();
-    assert!(tuned_toml.contains(&format!("k2 = {}", best[0][1])), "{tuned_toml}");
+    assert!(tuned_toml.contains(&format!("k2 = {}", best["controller.k2"])), "{tuned_toml}");
     assert!(whole.join("convergence.png").exists());
     // Again in the same folder: nothing new runs, the same bytes.
     let cases = lines(&whole.join("results.jsonl"));

@@ -112,11 +112,31 @@ def main(report, shots, chromium):
     print(f"report page ok: {done}; screenshots in {shots}")
 
 
+def check_tables_fit(page, what):
+    """At 1280 and 1400 px, no table is wider than what holds it (but the case table, whose box scrolls)."""
+    for width in (1280, 1400):
+        page.set_viewport_size({"width": width, "height": 1000})
+        wide = page.evaluate("""() => [...document.querySelectorAll("table")]
+                .filter(t => !t.closest(".table-wrap") && t.offsetParent !== null)
+                .filter(t => {
+                    // The room it has: its grid column's width in a grid, else its parent's box.
+                    const holder = t.parentElement, style = getComputedStyle(holder);
+                    const tracks = style.display === "grid" ? style.gridTemplateColumns.split(" ").map(parseFloat) : [];
+                    const room = tracks.length ? Math.min(...tracks) : holder.getBoundingClientRect().width;
+                    return t.getBoundingClientRect().width > room + 0.5;
+                })
+                .map(t => (t.id || t.querySelector("th")?.textContent || "a table") + ": " +
+                     Math.round(t.getBoundingClientRect().width) + " px")""")
+        check(not wide, f"{what}: tables wider than their column at {width} px: {wide}")
+    page.set_viewport_size({"width": 1400, "height": 1000})
+
+
 def run_checks(page, url, shots):
     page.goto(url, wait_until="load")
     page.wait_for_selector("main#app section", state="attached", timeout=20000)
     data = json.loads(page.eval_on_selector("#agv-data", "e => e.textContent"))
     kind = page.eval_on_selector("body", "b => b.dataset.kind")
+    check_tables_fit(page, kind)
     return {"matrix": check_matrix, "tune": check_tune, "calibration": check_calibration}[kind](page, data, shots)
 
 

@@ -30,7 +30,8 @@ const MISSION_CAP: f64 = 1e4;
 /// One evaluation: a point and how the matrix did with it.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Evaluation {
-    /// The searched keys' values.
+    /// The searched keys' values, in the bounds' order; tune.json writes them as an object by scenario key.
+    #[serde(serialize_with = "by_key")]
     pub point: Vec<(String, f64)>,
     /// Cases of the matrix.
     pub cases: usize,
@@ -44,10 +45,16 @@ pub struct Evaluation {
     pub objective: f64,
 }
 
+/// A point as an object of its values by scenario key (`{"controller.k2": 4000.0, ...}`), in the bounds' order.
+fn by_key<S: serde::Serializer>(point: &[(String, f64)], serializer: S) -> Result<S::Ok, S::Error> {
+    serializer.collect_map(point.iter().map(|(key, value)| (key, value)))
+}
+
 /// What `agv tune` reports (tune.json).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct TuneReport {
-    /// The best point by scenario key.
+    /// The best point by scenario key, in the bounds' order; tune.json writes it as an object.
+    #[serde(serialize_with = "by_key")]
     pub best: Vec<(String, f64)>,
     /// The matrix with its base's own gains (the paper's, unless the spec sets others).
     pub paper: Evaluation,

@@ -60,7 +60,17 @@ function matrixSummary() {
     el(
       "table",
       {},
-      el("thead", {}, el("tr", {}, el("th", {}, axis.axis), el("th", {}, "cases"), el("th", {}, "pass rate"))),
+      el(
+        "thead",
+        {},
+        el(
+          "tr",
+          {},
+          el("th", { class: "axis", title: axis.axis }, axis.axis),
+          el("th", {}, "cases"),
+          el("th", {}, "pass rate"),
+        ),
+      ),
       el(
         "tbody",
         {},

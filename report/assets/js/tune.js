@@ -8,12 +8,12 @@ function tunePage(app) {
     el(
       "tbody",
       {},
-      r.best.map(([k, v], i) =>
+      Object.entries(r.best).map(([k, v]) =>
         el(
           "tr",
           {},
           el("th", {}, k),
-          el("td", { class: "num" }, number(r.paper.point[i] ? r.paper.point[i][1] : null)),
+          el("td", { class: "num" }, number(r.paper.point[k] ?? null)),
           el("td", { class: "num" }, number(v)),
         ),
       ),
@@ -61,7 +61,11 @@ function tunePage(app) {
         name: "pass rate",
         x: n,
         y: r.history.map((e) => e.pass_rate),
-        text: r.history.map((e) => e.point.map(([k, v]) => `${k} = ${number(v)}`).join("<br>")),
+        text: r.history.map((e) =>
+          Object.entries(e.point)
+            .map(([k, v]) => `${k} = ${number(v)}`)
+            .join("<br>"),
+        ),
         hovertemplate: "evaluation %{x}: %{y:.1%}<br>%{text}<extra></extra>",
       },
       { type: "scatter", mode: "lines", name: "best so far", x: n, y: bestSoFar },
