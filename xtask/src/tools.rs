@@ -12,11 +12,22 @@ fn cache() -> PathBuf {
     })
 }
 
+/// Where the pinned sources are: `$AGV_SHARED_TOOLS`, else `shared/tools` beside the clone or beside a folder
+/// above it (a clone made deeper than the sources' sibling still finds them); `../shared/tools` when none has.
+fn sources() -> PathBuf {
+    if let Some(dir) = std::env::var_os("AGV_SHARED_TOOLS") {
+        return PathBuf::from(dir);
+    }
+    let root = root();
+    let found = root.ancestors().skip(1).map(|a| a.join("shared/tools")).find(|d| d.join("build-fcc.sh").exists());
+    found.unwrap_or_else(|| root.join("../shared/tools"))
+}
+
 /// The tools' programs as environment variables for the tests (`AGV_FCC`, `AGV_OMSIMULATOR`), built if need
 /// be; none where `../shared/tools` is absent (a user's clone), and the tests then say they are skipped; an
 /// error there under `AGV_REQUIRE_TOOLS=1` (CI).
 pub fn ensure() -> Result<Vec<(&'static str, PathBuf)>, String> {
-    let sources = root().join("../shared/tools");
+    let sources = sources();
     if !sources.join("build-fcc.sh").exists() {
         if std::env::var_os("AGV_REQUIRE_TOOLS").is_some_and(|v| v == "1") {
             return Err(format!("{} is absent, and AGV_REQUIRE_TOOLS=1 requires the tools", sources.display()));
