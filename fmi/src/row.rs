@@ -188,24 +188,51 @@ macro_rules! optional_parameter {
     };
 }
 
-/// An Integer parameter row of an option that the model codes as a number (`code()` and `from_code()` of
-/// `$option`): `option_parameter!("tireModel", tire.model, TireModel, "0 or 1", "...")`. A code outside the
-/// set is refused with `must be $allowed`.
+/// An Integer parameter row of a field held in another type: it reads as `$read` of the field (`|f|`, a
+/// reference to it) and takes a value `$parse` turns into the field (`|i|`, the Integer given), `None` refused
+/// with `must be $allowed`. [`option_parameter!`] and [`count_parameter!`] are the two kinds the models have.
 #[macro_export]
-macro_rules! option_parameter {
-    ($name:literal, $head:ident $(. $tail:ident)*, $option:ty, $allowed:literal, $description:literal) => {
+macro_rules! integer_parameter {
+    (
+        $name:literal,
+        $head:ident $(. $tail:ident)*,
+        |$f:ident| $read:expr,
+        |$i:ident| $parse:expr,
+        $allowed:literal,
+        $description:literal
+    ) => {
         $crate::row::Row::parameter(
             $name,
             $crate::variable::VarType::Integer,
             "",
             $description,
             concat!(stringify!($head) $(, ".", stringify!($tail))*),
-            &|p| $crate::variable::Value::Integer(p.$head $(.$tail)*.code()),
+            &|p| {
+                let $f = &p.$head $(.$tail)*;
+                $crate::variable::Value::Integer($read)
+            },
             &|p, v| {
-                let refused = $crate::row::FieldError { allowed: $allowed, got: v.integer() };
-                p.$head $(.$tail)* = <$option>::from_code(v.integer()).ok_or(refused)?;
+                let $i = v.integer();
+                p.$head $(.$tail)* = ($parse).ok_or($crate::row::FieldError { allowed: $allowed, got: $i })?;
                 Ok(())
             },
+        )
+    };
+}
+
+/// An Integer parameter row of an option that the model codes as a number (`code()` and `from_code()` of
+/// `$option`): `option_parameter!("tireModel", tire.model, TireModel, "0 or 1", "...")`. A code outside the
+/// set is refused with `must be $allowed`.
+#[macro_export]
+macro_rules! option_parameter {
+    ($name:literal, $head:ident $(. $tail:ident)*, $option:ty, $allowed:literal, $description:literal) => {
+        $crate::integer_parameter!(
+            $name,
+            $head $(. $tail)*,
+            |f| f.code(),
+            |i| <$option>::from_code(i),
+            $allowed,
+            $description
         )
     };
 }
@@ -216,18 +243,13 @@ macro_rules! option_parameter {
 #[macro_export]
 macro_rules! count_parameter {
     ($name:literal, $head:ident $(. $tail:ident)*, $int:ty, $allowed:literal, $description:literal) => {
-        $crate::row::Row::parameter(
+        $crate::integer_parameter!(
             $name,
-            $crate::variable::VarType::Integer,
-            "",
-            $description,
-            concat!(stringify!($head) $(, ".", stringify!($tail))*),
-            &|p| $crate::variable::Value::Integer(p.$head $(.$tail)* as i32),
-            &|p, v| {
-                let refused = $crate::row::FieldError { allowed: $allowed, got: v.integer() };
-                p.$head $(.$tail)* = <$int>::try_from(v.integer()).map_err(|_| refused)?;
-                Ok(())
-            },
+            $head $(. $tail)*,
+            |f| *f as i32,
+            |i| <$int>::try_from(i).ok(),
+            $allowed,
+            $description
         )
     };
 }
