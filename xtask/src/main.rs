@@ -90,6 +90,8 @@ fn lint(cargo: &str) -> Result<(), String> {
 }
 
 fn test(extra: &[String]) -> Result<(), String> {
+    // Under AGV_REQUIRE_TOOLS=1, a clone without the tools' sources fails now, not after the builds.
+    tools::require_sources()?;
     system::ensure()?;
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     lint(&cargo)?;

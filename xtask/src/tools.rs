@@ -23,15 +23,27 @@ fn sources() -> PathBuf {
     found.unwrap_or_else(|| root.join("../shared/tools"))
 }
 
+/// Fails under `AGV_REQUIRE_TOOLS=1` when the tools' sources are not found.
+pub fn require_sources() -> Result<(), String> {
+    let sources = sources();
+    if required() && !sources.join("build-fcc.sh").exists() {
+        return Err(format!("{} is absent, and AGV_REQUIRE_TOOLS=1 requires the tools", sources.display()));
+    }
+    Ok(())
+}
+
+/// True under `AGV_REQUIRE_TOOLS=1` (CI).
+fn required() -> bool {
+    std::env::var_os("AGV_REQUIRE_TOOLS").is_some_and(|v| v == "1")
+}
+
 /// The tools' programs as environment variables for the tests (`AGV_FCC`, `AGV_OMSIMULATOR`), built if need
 /// be; none where `../shared/tools` is absent (a user's clone), and the tests then say they are skipped; an
 /// error there under `AGV_REQUIRE_TOOLS=1` (CI).
 pub fn ensure() -> Result<Vec<(&'static str, PathBuf)>, String> {
     let sources = sources();
     if !sources.join("build-fcc.sh").exists() {
-        if std::env::var_os("AGV_REQUIRE_TOOLS").is_some_and(|v| v == "1") {
-            return Err(format!("{} is absent, and AGV_REQUIRE_TOOLS=1 requires the tools", sources.display()));
-        }
+        require_sources()?;
         eprintln!(
             "xtask: {} is absent: the Compliance Checker and OMSimulator tests will be skipped",
             sources.display()
