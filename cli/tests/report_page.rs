@@ -9,8 +9,8 @@ use common::{agv, stderr, temp};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// Twenty-four ideal-plant cells over estimator, k2, the plant's wheel radius and the floor (a linked axis
-/// with a long name, which the ideal plant does not feel), with a boundary search on the radius: some fail, so trajectories are
+/// Twenty-four ideal-plant cells over estimator, k2, the plant's wheel radius and the floor (a linked axis with a long
+/// name, which the ideal plant does not feel), with a boundary search on the radius: some fail, so trajectories are
 /// kept.
 const SPEC: &str = r#"
 replicates = 2
