@@ -12,14 +12,19 @@ fn cache() -> PathBuf {
     })
 }
 
+/// The workplace's shared folder, where a clone made elsewhere (a `mktemp -d` one) still finds the sources.
+const WORKPLACE_TOOLS: &str = "/work/shared/tools";
+
 /// Where the pinned sources are: `$AGV_SHARED_TOOLS`, else `shared/tools` beside the clone or beside a folder
-/// above it (a clone made deeper than the sources' sibling still finds them); `../shared/tools` when none has.
+/// above it (a clone made deeper than the sources' sibling still finds them), else [`WORKPLACE_TOOLS`];
+/// `../shared/tools` when none has them.
 fn sources() -> PathBuf {
     if let Some(dir) = std::env::var_os("AGV_SHARED_TOOLS") {
         return PathBuf::from(dir);
     }
     let root = root();
-    let found = root.ancestors().skip(1).map(|a| a.join("shared/tools")).find(|d| d.join("build-fcc.sh").exists());
+    let candidates = root.ancestors().skip(1).map(|a| a.join("shared/tools")).chain([PathBuf::from(WORKPLACE_TOOLS)]);
+    let found = candidates.into_iter().find(|d| d.join("build-fcc.sh").exists());
     found.unwrap_or_else(|| root.join("../shared/tools"))
 }
 
