@@ -98,10 +98,13 @@ pub struct MatrixArgs {
     /// Write the trajectories of these cases to OUT/trajectories/ID.csv.
     #[arg(long, value_enum, default_value = "none")]
     pub keep_trajectories: Keep,
+    /// Write each kept trajectory as an MCAP file for Foxglove too (OUT/trajectories/ID.mcap).
+    #[arg(long)]
+    pub mcap: bool,
     /// Print the built-in default spec and exit.
     #[arg(long)]
     pub print_default: bool,
-    /// Print a built-in spec and exit: the default, or a preset of README's tables (estimators, gyro_budget,
+    /// Print a built-in spec and exit: the default, or a preset of the book's tables (estimators, gyro_budget,
     /// gyro_grades, motion, ...).
     #[arg(long, value_name = "NAME", value_parser = PossibleValuesParser::new(PRESETS.iter().map(|(n, _)| *n)))]
     pub print_preset: Option<String>,
@@ -297,4 +300,8 @@ pub struct SimulateArgs {
     /// bands: OUT/consistency.csv, consistency.json, consistency.png.
     #[arg(long, value_name = "N", conflicts_with = "compare_estimators")]
     pub monte_carlo: Option<usize>,
+    /// Write the run as an MCAP file for Foxglove too: poses, the reference path, wheel speeds, slip, errors
+    /// and the estimator's states on typed topics.
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["compare_estimators", "compare_profiles", "monte_carlo"])]
+    pub mcap: Option<PathBuf>,
 }

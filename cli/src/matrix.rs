@@ -106,7 +106,8 @@ fn step(step: &MatrixStep) -> Result<(), Failure> {
         }
         MatrixStep::Verify { spec, out, jobs, force } => {
             let (text, spec) = spec_or_default(spec.as_deref())?;
-            let options = Options { out: out.clone(), jobs: *jobs, force: *force, keep: KeepTrajectories::None };
+            let options =
+                Options { out: out.clone(), jobs: *jobs, force: *force, keep: KeepTrajectories::None, mcap: false };
             print!("{}", agv_matrix::verify::verify(&spec, &text, &options, &NativeEngine)?);
             println!("wrote {}", out.display());
             Ok(())
@@ -140,7 +141,7 @@ pub fn matrix(args: &MatrixArgs) -> Result<(), Failure> {
     };
     let spec = Spec { max_cases: args.max_cases, ..spec };
     let engine = load_engine(&args.engine, &spec.controller_fmu)?;
-    let options = Options { out: args.out.clone(), jobs: args.jobs, force: args.force, keep };
+    let options = Options { out: args.out.clone(), jobs: args.jobs, force: args.force, keep, mcap: args.mcap };
     run_matrix(&spec, &text, &options, engine.as_ref())?;
     let summary = std::fs::read_to_string(args.out.join("report.md")).unwrap_or_default();
     println!("{}", summary.lines().nth(2).unwrap_or_default());

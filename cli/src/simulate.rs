@@ -116,6 +116,9 @@ pub fn simulate(args: &SimulateArgs) -> Result<(), Failure> {
     let summary = Summary::of(&run);
     log::write_files(&args.out, &run, &summary)
         .map_err(|e| Failure::run(format!("cannot write to {}: {e}", args.out.display())))?;
+    if let Some(file) = &args.mcap {
+        agv_sim::foxglove::write(file, &run).map_err(|e| Failure::run(format!("cannot write the MCAP log: {e}")))?;
+    }
     if !args.no_plots {
         run_plots::write_all(&args.out, &run).map_err(|e| Failure::run(format!("cannot draw plots: {e}")))?;
     }

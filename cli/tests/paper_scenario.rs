@@ -108,11 +108,12 @@ fn scenario_file_overrides_only_what_it_names() {
 }
 
 #[test]
-fn the_readme_scenario_example_is_valid() {
-    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../README.md")).unwrap();
-    let start = readme.find("```toml\n").expect("README has a TOML example") + 8;
-    let end = start + readme[start..].find("```").unwrap();
-    let scenario = Scenario::from_toml(&readme[start..end]).unwrap_or_else(|e| panic!("README example: {e}"));
+fn the_books_scenario_example_is_valid() {
+    let page = concat!(env!("CARGO_MANIFEST_DIR"), "/../book/src/getting-started.md");
+    let page = std::fs::read_to_string(page).unwrap();
+    let start = page.find("```toml\n").expect("getting-started.md has a TOML example") + 8;
+    let end = start + page[start..].find("```").unwrap();
+    let scenario = Scenario::from_toml(&page[start..end]).unwrap_or_else(|e| panic!("the book's example: {e}"));
     scenario.resolved().unwrap();
     assert_eq!(scenario.physics_plant.zones.len(), 1);
     assert_eq!(scenario.physics_plant.body.payload_mass, 20.0);

@@ -82,8 +82,8 @@ pub struct ControllerParams {
     pub standstill_time: f64,
     /// The EKF's slip noise: variance of a wheel's ground travel against its encoder's, per metre travelled
     /// (m^2/m). Default 1e-5: over the default matrix's floors, the value at which the best configuration (EKF,
-    /// damping schedule, ADIS16448 class) passes 100 of 108 cells, against 83 at 1e-7 and 98 at 1e-4 (README,
-    /// "Is the EKF consistent?"). The counts' quantisation is the filter's own state (see [`crate::ekf`]).
+    /// damping schedule, ADIS16448 class) passes 100 of 108 cells, against 83 at 1e-7 and 98 at 1e-4
+    /// (book/src/estimators.md, "Is the EKF consistent?"). The counts' quantisation is the filter's own state (see [`crate::ekf`]).
     pub ekf_encoder_noise: f64,
     /// The EKF's gyro angle random walk (deg/s/sqrt(Hz)); `None`: the gyro's, as the scenario's plant gives it,
     /// else 0 (the ideal grade's).
@@ -110,8 +110,8 @@ pub struct ControllerParams {
     /// default) or `limited`.
     pub speed_profile: SpeedProfile,
     /// Limited profile: largest acceleration along the path (m/s^2). Default 0.15: on a floor of mu 0.2 at
-    /// 0.2 m/s it keeps the start's odometry drift under 1 mm (0.25 gives 1.4 mm; see README, "Speed
-    /// profiles"), for 1 % more mission time on the paper's path at the paper's speed.
+    /// 0.2 m/s it keeps the start's odometry drift under 1 mm (0.25 gives 1.4 mm; see book/src/motion.md), for 1 %
+    /// more mission time on the paper's path at the paper's speed.
     pub max_acceleration: f64,
     /// Limited profile: largest deceleration along the path (m/s^2, positive). Default 0.15.
     pub max_deceleration: f64,

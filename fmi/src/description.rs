@@ -347,8 +347,28 @@ pub fn model_description(info: &ModelInfo, version: FmiVersion) -> String {
     }
 }
 
-/// The interface as a Markdown table, for the README (a test keeps the README's copy current).
-pub fn markdown_table(info: &ModelInfo) -> String {
+/// The model's reference page for the book (`book/src/fmus/reference/NAME.md`; `cargo xtask fmu` checks the
+/// committed copy): its description, documentation paragraphs, default experiment and variable table, in
+/// Markdown, from the same [`ModelInfo`] as the model description and `documentation/index.html`.
+pub fn reference_page(info: &ModelInfo) -> String {
+    let mut out = format!("# {}\n\n{}.\n\n", info.name, info.description);
+    for paragraph in info.documentation {
+        let _ = writeln!(out, "{}\n", markdown_text(paragraph));
+    }
+    let (start, stop, step) = (info.default_experiment)();
+    let _ = writeln!(out, "Default experiment: start {start} s, stop {stop} s, step {step} s.\n");
+    out.push_str("## Variables\n\nThe value reference of a variable is its row number, from 0.\n\n");
+    out.push_str(&markdown_table(info));
+    out
+}
+
+/// `text` with the characters Markdown would read as markup escaped.
+fn markdown_text(text: &str) -> String {
+    text.replace('|', "\\|").replace('*', "\\*").replace('_', "\\_").replace('<', "&lt;")
+}
+
+/// The interface as a Markdown table (the reference page's).
+fn markdown_table(info: &ModelInfo) -> String {
     let mut out = String::from(
         "| name | causality | type | start | unit | description |\n| --- | --- | --- | --- | --- | --- |\n",
     );
@@ -362,7 +382,7 @@ pub fn markdown_table(info: &ModelInfo) -> String {
             v.ty,
             start,
             v.unit,
-            v.description.replace('|', "\\|")
+            markdown_text(v.description)
         );
     }
     out

@@ -1,7 +1,7 @@
-//! The model descriptions against their tables: the shipped copies, the units, the README's variable tables
+//! The model descriptions against their tables: the shipped copies, the units, the book's reference pages
 //! and the ModelStructure.
 
-use agv_fmi::description::{fmi2, fmi3, markdown_table, model_description, FmiVersion};
+use agv_fmi::description::{fmi2, fmi3, model_description, reference_page, FmiVersion};
 use agv_fmi::variable::{Causality, UNITS};
 
 /// The model descriptions shipped in modelDescription/ are what the tables generate (run
@@ -32,13 +32,18 @@ fn every_unit_a_table_uses_is_defined() {
     }
 }
 
+/// The book's page of each model is what its table generates (`cargo xtask fmu --bless` rewrites it).
 #[test]
-fn readme_shows_the_current_variable_tables() {
-    let readme =
-        std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().join("README.md"))
-            .unwrap();
+fn the_books_reference_pages_are_the_tables() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().join("book/src/fmus/reference");
     for (_, info) in agv_fmu::models::all() {
-        assert!(readme.contains(&markdown_table(info)), "README.md lacks the current table of {}", info.name);
+        let path = root.join(format!("{}.md", info.name));
+        let page = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        assert!(
+            page == reference_page(info),
+            "{} differs from its table: run `cargo xtask fmu --bless`",
+            path.display()
+        );
     }
 }
 

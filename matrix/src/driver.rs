@@ -23,6 +23,8 @@ pub struct Options {
     pub force: bool,
     /// Which trajectories to keep.
     pub keep: KeepTrajectories,
+    /// Write each kept trajectory as an MCAP file too (DIR/trajectories/ID.mcap, for Foxglove).
+    pub mcap: bool,
 }
 
 /// Makes the folder `dir` and records the spec in it; refuses a folder of another spec unless `force`.
@@ -85,7 +87,8 @@ pub fn run_matrix(spec: &Spec, spec_text: &str, options: &Options, engine: &dyn 
     let spec = &spec.for_engine(engine);
     let design = held_design(spec)?;
     prepare(&options.out, options.force, spec_text)?;
-    let evaluator = Evaluator::new(spec, engine, &options.out.join("results.jsonl"), options.keep, &options.out)?;
+    let ledger = options.out.join("results.jsonl");
+    let evaluator = Evaluator::new(spec, engine, &ledger, options.keep, &options.out)?.with_mcap(options.mcap);
     let (mut total, mut missing, mut first) = (0usize, 0usize, None);
     for case in cases_of(spec, design.as_deref())? {
         let case = case?;

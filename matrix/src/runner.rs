@@ -71,6 +71,8 @@ pub struct Evaluator<'a> {
     ledger: Mutex<Ledger>,
     progress: Progress,
     trajectories: Option<(PathBuf, KeepTrajectories)>,
+    /// Write each kept trajectory as MCAP beside its CSV.
+    mcap: bool,
 }
 
 impl<'a> Evaluator<'a> {
@@ -92,7 +94,13 @@ impl<'a> Evaluator<'a> {
             ledger: Mutex::new(Ledger::open(ledger)?),
             progress: Progress::new(0),
             trajectories,
+            mcap: false,
         })
+    }
+
+    /// The evaluator, writing each kept trajectory as an MCAP file too (`ID.mcap` beside `ID.csv`) when `mcap`.
+    pub fn with_mcap(self, mcap: bool) -> Self {
+        Evaluator { mcap, ..self }
     }
 
     /// The progress display.
@@ -117,6 +125,10 @@ impl<'a> Evaluator<'a> {
             if *keep == KeepTrajectories::All || failing {
                 let file = dir.join(format!("{}.csv", case.id));
                 std::fs::write(&file, log::csv(run)).map_err(MatrixError::io(file.display()))?;
+                if self.mcap {
+                    let file = dir.join(format!("{}.mcap", case.id));
+                    agv_sim::foxglove::write(&file, run).map_err(MatrixError::io(file.display()))?;
+                }
             }
         }
         self.ledger.lock().expect("ledger lock").append(&record)?;

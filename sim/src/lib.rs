@@ -15,6 +15,7 @@ pub mod closed_loop;
 pub mod consistency;
 pub mod ensemble;
 pub mod error;
+pub mod foxglove;
 pub mod log;
 pub mod metrics;
 pub mod run;

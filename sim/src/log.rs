@@ -3,6 +3,7 @@
 
 use crate::metrics::pose_nees;
 use crate::run::Run;
+use crate::sample::Sample;
 use agv_controller::estimator::Estimator;
 use agv_controller::{ekf::BIAS, ekf::RADIUS_RATIO, ekf::SCALE, ekf::THETA, ekf::X, ekf::Y};
 use std::fmt::Write as _;
@@ -72,91 +73,140 @@ pub const ESTIMATOR_COLUMNS: [&str; 9] = [
 /// ([`crate::metrics::pose_nees`]; NaN where the covariance is singular).
 pub const EKF_COLUMNS: [&str; 5] = ["innovation", "innovation_variance", "nis", "slip_gated", "nees"];
 
+/// One logged value: a number, or a flag that the CSV writes as 0 or 1.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Cell {
+    /// A number, in the column's SI unit.
+    Real(f64),
+    /// A yes or no.
+    Flag(bool),
+}
+
+impl Cell {
+    /// The cell as a number: a flag is 0 or 1.
+    pub fn value(self) -> f64 {
+        match self {
+            Cell::Real(v) => v,
+            Cell::Flag(b) => f64::from(u8::from(b)),
+        }
+    }
+}
+
+/// Which column groups a run's log has.
+#[derive(Clone, Copy, Debug)]
+struct Groups {
+    physics: bool,
+    estimator: bool,
+    ekf: bool,
+}
+
+impl Groups {
+    fn of(run: &Run) -> Groups {
+        Groups {
+            physics: run.rows.first().is_some_and(|r| r.detail.is_some()),
+            estimator: run.scenario.controller.estimator.uses_gyro(),
+            ekf: run.scenario.controller.estimator == Estimator::Ekf,
+        }
+    }
+}
+
+/// The columns of `run`'s log, in order: the leading and extra ones, then those of the physics plant, the
+/// estimator and the EKF where the run has them.
+pub fn columns(run: &Run) -> Vec<&'static str> {
+    let g = Groups::of(run);
+    let groups: [(&[&'static str], bool); 5] = [
+        (&LEADING_COLUMNS, true),
+        (&EXTRA_COLUMNS, true),
+        (&PHYSICS_COLUMNS, g.physics),
+        (&ESTIMATOR_COLUMNS, g.estimator),
+        (&EKF_COLUMNS, g.ekf),
+    ];
+    groups.iter().filter(|(_, present)| *present).flat_map(|(names, _)| names.iter().copied()).collect()
+}
+
+/// The cells of every row of `run`, in the order of [`columns`].
+pub fn cells(run: &Run) -> Vec<Vec<Cell>> {
+    let g = Groups::of(run);
+    run.rows.iter().map(|row| row_cells(g, row)).collect()
+}
+
+fn row_cells(g: Groups, row: &Sample) -> Vec<Cell> {
+    let c = &row.control;
+    let real = Cell::Real;
+    let mut out: Vec<Cell> = [
+        c.time,
+        c.reference.pose.x,
+        c.reference.pose.y,
+        c.reference.pose.theta,
+        c.reference.speed,
+        c.reference.turn_rate,
+        row.truth.x,
+        row.truth.y,
+        row.truth.theta,
+        c.estimate.x,
+        c.estimate.y,
+        c.estimate.theta,
+        c.error.tangential,
+        c.error.lateral,
+        c.error.heading,
+        c.speed,
+        c.turn_rate,
+        c.wheel_commands.right,
+        c.wheel_commands.left,
+        c.lyapunov,
+    ]
+    .map(real)
+    .to_vec();
+    let drift = row.truth.distance(&c.estimate);
+    let heading_drift = row.truth.theta - c.estimate.theta;
+    out.extend([Cell::Flag(c.limits.any()), Cell::Flag(c.reference.finished), real(drift), real(heading_drift)]);
+    if let (true, Some(t)) = (g.physics, &row.detail) {
+        let (r, l) = (&t.wheels.right, &t.wheels.left);
+        let physics = [
+            r.slip_velocity,
+            l.slip_velocity,
+            r.slip_ratio,
+            l.slip_ratio,
+            r.slip_angle,
+            l.slip_angle,
+            r.current,
+            l.current,
+            r.voltage,
+            l.voltage,
+            t.castor_angle,
+            t.lateral_speed,
+        ];
+        out.extend(physics.map(real));
+    }
+    if g.estimator {
+        let variance = |i: usize| c.covariance[i][i];
+        let variances = [X, Y, THETA, BIAS, SCALE, RADIUS_RATIO].map(variance);
+        out.extend([c.bias, c.scale, c.radius_ratio].into_iter().chain(variances).map(real));
+    }
+    if g.ekf {
+        let i = &c.innovation;
+        let nis = i.nis().unwrap_or(0.0);
+        let nees = pose_nees(&row.truth, &c.estimate, &c.covariance).unwrap_or(f64::NAN);
+        out.extend([real(i.value), real(i.variance), real(nis), Cell::Flag(i.slip_gated), real(nees)]);
+    }
+    out
+}
+
 /// The CSV text of a run, one row per sample.
 pub fn csv(run: &Run) -> String {
     let mut out = String::with_capacity(run.rows.len() * 300);
-    out.push_str(&LEADING_COLUMNS.join(","));
-    let physics = run.rows.first().is_some_and(|r| r.detail.is_some());
-    let estimator = run.scenario.controller.estimator.uses_gyro();
-    let ekf = run.scenario.controller.estimator == Estimator::Ekf;
-    let extra = EXTRA_COLUMNS
-        .iter()
-        .chain(if physics { PHYSICS_COLUMNS.iter() } else { [].iter() })
-        .chain(if estimator { ESTIMATOR_COLUMNS.iter() } else { [].iter() })
-        .chain(if ekf { EKF_COLUMNS.iter() } else { [].iter() });
-    for c in extra {
-        out.push(',');
-        out.push_str(c);
-    }
+    out.push_str(&columns(run).join(","));
     out.push('\n');
-    for row in &run.rows {
-        let c = &row.control;
-        let values = [
-            c.time,
-            c.reference.pose.x,
-            c.reference.pose.y,
-            c.reference.pose.theta,
-            c.reference.speed,
-            c.reference.turn_rate,
-            row.truth.x,
-            row.truth.y,
-            row.truth.theta,
-            c.estimate.x,
-            c.estimate.y,
-            c.estimate.theta,
-            c.error.tangential,
-            c.error.lateral,
-            c.error.heading,
-            c.speed,
-            c.turn_rate,
-            c.wheel_commands.right,
-            c.wheel_commands.left,
-            c.lyapunov,
-        ];
-        for (i, v) in values.iter().enumerate() {
+    for row in cells(run) {
+        for (i, cell) in row.iter().enumerate() {
             if i > 0 {
                 out.push(',');
             }
             // Shortest text that reads back to the same f64.
-            let _ = write!(out, "{v:?}");
-        }
-        let drift = row.truth.distance(&c.estimate);
-        let heading_drift = row.truth.theta - c.estimate.theta;
-        let _ = write!(out, ",{},{},{drift:?},{heading_drift:?}", c.limits.any() as u8, c.reference.finished as u8);
-        if let Some(t) = &row.detail {
-            let (r, l) = (&t.wheels.right, &t.wheels.left);
-            for v in [
-                r.slip_velocity,
-                l.slip_velocity,
-                r.slip_ratio,
-                l.slip_ratio,
-                r.slip_angle,
-                l.slip_angle,
-                r.current,
-                l.current,
-                r.voltage,
-                l.voltage,
-                t.castor_angle,
-                t.lateral_speed,
-            ] {
-                let _ = write!(out, ",{v:?}");
-            }
-        }
-        if estimator {
-            let variance = |i: usize| c.covariance[i][i];
-            let variances = [X, Y, THETA, BIAS, SCALE, RADIUS_RATIO].map(variance);
-            for v in [c.bias, c.scale, c.radius_ratio].into_iter().chain(variances) {
-                let _ = write!(out, ",{v:?}");
-            }
-        }
-        if ekf {
-            let i = &c.innovation;
-            let nis = i.nis().unwrap_or(0.0);
-            let nees = pose_nees(&row.truth, &c.estimate, &c.covariance).unwrap_or(f64::NAN);
-            for v in [i.value, i.variance, nis] {
-                let _ = write!(out, ",{v:?}");
-            }
-            let _ = write!(out, ",{},{nees:?}", u8::from(i.slip_gated));
+            let _ = match cell {
+                Cell::Real(v) => write!(out, "{v:?}"),
+                Cell::Flag(b) => write!(out, "{}", u8::from(*b)),
+            };
         }
         out.push('\n');
     }

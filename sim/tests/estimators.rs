@@ -1,4 +1,4 @@
-//! The estimators on the physics plant with an ADIS16448-class gyro, on the README's two cases
+//! The estimators on the physics plant with an ADIS16448-class gyro, on the book's two cases (book/src/estimators.md)
 //! (`docs/scenarios`): the EKF cuts the 0.5 % radius case's final drift at least 5x, and the wet floor's heading
 //! and position drift; gyrodometry leaves the radius case as the encoders have it; the same seed gives the same run.
 

@@ -45,7 +45,7 @@ fn matrix(name: &str, text: &str, engine: EngineChoice) -> Result<PathBuf, Matri
             Box::new(FmuEngine::new(&options).map_err(|e| MatrixError::input("the fmu engine", e.to_string()))?)
         }
     };
-    let options = Options { out: out.clone(), jobs: 2, force: false, keep: KeepTrajectories::All };
+    let options = Options { out: out.clone(), jobs: 2, force: false, keep: KeepTrajectories::All, mcap: false };
     run_matrix(&spec, text, &options, engine.as_ref()).map(|()| out)
 }
 

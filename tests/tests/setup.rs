@@ -1,5 +1,5 @@
 //! The fresh-machine set-up: `cargo xtask` must build before libclang is installed, because it is what installs
-//! it; so nothing in xtask's dependency tree may run bindgen. Nor in the default build of `agv` (the README's
+//! it; so nothing in xtask's dependency tree may run bindgen. Nor in the default build of `agv` (the book's
 //! first command): its fmu engine, which needs the `fmi` crate, is behind the feature `fmu-engine`.
 
 use std::process::Command;

@@ -50,7 +50,8 @@ fn generate_files(cargo: &str, files: &Path) -> Result<Vec<(String, String)>, St
         .collect()
 }
 
-/// What to do with modelDescription/<name>.<suffix>.xml, the descriptions committed beside the tables.
+/// What to do with the files committed beside the tables and generated from them: modelDescription/<name>.<suffix>.xml
+/// and the book's book/src/fmus/reference/<name>.md.
 #[derive(Clone, Copy, PartialEq)]
 pub enum Shipped {
     /// Fail when one differs from what its table generates (`cargo xtask test`, `cargo xtask fmu`).
@@ -59,17 +60,17 @@ pub enum Shipped {
     Bless,
 }
 
-/// Checks (or, blessing, rewrites) modelDescription/<name>.<suffix>.xml against the XML its table generates;
-/// returns the shipped file's path when it differs and is left as it is.
-fn shipped(name: &str, suffix: &str, xml: &[u8], mode: Shipped) -> Result<Option<PathBuf>, String> {
-    let path = root().join("modelDescription").join(format!("{name}.{suffix}.xml"));
-    if std::fs::read(&path).ok().as_deref() == Some(xml) {
+/// Checks (or, blessing, rewrites) the committed file at `path` (under the root) against what its table
+/// generates; returns the file's path when it differs and is left as it is.
+fn shipped(path: &str, generated: &[u8], mode: Shipped) -> Result<Option<PathBuf>, String> {
+    let path = root().join(path);
+    if std::fs::read(&path).ok().as_deref() == Some(generated) {
         return Ok(None);
     }
     if mode == Shipped::Check {
         return Ok(Some(path));
     }
-    std::fs::write(&path, xml).map_err(|e| format!("{}: {e}", path.display()))?;
+    std::fs::write(&path, generated).map_err(|e| format!("{}: {e}", path.display()))?;
     eprintln!("xtask: blessed {} (commit it)", path.display());
     Ok(None)
 }
@@ -115,9 +116,11 @@ pub fn build(python: &Path, mode: Shipped) -> Result<(), String> {
         let library = format!("lib{}.so", package.replace('-', "_"));
         let library = read(&target.join("x86_64-unknown-linux-gnu/release").join(library))?;
         let documentation = read(&files.join(format!("{name}.html")))?;
+        let page = read(&files.join(format!("{name}.md")))?;
+        stale.extend(shipped(&format!("book/src/fmus/reference/{name}.md"), &page, mode)?);
         for (folder, suffix, platform) in VERSIONS {
             let xml = read(&files.join(format!("{name}.{suffix}.xml")))?;
-            stale.extend(shipped(name, suffix, &xml, mode)?);
+            stale.extend(shipped(&format!("modelDescription/{name}.{suffix}.xml"), &xml, mode)?);
             let fmu = target.join("fmu").join(folder).join(format!("{name}.fmu"));
             let entries = [
                 ("modelDescription.xml".to_string(), xml),
@@ -138,7 +141,7 @@ pub fn build(python: &Path, mode: Shipped) -> Result<(), String> {
     }
     let list: Vec<String> = stale.iter().map(|p| p.display().to_string()).collect();
     Err(format!(
-        "the shipped model descriptions differ from their tables: {}; \
+        "the shipped model descriptions or reference pages differ from their tables: {}; \
          if the table's change is meant, run `cargo xtask fmu --bless` and commit them",
         list.join(", ")
     ))

@@ -8,10 +8,13 @@
 //!   (once), checks the shipped model descriptions against their tables, and runs every test of the workspace.
 //! - `cargo xtask fmu`: builds the release FMUs into target/fmu/ and fails if a shipped model description
 //!   (modelDescription/) differs from its table; `cargo xtask fmu --bless` rewrites the ones that differ.
+//! - `cargo xtask book`: builds the book (book/) into target/book with the pinned mdBook (installed into
+//!   ~/.cache/agv-tools when missing) and fails on a broken internal link; `cargo xtask test` does it too.
 //! - `cargo xtask bench`: runs the benchmarks and prints their table with real-time factors.
 //! - `cargo xtask vendor`: installs report.html's charting library from its lockfile and copies its bundle.
 
 mod bench;
+mod book;
 mod fmu;
 mod memory;
 mod page;
@@ -37,10 +40,11 @@ fn main() -> ExitCode {
             mode.and_then(|mode| system::ensure().and_then(|_| venv::ensure()).and_then(|p| fmu::build(&p, mode)))
         }
         Some("test") => test(&args[1..]),
+        Some("book") => book::build(&std::env::var("CARGO").unwrap_or_else(|_| "cargo".into())),
         Some("bench") => bench::bench(),
         Some("vendor") => vendor::vendor(false),
-        _ => Err("usage: cargo xtask fmu [--bless] | cargo xtask test [cargo test args] | cargo xtask bench | cargo \
-                xtask vendor"
+        _ => Err("usage: cargo xtask fmu [--bless] | cargo xtask test [cargo test args] | cargo xtask book | \
+                cargo xtask bench | cargo xtask vendor"
             .to_string()),
     };
     match result {
@@ -100,6 +104,7 @@ fn test(extra: &[String]) -> Result<(), String> {
     } else {
         eprintln!("xtask: npm not found: the embedded plotly.js is not checked against its lockfile");
     }
+    book::build(&cargo)?;
     let python = venv::ensure()?;
     fmu::build(&python, fmu::Shipped::Check)?;
     wheel::build_and_install(&python)?;

@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use std::process::Command;
 
 /// Where the builds are kept: $AGV_TOOLS_CACHE, else ~/.cache/agv-tools.
-fn cache() -> PathBuf {
+pub fn cache() -> PathBuf {
     std::env::var_os("AGV_TOOLS_CACHE").map(PathBuf::from).unwrap_or_else(|| {
         PathBuf::from(std::env::var_os("HOME").unwrap_or_else(|| "/tmp".into())).join(".cache/agv-tools")
     })

@@ -1,5 +1,5 @@
 //! `agv-fmu-files DIR`: writes every model's FMI 2 and 3 model description and documentation page into DIR,
-//! the variable table of each as README.md shows it (`NAME.md`), with `models.tsv` (library package, model name per
+//! the book's reference page of each (`NAME.md`, as `book/src/fmus/reference/` holds it), with `models.tsv` (library package, model name per
 //! line), and the text files of AgvClosedLoop.ssp into DIR/ssp. `cargo xtask fmu` runs it after making sure libclang is
 //! there, so that xtask itself builds without it (this crate's fmi-sys runs bindgen).
 
@@ -18,8 +18,7 @@ fn write_all(dir: &std::path::Path) -> std::io::Result<()> {
             )?;
         }
         std::fs::write(dir.join(format!("{}.html", info.name)), description::documentation(info))?;
-        // The variable table as README.md shows it.
-        std::fs::write(dir.join(format!("{}.md", info.name)), description::markdown_table(info))?;
+        std::fs::write(dir.join(format!("{}.md", info.name)), description::reference_page(info))?;
         manifest.push_str(&format!("{package}\t{}\n", info.name));
     }
     std::fs::write(dir.join("models.tsv"), manifest)?;

@@ -179,7 +179,7 @@ pub struct SpeedLoop {
     pub period: f64,
     /// Proportional gain (V per rad/s of wheel speed): 20, for a closed loop of about 8 ms. The notes' 5
     /// (about 31 ms) leaves the paper's k2 = 4000 lateral loop too little phase margin: it oscillates on the
-    /// curved part of the paper's path (see README).
+    /// curved part of the paper's path (see the book's physics/drift.md).
     pub kp: f64,
     /// Integral time (s): 0.286 = J / B of a 20 kg robot on one drive, cancelling the mechanical pole.
     pub integral_time: f64,

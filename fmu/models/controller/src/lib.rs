@@ -516,6 +516,8 @@ const DOCUMENTATION: &[&str] = &[
             sees no delay, a Jacobi master one communication step. Between sample instants the outputs hold. Choose \
             the communication step equal to sampleTime (or a divisor of it) so that every sample sees fresh counts.",
     "Parameters are fixed: set them before exitInitializationMode, where they are checked.",
+    "Integer codes: odometryMethod 0 Euler (eq. 13), 1 midpoint, 2 exact arc; limitMode 0 clip, 1 scale. eta1 and \
+            eta2 start at |AB| of the default poses: set them when you move the start or goal.",
 ];
 
 /// AgvController's state: the sampled controller, the output of its last sample and where its clock starts.
