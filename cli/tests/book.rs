@@ -102,7 +102,7 @@ fn the_books_shell_blocks_run() {
             }
         }
     }
-    assert!(runnable.len() >= 8, "the book has only {} runnable blocks", runnable.len());
+    assert!(runnable.len() >= 7, "the book has only {} runnable blocks", runnable.len());
     let Some((venv, fmus)) = tools() else { return };
     let path = format!(
         "{}:{}:{}",

@@ -83,7 +83,8 @@ pub struct ControllerParams {
     /// The EKF's slip noise: variance of a wheel's ground travel against its encoder's, per metre travelled
     /// (m^2/m). Default 1e-5: over the default matrix's floors, the value at which the best configuration (EKF,
     /// damping schedule, ADIS16448 class) passes 100 of 108 cells, against 83 at 1e-7 and 98 at 1e-4
-    /// (book/src/estimators.md, "Is the EKF consistent?"). The counts' quantisation is the filter's own state (see [`crate::ekf`]).
+    /// (book/src/estimators.md, "Is the EKF consistent?"). The counts' quantisation is the filter's own state
+    /// (see [`crate::ekf`]).
     pub ekf_encoder_noise: f64,
     /// The EKF's gyro angle random walk (deg/s/sqrt(Hz)); `None`: the gyro's, as the scenario's plant gives it,
     /// else 0 (the ideal grade's).

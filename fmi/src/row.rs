@@ -1,6 +1,6 @@
 //! A row of a model's variable table: what the FMI layer publishes of one variable and how its value moves to
-//! and from the model. A model has one table of rows; the model description, the documentation, the book's reference pages
-//! variable tables and get/set dispatch are all made from it, so a variable's order, name, start value and
+//! and from the model. A model has one table of rows; the model description, the documentation, the book's
+//! reference page and get/set dispatch are all made from it, so a variable's order, name, start value and
 //! field are written once.
 
 use crate::variable::{Causality, Value, VarType, Variability};

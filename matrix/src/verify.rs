@@ -3,8 +3,9 @@
 //! matrix), then compared. Per case: each criterion's metric at the three steps, its change against the finest,
 //! and whether the verdict holds; per cell, with replicates: the pass probability and each metric's median at
 //! the three steps. The finest step stands for the converged solution: a 4x finer step (the step at which the
-//! physics plant's paper-case ensemble stops moving, `plant/examples/step_study.rs` and book/src/physics/verification.md). The spec's
-//! boundary search is left out of the three runs: it would bisect along other paths at each step.
+//! physics plant's paper-case ensemble stops moving, `plant/examples/step_study.rs` and
+//! book/src/physics/verification.md). The spec's boundary search is left out of the three runs: it would
+//! bisect along other paths at each step.
 
 use crate::driver::{run_matrix, Options};
 use crate::engine::Engine;

@@ -93,28 +93,38 @@ fn lint(cargo: &str) -> Result<(), String> {
     ]))
 }
 
+/// Runs `step`, then says how long it took (so that a slow CI run shows where its time went).
+fn timed<T>(name: &str, step: impl FnOnce() -> Result<T, String>) -> Result<T, String> {
+    let start = std::time::Instant::now();
+    let result = step();
+    eprintln!("xtask: {name}: {:.0} s", start.elapsed().as_secs_f64());
+    result
+}
+
 fn test(extra: &[String]) -> Result<(), String> {
     // Under AGV_REQUIRE_TOOLS=1, a clone without the tools' sources fails now, not after the builds.
     tools::require_sources()?;
-    system::ensure()?;
+    timed("system packages", system::ensure)?;
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    lint(&cargo)?;
+    timed("format, width and clippy", || lint(&cargo))?;
     if vendor::has_npm() {
-        vendor::vendor(true)?;
+        timed("plotly.js against its lockfile", || vendor::vendor(true))?;
     } else {
         eprintln!("xtask: npm not found: the embedded plotly.js is not checked against its lockfile");
     }
-    book::build(&cargo)?;
-    let python = venv::ensure()?;
-    fmu::build(&python, fmu::Shipped::Check)?;
-    wheel::build_and_install(&python)?;
-    let tools = tools::ensure()?;
-    run(Command::new(cargo)
-        .current_dir(root())
-        .args(["test", "--workspace"])
-        .args(extra)
-        .env("AGV_PYTHON", python)
-        .env("AGV_FMU_DIR", target_dir().join("fmu"))
-        .env("AGV_CHROMIUM", system::CHROMIUM)
-        .envs(tools))
+    timed("the book", || book::build(&cargo))?;
+    let python = timed("the venv", venv::ensure)?;
+    timed("the FMUs", || fmu::build(&python, fmu::Shipped::Check))?;
+    timed("the wheel", || wheel::build_and_install(&python))?;
+    let tools = timed("the external tools", tools::ensure)?;
+    timed("cargo test", || {
+        run(Command::new(cargo)
+            .current_dir(root())
+            .args(["test", "--workspace"])
+            .args(extra)
+            .env("AGV_PYTHON", &python)
+            .env("AGV_FMU_DIR", target_dir().join("fmu"))
+            .env("AGV_CHROMIUM", system::CHROMIUM)
+            .envs(tools))
+    })
 }

@@ -1,5 +1,8 @@
 //! The `agv-matrix` wheel (python/): the Dask driver and the `agv` binary, built with maturin and installed
-//! into the test venv, as a user's `pip install ./python` would.
+//! into the test venv, as a user's `pip install ./python` would, but with the dev profile that `cargo test`
+//! builds too (optimised, with debug assertions): a release build here would compile the whole tree once
+//! more with fat LTO for no test's sake, since the Dask test compares the wheel's results with the test
+//! build's `agv` to the byte whatever the profile.
 
 use crate::{root, run};
 use std::path::Path;
@@ -12,7 +15,7 @@ pub fn build_and_install(python: &Path) -> Result<(), String> {
     let _ = std::fs::remove_dir_all(&wheels);
     run(Command::new(bin.join("maturin"))
         .current_dir(root().join("python"))
-        .args(["build", "--release", "--quiet", "--out"])
+        .args(["build", "--profile", "dev", "--quiet", "--out"])
         .arg(&wheels))?;
     let wheel = std::fs::read_dir(&wheels)
         .map_err(|e| format!("{}: {e}", wheels.display()))?
