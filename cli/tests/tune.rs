@@ -160,3 +160,43 @@ fn the_duration_objective_finds_a_quicker_mission_that_still_passes() {
         }
     }
 }
+
+/// A raced tune (`[tune] race = true`) of 12 ideal-plant cases: the same bytes with 1 and 2 jobs and after a
+/// resume, fewer cases run than unraced, dropped points marked `raced` with fewer cases, and the best has run
+/// every case.
+#[test]
+fn a_raced_tune_runs_fewer_cases_and_repeats_to_the_byte() {
+    let root = temp("tune-race");
+    let spec_text = SPEC
+        .replace(
+            "\"controller.k1\" = { values = [3.0, 9.0] }",
+            "\"controller.k1\" = { values = [3.0, 6.0, 9.0, 12.0] }",
+        )
+        .replace("budget = 12", "budget = 12\nrace = true");
+    let (raced_spec, plain_spec) = (root.join("raced.toml"), root.join("plain.toml"));
+    std::fs::write(&raced_spec, &spec_text).unwrap();
+    std::fs::write(&plain_spec, spec_text.replace("race = true", "")).unwrap();
+    let run = |spec: &std::path::Path, out: &str, jobs: &str| {
+        let out = root.join(out);
+        let result = agv(&["tune", spec.to_str().unwrap(), "--out", out.to_str().unwrap(), "--jobs", jobs]);
+        assert!(result.status.success(), "{}", stderr(&result));
+        out
+    };
+    let (one, two, plain) =
+        (run(&raced_spec, "one", "1"), run(&raced_spec, "two", "2"), run(&plain_spec, "plain", "2"));
+    let bytes = |dir: &std::path::Path| std::fs::read(dir.join("tune.json")).unwrap();
+    assert!(bytes(&one) == bytes(&two), "a raced tune differs between 1 and 2 jobs");
+    let report: serde_json::Value = serde_json::from_slice(&bytes(&one)).unwrap();
+    let history = report["history"].as_array().unwrap();
+    let dropped: Vec<_> = history.iter().filter(|e| e["raced"] == true).collect();
+    assert!(!dropped.is_empty(), "no point was dropped");
+    assert!(dropped.iter().all(|e| e["cases"].as_u64().unwrap() < 12), "a dropped point ran every case");
+    assert_eq!(report["tuned"]["cases"], 12, "the best ran every case");
+    assert!(report["tuned"].get("raced").is_none());
+    assert!(lines(&one.join("results.jsonl")) < lines(&plain.join("results.jsonl")), "racing ran as many cases");
+    // Resumed in the same folder: nothing new runs, the same bytes.
+    let before = lines(&one.join("results.jsonl"));
+    run(&raced_spec, "one", "2");
+    assert_eq!(lines(&one.join("results.jsonl")), before);
+    assert!(bytes(&one) == bytes(&two));
+}

@@ -120,22 +120,41 @@ fn dependency_lists(deps: &[u32], base: u32) -> (String, String) {
     (indices.join(" "), vec!["dependent"; deps.len()].join(" "))
 }
 
+/// Opens `<fmiModelDescription>` of FMI `version`, whose instance token attribute is `token_name` (FMI 2's
+/// `guid`, FMI 3's `instantiationToken`), with `more` after the attributes both versions have.
+fn open_description(doc: &mut Document, info: &ModelInfo, version: &str, token_name: &str, more: &[(&str, &str)]) {
+    let token = info.token();
+    let mut attributes = vec![
+        ("fmiVersion", version),
+        ("modelName", info.name),
+        (token_name, &token),
+        ("description", info.description),
+        ("generationTool", "agv cargo xtask fmu"),
+        ("variableNamingConvention", "flat"),
+    ];
+    attributes.extend_from_slice(more);
+    doc.open("fmiModelDescription", &attributes);
+}
+
+/// The attributes a variable has in both versions, in order: name, value reference `reference`, causality,
+/// variability and, for an output, `initial`.
+fn variable_attributes<'a>(v: &'a Variable, reference: &'a str) -> Vec<(&'a str, &'a str)> {
+    let mut attributes = vec![
+        ("name", v.name),
+        ("valueReference", reference),
+        ("causality", v.causality.name()),
+        ("variability", variability(v)),
+    ];
+    if v.causality == Causality::Output {
+        attributes.push(("initial", "calculated"));
+    }
+    attributes
+}
+
 /// The FMI 2.0 model description.
 pub fn fmi2(info: &ModelInfo) -> String {
     let mut doc = Document::new();
-    let token = info.token();
-    doc.open(
-        "fmiModelDescription",
-        &[
-            ("fmiVersion", "2.0"),
-            ("modelName", info.name),
-            ("guid", &token),
-            ("description", info.description),
-            ("generationTool", "agv cargo xtask fmu"),
-            ("variableNamingConvention", "flat"),
-            ("numberOfEventIndicators", "0"),
-        ],
-    );
+    open_description(&mut doc, info, "2.0", "guid", &[("numberOfEventIndicators", "0")]);
     doc.empty(
         "CoSimulation",
         &[
@@ -154,15 +173,7 @@ pub fn fmi2(info: &ModelInfo) -> String {
     for (vr, v) in info.variables.iter().enumerate() {
         doc.comment(&format!(" index {} ", vr + 1));
         let reference = vr.to_string();
-        let mut attributes = vec![
-            ("name", v.name),
-            ("valueReference", reference.as_str()),
-            ("causality", v.causality.name()),
-            ("variability", variability(v)),
-        ];
-        if v.causality == Causality::Output {
-            attributes.push(("initial", "calculated"));
-        }
+        let mut attributes = variable_attributes(v, &reference);
         attributes.push(("description", v.description));
         doc.open("ScalarVariable", &attributes);
         let start = start_value(v);
@@ -210,18 +221,7 @@ fn initial_dependencies(info: &ModelInfo, output: &Variable) -> Vec<u32> {
 /// The FMI 3.0 model description.
 pub fn fmi3(info: &ModelInfo) -> String {
     let mut doc = Document::new();
-    let token = info.token();
-    doc.open(
-        "fmiModelDescription",
-        &[
-            ("fmiVersion", "3.0"),
-            ("modelName", info.name),
-            ("instantiationToken", &token),
-            ("description", info.description),
-            ("generationTool", "agv cargo xtask fmu"),
-            ("variableNamingConvention", "flat"),
-        ],
-    );
+    open_description(&mut doc, info, "3.0", "instantiationToken", &[]);
     doc.empty(
         "CoSimulation",
         &[
@@ -264,15 +264,7 @@ pub fn fmi3(info: &ModelInfo) -> String {
             VarType::Boolean => "Boolean",
         };
         let (reference, start, declared) = (Numbering::Fmi3.vr(vr).to_string(), start_value(v), type_name(v.unit));
-        let mut attributes = vec![
-            ("name", v.name),
-            ("valueReference", reference.as_str()),
-            ("causality", v.causality.name()),
-            ("variability", variability(v)),
-        ];
-        if v.causality == Causality::Output {
-            attributes.push(("initial", "calculated"));
-        }
+        let mut attributes = variable_attributes(v, &reference);
         if let Some(start) = &start {
             attributes.push(("start", start));
         }

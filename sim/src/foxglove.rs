@@ -52,26 +52,8 @@ const NUMBER_TOPICS: [NumberTopic; 7] = [
         ],
     },
     NumberTopic { topic: "/drift", schema: "agv.Drift", columns: &["position_drift", "heading_drift"] },
-    NumberTopic {
-        topic: "/estimator",
-        schema: "agv.Estimator",
-        columns: &[
-            "gyro_bias",
-            "gyro_scale",
-            "radius_ratio",
-            "var_x",
-            "var_y",
-            "var_theta",
-            "var_bias",
-            "var_scale",
-            "var_radius_ratio",
-        ],
-    },
-    NumberTopic {
-        topic: "/ekf",
-        schema: "agv.EkfInnovation",
-        columns: &["innovation", "innovation_variance", "nis", "slip_gated", "nees"],
-    },
+    NumberTopic { topic: "/estimator", schema: "agv.Estimator", columns: &log::ESTIMATOR_COLUMNS },
+    NumberTopic { topic: "/ekf", schema: "agv.EkfInnovation", columns: &log::EKF_COLUMNS },
 ];
 
 /// The pose topics: topic, and the log's x, y and heading columns of that pose.

@@ -4,6 +4,7 @@
 
 pub mod error;
 pub mod files;
+pub mod race;
 pub mod search;
 pub mod spec;
 

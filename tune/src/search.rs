@@ -1,6 +1,6 @@
 //! The search: CMA-ES over the unit cube of the bounds (a decade or more on a log scale), each point one run of
-//! the matrix's design cases through the ledger, so that a case already run (by this tune, a killed one, or
-//! another) is read back, not run again. The objective is the failure rate, ties broken by the worst final goal
+//! the matrix's design cases (or, racing, of as many as it takes to drop it: [`crate::race`]) through the
+//! ledger, so that a case already run (by this tune, a killed one, or another) is read back, not run again. The objective is the failure rate, ties broken by the worst final goal
 //! distance: (1 - pass rate) + 1e-4 min(worst, 10 m) / 1 m, which no pass-rate step of a matrix under 1000
 //! cases can overturn. With `objective = "duration"` a point that passes every case scores its slowest case's
 //! mission time, min(t, 10^4 s) / 10^4 s, in [0, 1], and any other point 1 plus the failure objective: every
@@ -8,6 +8,7 @@
 //! so the scale does not matter). A point outside the cube is evaluated at its clip, plus its squared distance.
 
 use crate::error::TuneError;
+use crate::race::{self, Tally};
 use crate::spec::{Bound, Objective, TuneSpec};
 use agv_matrix::case::Case;
 use agv_matrix::engine::Engine;
@@ -21,19 +22,13 @@ use rayon::prelude::*;
 use serde::Serialize;
 use std::path::Path;
 
-/// Worst final goal distance (m) that the objective counts: a run that went 10 m off is as bad as any.
-const WORST_CAP: f64 = 10.0;
-
-/// Mission time (s) that the duration objective counts.
-const MISSION_CAP: f64 = 1e4;
-
 /// One evaluation: a point and how the matrix did with it.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Evaluation {
     /// The searched keys' values, in the bounds' order; tune.json writes them as an object by scenario key.
     #[serde(serialize_with = "by_key")]
     pub point: Vec<(String, f64)>,
-    /// Cases of the matrix.
+    /// Cases of the matrix that ran: all of them, unless the race dropped the point (`raced`).
     pub cases: usize,
     /// Share of them that pass.
     pub pass_rate: f64,
@@ -41,8 +36,12 @@ pub struct Evaluation {
     pub worst_final_goal_distance: f64,
     /// The longest mission time (s, the `mission_time` metric); a case that did not run counts as infinite.
     pub worst_mission_time: f64,
-    /// The objective CMA-ES minimised.
+    /// The objective CMA-ES minimised; for a point the race dropped, the lowest it could still have reached,
+    /// no better than the incumbent's.
     pub objective: f64,
+    /// True when the race dropped the point before its last case (`[tune] race`; see [`crate::race`]).
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub raced: bool,
 }
 
 /// A point as an object of its values by scenario key (`{"controller.k2": 4000.0, ...}`), in the bounds' order.
@@ -76,60 +75,77 @@ pub struct TuneReport {
     pub history: Vec<Evaluation>,
 }
 
-/// The value CMA-ES minimises for a point with `pass_rate` and the worst final goal distance and mission time.
-fn objective_value(objective: Objective, pass_rate: f64, worst_distance: f64, worst_mission: f64) -> f64 {
-    let failure = (1.0 - pass_rate) + 1e-4 * worst_distance.min(WORST_CAP);
-    match objective {
-        Objective::PassRate => failure,
-        Objective::Duration if pass_rate == 1.0 => worst_mission.min(MISSION_CAP) / MISSION_CAP,
-        Objective::Duration => 1.0 + failure,
+/// Where an evaluation runs: the engine, the ledger at `ledger` in the tune's folder `out`, and the threads.
+struct Runner<'a> {
+    objective: Objective,
+    engine: &'a dyn Engine,
+    ledger: &'a Path,
+    out: &'a Path,
+    pool: &'a rayon::ThreadPool,
+}
+
+impl Runner<'_> {
+    /// Runs the matrix `spec` with `point` set on its base, scored by the objective. With `incumbent` (the
+    /// objective to beat, when racing), the cases run in the race's batches and the point is dropped once its
+    /// bound is no better; without it, every case runs.
+    fn evaluate(
+        &self,
+        spec: &Spec,
+        point: &[(String, f64)],
+        incumbent: Option<f64>,
+    ) -> Result<Evaluation, MatrixError> {
+        let mut spec = spec.for_engine(self.engine);
+        for (key, value) in point {
+            keys::set(&mut spec.base, key, toml::Value::Float(*value))?;
+        }
+        let evaluator = Evaluator::new(&spec, self.engine, self.ledger, KeepTrajectories::None, self.out)?;
+        let cases: Vec<Case> = design_cases(&spec)?.collect::<Result<_, _>>()?;
+        evaluator.progress().add(cases.len() as u64);
+        let (order, ends) = match incumbent {
+            Some(_) => (race::order(cases.len()), race::batch_ends(cases.len())),
+            None => ((0..cases.len()).collect(), vec![cases.len()]),
+        };
+        let mut tally = Tally::default();
+        let mut start = 0;
+        for end in ends {
+            let batch = &order[start..end];
+            let outcomes = self.pool.install(|| {
+                batch.par_iter().map(|&i| outcome(&spec, &evaluator, &cases[i])).collect::<Result<Vec<_>, _>>()
+            })?;
+            for (pass, distance, mission) in outcomes {
+                tally.add(pass, distance, mission);
+            }
+            start = end;
+            let bound = tally.bound(self.objective, cases.len());
+            if end < cases.len() && incumbent.is_some_and(|best| bound >= best) {
+                return Ok(self.evaluation(point, &tally, bound, true));
+            }
+        }
+        Ok(self.evaluation(point, &tally, tally.objective(self.objective), false))
+    }
+
+    fn evaluation(&self, point: &[(String, f64)], tally: &Tally, objective: f64, raced: bool) -> Evaluation {
+        Evaluation {
+            point: point.to_vec(),
+            cases: tally.cases,
+            pass_rate: tally.passed as f64 / tally.cases.max(1) as f64,
+            worst_final_goal_distance: tally.worst_distance,
+            worst_mission_time: tally.worst_mission,
+            objective,
+            raced,
+        }
     }
 }
 
-/// Runs the matrix `spec` with `point` set on its base through the ledger at `ledger` on `pool`, scored by
-/// `objective`.
-fn evaluate(
-    objective: Objective,
-    spec: &Spec,
-    point: &[(String, f64)],
-    engine: &dyn Engine,
-    ledger: &Path,
-    out: &Path,
-    pool: &rayon::ThreadPool,
-) -> Result<Evaluation, MatrixError> {
-    let mut spec = spec.for_engine(engine);
-    for (key, value) in point {
-        keys::set(&mut spec.base, key, toml::Value::Float(*value))?;
-    }
-    let evaluator = Evaluator::new(&spec, engine, ledger, KeepTrajectories::None, out)?;
-    evaluator.progress().add(agv_matrix::design::case_count(&spec).min(u64::MAX as u128) as u64);
-    let outcomes: Vec<(bool, f64, f64)> = pool.install(|| {
-        design_cases(&spec)?
-            .par_bridge()
-            .map(|case| -> Result<(bool, f64, f64), MatrixError> {
-                let case: Case = case?;
-                let record = evaluator.evaluate(&case)?;
-                let (distance, mission) = match (&record.status, &record.metrics) {
-                    (Status::Ok, Some(m)) => (m.final_goal_distance, m.mission_time),
-                    _ => (f64::INFINITY, f64::INFINITY),
-                };
-                Ok((failed_criteria(&spec, &record).is_empty(), distance, mission))
-            })
-            .collect::<Result<Vec<_>, _>>()
-    })?;
-    let cases = outcomes.len();
-    let passed = outcomes.iter().filter(|(pass, ..)| *pass).count();
-    let pass_rate = passed as f64 / cases.max(1) as f64;
-    let worst = outcomes.iter().map(|(_, d, _)| *d).fold(0.0, f64::max);
-    let mission = outcomes.iter().map(|(.., t)| *t).fold(0.0, f64::max);
-    Ok(Evaluation {
-        point: point.to_vec(),
-        cases,
-        pass_rate,
-        worst_final_goal_distance: worst,
-        worst_mission_time: mission,
-        objective: objective_value(objective, pass_rate, worst, mission),
-    })
+/// One case's record, from the ledger or run now: whether it passes, its final goal distance and mission time
+/// (infinite for a case that did not run to the end).
+fn outcome(spec: &Spec, evaluator: &Evaluator, case: &Case) -> Result<(bool, f64, f64), MatrixError> {
+    let record = evaluator.evaluate(case)?;
+    let (distance, mission) = match (&record.status, &record.metrics) {
+        (Status::Ok, Some(m)) => (m.final_goal_distance, m.mission_time),
+        _ => (f64::INFINITY, f64::INFINITY),
+    };
+    Ok((failed_criteria(spec, &record).is_empty(), distance, mission))
 }
 
 /// The point of unit coordinates `z` (clipped into the cube) and the squared distance clipped away.
@@ -151,7 +167,8 @@ pub fn tune(
     let ledger = out.join("results.jsonl");
     let pool = rayon::ThreadPoolBuilder::new().num_threads(jobs).build().map_err(MatrixError::from)?;
     let given: Vec<(String, f64)> = spec.bounds.iter().map(|b| b.key.clone()).zip(spec.given()?).collect();
-    let paper = evaluate(spec.objective, &spec.matrix, &given, engine, &ledger, out, &pool)?;
+    let runner = Runner { objective: spec.objective, engine, ledger: &ledger, out, pool: &pool };
+    let paper = runner.evaluate(&spec.matrix, &given, None)?;
     let mut history: Vec<Evaluation> = Vec::new();
     let mut failure: Option<MatrixError> = None;
     let start: Vec<f64> = spec.bounds.iter().zip(&given).map(|(b, (_, v))| b.unit(*v).clamp(0.05, 0.95)).collect();
@@ -160,7 +177,9 @@ pub fn tune(
             return f64::MAX;
         }
         let (point, outside) = point_of(&spec.bounds, z);
-        match evaluate(spec.objective, &spec.matrix, &point, engine, &ledger, out, &pool) {
+        // The incumbent: the best evaluation of every case so far, the given gains' included.
+        let incumbent = history.iter().filter(|e| !e.raced).map(|e| e.objective).fold(paper.objective, f64::min);
+        match runner.evaluate(&spec.matrix, &point, spec.race.then_some(incumbent)) {
             Ok(evaluation) => {
                 on_evaluation(&evaluation);
                 let value = evaluation.objective + outside;
@@ -183,24 +202,13 @@ pub fn tune(
     if let Some(e) = failure {
         return Err(e.into());
     }
-    // The best evaluation; the given gains when none beats them. Ties go to the earliest.
-    let best =
-        history.iter().chain(std::iter::once(&paper)).fold(
-            &paper,
-            |best, e| {
-                if e.objective < best.objective {
-                    e
-                } else {
-                    best
-                }
-            },
-        );
+    // The best evaluation of every case; the given gains when none beats them. Ties go to the earliest. A raced
+    // point's objective is a bound no better than the incumbent's, so it never wins.
+    let full = history.iter().filter(|e| !e.raced);
+    let best = full.fold(&paper, |best, e| if e.objective < best.objective { e } else { best });
     let tuned = best.clone();
     let holdout = match &spec.holdout {
-        Some(held) => Some((
-            evaluate(spec.objective, held, &given, engine, &ledger, out, &pool)?,
-            evaluate(spec.objective, held, &tuned.point, engine, &ledger, out, &pool)?,
-        )),
+        Some(held) => Some((runner.evaluate(held, &given, None)?, runner.evaluate(held, &tuned.point, None)?)),
         None => None,
     };
     Ok(TuneReport {

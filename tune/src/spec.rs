@@ -79,6 +79,9 @@ pub struct TuneSpec {
     pub holdout: Option<Spec>,
     /// What the search minimises.
     pub objective: Objective,
+    /// Race the candidates (`[tune] race`, default false): each runs its cases in growing batches and is
+    /// dropped once it cannot beat the incumbent whatever its remaining cases give (see [`crate::race`]).
+    pub race: bool,
 }
 
 #[derive(serde::Deserialize)]
@@ -92,6 +95,8 @@ struct RawTune {
     population: Option<usize>,
     #[serde(default)]
     objective: Objective,
+    #[serde(default)]
+    race: bool,
 }
 
 fn default_budget() -> usize {
@@ -141,6 +146,7 @@ impl TuneSpec {
             population: raw.population,
             holdout,
             objective: raw.objective,
+            race: raw.race,
         })
     }
 
