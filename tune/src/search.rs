@@ -2,10 +2,11 @@
 //! the matrix's design cases (or, racing, of as many as it takes to drop it: [`crate::race`]) through the
 //! ledger, so that a case already run (by this tune, a killed one, or another) is read back, not run again.
 //! The objective is the failure rate, ties broken by the worst final goal distance: (1 - pass rate) + 1e-4
-//! min(worst, 10 m) / 1 m, which no pass-rate step of a matrix under 1000 cases can overturn. With `objective = "duration"` a point that passes every case scores its slowest case's
-//! mission time, min(t, 10^4 s) / 10^4 s, in [0, 1], and any other point 1 plus the failure objective: every
-//! passing point ranks before every failing one, and among passing points the quickest wins (CMA-ES ranks,
-//! so the scale does not matter). A point outside the cube is evaluated at its clip, plus its squared distance.
+//! min(worst, 10 m) / 1 m, which no pass-rate step of a matrix under 1000 cases can overturn. With
+//! `objective = "duration"` a point that passes every case scores its slowest case's mission time,
+//! min(t, 10^4 s) / 10^4 s, in [0, 1], and any other point 1 plus the failure objective: every passing point
+//! ranks before every failing one, and among passing points the quickest wins (CMA-ES ranks, so the scale
+//! does not matter). A point outside the cube is evaluated at its clip, plus its squared distance.
 
 use crate::error::TuneError;
 use crate::race::{self, Tally};
