@@ -61,28 +61,22 @@ pub fn write_all(dir: &Path, run: &Run) -> Result<(), PlotError> {
     };
     draw(&dir.join("wheel_speeds.png"), (900, 500), &[wheels], false)?;
 
-    let position = [
-        Panel {
-            title: "Estimated position x",
-            x_label: "t (s)",
-            y_label: "x (m)",
-            series: vec![
-                series(run, "reference", REFERENCE, |r| (t(r), r.control.reference.pose.x)),
-                series(run, "estimated", ESTIMATE, |r| (t(r), r.control.estimate.x)),
-                series(run, "true", SECOND, |r| (t(r), r.truth.x)),
-            ],
+    // Fig. 9: each coordinate of the reference, the estimate and the truth.
+    let position = [("Estimated position x", "x (m)", 0usize), ("Estimated position y", "y (m)", 1)].map(
+        |(title, y_label, coordinate)| {
+            let of = move |p: &agv_core::Pose| [p.x, p.y][coordinate];
+            Panel {
+                title,
+                x_label: "t (s)",
+                y_label,
+                series: vec![
+                    series(run, "reference", REFERENCE, move |r| (t(r), of(&r.control.reference.pose))),
+                    series(run, "estimated", ESTIMATE, move |r| (t(r), of(&r.control.estimate))),
+                    series(run, "true", SECOND, move |r| (t(r), of(&r.truth))),
+                ],
+            }
         },
-        Panel {
-            title: "Estimated position y",
-            x_label: "t (s)",
-            y_label: "y (m)",
-            series: vec![
-                series(run, "reference", REFERENCE, |r| (t(r), r.control.reference.pose.y)),
-                series(run, "estimated", ESTIMATE, |r| (t(r), r.control.estimate.y)),
-                series(run, "true", SECOND, |r| (t(r), r.truth.y)),
-            ],
-        },
-    ];
+    );
     draw(&dir.join("estimated_position.png"), (900, 800), &position, false)?;
 
     let drift = [
