@@ -28,7 +28,7 @@ struct NumberTopic {
 }
 
 /// The plotted topics, each written when the run's log has its columns: tracking errors (eq. 6) and V (eq. 8),
-/// commands after the limits, wheel-speed commands (rad/s), the physics plant's slips, the gyro estimator's
+/// commands after the limits, wheel-speed commands (rad/s), the physics plant's ground truth, the gyro estimator's
 /// states and the filter's variances, and the EKF's innovation, NIS and NEES.
 const NUMBER_TOPICS: [NumberTopic; 7] = [
     NumberTopic { topic: "/tracking_error", schema: "agv.TrackingError", columns: &["e1", "e2", "e3", "lyapunov"] },
@@ -38,19 +38,7 @@ const NUMBER_TOPICS: [NumberTopic; 7] = [
         columns: &["v_ref", "w_ref", "v_cmd", "w_cmd", "limit_active", "finished"],
     },
     NumberTopic { topic: "/wheels", schema: "agv.WheelSpeeds", columns: &["w_right_cmd", "w_left_cmd"] },
-    NumberTopic {
-        topic: "/slip",
-        schema: "agv.Slip",
-        columns: &[
-            "slip_right",
-            "slip_left",
-            "slip_ratio_right",
-            "slip_ratio_left",
-            "slip_angle_right",
-            "slip_angle_left",
-            "lateral_speed",
-        ],
-    },
+    NumberTopic { topic: "/plant", schema: "agv.PlantTruth", columns: &log::PHYSICS_COLUMNS },
     NumberTopic { topic: "/drift", schema: "agv.Drift", columns: &["position_drift", "heading_drift"] },
     NumberTopic { topic: "/estimator", schema: "agv.Estimator", columns: &log::ESTIMATOR_COLUMNS },
     NumberTopic { topic: "/ekf", schema: "agv.EkfInnovation", columns: &log::EKF_COLUMNS },

@@ -21,7 +21,7 @@ POSES = {
     '/pose/reference': ('x_ref', 'y_ref', 'theta_ref'),
 }
 ALWAYS = ['/tracking_error', '/command', '/wheels', '/drift']
-BY_GROUP = {'physics': ['/slip'], 'estimator': ['/estimator'], 'ekf': ['/ekf']}
+BY_GROUP = {'physics': ['/plant'], 'estimator': ['/estimator'], 'ekf': ['/ekf']}
 
 
 def fail(message):
