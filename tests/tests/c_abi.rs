@@ -96,67 +96,24 @@ fn null_pointers_and_foreign_pointers_are_refused() {
     let f = Fmu2::load();
     unsafe {
         let lib = &f.lib;
-        // No callbacks, or no logger: no instance (nobody could be told why).
-        assert!(lib
-            .fmi2Instantiate(
-                c"x".as_ptr(),
-                fmi2Type_fmi2CoSimulation,
-                f.guid.as_ptr(),
-                std::ptr::null(),
-                std::ptr::null(),
-                0,
-                0
-            )
-            .is_null());
+        // No callbacks, or no logger: no instance, and nobody could be told why. A NULL name, a NULL GUID or
+        // Model Exchange: no instance, and a message that says why.
         let no_logger = fmi2CallbackFunctions { logger: None, ..callbacks() };
-        assert!(lib
-            .fmi2Instantiate(
-                c"x".as_ptr(),
-                fmi2Type_fmi2CoSimulation,
-                f.guid.as_ptr(),
-                std::ptr::null(),
-                &no_logger,
-                0,
-                0
-            )
-            .is_null());
-        // NULL name, NULL GUID, Model Exchange: NULL and a message.
-        assert!(lib
-            .fmi2Instantiate(
-                std::ptr::null(),
-                fmi2Type_fmi2CoSimulation,
-                f.guid.as_ptr(),
-                std::ptr::null(),
-                &*f.callbacks,
-                0,
-                0
-            )
-            .is_null());
-        assert!(last_message().contains("instanceName is NULL"), "{}", last_message());
-        assert!(lib
-            .fmi2Instantiate(
-                c"x".as_ptr(),
-                fmi2Type_fmi2CoSimulation,
-                std::ptr::null(),
-                std::ptr::null(),
-                &*f.callbacks,
-                0,
-                0
-            )
-            .is_null());
-        assert!(last_message().contains("does not match"), "{}", last_message());
-        assert!(lib
-            .fmi2Instantiate(
-                c"x".as_ptr(),
-                fmi2Type_fmi2ModelExchange,
-                f.guid.as_ptr(),
-                std::ptr::null(),
-                &*f.callbacks,
-                0,
-                0
-            )
-            .is_null());
-        assert!(last_message().contains("Co-Simulation only"), "{}", last_message());
+        let (name, guid, null) = (c"x".as_ptr(), f.guid.as_ptr(), std::ptr::null::<std::ffi::c_char>());
+        let (co_simulation, model_exchange) = (fmi2Type_fmi2CoSimulation, fmi2Type_fmi2ModelExchange);
+        let refusals: [(_, _, _, *const fmi2CallbackFunctions, Option<&str>); 5] = [
+            (name, co_simulation, guid, std::ptr::null(), None),
+            (name, co_simulation, guid, &no_logger, None),
+            (null, co_simulation, guid, &*f.callbacks, Some("instanceName is NULL")),
+            (name, co_simulation, null, &*f.callbacks, Some("does not match")),
+            (name, model_exchange, guid, &*f.callbacks, Some("Co-Simulation only")),
+        ];
+        for (name, kind, guid, callbacks, message) in refusals {
+            assert!(lib.fmi2Instantiate(name, kind, guid, null, callbacks, 0, 0).is_null(), "{message:?}");
+            if let Some(message) = message {
+                assert!(last_message().contains(message), "{}", last_message());
+            }
+        }
 
         // NULL instance everywhere: Error, no crash.
         let null = std::ptr::null_mut();
