@@ -314,18 +314,9 @@ pub fn documentation(info: &ModelInfo) -> String {
         "<table border=\"1\" cellpadding=\"3\">\n<tr><th>name</th><th>vr</th><th>causality</th><th>type</th>\
          <th>start</th><th>unit</th><th>description</th></tr>\n",
     );
-    for (vr, v) in info.variables.iter().enumerate() {
-        let start = start_value(v).unwrap_or_default();
-        let _ = writeln!(
-            out,
-            "<tr><td>{}</td><td>{vr}</td><td>{}</td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
-            v.name,
-            v.causality.name(),
-            v.ty,
-            start,
-            xml(v.unit),
-            xml(v.description)
-        );
+    for (vr, [name, causality, ty, start, unit, description]) in table_cells(info).into_iter().enumerate() {
+        let cells = [name, vr.to_string(), causality, ty, start, xml(&unit), xml(&description)];
+        let _ = writeln!(out, "<tr><td>{}</td></tr>", cells.join("</td><td>"));
     }
     out.push_str("</table>\n</body></html>\n");
     out
@@ -359,23 +350,25 @@ fn markdown_text(text: &str) -> String {
     text.replace('|', "\\|").replace('*', "\\*").replace('_', "\\_").replace('<', "&lt;")
 }
 
+/// Each variable's cells of the documentation's tables, unescaped: name, causality, type, start, unit and
+/// description.
+fn table_cells(info: &ModelInfo) -> Vec<[String; 6]> {
+    let cells = |v: &Variable| {
+        let start = start_value(v).unwrap_or_default();
+        let ty = format!("{:?}", v.ty);
+        [v.name.to_string(), v.causality.name().to_string(), ty, start, v.unit.to_string(), v.description.to_string()]
+    };
+    info.variables.iter().map(cells).collect()
+}
+
 /// The interface as a Markdown table (the reference page's).
 fn markdown_table(info: &ModelInfo) -> String {
     let mut out = String::from(
         "| name | causality | type | start | unit | description |\n| --- | --- | --- | --- | --- | --- |\n",
     );
-    for v in &info.variables {
-        let start = start_value(v).unwrap_or_default();
-        let _ = writeln!(
-            out,
-            "| `{}` | {} | {:?} | {} | {} | {} |",
-            v.name,
-            v.causality.name(),
-            v.ty,
-            start,
-            v.unit,
-            markdown_text(v.description)
-        );
+    for [name, causality, ty, start, unit, description] in table_cells(info) {
+        let cells = [format!("`{name}`"), causality, ty, start, unit, markdown_text(&description)];
+        let _ = writeln!(out, "| {} |", cells.join(" | "));
     }
     out
 }
