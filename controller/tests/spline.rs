@@ -93,25 +93,23 @@ fn direct_solve(a: &SplineEnd, b: &SplineEnd, eta: [f64; 6]) -> [[f64; 8]; 2] {
     out
 }
 
+/// An end pose with curvature and its rate, each uniform in a range around the paper's.
+fn random_end(rng: &mut Rng) -> SplineEnd {
+    SplineEnd {
+        x: rng.range(-2.0, 2.0),
+        y: rng.range(-2.0, 2.0),
+        theta: rng.range(-3.1, 3.1),
+        curvature: rng.range(-2.0, 2.0),
+        curvature_rate: rng.range(-2.0, 2.0),
+    }
+}
+
 #[test]
 fn coefficients_match_a_direct_solve_on_random_cases() {
     let mut rng = Rng(7);
     let mut built = 0;
     for _ in 0..300 {
-        let a = SplineEnd {
-            x: rng.range(-2.0, 2.0),
-            y: rng.range(-2.0, 2.0),
-            theta: rng.range(-3.1, 3.1),
-            curvature: rng.range(-2.0, 2.0),
-            curvature_rate: rng.range(-2.0, 2.0),
-        };
-        let b = SplineEnd {
-            x: rng.range(-2.0, 2.0),
-            y: rng.range(-2.0, 2.0),
-            theta: rng.range(-3.1, 3.1),
-            curvature: rng.range(-2.0, 2.0),
-            curvature_rate: rng.range(-2.0, 2.0),
-        };
+        let (a, b) = (random_end(&mut rng), random_end(&mut rng));
         let chord = a.pose().distance(&b.pose());
         let eta = [
             rng.range(0.5, 2.0) * chord,
