@@ -192,35 +192,13 @@ fn fmi3_null_pointers_are_refused() {
             None,
         );
         assert!(!i.is_null(), "a NULL logger is allowed in FMI 3");
-        assert_eq!(
-            lib.fmi3DoStep(
-                std::ptr::null_mut(),
-                0.0,
-                0.1,
-                true,
-                std::ptr::null_mut(),
-                std::ptr::null_mut(),
-                std::ptr::null_mut(),
-                std::ptr::null_mut()
-            ),
-            3
-        );
+        // doStep with NULL out-pointers: Error (3), for a NULL instance and for a real one.
+        let (no, time) = (std::ptr::null_mut(), std::ptr::null_mut());
+        let step_without_flags = |instance| lib.fmi3DoStep(instance, 0.0, 0.1, true, no, no, no, time);
+        assert_eq!(step_without_flags(std::ptr::null_mut()), 3);
         assert_eq!(lib.fmi3EnterInitializationMode(i, false, 0.0, 0.0, false, 0.0), 0);
         assert_eq!(lib.fmi3ExitInitializationMode(i), 0);
-        // doStep with NULL out-pointers.
-        assert_eq!(
-            lib.fmi3DoStep(
-                i,
-                0.0,
-                0.1,
-                true,
-                std::ptr::null_mut(),
-                std::ptr::null_mut(),
-                std::ptr::null_mut(),
-                std::ptr::null_mut()
-            ),
-            3
-        );
+        assert_eq!(step_without_flags(i), 3);
         let mut values = [0.0; 2];
         assert_eq!(lib.fmi3GetFloat64(i, std::ptr::null(), 2, values.as_mut_ptr(), 2), 3);
         // FMI 3 value references are positions in ModelVariables, time first: the table's row + 2.
