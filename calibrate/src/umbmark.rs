@@ -17,9 +17,10 @@
 //! the curve (the formulas assume straight legs and point turns); and a simulated plant without noise gives the
 //! same return error on every run, so the runs of one direction agree unless the scenario varies them.
 
+use crate::error::CalibrateError;
 use agv_controller::estimator::Estimator;
 use agv_controller::{presets::PathPreset, presets::UMBMARK_SIDE};
-use agv_sim::{run, Metrics, Scenario, SimError};
+use agv_sim::{run, Metrics, Scenario};
 use serde::Serialize;
 use std::f64::consts::FRAC_PI_2;
 
@@ -80,22 +81,22 @@ pub struct Correction {
 /// encoder odometry's systematic errors, and the correction goes into the encoder geometry. With a gyro in the
 /// heading (`gyrodometry`, `ekf`) they would measure the fused heading instead, and the correction would fix in
 /// the encoders what the gyro had already taken out.
-fn return_error(scenario: &Scenario, path: PathPreset) -> Result<(f64, f64), SimError> {
+fn return_error(scenario: &Scenario, path: PathPreset) -> Result<(f64, f64), CalibrateError> {
     let mut s = scenario.clone();
     s.controller.estimator = Estimator::Encoders;
     s.controller.path = Some(path);
     s.controller.waypoints.clear();
     let run = run(&s)?;
     if let Some(why) = &run.diverged {
-        return Err(SimError::Scenario(format!("the UMBmark run on {path:?} diverged: {why}")));
+        return Err(CalibrateError::Diverged { path: format!("{path:?}"), why: why.clone() });
     }
     let last = run.rows.last().expect("a run has its first sample");
     Ok((last.truth.x - last.control.estimate.x, last.truth.y - last.control.estimate.y))
 }
 
 /// Runs UMBmark on `scenario` (its plant, floor, payload and controller): `runs` runs each way.
-pub fn benchmark(scenario: &Scenario, runs: usize) -> Result<Benchmark, SimError> {
-    let cloud = |path| -> Result<Cloud, SimError> {
+pub fn benchmark(scenario: &Scenario, runs: usize) -> Result<Benchmark, CalibrateError> {
+    let cloud = |path| -> Result<Cloud, CalibrateError> {
         Ok(Cloud::of((0..runs.max(1)).map(|_| return_error(scenario, path)).collect::<Result<_, _>>()?))
     };
     let (cw, ccw) = (cloud(PathPreset::UmbmarkCw)?, cloud(PathPreset::UmbmarkCcw)?);
@@ -170,7 +171,7 @@ pub struct Calibration {
 /// UMBmark on `scenario`, its correction, UMBmark again with it (`passes` times: 1 is the published procedure,
 /// a second pass corrects what the first left, for example the coupling of the two errors through the rounded
 /// corners), and the scenario's own path before and after: the report and the corrected scenario.
-pub fn calibrate(scenario: &Scenario, runs: usize, passes: usize) -> Result<(Calibration, Scenario), SimError> {
+pub fn calibrate(scenario: &Scenario, runs: usize, passes: usize) -> Result<(Calibration, Scenario), CalibrateError> {
     let before = benchmark(scenario, runs)?;
     let (mut calibrated, mut after, mut corrections) = (scenario.clone(), before.clone(), Vec::new());
     for _ in 0..passes.max(1) {
@@ -180,7 +181,7 @@ pub fn calibrate(scenario: &Scenario, runs: usize, passes: usize) -> Result<(Cal
         corrections.push(pass);
     }
     let correction = *corrections.last().expect("at least one pass");
-    let drift = |s: &Scenario| -> Result<f64, SimError> { Ok(Metrics::of(&run(s)?).final_position_drift) };
+    let drift = |s: &Scenario| -> Result<f64, CalibrateError> { Ok(Metrics::of(&run(s)?).final_position_drift) };
     let calibration = Calibration {
         e_max_syst_before: before.e_max_syst,
         e_max_syst_after: after.e_max_syst,

@@ -9,7 +9,7 @@ use agv_core::ParamError;
 pub enum SimError {
     /// The scenario text is not a scenario: TOML syntax, an unknown key, a wrong type.
     #[error("{0}")]
-    Scenario(String),
+    Scenario(#[from] toml::de::Error),
     /// A parameter was refused, by its scenario key.
     #[error(transparent)]
     Param(#[from] ParamError),

@@ -61,7 +61,7 @@ impl Scenario {
 
     /// Reads a scenario from TOML text; unknown keys and wrong types are errors.
     pub fn from_toml(text: &str) -> Result<Self, SimError> {
-        toml::from_str(text).map_err(|e| SimError::Scenario(e.to_string()))
+        toml::from_str(text).map_err(SimError::Scenario)
     }
 
     /// Applies `initial_pose` to both the plant and the estimate, then validates everything.
