@@ -141,28 +141,46 @@ impl<P: 'static, I: 'static, O: 'static> Row<P, I, O> {
     }
 }
 
-/// A Real parameter row bound to the field at a dotted path of the parameters: `real_parameter!("comX",
-/// body.com_x, "m", "...")`. The key is the path as written.
+/// A Real parameter row of the field at a dotted path: it reads as `$read` (`|p|`, the parameters) and a value
+/// `|x|` set makes the field `$write`. [`real_parameter!`] and [`optional_parameter!`] are the two kinds the
+/// models have.
 #[macro_export]
-macro_rules! real_parameter {
-    ($name:literal, $head:ident $(. $tail:ident)*, $unit:literal, $description:literal) => {
+macro_rules! real_field_parameter {
+    (
+        $name:literal,
+        $head:ident $(. $tail:ident)*,
+        $unit:literal,
+        |$p:ident| $read:expr,
+        |$x:ident| $write:expr,
+        $description:literal
+    ) => {
         $crate::row::Row::parameter(
             $name,
             $crate::variable::VarType::Real,
             $unit,
             $description,
             concat!(stringify!($head) $(, ".", stringify!($tail))*),
-            &|p| $crate::variable::Value::Real(p.$head $(.$tail)*),
+            &|$p| $crate::variable::Value::Real($read),
             &|p, v| {
-                p.$head $(.$tail)* = v.real();
+                let $x = v.real();
+                p.$head $(.$tail)* = $write;
                 Ok(())
             },
         )
     };
 }
 
-/// A Real parameter row of an `Option<f64>` field (at a dotted path), `None` until set: it reads as `$read` (a closure
-/// of the parameters: the field's value or what stands in for it unset) and a value set makes it `Some`:
+/// A Real parameter row bound to the field at a dotted path of the parameters: `real_parameter!("comX",
+/// body.com_x, "m", "...")`. The key is the path as written.
+#[macro_export]
+macro_rules! real_parameter {
+    ($name:literal, $head:ident $(. $tail:ident)*, $unit:literal, $description:literal) => {
+        $crate::real_field_parameter!($name, $head $(. $tail)*, $unit, |p| p.$head $(.$tail)*, |x| x, $description)
+    };
+}
+
+/// A Real parameter row of an `Option<f64>` field (at a dotted path), `None` until set: it reads as `$read` (a
+/// closure of the parameters: the field's value or what stands in for it unset) and a value set makes it `Some`:
 /// `optional_parameter!("gyroOutputRate", gyro_output_rate, "Hz", |p| p.gyro_output_rate.unwrap_or(1000.0), "...")`.
 #[macro_export]
 macro_rules! optional_parameter {
@@ -173,18 +191,7 @@ macro_rules! optional_parameter {
         |$p:ident| $read:expr,
         $description:literal $(,)?
     ) => {
-        $crate::row::Row::parameter(
-            $name,
-            $crate::variable::VarType::Real,
-            $unit,
-            $description,
-            concat!(stringify!($head) $(, ".", stringify!($tail))*),
-            &|$p| $crate::variable::Value::Real($read),
-            &|p, v| {
-                p.$head $(.$tail)* = Some(v.real());
-                Ok(())
-            },
-        )
+        $crate::real_field_parameter!($name, $head $(. $tail)*, $unit, |$p| $read, |x| Some(x), $description)
     };
 }
 
