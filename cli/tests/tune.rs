@@ -194,6 +194,12 @@ fn a_raced_tune_runs_fewer_cases_and_repeats_to_the_byte() {
     assert_eq!(report["tuned"]["cases"], 12, "the best ran every case");
     assert!(report["tuned"].get("raced").is_none());
     assert!(lines(&one.join("results.jsonl")) < lines(&plain.join("results.jsonl")), "racing ran as many cases");
+    // At a confidence below 1 it may drop more, never fewer; the same bytes with 1 and 2 jobs again.
+    let confident_spec = root.join("confident.toml");
+    std::fs::write(&confident_spec, spec_text.replace("race = true", "race = true\nrace_confidence = 0.9")).unwrap();
+    let (c1, c2) = (run(&confident_spec, "c1", "1"), run(&confident_spec, "c2", "2"));
+    assert!(bytes(&c1) == bytes(&c2), "a tune raced at 0.9 differs between 1 and 2 jobs");
+    assert!(lines(&c1.join("results.jsonl")) <= lines(&one.join("results.jsonl")));
     // Resumed in the same folder: nothing new runs, the same bytes.
     let before = lines(&one.join("results.jsonl"));
     run(&raced_spec, "one", "2");

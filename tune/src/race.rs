@@ -9,6 +9,11 @@
 //! dropped candidate by its bound, not by its full objective, so its later generations differ from an unraced
 //! search's.
 //!
+//! With `race_confidence` c below 1 (`[tune]`), a candidate is also dropped once the chance that it ends with no
+//! more failures than the incumbent, under a uniform prior on its failure rate given the batches seen
+//! ([`chance_to_match`]), falls below 1 - c. Such a drop can be wrong: a candidate dropped at c = 0.95 would
+//! have matched the incumbent's failure count at most 5 % of the time, under that prior.
+//!
 //! The batches and the order depend on the matrix's size alone, and each decision on the batch's records,
 //! which the ledger keeps: the same seed gives the same bytes whatever the thread count, and after a resume.
 
@@ -55,6 +60,24 @@ impl Tally {
         let pass_rate = 1.0 - failed as f64 / total.max(1) as f64;
         value(objective, pass_rate, self.worst_distance, self.worst_mission)
     }
+}
+
+/// The chance, under a uniform prior on the candidate's failure rate, that the candidate's `total` cases end
+/// with at most `incumbent_failures` failures when `failed` of the `run` seen so far failed: the remaining
+/// cases' failures are beta-binomial, BB(total - run, failed + 1, run - failed + 1).
+pub fn chance_to_match(failed: usize, run: usize, total: usize, incumbent_failures: usize) -> f64 {
+    let Some(allowed) = incumbent_failures.checked_sub(failed) else { return 0.0 };
+    let m = total - run;
+    let (alpha, beta) = ((failed + 1) as f64, (run - failed + 1) as f64);
+    // P(R = 0), then P(R = k + 1) from P(R = k).
+    let mut p: f64 = (0..m).map(|i| (beta + i as f64) / (alpha + beta + i as f64)).product();
+    let mut sum = p;
+    for k in 0..allowed.min(m) {
+        let k = k as f64;
+        p *= (m as f64 - k) / (k + 1.0) * (k + alpha) / (m as f64 - k - 1.0 + beta);
+        sum += p;
+    }
+    sum.min(1.0)
 }
 
 /// The value CMA-ES minimises for a point with `pass_rate` and the worst final goal distance and mission time:
@@ -116,6 +139,20 @@ mod tests {
         assert_eq!(batch_ends(100), vec![13, 25, 50, 100]);
         assert_eq!(batch_ends(3), vec![1, 2, 3]);
         assert_eq!(batch_ends(1), vec![1]);
+    }
+
+    /// The beta-binomial chance: 1 when nothing can be lost, 0 when already lost, falling with more failures,
+    /// and its probabilities summing to 1 over every outcome.
+    #[test]
+    fn the_chance_to_match_the_incumbent_falls_with_failures() {
+        assert_eq!(chance_to_match(3, 10, 100, 2), 0.0);
+        assert!((chance_to_match(0, 10, 100, 90) - 1.0).abs() < 1e-12);
+        let chances: Vec<f64> = (0..=5).map(|f| chance_to_match(f, 25, 100, 5)).collect();
+        assert!(chances.windows(2).all(|w| w[1] < w[0]), "{chances:?}");
+        // Every outcome of the remaining 75: the last partial sum is 1.
+        assert!((chance_to_match(1, 25, 100, 76) - 1.0).abs() < 1e-9);
+        // A uniform prior with nothing seen: each of 0..=10 failures in 10 equally likely.
+        assert!((chance_to_match(0, 0, 10, 4) - 5.0 / 11.0).abs() < 1e-12);
     }
 
     /// The bound is never above the objective the whole matrix ends with, whatever the remaining cases give.

@@ -76,9 +76,25 @@ pub struct TuneReport {
     pub history: Vec<Evaluation>,
 }
 
+/// What a raced candidate must beat: the incumbent's objective and failed cases.
+#[derive(Clone, Copy)]
+struct Incumbent {
+    objective: f64,
+    failures: usize,
+}
+
+impl Incumbent {
+    fn of(evaluation: &Evaluation) -> Self {
+        let failures = ((1.0 - evaluation.pass_rate) * evaluation.cases as f64).round() as usize;
+        Incumbent { objective: evaluation.objective, failures }
+    }
+}
+
 /// Where an evaluation runs: the engine, the ledger at `ledger` in the tune's folder `out`, and the threads.
 struct Runner<'a> {
     objective: Objective,
+    /// The race's confidence: below 1, a pass-rate candidate is also dropped on its chance to match.
+    confidence: f64,
     engine: &'a dyn Engine,
     ledger: &'a Path,
     out: &'a Path,
@@ -86,14 +102,14 @@ struct Runner<'a> {
 }
 
 impl Runner<'_> {
-    /// Runs the matrix `spec` with `point` set on its base, scored by the objective. With `incumbent` (the
-    /// objective to beat, when racing), the cases run in the race's batches and the point is dropped once its
-    /// bound is no better; without it, every case runs.
+    /// Runs the matrix `spec` with `point` set on its base, scored by the objective. With `incumbent` (when
+    /// racing), the cases run in the race's batches and the point is dropped once it cannot beat it; without
+    /// it, every case runs.
     fn evaluate(
         &self,
         spec: &Spec,
         point: &[(String, f64)],
-        incumbent: Option<f64>,
+        incumbent: Option<Incumbent>,
     ) -> Result<Evaluation, MatrixError> {
         let mut spec = spec.for_engine(self.engine);
         for (key, value) in point {
@@ -118,11 +134,20 @@ impl Runner<'_> {
             }
             start = end;
             let bound = tally.bound(self.objective, cases.len());
-            if end < cases.len() && incumbent.is_some_and(|best| bound >= best) {
+            if end < cases.len() && incumbent.is_some_and(|best| self.drops(&tally, bound, cases.len(), best)) {
                 return Ok(self.evaluation(point, &tally, bound, true));
             }
         }
         Ok(self.evaluation(point, &tally, tally.objective(self.objective), false))
+    }
+
+    /// True when a candidate with `tally` of `total` cases (its objective at least `bound`) cannot beat `best`:
+    /// certainly, or, for the pass-rate objective below confidence 1, at the race's confidence.
+    fn drops(&self, tally: &Tally, bound: f64, total: usize, best: Incumbent) -> bool {
+        let failed = tally.cases - tally.passed;
+        let chance = || race::chance_to_match(failed, tally.cases, total, best.failures);
+        let unlikely = self.objective == Objective::PassRate && self.confidence < 1.0;
+        bound >= best.objective || (unlikely && chance() < 1.0 - self.confidence)
     }
 
     fn evaluation(&self, point: &[(String, f64)], tally: &Tally, objective: f64, raced: bool) -> Evaluation {
@@ -168,7 +193,14 @@ pub fn tune(
     let ledger = out.join("results.jsonl");
     let pool = rayon::ThreadPoolBuilder::new().num_threads(jobs).build().map_err(MatrixError::from)?;
     let given: Vec<(String, f64)> = spec.bounds.iter().map(|b| b.key.clone()).zip(spec.given()?).collect();
-    let runner = Runner { objective: spec.objective, engine, ledger: &ledger, out, pool: &pool };
+    let runner = Runner {
+        objective: spec.objective,
+        confidence: spec.race_confidence,
+        engine,
+        ledger: &ledger,
+        out,
+        pool: &pool,
+    };
     let paper = runner.evaluate(&spec.matrix, &given, None)?;
     let mut history: Vec<Evaluation> = Vec::new();
     let mut failure: Option<MatrixError> = None;
@@ -179,8 +211,9 @@ pub fn tune(
         }
         let (point, outside) = point_of(&spec.bounds, z);
         // The incumbent: the best evaluation of every case so far, the given gains' included.
-        let incumbent = history.iter().filter(|e| !e.raced).map(|e| e.objective).fold(paper.objective, f64::min);
-        match runner.evaluate(&spec.matrix, &point, spec.race.then_some(incumbent)) {
+        let full = history.iter().filter(|e| !e.raced);
+        let incumbent = full.fold(&paper, |best, e| if e.objective < best.objective { e } else { best });
+        match runner.evaluate(&spec.matrix, &point, spec.race.then_some(Incumbent::of(incumbent))) {
             Ok(evaluation) => {
                 on_evaluation(&evaluation);
                 let value = evaluation.objective + outside;

@@ -82,6 +82,9 @@ pub struct TuneSpec {
     /// Race the candidates (`[tune] race`, default false): each runs its cases in growing batches and is
     /// dropped once it cannot beat the incumbent whatever its remaining cases give (see [`crate::race`]).
     pub race: bool,
+    /// With `race`, the confidence at which a candidate is dropped on the chance of matching the incumbent's
+    /// failures (`[tune] race_confidence`, 0.5 to 1; default 1: only on the bound, which is certain).
+    pub race_confidence: f64,
 }
 
 #[derive(serde::Deserialize)]
@@ -97,6 +100,7 @@ struct RawTune {
     objective: Objective,
     #[serde(default)]
     race: bool,
+    race_confidence: Option<f64>,
 }
 
 fn default_budget() -> usize {
@@ -124,6 +128,10 @@ impl TuneSpec {
                 format!("must be 1 to 100000 evaluations, got {}", raw.budget),
             ));
         }
+        let race_confidence = raw.race_confidence.unwrap_or(1.0);
+        if !(0.5..=1.0).contains(&race_confidence) {
+            return Err(SpecError::field("[tune] race_confidence", format!("must be 0.5 to 1, got {race_confidence}")));
+        }
         if raw.population.is_some_and(|p| !(2..=1000).contains(&p)) {
             return Err(SpecError::field("[tune] population", "must be 2 to 1000"));
         }
@@ -147,6 +155,7 @@ impl TuneSpec {
             holdout,
             objective: raw.objective,
             race: raw.race,
+            race_confidence,
         })
     }
 
