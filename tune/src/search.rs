@@ -163,6 +163,14 @@ impl Runner<'_> {
     }
 }
 
+/// The best evaluation of every case among `history`, the given gains' `paper` when none beats it; ties go to
+/// the earliest. A raced point's objective is a bound no better than the incumbent's then, so it is left out:
+/// the incumbent of a race and the tune's best are this one.
+fn best_so_far<'a>(paper: &'a Evaluation, history: &'a [Evaluation]) -> &'a Evaluation {
+    let full = history.iter().filter(|e| !e.raced);
+    full.fold(paper, |best, e| if e.objective < best.objective { e } else { best })
+}
+
 /// One case's record, from the ledger or run now: whether it passes, its final goal distance and mission time
 /// (infinite for a case that did not run to the end).
 fn outcome(spec: &Spec, evaluator: &Evaluator, case: &Case) -> Result<(bool, f64, f64), MatrixError> {
@@ -210,10 +218,8 @@ pub fn tune(
             return f64::MAX;
         }
         let (point, outside) = point_of(&spec.bounds, z);
-        // The incumbent: the best evaluation of every case so far, the given gains' included.
-        let full = history.iter().filter(|e| !e.raced);
-        let incumbent = full.fold(&paper, |best, e| if e.objective < best.objective { e } else { best });
-        match runner.evaluate(&spec.matrix, &point, spec.race.then_some(Incumbent::of(incumbent))) {
+        let incumbent = Incumbent::of(best_so_far(&paper, &history));
+        match runner.evaluate(&spec.matrix, &point, spec.race.then_some(incumbent)) {
             Ok(evaluation) => {
                 on_evaluation(&evaluation);
                 let value = evaluation.objective + outside;
@@ -236,11 +242,7 @@ pub fn tune(
     if let Some(e) = failure {
         return Err(e.into());
     }
-    // The best evaluation of every case; the given gains when none beats them. Ties go to the earliest. A raced
-    // point's objective is a bound no better than the incumbent's, so it never wins.
-    let full = history.iter().filter(|e| !e.raced);
-    let best = full.fold(&paper, |best, e| if e.objective < best.objective { e } else { best });
-    let tuned = best.clone();
+    let tuned = best_so_far(&paper, &history).clone();
     let holdout = match &spec.holdout {
         Some(held) => Some((runner.evaluate(held, &given, None)?, runner.evaluate(held, &tuned.point, None)?)),
         None => None,
