@@ -44,9 +44,12 @@ const NUMBER_TOPICS: [NumberTopic; 7] = [
     NumberTopic { topic: "/ekf", schema: "agv.EkfInnovation", columns: &log::EKF_COLUMNS },
 ];
 
+/// The log's columns of the true pose: `/pose/true`, and the robot's frame on `/tf`.
+const TRUE_POSE: [&str; 3] = ["x", "y", "theta"];
+
 /// The pose topics: topic, and the log's x, y and heading columns of that pose.
 const POSE_TOPICS: [(&str, [&str; 3]); 3] = [
-    ("/pose/true", ["x", "y", "theta"]),
+    ("/pose/true", TRUE_POSE),
     ("/pose/estimated", ["x_est", "y_est", "theta_est"]),
     ("/pose/reference", ["x_ref", "y_ref", "theta_ref"]),
 ];
@@ -95,6 +98,7 @@ pub fn bytes(run: &Run) -> Result<Vec<u8>, McapLogError> {
     file.message(path, 0.0, &path_scene(&points))?;
 
     let tf = file.channel(TF_TOPIC, "foxglove.FrameTransform", frame_transform_schema())?;
+    let truth = TRUE_POSE.map(|c| index(c).expect("a pose column"));
     let mut poses = Vec::new();
     for (topic, [x, y, theta]) in POSE_TOPICS {
         let id = file.channel(topic, "foxglove.PoseInFrame", pose_in_frame_schema())?;
@@ -111,7 +115,7 @@ pub fn bytes(run: &Run) -> Result<Vec<u8>, McapLogError> {
     for row in &rows {
         let t = row[time].value();
         let pose = |[x, y, theta]: [usize; 3]| [row[x].value(), row[y].value(), row[theta].value()];
-        file.message(tf, t, &frame_transform(t, pose(poses[0].1)))?;
+        file.message(tf, t, &frame_transform(t, pose(truth)))?;
         for (id, at) in &poses {
             file.message(*id, t, &pose_in_frame(t, pose(*at)))?;
         }
