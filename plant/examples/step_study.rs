@@ -39,6 +39,10 @@ fn main() {
             p.tire.v_adhesion_min = 0.05;
             p.tire.v_slide_min = 0.15;
         }),
+        "eff1" => Box::new(|p| p.drive.gear_efficiency = 1.0),
+        "no_transfer" => Box::new(|p| p.body.com_height = 0.0),
+        "no_coulomb" => Box::new(|p| p.drive.coulomb_friction = 0.0),
+        "no_loadsens" => Box::new(|p| p.tire.load_sensitivity = 0.0),
         "no_castor_drag" => Box::new(|p| {
             p.castor.swivel_friction = 0.0;
             p.castor.rolling_resistance = 0.0;

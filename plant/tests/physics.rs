@@ -381,12 +381,36 @@ fn missed_heading(physics_step: f64) -> f64 {
 #[test]
 fn the_default_physics_step_has_converged_on_the_heading_the_encoders_miss() {
     // The drift that the no-slip assumption hides is mostly heading: lateral and differential slip in the
-    // turns, against the castor's swivel friction. At 1 ms it must be within 4 % of a 16x finer step's (2.1 mrad
-    // here; 1.6 % measured). Before the castor's swivel joined the implicit tire solve, the castor on its own
-    // rapier joint put it 8.7 % off.
-    let (default, fine) = (missed_heading(1e-3), missed_heading(1e-3 / 16.0));
+    // turns and in the hard speed steps between them. At 1 ms it must be within 4 % of a 16x finer step's (2.1 mrad
+    // here; 3.5 % measured, and halving with each halving of the step). With the secant tyre stiffness it was
+    // 2.5 % but not convergent: 1/2 and 1/4 ms erred more than 1 ms, the error set by how the secant lagged the
+    // force in the steps rather than by the step.
+    let (default, half, fine) = (missed_heading(1e-3), missed_heading(0.5e-3), missed_heading(1e-3 / 16.0));
     assert!(fine.abs() > 1e-3, "the turns slip: {fine} rad");
     assert!(((default - fine) / fine).abs() < 0.04, "1 ms {default} rad against 1/16 ms {fine} rad");
+    assert!((half - fine).abs() < 0.85 * (default - fine).abs(), "1/2 ms {half} closer to 1/16 ms than 1 ms");
+}
+
+#[test]
+fn a_steady_turn_slips_the_same_at_any_physics_step() {
+    // In a steady turn the slip is set by the forces the turn needs, not by the step. The solve must predict each
+    // contact's slip at the end of the step in the turned body frame: without that, the inner wheel's steady slip
+    // was 1.1 % larger at 1 ms than at 1/16 ms.
+    let slip = |physics_step: f64| {
+        let p = PhysicsParams { physics_step, ..PhysicsParams::default() };
+        let mut plant = PhysicsPlant::new(p.clone()).unwrap();
+        let w = 0.05 / p.wheel_radius_right;
+        for _ in 0..40 {
+            plant.step(0.1, WheelSpeeds { right: 1.3 * w, left: 0.7 * w });
+        }
+        let t = plant.truth().wheels;
+        (t.right.slip_velocity, t.left.slip_velocity)
+    };
+    let (default, fine) = (slip(1e-3), slip(1e-3 / 16.0));
+    assert!(default.1.abs() > 5e-5, "the inner wheel slips: {default:?}");
+    for (a, b) in [(default.0, fine.0), (default.1, fine.1)] {
+        assert!((a - b).abs() < 2e-3 * b.abs(), "1 ms {a} m/s against 1/16 ms {b} m/s");
+    }
 }
 
 #[test]

@@ -7,7 +7,7 @@ use super::drive::DriveState;
 use super::floor::Floor;
 use super::loads::{self, NormalLoads};
 use super::params::{PhysicsParams, TireModel};
-use super::tire::{self, secant_stiffness, Grip};
+use super::tire::{self, Grip};
 use super::truth::{GroundTruth, WheelTruth};
 use crate::encoder;
 use crate::gyro::Gyro;
@@ -302,6 +302,7 @@ impl PhysicsPlant {
         let castor_point = self.castor.contact_point(pin, c.trail);
         let castor_contact_world = frame.to_world(castor_point.0, castor_point.1);
         let pin_velocity = frame.to_body(body.velocity_at_point(castor_world));
+        let turning = turning_drift(frame.to_body(body.linvel()), body.angvel() * dt);
         let radii = self.radii();
         let sides = self.sides();
         let loads = [self.loads.right, self.loads.left, self.loads.castor];
@@ -323,9 +324,10 @@ impl PhysicsPlant {
             grips[i] = tire::load_adjusted(tire, floor.grip_at(point.x, point.y), loads[i]);
             let ((kx, px), (ky, py), secants) = match tire.model {
                 TireModel::Regularised => {
-                    let slip = (vx - r * drive.wheel_speed).hypot(vy);
-                    let k = secant_stiffness(tire, grips[i], slip, (r * drive.wheel_speed).abs(), loads[i]);
-                    ((k, 0.0), (k, 0.0), (0.0, 0.0))
+                    let slip = (vx - r * drive.wheel_speed, vy);
+                    let [along, across] =
+                        tire::linearised(tire, grips[i], slip, (r * drive.wheel_speed).abs(), loads[i]);
+                    (along, across, (0.0, 0.0))
                 }
                 TireModel::Brush => {
                     let (tread, length) = (self.treads[i], tire.brush.relaxation_length);
@@ -348,7 +350,7 @@ impl PhysicsPlant {
                 lever: lever((0.0, y)),
                 unit: (1.0, 0.0),
                 stiffness: kx,
-                free_slip: vx - r * spin,
+                free_slip: vx + turning.0 - r * spin,
                 own_mobility: own,
                 preload: px,
                 ..Default::default()
@@ -357,7 +359,7 @@ impl PhysicsPlant {
                 lever: lever((0.0, y)),
                 unit: (0.0, 1.0),
                 stiffness: ky,
-                free_slip: vy,
+                free_slip: vy + turning.1,
                 preload: py,
                 ..Default::default()
             };
@@ -366,6 +368,8 @@ impl PhysicsPlant {
         // The contact turns about the pin with the castor: only its lateral velocity sees the castor's yaw.
         let v_long = pin_velocity.0 * along.0 + pin_velocity.1 * along.1;
         let v_lat = pin_velocity.0 * across.0 + pin_velocity.1 * across.1 - c.trail * self.castor.yaw_rate;
+        let (long_drift, lat_drift) =
+            (turning.0 * along.0 + turning.1 * along.1, turning.0 * across.0 + turning.1 * across.1);
         let contact = (castor_contact_world.x, castor_contact_world.y);
         grips[2] = tire::load_adjusted(tire, floor.grip_at(contact.0, contact.1), loads[2]);
         let resistance = c.rolling_resistance * loads[2];
@@ -375,7 +379,7 @@ impl PhysicsPlant {
             resistance / ROLLING_SMOOTHING
         };
         let (k_lat, lateral_preload) = match tire.model {
-            TireModel::Regularised => (secant_stiffness(tire, grips[2], v_lat.abs(), v_long.abs(), loads[2]), 0.0),
+            TireModel::Regularised => tire::linearised(tire, grips[2], (0.0, v_lat), v_long.abs(), loads[2])[1],
             TireModel::Brush => {
                 let (tread, length) = (self.treads[2].across, tire.brush.relaxation_length);
                 let (_, sy) = tire.brush.secant((0.0, tread / length), grips[2].mu_adhesion, loads[2]);
@@ -387,14 +391,14 @@ impl PhysicsPlant {
             lever: lever(pin),
             unit: along,
             stiffness: k_long,
-            free_slip: v_long,
+            free_slip: v_long + long_drift,
             ..Default::default()
         };
         directions[5] = contact::Direction {
             lever: lever(pin),
             unit: across,
             stiffness: k_lat,
-            free_slip: v_lat,
+            free_slip: v_lat + lat_drift,
             preload: lateral_preload,
             castor_lever: -c.trail,
             ..Default::default()
@@ -579,6 +583,15 @@ impl Frame {
     fn rotate(self, x: f64, y: f64) -> Vector {
         Vector::new(self.cos * x - self.sin * y, self.sin * x + self.cos * y)
     }
+}
+
+/// How the body-frame velocity of the centre of mass `velocity` (m/s) changes over a step in which the chassis
+/// turns by `angle` (rad) with no force on it: the world velocity stays, the frame turns under it. The solve
+/// predicts each contact's slip at the end of the step in the body frame, so it must see this (in a steady turn of
+/// 0.2 rad/s at 0.05 m/s it is 1e-5 m/s of lateral slip a 1 ms step, half the slip the turn needs).
+fn turning_drift(velocity: (f64, f64), angle: f64) -> (f64, f64) {
+    let (sin, cos_less_one) = (angle.sin(), angle.cos() - 1.0);
+    (velocity.0 * cos_less_one + velocity.1 * sin, -velocity.0 * sin + velocity.1 * cos_less_one)
 }
 
 /// The contacts of one step, as [`PhysicsPlant::contacts`] finds them.

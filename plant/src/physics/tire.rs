@@ -39,6 +39,50 @@ pub fn secant_stiffness(tire: &Tire, grip: Grip, slip: f64, rolling: f64, normal
     }
 }
 
+/// The slope d mu / d slip (per m/s) of [`friction_coefficient`] at slip speed `slip` (m/s), the rolling speed
+/// held.
+pub fn friction_slope(tire: &Tire, grip: Grip, slip: f64, rolling: f64) -> f64 {
+    let v_adh = tire.v_adhesion_min.max(tire.adhesion_ratio * rolling);
+    let v_slide = tire.v_slide_min.max(tire.slide_ratio * rolling).max(1.5 * v_adh);
+    if slip < v_adh {
+        grip.mu_adhesion * (2.0 - 2.0 * slip / v_adh) / v_adh
+    } else if slip < v_slide {
+        let x = (slip - v_adh) / (v_slide - v_adh);
+        (grip.mu_slide - grip.mu_adhesion) * 6.0 * x * (1.0 - x) / (v_slide - v_adh)
+    } else {
+        0.0
+    }
+}
+
+/// The least stiffness of [`linearised`], as a share of the secant: past the law's peak the tangent is 0 or
+/// negative, and an explicit force there lets a wheel's slip (its own mode, tau ~ 0.24 ms) run through zero in
+/// one step when it grips again.
+const SECANT_FLOOR: f64 = 0.5;
+
+/// The force law linearised about the slip `slip` (m/s, body frame: along, across the wheel) for a linearly
+/// implicit step: per direction a stiffness k >= 0 (N per m/s) and a preload p (N) with F = -k s - p, equal to
+/// the law's force at `slip` and with its tangent there (the diagonal of the law's Jacobian; where the law
+/// falls with slip, k = 0 and the force is explicit).
+///
+/// Why the tangent, not the secant k = mu Fz / |s|: with the secant the step's slip is a fixed-point iteration
+/// s <- F / k(s) that converges at the rate x / (2 - x), x = |s| / v_adh, so in a hard start or stop
+/// (x ~ 0.9) the slip lagged the force for tens of steps, and the drift depended on the physics step. The
+/// tangent is a Newton step.
+pub fn linearised(tire: &Tire, grip: Grip, slip: (f64, f64), rolling: f64, normal_load: f64) -> [(f64, f64); 2] {
+    let magnitude = slip.0.hypot(slip.1);
+    let secant = secant_stiffness(tire, grip, magnitude, rolling, normal_load);
+    let v_adh = tire.v_adhesion_min.max(tire.adhesion_ratio * rolling);
+    if magnitude < 1e-9 * v_adh {
+        return [(secant, 0.0), (secant, 0.0)];
+    }
+    let tangent = friction_slope(tire, grip, magnitude, rolling) * normal_load;
+    let (ux, uy) = (slip.0 / magnitude, slip.1 / magnitude);
+    let floor = SECANT_FLOOR * secant;
+    let along = (tangent * ux * ux + secant * uy * uy).max(floor);
+    let across = (tangent * uy * uy + secant * ux * ux).max(floor);
+    [(along, (secant - along) * slip.0), (across, (secant - across) * slip.1)]
+}
+
 /// The grip under `load` (N): friction falls as the load rises (tire load sensitivity, degressive as in
 /// Pacejka's load-dependent peak friction), mu = mu_0 (1 - c (Fz / Fz0 - 1)), never below 30 % of mu_0.
 pub fn load_adjusted(tire: &Tire, grip: Grip, load: f64) -> Grip {
@@ -67,5 +111,35 @@ mod tests {
         let k0 = secant_stiffness(&tire, grip, 0.0, 0.0, 100.0);
         let k1 = secant_stiffness(&tire, grip, 1e-7, 0.0, 100.0);
         assert!((k0 - k1).abs() / k0 < 1e-4, "{k0} vs {k1}");
+    }
+
+    #[test]
+    fn the_linearisation_has_the_law_s_force_and_its_tangent() {
+        let tire = Tire::default();
+        let grip = Grip { mu_adhesion: tire.mu_adhesion, mu_slide: tire.mu_slide };
+        let (load, rolling) = (66.7, 0.05);
+        let force = |s: (f64, f64)| {
+            let m = s.0.hypot(s.1);
+            let f = friction_coefficient(&tire, grip, m, rolling) * load;
+            (-f * s.0 / m, -f * s.1 / m)
+        };
+        // Along a purely longitudinal slip in the rising part: the force, and the tangent by a central difference.
+        for x in [0.05, 0.3, 0.6, 0.9] {
+            let s = (x * tire.v_adhesion_min, 0.0);
+            let [(k, p), _] = linearised(&tire, grip, s, rolling, load);
+            assert!((-k * s.0 - p - force(s).0).abs() < 1e-9, "force at x = {x}");
+            let h = 1e-9;
+            let slope = -(force((s.0 + h, 0.0)).0 - force((s.0 - h, 0.0)).0) / (2.0 * h);
+            let expected = slope.max(SECANT_FLOOR * secant_stiffness(&tire, grip, s.0, rolling, load));
+            assert!((k - expected).abs() < 1e-5 * expected, "x = {x}: {k} against {expected}");
+        }
+        // Across the slip the law is its secant; past the peak the stiffness stays at its floor, positive.
+        let s = (0.0, 0.5 * tire.v_adhesion_min);
+        let [_, (k, p)] = linearised(&tire, grip, s, rolling, load);
+        assert!((-k * s.1 - p - force(s).1).abs() < 1e-9);
+        let s = (0.02, 0.0);
+        let [(k, p), _] = linearised(&tire, grip, s, rolling, load);
+        assert!(friction_slope(&tire, grip, 0.02, rolling) < 0.0 && k > 0.0);
+        assert!((-k * s.0 - p - force(s).0).abs() < 1e-9);
     }
 }
