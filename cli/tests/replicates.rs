@@ -144,6 +144,7 @@ stop_time = 4.0
     assert!(run.status.success(), "{}", stderr(&run));
     let printed = String::from_utf8_lossy(&run.stdout);
     assert!(printed.contains("# Solution verification") && printed.contains("verdicts unlike h/4"), "{printed}");
+    assert!(printed.contains("decided verdicts unlike h/4"), "{printed}");
     for (d, step) in [(1, 1e-3), (2, 5e-4), (4, 2.5e-4)] {
         let scenario = std::fs::read_to_string(out.join(format!("step-{d}/spec.toml"))).unwrap();
         let spec = Spec::from_toml(&scenario).unwrap();

@@ -68,6 +68,63 @@ struct Comparison {
     pass: Vec<f64>,
     /// Per criterion metric, per divisor: the relative changes against the finest step, sorted by size.
     changes: Vec<(String, Vec<Vec<f64>>)>,
+    /// Cells with replicates, per divisor: (cells whose verdict is undecided, decided verdicts unlike the finest
+    /// step's decided one); see [`Decided`].
+    decided: Option<Vec<(usize, usize)>>,
+}
+
+/// A cell's verdict as its replicates decide it: pass when the Wilson 95 % interval of P(pass) lies at or above
+/// the level, fail when below it, else undecided. A cell at P = 0.5 of 20 replicates has the interval
+/// [0.30, 0.70]: which side of 0.5 its P falls is a coin toss, and a "flip" there measures the replicates, not the
+/// physics step.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Decided {
+    Pass,
+    Fail,
+    Undecided,
+}
+
+impl Decided {
+    fn of(low: f64, high: f64, level: f64) -> Decided {
+        if low >= level - 1e-9 {
+            Decided::Pass
+        } else if high < level - 1e-9 {
+            Decided::Fail
+        } else {
+            Decided::Undecided
+        }
+    }
+}
+
+/// Per divisor: (undecided cells, decided verdicts unlike the finest step's decided one), over the design cells.
+fn decided_flips(tables: &[Table], level: f64) -> Result<Vec<(usize, usize)>, MatrixError> {
+    let column = |t: &Table, name: &str| t.column(name).ok_or_else(|| MatrixError::MissingColumn(name.to_string()));
+    let verdicts: Vec<HashMap<String, Decided>> = tables
+        .iter()
+        .map(|t| {
+            let (low, high) = (t.numbers(column(t, "wilson_low")?), t.numbers(column(t, "wilson_high")?));
+            Ok(low
+                .iter()
+                .filter(|(id, _)| id.starts_with('c'))
+                .filter_map(|(id, &l)| high.get(id).map(|&h| (id.to_string(), Decided::of(l, h, level))))
+                .collect())
+        })
+        .collect::<Result<_, MatrixError>>()?;
+    let finest = &verdicts[verdicts.len() - 1];
+    Ok(verdicts
+        .iter()
+        .map(|v| {
+            let undecided = v.values().filter(|&&d| d == Decided::Undecided).count();
+            let flips = v
+                .iter()
+                .filter(|(id, &d)| {
+                    let f = finest.get(*id).copied().unwrap_or(Decided::Undecided);
+                    d != Decided::Undecided && f != Decided::Undecided && d != f
+                })
+                .count();
+            (undecided, flips)
+        })
+        .collect())
 }
 
 /// Runs the spec at the three steps into `options.out/step-D` and writes `verify.csv`, `verify-cells.csv` (with
@@ -92,7 +149,9 @@ pub fn verify(spec: &Spec, text: &str, options: &Options, engine: &dyn Engine) -
             DIVISORS.iter().map(|&d| Table::read(&folder(d).join("cells.csv"))).collect::<Result<_, _>>()?;
         let level = spec.boundary.as_ref().map_or(0.5, |b| b.probability);
         let passes = move |v: &str| v.parse::<f64>().is_ok_and(|p| p >= level - 1e-9);
-        let (table, comparison) = compare(&cells, &criteria, "pass_probability", passes, |m| format!("{m}_median"))?;
+        let (table, mut comparison) =
+            compare(&cells, &criteria, "pass_probability", passes, |m| format!("{m}_median"))?;
+        comparison.decided = Some(decided_flips(&cells, level)?);
         let file = options.out.join("verify-cells.csv");
         std::fs::write(&file, table).map_err(MatrixError::io(file.display()))?;
         Some(comparison)
@@ -144,6 +203,7 @@ fn compare(
         flips: vec![0; n],
         pass: vec![0.0; n],
         changes: metrics.iter().map(|(name, _)| (name.clone(), vec![Vec::new(); n])).collect(),
+        decided: None,
     };
     // Design rows only: the boundary search's probes differ from step to step.
     for (id, _) in tables[finest].rows.iter().filter(|(id, _)| id.starts_with('c')) {
@@ -205,7 +265,8 @@ fn markdown(spec: &Spec, cases: &Comparison, cells: Option<&Comparison>) -> Stri
     if let Some(cells) = cells {
         let level = spec.boundary.as_ref().map_or(0.5, |b| b.probability);
         md.push_str(&format!(
-            "\nWith {} replicates a cell: its verdict is P(pass) >= {level}; the metrics are the cells' medians.\n\n",
+            "\nWith {} replicates a cell: its verdict is P(pass) >= {level}; it is decided when the Wilson 95 % \
+             interval of P(pass) lies on one side of {level}; the metrics are the cells' medians.\n\n",
             spec.replicates.count
         ));
         section(&mut md, "Cells", "mean P(pass)", cells);
@@ -220,6 +281,12 @@ fn section(md: &mut String, title: &str, pass: &str, c: &Comparison) {
     let _ = writeln!(md, "| {pass} | {} |", row(&c.pass.iter().map(|p| format!("{:.3}", p)).collect::<Vec<_>>()));
     let _ =
         writeln!(md, "| verdicts unlike h/4 | {} |", row(&c.flips.iter().map(|f| f.to_string()).collect::<Vec<_>>()));
+    if let Some(decided) = &c.decided {
+        let undecided: Vec<String> = decided.iter().map(|(u, _)| u.to_string()).collect();
+        let flips: Vec<String> = decided.iter().map(|(_, f)| f.to_string()).collect();
+        let _ = writeln!(md, "| cells undecided (Wilson 95 % interval across the level) | {} |", row(&undecided));
+        let _ = writeln!(md, "| decided verdicts unlike h/4's decided ones | {} |", row(&flips));
+    }
     for (name, changes) in &c.changes {
         let stat = |q: f64| {
             changes
@@ -230,5 +297,27 @@ fn section(md: &mut String, title: &str, pass: &str, c: &Comparison) {
         let _ = writeln!(md, "| {name}: median change | {} |", row(&stat(0.5)));
         let _ = writeln!(md, "| {name}: 90th percentile | {} |", row(&stat(0.9)));
         let _ = writeln!(md, "| {name}: largest | {} |", row(&stat(1.0)));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn cells(rows: &[(&str, f64, f64)]) -> Table {
+        let header = ["cell", "wilson_low", "wilson_high"].map(String::from).to_vec();
+        let rows = rows.iter().map(|(id, l, h)| (id.to_string(), vec![id.to_string(), l.to_string(), h.to_string()]));
+        Table { header, rows: rows.collect() }
+    }
+
+    #[test]
+    fn only_decided_verdicts_count_as_flips() {
+        // 20 replicates: 10 pass [0.30, 0.70], 7 pass [0.18, 0.57], 20 pass [0.84, 1], 0 pass [0, 0.16].
+        let coarse = cells(&[("c0", 0.30, 0.70), ("c1", 0.84, 1.0), ("c2", 0.84, 1.0), ("b0", 0.0, 0.16)]);
+        let fine = cells(&[("c0", 0.18, 0.57), ("c1", 0.84, 1.0), ("c2", 0.0, 0.16), ("b0", 0.84, 1.0)]);
+        let found = decided_flips(&[coarse, fine], 0.5).unwrap();
+        // c0 is undecided at both steps (no flip though its P crosses 0.5); c2 flips; the probe b0 is not a cell.
+        assert_eq!(found, vec![(1, 1), (1, 0)]);
+        assert!(Decided::of(0.5, 0.9, 0.5) == Decided::Pass && Decided::of(0.1, 0.49, 0.5) == Decided::Fail);
     }
 }
