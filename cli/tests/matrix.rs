@@ -273,3 +273,46 @@ fn check_page_data(dir: &Path, rows: usize, failing: &str) {
     assert_eq!(trajectory.len(), data["trajectory_columns"].as_array().unwrap().len());
     assert!(trajectory[0].as_array().unwrap().len() > 10);
 }
+
+#[test]
+fn the_ekf_consistency_is_a_metric_and_undefined_for_the_other_estimators() {
+    let text = r#"
+[base]
+plant = "physics"
+stop_time = 12.0
+[axes]
+"controller.estimator" = { values = ["encoders", "ekf"] }
+[criteria]
+mean_nees = 1e9
+"#;
+    let dir = temp("consistency_metric");
+    let spec = dir.join("spec.toml");
+    std::fs::write(&spec, text).unwrap();
+    let out = dir.join("out");
+    let run = agv(&["matrix", spec.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    assert!(run.status.success(), "{}", common::stderr(&run));
+    let mut reader = csv::Reader::from_path(out.join("cases.csv")).unwrap();
+    let header = reader.headers().unwrap().clone();
+    let column = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let (nees, nis, estimator, failed) =
+        (column("mean_nees"), column("mean_nis"), column("controller.estimator"), column("failed_criteria"));
+    let rows: Vec<csv::StringRecord> = reader.records().map(Result::unwrap).collect();
+    assert_eq!(rows.len(), 2);
+    for row in &rows {
+        if &row[estimator] == "ekf" {
+            // Defined and positive, so the loose bound holds (the 12 s run fails only its goal distance).
+            let (a, b): (f64, f64) = (row[nees].parse().unwrap(), row[nis].parse().unwrap());
+            assert!(a > 0.0 && a.is_finite() && b > 0.0 && b.is_finite(), "{row:?}");
+            assert!(!row[failed].contains("mean_nees"), "{row:?}");
+        } else {
+            // The encoders have no covariance: undefined, and a criterion on it fails.
+            assert!(row[nees].parse::<f64>().unwrap().is_nan() && row[nis].parse::<f64>().unwrap().is_nan());
+            assert!(row[failed].contains("mean_nees"), "{row:?}");
+        }
+    }
+    // The ledger keeps it as null and reads it back: a resume runs nothing again and writes the same table.
+    let before = std::fs::read(out.join("cases.csv")).unwrap();
+    let again = agv(&["matrix", spec.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    assert!(again.status.success(), "{}", common::stderr(&again));
+    assert_eq!(std::fs::read(out.join("cases.csv")).unwrap(), before);
+}

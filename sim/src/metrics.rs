@@ -60,6 +60,50 @@ pub struct Metrics {
     /// which on the reference has finished and the robot stays truly within [`ARRIVAL_DISTANCE`] of the end of
     /// the path; the run's end if it never does.
     pub mission_time: f64,
+    /// The EKF's mean pose NEES on the path ([`pose_nees`]; 3 for a consistent filter), over the samples after
+    /// its first gyro correction; NaN (null in the ledger, `NaN` in cases.csv) for an estimator without a
+    /// covariance, which fails any criterion on it. One run's mean over its samples: its band over N runs is
+    /// chi-square's with 3 N degrees of freedom only if the samples were independent, which they are not.
+    #[serde(with = "undefined_as_null", default = "undefined")]
+    pub mean_nees: f64,
+    /// The EKF's mean gyro NIS on the path (1 for a consistent filter); NaN as `mean_nees`.
+    #[serde(with = "undefined_as_null", default = "undefined")]
+    pub mean_nis: f64,
+}
+
+fn undefined() -> f64 {
+    f64::NAN
+}
+
+/// A metric that a case may not define (NaN) is null in JSON, and null reads back as NaN.
+mod undefined_as_null {
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer>(value: &f64, serializer: S) -> Result<S::Ok, S::Error> {
+        if value.is_nan() {
+            serializer.serialize_none()
+        } else {
+            serializer.serialize_f64(*value)
+        }
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(deserializer: D) -> Result<f64, D::Error> {
+        Ok(Option::<f64>::deserialize(deserializer)?.unwrap_or(f64::NAN))
+    }
+}
+
+/// The EKF's mean pose NEES and mean gyro NIS over the samples of `run` on the path at which the filter has made
+/// a gyro correction; `None` for the other estimators.
+pub fn ekf_consistency(run: &Run) -> Option<(f64, f64)> {
+    if run.scenario.controller.estimator != agv_controller::estimator::Estimator::Ekf {
+        return None;
+    }
+    let delay = run.scenario.controller.path_delay();
+    let on_path = || run.rows.iter().filter(move |r| r.control.time > delay && r.control.innovation.nis().is_some());
+    let mean = |values: Vec<f64>| values.iter().sum::<f64>() / values.len().max(1) as f64;
+    let nees = on_path().filter_map(|r| pose_nees(&r.truth, &r.control.estimate, &r.control.covariance)).collect();
+    let nis = on_path().filter_map(|r| r.control.innovation.nis()).collect();
+    Some((mean(nees), mean(nis)))
 }
 
 /// How near (m) the end of the path the robot must stay to have arrived, for `mission_time`: the default
@@ -196,6 +240,8 @@ impl Metrics {
         ("distance_travelled", "m"),
         ("simulated_time", "s"),
         ("mission_time", "s"),
+        ("mean_nees", "1"),
+        ("mean_nis", "1"),
     ];
 
     /// The metric called `name`.
@@ -207,7 +253,8 @@ impl Metrics {
     pub fn values(&self) -> Vec<(&'static str, f64)> {
         let json = serde_json::to_value(self).expect("metrics serialize");
         let map = json.as_object().expect("metrics are an object");
-        Self::names().into_iter().map(|n| (n, map[n].as_f64().expect("metrics are numbers"))).collect()
+        // null is a metric the case does not define (NaN).
+        Self::names().into_iter().map(|n| (n, map[n].as_f64().unwrap_or(f64::NAN))).collect()
     }
 
     /// The metrics of a finished run.
@@ -223,6 +270,7 @@ impl Metrics {
         let drift = |r: &Sample| position_drift(&r.truth, &r.control.estimate);
         let distance: f64 = rows.windows(2).map(|w| w[0].truth.distance(&w[1].truth)).sum();
         let supply = run.scenario.physics_plant.speed_loop.supply_voltage;
+        let consistency = ekf_consistency(run);
         let saturated = rows
             .iter()
             .filter(|r| r.detail.is_some_and(|d| d.wheels.iter().any(|w| w.voltage.abs() >= supply * (1.0 - 1e-9))))
@@ -249,6 +297,8 @@ impl Metrics {
             distance_travelled: distance,
             simulated_time: last.control.time,
             mission_time: mission_time(rows, &goal, run.scenario.controller.path_delay()),
+            mean_nees: consistency.map_or(f64::NAN, |c| c.0),
+            mean_nis: consistency.map_or(f64::NAN, |c| c.1),
         }
     }
 }

@@ -1,6 +1,6 @@
 //! Figures of merit of a run.
 
-use crate::metrics::{pose_nees, Metrics};
+use crate::metrics::Metrics;
 use crate::run::Run;
 use crate::sample::Sample;
 use agv_controller::estimator::Estimator;
@@ -61,18 +61,10 @@ pub struct Consistency {
 }
 
 impl Consistency {
-    /// The means over the rows of `run` on the path, for an EKF run; `None` for the other estimators.
-    fn of(run: &Run) -> Option<Consistency> {
-        if run.scenario.controller.estimator != Estimator::Ekf {
-            return None;
-        }
-        let delay = run.scenario.controller.path_delay();
-        let on_path =
-            || run.rows.iter().filter(move |r| r.control.time > delay && r.control.innovation.nis().is_some());
-        let mean = |values: Vec<f64>| values.iter().sum::<f64>() / values.len().max(1) as f64;
-        let nees = on_path().filter_map(|r| pose_nees(&r.truth, &r.control.estimate, &r.control.covariance)).collect();
-        let nis = on_path().filter_map(|r| r.control.innovation.nis()).collect();
-        Some(Consistency { mean_nees: mean(nees), mean_nis: mean(nis) })
+    /// From the case's metrics of `run` ([`crate::metrics::ekf_consistency`]); `None` for the other estimators.
+    fn of(run: &Run, metrics: &Metrics) -> Option<Consistency> {
+        (run.scenario.controller.estimator == Estimator::Ekf)
+            .then_some(Consistency { mean_nees: metrics.mean_nees, mean_nis: metrics.mean_nis })
     }
 }
 
@@ -102,7 +94,7 @@ impl Summary {
             final_heading_drift: metrics.final_heading_drift,
             max_position_drift: metrics.max_position_drift,
             mission_time: metrics.mission_time,
-            ekf_consistency: Consistency::of(run),
+            ekf_consistency: Consistency::of(run, &metrics),
         }
     }
 
