@@ -7,9 +7,9 @@
 //! (`tire::linearised`: its tangent stiffness k_j and the preload p_j that keeps its force there). The slip
 //! at the end of the step is s_j = s0_j + dt sum_i A_ji F_i (+ dt A_jT T), with s0 the slip without these forces,
 //! A = J M^-1 J^T the mobility (slip acceleration per unit force) and T the swivel friction torque on the castor
-//! (-T on the chassis). So (I + dt K A) F = -K s0 - p. At steady state this is the law's force whatever dt; an explicit force
-//! diverges once k dt / m_eff > 2 (tau ~ 0.6 ms for a wheel, 0.06 ms for the castor's swivel here, plant-physics
-//! notes). The pin sticks when the torque that keeps the swivel rate at zero is within the friction limit; else it
+//! (-T on the chassis). So (I + dt K A) F = -K s0 - p. At steady state this is the law's force whatever dt; an
+//! explicit force diverges once k dt / m_eff > 2 (tau ~ 0.6 ms for a wheel, 0.06 ms for the castor's swivel here,
+//! plant-physics notes). The pin sticks when the torque that keeps the swivel rate at zero is within the friction limit; else it
 //! slides with the limit torque, the sign of the sticking one (one friction degree of freedom coupled positive
 //! definitely: the sliding solution's torque has that sign).
 
