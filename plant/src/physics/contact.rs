@@ -9,9 +9,9 @@
 //! A = J M^-1 J^T the mobility (slip acceleration per unit force) and T the swivel friction torque on the castor
 //! (-T on the chassis). So (I + dt K A) F = -K s0 - p. At steady state this is the law's force whatever dt; an
 //! explicit force diverges once k dt / m_eff > 2 (tau ~ 0.6 ms for a wheel, 0.06 ms for the castor's swivel here,
-//! plant-physics notes). The pin sticks when the torque that keeps the swivel rate at zero is within the friction limit; else it
-//! slides with the limit torque, the sign of the sticking one (one friction degree of freedom coupled positive
-//! definitely: the sliding solution's torque has that sign).
+//! plant-physics notes). The pin sticks when the torque that keeps the swivel rate at zero is within the friction
+//! limit; else it slides with the limit torque, the sign of the sticking one (one friction degree of freedom
+//! coupled positive definitely: the sliding solution's torque has that sign).
 
 use rapier2d_f64::prelude::nalgebra::{Matrix6, SMatrix, SVector, Vector6};
 
