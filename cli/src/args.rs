@@ -41,12 +41,16 @@ pub struct TuneArgs {
     /// Output folder.
     #[arg(long, default_value = "tune")]
     pub out: PathBuf,
-    /// Evaluations (matrix runs), overriding the spec's [tune] budget.
-    #[arg(long)]
-    pub budget: Option<usize>,
-    /// Worker threads (0: one per core).
+    /// Evaluations (matrix runs, at least 1), overriding the spec's [tune] budget.
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    pub budget: Option<u64>,
+    /// Worker threads (0: one per core); with --remote, the cases in flight.
     #[arg(long, default_value_t = 0)]
     pub jobs: usize,
+    /// Run the cases elsewhere: write each case the ledger lacks to stdout as a plan line and read its ledger
+    /// line from stdin (`python -m agv_matrix tune` drives this); the summary goes to stderr.
+    #[arg(long)]
+    pub remote: bool,
     /// The engine that runs the cases.
     #[command(flatten)]
     pub engine: EngineArgs,

@@ -14,6 +14,7 @@ pub mod keys;
 pub mod ledger;
 pub mod planning;
 pub mod progress;
+pub mod remote;
 pub mod replicate;
 pub mod report;
 pub mod runner;

@@ -64,10 +64,20 @@ pub fn execute(case: &Case, engine: &dyn Engine, stop_on: Option<&Criteria>) -> 
     }
 }
 
+/// Where the cases the ledger lacks run when not on this process's engine: a scheduler that hands each case to a
+/// worker (`agv matrix run` there) and returns its record (`agv tune --remote`). Called from many threads at
+/// once, one case each.
+pub trait RecordSource: Sync {
+    /// The record of `case` of `spec` (whose `stop_early` it must honour), as a worker made it.
+    fn record(&self, spec: &Spec, case: &Case) -> Result<Record, MatrixError>;
+}
+
 /// What a run shares between its threads: the ledger (the records known so far) and the progress.
 pub struct Evaluator<'a> {
     spec: &'a Spec,
     engine: &'a dyn Engine,
+    /// Runs the cases elsewhere instead of on `engine`, when set.
+    remote: Option<&'a dyn RecordSource>,
     ledger: Mutex<Ledger>,
     progress: Progress,
     trajectories: Option<(PathBuf, KeepTrajectories)>,
@@ -95,7 +105,13 @@ impl<'a> Evaluator<'a> {
             progress: Progress::new(0),
             trajectories,
             mcap: false,
+            remote: None,
         })
+    }
+
+    /// The evaluator, getting the records the ledger lacks from `remote` rather than running them here.
+    pub fn with_remote(self, remote: Option<&'a dyn RecordSource>) -> Self {
+        Evaluator { remote, ..self }
     }
 
     /// The evaluator, writing each kept trajectory as an MCAP file too (`ID.mcap` beside `ID.csv`) when `mcap`.
@@ -118,8 +134,10 @@ impl<'a> Evaluator<'a> {
         if let Some(record) = self.ledger.lock().expect("ledger lock").get(&case.hash)? {
             return Ok(record);
         }
-        let stop_on = self.spec.stop_early.then_some(&self.spec.criteria);
-        let (record, run) = execute(case, self.engine, stop_on);
+        let (record, run) = match self.remote {
+            Some(remote) => (self.checked(case, remote.record(self.spec, case)?)?, None),
+            None => execute(case, self.engine, self.spec.stop_early.then_some(&self.spec.criteria)),
+        };
         let failing = !failed_criteria(self.spec, &record).is_empty();
         if let (Some((dir, keep)), Some(run)) = (&self.trajectories, &run) {
             if *keep == KeepTrajectories::All || failing {
@@ -133,6 +151,17 @@ impl<'a> Evaluator<'a> {
         }
         self.ledger.lock().expect("ledger lock").append(&record)?;
         self.progress.finished(failing);
+        Ok(record)
+    }
+
+    /// `record` if it is `case`'s: a worker that answered for another case is refused, naming both.
+    fn checked(&self, case: &Case, record: Record) -> Result<Record, MatrixError> {
+        if record.hash != case.hash {
+            return Err(MatrixError::input(
+                format!("the record of case {}", case.id),
+                format!("its hash is {}, the case's {}", record.hash, case.hash),
+            ));
+        }
         Ok(record)
     }
 

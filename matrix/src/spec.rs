@@ -369,13 +369,7 @@ impl Spec {
     /// This spec for `engine`: its cases' hashes carry the engine's tag, and `stop-early` when cases stop early
     /// (a stopped case's record is not a whole run's).
     pub fn for_engine(&self, engine: &dyn crate::engine::Engine) -> Spec {
-        let tag = engine.tag();
-        let engine_tag = match (self.stop_early, tag.is_empty()) {
-            (false, _) => tag.to_string(),
-            (true, true) => "stop-early".to_string(),
-            (true, false) => format!("{tag}\nstop-early"),
-        };
-        Spec { engine_tag, ..self.clone() }
+        Spec { engine_tag: engine_tag(engine.tag(), self.stop_early), ..self.clone() }
     }
 
     /// The built-in default matrix.
@@ -415,4 +409,13 @@ fn check_axis(base: &toml::Table, axis: &Axis) -> Result<(), SpecError> {
             .map_err(|source| SpecError::Key { field: format!("axis `{}`", axis.name()), source })?;
     }
     Ok(())
+}
+
+/// What a case's hash carries of how it runs: the engine's tag, and `stop-early` when it stops early.
+pub fn engine_tag(tag: &str, stop_early: bool) -> String {
+    match (stop_early, tag.is_empty()) {
+        (false, _) => tag.to_string(),
+        (true, true) => "stop-early".to_string(),
+        (true, false) => format!("{tag}\nstop-early"),
+    }
 }

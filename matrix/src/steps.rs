@@ -4,6 +4,7 @@
 
 use super::boundary;
 use super::case::{self, Case, VERSION};
+use super::criteria::Criteria;
 use super::engine::Engine;
 use super::error::MatrixError;
 use super::ledger::{Ledger, Record};
@@ -28,14 +29,26 @@ pub struct PlannedCase {
     pub hash: String,
     /// The whole scenario it runs.
     pub scenario: Scenario,
+    /// The criteria to stop it on once one is broken for good (a `stop_early` spec's, as `agv tune --remote`
+    /// plans them); absent: it runs whole.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stop_on: Option<Vec<(String, f64)>>,
 }
 
 impl PlannedCase {
-    /// The line of `case`.
+    /// The line of `case`, to run whole.
     pub fn of(case: &Case) -> Self {
-        PlannedCase { id: case.id.clone(), hash: case.hash.clone(), scenario: case.scenario.clone() }
+        PlannedCase { id: case.id.clone(), hash: case.hash.clone(), scenario: case.scenario.clone(), stop_on: None }
+    }
+
+    /// The line of a case of `spec` (for its engine: [`Spec::for_engine`]), stopped early when the spec says so.
+    pub fn of_spec_case(spec: &Spec, case: &Case) -> Self {
+        PlannedCase { stop_on: spec.stop_early.then(|| spec.criteria.0.clone()), ..PlannedCase::of(case) }
     }
 }
+
+/// A case read from a plan line, with the criteria it stops on, if any.
+pub type CaseLine = (Case, Option<Criteria>);
 
 /// The record of `case` in `ledger`, none when it lacks it.
 fn known_in(ledger: &Mutex<Ledger>) -> impl Fn(&Case) -> Result<Option<Record>, MatrixError> + Sync + '_ {
@@ -107,10 +120,12 @@ fn write_line(case: &Case, out: &mut impl Write) -> std::io::Result<()> {
 /// The case of one plan line, checked against this program's hash for the engine of `engine_tag`: a plan made
 /// by another `agv` version, for another engine, or with an edited scenario is refused, naming the case,
 /// rather than run under the wrong key.
-fn case_of(line: &str, number: usize, engine_tag: &str) -> Result<Case, MatrixError> {
+fn case_of(line: &str, number: usize, engine_tag: &str) -> Result<CaseLine, MatrixError> {
     let planned: PlannedCase =
         serde_json::from_str(line).map_err(|e| MatrixError::input(format!("case line {number}"), e.to_string()))?;
-    let hash = case::hash(&planned.scenario, engine_tag);
+    let stop_on = planned.stop_on.map(Criteria);
+    let tag = crate::spec::engine_tag(engine_tag, stop_on.is_some());
+    let hash = case::hash(&planned.scenario, &tag);
     if hash != planned.hash {
         return Err(MatrixError::input(
             format!("case {} (line {number})", planned.id),
@@ -121,14 +136,14 @@ fn case_of(line: &str, number: usize, engine_tag: &str) -> Result<Case, MatrixEr
             ),
         ));
     }
-    Ok(Case { id: planned.id, assignments: Vec::new(), scenario: planned.scenario, hash })
+    Ok((Case { id: planned.id, assignments: Vec::new(), scenario: planned.scenario, hash }, stop_on))
 }
 
 /// The cases of plan lines, read and checked one at a time as they are taken (see [`case_of`]).
 pub fn case_lines<'a>(
     input: impl BufRead + 'a,
     engine_tag: &'a str,
-) -> impl Iterator<Item = Result<Case, MatrixError>> + 'a {
+) -> impl Iterator<Item = Result<CaseLine, MatrixError>> + 'a {
     input.lines().enumerate().filter_map(move |(n, line)| match line {
         Err(e) => Some(Err(MatrixError::io("reading the cases")(e))),
         Ok(line) if line.trim().is_empty() => None,
@@ -137,7 +152,7 @@ pub fn case_lines<'a>(
 }
 
 /// Reads every case line at once (see [`case_lines`]).
-pub fn read_cases(input: impl BufRead, engine_tag: &str) -> Result<Vec<Case>, MatrixError> {
+pub fn read_cases(input: impl BufRead, engine_tag: &str) -> Result<Vec<CaseLine>, MatrixError> {
     case_lines(input, engine_tag).collect()
 }
 
@@ -151,13 +166,13 @@ const QUEUED_PER_JOB: usize = 64;
 /// number of cases. A
 /// bad case line stops the reading: the cases before it still finish and are written, then it is refused.
 pub fn run_cases(
-    cases: impl Iterator<Item = Result<Case, MatrixError>>,
+    cases: impl Iterator<Item = Result<CaseLine, MatrixError>>,
     engine: &dyn Engine,
     jobs: usize,
     out: &mut (impl Write + Send),
 ) -> Result<usize, MatrixError> {
     let jobs = if jobs == 0 { std::thread::available_parallelism().map_or(1, |n| n.get()) } else { jobs };
-    let (send, receive) = std::sync::mpsc::sync_channel::<Case>(QUEUED_PER_JOB * jobs);
+    let (send, receive) = std::sync::mpsc::sync_channel::<CaseLine>(QUEUED_PER_JOB * jobs);
     let receive = Mutex::new(receive);
     let out = Mutex::new(out);
     let mut failure = None::<MatrixError>;
@@ -170,8 +185,8 @@ pub fn run_cases(
                     loop {
                         // The queue's lock is held for the receiving only, not through the case.
                         let next = receive.lock().expect("queue lock").recv();
-                        let Ok(case) = next else { break };
-                        let (record, _) = execute(&case, engine, None);
+                        let Ok((case, stop_on)) = next else { break };
+                        let (record, _) = execute(&case, engine, stop_on.as_ref());
                         let line = serde_json::to_string(&record).map_err(MatrixError::io("a result"))?;
                         let mut out = out.lock().expect("output lock");
                         writeln!(out, "{line}")

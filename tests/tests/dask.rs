@@ -18,3 +18,16 @@ fn the_dask_driver_gives_the_local_matrix_files_through_failures() {
     assert_eq!(out.matches("ok:").count(), 4, "{out}");
     let _ = std::fs::remove_dir_all(&work);
 }
+
+/// `agv tune` on Dask (`python -m agv_matrix tune`, tests/python/dask_tune.py): tune.json and the tune's other
+/// files byte-identical to a local tune's, with a LocalCluster, with a worker killed mid-tune, and with the
+/// driver killed and restarted.
+#[test]
+fn the_tune_on_dask_gives_the_local_tune_s_files_through_failures() {
+    let agv = python().parent().unwrap().join("agv");
+    assert!(agv.exists(), "{} is missing: run the tests with `cargo xtask test`", agv.display());
+    let work = temp_dir("dask-tune");
+    let out = python_script("dask_tune.py", &[work.to_str().unwrap()]);
+    assert_eq!(out.matches("ok:").count(), 3, "{out}");
+    let _ = std::fs::remove_dir_all(&work);
+}

@@ -7,6 +7,7 @@ pub mod files;
 pub mod race;
 pub mod search;
 pub mod spec;
+pub mod summary;
 
 pub use error::TuneError;
 pub use search::{tune, Evaluation, TuneReport};

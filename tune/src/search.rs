@@ -16,7 +16,7 @@ use agv_matrix::engine::Engine;
 use agv_matrix::keys;
 use agv_matrix::ledger::Status;
 use agv_matrix::planning::design_cases;
-use agv_matrix::runner::{failed_criteria, Evaluator, KeepTrajectories};
+use agv_matrix::runner::{failed_criteria, Evaluator, KeepTrajectories, RecordSource};
 use agv_matrix::{MatrixError, Spec};
 use cmaes::{CMAESOptions, DVector};
 use rayon::prelude::*;
@@ -99,6 +99,8 @@ struct Runner<'a> {
     ledger: &'a Path,
     out: &'a Path,
     pool: &'a rayon::ThreadPool,
+    /// Where the cases run when not here (`agv tune --remote`).
+    remote: Option<&'a dyn RecordSource>,
 }
 
 impl Runner<'_> {
@@ -115,7 +117,8 @@ impl Runner<'_> {
         for (key, value) in point {
             keys::set(&mut spec.base, key, toml::Value::Float(*value))?;
         }
-        let evaluator = Evaluator::new(&spec, self.engine, self.ledger, KeepTrajectories::None, self.out)?;
+        let evaluator =
+            Evaluator::new(&spec, self.engine, self.ledger, KeepTrajectories::None, self.out)?.with_remote(self.remote);
         let cases: Vec<Case> = design_cases(&spec)?.collect::<Result<_, _>>()?;
         evaluator.progress().add(cases.len() as u64);
         let (order, ends) = match incumbent {
@@ -188,15 +191,27 @@ fn point_of(bounds: &[Bound], z: &DVector<f64>) -> (Vec<(String, f64)>, f64) {
     (bounds.iter().zip(z.iter()).map(|(b, v)| (b.key.clone(), b.at(*v))).collect(), outside)
 }
 
+/// Where a tune's cases run: on `engine` here, or (`remote`) on the workers of a scheduler, which make the same
+/// records; `jobs` threads (0: one per core), each with one case in flight.
+pub struct Workers<'a> {
+    /// The engine the cases' hashes are for, and that runs them when there is no `remote`.
+    pub engine: &'a dyn Engine,
+    /// Threads, so cases in flight.
+    pub jobs: usize,
+    /// The scheduler that runs the cases instead (`python -m agv_matrix tune`).
+    pub remote: Option<&'a dyn RecordSource>,
+}
+
 /// Tunes: the given gains first, then CMA-ES for `budget` evaluations from them, then the best and the given
-/// gains on the held-out matrix. `on_evaluation` sees each evaluation as it ends (for a progress display).
+/// gains on the held-out matrix. `on_evaluation` sees each evaluation as it ends (for a progress display). The
+/// result does not depend on where the cases ran, nor on the number of threads.
 pub fn tune(
     spec: &TuneSpec,
-    engine: &dyn Engine,
+    workers: Workers,
     out: &Path,
-    jobs: usize,
     on_evaluation: &mut dyn FnMut(&Evaluation),
 ) -> Result<TuneReport, TuneError> {
+    let Workers { engine, jobs, remote } = workers;
     std::fs::create_dir_all(out).map_err(MatrixError::io(out.display()))?;
     let ledger = out.join("results.jsonl");
     let pool = rayon::ThreadPoolBuilder::new().num_threads(jobs).build().map_err(MatrixError::from)?;
@@ -208,6 +223,7 @@ pub fn tune(
         ledger: &ledger,
         out,
         pool: &pool,
+        remote,
     };
     let paper = runner.evaluate(&spec.matrix, &given, None)?;
     let mut history: Vec<Evaluation> = Vec::new();

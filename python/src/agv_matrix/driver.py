@@ -125,7 +125,108 @@ def run_matrix(client, spec, out, chunk, force, retries, log):
     log(f"agv-matrix: wrote {out}")
 
 
+def run_tune(client, spec, out, jobs, retries, log):
+    """`agv tune SPEC --remote`: the search runs here, each case it needs runs on a worker (`agv matrix run`, as
+    in a matrix), and its ledger line goes back to the search, which appends it to its ledger and writes the
+    tune's files. The search is the local one, so tune.json is a local tune's, byte for byte."""
+    import threading
+
+    expected = version()
+    workers = check_workers(client, expected)
+    jobs = jobs or 2 * workers
+    log(f"agv-matrix: {workers} workers run {expected}; up to {jobs} cases in flight")
+    Path(out).mkdir(parents=True, exist_ok=True)
+    search = subprocess.Popen(
+        [agv_path(), "tune", str(spec), "--out", str(out), "--remote", "--jobs", str(jobs)],
+        stdin=subprocess.PIPE,
+        stdout=subprocess.PIPE,
+        text=True,
+        bufsize=1,
+    )
+    lock = threading.Lock()
+    failures = []
+
+    def answer(future):
+        # Runs on the client's thread as each case finishes; a case lost for good ends the search.
+        try:
+            lines = future.result()
+        except Exception as e:  # noqa: BLE001 - any worker failure ends the tune, with its message
+            failures.append(e)
+            search.kill()
+            return
+        with lock:
+            try:
+                search.stdin.write("".join(line + "\n" for line in lines))
+                search.stdin.flush()
+            except (BrokenPipeError, ValueError):
+                pass  # the search has ended; its exit code says why
+
+    futures = []
+    for line in search.stdout:
+        if line.strip():
+            case = [line.rstrip("\n")]
+            future = client.submit(run_chunk, case, expected_version=expected, pure=False, retries=retries)
+            future.add_done_callback(answer)
+            futures.append(future)
+    code = search.wait()
+    if failures:
+        raise DriverError(f"a case could not be run: {failures[0]}")
+    if code != 0:
+        raise DriverError(f"agv tune --remote failed (exit code {code})", 2 if code == 2 else 1)
+    log(f"agv-matrix: {len(futures)} cases ran on the cluster; wrote {out}")
+
+
+def tune_main(argv):
+    parser = argparse.ArgumentParser(
+        prog="python -m agv_matrix tune",
+        description="Run `agv tune SPEC` with its cases on Dask distributed: the same tune.json as a local tune.",
+    )
+    parser.add_argument("spec", help="the tune spec (TOML)")
+    parser.add_argument("--out", required=True, help="the tune folder (its ledger resumes a killed tune)")
+    where = parser.add_mutually_exclusive_group(required=True)
+    where.add_argument("--scheduler", help="address of a running Dask scheduler, tcp://HOST:8786")
+    where.add_argument("--local-workers", type=int, help="start a LocalCluster of N single-threaded workers")
+    parser.add_argument("--jobs", type=int, default=0, help="cases in flight (default: twice the workers)")
+    parser.add_argument("--retries", type=int, default=3, help="reruns of a case whose worker failed (default 3)")
+    args = parser.parse_args(argv)
+    if args.jobs < 0:
+        parser.error("--jobs must be >= 0")
+    return with_client(args, lambda client, log: run_tune(client, args.spec, args.out, args.jobs, args.retries, log))
+
+
+def with_client(args, body):
+    """Runs `body(client, log)` on the cluster that `args` names; the exit code."""
+    log = lambda message: print(message, file=sys.stderr, flush=True)  # noqa: E731
+    try:
+        from dask.distributed import Client, LocalCluster
+
+        if args.local_workers is not None:
+            if args.local_workers < 1:
+                raise DriverError("--local-workers must be >= 1", 2)
+            with LocalCluster(
+                n_workers=args.local_workers,
+                threads_per_worker=1,
+                processes=True,
+                host="127.0.0.1",
+                dashboard_address=None,
+            ) as cluster, Client(cluster) as client:
+                body(client, log)
+        else:
+            with Client(args.scheduler, timeout="30s") as client:
+                body(client, log)
+    except DriverError as e:
+        log(f"agv-matrix: error: {e}")
+        return e.code
+    except KeyboardInterrupt:
+        log("agv-matrix: interrupted; the ledger holds every case that finished: run the same command to resume")
+        return 130
+    return 0
+
+
 def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    if argv[:1] == ["tune"]:
+        return tune_main(argv[1:])
     parser = argparse.ArgumentParser(
         prog="python -m agv_matrix",
         description="Run an agv matrix spec on Dask distributed, with the files of a local `agv matrix` run.",
@@ -143,28 +244,6 @@ def main(argv=None):
     args = parser.parse_args(argv)
     if args.chunk < 1:
         parser.error("--chunk must be >= 1")
-    log = lambda message: print(message, file=sys.stderr, flush=True)  # noqa: E731
-    try:
-        from dask.distributed import Client, LocalCluster
-
-        if args.local_workers is not None:
-            if args.local_workers < 1:
-                parser.error("--local-workers must be >= 1")
-            with LocalCluster(
-                n_workers=args.local_workers,
-                threads_per_worker=1,
-                processes=True,
-                host="127.0.0.1",
-                dashboard_address=None,
-            ) as cluster, Client(cluster) as client:
-                run_matrix(client, args.spec, args.out, args.chunk, args.force, args.retries, log)
-        else:
-            with Client(args.scheduler, timeout="30s") as client:
-                run_matrix(client, args.spec, args.out, args.chunk, args.force, args.retries, log)
-    except DriverError as e:
-        log(f"agv-matrix: error: {e}")
-        return e.code
-    except KeyboardInterrupt:
-        log("agv-matrix: interrupted; the ledger holds every case that finished: run the same command to resume")
-        return 130
-    return 0
+    return with_client(
+        args, lambda client, log: run_matrix(client, args.spec, args.out, args.chunk, args.force, args.retries, log)
+    )
