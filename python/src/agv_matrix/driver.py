@@ -125,7 +125,7 @@ def run_matrix(client, spec, out, chunk, force, retries, log):
     log(f"agv-matrix: wrote {out}")
 
 
-def run_tune(client, spec, out, jobs, retries, log):
+def run_tune(client, spec, out, jobs, retries, budget, log):
     """`agv tune SPEC --remote`: the search runs here, each case it needs runs on a worker (`agv matrix run`, as
     in a matrix), and its ledger line goes back to the search, which appends it to its ledger and writes the
     tune's files. The search is the local one, so tune.json is a local tune's, byte for byte."""
@@ -137,7 +137,8 @@ def run_tune(client, spec, out, jobs, retries, log):
     log(f"agv-matrix: {workers} workers run {expected}; up to {jobs} cases in flight")
     Path(out).mkdir(parents=True, exist_ok=True)
     search = subprocess.Popen(
-        [agv_path(), "tune", str(spec), "--out", str(out), "--remote", "--jobs", str(jobs)],
+        [agv_path(), "tune", str(spec), "--out", str(out), "--remote", "--jobs", str(jobs)]
+        + (["--budget", str(budget)] if budget else []),
         stdin=subprocess.PIPE,
         stdout=subprocess.PIPE,
         text=True,
@@ -188,10 +189,15 @@ def tune_main(argv):
     where.add_argument("--local-workers", type=int, help="start a LocalCluster of N single-threaded workers")
     parser.add_argument("--jobs", type=int, default=0, help="cases in flight (default: twice the workers)")
     parser.add_argument("--retries", type=int, default=3, help="reruns of a case whose worker failed (default 3)")
+    parser.add_argument("--budget", type=int, help="evaluations, overriding the spec's [tune] budget")
     args = parser.parse_args(argv)
     if args.jobs < 0:
         parser.error("--jobs must be >= 0")
-    return with_client(args, lambda client, log: run_tune(client, args.spec, args.out, args.jobs, args.retries, log))
+    if args.budget is not None and args.budget < 1:
+        parser.error("--budget must be >= 1")
+    return with_client(
+        args, lambda client, log: run_tune(client, args.spec, args.out, args.jobs, args.retries, args.budget, log)
+    )
 
 
 def with_client(args, body):
