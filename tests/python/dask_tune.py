@@ -3,21 +3,17 @@ LocalCluster of 2 worker processes gives tune.json, tuned.toml, report.html and 
 the local tune's; so does a tune whose worker is killed mid-tune, and one whose driver is killed and started
 again (it resumes from the ledger). Every wait is bounded. Usage: dask_tune.py WORKDIR"""
 
-import filecmp
-import json
 import os
-import signal
 import subprocess
 import sys
 import time
 from pathlib import Path
 
 from dask.distributed import Client, LocalCluster
+from dask_helpers import BIN, ENV, LIMIT, check_files, finish, kill_a_worker, kill_the_driver, ledger_lines
+from dask_helpers import driver as python_m
 from helpers import fail
 
-BIN = Path(sys.executable).parent
-ENV = {k: v for k, v in os.environ.items() if k != "VIRTUAL_ENV"}
-ENV["PATH"] = os.pathsep.join(p for p in os.environ.get("PATH", "").split(os.pathsep) if p and Path(p) != BIN)
 WORK = Path(sys.argv[1]) if len(sys.argv) > 1 else Path(".")
 SPEC = WORK / "tune.toml"
 # stop_early and racing: the workers must stop the cases where the local tune does, and the race must see the
@@ -40,12 +36,6 @@ budget = 12
 race = true
 """
 FILES = ["tune.json", "tuned.toml", "report.html", "convergence.png"]
-LIMIT = 300  # s, for any one run
-
-
-def ledger_lines(out):
-    path = out / "results.jsonl"
-    return [line for line in path.read_text().splitlines() if line.strip()] if path.exists() else []
 
 
 def local():
@@ -63,41 +53,11 @@ def local():
 
 
 def driver(out, *args):
-    return subprocess.Popen(
-        [sys.executable, "-m", "agv_matrix", "tune", str(SPEC), "--out", str(out), *args],
-        env=ENV,
-        stderr=subprocess.PIPE,
-        text=True,
-    )
-
-
-def finish(process, what):
-    try:
-        _, err = process.communicate(timeout=LIMIT)
-    except subprocess.TimeoutExpired:
-        process.kill()
-        fail(f"{what}: the driver did not finish in {LIMIT} s")
-    if process.returncode != 0:
-        fail(f"{what}: the driver exited {process.returncode}: {err}")
-    return err
-
-
-def wait_for_lines(out, n, process):
-    deadline = time.monotonic() + LIMIT
-    while len(ledger_lines(out)) < n:
-        if process.poll() is not None or time.monotonic() > deadline:
-            fail(f"{out}: the ledger never reached {n} lines (driver exit {process.poll()})")
-        time.sleep(0.01)
+    return python_m("tune", str(SPEC), "--out", str(out), *args)
 
 
 def check(out, what, total):
-    hashes = [json.loads(line)["hash"] for line in ledger_lines(out)]
-    if len(hashes) != len(set(hashes)) or len(hashes) != total:
-        fail(f"{what}: {len(hashes)} ledger lines ({len(set(hashes))} cases), not {total} cases once each")
-    for name in FILES:
-        if not filecmp.cmp(reference / name, out / name, shallow=False):
-            fail(f"{what}: {name} differs from the local tune's")
-    print(f"ok: {what}: {total} cases, each once; {', '.join(FILES)} byte-identical to agv tune")
+    check_files(reference, out, FILES, what, total, "agv tune")
 
 
 def main():
@@ -118,12 +78,7 @@ def main():
         # 2. One worker process killed (SIGKILL) mid-tune: Dask runs its case again elsewhere.
         out = WORK / "worker-killed"
         process = driver(out, "--scheduler", cluster.scheduler_address)
-        wait_for_lines(out, total // 3, process)
-        victim = sorted(client.run(os.getpid).values())[0]
-        os.kill(victim, signal.SIGKILL)
-        at_kill = len(ledger_lines(out))
-        if at_kill >= total:
-            fail("the tune finished before the worker was killed: make the spec longer")
+        at_kill = kill_a_worker(client, out, process, total // 3, total)
         finish(process, "worker killed")
         check(out, f"a worker killed after {at_kill} of {total} cases", total)
         client.wait_for_workers(2, timeout=60)
@@ -131,14 +86,10 @@ def main():
         # 3. The driver killed mid-tune and started again: the search replays the ledger and goes on.
         out = WORK / "driver-killed"
         process = driver(out, "--scheduler", cluster.scheduler_address)
-        wait_for_lines(out, total // 3, process)
-        process.send_signal(signal.SIGKILL)
-        process.wait(timeout=60)
+        kept = kill_the_driver(out, process, total // 3, total)
         # Its `agv tune --remote` sees its results stream close and stops; wait for it to let go of the ledger.
         time.sleep(1.0)
         kept = len(ledger_lines(out))
-        if kept >= total:
-            fail("the tune finished before the driver was killed: make the spec longer")
         finish(driver(out, "--scheduler", cluster.scheduler_address), "driver restarted")
         check(out, f"the driver killed after {kept} cases and restarted", total)
     finally:
