@@ -72,6 +72,17 @@ pub trait RecordSource: Sync {
     fn record(&self, spec: &Spec, case: &Case) -> Result<Record, MatrixError>;
 }
 
+/// `record` if it is `case`'s: a worker that answered for another case is refused, naming both.
+fn checked(case: &Case, record: Record) -> Result<Record, MatrixError> {
+    if record.hash != case.hash {
+        return Err(MatrixError::input(
+            format!("the record of case {}", case.id),
+            format!("its hash is {}, the case's {}", record.hash, case.hash),
+        ));
+    }
+    Ok(record)
+}
+
 /// What a run shares between its threads: the ledger (the records known so far) and the progress.
 pub struct Evaluator<'a> {
     spec: &'a Spec,
@@ -135,7 +146,7 @@ impl<'a> Evaluator<'a> {
             return Ok(record);
         }
         let (record, run) = match self.remote {
-            Some(remote) => (self.checked(case, remote.record(self.spec, case)?)?, None),
+            Some(remote) => (checked(case, remote.record(self.spec, case)?)?, None),
             None => execute(case, self.engine, self.spec.stop_early.then_some(&self.spec.criteria)),
         };
         let failing = !failed_criteria(self.spec, &record).is_empty();
@@ -151,17 +162,6 @@ impl<'a> Evaluator<'a> {
         }
         self.ledger.lock().expect("ledger lock").append(&record)?;
         self.progress.finished(failing);
-        Ok(record)
-    }
-
-    /// `record` if it is `case`'s: a worker that answered for another case is refused, naming both.
-    fn checked(&self, case: &Case, record: Record) -> Result<Record, MatrixError> {
-        if record.hash != case.hash {
-            return Err(MatrixError::input(
-                format!("the record of case {}", case.id),
-                format!("its hash is {}, the case's {}", record.hash, case.hash),
-            ));
-        }
         Ok(record)
     }
 

@@ -12,12 +12,17 @@ pub struct Grip {
     pub mu_slide: f64,
 }
 
+/// The slip speeds (m/s) of full adhesion and of the start of sliding at rolling speed `rolling` (m/s, |r w|).
+fn thresholds(tire: &Tire, rolling: f64) -> (f64, f64) {
+    let v_adh = tire.v_adhesion_min.max(tire.adhesion_ratio * rolling);
+    (v_adh, tire.v_slide_min.max(tire.slide_ratio * rolling).max(1.5 * v_adh))
+}
+
 /// The friction coefficient at slip speed `slip` (m/s), rolling speed `rolling` (m/s, |r w|).
 /// C1: rises as mu_a x (2 - x) to mu_a at v_adh (slope 2 mu_a / v_adh at 0, zero at v_adh), falls by a
 /// smoothstep to mu_s at v_slide, then stays at mu_s.
 pub fn friction_coefficient(tire: &Tire, grip: Grip, slip: f64, rolling: f64) -> f64 {
-    let v_adh = tire.v_adhesion_min.max(tire.adhesion_ratio * rolling);
-    let v_slide = tire.v_slide_min.max(tire.slide_ratio * rolling).max(1.5 * v_adh);
+    let (v_adh, v_slide) = thresholds(tire, rolling);
     if slip < v_adh {
         let x = slip / v_adh;
         grip.mu_adhesion * x * (2.0 - x)
@@ -31,7 +36,7 @@ pub fn friction_coefficient(tire: &Tire, grip: Grip, slip: f64, rolling: f64) ->
 
 /// The secant stiffness k = mu(|s|) Fz / |s| (N per m/s) of the force F = -k s, finite at |s| = 0.
 pub fn secant_stiffness(tire: &Tire, grip: Grip, slip: f64, rolling: f64, normal_load: f64) -> f64 {
-    let v_adh = tire.v_adhesion_min.max(tire.adhesion_ratio * rolling);
+    let (v_adh, _) = thresholds(tire, rolling);
     if slip < 1e-9 * v_adh {
         2.0 * grip.mu_adhesion * normal_load / v_adh
     } else {
@@ -42,8 +47,7 @@ pub fn secant_stiffness(tire: &Tire, grip: Grip, slip: f64, rolling: f64, normal
 /// The slope d mu / d slip (per m/s) of [`friction_coefficient`] at slip speed `slip` (m/s), the rolling speed
 /// held.
 pub fn friction_slope(tire: &Tire, grip: Grip, slip: f64, rolling: f64) -> f64 {
-    let v_adh = tire.v_adhesion_min.max(tire.adhesion_ratio * rolling);
-    let v_slide = tire.v_slide_min.max(tire.slide_ratio * rolling).max(1.5 * v_adh);
+    let (v_adh, v_slide) = thresholds(tire, rolling);
     if slip < v_adh {
         grip.mu_adhesion * (2.0 - 2.0 * slip / v_adh) / v_adh
     } else if slip < v_slide {
@@ -61,8 +65,8 @@ const SECANT_FLOOR: f64 = 0.5;
 
 /// The force law linearised about the slip `slip` (m/s, body frame: along, across the wheel) for a linearly
 /// implicit step: per direction a stiffness k >= 0 (N per m/s) and a preload p (N) with F = -k s - p, equal to
-/// the law's force at `slip` and with its tangent there (the diagonal of the law's Jacobian; where the law
-/// falls with slip, k = 0 and the force is explicit).
+/// the law's force at `slip` and with its tangent there (the diagonal of the law's Jacobian), but never below
+/// [`SECANT_FLOOR`] times the secant.
 ///
 /// Why the tangent, not the secant k = mu Fz / |s|: with the secant the step's slip is a fixed-point iteration
 /// s <- F / k(s) that converges at the rate x / (2 - x), x = |s| / v_adh, so in a hard start or stop
@@ -71,7 +75,7 @@ const SECANT_FLOOR: f64 = 0.5;
 pub fn linearised(tire: &Tire, grip: Grip, slip: (f64, f64), rolling: f64, normal_load: f64) -> [(f64, f64); 2] {
     let magnitude = slip.0.hypot(slip.1);
     let secant = secant_stiffness(tire, grip, magnitude, rolling, normal_load);
-    let v_adh = tire.v_adhesion_min.max(tire.adhesion_ratio * rolling);
+    let (v_adh, _) = thresholds(tire, rolling);
     if magnitude < 1e-9 * v_adh {
         return [(secant, 0.0), (secant, 0.0)];
     }

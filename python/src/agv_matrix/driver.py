@@ -177,6 +177,15 @@ def run_tune(client, spec, out, jobs, retries, budget, log):
     log(f"agv-matrix: {len(futures)} cases ran on the cluster; wrote {out}")
 
 
+def add_cluster_arguments(parser):
+    """Where the cases run: a running scheduler, or a LocalCluster the driver starts."""
+    where = parser.add_mutually_exclusive_group(required=True)
+    where.add_argument("--scheduler", help="address of a running Dask scheduler, tcp://HOST:8786")
+    where.add_argument(
+        "--local-workers", type=int, help="start a LocalCluster of N single-threaded worker processes on 127.0.0.1"
+    )
+
+
 def tune_main(argv):
     parser = argparse.ArgumentParser(
         prog="python -m agv_matrix tune",
@@ -184,9 +193,7 @@ def tune_main(argv):
     )
     parser.add_argument("spec", help="the tune spec (TOML)")
     parser.add_argument("--out", required=True, help="the tune folder (its ledger resumes a killed tune)")
-    where = parser.add_mutually_exclusive_group(required=True)
-    where.add_argument("--scheduler", help="address of a running Dask scheduler, tcp://HOST:8786")
-    where.add_argument("--local-workers", type=int, help="start a LocalCluster of N single-threaded workers")
+    add_cluster_arguments(parser)
     parser.add_argument("--jobs", type=int, default=0, help="cases in flight (default: twice the workers)")
     parser.add_argument("--retries", type=int, default=3, help="reruns of a case whose worker failed (default 3)")
     parser.add_argument("--budget", type=int, help="evaluations, overriding the spec's [tune] budget")
@@ -239,11 +246,7 @@ def main(argv=None):
     )
     parser.add_argument("spec", help="the matrix spec (TOML)")
     parser.add_argument("--out", required=True, help="the matrix folder (resumed if it holds this spec's ledger)")
-    where = parser.add_mutually_exclusive_group(required=True)
-    where.add_argument("--scheduler", help="address of a running Dask scheduler, tcp://HOST:8786")
-    where.add_argument(
-        "--local-workers", type=int, help="start a LocalCluster of N single-threaded worker processes on 127.0.0.1"
-    )
+    add_cluster_arguments(parser)
     parser.add_argument("--chunk", type=int, default=4, help="cases per task (default 4)")
     parser.add_argument("--retries", type=int, default=3, help="reruns of a chunk whose worker failed (default 3)")
     parser.add_argument("--force", action="store_true", help="use a folder that holds another spec's results")
