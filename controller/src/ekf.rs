@@ -37,6 +37,8 @@
 //! slip noise of that sample is inflated until the NIS is 1, so that the gyro carries the heading, and the
 //! sample is flagged.
 
+pub mod fix;
+
 use agv_core::kinematics::DriveGeometry;
 use agv_core::kinematics::WheelSpeeds;
 use agv_core::pose::Pose;

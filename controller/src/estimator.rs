@@ -10,7 +10,7 @@
 //! The gyro's estimators start with the robot standing for `standstill_time` (s), as a real AGV does at power-up,
 //! to measure the gyro's bias as the mean rate it reads while still.
 
-use crate::{ekf::FilterState, ekf::Innovation};
+use crate::{ekf::fix::FixOutcome, ekf::FilterState, ekf::Innovation};
 use serde::{Deserialize, Serialize};
 
 /// The estimator of the pose.
@@ -60,6 +60,12 @@ pub struct GyroTrack {
     /// The EKF's last gyro innovation; zero for the other estimators and before the path.
     #[serde(default)]
     pub innovation: Innovation,
+    /// The marker reader's count at the last reading taken (fused or rejected): a new count is a new reading.
+    #[serde(default)]
+    pub marker_count: u32,
+    /// What became of this sample's marker fix (the EKF's).
+    #[serde(default)]
+    pub fix: FixOutcome,
 }
 
 impl GyroTrack {

@@ -19,6 +19,7 @@ pub mod ekf;
 pub mod estimator;
 pub mod law;
 pub mod limits;
+pub mod mission;
 pub mod odometry;
 pub mod params;
 pub mod path;

@@ -1,8 +1,10 @@
 //! The controller's parameters, their defaults (the paper's values) and their validation.
 
+use crate::ekf::fix::FixNoise;
 use crate::estimator::Estimator;
 use crate::law::Gains;
 use crate::limits::LimitMode;
+use crate::mission::Mission;
 use crate::presets::PathPreset;
 use crate::trajectory::Trajectory;
 use crate::{path::default_eta, path::Path};
@@ -10,6 +12,7 @@ use crate::{profile::ProfileLimits, profile::SpeedPlan, profile::SpeedProfile, p
 use crate::{spline::Eta3Segment, spline::SplineEnd};
 use agv_core::dead_reckoning::OdometryMethod;
 use agv_core::kinematics::DriveGeometry;
+use agv_core::marker::Marker;
 use agv_core::pose::Pose;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -129,6 +132,24 @@ pub struct ControllerParams {
     /// Damping schedule with a varying v_r: k2 is scheduled on max(v_r, v_floor), with
     /// v_floor = min(schedule_floor_speed, reference_speed) (m/s). Default 0.02 (see [`GainSchedule`]).
     pub schedule_floor_speed: f64,
+    /// The mission: laps of the path and stops on it (see [`crate::mission`]). A scenario's top-level
+    /// `[mission]`, not a key of `[controller]`. Default one lap, no stop.
+    #[serde(skip)]
+    pub mission: Mission,
+    /// The EKF's standard deviation of each position coordinate of a marker fix (m): the reader's and the
+    /// map's error. `None`: in a scenario, the plant's reader's and the survey's in quadrature; alone, 5e-4.
+    pub ekf_marker_position_sigma: Option<f64>,
+    /// The EKF's standard deviation of a marker fix's heading (rad); `None` as for the position: alone,
+    /// 1.745e-3 (0.1 deg).
+    pub ekf_marker_angle_sigma: Option<f64>,
+    /// The EKF's gate on a marker fix: a fix whose NIS exceeds it is rejected as an outlier (see
+    /// [`crate::ekf::fix`]). Default 11.34, chi-square(3)'s 99 % point.
+    pub ekf_marker_gate: f64,
+    /// The floor markers as the map gives them: a scenario's top-level `[[markers]]` or `[marker_grid]`, not
+    /// a key of `[controller]`. The EKF fuses a reading of a marker on the map; the other estimators ignore
+    /// the readings. Default none.
+    #[serde(skip)]
+    pub marker_map: Vec<Marker>,
 }
 
 /// How the gains of eq. 10 are chosen.
@@ -249,6 +270,11 @@ impl Default for ControllerParams {
             design_friction: None,
             friction_margin: 0.5,
             schedule_floor_speed: 0.02,
+            mission: Mission::default(),
+            ekf_marker_position_sigma: None,
+            ekf_marker_angle_sigma: None,
+            ekf_marker_gate: 11.34,
+            marker_map: Vec::new(),
         }
     }
 }
@@ -397,6 +423,9 @@ impl ControllerParams {
             ("ekf_gyro_scale_sigma", self.ekf_gyro_noise().scale_sigma, 0.0, 0.5),
             ("ekf_radius_ratio_sigma", self.ekf_radius_ratio_sigma, 0.0, 0.5),
             ("ekf_slip_gate", self.ekf_slip_gate, 1.0, 1e12),
+            ("ekf_marker_position_sigma", self.fix_noise().position, 1e-6, 10.0),
+            ("ekf_marker_angle_sigma", self.fix_noise().angle, 1e-6, 10.0),
+            ("ekf_marker_gate", self.ekf_marker_gate, 1.0, 1e12),
             ("natural_frequency", self.natural_frequency, 1e-6, 1e3),
             ("damping_ratio", self.damping_ratio, 1e-3, 100.0),
             ("max_acceleration", self.max_acceleration, 1e-4, 100.0),
@@ -477,28 +506,65 @@ impl ControllerParams {
         Ok(())
     }
 
+    /// The EKF's model of a marker fix: its noises (the defaults where unset) and its gate.
+    pub fn fix_noise(&self) -> FixNoise {
+        FixNoise {
+            position: self.ekf_marker_position_sigma.unwrap_or(5e-4),
+            angle: self.ekf_marker_angle_sigma.unwrap_or(0.1_f64.to_radians()),
+            gate: self.ekf_marker_gate,
+        }
+    }
+
     /// Validates and builds the reference trajectory.
     pub fn trajectory(&self) -> Result<Trajectory, ParamError> {
         self.validate()?;
-        let path = if self.waypoints.is_empty() && self.path.is_none() {
+        self.mission.validate()?;
+        let path = if self.waypoints.is_empty() && self.path.is_none() && self.mission.laps == 1 {
             let segment = Eta3Segment::new(self.start, self.goal, self.eta_or_default())
                 .map_err(|e| ParamError::new("eta", e.to_string()))?;
             Path::single(segment)
         } else {
             let name = if self.waypoints.is_empty() { "path" } else { "waypoints" };
-            Path::through(&self.path_waypoints(), None).map_err(|e| ParamError::new(name, e.to_string()))?
+            let route = self.mission.route(&self.path_waypoints())?;
+            Path::through(&route, None).map_err(|e| ParamError::new(name, e.to_string()))?
         };
-        let trajectory = match self.speed_profile {
-            SpeedProfile::Step => Trajectory::new(path, self.reference_speed),
-            SpeedProfile::Limited => {
-                let plan = SpeedPlan::new(&path, &self.profile_limits())
-                    .map_err(|e| ParamError::new(e.parameter(), e.to_string()))?;
-                Trajectory::planned(path, plan)
+        let trajectory = if self.mission.is_plain() {
+            match self.speed_profile {
+                SpeedProfile::Step => Trajectory::new(path, self.reference_speed),
+                SpeedProfile::Limited => {
+                    let plan = SpeedPlan::new(&path, &self.profile_limits()).map_err(refusal)?;
+                    Trajectory::planned(path, plan)
+                }
             }
+        } else {
+            self.mission_trajectory(path)?
         };
         check_finite(&trajectory)?;
         Ok(trajectory)
     }
+
+    /// The trajectory of a mission along its route `path`: a leg from each stop to the next, each on its own
+    /// profile from rest to rest.
+    fn mission_trajectory(&self, path: Path) -> Result<Trajectory, ParamError> {
+        let mut legs = self.mission.legs(path.length() / f64::from(self.mission.laps))?;
+        if let Some(last) = legs.last_mut() {
+            last.to = path.length();
+        }
+        let plans = match self.speed_profile {
+            SpeedProfile::Step => None,
+            SpeedProfile::Limited => Some(
+                legs.iter()
+                    .map(|leg| SpeedPlan::along(&path, leg.from, leg.to, &self.profile_limits()).map_err(refusal))
+                    .collect::<Result<Vec<_>, _>>()?,
+            ),
+        };
+        Ok(Trajectory::mission(path, &legs, self.reference_speed, plans))
+    }
+}
+
+/// A profile that cannot be planned, refused by the parameter that makes it so.
+fn refusal(e: crate::profile::ProfileError) -> ParamError {
+    ParamError::new(e.parameter(), e.to_string())
 }
 
 /// Refuses a path that is not finite everywhere: parameters each in range can still combine into a spline

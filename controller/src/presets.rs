@@ -1,5 +1,6 @@
-//! Named reference paths for test matrices: the paper's, the UMBmark square both ways, a lane change and a
-//! figure eight. Each starts at the origin heading along +x, so that the default initial pose is on the path.
+//! Named reference paths for test matrices: the paper's, the UMBmark square both ways, a lane change, a
+//! figure eight and a warehouse loop for long missions. Each starts at the origin heading along +x, so that the
+//! default initial pose is on the path.
 
 use crate::spline::SplineEnd;
 use agv_core::pose::Pose;
@@ -29,6 +30,10 @@ pub enum PathPreset {
     LaneChange,
     /// A figure eight: a right-turning lobe then a left-turning one, radius about 0.7 m, back at the start.
     FigureEight,
+    /// A warehouse loop of about 102.6 m, counter-clockwise: a 40 m main aisle along +x, an 8 m cross aisle, the
+    /// return aisle with a 1 m jog around a rack end (right then left), and a cross aisle back to the start;
+    /// corners of 1 m cut. Ends where it starts, so that a mission can drive it for laps.
+    WarehouseLoop,
 }
 
 impl PathPreset {
@@ -45,6 +50,7 @@ impl PathPreset {
                 Pose::new(3.0, 0.5, 0.0),
             ],
             PathPreset::FigureEight => figure_eight(),
+            PathPreset::WarehouseLoop => warehouse_loop(),
         };
         poses.into_iter().map(SplineEnd::straight).collect()
     }
@@ -68,6 +74,27 @@ fn umbmark_ccw() -> Vec<Pose> {
     poses.pop();
     poses.push(Pose::new(0.0, 0.0, 2.0 * PI));
     poses
+}
+
+/// The warehouse loop: a rounded rectangle 42 m by 10 m (corners cut 1 m), the jog on its return aisle.
+fn warehouse_loop() -> Vec<Pose> {
+    let (straight, down) = (FRAC_PI_2, 3.0 * FRAC_PI_2);
+    vec![
+        Pose::new(0.0, 0.0, 0.0),
+        Pose::new(40.0, 0.0, 0.0),
+        Pose::new(41.0, 1.0, straight),
+        Pose::new(41.0, 9.0, straight),
+        Pose::new(40.0, 10.0, PI),
+        // The jog: 1 m towards the main aisle over 4 m, 8 m along, and back.
+        Pose::new(27.0, 10.0, PI),
+        Pose::new(23.0, 9.0, PI),
+        Pose::new(15.0, 9.0, PI),
+        Pose::new(11.0, 10.0, PI),
+        Pose::new(0.0, 10.0, PI),
+        Pose::new(-1.0, 9.0, down),
+        Pose::new(-1.0, 1.0, down),
+        Pose::new(0.0, 0.0, 2.0 * PI),
+    ]
 }
 
 /// The figure eight, built with its crossing heading pi/4 and turned by -pi/4 so that it starts along +x.

@@ -134,8 +134,14 @@ pub struct SpeedPlan {
 impl SpeedPlan {
     /// Plans the profile for `path` within `limits`.
     pub fn new(path: &Path, limits: &ProfileLimits) -> Result<Self, ProfileError> {
-        check_reachable(path.length(), limits)?;
-        let grid = Grid::new(path, limits);
+        Self::along(path, 0.0, path.length(), limits)
+    }
+
+    /// Plans the profile from rest at arc length `from` (m) of `path` to rest at `to`: a mission's leg. The plan's
+    /// arc length counts from `from`.
+    pub fn along(path: &Path, from: f64, to: f64, limits: &ProfileLimits) -> Result<Self, ProfileError> {
+        check_reachable(to - from, limits)?;
+        let grid = Grid::new(path, from, to - from, limits);
         let mut ceiling = grid.ceiling.clone();
         let (window_a, window_b) = windows(limits);
         let mut plan = grid.plan(&ceiling, window_a)?;
@@ -238,11 +244,11 @@ struct Grid {
 }
 
 impl Grid {
-    fn new(path: &Path, limits: &ProfileLimits) -> Self {
-        let length = path.length();
+    /// The grid over `length` (m) of `path` from arc length `from` (m).
+    fn new(path: &Path, from: f64, length: f64, limits: &ProfileLimits) -> Self {
         let cells = ((length / MAX_CELL).ceil() as usize).clamp(200, MAX_CELLS);
         let cell = length / cells as f64;
-        let curvature: Vec<f64> = (0..=cells).map(|i| path.at(i as f64 * cell).curvature.abs()).collect();
+        let curvature: Vec<f64> = (0..=cells).map(|i| path.at(from + i as f64 * cell).curvature.abs()).collect();
         let ceiling = curvature
             .iter()
             .map(|&kappa| {

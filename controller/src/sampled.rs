@@ -4,20 +4,23 @@ use crate::odometry::Odometry;
 use crate::params::ControllerParams;
 use crate::profile::SpeedProfile;
 use crate::tracking::TrackingError;
-use crate::{ekf, ekf::Innovation};
+use crate::{ekf, ekf::fix::FixOutcome, ekf::Innovation};
 use crate::{estimator::Estimator, estimator::GyroTrack};
 use crate::{law::control, law::Gains};
 use crate::{limits::apply, limits::LimitFlags};
 use crate::{trajectory::Reference, trajectory::Trajectory};
-use agv_core::counts::EncoderCounts;
 use agv_core::counts::Measurements;
 use agv_core::dead_reckoning::advance;
 use agv_core::dead_reckoning::OdometryMethod;
 use agv_core::kinematics::DriveGeometry;
 use agv_core::kinematics::WheelSpeeds;
+use agv_core::marker::MarkerReading;
 use agv_core::param::ParamError;
 use agv_core::pose::Pose;
 use serde::{Deserialize, Serialize};
+
+/// Oldest marker reading (s since its capture) the EKF fuses: older, it is rejected.
+pub const MAX_FIX_AGE: f64 = 1.0;
 
 /// Everything one sample computes, for the plant and for the log.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -55,6 +58,9 @@ pub struct ControlOutput {
     /// The EKF's gyro innovation of this sample (rad and rad^2); zero for the other estimators.
     #[serde(default)]
     pub innovation: Innovation,
+    /// The EKF's marker fix of this sample: whether a reading came, was fused or rejected, and its NIS.
+    #[serde(default)]
+    pub fix: FixOutcome,
 }
 
 /// The state that changes from sample to sample: small, `Copy`-free of heap, serializable.
@@ -161,7 +167,7 @@ impl SampledController {
             if delay > 0.0 && state.gyro.standstill_start.is_some() {
                 self.end_standstill(&mut state, measured.gyro, on_path + delay);
             }
-            self.estimate(&mut state, measured.encoders, gyro_turn)
+            self.estimate(&mut state, measured, gyro_turn, time)
         };
         let estimate = state.odometry.pose;
         let standing = on_path < -1e-9 * p.sample_time;
@@ -212,6 +218,7 @@ impl SampledController {
             radius_ratio: state.gyro.filter.radius_ratio,
             covariance: state.gyro.filter.covariance,
             innovation: state.gyro.innovation,
+            fix: state.gyro.fix,
         };
         (output, state)
     }
@@ -242,9 +249,9 @@ impl SampledController {
         state.gyro.filter = ekf_start(p, &self.ekf_noise, turned / elapsed, density * density / elapsed);
     }
 
-    /// One sample of the estimator in force, on the path: the wheel-angle increments it read.
-    fn estimate(&self, state: &mut ControllerState, counts: EncoderCounts, gyro_turn: f64) -> WheelSpeeds {
-        let p = &self.params;
+    /// One sample of the estimator in force, on the path, at `time` (s): the wheel-angle increments it read.
+    fn estimate(&self, state: &mut ControllerState, measured: Measurements, gyro_turn: f64, time: f64) -> WheelSpeeds {
+        let (p, counts) = (&self.params, measured.encoders);
         let cpr = p.encoder_counts_per_rev;
         match p.estimator {
             Estimator::Encoders => state.odometry.update(counts, cpr, &self.geometry, p.odometry_method),
@@ -259,6 +266,7 @@ impl SampledController {
             }
             Estimator::Ekf => {
                 let increments = state.odometry.increments(counts, cpr);
+                let before = state.odometry.pose;
                 let g = &mut state.gyro;
                 g.innovation = ekf::step(
                     &mut state.odometry.pose,
@@ -268,9 +276,33 @@ impl SampledController {
                     gyro_turn,
                     &self.ekf_noise,
                 );
+                state.gyro.fix = self.fuse_marker(state, measured.marker, time, &before);
                 increments
             }
         }
+    }
+
+    /// The EKF's fix from the marker reader's `reading` at `time` (s), if it is new; `before` is the estimate
+    /// before this sample's prediction. The reading is of the pose at its capture: it is moved on by the share
+    /// of this sample's predicted motion since then, so a fix up to one sample and the reader's latency old
+    /// lands where the robot is now.
+    fn fuse_marker(&self, state: &mut ControllerState, reading: MarkerReading, time: f64, before: &Pose) -> FixOutcome {
+        if reading.count == state.gyro.marker_count {
+            return FixOutcome::default();
+        }
+        state.gyro.marker_count = reading.count;
+        let age = time - reading.captured_at;
+        let marker = self.params.marker_map.iter().find(|m| m.id == reading.id);
+        let (Some(marker), true) = (marker, (0.0..=MAX_FIX_AGE).contains(&age) && reading.relative.is_finite()) else {
+            return FixOutcome::rejected(f64::NAN);
+        };
+        let now = state.odometry.pose;
+        let motion = before.local(&now);
+        let share = age / self.params.sample_time;
+        let since = Pose::new(motion.x * share, motion.y * share, motion.theta * share);
+        let measured = marker.reader_pose(&reading.relative).compose(&since);
+        let g = &mut state.gyro;
+        ekf::fix::fuse(&mut state.odometry.pose, &mut g.filter, &measured, &self.params.fix_noise())
     }
 
     /// Takes the next sample with the sensors' `measured` values and advances to the one after.

@@ -6,12 +6,14 @@
 //! - [`wheels`]: one value per drive wheel (right, left); [`counts`]: encoder counts.
 //! - [`kinematics`]: wheel speeds from (v, w) (eq. 4) and back (eq. 11, 12).
 //! - [`dead_reckoning`]: a pose advanced by an arc (eq. 13, midpoint, exact arc).
+//! - [`marker`]: floor markers and the marker reader's readings.
 //! - [`param`]: parameter refusals and range checks.
 
 pub mod angle;
 pub mod counts;
 pub mod dead_reckoning;
 pub mod kinematics;
+pub mod marker;
 pub mod param;
 pub mod pose;
 pub mod wheels;

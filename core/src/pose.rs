@@ -27,6 +27,23 @@ impl Pose {
         (self.x - other.x).hypot(self.y - other.y)
     }
 
+    /// The pose reached from this one by `local` (m, m, rad), given in this pose's frame.
+    pub fn compose(&self, local: &Pose) -> Pose {
+        let (sin, cos) = self.theta.sin_cos();
+        Pose::new(
+            self.x + cos * local.x - sin * local.y,
+            self.y + sin * local.x + cos * local.y,
+            self.theta + local.theta,
+        )
+    }
+
+    /// `other` in this pose's frame: the inverse of [`Pose::compose`] (the heading's difference unwrapped).
+    pub fn local(&self, other: &Pose) -> Pose {
+        let (sin, cos) = self.theta.sin_cos();
+        let (dx, dy) = (other.x - self.x, other.y - self.y);
+        Pose::new(cos * dx + sin * dy, -sin * dx + cos * dy, other.theta - self.theta)
+    }
+
     /// True when every component is finite.
     pub fn is_finite(&self) -> bool {
         self.x.is_finite() && self.y.is_finite() && self.theta.is_finite()

@@ -51,15 +51,19 @@ fn values<P: Serialize + Default, I, O>(
     differences(&want, &got, "", &mut missing);
     match missing.first() {
         None => Ok(values),
-        Some(key) => Err(ParamError::new(
-            format!("{section}.{key}"),
-            format!("cannot be set through the {model} FMU (--engine fmu): it has no such parameter"),
-        )),
+        Some(key) => Err(not_carried(&format!("{section}.{key}"), model)),
     }
 }
 
 /// AgvController's parameter values for the scenario's controller.
 pub fn controller(params: &ControllerParams) -> Result<Vec<(&'static str, Value)>, ParamError> {
+    // Fields a scenario sets outside `[controller]`, which the comparison below cannot see.
+    if !params.mission.is_plain() {
+        return Err(not_carried("mission", "AgvController"));
+    }
+    if !params.marker_map.is_empty() {
+        return Err(not_carried("markers", "AgvController"));
+    }
     // The FMU always carries eta, the gyro's scale and noises and both wheel radii; the native controller's
     // `None` means their defaults.
     let (lsb_per_dps, output_rate) = params.gyro_scale();
@@ -77,6 +81,11 @@ pub fn controller(params: &ControllerParams) -> Result<Vec<(&'static str, Value)
         ..params.clone()
     };
     values(agv_fmu_controller_model::ROWS, params, &expected, |p| p, "controller", "AgvController")
+}
+
+/// The refusal of a scenario's `key` that the `model` FMU cannot carry.
+fn not_carried(key: &str, model: &str) -> ParamError {
+    ParamError::new(key, format!("cannot be set through the {model} FMU (--engine fmu): it has no such parameter"))
 }
 
 /// The gyro as the FMU carries it: every value of the grade's model set, on the ideal grade (the FMU has no
@@ -100,6 +109,9 @@ fn gyro_as_carried(gyro: &GyroParams) -> GyroParams {
 /// AgvPlant's parameter values for the scenario's physics plant.
 pub fn plant(params: &PhysicsParams) -> Result<Vec<(&'static str, Value)>, ParamError> {
     use agv_fmu_plant_model::{without_empty_zone, ROWS};
+    if !params.markers.is_empty() {
+        return Err(not_carried("markers", "AgvPlant"));
+    }
     let expected = PhysicsParams { gyro: gyro_as_carried(&params.gyro), ..params.clone() };
     values(ROWS, params, &expected, without_empty_zone, "physics_plant", "AgvPlant")
 }
@@ -117,6 +129,14 @@ mod tests {
         assert_eq!(plant(&p).unwrap_err().name, "physics_plant.tire.nominal_load");
         let c = ControllerParams { path: Some(agv_controller::presets::PathPreset::LaneChange), ..Default::default() };
         assert_eq!(controller(&c).unwrap_err().name, "controller.path");
+        // A mission and markers, which a scenario sets outside `[controller]`, are refused too.
+        let mission = agv_controller::mission::Mission { laps: 2, stops: vec![] };
+        assert_eq!(controller(&ControllerParams { mission, ..Default::default() }).unwrap_err().name, "mission");
+        let marker_map = vec![agv_core::marker::Marker::default()];
+        assert_eq!(controller(&ControllerParams { marker_map, ..Default::default() }).unwrap_err().name, "markers");
+        let mut p = PhysicsParams::default();
+        p.marker_reader.enabled = true;
+        assert_eq!(plant(&p).unwrap_err().name, "physics_plant.marker_reader.enabled");
         let mut p = PhysicsParams::default();
         p.body.mass = 31.0;
         let values = plant(&p).unwrap();

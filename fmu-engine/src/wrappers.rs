@@ -203,7 +203,7 @@ impl FmuPlant {
 impl LoopPlant for FmuPlant {
     fn observe(&mut self) -> Result<Observation, StepError> {
         let truth = self.read_truth().map_err(|e| StepError::Plant(e.into()))?;
-        Ok((truth.pose, Measurements { encoders: truth.encoders, gyro: truth.gyro }, Some(truth)))
+        Ok((truth.pose, Measurements { encoders: truth.encoders, gyro: truth.gyro, ..Default::default() }, Some(truth)))
     }
 
     fn advance(&mut self, dt: f64, commands: WheelSpeeds) -> Result<(), StepError> {

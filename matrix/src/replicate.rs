@@ -74,6 +74,8 @@ impl Replicates {
         for gyro in [&mut scenario.physics_plant.gyro, &mut scenario.ideal_plant.gyro] {
             gyro.seed ^= seed;
         }
+        // The marker reader's noise and the survey of the markers are drawn anew too.
+        scenario.physics_plant.marker_reader.seed ^= seed;
     }
 }
 

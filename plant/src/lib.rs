@@ -7,6 +7,7 @@ pub mod allan;
 pub mod encoder;
 pub mod gyro;
 pub mod ideal;
+pub mod marker_reader;
 pub mod physics;
 
 pub use ideal::{IdealPlant, IdealPlantParams};
@@ -15,6 +16,7 @@ pub use physics::PhysicsPlant;
 
 use agv_core::counts::EncoderCounts;
 use agv_core::kinematics::WheelSpeeds;
+use agv_core::marker::MarkerReading;
 use agv_core::Pose;
 
 /// What the closed loop needs of a plant: drive with held wheel-speed setpoints, read the encoders and the truth.
@@ -30,6 +32,10 @@ pub trait Plant {
     /// The physics plant's detailed ground truth (slip, currents, castor); `None` for the ideal plant.
     fn ground_truth(&self) -> Option<physics::GroundTruth> {
         None
+    }
+    /// The floor-marker reader's latest reading; none (count 0) for a plant without a reader.
+    fn marker_reading(&self) -> MarkerReading {
+        MarkerReading::default()
     }
 }
 

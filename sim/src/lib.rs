@@ -3,6 +3,7 @@
 //!
 //! - [`scenario`]: the scenario schema (TOML, every field optional) and its validation.
 //! - [`closed_loop`]: the steppable loop over [`LoopController`] and [`LoopPlant`] (Gauss-Seidel, Jacobi).
+//! - [`markers`]: the floor markers' map and survey.
 //! - [`run`]: a run from t = 0 to the stop time, its rows, the divergence checks.
 //! - [`metrics`]: the figures of merit of a run, from the ground truth and from the controller's view.
 //! - [`summary`]: `agv simulate`'s summary; [`log`]: the trajectory CSV.
@@ -17,6 +18,7 @@ pub mod ensemble;
 pub mod error;
 pub mod foxglove;
 pub mod log;
+pub mod markers;
 pub mod metrics;
 pub mod run;
 pub mod sample;

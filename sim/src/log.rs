@@ -73,6 +73,12 @@ pub const ESTIMATOR_COLUMNS: [&str; 9] = [
 /// ([`crate::metrics::pose_nees`]; NaN where the covariance is singular).
 pub const EKF_COLUMNS: [&str; 5] = ["innovation", "innovation_variance", "nis", "slip_gated", "nees"];
 
+/// Columns of the marker fixes (last; only with markers on the map): whether a reading reached the controller
+/// at the sample (1), whether the EKF fused it (1) or rejected it (0), and its NIS (chi-square, 3 degrees of
+/// freedom; NaN where none was formed, 0 without a reading). A reading with `fix_read` 1 and `fix_fused` 0 is a
+/// rejection, logged.
+pub const MARKER_COLUMNS: [&str; 3] = ["fix_read", "fix_fused", "fix_nis"];
+
 /// One logged value: a number, or a flag that the CSV writes as 0 or 1.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Cell {
@@ -98,6 +104,7 @@ struct Groups {
     physics: bool,
     estimator: bool,
     ekf: bool,
+    markers: bool,
 }
 
 impl Groups {
@@ -106,6 +113,7 @@ impl Groups {
             physics: run.rows.first().is_some_and(|r| r.detail.is_some()),
             estimator: run.scenario.controller.estimator.uses_gyro(),
             ekf: run.scenario.controller.estimator == Estimator::Ekf,
+            markers: !run.scenario.controller.marker_map.is_empty(),
         }
     }
 }
@@ -114,12 +122,13 @@ impl Groups {
 /// estimator and the EKF where the run has them.
 pub fn columns(run: &Run) -> Vec<&'static str> {
     let g = Groups::of(run);
-    let groups: [(&[&'static str], bool); 5] = [
+    let groups: [(&[&'static str], bool); 6] = [
         (&LEADING_COLUMNS, true),
         (&EXTRA_COLUMNS, true),
         (&PHYSICS_COLUMNS, g.physics),
         (&ESTIMATOR_COLUMNS, g.estimator),
         (&EKF_COLUMNS, g.ekf),
+        (&MARKER_COLUMNS, g.markers),
     ];
     groups.iter().filter(|(_, present)| *present).flat_map(|(names, _)| names.iter().copied()).collect()
 }
@@ -188,6 +197,9 @@ fn row_cells(g: Groups, row: &Sample) -> Vec<Cell> {
         let nis = i.nis().unwrap_or(0.0);
         let nees = pose_nees(&row.truth, &c.estimate, &c.covariance).unwrap_or(f64::NAN);
         out.extend([real(i.value), real(i.variance), real(nis), Cell::Flag(i.slip_gated), real(nees)]);
+    }
+    if g.markers {
+        out.extend([Cell::Flag(c.fix.read), Cell::Flag(c.fix.fused), real(c.fix.nis)]);
     }
     out
 }

@@ -69,6 +69,16 @@ pub struct Metrics {
     /// The EKF's mean gyro NIS on the path (1 for a consistent filter); NaN as `mean_nees`.
     #[serde(with = "undefined_as_null", default = "undefined")]
     pub mean_nis: f64,
+    /// Marker fixes the EKF fused.
+    #[serde(default)]
+    pub fixes: f64,
+    /// Marker readings the EKF rejected: by its gate, an id not on the map, a reading too old or not finite.
+    #[serde(default)]
+    pub rejected_fixes: f64,
+    /// Time (s) since the last fused fix (or the path's start) at the sample of `max_position_drift`: how long
+    /// the estimate had run on dead reckoning when its error peaked.
+    #[serde(default)]
+    pub time_since_fix_at_peak: f64,
 }
 
 fn undefined() -> f64 {
@@ -242,6 +252,9 @@ impl Metrics {
         ("mission_time", "s"),
         ("mean_nees", "1"),
         ("mean_nis", "1"),
+        ("fixes", "1"),
+        ("rejected_fixes", "1"),
+        ("time_since_fix_at_peak", "s"),
     ];
 
     /// The metric called `name`.
@@ -299,8 +312,20 @@ impl Metrics {
             mission_time: mission_time(rows, &goal, run.scenario.controller.path_delay()),
             mean_nees: consistency.map_or(f64::NAN, |c| c.0),
             mean_nis: consistency.map_or(f64::NAN, |c| c.1),
+            fixes: rows.iter().filter(|r| r.control.fix.fused).count() as f64,
+            rejected_fixes: rows.iter().filter(|r| r.control.fix.is_rejected()).count() as f64,
+            time_since_fix_at_peak: time_since_fix_at_peak(rows, run.scenario.controller.path_delay()),
         }
     }
+}
+
+/// At the sample of the largest position drift (the first, if several), the time (s) since the last fused
+/// fix before it, or since the path's start at `delay` (s).
+fn time_since_fix_at_peak(rows: &[Sample], delay: f64) -> f64 {
+    let drift = |r: &Sample| position_drift(&r.truth, &r.control.estimate);
+    let peak = rows.iter().enumerate().fold(0, |best, (i, r)| if drift(r) > drift(&rows[best]) { i } else { best });
+    let last_fix = rows[..=peak].iter().rev().find(|r| r.control.fix.fused).map_or(delay, |r| r.control.time);
+    (rows[peak].control.time - last_fix).max(0.0)
 }
 
 #[cfg(test)]

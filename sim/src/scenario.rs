@@ -2,7 +2,10 @@
 //! TOML file; what is left out keeps the paper's values.
 
 use crate::error::SimError;
+use crate::markers::{MarkerGrid, MarkerSurvey};
+use agv_controller::mission::Mission;
 use agv_controller::ControllerParams;
+use agv_core::marker::Marker;
 use agv_core::ParamError;
 use agv_core::Pose;
 use agv_plant::{IdealPlantParams, PhysicsParams};
@@ -51,6 +54,14 @@ pub struct Scenario {
     pub ideal_plant: IdealPlantParams,
     /// Parameters of the physics plant.
     pub physics_plant: PhysicsParams,
+    /// The mission: laps of the controller's path and stops on it (`[mission]`, `[[mission.stops]]`).
+    pub mission: Mission,
+    /// The floor markers as the map gives them (`[[markers]]`: id, x, y, theta); or `marker_grid`.
+    pub markers: Vec<Marker>,
+    /// Markers every `spacing` metres along the route instead of a list (`[marker_grid]`).
+    pub marker_grid: Option<MarkerGrid>,
+    /// How far the true markers lie from the map (`[marker_survey]`).
+    pub marker_survey: MarkerSurvey,
 }
 
 impl Scenario {
@@ -67,6 +78,7 @@ impl Scenario {
     /// Applies `initial_pose` to both the plant and the estimate, then validates everything.
     pub fn resolved(&self) -> Result<Scenario, ParamError> {
         let mut s = self.clone();
+        s.controller.mission = s.mission.clone();
         if let Some(pose) = s.initial_pose {
             s.controller.initial_estimate = pose;
             s.ideal_plant.initial_pose = pose;
@@ -87,6 +99,7 @@ impl Scenario {
         s.controller.ekf_bias_random_walk.get_or_insert(gyro.bias_random_walk());
         s.controller.ekf_gyro_scale_sigma.get_or_insert(gyro.scale_error.abs());
         s.controller.validate()?;
+        s.resolve_markers()?;
         if let Some(t) = s.stop_time {
             agv_core::param::positive("stop_time", t)?;
             s.controller.check_finishes_by(0.0, t, "stop_time")?;
@@ -94,3 +107,29 @@ impl Scenario {
         Ok(s)
     }
 }
+
+impl Scenario {
+    /// The marker map to the controller, the true markers (the map moved by the survey's error) to the physics
+    /// plant, and the EKF's fix noise, unless set, from the reader's and the survey's in quadrature.
+    fn resolve_markers(&mut self) -> Result<(), ParamError> {
+        self.marker_survey.validate()?;
+        if self.markers.is_empty() && self.marker_grid.is_none() {
+            return Ok(());
+        }
+        let trajectory = self.controller.trajectory()?;
+        let map = crate::markers::map(&self.markers, self.marker_grid.as_ref(), &trajectory, self.mission.laps)?;
+        let (reader, survey) = (&self.physics_plant.marker_reader, &self.marker_survey);
+        self.physics_plant.markers =
+            agv_plant::marker_reader::surveyed(&map, survey.position_error, survey.angle_error, reader.seed);
+        // A floor under an exact reader and map, so that the update stays well-posed.
+        let position = reader.position_noise.hypot(survey.position_error).max(FIX_NOISE_FLOOR);
+        let angle = reader.angle_noise.hypot(survey.angle_error).max(FIX_NOISE_FLOOR);
+        self.controller.ekf_marker_position_sigma.get_or_insert(position);
+        self.controller.ekf_marker_angle_sigma.get_or_insert(angle);
+        self.controller.marker_map = map;
+        self.controller.validate()
+    }
+}
+
+/// The smallest fix noise (m, rad) the EKF is given by default.
+const FIX_NOISE_FLOOR: f64 = 1e-5;

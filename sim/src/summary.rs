@@ -48,6 +48,20 @@ pub struct Summary {
     /// estimators.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub ekf_consistency: Option<Consistency>,
+    /// The marker fixes, for a scenario with markers on its map; absent without.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub marker_fixes: Option<Fixes>,
+}
+
+/// What became of the marker readings over one run (see [`Metrics::fixes`]).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Fixes {
+    /// Fixes fused.
+    pub fused: f64,
+    /// Readings rejected.
+    pub rejected: f64,
+    /// Time (s) since the last fix when the position drift peaked.
+    pub time_since_fix_at_peak: f64,
 }
 
 /// Means of the EKF's consistency statistics over one run (one draw: their 95 % band over N runs is
@@ -95,6 +109,11 @@ impl Summary {
             max_position_drift: metrics.max_position_drift,
             mission_time: metrics.mission_time,
             ekf_consistency: Consistency::of(run, &metrics),
+            marker_fixes: (!run.scenario.controller.marker_map.is_empty()).then_some(Fixes {
+                fused: metrics.fixes,
+                rejected: metrics.rejected_fixes,
+                time_since_fix_at_peak: metrics.time_since_fix_at_peak,
+            }),
         }
     }
 
@@ -151,6 +170,15 @@ impl Summary {
             lines.push((
                 "EKF consistency",
                 format!("mean NEES {:.2} (3 if consistent), mean NIS {:.2} (1)", c.mean_nees, c.mean_nis),
+            ));
+        }
+        if let Some(f) = self.marker_fixes {
+            lines.push((
+                "marker fixes",
+                format!(
+                    "{} fused, {} rejected; drift peaked {:.1} s after a fix",
+                    f.fused, f.rejected, f.time_since_fix_at_peak
+                ),
             ));
         }
         lines.iter().map(|(k, v)| format!("{k:<26} {v}\n")).collect()

@@ -19,6 +19,7 @@ fn every_preset_is_tracked_to_its_end_on_the_ideal_plant() {
         PathPreset::UmbmarkCcw,
         PathPreset::LaneChange,
         PathPreset::FigureEight,
+        PathPreset::WarehouseLoop,
     ] {
         let run = on_ideal_plant(Some(preset));
         let m = Metrics::of(&run);
@@ -34,6 +35,12 @@ fn every_preset_is_tracked_to_its_end_on_the_ideal_plant() {
     assert!(ccw.iter().zip(&cw).all(|(a, b)| a.x == b.x && a.y == -b.y && a.theta == -b.theta));
     let length = on_ideal_plant(Some(PathPreset::UmbmarkCcw)).path_length;
     assert!(length > 4.0 * 3.0 && length < 16.0, "square path {length} m");
+    // The warehouse loop: closed, and at least the 100 m of a long mission.
+    let warehouse = PathPreset::WarehouseLoop.waypoints();
+    let (first, last) = (warehouse[0], warehouse[warehouse.len() - 1]);
+    assert_eq!((first.x, first.y, first.theta + std::f64::consts::TAU), (last.x, last.y, last.theta));
+    let length = on_ideal_plant(Some(PathPreset::WarehouseLoop)).path_length;
+    assert!((100.0..105.0).contains(&length), "warehouse loop {length} m");
 }
 
 #[test]

@@ -3,6 +3,8 @@
 
 pub use super::brush::BrushTire;
 use crate::gyro::GyroParams;
+use crate::marker_reader::MarkerReaderParams;
+use agv_core::marker::Marker;
 use agv_core::param::{within, ParamError, MAX_COORDINATE, MAX_HEADING};
 use agv_core::Pose;
 use serde::{Deserialize, Serialize};
@@ -288,6 +290,12 @@ pub struct PhysicsParams {
     pub initial_pose: Pose,
     /// The yaw-rate gyro on the chassis (`[physics_plant.gyro]`); ideal by default.
     pub gyro: GyroParams,
+    /// The floor-marker reader (`[physics_plant.marker_reader]`); none by default.
+    pub marker_reader: MarkerReaderParams,
+    /// The markers truly on the floor: a scenario's `[[markers]]` or `[marker_grid]`, moved by its survey's
+    /// error. Not a key of `[physics_plant]`.
+    #[serde(skip)]
+    pub markers: Vec<Marker>,
 }
 
 impl Default for PhysicsParams {
@@ -307,6 +315,8 @@ impl Default for PhysicsParams {
             zones: Vec::new(),
             initial_pose: Pose::default(),
             gyro: GyroParams::default(),
+            marker_reader: MarkerReaderParams::default(),
+            markers: Vec::new(),
         }
     }
 }
@@ -391,6 +401,7 @@ impl PhysicsParams {
         }
         sliding_not_above_adhesion("tire.mu_slide", self.tire.mu_slide, "tire.mu_adhesion", self.tire.mu_adhesion)?;
         self.gyro.validate()?;
+        self.marker_reader.validate()?;
         let per_motor_rev = self.encoder_counts_per_rev as f64 / self.drive.gear_ratio;
         if !(1.0..=(1u32 << 20) as f64).contains(&per_motor_rev) || (per_motor_rev - per_motor_rev.round()).abs() > 1e-9
         {

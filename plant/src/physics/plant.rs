@@ -11,10 +11,12 @@ use super::tire::{self, Grip};
 use super::truth::{GroundTruth, WheelTruth};
 use crate::encoder;
 use crate::gyro::Gyro;
+use crate::marker_reader::MarkerReader;
 use crate::Plant;
 use agv_core::angle::wrap_angle;
 use agv_core::counts::EncoderCounts;
 use agv_core::kinematics::WheelSpeeds;
+use agv_core::marker::MarkerReading;
 use agv_core::param::ParamError;
 use agv_core::wheels::Wheels;
 use agv_core::Pose;
@@ -61,6 +63,8 @@ pub struct PhysicsPlant {
     truth: GroundTruth,
     /// The yaw-rate gyro on the chassis.
     gyro: Gyro,
+    /// The floor-marker reader.
+    marker_reader: MarkerReader,
     time: f64,
     /// Test-rig brake holding both wheels.
     brake: bool,
@@ -133,6 +137,7 @@ impl PhysicsPlant {
             com,
             truth: GroundTruth { pose: p, castor_angle: wrap_angle(params.castor.initial_angle), ..Default::default() },
             gyro: Gyro::new(&params.gyro),
+            marker_reader: MarkerReader::new(&params.marker_reader, params.markers.clone()),
             time: 0.0,
             brake: false,
             treads: [Tread::default(); 3],
@@ -533,6 +538,7 @@ impl PhysicsPlant {
         // Velocity of C (the body origin), not of the centre of mass.
         let velocity = body.velocity_at_point(body.translation());
         self.truth.pose = Pose::new(body.translation().x, body.translation().y, self.heading);
+        self.marker_reader.advance(self.time, &self.truth.pose);
         self.truth.forward_speed = c2 * velocity.x + s2 * velocity.y;
         self.truth.lateral_speed = -s2 * velocity.x + c2 * velocity.y;
         self.truth.turn_rate = body.angvel();
@@ -647,6 +653,9 @@ impl Plant for PhysicsPlant {
     }
     fn ground_truth(&self) -> Option<GroundTruth> {
         Some(self.truth)
+    }
+    fn marker_reading(&self) -> MarkerReading {
+        self.marker_reader.reading()
     }
 }
 

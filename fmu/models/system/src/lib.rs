@@ -236,7 +236,11 @@ impl Model for SystemModel {
     fn outputs(&mut self, time: f64, _: &()) -> SystemOutputs {
         let (controller, plant) = (self.closed.controller(), self.closed.plant());
         let due = self.next_sample_time() <= time + self.tolerance(time);
-        let measured = Measurements { encoders: plant.encoder_counts(), gyro: plant.gyro_counts() };
+        let measured = Measurements {
+            encoders: plant.encoder_counts(),
+            gyro: plant.gyro_counts(),
+            marker: plant.marker_reading(),
+        };
         let control = if due { controller.preview(measured).0 } else { self.last };
         let truth = *plant.truth();
         SystemOutputs {

@@ -1,0 +1,133 @@
+//! The absolute fix: the robot's pose measured against a floor marker of known pose, fused into the filter as a
+//! pose update, behind a chi-square gate.
+//!
+//! The reader measures its pose (x, y, theta) in the marker's frame; with the map's pose of the marker that is
+//! a measurement z of the pose itself, h(s) = (x, y, theta), H = [I_3 0]. Its noise R is the reader's and the
+//! map's error, independent per coordinate. The innovation's NIS is chi-square with 3 degrees of freedom when
+//! the filter and the reading agree; a fix whose NIS passes `gate` (11.34 is the 99 % point) is taken as an
+//! outlier (a misread id, a marker laid wrong) and rejected whole. The update is Joseph's form over the whole
+//! state, so the fix also corrects what the pose's error is correlated with: the gyro's bias and scale and the
+//! radius ratio.
+
+use super::{FilterState, STATES, THETA, X, Y};
+use agv_core::angle::wrap_angle;
+use agv_core::pose::Pose;
+use nalgebra::{SMatrix, SVector};
+
+/// The fix's noise model and gate.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FixNoise {
+    /// Standard deviation of each position coordinate measured (m): the reader's and the map's.
+    pub position: f64,
+    /// Standard deviation of the heading measured (rad).
+    pub angle: f64,
+    /// NIS above which a fix is rejected.
+    pub gate: f64,
+}
+
+/// What became of a sample's fix: all false and 0 at a sample without a new reading.
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct FixOutcome {
+    /// True when a new reading reached the controller at this sample.
+    pub read: bool,
+    /// The innovation's NIS (chi-square with 3 degrees of freedom when consistent); NaN when none was formed.
+    pub nis: f64,
+    /// True when the fix was fused; false when the gate (or a reading the filter cannot use) rejected it.
+    pub fused: bool,
+}
+
+/// Fuses the measured pose `measured` (m, m, rad) into `pose` and `filter`, unless the gate rejects it.
+pub fn fuse(pose: &mut Pose, filter: &mut FilterState, measured: &Pose, noise: &FixNoise) -> FixOutcome {
+    let p = SMatrix::<f64, STATES, STATES>::from_fn(|i, j| filter.covariance[i][j]);
+    let innovation =
+        SVector::<f64, 3>::new(measured.x - pose.x, measured.y - pose.y, wrap_angle(measured.theta - pose.theta));
+    let r = SMatrix::<f64, 3, 3>::from_diagonal(&SVector::<f64, 3>::new(
+        noise.position.powi(2),
+        noise.position.powi(2),
+        noise.angle.powi(2),
+    ));
+    let mut h = SMatrix::<f64, 3, STATES>::zeros();
+    for (row, state) in [X, Y, THETA].into_iter().enumerate() {
+        h[(row, state)] = 1.0;
+    }
+    let s = h * p * h.transpose() + r;
+    let Some(s_inverse) = s.try_inverse() else {
+        return FixOutcome::rejected(f64::NAN);
+    };
+    let nis = (innovation.transpose() * s_inverse * innovation)[0];
+    if nis.is_nan() || nis > noise.gate {
+        return FixOutcome::rejected(nis);
+    }
+    let gain = p * h.transpose() * s_inverse;
+    let correction = gain * innovation;
+    *pose = Pose::new(pose.x + correction[X], pose.y + correction[Y], pose.theta + correction[THETA]);
+    filter.bias += correction[super::BIAS];
+    filter.scale += correction[super::SCALE];
+    filter.radius_ratio += correction[super::RADIUS_RATIO];
+    filter.quantisation[0] += correction[super::QUANTISATION_RIGHT];
+    filter.quantisation[1] += correction[super::QUANTISATION_LEFT];
+    let keep = SMatrix::<f64, STATES, STATES>::identity() - gain * h;
+    let posterior = keep * p * keep.transpose() + gain * r * gain.transpose();
+    let symmetric = 0.5 * (posterior + posterior.transpose());
+    filter.covariance = std::array::from_fn(|i| std::array::from_fn(|j| symmetric[(i, j)]));
+    FixOutcome { read: true, nis, fused: true }
+}
+
+impl FixOutcome {
+    /// A reading that was not fused, with its NIS (NaN when none was formed).
+    pub fn rejected(nis: f64) -> Self {
+        FixOutcome { read: true, nis, fused: false }
+    }
+
+    /// True when a reading came and was not fused.
+    pub fn is_rejected(&self) -> bool {
+        self.read && !self.fused
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn uncertain(sigma: f64) -> FilterState {
+        let mut filter = FilterState::default();
+        for i in [X, Y, THETA] {
+            filter.covariance[i][i] = sigma * sigma;
+        }
+        filter
+    }
+
+    #[test]
+    fn a_fix_pulls_the_pose_by_the_variances_and_shrinks_them() {
+        let noise = FixNoise { position: 1e-3, angle: 1e-3, gate: 11.34 };
+        let (mut pose, mut filter) = (Pose::new(0.0, 0.0, 0.0), uncertain(1e-3));
+        let outcome = fuse(&mut pose, &mut filter, &Pose::new(2e-3, 0.0, 0.0), &noise);
+        // Equal variances: halfway, and the variance halves. NIS = (2e-3)^2 / 2e-6 = 2.
+        assert!(outcome.fused && (outcome.nis - 2.0).abs() < 1e-9, "{outcome:?}");
+        assert!((pose.x - 1e-3).abs() < 1e-12 && pose.y.abs() < 1e-15, "{pose:?}");
+        assert!((filter.covariance[X][X] - 0.5e-6).abs() < 1e-15);
+    }
+
+    #[test]
+    fn the_gate_rejects_an_outlier_and_leaves_the_filter_as_it_was() {
+        let noise = FixNoise { position: 1e-3, angle: 1e-3, gate: 11.34 };
+        let (mut pose, mut filter) = (Pose::new(0.0, 0.0, 0.0), uncertain(1e-3));
+        let before = (pose, filter);
+        let outcome = fuse(&mut pose, &mut filter, &Pose::new(0.05, 0.0, 0.0), &noise);
+        assert!(!outcome.fused && outcome.nis > 1000.0, "{outcome:?}");
+        assert_eq!((pose, filter), before);
+        // A NaN reading is no fix either.
+        let outcome = fuse(&mut pose, &mut filter, &Pose::new(f64::NAN, 0.0, 0.0), &noise);
+        assert!(!outcome.fused);
+        assert_eq!((pose, filter), before);
+    }
+
+    #[test]
+    fn the_heading_innovation_wraps() {
+        let noise = FixNoise { position: 1e-3, angle: 1e-3, gate: 11.34 };
+        let (mut pose, mut filter) = (Pose::new(0.0, 0.0, std::f64::consts::TAU + 1e-3), uncertain(1e-3));
+        let outcome = fuse(&mut pose, &mut filter, &Pose::new(0.0, 0.0, 0.0), &noise);
+        assert!(outcome.fused, "{outcome:?}");
+        assert!((pose.theta - std::f64::consts::TAU - 0.5e-3).abs() < 1e-12, "{}", pose.theta);
+    }
+}
