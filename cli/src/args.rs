@@ -299,6 +299,10 @@ pub struct SimulateArgs {
     /// drift together in OUT/profiles_drift.png.
     #[arg(long, conflicts_with = "monte_carlo")]
     pub compare_profiles: bool,
+    /// Run the scenario with the encoders alone, the EKF, and the EKF with the scenario's floor markers into
+    /// OUT/encoders/, OUT/ekf/ and OUT/ekf_markers/, and plot their drift against distance in OUT/fixes_drift.png.
+    #[arg(long, conflicts_with_all = ["compare_estimators", "compare_profiles", "monte_carlo"])]
+    pub compare_fixes: bool,
     /// Run N draws of the scenario (draw 0 as written, the others a start offset within +-5 um and the noise
     /// seeds drawn) with the EKF, and write the mean NEES and NIS per sample against their chi-square 95 %
     /// bands: OUT/consistency.csv, consistency.json, consistency.png.
@@ -306,6 +310,6 @@ pub struct SimulateArgs {
     pub monte_carlo: Option<usize>,
     /// Write the run as an MCAP file for Foxglove too: poses, the reference path, wheel speeds, slip, errors
     /// and the estimator's states on typed topics.
-    #[arg(long, value_name = "FILE", conflicts_with_all = ["compare_estimators", "compare_profiles", "monte_carlo"])]
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["compare_estimators", "compare_profiles", "compare_fixes"])]
     pub mcap: Option<PathBuf>,
 }

@@ -2,11 +2,10 @@
 
 use crate::args::{Limit, Odometry, PlantChoice, SimulateArgs};
 use crate::exit::Failure;
-use agv_controller::estimator::Estimator;
 use agv_controller::limits::LimitMode;
-use agv_controller::profile::SpeedProfile;
 use agv_core::dead_reckoning::OdometryMethod;
-use agv_report::run_plots;
+use agv_report::run_plots::{self, Against};
+use agv_sim::compare::{Variant, ESTIMATORS, FIXES, PROFILES};
 use agv_sim::{log, run, PlantKind, Scenario, Summary};
 
 /// The scenario of the file (if any) with the command line's options over it.
@@ -57,19 +56,7 @@ fn scenario(args: &SimulateArgs) -> Result<Scenario, Failure> {
     Ok(s)
 }
 
-/// One run of a comparison: its name (its folder under OUT and its label) and what it changes in the scenario.
-type Variant = (&'static str, fn(&mut Scenario));
-
-const ESTIMATORS: [Variant; 3] = [
-    ("encoders", |s| s.controller.estimator = Estimator::Encoders),
-    ("gyrodometry", |s| s.controller.estimator = Estimator::Gyrodometry),
-    ("ekf", |s| s.controller.estimator = Estimator::Ekf),
-];
-
-const PROFILES: [Variant; 2] = [
-    ("step", |s| s.controller.speed_profile = SpeedProfile::Step),
-    ("limited", |s| s.controller.speed_profile = SpeedProfile::Limited),
-];
+const TIME: Against = Against::Time;
 
 /// Runs the scenario once per variant and writes each run's files into OUT/NAME/ and the drift of all of them
 /// into OUT/`plot` (titled `title`).
@@ -77,7 +64,7 @@ fn compare(
     args: &SimulateArgs,
     scenario: &Scenario,
     variants: &[Variant],
-    (plot, title): (&str, &'static str),
+    (plot, title, against): (&str, &'static str, Against),
 ) -> Result<(), Failure> {
     let mut runs = Vec::new();
     for (name, change) in variants {
@@ -92,7 +79,7 @@ fn compare(
         runs.push((*name, run));
     }
     if !args.no_plots {
-        run_plots::compared_drift(&args.out.join(plot), title, &runs)
+        run_plots::compared_drift(&args.out.join(plot), title, &runs, against)
             .map_err(|e| Failure::run(format!("cannot draw plots: {e}")))?;
     }
     println!("wrote {}", args.out.display());
@@ -104,10 +91,14 @@ fn compare(
 pub fn simulate(args: &SimulateArgs) -> Result<(), Failure> {
     let scenario = scenario(args)?;
     if args.compare_estimators {
-        return compare(args, &scenario, &ESTIMATORS, ("estimators_drift.png", "Position drift by estimator"));
+        return compare(args, &scenario, &ESTIMATORS, ("estimators_drift.png", "Position drift by estimator", TIME));
     }
     if args.compare_profiles {
-        return compare(args, &scenario, &PROFILES, ("profiles_drift.png", "Position drift by speed profile"));
+        return compare(args, &scenario, &PROFILES, ("profiles_drift.png", "Position drift by speed profile", TIME));
+    }
+    if args.compare_fixes {
+        let plot = ("fixes_drift.png", "Position drift: dead reckoning and marker fixes", Against::Distance);
+        return compare(args, &scenario, &FIXES, plot);
     }
     if let Some(draws) = args.monte_carlo {
         return crate::monte_carlo::monte_carlo(args, &scenario, draws);

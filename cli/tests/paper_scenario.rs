@@ -114,7 +114,10 @@ fn the_books_scenario_example_is_valid() {
     let start = page.find("```toml\n").expect("getting-started.md has a TOML example") + 8;
     let end = start + page[start..].find("```").unwrap();
     let scenario = Scenario::from_toml(&page[start..end]).unwrap_or_else(|e| panic!("the book's example: {e}"));
-    scenario.resolved().unwrap();
+    let resolved = scenario.resolved().unwrap();
+    // Markers every 0.5 m along the 2.2 m path, and one station.
+    assert_eq!((resolved.controller.marker_map.len(), resolved.physics_plant.markers.len()), (4, 4));
+    assert_eq!(resolved.controller.mission.stops.len(), 1);
     assert_eq!(scenario.physics_plant.zones.len(), 1);
     assert_eq!(scenario.physics_plant.body.payload_mass, 20.0);
 }

@@ -100,25 +100,45 @@ pub fn write_all(dir: &Path, run: &Run) -> Result<(), PlotError> {
     draw(&dir.join("drift.png"), (900, 700), &drift, false)
 }
 
+/// What a comparison's drift is drawn against.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Against {
+    /// Time on the path (s).
+    Time,
+    /// Distance truly travelled (m).
+    Distance,
+}
+
 /// Draws into `file` the position drift of several runs of one scenario against time on the path (each run's
-/// gyro standstill taken off, so that the lines align).
-pub fn compared_drift(file: &Path, title: &'static str, runs: &[(&'static str, Run)]) -> Result<(), PlotError> {
+/// gyro standstill taken off, so that the lines align) or against the distance travelled.
+pub fn compared_drift(
+    file: &Path,
+    title: &'static str,
+    runs: &[(&'static str, Run)],
+    against: Against,
+) -> Result<(), PlotError> {
     const COLORS: [RGBColor; 3] = [TRUTH, ESTIMATE, SECOND];
     let series = runs
         .iter()
         .zip(COLORS.iter().cycle())
         .map(|((label, run), color)| {
             let delay = run.scenario.controller.path_delay();
+            let (mut travelled, mut last) = (0.0, run.rows[0].truth);
             let points = run
                 .rows
                 .iter()
-                .filter(|r| r.control.time >= delay)
-                .map(|r| (r.control.time - delay, 1e3 * r.truth.distance(&r.control.estimate)))
+                .filter_map(|r| {
+                    travelled += last.distance(&r.truth);
+                    last = r.truth;
+                    let x = if against == Against::Time { r.control.time - delay } else { travelled };
+                    (r.control.time >= delay).then(|| (x, 1e3 * r.truth.distance(&r.control.estimate)))
+                })
                 .collect();
             Series { label, color: *color, points }
         })
         .collect();
-    let panel = Panel { title, x_label: "t on the path (s)", y_label: "mm", series };
+    let x_label = if against == Against::Time { "t on the path (s)" } else { "distance travelled (m)" };
+    let panel = Panel { title, x_label, y_label: "mm", series };
     draw(file, (900, 500), &[panel], false)
 }
 

@@ -13,6 +13,7 @@
 //! Units are SI: m, s, rad, A, V.
 
 pub mod closed_loop;
+pub mod compare;
 pub mod consistency;
 pub mod ensemble;
 pub mod error;
