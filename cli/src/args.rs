@@ -299,8 +299,8 @@ pub struct SimulateArgs {
     /// drift together in OUT/profiles_drift.png.
     #[arg(long, conflicts_with = "monte_carlo")]
     pub compare_profiles: bool,
-    /// Run the scenario with the encoders alone, the EKF, and the EKF with the scenario's floor markers into
-    /// OUT/encoders/, OUT/ekf/ and OUT/ekf_markers/, and plot their drift against distance in OUT/fixes_drift.png.
+    /// Run the scenario with the encoders alone, the EKF, the EKF with the scenario's beacons and with its floor
+    /// markers into OUT/encoders/, ekf/, ekf_beacons/ and ekf_markers/; plot their drift in OUT/fixes_drift.png.
     #[arg(long, conflicts_with_all = ["compare_estimators", "compare_profiles", "monte_carlo"])]
     pub compare_fixes: bool,
     /// Run N draws of the scenario (draw 0 as written, the others a start offset within +-5 um and the noise

@@ -10,7 +10,8 @@
 //! The gyro's estimators start with the robot standing for `standstill_time` (s), as a real AGV does at power-up,
 //! to measure the gyro's bias as the mean rate it reads while still.
 
-use crate::{ekf::fix::FixOutcome, ekf::FilterState, ekf::Innovation};
+use crate::ekf::fix::{FixOutcome, RangeOutcome};
+use crate::{ekf::FilterState, ekf::Innovation};
 use serde::{Deserialize, Serialize};
 
 /// The estimator of the pose.
@@ -66,6 +67,12 @@ pub struct GyroTrack {
     /// What became of this sample's marker fix (the EKF's).
     #[serde(default)]
     pub fix: FixOutcome,
+    /// The beacon receiver's count at the last epoch taken.
+    #[serde(default)]
+    pub beacon_count: u32,
+    /// What became of this sample's beacon ranges (the EKF's).
+    #[serde(default)]
+    pub ranges: RangeOutcome,
 }
 
 impl GyroTrack {

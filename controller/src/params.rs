@@ -1,6 +1,6 @@
 //! The controller's parameters, their defaults (the paper's values) and their validation.
 
-use crate::ekf::fix::FixNoise;
+use crate::ekf::fix::{FixNoise, RangeNoise};
 use crate::estimator::Estimator;
 use crate::law::Gains;
 use crate::limits::LimitMode;
@@ -12,7 +12,7 @@ use crate::{profile::ProfileLimits, profile::SpeedPlan, profile::SpeedProfile, p
 use crate::{spline::Eta3Segment, spline::SplineEnd};
 use agv_core::dead_reckoning::OdometryMethod;
 use agv_core::kinematics::DriveGeometry;
-use agv_core::marker::Marker;
+use agv_core::marker::{Beacon, Marker};
 use agv_core::pose::Pose;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -150,6 +150,17 @@ pub struct ControllerParams {
     /// the readings. Default none.
     #[serde(skip)]
     pub marker_map: Vec<Marker>,
+    /// The EKF's standard deviation of a beacon range (m); `None`: in a scenario, the plant's receiver's;
+    /// alone, 0.01.
+    pub ekf_beacon_range_sigma: Option<f64>,
+    /// The EKF's gate on a beacon range: a range whose NIS exceeds it is rejected as an echo. Default 6.63,
+    /// chi-square(1)'s 99 % point.
+    pub ekf_beacon_gate: f64,
+    /// The ultrasonic beacons, where they are (a scenario's top-level `[[beacons]]`, at most
+    /// [`agv_core::marker::MAX_BEACONS`]), in the order of the receiver's ranges. The EKF fuses the ranges; the
+    /// other estimators ignore them. Default none.
+    #[serde(skip)]
+    pub beacon_map: Vec<Beacon>,
 }
 
 /// How the gains of eq. 10 are chosen.
@@ -275,6 +286,9 @@ impl Default for ControllerParams {
             ekf_marker_angle_sigma: None,
             ekf_marker_gate: 11.34,
             marker_map: Vec::new(),
+            ekf_beacon_range_sigma: None,
+            ekf_beacon_gate: 6.63,
+            beacon_map: Vec::new(),
         }
     }
 }
@@ -426,6 +440,8 @@ impl ControllerParams {
             ("ekf_marker_position_sigma", self.fix_noise().position, 1e-6, 10.0),
             ("ekf_marker_angle_sigma", self.fix_noise().angle, 1e-6, 10.0),
             ("ekf_marker_gate", self.ekf_marker_gate, 1.0, 1e12),
+            ("ekf_beacon_range_sigma", self.range_noise().sigma, 1e-6, 100.0),
+            ("ekf_beacon_gate", self.ekf_beacon_gate, 1.0, 1e12),
             ("natural_frequency", self.natural_frequency, 1e-6, 1e3),
             ("damping_ratio", self.damping_ratio, 1e-3, 100.0),
             ("max_acceleration", self.max_acceleration, 1e-4, 100.0),
@@ -513,6 +529,11 @@ impl ControllerParams {
             angle: self.ekf_marker_angle_sigma.unwrap_or(0.1_f64.to_radians()),
             gate: self.ekf_marker_gate,
         }
+    }
+
+    /// The EKF's model of a beacon range: its noise (the default where unset) and its gate.
+    pub fn range_noise(&self) -> RangeNoise {
+        RangeNoise { sigma: self.ekf_beacon_range_sigma.unwrap_or(0.01), gate: self.ekf_beacon_gate }
     }
 
     /// Validates and builds the reference trajectory.

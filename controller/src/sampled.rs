@@ -1,10 +1,11 @@
 //! The sampled controller: once per Ts, encoder counts in, wheel-speed commands out (the paper's Fig. 3).
 
+use crate::ekf::fix::{FixOutcome, RangeOutcome};
 use crate::odometry::Odometry;
 use crate::params::ControllerParams;
 use crate::profile::SpeedProfile;
 use crate::tracking::TrackingError;
-use crate::{ekf, ekf::fix::FixOutcome, ekf::Innovation};
+use crate::{ekf, ekf::Innovation};
 use crate::{estimator::Estimator, estimator::GyroTrack};
 use crate::{law::control, law::Gains};
 use crate::{limits::apply, limits::LimitFlags};
@@ -14,7 +15,7 @@ use agv_core::dead_reckoning::advance;
 use agv_core::dead_reckoning::OdometryMethod;
 use agv_core::kinematics::DriveGeometry;
 use agv_core::kinematics::WheelSpeeds;
-use agv_core::marker::MarkerReading;
+use agv_core::marker::{BeaconReading, MarkerReading};
 use agv_core::param::ParamError;
 use agv_core::pose::Pose;
 use serde::{Deserialize, Serialize};
@@ -61,6 +62,10 @@ pub struct ControlOutput {
     /// The EKF's marker fix of this sample: whether a reading came, was fused or rejected, and its NIS.
     #[serde(default)]
     pub fix: FixOutcome,
+    /// The EKF's beacon ranges of this sample: whether an epoch came, and how many ranges were fused and
+    /// rejected.
+    #[serde(default)]
+    pub ranges: RangeOutcome,
 }
 
 /// The state that changes from sample to sample: small, `Copy`-free of heap, serializable.
@@ -219,6 +224,7 @@ impl SampledController {
             covariance: state.gyro.filter.covariance,
             innovation: state.gyro.innovation,
             fix: state.gyro.fix,
+            ranges: state.gyro.ranges,
         };
         (output, state)
     }
@@ -277,6 +283,7 @@ impl SampledController {
                     &self.ekf_noise,
                 );
                 state.gyro.fix = self.fuse_marker(state, measured.marker, time, &before);
+                state.gyro.ranges = self.fuse_ranges(state, &measured.beacons, time, &before);
                 increments
             }
         }
@@ -296,13 +303,55 @@ impl SampledController {
         let (Some(marker), true) = (marker, (0.0..=MAX_FIX_AGE).contains(&age) && reading.relative.is_finite()) else {
             return FixOutcome::rejected(f64::NAN);
         };
-        let now = state.odometry.pose;
-        let motion = before.local(&now);
-        let share = age / self.params.sample_time;
-        let since = Pose::new(motion.x * share, motion.y * share, motion.theta * share);
+        let since = self.motion_since(before, &state.odometry.pose, age);
         let measured = marker.reader_pose(&reading.relative).compose(&since);
         let g = &mut state.gyro;
         ekf::fix::fuse(&mut state.odometry.pose, &mut g.filter, &measured, &self.params.fix_noise())
+    }
+
+    /// The share of this sample's predicted motion, from `before` to `now`, over the last `age` seconds.
+    fn motion_since(&self, before: &Pose, now: &Pose, age: f64) -> Pose {
+        let motion = before.local(now);
+        let share = age / self.params.sample_time;
+        Pose::new(motion.x * share, motion.y * share, motion.theta * share)
+    }
+
+    /// The EKF's range updates from the beacon receiver's `reading` at `time` (s), if it is new: one range at a
+    /// time, each from the estimate moved back to the epoch (see [`SampledController::fuse_marker`]).
+    fn fuse_ranges(
+        &self,
+        state: &mut ControllerState,
+        reading: &BeaconReading,
+        time: f64,
+        before: &Pose,
+    ) -> RangeOutcome {
+        if reading.count == state.gyro.beacon_count {
+            return RangeOutcome::default();
+        }
+        state.gyro.beacon_count = reading.count;
+        let mut outcome = RangeOutcome { read: true, ..RangeOutcome::default() };
+        let age = time - reading.captured_at;
+        if !(0.0..=MAX_FIX_AGE).contains(&age) {
+            outcome.rejected = reading.ranges.iter().filter(|r| r.is_finite()).count() as u32;
+            return outcome;
+        }
+        let since = self.motion_since(before, &state.odometry.pose, age);
+        for (beacon, range) in self.params.beacon_map.iter().zip(reading.ranges) {
+            if range.is_nan() {
+                continue;
+            }
+            let now = state.odometry.pose;
+            let at_capture = now.compose(&Pose::new(-since.x, -since.y, -since.theta));
+            let g = &mut state.gyro;
+            let one = (beacon, range, &at_capture);
+            let fused = ekf::fix::fuse_range(&mut state.odometry.pose, &mut g.filter, one, &self.params.range_noise());
+            if fused.fused {
+                outcome.fused += 1;
+            } else {
+                outcome.rejected += 1;
+            }
+        }
+        outcome
     }
 
     /// Takes the next sample with the sensors' `measured` values and advances to the one after.

@@ -1,6 +1,6 @@
 //! Encoder counts, as the plant's encoders send them and the odometry reads them.
 
-use crate::marker::MarkerReading;
+use crate::marker::{BeaconReading, MarkerReading};
 use crate::wheels::Wheels;
 
 /// Cumulative encoder counts of both wheels (counts; may wrap around i32).
@@ -16,11 +16,14 @@ pub struct Measurements {
     /// The floor-marker reader's latest reading (none, count 0, without a reader).
     #[serde(default)]
     pub marker: MarkerReading,
+    /// The beacon receiver's latest ranges (none, count 0, without a receiver).
+    #[serde(default)]
+    pub beacons: BeaconReading,
 }
 
 impl From<EncoderCounts> for Measurements {
     /// The encoders' counts with a gyro that reads nothing: what a controller without a gyro sees.
     fn from(encoders: EncoderCounts) -> Self {
-        Measurements { encoders, gyro: 0, marker: MarkerReading::default() }
+        Measurements { encoders, gyro: 0, ..Default::default() }
     }
 }

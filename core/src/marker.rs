@@ -1,4 +1,5 @@
-//! Floor markers (QR or DataMatrix codes, or transponders) and what a marker reader reports of them.
+//! Floor markers (QR or DataMatrix codes, or transponders) and ultrasonic beacons, and what their readers
+//! report of them.
 
 use crate::pose::Pose;
 use serde::{Deserialize, Serialize};
@@ -49,5 +50,40 @@ pub struct MarkerReading {
     pub relative: Pose,
     /// When the image or the transponder's field was taken (s): the reading reaches the controller the
     /// reader's latency later.
+    pub captured_at: f64,
+}
+
+/// Most beacons a map may hold: the receiver's reading has a slot for each.
+pub const MAX_BEACONS: usize = 8;
+
+/// An ultrasonic beacon at a fixed place (Kim et al.'s indoor GPS, the paper's reference [1]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Beacon {
+    /// x position (m).
+    pub x: f64,
+    /// y position (m).
+    pub y: f64,
+    /// Height above the robot's receiver (m): a ceiling beacon's.
+    pub height: f64,
+}
+
+impl Beacon {
+    /// The range (m) from a receiver at `pose` (its position) to this beacon.
+    pub fn range(&self, pose: &Pose) -> f64 {
+        (self.x - pose.x).hypot(self.y - pose.y).hypot(self.height)
+    }
+}
+
+/// The beacon receiver's latest reading, as the plant sends it: one epoch's ranges to the map's beacons, in
+/// their order; each new epoch counts one up.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct BeaconReading {
+    /// Epochs so far: 0 before the first.
+    pub count: u32,
+    /// The range (m) to each beacon, NaN where none came (a dropout, out of range, no such beacon).
+    pub ranges: [f64; MAX_BEACONS],
+    /// When the epoch's pulses were sent (s).
     pub captured_at: f64,
 }

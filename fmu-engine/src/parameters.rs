@@ -64,6 +64,9 @@ pub fn controller(params: &ControllerParams) -> Result<Vec<(&'static str, Value)
     if !params.marker_map.is_empty() {
         return Err(not_carried("markers", "AgvController"));
     }
+    if !params.beacon_map.is_empty() {
+        return Err(not_carried("beacons", "AgvController"));
+    }
     // The FMU always carries eta, the gyro's scale and noises and both wheel radii; the native controller's
     // `None` means their defaults.
     let (lsb_per_dps, output_rate) = params.gyro_scale();

@@ -4,6 +4,7 @@
 //! - [`physics`]: a rapier2d robot with tire slip, castor, motors, gearboxes, speed loops and encoders.
 
 pub mod allan;
+pub mod beacon_receiver;
 pub mod encoder;
 pub mod gyro;
 pub mod ideal;
@@ -16,7 +17,7 @@ pub use physics::PhysicsPlant;
 
 use agv_core::counts::EncoderCounts;
 use agv_core::kinematics::WheelSpeeds;
-use agv_core::marker::MarkerReading;
+use agv_core::marker::{BeaconReading, MarkerReading};
 use agv_core::Pose;
 
 /// What the closed loop needs of a plant: drive with held wheel-speed setpoints, read the encoders and the truth.
@@ -36,6 +37,10 @@ pub trait Plant {
     /// The floor-marker reader's latest reading; none (count 0) for a plant without a reader.
     fn marker_reading(&self) -> MarkerReading {
         MarkerReading::default()
+    }
+    /// The beacon receiver's latest ranges; none (count 0) for a plant without a receiver.
+    fn beacon_reading(&self) -> BeaconReading {
+        BeaconReading::default()
     }
 }
 

@@ -39,6 +39,8 @@ pub const TRUTH: RGBColor = RGBColor(31, 119, 180);
 pub const ESTIMATE: RGBColor = RGBColor(214, 39, 40);
 /// Green: a third line.
 pub const SECOND: RGBColor = RGBColor(44, 160, 44);
+/// Purple: a fourth line.
+pub const FOURTH: RGBColor = RGBColor(148, 103, 189);
 
 /// Range of all points of a panel, padded so that flat lines still show.
 fn bounds(series: &[Series], equal_aspect: bool) -> ((f64, f64), (f64, f64)) {

@@ -2,7 +2,7 @@
 //! Fig. 7, the wheel speeds of Fig. 8, the estimated position of Fig. 9) and the drift, runs compared, and the
 //! EKF's Monte Carlo consistency.
 
-use crate::chart::{draw, Panel, PlotError, Series, ESTIMATE, REFERENCE, SECOND, TRUTH};
+use crate::chart::{draw, Panel, PlotError, Series, ESTIMATE, FOURTH, REFERENCE, SECOND, TRUTH};
 use agv_controller::tracking::TrackingError;
 use agv_sim::Run;
 use plotters::style::RGBColor;
@@ -117,7 +117,7 @@ pub fn compared_drift(
     runs: &[(&'static str, Run)],
     against: Against,
 ) -> Result<(), PlotError> {
-    const COLORS: [RGBColor; 3] = [TRUTH, ESTIMATE, SECOND];
+    const COLORS: [RGBColor; 4] = [TRUTH, ESTIMATE, SECOND, FOURTH];
     let series = runs
         .iter()
         .zip(COLORS.iter().cycle())

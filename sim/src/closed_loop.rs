@@ -56,8 +56,12 @@ pub trait LoopPlant {
 
 /// A native plant as the loop's plant.
 fn observe_native(plant: &dyn Plant) -> Observation {
-    let measured =
-        Measurements { encoders: plant.encoder_counts(), gyro: plant.gyro_counts(), marker: plant.marker_reading() };
+    let measured = Measurements {
+        encoders: plant.encoder_counts(),
+        gyro: plant.gyro_counts(),
+        marker: plant.marker_reading(),
+        beacons: plant.beacon_reading(),
+    };
     (plant.pose(), measured, plant.ground_truth())
 }
 

@@ -21,18 +21,27 @@ pub const PROFILES: [Variant; 2] = [
     ("limited", |s| s.controller.speed_profile = SpeedProfile::Limited),
 ];
 
-/// Dead reckoning against absolute fixes: the encoders alone, the EKF without the scenario's markers, and the
-/// EKF with them.
-pub const FIXES: [Variant; 3] = [
+/// Dead reckoning against absolute fixes: the encoders alone, the EKF without the scenario's markers and
+/// beacons, the EKF with the beacons alone and with the markers alone.
+pub const FIXES: [Variant; 4] = [
     ("encoders", |s| {
         s.controller.estimator = Estimator::Encoders;
         without_markers(s);
+        s.beacons.clear();
     }),
     ("ekf", |s| {
         s.controller.estimator = Estimator::Ekf;
         without_markers(s);
+        s.beacons.clear();
     }),
-    ("ekf_markers", |s| s.controller.estimator = Estimator::Ekf),
+    ("ekf_beacons", |s| {
+        s.controller.estimator = Estimator::Ekf;
+        without_markers(s);
+    }),
+    ("ekf_markers", |s| {
+        s.controller.estimator = Estimator::Ekf;
+        s.beacons.clear();
+    }),
 ];
 
 fn without_markers(s: &mut Scenario) {

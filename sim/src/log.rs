@@ -79,6 +79,10 @@ pub const EKF_COLUMNS: [&str; 5] = ["innovation", "innovation_variance", "nis", 
 /// rejection, logged.
 pub const MARKER_COLUMNS: [&str; 3] = ["fix_read", "fix_fused", "fix_nis"];
 
+/// Columns of the beacon ranges (last; only with beacons): whether an epoch reached the controller at the
+/// sample (1), and how many of its ranges the EKF fused and rejected (an echo, logged).
+pub const BEACON_COLUMNS: [&str; 3] = ["ranges_read", "ranges_fused", "ranges_rejected"];
+
 /// One logged value: a number, or a flag that the CSV writes as 0 or 1.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Cell {
@@ -105,6 +109,7 @@ struct Groups {
     estimator: bool,
     ekf: bool,
     markers: bool,
+    beacons: bool,
 }
 
 impl Groups {
@@ -114,6 +119,7 @@ impl Groups {
             estimator: run.scenario.controller.estimator.uses_gyro(),
             ekf: run.scenario.controller.estimator == Estimator::Ekf,
             markers: !run.scenario.controller.marker_map.is_empty(),
+            beacons: !run.scenario.controller.beacon_map.is_empty(),
         }
     }
 }
@@ -122,13 +128,14 @@ impl Groups {
 /// estimator and the EKF where the run has them.
 pub fn columns(run: &Run) -> Vec<&'static str> {
     let g = Groups::of(run);
-    let groups: [(&[&'static str], bool); 6] = [
+    let groups: [(&[&'static str], bool); 7] = [
         (&LEADING_COLUMNS, true),
         (&EXTRA_COLUMNS, true),
         (&PHYSICS_COLUMNS, g.physics),
         (&ESTIMATOR_COLUMNS, g.estimator),
         (&EKF_COLUMNS, g.ekf),
         (&MARKER_COLUMNS, g.markers),
+        (&BEACON_COLUMNS, g.beacons),
     ];
     groups.iter().filter(|(_, present)| *present).flat_map(|(names, _)| names.iter().copied()).collect()
 }
@@ -200,6 +207,10 @@ fn row_cells(g: Groups, row: &Sample) -> Vec<Cell> {
     }
     if g.markers {
         out.extend([Cell::Flag(c.fix.read), Cell::Flag(c.fix.fused), real(c.fix.nis)]);
+    }
+    if g.beacons {
+        let r = &c.ranges;
+        out.extend([Cell::Flag(r.read), real(f64::from(r.fused)), real(f64::from(r.rejected))]);
     }
     out
 }

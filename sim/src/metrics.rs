@@ -75,10 +75,16 @@ pub struct Metrics {
     /// Marker readings the EKF rejected: by its gate, an id not on the map, a reading too old or not finite.
     #[serde(default)]
     pub rejected_fixes: f64,
-    /// Time (s) since the last fused fix (or the path's start) at the sample of `max_position_drift`: how long
-    /// the estimate had run on dead reckoning when its error peaked.
+    /// Time (s) since the last fused fix (a marker's, or a beacon range) or the path's start at the sample of
+    /// `max_position_drift`: how long the estimate had run on dead reckoning when its error peaked.
     #[serde(default)]
     pub time_since_fix_at_peak: f64,
+    /// Beacon ranges the EKF fused.
+    #[serde(default)]
+    pub range_updates: f64,
+    /// Beacon ranges the EKF rejected: by its gate (an echo) or as too old.
+    #[serde(default)]
+    pub rejected_ranges: f64,
 }
 
 fn undefined() -> f64 {
@@ -255,6 +261,8 @@ impl Metrics {
         ("fixes", "1"),
         ("rejected_fixes", "1"),
         ("time_since_fix_at_peak", "s"),
+        ("range_updates", "1"),
+        ("rejected_ranges", "1"),
     ];
 
     /// The metric called `name`.
@@ -315,16 +323,19 @@ impl Metrics {
             fixes: rows.iter().filter(|r| r.control.fix.fused).count() as f64,
             rejected_fixes: rows.iter().filter(|r| r.control.fix.is_rejected()).count() as f64,
             time_since_fix_at_peak: time_since_fix_at_peak(rows, run.scenario.controller.path_delay()),
+            range_updates: rows.iter().map(|r| f64::from(r.control.ranges.fused)).sum(),
+            rejected_ranges: rows.iter().map(|r| f64::from(r.control.ranges.rejected)).sum(),
         }
     }
 }
 
 /// At the sample of the largest position drift (the first, if several), the time (s) since the last fused
-/// fix before it, or since the path's start at `delay` (s).
+/// fix (a marker's or a range) before it, or since the path's start at `delay` (s).
 fn time_since_fix_at_peak(rows: &[Sample], delay: f64) -> f64 {
     let drift = |r: &Sample| position_drift(&r.truth, &r.control.estimate);
     let peak = rows.iter().enumerate().fold(0, |best, (i, r)| if drift(r) > drift(&rows[best]) { i } else { best });
-    let last_fix = rows[..=peak].iter().rev().find(|r| r.control.fix.fused).map_or(delay, |r| r.control.time);
+    let fixed = |r: &&Sample| r.control.fix.fused || r.control.ranges.fused > 0;
+    let last_fix = rows[..=peak].iter().rev().find(fixed).map_or(delay, |r| r.control.time);
     (rows[peak].control.time - last_fix).max(0.0)
 }
 

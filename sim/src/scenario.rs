@@ -5,7 +5,8 @@ use crate::error::SimError;
 use crate::markers::{MarkerGrid, MarkerSurvey};
 use agv_controller::mission::Mission;
 use agv_controller::ControllerParams;
-use agv_core::marker::Marker;
+use agv_core::marker::{Beacon, Marker, MAX_BEACONS};
+use agv_core::param::MAX_COORDINATE;
 use agv_core::ParamError;
 use agv_core::Pose;
 use agv_plant::{IdealPlantParams, PhysicsParams};
@@ -62,6 +63,8 @@ pub struct Scenario {
     pub marker_grid: Option<MarkerGrid>,
     /// How far the true markers lie from the map (`[marker_survey]`).
     pub marker_survey: MarkerSurvey,
+    /// Ultrasonic beacons (`[[beacons]]`: x, y, height), at most [`agv_core::marker::MAX_BEACONS`].
+    pub beacons: Vec<Beacon>,
 }
 
 impl Scenario {
@@ -100,6 +103,7 @@ impl Scenario {
         s.controller.ekf_gyro_scale_sigma.get_or_insert(gyro.scale_error.abs());
         s.controller.validate()?;
         s.resolve_markers()?;
+        s.resolve_beacons()?;
         if let Some(t) = s.stop_time {
             agv_core::param::positive("stop_time", t)?;
             s.controller.check_finishes_by(0.0, t, "stop_time")?;
@@ -127,6 +131,32 @@ impl Scenario {
         self.controller.ekf_marker_position_sigma.get_or_insert(position);
         self.controller.ekf_marker_angle_sigma.get_or_insert(angle);
         self.controller.marker_map = map;
+        self.controller.validate()
+    }
+}
+
+impl Scenario {
+    /// The beacons to the controller and the physics plant, and the EKF's range noise, unless set, the
+    /// receiver's.
+    fn resolve_beacons(&mut self) -> Result<(), ParamError> {
+        if self.beacons.is_empty() {
+            return Ok(());
+        }
+        if self.beacons.len() > MAX_BEACONS {
+            return Err(ParamError::new(
+                "beacons",
+                format!("at most {MAX_BEACONS} beacons, got {}", self.beacons.len()),
+            ));
+        }
+        for (i, b) in self.beacons.iter().enumerate() {
+            agv_core::param::within(&format!("beacons[{i}].x"), b.x, -MAX_COORDINATE, MAX_COORDINATE)?;
+            agv_core::param::within(&format!("beacons[{i}].y"), b.y, -MAX_COORDINATE, MAX_COORDINATE)?;
+            agv_core::param::within(&format!("beacons[{i}].height"), b.height, -100.0, 100.0)?;
+        }
+        self.physics_plant.beacons = self.beacons.clone();
+        let sigma = self.physics_plant.beacon_receiver.noise.max(FIX_NOISE_FLOOR);
+        self.controller.ekf_beacon_range_sigma.get_or_insert(sigma);
+        self.controller.beacon_map = self.beacons.clone();
         self.controller.validate()
     }
 }

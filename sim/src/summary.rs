@@ -48,18 +48,22 @@ pub struct Summary {
     /// estimators.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub ekf_consistency: Option<Consistency>,
-    /// The marker fixes, for a scenario with markers on its map; absent without.
+    /// The marker fixes and beacon ranges, for a scenario with markers or beacons; absent without.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub marker_fixes: Option<Fixes>,
 }
 
-/// What became of the marker readings over one run (see [`Metrics::fixes`]).
+/// What became of the marker readings and beacon ranges over one run (see [`Metrics::fixes`]).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Fixes {
-    /// Fixes fused.
+    /// Marker fixes fused.
     pub fused: f64,
-    /// Readings rejected.
+    /// Marker readings rejected.
     pub rejected: f64,
+    /// Beacon ranges fused.
+    pub ranges_fused: f64,
+    /// Beacon ranges rejected.
+    pub ranges_rejected: f64,
     /// Time (s) since the last fix when the position drift peaked.
     pub time_since_fix_at_peak: f64,
 }
@@ -109,9 +113,11 @@ impl Summary {
             max_position_drift: metrics.max_position_drift,
             mission_time: metrics.mission_time,
             ekf_consistency: Consistency::of(run, &metrics),
-            marker_fixes: (!run.scenario.controller.marker_map.is_empty()).then_some(Fixes {
+            marker_fixes: has_fixes(run).then_some(Fixes {
                 fused: metrics.fixes,
                 rejected: metrics.rejected_fixes,
+                ranges_fused: metrics.range_updates,
+                ranges_rejected: metrics.rejected_ranges,
                 time_since_fix_at_peak: metrics.time_since_fix_at_peak,
             }),
         }
@@ -174,13 +180,19 @@ impl Summary {
         }
         if let Some(f) = self.marker_fixes {
             lines.push((
-                "marker fixes",
+                "marker fixes, ranges",
                 format!(
-                    "{} fused, {} rejected; drift peaked {:.1} s after a fix",
-                    f.fused, f.rejected, f.time_since_fix_at_peak
+                    "{} fused, {} rejected; {} ranges fused, {} rejected; drift peaked {:.1} s after a fix",
+                    f.fused, f.rejected, f.ranges_fused, f.ranges_rejected, f.time_since_fix_at_peak
                 ),
             ));
         }
         lines.iter().map(|(k, v)| format!("{k:<26} {v}\n")).collect()
     }
+}
+
+/// True when `run`'s scenario has markers on its map or beacons.
+fn has_fixes(run: &Run) -> bool {
+    let c = &run.scenario.controller;
+    !(c.marker_map.is_empty() && c.beacon_map.is_empty())
 }

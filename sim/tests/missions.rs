@@ -10,8 +10,9 @@ use agv_sim::{run, run_loop, Metrics, Run, Scenario};
 /// The UMBmark square (15.3 m) driven twice, stopping 6 m into each lap for 3 s.
 fn square_mission(profile: &str) -> Scenario {
     let text = format!(
-        "plant = \"ideal\"\n[controller]\npath = \"umbmark_ccw\"\nreference_speed = 0.2\nv_max = 0.3\ngain_schedule = \"damping\"\n\
-        speed_profile = \"{profile}\"\n[mission]\nlaps = 2\n[[mission.stops]]\nat = 6.0\ndwell = 3.0\n"
+        "plant = \"ideal\"\n[controller]\npath = \"umbmark_ccw\"\nreference_speed = 0.2\nv_max = 0.3\n\
+        gain_schedule = \"damping\"\nspeed_profile = \"{profile}\"\n[mission]\nlaps = 2\n\
+        [[mission.stops]]\nat = 6.0\ndwell = 3.0\n"
     );
     Scenario::from_toml(&text).unwrap()
 }
@@ -62,9 +63,9 @@ fn a_lap_count_on_an_open_path_and_a_stop_off_the_lap_are_refused() {
 /// The UMBmark square once on the physics plant with the EKF, an ADIS16448-class gyro and a marker reader, with
 /// markers every `spacing` m (none: no grid).
 fn square_on_markers(spacing: Option<f64>) -> Scenario {
-    let text = "plant = \"physics\"\n[controller]\npath = \"umbmark_ccw\"\nreference_speed = 0.2\nv_max = 0.3\ngain_schedule = \"damping\"\n\
-        estimator = \"ekf\"\nspeed_profile = \"limited\"\n[physics_plant.gyro]\ngrade = \"adis16448\"\n\
-        [physics_plant.marker_reader]\nenabled = true\n[marker_survey]\nposition_error = 0.0005\n";
+    let text = "plant = \"physics\"\n[controller]\npath = \"umbmark_ccw\"\nreference_speed = 0.2\nv_max = 0.3\n\
+        gain_schedule = \"damping\"\nestimator = \"ekf\"\nspeed_profile = \"limited\"\n\
+        [physics_plant.gyro]\ngrade = \"adis16448\"\n[physics_plant.marker_reader]\nenabled = true\n[marker_survey]\nposition_error = 0.0005\n";
     let mut scenario = Scenario::from_toml(text).unwrap();
     scenario.marker_grid = spacing.map(|spacing| MarkerGrid { spacing, first: None });
     scenario
@@ -135,4 +136,28 @@ fn a_map_of_both_kinds_or_with_an_id_twice_is_refused() {
     ];
     let message = run(&twice).err().map(|e| e.to_string()).unwrap_or_default();
     assert!(message.contains("id 4"), "{message}");
+}
+
+#[test]
+fn beacon_ranges_bound_the_drift_and_the_gate_rejects_the_echoes() {
+    let mut scenario = square_on_markers(None);
+    scenario.beacons = [(-2.0, -2.0), (6.0, -2.0), (6.0, 6.0), (-2.0, 6.0)]
+        .map(|(x, y)| agv_core::marker::Beacon { x, y, height: 2.5 })
+        .to_vec();
+    scenario.physics_plant.beacon_receiver.enabled = true;
+    scenario.physics_plant.beacon_receiver.outlier_probability = 0.1;
+    let (free, ranged) = (Metrics::of(&run(&square_on_markers(None)).unwrap()), run(&scenario).unwrap());
+    let m = Metrics::of(&ranged);
+    // Ten epochs a second over about 80 s on the path, four beacons each, 5 % lost: about 3,000 ranges.
+    assert!(m.range_updates > 2500.0, "{} ranges fused", m.range_updates);
+    // Echoes (10 %, up to 0.5 m longer) are rejected when they stand out of the 1 cm noise: most of them.
+    let echoes = 0.1 * (m.range_updates + m.rejected_ranges);
+    assert!(m.rejected_ranges > 0.5 * echoes && m.rejected_ranges < 1.5 * echoes, "{} rejected", m.rejected_ranges);
+    assert!(
+        m.max_position_drift < 0.5 * free.max_position_drift,
+        "{} against {}",
+        m.max_position_drift,
+        free.max_position_drift
+    );
+    assert!(ranged.rows.iter().any(|r| r.control.ranges.rejected > 0 && r.control.ranges.read));
 }

@@ -1,5 +1,5 @@
-//! The absolute fix: the robot's pose measured against a floor marker of known pose, fused into the filter as a
-//! pose update, behind a chi-square gate.
+//! The absolute fixes: the robot's pose measured against a floor marker of known pose, fused into the filter as
+//! a pose update, and the range to an ultrasonic beacon, each behind a chi-square gate.
 //!
 //! The reader measures its pose (x, y, theta) in the marker's frame; with the map's pose of the marker that is
 //! a measurement z of the pose itself, h(s) = (x, y, theta), H = [I_3 0]. Its noise R is the reader's and the
@@ -8,9 +8,13 @@
 //! outlier (a misread id, a marker laid wrong) and rejected whole. The update is Joseph's form over the whole
 //! state, so the fix also corrects what the pose's error is correlated with: the gyro's bias and scale and the
 //! radius ratio.
+//!
+//! A beacon's range is a scalar measurement of the position, fused the same way one range at a time, behind a
+//! chi-square gate with 1 degree of freedom (6.63 is the 99 % point) that rejects a multipath echo.
 
 use super::{FilterState, STATES, THETA, X, Y};
 use agv_core::angle::wrap_angle;
+use agv_core::marker::Beacon;
 use agv_core::pose::Pose;
 use nalgebra::{SMatrix, SVector};
 
@@ -38,7 +42,6 @@ pub struct FixOutcome {
 
 /// Fuses the measured pose `measured` (m, m, rad) into `pose` and `filter`, unless the gate rejects it.
 pub fn fuse(pose: &mut Pose, filter: &mut FilterState, measured: &Pose, noise: &FixNoise) -> FixOutcome {
-    let p = SMatrix::<f64, STATES, STATES>::from_fn(|i, j| filter.covariance[i][j]);
     let innovation =
         SVector::<f64, 3>::new(measured.x - pose.x, measured.y - pose.y, wrap_angle(measured.theta - pose.theta));
     let r = SMatrix::<f64, 3, 3>::from_diagonal(&SVector::<f64, 3>::new(
@@ -50,27 +53,81 @@ pub fn fuse(pose: &mut Pose, filter: &mut FilterState, measured: &Pose, noise: &
     for (row, state) in [X, Y, THETA].into_iter().enumerate() {
         h[(row, state)] = 1.0;
     }
-    let s = h * p * h.transpose() + r;
+    update(pose, filter, &Measurement { h, innovation, r }, noise.gate)
+}
+
+/// The range model of a beacon: its noise and gate.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RangeNoise {
+    /// Standard deviation of a range (m).
+    pub sigma: f64,
+    /// NIS (chi-square, 1 degree of freedom) above which a range is rejected: a multipath echo.
+    pub gate: f64,
+}
+
+/// Fuses the range `range` (m) to `beacon`, measured at the pose `at_capture` (the estimate moved back to the
+/// epoch), into `pose` and `filter`, unless the gate rejects it: h = |beacon - position| with the beacon's height,
+/// H = ((x - x_b) / h, (y - y_b) / h, 0, ...).
+pub fn fuse_range(
+    pose: &mut Pose,
+    filter: &mut FilterState,
+    (beacon, range, at_capture): (&Beacon, f64, &Pose),
+    noise: &RangeNoise,
+) -> FixOutcome {
+    let predicted = beacon.range(at_capture);
+    if !(predicted > 1e-6 && range.is_finite()) {
+        return FixOutcome::rejected(f64::NAN);
+    }
+    let mut h = SMatrix::<f64, 1, STATES>::zeros();
+    h[(0, X)] = (at_capture.x - beacon.x) / predicted;
+    h[(0, Y)] = (at_capture.y - beacon.y) / predicted;
+    let innovation = SVector::<f64, 1>::new(range - predicted);
+    let r = SMatrix::<f64, 1, 1>::new(noise.sigma * noise.sigma);
+    update(pose, filter, &Measurement { h, innovation, r }, noise.gate)
+}
+
+/// A linearised measurement of M values: z - h(s) and its Jacobian and noise.
+struct Measurement<const M: usize> {
+    h: SMatrix<f64, M, STATES>,
+    innovation: SVector<f64, M>,
+    r: SMatrix<f64, M, M>,
+}
+
+/// The Kalman update of `filter` and `pose` by `m`, unless its NIS passes `gate`; Joseph's form.
+fn update<const M: usize>(pose: &mut Pose, filter: &mut FilterState, m: &Measurement<M>, gate: f64) -> FixOutcome {
+    let p = SMatrix::<f64, STATES, STATES>::from_fn(|i, j| filter.covariance[i][j]);
+    let s = m.h * p * m.h.transpose() + m.r;
     let Some(s_inverse) = s.try_inverse() else {
         return FixOutcome::rejected(f64::NAN);
     };
-    let nis = (innovation.transpose() * s_inverse * innovation)[0];
-    if nis.is_nan() || nis > noise.gate {
+    let nis = (m.innovation.transpose() * s_inverse * m.innovation)[0];
+    if nis.is_nan() || nis > gate {
         return FixOutcome::rejected(nis);
     }
-    let gain = p * h.transpose() * s_inverse;
-    let correction = gain * innovation;
+    let gain = p * m.h.transpose() * s_inverse;
+    let correction = gain * m.innovation;
     *pose = Pose::new(pose.x + correction[X], pose.y + correction[Y], pose.theta + correction[THETA]);
     filter.bias += correction[super::BIAS];
     filter.scale += correction[super::SCALE];
     filter.radius_ratio += correction[super::RADIUS_RATIO];
     filter.quantisation[0] += correction[super::QUANTISATION_RIGHT];
     filter.quantisation[1] += correction[super::QUANTISATION_LEFT];
-    let keep = SMatrix::<f64, STATES, STATES>::identity() - gain * h;
-    let posterior = keep * p * keep.transpose() + gain * r * gain.transpose();
+    let keep = SMatrix::<f64, STATES, STATES>::identity() - gain * m.h;
+    let posterior = keep * p * keep.transpose() + gain * m.r * gain.transpose();
     let symmetric = 0.5 * (posterior + posterior.transpose());
     filter.covariance = std::array::from_fn(|i| std::array::from_fn(|j| symmetric[(i, j)]));
     FixOutcome { read: true, nis, fused: true }
+}
+
+/// What became of a sample's beacon epoch: zero at a sample without a new one.
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct RangeOutcome {
+    /// True when a new epoch reached the controller at this sample.
+    pub read: bool,
+    /// Ranges fused.
+    pub fused: u32,
+    /// Ranges rejected by the gate (or not usable).
+    pub rejected: u32,
 }
 
 impl FixOutcome {
@@ -119,6 +176,22 @@ mod tests {
         // A NaN reading is no fix either.
         let outcome = fuse(&mut pose, &mut filter, &Pose::new(f64::NAN, 0.0, 0.0), &noise);
         assert!(!outcome.fused);
+        assert_eq!((pose, filter), before);
+    }
+
+    #[test]
+    fn a_range_pulls_the_position_along_the_line_of_sight_and_the_gate_rejects_an_echo() {
+        let noise = RangeNoise { sigma: 1e-3, gate: 6.63 };
+        let beacon = Beacon { x: 3.0, y: 4.0, height: 0.0 };
+        let (mut pose, mut filter) = (Pose::new(0.0, 0.0, 0.0), uncertain(1e-3));
+        let at = pose;
+        // 2 mm longer than the estimate's 5 m: the position moves 1 mm away from the beacon, along (-0.6, -0.8).
+        let outcome = fuse_range(&mut pose, &mut filter, (&beacon, 5.002, &at), &noise);
+        assert!(outcome.fused && (outcome.nis - 2.0).abs() < 1e-9, "{outcome:?}");
+        assert!((pose.x + 0.6e-3).abs() < 1e-12 && (pose.y + 0.8e-3).abs() < 1e-12, "{pose:?}");
+        let before = (pose, filter);
+        let echo = fuse_range(&mut pose, &mut filter, (&beacon, 5.3, &at), &noise);
+        assert!(!echo.fused && echo.nis > 1000.0);
         assert_eq!((pose, filter), before);
     }
 

@@ -2,9 +2,10 @@
 //! estimates (see `shared/design/plant-physics.md`); all are parameters so that they can be varied.
 
 pub use super::brush::BrushTire;
+use crate::beacon_receiver::BeaconReceiverParams;
 use crate::gyro::GyroParams;
 use crate::marker_reader::MarkerReaderParams;
-use agv_core::marker::Marker;
+use agv_core::marker::{Beacon, Marker};
 use agv_core::param::{within, ParamError, MAX_COORDINATE, MAX_HEADING};
 use agv_core::Pose;
 use serde::{Deserialize, Serialize};
@@ -296,6 +297,11 @@ pub struct PhysicsParams {
     /// error. Not a key of `[physics_plant]`.
     #[serde(skip)]
     pub markers: Vec<Marker>,
+    /// The ultrasonic beacon receiver (`[physics_plant.beacon_receiver]`); none by default.
+    pub beacon_receiver: BeaconReceiverParams,
+    /// The beacons, where they are: a scenario's `[[beacons]]`. Not a key of `[physics_plant]`.
+    #[serde(skip)]
+    pub beacons: Vec<Beacon>,
 }
 
 impl Default for PhysicsParams {
@@ -317,6 +323,8 @@ impl Default for PhysicsParams {
             gyro: GyroParams::default(),
             marker_reader: MarkerReaderParams::default(),
             markers: Vec::new(),
+            beacon_receiver: BeaconReceiverParams::default(),
+            beacons: Vec::new(),
         }
     }
 }
@@ -402,6 +410,7 @@ impl PhysicsParams {
         sliding_not_above_adhesion("tire.mu_slide", self.tire.mu_slide, "tire.mu_adhesion", self.tire.mu_adhesion)?;
         self.gyro.validate()?;
         self.marker_reader.validate()?;
+        self.beacon_receiver.validate()?;
         let per_motor_rev = self.encoder_counts_per_rev as f64 / self.drive.gear_ratio;
         if !(1.0..=(1u32 << 20) as f64).contains(&per_motor_rev) || (per_motor_rev - per_motor_rev.round()).abs() > 1e-9
         {

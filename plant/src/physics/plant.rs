@@ -9,6 +9,7 @@ use super::loads::{self, NormalLoads};
 use super::params::{PhysicsParams, TireModel};
 use super::tire::{self, Grip};
 use super::truth::{GroundTruth, WheelTruth};
+use crate::beacon_receiver::BeaconReceiver;
 use crate::encoder;
 use crate::gyro::Gyro;
 use crate::marker_reader::MarkerReader;
@@ -16,7 +17,7 @@ use crate::Plant;
 use agv_core::angle::wrap_angle;
 use agv_core::counts::EncoderCounts;
 use agv_core::kinematics::WheelSpeeds;
-use agv_core::marker::MarkerReading;
+use agv_core::marker::{BeaconReading, MarkerReading};
 use agv_core::param::ParamError;
 use agv_core::wheels::Wheels;
 use agv_core::Pose;
@@ -65,6 +66,8 @@ pub struct PhysicsPlant {
     gyro: Gyro,
     /// The floor-marker reader.
     marker_reader: MarkerReader,
+    /// The ultrasonic beacon receiver.
+    beacon_receiver: BeaconReceiver,
     time: f64,
     /// Test-rig brake holding both wheels.
     brake: bool,
@@ -138,6 +141,7 @@ impl PhysicsPlant {
             truth: GroundTruth { pose: p, castor_angle: wrap_angle(params.castor.initial_angle), ..Default::default() },
             gyro: Gyro::new(&params.gyro),
             marker_reader: MarkerReader::new(&params.marker_reader, params.markers.clone()),
+            beacon_receiver: BeaconReceiver::new(&params.beacon_receiver, params.beacons.clone()),
             time: 0.0,
             brake: false,
             treads: [Tread::default(); 3],
@@ -539,6 +543,7 @@ impl PhysicsPlant {
         let velocity = body.velocity_at_point(body.translation());
         self.truth.pose = Pose::new(body.translation().x, body.translation().y, self.heading);
         self.marker_reader.advance(self.time, &self.truth.pose);
+        self.beacon_receiver.advance(self.time, &self.truth.pose);
         self.truth.forward_speed = c2 * velocity.x + s2 * velocity.y;
         self.truth.lateral_speed = -s2 * velocity.x + c2 * velocity.y;
         self.truth.turn_rate = body.angvel();
@@ -656,6 +661,9 @@ impl Plant for PhysicsPlant {
     }
     fn marker_reading(&self) -> MarkerReading {
         self.marker_reader.reading()
+    }
+    fn beacon_reading(&self) -> BeaconReading {
+        self.beacon_receiver.reading()
     }
 }
 

@@ -240,6 +240,7 @@ impl Model for SystemModel {
             encoders: plant.encoder_counts(),
             gyro: plant.gyro_counts(),
             marker: plant.marker_reading(),
+            beacons: plant.beacon_reading(),
         };
         let control = if due { controller.preview(measured).0 } else { self.last };
         let truth = *plant.truth();
