@@ -65,7 +65,8 @@ fn a_lap_count_on_an_open_path_and_a_stop_off_the_lap_are_refused() {
 fn square_on_markers(spacing: Option<f64>) -> Scenario {
     let text = "plant = \"physics\"\n[controller]\npath = \"umbmark_ccw\"\nreference_speed = 0.2\nv_max = 0.3\n\
         gain_schedule = \"damping\"\nestimator = \"ekf\"\nspeed_profile = \"limited\"\n\
-        [physics_plant.gyro]\ngrade = \"adis16448\"\n[physics_plant.marker_reader]\nenabled = true\n[marker_survey]\nposition_error = 0.0005\n";
+        [physics_plant.gyro]\ngrade = \"adis16448\"\n[physics_plant.marker_reader]\nenabled = true\n\
+        [marker_survey]\nposition_error = 0.0005\n";
     let mut scenario = Scenario::from_toml(text).unwrap();
     scenario.marker_grid = spacing.map(|spacing| MarkerGrid { spacing, first: None });
     scenario
