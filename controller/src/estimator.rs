@@ -48,6 +48,17 @@ impl Estimator {
     }
 }
 
+/// Which encoders the odometry reads.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum OdometrySource {
+    /// The drive wheels' encoders, on the motor shafts: the paper's. The default.
+    #[default]
+    Drive,
+    /// The passive measuring wheels' encoders, which the drive wheels' slip does not reach.
+    Measuring,
+}
+
 /// What the gyro estimators keep between samples.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct GyroTrack {

@@ -1,7 +1,7 @@
 //! The controller's parameters, their defaults (the paper's values) and their validation.
 
 use crate::ekf::fix::{FixNoise, RangeNoise};
-use crate::estimator::Estimator;
+use crate::estimator::{Estimator, OdometrySource};
 use crate::law::Gains;
 use crate::limits::LimitMode;
 use crate::mission::Mission;
@@ -161,6 +161,15 @@ pub struct ControllerParams {
     /// other estimators ignore them. Default none.
     #[serde(skip)]
     pub beacon_map: Vec<Beacon>,
+    /// Which encoders the odometry reads: `drive` (the default) or `measuring` (the passive measuring wheels
+    /// of `[physics_plant.measuring_wheels]`, with the three values below).
+    pub odometry_source: OdometrySource,
+    /// The measuring wheels' radius (m) as calibrated. Default 0.03.
+    pub measuring_wheel_radius: f64,
+    /// The measuring wheels' distance from C along the axle (m). Default 0.17.
+    pub measuring_half_track: f64,
+    /// The measuring wheels' encoder counts per revolution. Default 8192.
+    pub measuring_counts_per_rev: u32,
 }
 
 /// How the gains of eq. 10 are chosen.
@@ -289,6 +298,10 @@ impl Default for ControllerParams {
             ekf_beacon_range_sigma: None,
             ekf_beacon_gate: 6.63,
             beacon_map: Vec::new(),
+            odometry_source: OdometrySource::Drive,
+            measuring_wheel_radius: 0.03,
+            measuring_half_track: 0.17,
+            measuring_counts_per_rev: 8192,
         }
     }
 }
@@ -406,6 +419,21 @@ impl ControllerParams {
         }
     }
 
+    /// The geometry and the counts per revolution of the wheels the odometry reads ([`OdometrySource`]).
+    pub fn odometry_wheels(&self) -> (DriveGeometry, u32) {
+        match self.odometry_source {
+            OdometrySource::Drive => (self.geometry(), self.encoder_counts_per_rev),
+            OdometrySource::Measuring => (
+                DriveGeometry {
+                    radius_right: self.measuring_wheel_radius,
+                    radius_left: self.measuring_wheel_radius,
+                    half_track: self.measuring_half_track,
+                },
+                self.measuring_counts_per_rev,
+            ),
+        }
+    }
+
     /// The eta parameters in use.
     pub fn eta_or_default(&self) -> [f64; 6] {
         self.eta.unwrap_or_else(|| default_eta(&self.start.pose(), &self.goal.pose()))
@@ -442,6 +470,8 @@ impl ControllerParams {
             ("ekf_marker_gate", self.ekf_marker_gate, 1.0, 1e12),
             ("ekf_beacon_range_sigma", self.range_noise().sigma, 1e-6, 100.0),
             ("ekf_beacon_gate", self.ekf_beacon_gate, 1.0, 1e12),
+            ("measuring_wheel_radius", self.measuring_wheel_radius, 1e-3, 1.0),
+            ("measuring_half_track", self.measuring_half_track, 1e-2, 5.0),
             ("natural_frequency", self.natural_frequency, 1e-6, 1e3),
             ("damping_ratio", self.damping_ratio, 1e-3, 100.0),
             ("max_acceleration", self.max_acceleration, 1e-4, 100.0),
@@ -453,6 +483,12 @@ impl ControllerParams {
             ("schedule_floor_speed", self.schedule_floor_speed, 1e-4, 100.0),
         ] {
             within(name, value, min, max)?;
+        }
+        if !(1..=1 << 24).contains(&self.measuring_counts_per_rev) {
+            return Err(ParamError::new(
+                "measuring_counts_per_rev",
+                format!("must be in [1, {}], got {}", 1 << 24, self.measuring_counts_per_rev),
+            ));
         }
         if !(1..=1 << 24).contains(&self.encoder_counts_per_rev) {
             return Err(ParamError::new(

@@ -1,16 +1,16 @@
 //! The sampled controller: once per Ts, encoder counts in, wheel-speed commands out (the paper's Fig. 3).
 
 use crate::ekf::fix::{FixOutcome, RangeOutcome};
+use crate::estimator::{Estimator, GyroTrack, OdometrySource};
 use crate::odometry::Odometry;
 use crate::params::ControllerParams;
 use crate::profile::SpeedProfile;
 use crate::tracking::TrackingError;
 use crate::{ekf, ekf::Innovation};
-use crate::{estimator::Estimator, estimator::GyroTrack};
 use crate::{law::control, law::Gains};
 use crate::{limits::apply, limits::LimitFlags};
 use crate::{trajectory::Reference, trajectory::Trajectory};
-use agv_core::counts::Measurements;
+use agv_core::counts::{EncoderCounts, Measurements};
 use agv_core::dead_reckoning::advance;
 use agv_core::dead_reckoning::OdometryMethod;
 use agv_core::kinematics::DriveGeometry;
@@ -90,6 +90,8 @@ pub struct SampledController {
     params: ControllerParams,
     gains: Gains,
     geometry: DriveGeometry,
+    /// The geometry and counts per revolution of the wheels the odometry reads.
+    odometry_wheels: (DriveGeometry, u32),
     trajectory: Trajectory,
     /// The EKF's noises, from the parameters once.
     ekf_noise: ekf::EkfNoise,
@@ -101,7 +103,8 @@ impl SampledController {
     pub fn new(params: ControllerParams) -> Result<Self, ParamError> {
         let trajectory = params.trajectory()?;
         let geometry = params.geometry();
-        let ekf_noise = ekf_noise(&params, &geometry);
+        let odometry_wheels = params.odometry_wheels();
+        let ekf_noise = ekf_noise(&params, &odometry_wheels);
         // The EKF's priors hold from the first sample; a standstill then measures the bias.
         let filter = if params.estimator == Estimator::Ekf {
             ekf_start(&params, &ekf_noise, 0.0, 0.0)
@@ -111,6 +114,7 @@ impl SampledController {
         Ok(SampledController {
             gains: params.gains(),
             geometry,
+            odometry_wheels,
             trajectory,
             ekf_noise,
             state: ControllerState {
@@ -241,7 +245,7 @@ impl SampledController {
     /// A sample of the standstill: the encoders followed (the robot is still), the gyro's sum at its start kept.
     fn stand(&self, state: &mut ControllerState, measured: Measurements) -> WheelSpeeds {
         state.gyro.standstill_start.get_or_insert(measured.gyro);
-        state.odometry.increments(measured.encoders, self.params.encoder_counts_per_rev)
+        state.odometry.increments(self.odometry_counts(&measured), self.odometry_wheels.1)
     }
 
     /// The end of the standstill after `elapsed` seconds: the bias is the mean rate the gyro read, known to the
@@ -257,13 +261,13 @@ impl SampledController {
 
     /// One sample of the estimator in force, on the path, at `time` (s): the wheel-angle increments it read.
     fn estimate(&self, state: &mut ControllerState, measured: Measurements, gyro_turn: f64, time: f64) -> WheelSpeeds {
-        let (p, counts) = (&self.params, measured.encoders);
-        let cpr = p.encoder_counts_per_rev;
+        let (p, counts) = (&self.params, self.odometry_counts(&measured));
+        let (geometry, cpr) = (&self.odometry_wheels.0, self.odometry_wheels.1);
         match p.estimator {
-            Estimator::Encoders => state.odometry.update(counts, cpr, &self.geometry, p.odometry_method),
+            Estimator::Encoders => state.odometry.update(counts, cpr, geometry, p.odometry_method),
             Estimator::Gyrodometry => {
                 let increments = state.odometry.increments(counts, cpr);
-                let (ds, encoder_turn) = self.geometry.body_velocity(increments);
+                let (ds, encoder_turn) = geometry.body_velocity(increments);
                 let gyro_turn = gyro_turn - state.gyro.filter.bias * p.sample_time;
                 let differ = (gyro_turn - encoder_turn).abs() > p.gyrodometry_threshold * p.sample_time;
                 let turn = if differ { gyro_turn } else { encoder_turn };
@@ -278,7 +282,7 @@ impl SampledController {
                     &mut state.odometry.pose,
                     &mut g.filter,
                     increments,
-                    &self.geometry,
+                    geometry,
                     gyro_turn,
                     &self.ekf_noise,
                 );
@@ -354,6 +358,14 @@ impl SampledController {
         outcome
     }
 
+    /// The counts of the wheels the odometry reads.
+    fn odometry_counts(&self, measured: &Measurements) -> EncoderCounts {
+        match self.params.odometry_source {
+            OdometrySource::Drive => measured.encoders,
+            OdometrySource::Measuring => measured.measuring,
+        }
+    }
+
     /// Takes the next sample with the sensors' `measured` values and advances to the one after.
     pub fn sample(&mut self, measured: impl Into<Measurements>) -> ControlOutput {
         let (output, state) = self.preview(measured);
@@ -363,13 +375,13 @@ impl SampledController {
 }
 
 /// The EKF's noises in SI units (rad, not deg), each from its parameter (see [`ekf::EkfNoise`]).
-fn ekf_noise(params: &ControllerParams, geometry: &DriveGeometry) -> ekf::EkfNoise {
+fn ekf_noise(params: &ControllerParams, (geometry, counts_per_rev): &(DriveGeometry, u32)) -> ekf::EkfNoise {
     let (lsb_per_dps, output_rate) = params.gyro_scale();
     let gyro = params.ekf_gyro_noise();
     ekf::EkfNoise {
         encoder_noise: params.ekf_encoder_noise,
         // One encoder count's travel (m), at the mean radius.
-        count_travel: std::f64::consts::TAU * geometry.mean_radius() / f64::from(params.encoder_counts_per_rev),
+        count_travel: std::f64::consts::TAU * geometry.mean_radius() / f64::from(*counts_per_rev),
         gyro_noise_density: gyro.noise_density.to_radians(),
         gyro_word_angle: (1.0 / (lsb_per_dps * output_rate)).to_radians(),
         gyro_words_per_sample: output_rate * params.sample_time,

@@ -19,6 +19,9 @@ pub struct Measurements {
     /// The beacon receiver's latest ranges (none, count 0, without a receiver).
     #[serde(default)]
     pub beacons: BeaconReading,
+    /// The passive measuring wheels' cumulative counts (zero without them).
+    #[serde(default)]
+    pub measuring: EncoderCounts,
 }
 
 impl From<EncoderCounts> for Measurements {

@@ -42,6 +42,10 @@ pub trait Plant {
     fn beacon_reading(&self) -> BeaconReading {
         BeaconReading::default()
     }
+    /// The measuring wheels' cumulative counts; zero for a plant without them.
+    fn measuring_counts(&self) -> EncoderCounts {
+        EncoderCounts::default()
+    }
 }
 
 impl Plant for IdealPlant {

@@ -61,6 +61,7 @@ fn observe_native(plant: &dyn Plant) -> Observation {
         gyro: plant.gyro_counts(),
         marker: plant.marker_reading(),
         beacons: plant.beacon_reading(),
+        measuring: plant.measuring_counts(),
     };
     (plant.pose(), measured, plant.ground_truth())
 }

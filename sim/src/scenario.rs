@@ -3,6 +3,7 @@
 
 use crate::error::SimError;
 use crate::markers::{MarkerGrid, MarkerSurvey};
+use agv_controller::estimator::OdometrySource;
 use agv_controller::mission::Mission;
 use agv_controller::ControllerParams;
 use agv_core::marker::{Beacon, Marker, MAX_BEACONS};
@@ -102,6 +103,13 @@ impl Scenario {
         s.controller.ekf_bias_random_walk.get_or_insert(gyro.bias_random_walk());
         s.controller.ekf_gyro_scale_sigma.get_or_insert(gyro.scale_error.abs());
         s.controller.validate()?;
+        let measuring = s.plant == PlantKind::Physics && s.physics_plant.measuring_wheels.enabled;
+        if s.controller.odometry_source == OdometrySource::Measuring && !measuring {
+            return Err(ParamError::new(
+                "controller.odometry_source",
+                "`measuring` needs the physics plant with [physics_plant.measuring_wheels] enabled = true",
+            ));
+        }
         s.resolve_markers()?;
         s.resolve_beacons()?;
         if let Some(t) = s.stop_time {

@@ -162,3 +162,28 @@ fn beacon_ranges_bound_the_drift_and_the_gate_rejects_the_echoes() {
     );
     assert!(ranged.rows.iter().any(|r| r.control.ranges.rejected > 0 && r.control.ranges.read));
 }
+
+#[test]
+fn measuring_wheels_do_not_see_the_drive_wheels_slip() {
+    // The paper's path on the wet floor (adhesion 0.15), the encoders' odometry from either pair of wheels.
+    let text = |source: &str| {
+        format!(
+            "plant = \"physics\"\n[controller]\nodometry_source = \"{source}\"\n[physics_plant.tire]\n\
+            mu_adhesion = 0.15\nmu_slide = 0.1125\n[physics_plant.measuring_wheels]\nenabled = true\n"
+        )
+    };
+    let drift = |source: &str| Metrics::of(&run(&Scenario::from_toml(&text(source)).unwrap()).unwrap());
+    let (drive, measuring) = (drift("drive"), drift("measuring"));
+    assert!(
+        drive.final_position_drift > 5.0 * measuring.final_position_drift,
+        "drive {} m, measuring {} m",
+        drive.final_position_drift,
+        measuring.final_position_drift
+    );
+    // Both steer the same robot along the same path: the measuring wheels' odometry ends nearer the goal.
+    assert!(measuring.final_goal_distance < drive.final_goal_distance);
+    // Without the wheels there is nothing to read: refused.
+    let without = text("measuring").replace("enabled = true", "enabled = false");
+    let message = run(&Scenario::from_toml(&without).unwrap()).err().map(|e| e.to_string()).unwrap_or_default();
+    assert!(message.contains("controller.odometry_source"), "{message}");
+}

@@ -13,6 +13,7 @@ mod contact;
 pub mod drive;
 pub mod floor;
 pub mod loads;
+pub mod measuring;
 pub mod params;
 mod plant;
 pub mod tire;

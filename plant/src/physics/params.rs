@@ -2,6 +2,7 @@
 //! estimates (see `shared/design/plant-physics.md`); all are parameters so that they can be varied.
 
 pub use super::brush::BrushTire;
+use super::measuring::MeasuringWheels;
 use crate::beacon_receiver::BeaconReceiverParams;
 use crate::gyro::GyroParams;
 use crate::marker_reader::MarkerReaderParams;
@@ -302,6 +303,8 @@ pub struct PhysicsParams {
     /// The beacons, where they are: a scenario's `[[beacons]]`. Not a key of `[physics_plant]`.
     #[serde(skip)]
     pub beacons: Vec<Beacon>,
+    /// Passive measuring wheels with their own encoders (`[physics_plant.measuring_wheels]`); none by default.
+    pub measuring_wheels: MeasuringWheels,
 }
 
 impl Default for PhysicsParams {
@@ -325,6 +328,7 @@ impl Default for PhysicsParams {
             markers: Vec::new(),
             beacon_receiver: BeaconReceiverParams::default(),
             beacons: Vec::new(),
+            measuring_wheels: MeasuringWheels::default(),
         }
     }
 }
@@ -411,6 +415,7 @@ impl PhysicsParams {
         self.gyro.validate()?;
         self.marker_reader.validate()?;
         self.beacon_receiver.validate()?;
+        self.measuring_wheels.validate()?;
         let per_motor_rev = self.encoder_counts_per_rev as f64 / self.drive.gear_ratio;
         if !(1.0..=(1u32 << 20) as f64).contains(&per_motor_rev) || (per_motor_rev - per_motor_rev.round()).abs() > 1e-9
         {

@@ -6,6 +6,7 @@ use super::contact;
 use super::drive::DriveState;
 use super::floor::Floor;
 use super::loads::{self, NormalLoads};
+use super::measuring::MeasuringState;
 use super::params::{PhysicsParams, TireModel};
 use super::tire::{self, Grip};
 use super::truth::{GroundTruth, WheelTruth};
@@ -68,6 +69,8 @@ pub struct PhysicsPlant {
     marker_reader: MarkerReader,
     /// The ultrasonic beacon receiver.
     beacon_receiver: BeaconReceiver,
+    /// The passive measuring wheels.
+    measuring: MeasuringState,
     time: f64,
     /// Test-rig brake holding both wheels.
     brake: bool,
@@ -142,6 +145,7 @@ impl PhysicsPlant {
             gyro: Gyro::new(&params.gyro),
             marker_reader: MarkerReader::new(&params.marker_reader, params.markers.clone()),
             beacon_receiver: BeaconReceiver::new(&params.beacon_receiver, params.beacons.clone()),
+            measuring: MeasuringState::default(),
             time: 0.0,
             brake: false,
             treads: [Tread::default(); 3],
@@ -282,6 +286,7 @@ impl PhysicsPlant {
         self.castor.finish_step(c.inertia, c.trail, forces.castor_lateral, forces.swivel_torque, yaw_rate, dt);
         self.time += dt;
         self.record_truth(&contacts.frame, forces.castor_lateral, dt);
+        self.read_sensors(dt);
     }
 
     /// The PI loops run at their own period, with the setpoints held.
@@ -542,8 +547,6 @@ impl PhysicsPlant {
         // Velocity of C (the body origin), not of the centre of mass.
         let velocity = body.velocity_at_point(body.translation());
         self.truth.pose = Pose::new(body.translation().x, body.translation().y, self.heading);
-        self.marker_reader.advance(self.time, &self.truth.pose);
-        self.beacon_receiver.advance(self.time, &self.truth.pose);
         self.truth.forward_speed = c2 * velocity.x + s2 * velocity.y;
         self.truth.lateral_speed = -s2 * velocity.x + c2 * velocity.y;
         self.truth.turn_rate = body.angvel();
@@ -553,6 +556,20 @@ impl PhysicsPlant {
         let drive_params = &self.params.drive;
         self.truth.encoders = self.drives.map(|d| encoder::counts(d.motor_angle(drive_params), cpm));
         self.transfer_load(dt);
+    }
+
+    /// The sensors besides the drive encoders and the gyro, at the step's end: the marker reader, the beacon
+    /// receiver and the measuring wheels.
+    fn read_sensors(&mut self, dt: f64) {
+        let t = &self.truth;
+        self.marker_reader.advance(self.time, &t.pose);
+        self.beacon_receiver.advance(self.time, &t.pose);
+        let wheels = &self.params.measuring_wheels;
+        if let (true, Some(floor)) = (wheels.enabled, &self.floor) {
+            let motion = (&t.pose, t.forward_speed, t.turn_rate);
+            self.measuring.advance(wheels, (&self.params.tire, floor), motion, dt);
+            self.truth.measuring = self.measuring.counts(wheels);
+        }
     }
 
     /// True wheel radii (m).
@@ -664,6 +681,9 @@ impl Plant for PhysicsPlant {
     }
     fn beacon_reading(&self) -> BeaconReading {
         self.beacon_receiver.reading()
+    }
+    fn measuring_counts(&self) -> EncoderCounts {
+        self.truth.measuring
     }
 }
 

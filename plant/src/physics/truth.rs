@@ -71,4 +71,7 @@ pub struct GroundTruth {
     pub encoders: EncoderCounts,
     /// The gyro's running sum of output words (LSB, see [`crate::gyro`]); the true yaw rate is `turn_rate`.
     pub gyro: i32,
+    /// The measuring wheels' cumulative encoder counts (zero without them).
+    #[serde(default)]
+    pub measuring: EncoderCounts,
 }

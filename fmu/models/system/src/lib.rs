@@ -241,6 +241,7 @@ impl Model for SystemModel {
             gyro: plant.gyro_counts(),
             marker: plant.marker_reading(),
             beacons: plant.beacon_reading(),
+            measuring: plant.measuring_counts(),
         };
         let control = if due { controller.preview(measured).0 } else { self.last };
         let truth = *plant.truth();
