@@ -17,6 +17,7 @@
 
 pub mod ekf;
 pub mod estimator;
+pub mod fixes;
 pub mod law;
 pub mod limits;
 pub mod mission;

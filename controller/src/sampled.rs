@@ -2,6 +2,7 @@
 
 use crate::ekf::fix::{FixOutcome, RangeOutcome};
 use crate::estimator::{Estimator, GyroTrack, OdometrySource};
+use crate::fixes;
 use crate::odometry::Odometry;
 use crate::params::ControllerParams;
 use crate::profile::SpeedProfile;
@@ -15,13 +16,9 @@ use agv_core::dead_reckoning::advance;
 use agv_core::dead_reckoning::OdometryMethod;
 use agv_core::kinematics::DriveGeometry;
 use agv_core::kinematics::WheelSpeeds;
-use agv_core::marker::{BeaconReading, MarkerReading};
 use agv_core::param::ParamError;
 use agv_core::pose::Pose;
 use serde::{Deserialize, Serialize};
-
-/// Oldest marker reading (s since its capture) the EKF fuses: older, it is rejected.
-pub const MAX_FIX_AGE: f64 = 1.0;
 
 /// Everything one sample computes, for the plant and for the log.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -286,76 +283,11 @@ impl SampledController {
                     gyro_turn,
                     &self.ekf_noise,
                 );
-                state.gyro.fix = self.fuse_marker(state, measured.marker, time, &before);
-                state.gyro.ranges = self.fuse_ranges(state, &measured.beacons, time, &before);
+                state.gyro.fix = fixes::marker(p, state, &measured.marker, (time, &before));
+                state.gyro.ranges = fixes::ranges(p, state, &measured.beacons, (time, &before));
                 increments
             }
         }
-    }
-
-    /// The EKF's fix from the marker reader's `reading` at `time` (s), if it is new; `before` is the estimate
-    /// before this sample's prediction. The reading is of the pose at its capture: it is moved on by the share
-    /// of this sample's predicted motion since then, so a fix up to one sample and the reader's latency old
-    /// lands where the robot is now.
-    fn fuse_marker(&self, state: &mut ControllerState, reading: MarkerReading, time: f64, before: &Pose) -> FixOutcome {
-        if reading.count == state.gyro.marker_count {
-            return FixOutcome::default();
-        }
-        state.gyro.marker_count = reading.count;
-        let age = time - reading.captured_at;
-        let marker = self.params.marker_map.iter().find(|m| m.id == reading.id);
-        let (Some(marker), true) = (marker, (0.0..=MAX_FIX_AGE).contains(&age) && reading.relative.is_finite()) else {
-            return FixOutcome::rejected(f64::NAN);
-        };
-        let since = self.motion_since(before, &state.odometry.pose, age);
-        let measured = marker.reader_pose(&reading.relative).compose(&since);
-        let g = &mut state.gyro;
-        ekf::fix::fuse(&mut state.odometry.pose, &mut g.filter, &measured, &self.params.fix_noise())
-    }
-
-    /// The share of this sample's predicted motion, from `before` to `now`, over the last `age` seconds.
-    fn motion_since(&self, before: &Pose, now: &Pose, age: f64) -> Pose {
-        let motion = before.local(now);
-        let share = age / self.params.sample_time;
-        Pose::new(motion.x * share, motion.y * share, motion.theta * share)
-    }
-
-    /// The EKF's range updates from the beacon receiver's `reading` at `time` (s), if it is new: one range at a
-    /// time, each from the estimate moved back to the epoch (see [`SampledController::fuse_marker`]).
-    fn fuse_ranges(
-        &self,
-        state: &mut ControllerState,
-        reading: &BeaconReading,
-        time: f64,
-        before: &Pose,
-    ) -> RangeOutcome {
-        if reading.count == state.gyro.beacon_count {
-            return RangeOutcome::default();
-        }
-        state.gyro.beacon_count = reading.count;
-        let mut outcome = RangeOutcome { read: true, ..RangeOutcome::default() };
-        let age = time - reading.captured_at;
-        if !(0.0..=MAX_FIX_AGE).contains(&age) {
-            outcome.rejected = reading.ranges.iter().filter(|r| r.is_finite()).count() as u32;
-            return outcome;
-        }
-        let since = self.motion_since(before, &state.odometry.pose, age);
-        for (beacon, range) in self.params.beacon_map.iter().zip(reading.ranges) {
-            if range.is_nan() {
-                continue;
-            }
-            let now = state.odometry.pose;
-            let at_capture = now.compose(&Pose::new(-since.x, -since.y, -since.theta));
-            let g = &mut state.gyro;
-            let one = (beacon, range, &at_capture);
-            let fused = ekf::fix::fuse_range(&mut state.odometry.pose, &mut g.filter, one, &self.params.range_noise());
-            if fused.fused {
-                outcome.fused += 1;
-            } else {
-                outcome.rejected += 1;
-            }
-        }
-        outcome
     }
 
     /// The counts of the wheels the odometry reads.

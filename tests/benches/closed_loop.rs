@@ -36,6 +36,14 @@ fn benches(c: &mut Criterion) {
     group.bench_function("ideal plant", |b| b.iter(|| run(black_box(&ideal)).unwrap()));
     group.finish();
 
+    // A long mission: the warehouse loop (102.9 m, 548.9 s with its stations), EKF, markers and beacons.
+    let text = include_str!("../../docs/missions/warehouse_markers.toml");
+    let mission = Scenario::from_toml(text).unwrap();
+    let mut group = c.benchmark_group("warehouse mission 549 s");
+    group.sample_size(10);
+    group.bench_function("EKF, markers and beacons", |b| b.iter(|| run(black_box(&mission)).unwrap()));
+    group.finish();
+
     // The matrix runner: 20 paper-path physics cases over rayon's two threads (a core each here).
     let spec = agv_matrix::Spec::from_toml(
         "[base]\nplant = \"physics\"\n[axes]\n\"initial_pose.y\" = { range = { start = 0.0, stop = 0.01, num = 20 } }",

@@ -12,6 +12,11 @@ const BENCHES: &[(&str, &str, f64)] = &[
     ("limited profile plan, paper path", "planning the limited profile of the paper's path (44.6 s of motion)", 44.6),
     ("paper scenario 49 s/physics plant", "paper scenario, physics plant", 49.0),
     ("paper scenario 49 s/ideal plant", "paper scenario, ideal plant", 49.0),
+    (
+        "warehouse mission 549 s/EKF, markers and beacons",
+        "warehouse-loop mission (102.9 m), EKF, markers and beacons",
+        548.9,
+    ),
     ("matrix/20 physics cases 2 jobs", "matrix: 20 paper-path physics cases, 2 jobs", 20.0 * 49.0),
     ("fmu engine 49 s/fmi2", "paper scenario, fmu engine (FMI 2 FMUs)", 49.0),
     ("fmu engine 49 s/fmi3", "paper scenario, fmu engine (FMI 3 FMUs)", 49.0),

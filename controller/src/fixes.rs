@@ -1,0 +1,76 @@
+//! The EKF's absolute fixes at a sample: a new floor-marker reading fused as a pose update, a new beacon epoch
+//! as range updates (see [`crate::ekf::fix`]). A reading is of the pose at its capture, up to one sample and
+//! the sensor's latency before the sample: it is related to the estimate now by the share of this sample's
+//! predicted motion since then.
+
+use crate::ekf::fix::{fuse, fuse_range, FixOutcome, RangeOutcome};
+use crate::params::ControllerParams;
+use crate::sampled::ControllerState;
+use agv_core::marker::{BeaconReading, MarkerReading};
+use agv_core::pose::Pose;
+
+/// Oldest reading (s since its capture) the EKF fuses: an older one is rejected.
+pub const MAX_FIX_AGE: f64 = 1.0;
+
+/// The fix from the marker reader's `reading` at `time` (s), if it is new; `before` is the estimate before
+/// this sample's prediction. A reading of an id not on the map, too old, or not finite is rejected.
+pub fn marker(
+    params: &ControllerParams,
+    state: &mut ControllerState,
+    reading: &MarkerReading,
+    (time, before): (f64, &Pose),
+) -> FixOutcome {
+    if reading.count == state.gyro.marker_count {
+        return FixOutcome::default();
+    }
+    state.gyro.marker_count = reading.count;
+    let age = time - reading.captured_at;
+    let marker = params.marker_map.iter().find(|m| m.id == reading.id);
+    let (Some(marker), true) = (marker, (0.0..=MAX_FIX_AGE).contains(&age) && reading.relative.is_finite()) else {
+        return FixOutcome::rejected(f64::NAN);
+    };
+    let since = motion_since(before, &state.odometry.pose, age / params.sample_time);
+    let measured = marker.reader_pose(&reading.relative).compose(&since);
+    fuse(&mut state.odometry.pose, &mut state.gyro.filter, &measured, &params.fix_noise())
+}
+
+/// The range updates from the beacon receiver's `reading` at `time` (s), if it is new: one range at a time,
+/// each from the estimate moved back to the epoch. An epoch too old is rejected whole.
+pub fn ranges(
+    params: &ControllerParams,
+    state: &mut ControllerState,
+    reading: &BeaconReading,
+    (time, before): (f64, &Pose),
+) -> RangeOutcome {
+    if reading.count == state.gyro.beacon_count {
+        return RangeOutcome::default();
+    }
+    state.gyro.beacon_count = reading.count;
+    let mut outcome = RangeOutcome { read: true, ..RangeOutcome::default() };
+    let age = time - reading.captured_at;
+    if !(0.0..=MAX_FIX_AGE).contains(&age) {
+        outcome.rejected = reading.ranges.iter().filter(|r| r.is_finite()).count() as u32;
+        return outcome;
+    }
+    let since = motion_since(before, &state.odometry.pose, age / params.sample_time);
+    let back = Pose::new(-since.x, -since.y, -since.theta);
+    for (beacon, range) in params.beacon_map.iter().zip(reading.ranges) {
+        if range.is_nan() {
+            continue;
+        }
+        let at_capture = state.odometry.pose.compose(&back);
+        let one = (beacon, range, &at_capture);
+        if fuse_range(&mut state.odometry.pose, &mut state.gyro.filter, one, &params.range_noise()).fused {
+            outcome.fused += 1;
+        } else {
+            outcome.rejected += 1;
+        }
+    }
+    outcome
+}
+
+/// `share` of the motion from `before` to `now`, in `before`'s frame.
+fn motion_since(before: &Pose, now: &Pose, share: f64) -> Pose {
+    let motion = before.local(now);
+    Pose::new(motion.x * share, motion.y * share, motion.theta * share)
+}
