@@ -20,10 +20,9 @@ pub fn marker(
     reading: &MarkerReading,
     (time, before): (f64, &Pose),
 ) -> FixOutcome {
-    if reading.count == state.gyro.marker_count {
+    if !is_new(&mut state.gyro.marker_count, reading.count) {
         return FixOutcome::default();
     }
-    state.gyro.marker_count = reading.count;
     let age = time - reading.captured_at;
     let marker = params.marker_map.iter().find(|m| m.id == reading.id);
     let (Some(marker), true) = (marker, (0.0..=MAX_FIX_AGE).contains(&age) && reading.relative.is_finite()) else {
@@ -42,10 +41,9 @@ pub fn ranges(
     reading: &BeaconReading,
     (time, before): (f64, &Pose),
 ) -> RangeOutcome {
-    if reading.count == state.gyro.beacon_count {
+    if !is_new(&mut state.gyro.beacon_count, reading.count) {
         return RangeOutcome::default();
     }
-    state.gyro.beacon_count = reading.count;
     let mut outcome = RangeOutcome { read: true, ..RangeOutcome::default() };
     let age = time - reading.captured_at;
     if !(0.0..=MAX_FIX_AGE).contains(&age) {
@@ -67,6 +65,13 @@ pub fn ranges(
         }
     }
     outcome
+}
+
+/// True when the sensor's `count` differs from the one taken last, `taken`, which it then becomes.
+fn is_new(taken: &mut u32, count: u32) -> bool {
+    let new = *taken != count;
+    *taken = count;
+    new
 }
 
 /// `share` of the motion from `before` to `now`, in `before`'s frame.

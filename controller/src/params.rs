@@ -484,18 +484,8 @@ impl ControllerParams {
         ] {
             within(name, value, min, max)?;
         }
-        if !(1..=1 << 24).contains(&self.measuring_counts_per_rev) {
-            return Err(ParamError::new(
-                "measuring_counts_per_rev",
-                format!("must be in [1, {}], got {}", 1 << 24, self.measuring_counts_per_rev),
-            ));
-        }
-        if !(1..=1 << 24).contains(&self.encoder_counts_per_rev) {
-            return Err(ParamError::new(
-                "encoder_counts_per_rev",
-                format!("must be in [1, {}], got {}", 1 << 24, self.encoder_counts_per_rev),
-            ));
-        }
+        agv_core::param::counts_per_rev("encoder_counts_per_rev", self.encoder_counts_per_rev)?;
+        agv_core::param::counts_per_rev("measuring_counts_per_rev", self.measuring_counts_per_rev)?;
         if self.command_delay_samples > 1 {
             return Err(ParamError::new(
                 "command_delay_samples",

@@ -63,6 +63,26 @@ pub fn within(name: &str, value: f64, min: f64, max: f64) -> Result<(), ParamErr
     }
 }
 
+/// [`within`] for each (name, value, min, max) of `ranges`, each refusal named under `section`.
+pub fn all_within(section: &str, ranges: &[(&str, f64, f64, f64)]) -> Result<(), ParamError> {
+    for (name, value, min, max) in ranges {
+        within(name, *value, *min, *max).map_err(|e| e.under(section))?;
+    }
+    Ok(())
+}
+
+/// Most encoder counts per revolution of any encoder: 2^24.
+pub const MAX_COUNTS_PER_REV: u32 = 1 << 24;
+
+/// Refuses counts per revolution outside [1, [`MAX_COUNTS_PER_REV`]].
+pub fn counts_per_rev(name: &str, value: u32) -> Result<(), ParamError> {
+    if (1..=MAX_COUNTS_PER_REV).contains(&value) {
+        Ok(())
+    } else {
+        Err(ParamError::new(name, format!("must be in [1, {MAX_COUNTS_PER_REV}], got {value}")))
+    }
+}
+
 /// Largest |coordinate| of a pose or waypoint (m): a 1000 km floor, well inside f64 precision at the
 /// millimetre.
 pub const MAX_COORDINATE: f64 = 1e6;

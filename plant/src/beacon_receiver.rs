@@ -12,7 +12,7 @@
 //! 5 % dropouts and 2 % echoes of up to 0.5 m.
 
 use agv_core::marker::{Beacon, BeaconReading, MAX_BEACONS};
-use agv_core::param::{within, ParamError};
+use agv_core::param::{all_within, ParamError};
 use agv_core::Pose;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -63,7 +63,7 @@ impl Default for BeaconReceiverParams {
 impl BeaconReceiverParams {
     /// Checks every value; names are relative to `beacon_receiver`.
     pub fn validate(&self) -> Result<(), ParamError> {
-        for (name, value, min, max) in [
+        let ranges = [
             ("rate", self.rate, 0.1, 1e3),
             ("noise", self.noise, 0.0, 10.0),
             ("max_range", self.max_range, 0.01, 1e4),
@@ -71,10 +71,8 @@ impl BeaconReceiverParams {
             ("outlier_probability", self.outlier_probability, 0.0, 1.0),
             ("outlier_extra", self.outlier_extra, 0.0, 100.0),
             ("latency", self.latency, 0.0, 10.0),
-        ] {
-            within(name, value, min, max).map_err(|e| e.under("beacon_receiver"))?;
-        }
-        Ok(())
+        ];
+        all_within("beacon_receiver", &ranges)
     }
 }
 

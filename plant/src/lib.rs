@@ -15,7 +15,7 @@ pub use ideal::{IdealPlant, IdealPlantParams};
 pub use physics::params::PhysicsParams;
 pub use physics::PhysicsPlant;
 
-use agv_core::counts::EncoderCounts;
+use agv_core::counts::{EncoderCounts, Measurements};
 use agv_core::kinematics::WheelSpeeds;
 use agv_core::marker::{BeaconReading, MarkerReading};
 use agv_core::Pose;
@@ -45,6 +45,16 @@ pub trait Plant {
     /// The measuring wheels' cumulative counts; zero for a plant without them.
     fn measuring_counts(&self) -> EncoderCounts {
         EncoderCounts::default()
+    }
+    /// Every sensor reading the controller takes, now.
+    fn measurements(&self) -> Measurements {
+        Measurements {
+            encoders: self.encoder_counts(),
+            gyro: self.gyro_counts(),
+            marker: self.marker_reading(),
+            beacons: self.beacon_reading(),
+            measuring: self.measuring_counts(),
+        }
     }
 }
 

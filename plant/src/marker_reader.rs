@@ -11,7 +11,7 @@
 //! second, 20 ms behind.
 
 use agv_core::marker::{Marker, MarkerReading};
-use agv_core::param::{within, ParamError};
+use agv_core::param::{all_within, ParamError};
 use agv_core::Pose;
 use rand::Rng;
 use rand::SeedableRng;
@@ -60,17 +60,15 @@ impl Default for MarkerReaderParams {
 impl MarkerReaderParams {
     /// Checks every value; names are relative to `marker_reader`.
     pub fn validate(&self) -> Result<(), ParamError> {
-        for (name, value, min, max) in [
+        let ranges = [
             ("window", self.window, 1e-4, 10.0),
             ("position_noise", self.position_noise, 0.0, 1.0),
             ("angle_noise", self.angle_noise, 0.0, 1.0),
             ("latency", self.latency, 0.0, 10.0),
             ("miss_probability", self.miss_probability, 0.0, 1.0),
             ("frame_rate", self.frame_rate, 0.1, 1e4),
-        ] {
-            within(name, value, min, max).map_err(|e| e.under("marker_reader"))?;
-        }
-        Ok(())
+        ];
+        all_within("marker_reader", &ranges)
     }
 }
 

@@ -56,14 +56,7 @@ pub trait LoopPlant {
 
 /// A native plant as the loop's plant.
 fn observe_native(plant: &dyn Plant) -> Observation {
-    let measured = Measurements {
-        encoders: plant.encoder_counts(),
-        gyro: plant.gyro_counts(),
-        marker: plant.marker_reading(),
-        beacons: plant.beacon_reading(),
-        measuring: plant.measuring_counts(),
-    };
-    (plant.pose(), measured, plant.ground_truth())
+    (plant.pose(), plant.measurements(), plant.ground_truth())
 }
 
 impl LoopPlant for Box<dyn Plant> {

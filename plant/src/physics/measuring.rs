@@ -15,7 +15,7 @@ use super::params::Tire;
 use super::tire::secant_stiffness;
 use crate::encoder;
 use agv_core::counts::EncoderCounts;
-use agv_core::param::{within, ParamError};
+use agv_core::param::{all_within, counts_per_rev, ParamError};
 use agv_core::wheels::Wheels;
 use agv_core::Pose;
 use serde::{Deserialize, Serialize};
@@ -57,22 +57,15 @@ impl Default for MeasuringWheels {
 impl MeasuringWheels {
     /// Checks every value; names are relative to `measuring_wheels`.
     pub fn validate(&self) -> Result<(), ParamError> {
-        for (name, value, min, max) in [
+        let ranges = [
             ("radius", self.radius, 1e-3, 1.0),
             ("half_track", self.half_track, 1e-2, 5.0),
             ("preload", self.preload, 1e-3, 1e4),
             ("inertia", self.inertia, 1e-9, 10.0),
             ("bearing_torque", self.bearing_torque, 0.0, 10.0),
-        ] {
-            within(name, value, min, max).map_err(|e| e.under("measuring_wheels"))?;
-        }
-        if !(1..=1 << 24).contains(&self.counts_per_rev) {
-            return Err(ParamError::new(
-                "measuring_wheels.counts_per_rev",
-                format!("must be in [1, {}], got {}", 1 << 24, self.counts_per_rev),
-            ));
-        }
-        Ok(())
+        ];
+        all_within("measuring_wheels", &ranges)?;
+        counts_per_rev("measuring_wheels.counts_per_rev", self.counts_per_rev)
     }
 }
 

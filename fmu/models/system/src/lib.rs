@@ -6,7 +6,6 @@
 use agv_controller::sampled::ControllerState;
 use agv_controller::tracking::TrackingError;
 use agv_controller::{ControlOutput, ControllerParams, SampledController};
-use agv_core::counts::Measurements;
 use agv_core::param::ParamError;
 use agv_fmi::model::{Model, ModelInfo, StepTooLong};
 use agv_fmi::row::{Binding, Get, Put, Row};
@@ -236,13 +235,7 @@ impl Model for SystemModel {
     fn outputs(&mut self, time: f64, _: &()) -> SystemOutputs {
         let (controller, plant) = (self.closed.controller(), self.closed.plant());
         let due = self.next_sample_time() <= time + self.tolerance(time);
-        let measured = Measurements {
-            encoders: plant.encoder_counts(),
-            gyro: plant.gyro_counts(),
-            marker: plant.marker_reading(),
-            beacons: plant.beacon_reading(),
-            measuring: plant.measuring_counts(),
-        };
+        let measured = plant.measurements();
         let control = if due { controller.preview(measured).0 } else { self.last };
         let truth = *plant.truth();
         SystemOutputs {
