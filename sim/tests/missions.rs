@@ -187,3 +187,27 @@ fn measuring_wheels_do_not_see_the_drive_wheels_slip() {
     let message = run(&Scenario::from_toml(&without).unwrap()).err().map(|e| e.to_string()).unwrap_or_default();
     assert!(message.contains("controller.odometry_source"), "{message}");
 }
+
+#[test]
+fn bad_sensor_and_map_values_are_refused_by_their_key() {
+    let cases = [
+        ("[physics_plant.marker_reader]\nwindow = -0.1\n", "physics_plant.marker_reader.window"),
+        ("[physics_plant.marker_reader]\nmiss_probability = 1.5\n", "physics_plant.marker_reader.miss_probability"),
+        ("[physics_plant.beacon_receiver]\nnoise = nan\n", "physics_plant.beacon_receiver.noise"),
+        ("[physics_plant.measuring_wheels]\ncounts_per_rev = 0\n", "physics_plant.measuring_wheels.counts_per_rev"),
+        ("[[markers]]\nid = 1\nx = nan\n", "markers[0].x"),
+        ("[marker_grid]\nspacing = 0.0\n", "marker_grid.spacing"),
+        ("[marker_survey]\nposition_error = -1.0\n", "marker_survey.position_error"),
+        ("[[beacons]]\nx = inf\n", "beacons[0].x"),
+        ("[[mission.stops]]\nat = 1.0\ndwell = nan\n", "mission.stops[0].dwell"),
+        ("[controller]\nekf_marker_gate = 0.0\n", "ekf_marker_gate"),
+    ];
+    for (text, key) in cases {
+        let scenario = Scenario::from_toml(&format!("plant = \"physics\"\n{text}")).unwrap();
+        let message = run(&scenario).err().map(|e| e.to_string()).unwrap_or_default();
+        assert!(message.contains(&format!("`{key}`")), "{text}: {message}");
+    }
+    let nine = (0..9).map(|i| format!("[[beacons]]\nx = {i}.0\n")).collect::<String>();
+    let message = run(&Scenario::from_toml(&nine).unwrap()).err().map(|e| e.to_string()).unwrap_or_default();
+    assert!(message.contains("at most 8 beacons"), "{message}");
+}
