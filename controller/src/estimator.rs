@@ -78,6 +78,9 @@ pub struct GyroTrack {
     /// What became of this sample's marker fix (the EKF's).
     #[serde(default)]
     pub fix: FixOutcome,
+    /// Marker fixes rejected in a row since the last one fused.
+    #[serde(default)]
+    pub rejected_in_a_row: u32,
     /// The beacon receiver's count at the last epoch taken.
     #[serde(default)]
     pub beacon_count: u32,

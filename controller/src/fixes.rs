@@ -3,7 +3,7 @@
 //! the sensor's latency before the sample: it is related to the estimate now by the share of this sample's
 //! predicted motion since then.
 
-use crate::ekf::fix::{fuse, fuse_range, FixOutcome, RangeOutcome};
+use crate::ekf::fix::{fuse, fuse_inflated, fuse_range, FixOutcome, RangeOutcome};
 use crate::params::ControllerParams;
 use crate::sampled::ControllerState;
 use agv_core::marker::{BeaconReading, MarkerReading};
@@ -30,7 +30,15 @@ pub fn marker(
     };
     let since = motion_since(before, &state.odometry.pose, age / params.sample_time);
     let measured = marker.reader_pose(&reading.relative).compose(&since);
-    fuse(&mut state.odometry.pose, &mut state.gyro.filter, &measured, &params.fix_noise())
+    let (pose, filter) = (&mut state.odometry.pose, &mut state.gyro.filter);
+    // A second rejection in a row is the filter's overconfidence: fused with its pose uncertainty inflated.
+    let outcome = if state.gyro.rejected_in_a_row >= 1 {
+        fuse_inflated(pose, filter, &measured, &params.fix_noise())
+    } else {
+        fuse(pose, filter, &measured, &params.fix_noise())
+    };
+    state.gyro.rejected_in_a_row = if outcome.fused { 0 } else { state.gyro.rejected_in_a_row + 1 };
+    outcome
 }
 
 /// The range updates from the beacon receiver's `reading` at `time` (s), if it is new: one range at a time,

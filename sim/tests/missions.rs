@@ -211,3 +211,17 @@ fn bad_sensor_and_map_values_are_refused_by_their_key() {
     let message = run(&Scenario::from_toml(&nine).unwrap()).err().map(|e| e.to_string()).unwrap_or_default();
     assert!(message.contains("at most 8 beacons"), "{message}");
 }
+
+#[test]
+fn a_filter_too_sure_of_a_wrong_pose_recovers_at_the_second_rejected_fix() {
+    // The estimate starts 3 cm to the side of the truth, and the filter is sure of it: the first fix fails the
+    // gate, the second is fused with the pose's uncertainty inflated, and the drift falls to the fixes' noise.
+    let mut scenario = square_on_markers(Some(2.0));
+    scenario.controller.initial_estimate.y = 0.03;
+    let run = run(&scenario).unwrap();
+    let m = Metrics::of(&run);
+    assert_eq!((m.fixes, m.rejected_fixes), (6.0, 1.0));
+    let last = run.rows.last().unwrap();
+    assert!(last.truth.distance(&last.control.estimate) < 5e-3, "final drift {}", m.final_position_drift);
+    assert!(m.max_position_drift > 0.029, "it started 3 cm off: {}", m.max_position_drift);
+}

@@ -9,6 +9,11 @@
 //! state, so the fix also corrects what the pose's error is correlated with: the gyro's bias and scale and the
 //! radius ratio.
 //!
+//! A gate alone can lock a filter out: once it is too sure of a pose that has drifted, every later fix fails
+//! the gate and the drift grows. So a second rejected fix in a row is taken as the filter's fault, not the
+//! markers' (two misplaced markers in a row are unlikely): it is fused after inflating the pose's covariance
+//! until its NIS is 3 ([`fuse_inflated`]).
+//!
 //! A beacon's range is a scalar measurement of the position, fused the same way one range at a time, behind a
 //! chi-square gate with 1 degree of freedom (6.63 is the 99 % point) that rejects a multipath echo.
 
@@ -42,6 +47,45 @@ pub struct FixOutcome {
 
 /// Fuses the measured pose `measured` (m, m, rad) into `pose` and `filter`, unless the gate rejects it.
 pub fn fuse(pose: &mut Pose, filter: &mut FilterState, measured: &Pose, noise: &FixNoise) -> FixOutcome {
+    update(pose, filter, &pose_measurement(pose, measured, noise), noise.gate)
+}
+
+/// Fuses `measured` as [`fuse`] does, after inflating the filter's uncertainty of the pose until the fix's NIS
+/// is 3, its mean: the recovery from an estimate the filter is too sure of. The pose block of the covariance
+/// and its cross terms are scaled, P' = D P D with D = diag(a, a, a, 1, ...), a >= 1 found by bisection; a fix
+/// that is consistent already (NIS <= 3) is fused as it is.
+pub fn fuse_inflated(pose: &mut Pose, filter: &mut FilterState, measured: &Pose, noise: &FixNoise) -> FixOutcome {
+    let m = pose_measurement(pose, measured, noise);
+    let nis_at = |a: f64| {
+        let mut p = SMatrix::<f64, 3, 3>::from_fn(|i, j| filter.covariance[[X, Y, THETA][i]][[X, Y, THETA][j]]);
+        p *= a * a;
+        (p + m.r).try_inverse().map_or(f64::NAN, |s| (m.innovation.transpose() * s * m.innovation)[0])
+    };
+    let (mut lo, mut hi) = (1.0_f64, 1e6_f64);
+    if nis_at(lo) > INFLATED_NIS && nis_at(hi) <= INFLATED_NIS {
+        for _ in 0..60 {
+            let mid = (lo * hi).sqrt();
+            if nis_at(mid) > INFLATED_NIS {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        for i in 0..STATES {
+            for j in 0..STATES {
+                let scale = |k: usize| if [X, Y, THETA].contains(&k) { hi } else { 1.0 };
+                filter.covariance[i][j] *= scale(i) * scale(j);
+            }
+        }
+    }
+    update(pose, filter, &m, noise.gate)
+}
+
+/// The NIS an inflated fix is brought to: chi-square(3)'s mean.
+const INFLATED_NIS: f64 = 3.0;
+
+/// The pose fix as a measurement: the innovation (the heading's wrapped), H = [I_3 0] and R.
+fn pose_measurement(pose: &Pose, measured: &Pose, noise: &FixNoise) -> Measurement<3> {
     let innovation =
         SVector::<f64, 3>::new(measured.x - pose.x, measured.y - pose.y, wrap_angle(measured.theta - pose.theta));
     let r = SMatrix::<f64, 3, 3>::from_diagonal(&SVector::<f64, 3>::new(
@@ -53,7 +97,7 @@ pub fn fuse(pose: &mut Pose, filter: &mut FilterState, measured: &Pose, noise: &
     for (row, state) in [X, Y, THETA].into_iter().enumerate() {
         h[(row, state)] = 1.0;
     }
-    update(pose, filter, &Measurement { h, innovation, r }, noise.gate)
+    Measurement { h, innovation, r }
 }
 
 /// The range model of a beacon: its noise and gate.
@@ -193,6 +237,22 @@ mod tests {
         let echo = fuse_range(&mut pose, &mut filter, (&beacon, 5.3, &at), &noise);
         assert!(!echo.fused && echo.nis > 1000.0);
         assert_eq!((pose, filter), before);
+    }
+
+    #[test]
+    fn an_inflated_fix_is_taken_at_the_mean_nis_and_moves_the_pose_most_of_the_way() {
+        let noise = FixNoise { position: 1e-3, angle: 1e-3, gate: 11.34 };
+        let (mut pose, mut filter) = (Pose::new(0.0, 0.0, 0.0), uncertain(1e-3));
+        // 5 cm off: NIS 1250 at the filter's covariance, rejected by fuse; taken after inflation.
+        let outcome = fuse_inflated(&mut pose, &mut filter, &Pose::new(0.05, 0.0, 0.0), &noise);
+        assert!(outcome.fused && (outcome.nis - 3.0).abs() < 1e-6, "{outcome:?}");
+        assert!(pose.x > 0.049 && pose.x < 0.05, "{pose:?}");
+        // A fix within its mean already is fused as it is.
+        let (mut a, mut fa) = (Pose::new(0.0, 0.0, 0.0), uncertain(1e-3));
+        let (mut b, mut fb) = (a, fa);
+        fuse(&mut a, &mut fa, &Pose::new(1e-3, 0.0, 0.0), &noise);
+        fuse_inflated(&mut b, &mut fb, &Pose::new(1e-3, 0.0, 0.0), &noise);
+        assert_eq!((a, fa), (b, fb));
     }
 
     #[test]
