@@ -59,6 +59,21 @@ pub enum OdometrySource {
     Measuring,
 }
 
+impl OdometrySource {
+    /// Integer code of the FMU parameter `odometrySource`: 0 drive, 1 measuring.
+    pub fn code(self) -> i32 {
+        match self {
+            OdometrySource::Drive => 0,
+            OdometrySource::Measuring => 1,
+        }
+    }
+
+    /// The source of an integer code, if it is one.
+    pub fn from_code(code: i32) -> Option<Self> {
+        [OdometrySource::Drive, OdometrySource::Measuring].into_iter().find(|s| s.code() == code)
+    }
+}
+
 /// What the gyro estimators keep between samples.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct GyroTrack {

@@ -1,6 +1,7 @@
 //! Floor markers (QR or DataMatrix codes, or transponders) and ultrasonic beacons, and what their readers
 //! report of them.
 
+use crate::param::{within, ParamError, MAX_COORDINATE};
 use crate::pose::Pose;
 use serde::{Deserialize, Serialize};
 
@@ -66,6 +67,17 @@ pub struct Beacon {
     pub y: f64,
     /// Height above the robot's receiver (m): a ceiling beacon's.
     pub height: f64,
+}
+
+/// Refuses a beacon out of range: its position beyond [`MAX_COORDINATE`], its height beyond 100 m (named
+/// `beacons[i].x`, `.y`, `.height`).
+pub fn check_beacons(beacons: &[Beacon]) -> Result<(), ParamError> {
+    for (i, b) in beacons.iter().enumerate() {
+        within(&format!("beacons[{i}].x"), b.x, -MAX_COORDINATE, MAX_COORDINATE)?;
+        within(&format!("beacons[{i}].y"), b.y, -MAX_COORDINATE, MAX_COORDINATE)?;
+        within(&format!("beacons[{i}].height"), b.height, -100.0, 100.0)?;
+    }
+    Ok(())
 }
 
 impl Beacon {

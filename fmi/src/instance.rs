@@ -448,6 +448,9 @@ impl<M: Model> Instance<M> {
                 self.time
             ));
         }
+        if let Some(note) = self.model.as_mut().and_then(|m| m.warning()) {
+            return Err(Problem { status: Status::Warning, message: format!("step to t = {}: {note}", self.time) });
+        }
         Ok(())
     }
 

@@ -129,6 +129,12 @@ pub trait Model: Sized {
     /// anything.
     fn do_step(&mut self, time: f64, step: f64, inputs: &Self::Inputs) -> Result<(), Self::Error>;
 
+    /// What the last step did with its inputs that the importer should know, though the step succeeded (a
+    /// reading the model could not use): told once, as a Warning of that step. Default: nothing.
+    fn warning(&mut self) -> Option<String> {
+        None
+    }
+
     /// The model's changing state as bytes.
     fn save(&self) -> Vec<u8>;
 

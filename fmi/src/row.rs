@@ -55,6 +55,23 @@ pub enum Binding<P: 'static, I: 'static, O: 'static> {
     },
 }
 
+// By hand: a derive would ask `P`, `I` and `O` to be `Copy` too, and the bindings hold only references.
+impl<P: 'static, I: 'static, O: 'static> Clone for Binding<P, I, O> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<P: 'static, I: 'static, O: 'static> Copy for Binding<P, I, O> {}
+
+impl<P: 'static, I: 'static, O: 'static> Clone for Row<P, I, O> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<P: 'static, I: 'static, O: 'static> Copy for Row<P, I, O> {}
+
 /// One variable: its public facts and its [`Binding`].
 pub struct Row<P: 'static, I: 'static, O: 'static> {
     /// Name, as users connect it.

@@ -33,6 +33,13 @@ impl Document {
         self.0.write_event(Event::End(BytesEnd::new(name))).expect("writes to memory");
     }
 
+    /// `<name>text</name>`, the text escaped.
+    pub fn text_element(&mut self, name: &str, text: &str) {
+        self.open(name, &[]);
+        self.0.write_event(Event::Text(BytesText::new(text))).expect("writes to memory");
+        self.close(name);
+    }
+
     /// `<!--text-->`.
     pub fn comment(&mut self, text: &str) {
         self.0.write_event(Event::Comment(BytesText::new(text))).expect("writes to memory");

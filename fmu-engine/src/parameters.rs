@@ -26,19 +26,19 @@ fn differences(a: &serde_json::Value, b: &serde_json::Value, prefix: &str, out: 
 
 /// The values of `rows`' parameters for `params`, refused when the FMU cannot carry all of `params`: setting
 /// those values on the defaults must give back `expected` (the parameters in the FMU's own normal form).
-fn values<P: Serialize + Default, I, O>(
-    rows: &[Row<P, I, O>],
-    params: &P,
+fn values<S: Default, P: Serialize, I, O>(
+    rows: &[Row<S, I, O>],
+    setup: &S,
     expected: &P,
-    rebuild: impl Fn(P) -> P,
+    rebuild: impl Fn(S) -> P,
     section: &str,
     model: &str,
 ) -> Result<Vec<(&'static str, Value)>, ParamError> {
     let mut values = Vec::new();
-    let mut rebuilt = P::default();
+    let mut rebuilt = S::default();
     for row in rows {
         if let Binding::Parameter { get, set, key } = &row.binding {
-            let value = get(params);
+            let value = get(setup);
             set(&mut rebuilt, value).map_err(|e| ParamError::new(format!("{section}.{key}"), e.to_string()))?;
             values.push((row.name, value));
         }
@@ -83,7 +83,21 @@ pub fn controller(params: &ControllerParams) -> Result<Vec<(&'static str, Value)
         wheel_radius_left: Some(geometry.radius_left),
         ..params.clone()
     };
-    values(agv_fmu_controller_model::ROWS, params, &expected, |p| p, "controller", "AgvController")
+    if params.odometry_source != agv_controller::estimator::OdometrySource::Drive {
+        return Err(not_passed("controller.odometry_source"));
+    }
+    let setup = agv_fmu_controller_model::ControllerSetup { params: params.clone(), ..Default::default() };
+    values(&agv_fmu_controller_model::ROWS, &setup, &expected, |s| s.params, "controller", "AgvController")
+}
+
+/// The refusal of a scenario's `key` that the fmu engine does not carry between the FMUs: the readings of
+/// the markers, the beacons and the measuring wheels, which the FMUs have but the engine does not pass yet.
+fn not_passed(key: &str) -> ParamError {
+    ParamError::new(
+        key,
+        "the fmu engine (--engine fmu) does not pass the marker, beacon and measuring-wheel readings between the \
+        FMUs yet: run it natively, or co-simulate AgvSystem or the SSP",
+    )
 }
 
 /// The refusal of a scenario's `key` that the `model` FMU cannot carry.
@@ -115,8 +129,18 @@ pub fn plant(params: &PhysicsParams) -> Result<Vec<(&'static str, Value)>, Param
     if !params.markers.is_empty() {
         return Err(not_carried("markers", "AgvPlant"));
     }
+    for (enabled, key) in [
+        (params.marker_reader.enabled, "physics_plant.marker_reader.enabled"),
+        (params.beacon_receiver.enabled, "physics_plant.beacon_receiver.enabled"),
+        (params.measuring_wheels.enabled, "physics_plant.measuring_wheels.enabled"),
+    ] {
+        if enabled {
+            return Err(not_passed(key));
+        }
+    }
     let expected = PhysicsParams { gyro: gyro_as_carried(&params.gyro), ..params.clone() };
-    values(ROWS, params, &expected, without_empty_zone, "physics_plant", "AgvPlant")
+    let setup = agv_fmu_plant_model::PlantSetup { physics: params.clone(), ..Default::default() };
+    values(&ROWS, &setup, &expected, |s| without_empty_zone(s.physics), "physics_plant", "AgvPlant")
 }
 
 #[cfg(test)]
@@ -140,6 +164,14 @@ mod tests {
         let mut p = PhysicsParams::default();
         p.marker_reader.enabled = true;
         assert_eq!(plant(&p).unwrap_err().name, "physics_plant.marker_reader.enabled");
+        let mut p = PhysicsParams::default();
+        p.measuring_wheels.enabled = true;
+        assert!(plant(&p).unwrap_err().reason.contains("does not pass"));
+        let c = ControllerParams {
+            odometry_source: agv_controller::estimator::OdometrySource::Measuring,
+            ..Default::default()
+        };
+        assert_eq!(controller(&c).unwrap_err().name, "controller.odometry_source");
         let mut p = PhysicsParams::default();
         p.body.mass = 31.0;
         let values = plant(&p).unwrap();

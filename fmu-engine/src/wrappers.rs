@@ -13,6 +13,7 @@ use agv_core::counts::Measurements;
 use agv_core::kinematics::WheelSpeeds;
 use agv_fmi::row::{Binding, Row};
 use agv_fmi::variable::Value;
+use agv_fmu_plant_model::PlantOutputs;
 use agv_plant::physics::GroundTruth;
 use agv_sim::closed_loop::{LoopController, LoopPlant, Observation, StepError};
 
@@ -112,7 +113,7 @@ impl FmuController {
         for name in ["wheelSpeedRightCmd", "wheelSpeedLeftCmd"] {
             find(variables, name, Kind::Real, model)?;
         }
-        let readback = Readback::new(agv_fmu_controller_model::ROWS, variables);
+        let readback = Readback::new(&agv_fmu_controller_model::ROWS, variables);
         let present = |name: &str| variables.get(name).is_some_and(|(vr, _)| readback.has(*vr));
         let (tells_limits, tells_velocity) = (present("limitActive"), present("vCmd") && present("wCmd"));
         let time = observer.next_sample_time();
@@ -159,7 +160,7 @@ impl LoopController for FmuController {
 /// The plant FMU in the closed loop.
 pub struct FmuPlant {
     slave: Slave,
-    readback: Readback<GroundTruth>,
+    readback: Readback<PlantOutputs>,
     setpoints: [u32; 2],
     time: f64,
 }
@@ -181,15 +182,15 @@ impl FmuPlant {
         ] {
             find(variables, name, kind, model)?;
         }
-        Ok(FmuPlant { slave, readback: Readback::new(agv_fmu_plant_model::ROWS, variables), setpoints, time })
+        Ok(FmuPlant { slave, readback: Readback::new(&agv_fmu_plant_model::ROWS, variables), setpoints, time })
     }
 }
 
 impl FmuPlant {
     fn read_truth(&mut self) -> Result<GroundTruth, FmuError> {
-        let mut truth = GroundTruth::default();
-        self.readback.read(&mut self.slave, &mut truth)?;
-        Ok(truth)
+        let mut shown = PlantOutputs::default();
+        self.readback.read(&mut self.slave, &mut shown)?;
+        Ok(shown.truth)
     }
 
     fn step(&mut self, dt: f64, commands: WheelSpeeds) -> Result<(), FmuError> {

@@ -6,4 +6,5 @@
 //! controller code; each model's shared library is a one-line crate (`fmu/export/*`, `agv_fmi::export_fmu!`).
 
 pub mod models;
+pub mod osp;
 pub mod ssp;

@@ -12,7 +12,7 @@
 //! (OMSimulator v3.0.0-114, libcosim) read it right.
 
 use agv_fmi::model::ModelInfo;
-use agv_fmi::variable::Variable;
+use agv_fmi::variable::{Causality, Variable};
 use agv_fmi::xml::Document;
 use agv_fmu_controller_model as controller;
 use agv_fmu_plant_model as plant;
@@ -71,20 +71,32 @@ fn common() -> Vec<(&'static str, Value)> {
     vec![("controller.commandDelaySamples", Value::Integer(1))]
 }
 
-/// The signals between the components: (from, to, connector name, the same on both sides).
-const CONNECTIONS: [(&str, &str, &str); 5] = [
-    ("plant", "controller", "encoderLeft"),
-    ("plant", "controller", "encoderRight"),
-    ("plant", "controller", "gyroCounts"),
-    ("controller", "plant", "wheelSpeedRightCmd"),
-    ("controller", "plant", "wheelSpeedLeftCmd"),
-];
+/// The signals between the components, (from, to, connector name the same on both sides): each input of one
+/// that the other outputs under its name. The plant's readings to the controller first, in the controller's
+/// table order (the encoders, the gyro, the marker reader, the beacon receiver, the measuring wheels), then the
+/// controller's wheel-speed commands to the plant.
+pub fn connections() -> Vec<(&'static str, &'static str, &'static str)> {
+    let [(first, first_info), (second, second_info)] = components();
+    let fed = |to: &'static str, to_info: &ModelInfo, from: &'static str, from_info: &ModelInfo| {
+        let outputs: Vec<&str> =
+            from_info.variables.iter().filter(|v| v.causality == Causality::Output).map(|v| v.name).collect();
+        to_info
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Input && outputs.contains(&v.name))
+            .map(|v| (from, to, v.name))
+            .collect::<Vec<_>>()
+    };
+    let mut all = fed(first, first_info, second, second_info);
+    all.extend(fed(second, second_info, first, first_info));
+    all
+}
 
 /// Outputs a master records beside the connected ones: the plant's true pose.
 const OBSERVED: [(&str, &str); 3] = [("plant", "x"), ("plant", "y"), ("plant", "theta")];
 
 /// The two components: SSP name and model.
-fn components() -> [(&'static str, &'static ModelInfo); 2] {
+pub fn components() -> [(&'static str, &'static ModelInfo); 2] {
     [("controller", &*controller::INFO), ("plant", &*plant::INFO)]
 }
 
@@ -115,7 +127,7 @@ fn connector_names(component: &str, info: &ModelInfo) -> Vec<&'static str> {
         .filter_map(|(n, _)| n.strip_prefix(prefix.as_str()).map(str::to_string))
         .collect();
     let used = |name: &str| {
-        CONNECTIONS.iter().any(|(from, to, n)| *n == name && (*from == component || *to == component))
+        connections().iter().any(|(from, to, n)| *n == name && (*from == component || *to == component))
             || OBSERVED.contains(&(component, name))
             || set_names.iter().any(|n| n == name)
             || name == ENCODER_RESOLUTION
@@ -177,7 +189,7 @@ fn ssd() -> String {
     }
     doc.close("ssd:Elements");
     doc.open("ssd:Connections", &[]);
-    for (from, to, name) in CONNECTIONS {
+    for (from, to, name) in connections() {
         doc.empty(
             "ssd:Connection",
             &[("startElement", from), ("startConnector", name), ("endElement", to), ("endConnector", name)],
@@ -272,7 +284,6 @@ pub fn files() -> Vec<(String, String)> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use agv_fmi::variable::Causality;
 
     #[test]
     fn the_encoder_resolution_is_one_value_in_one_unit_on_both_sides() {
@@ -286,7 +297,11 @@ mod tests {
     #[test]
     fn every_connector_is_a_variable_of_its_model_with_its_kind() {
         let ssd = ssd();
-        for (from, to, name) in CONNECTIONS {
+        let connections = connections();
+        assert_eq!(connections.len(), 23, "{connections:?}");
+        assert_eq!(connections[0], ("plant", "controller", "encoderLeft"));
+        assert_eq!(connections[22], ("controller", "plant", "wheelSpeedLeftCmd"));
+        for (from, to, name) in connections {
             assert_eq!(
                 variable(components().iter().find(|(n, _)| *n == from).unwrap().1, name).causality,
                 Causality::Output

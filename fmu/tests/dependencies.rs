@@ -20,7 +20,8 @@ fn outputs<M: Model>(inst: &mut Instance<M>) -> Vec<Value> {
 }
 
 /// Parameters an instance is made with: (name, value); an `Integer` input among them (other than the one under
-/// test) ramps instead: it is set to k times its value at step k, so that the robot moves in the estimate.
+/// test) ramps instead: it is set to k times its value at step k, so that the robot moves in the estimate. A
+/// `Real` input among them is set once, before initialisation.
 type Configuration = &'static [(&'static str, Value)];
 
 /// An instance with the parameters of `configuration`, initialised and stepped `steps` times with `input` held
@@ -35,8 +36,11 @@ fn instance<M: Model>(
 ) -> Instance<M> {
     let mut inst = Instance::<M>::new("x".into(), Box::new(|_, _, _| {}), false, agv_fmi::numbering::Numbering::Fmi2);
     inst.setup_experiment(0.0, None).unwrap();
-    let is_input = |name: &str| M::info().variables[M::info().vr(name).unwrap() as usize].causality == Causality::Input;
-    let (ramps, parameters): (Vec<_>, Vec<_>) = configuration.iter().partition(|(name, _)| is_input(name));
+    let ramps_up = |(name, value): &&(&str, Value)| {
+        let v = &M::info().variables[M::info().vr(name).unwrap() as usize];
+        v.causality == Causality::Input && matches!(value, Value::Integer(_))
+    };
+    let (ramps, parameters): (Vec<_>, Vec<_>) = configuration.iter().partition(ramps_up);
     for &(name, value) in parameters {
         inst.set(M::info().vr(name).unwrap(), value).unwrap();
     }
@@ -50,7 +54,10 @@ fn instance<M: Model>(
         if let Some(v) = history.filter(|_| k > 0) {
             inst.set(input, v).unwrap();
         }
-        inst.do_step(k as f64 * 0.1, 0.1).unwrap();
+        // A reading the EKF cannot use (a nudged id off the map) is a warning; the step is taken.
+        if let Err(problem) = inst.do_step(k as f64 * 0.1, 0.1) {
+            assert_eq!(problem.status, agv_fmi::instance::Status::Warning, "{problem:?}");
+        }
     }
     // The ramps go on at this communication point too, so that the robot moves in the sample the outputs preview
     // (the EKF's slip gate, and so its covariance, responds to the gyro only while the wheels turn).
@@ -126,7 +133,70 @@ fn the_controller_reads_the_counts_its_commands_list_and_nothing_else() {
         ("encoderRight", Value::Integer(40)),
         ("encoderLeft", Value::Integer(30)),
     ];
-    declared_dependencies_hold::<ControllerModel>(&[&[], ekf]);
+    let with = |extra: Vec<(&'static str, Value)>| -> Configuration {
+        Box::leak(ekf.iter().copied().chain(extra).collect::<Vec<_>>().into_boxed_slice())
+    };
+    // Markers 1 mm apart along x, ids 1 to 1500, read at every sample (id k at sample k, at the estimate), with a
+    // fix noise that lets the ramps' turn pass the gate and a nudge's not.
+    let marker_grid = vec![
+        ("markerGridSpacing", Value::Real(0.001)),
+        ("markerGridColumns", Value::Integer(1500)),
+        ("markerCount", Value::Integer(1)),
+        ("markerId", Value::Integer(1)),
+        ("ekfMarkerPositionSigma", Value::Real(0.01)),
+        ("ekfMarkerAngleSigma", Value::Real(0.05)),
+    ];
+    // Eight beacons on the x axis, beacon k at x = 10 + k, each range as from the start (`ranges`), or all 1 m,
+    // which no pose explains.
+    let beacons = |ranges: fn(f64) -> f64| {
+        let mut beacons = vec![("beaconCount", Value::Integer(8)), ("beaconEpoch", Value::Integer(1))];
+        for (k, (x, range)) in [
+            ("beacon1X", "beaconRange1"),
+            ("beacon2X", "beaconRange2"),
+            ("beacon3X", "beaconRange3"),
+            ("beacon4X", "beaconRange4"),
+            ("beacon5X", "beaconRange5"),
+            ("beacon6X", "beaconRange6"),
+            ("beacon7X", "beaconRange7"),
+            ("beacon8X", "beaconRange8"),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let at = 11.0 + k as f64;
+            beacons.extend([(x, Value::Real(at)), (range, Value::Real(ranges(at)))]);
+        }
+        beacons.push(("ekfBeaconRangeSigma", Value::Real(0.05)));
+        beacons
+    };
+    let (true_ranges, unexplained): (fn(f64) -> f64, fn(f64) -> f64) = (|at| at, |_| 1.0);
+    // Gates that take everything, and fixes that the pose follows: a nudge then moves it far enough for the
+    // limits to act, or, from a reading half a metre off, takes that jump away.
+    let lenient = vec![
+        ("ekfMarkerGate", Value::Real(1e12)),
+        ("ekfBeaconGate", Value::Real(1e12)),
+        ("ekfMarkerPositionSigma", Value::Real(1e-4)),
+        // Slip noise that leaves the pose uncertain enough to follow a fix at once.
+        ("ekfEncoderNoise", Value::Real(0.5)),
+    ];
+    let measuring = vec![
+        ("odometrySource", Value::Integer(1)),
+        // Coarse, so that a nudge moves the pose as much as the drive encoders' does.
+        ("measuringCountsPerRev", Value::Integer(500)),
+        ("measuringRight", Value::Integer(4)),
+        ("measuringLeft", Value::Integer(3)),
+    ];
+    let join = |parts: &[&[(&'static str, Value)]]| with(parts.concat());
+    let markers = join(&[&marker_grid]);
+    let beacon_fixes = join(&[&beacons(true_ranges)]);
+    let lenient_fixes = join(&[&marker_grid, &beacons(true_ranges), &lenient]);
+    let marker_off = join(&[&marker_grid, &lenient, &[("markerY", Value::Real(0.5))]]);
+    let beacons_lenient = join(&[&beacons(true_ranges), &lenient]);
+    let beacons_off = join(&[&beacons(unexplained), &lenient]);
+    let measured = join(&[&measuring]);
+    let configurations =
+        [&[][..], ekf, markers, beacon_fixes, lenient_fixes, marker_off, beacons_lenient, beacons_off, measured];
+    declared_dependencies_hold::<ControllerModel>(&configurations);
 }
 
 #[test]

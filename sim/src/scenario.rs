@@ -7,7 +7,6 @@ use agv_controller::estimator::OdometrySource;
 use agv_controller::mission::Mission;
 use agv_controller::ControllerParams;
 use agv_core::marker::{Beacon, Marker, MAX_BEACONS};
-use agv_core::param::MAX_COORDINATE;
 use agv_core::ParamError;
 use agv_core::Pose;
 use agv_plant::{IdealPlantParams, PhysicsParams};
@@ -156,11 +155,7 @@ impl Scenario {
                 format!("at most {MAX_BEACONS} beacons, got {}", self.beacons.len()),
             ));
         }
-        for (i, b) in self.beacons.iter().enumerate() {
-            agv_core::param::within(&format!("beacons[{i}].x"), b.x, -MAX_COORDINATE, MAX_COORDINATE)?;
-            agv_core::param::within(&format!("beacons[{i}].y"), b.y, -MAX_COORDINATE, MAX_COORDINATE)?;
-            agv_core::param::within(&format!("beacons[{i}].height"), b.height, -100.0, 100.0)?;
-        }
+        agv_core::marker::check_beacons(&self.beacons)?;
         self.physics_plant.beacons = self.beacons.clone();
         let sigma = self.physics_plant.beacon_receiver.noise.max(FIX_NOISE_FLOOR);
         self.controller.ekf_beacon_range_sigma.get_or_insert(sigma);

@@ -132,10 +132,12 @@ pub fn build(python: &Path, mode: Shipped) -> Result<(), String> {
         }
     }
     write_ssp(&target, &files)?;
-    // The system structure of the closed loop, for libcosim, beside the FMI 2 FMUs it names.
-    let structure = root().join("cosim/OspSystemStructure.xml");
-    std::fs::copy(&structure, target.join("fmu/2.0/OspSystemStructure.xml"))
-        .map_err(|e| format!("{}: {e}", structure.display()))?;
+    // The system structure of the closed loop, for libcosim, beside the FMI 2 FMUs it names, and its copy in
+    // cosim/.
+    let structure = read(&files.join("OspSystemStructure.xml"))?;
+    stale.extend(shipped("cosim/OspSystemStructure.xml", &structure, mode)?);
+    let beside = target.join("fmu/2.0/OspSystemStructure.xml");
+    std::fs::write(&beside, &structure).map_err(|e| format!("{}: {e}", beside.display()))?;
     if stale.is_empty() {
         return Ok(());
     }

@@ -1,6 +1,6 @@
 //! `agv-fmu-files DIR`: writes every model's FMI 2 and 3 model description and documentation page into DIR,
 //! the book's reference page of each (`NAME.md`, as `book/src/fmus/reference/` holds it), with `models.tsv`
-//! (library package, model name per line), and the text files of AgvClosedLoop.ssp into DIR/ssp. `cargo xtask
+//! (library package, model name per line), OspSystemStructure.xml, and the text files of AgvClosedLoop.ssp into DIR/ssp. `cargo xtask
 //! fmu` runs it after making sure libclang is there, so that xtask itself builds without it (this crate's
 //! fmi-sys runs bindgen).
 
@@ -23,6 +23,7 @@ fn write_all(dir: &std::path::Path) -> std::io::Result<()> {
         manifest.push_str(&format!("{package}\t{}\n", info.name));
     }
     std::fs::write(dir.join("models.tsv"), manifest)?;
+    std::fs::write(dir.join("OspSystemStructure.xml"), agv_fmu::osp::system_structure())?;
     // A fresh folder: the package takes every file in it.
     let ssp = dir.join("ssp");
     if ssp.exists() {

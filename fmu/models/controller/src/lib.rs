@@ -5,7 +5,7 @@
 //! instants they hold the last sample's values. A doStep takes every sample instant in [t, t + h), using the
 //! inputs set at t for instants after t.
 
-use agv_controller::estimator::Estimator;
+use agv_controller::estimator::{Estimator, OdometrySource};
 use agv_controller::profile::SpeedProfile;
 use agv_controller::sampled::ControllerState;
 use agv_controller::{ekf::BIAS, ekf::RADIUS_RATIO, ekf::SCALE, ekf::THETA, ekf::X, ekf::Y};
@@ -19,10 +19,38 @@ use agv_fmi::model::{Model, ModelInfo, StepTooLong};
 use agv_fmi::row::Row;
 use agv_fmi::variable::{Value, VarType, Variability};
 use agv_fmi::{count_parameter, option_parameter, optional_parameter, real_output, real_parameter};
+use agv_fmu_floor::{floor_rows, FloorLayout, FLOOR_ROW_COUNT};
+use std::ops::{Deref, DerefMut};
 use std::sync::LazyLock;
 
+/// What the EKF's gyro innovation is computed from at a sample instant: the odometry's and the gyro's
+/// readings (the absolute fixes come after it).
+const GYRO_FEEDTHROUGH: &[&str] = &["encoderLeft", "encoderRight", "gyroCounts", "measuringLeft", "measuringRight"];
+
 /// Outputs computed from the sensor readings set at a sample instant.
-const FEEDTHROUGH: &[&str] = &["encoderLeft", "encoderRight", "gyroCounts"];
+const FEEDTHROUGH: &[&str] = &[
+    "encoderLeft",
+    "encoderRight",
+    "gyroCounts",
+    "markerCount",
+    "markerId",
+    "markerX",
+    "markerY",
+    "markerTheta",
+    "markerCapturedAt",
+    "beaconEpoch",
+    "beaconCapturedAt",
+    "beaconRange1",
+    "beaconRange2",
+    "beaconRange3",
+    "beaconRange4",
+    "beaconRange5",
+    "beaconRange6",
+    "beaconRange7",
+    "beaconRange8",
+    "measuringLeft",
+    "measuringRight",
+];
 
 /// Most samples one doStep takes: a longer step is refused rather than left to run for minutes.
 const MAX_SAMPLES_PER_STEP: f64 = 5e5;
@@ -67,11 +95,172 @@ macro_rules! covariance {
     };
 }
 
-/// A row of AgvController's table.
-type ControllerRow = Row<ControllerParams, Measurements, ControlOutput>;
+/// AgvController's parameters: the controller's and the floor's markers and beacons, its map. It reads as the
+/// controller's parameters.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ControllerSetup {
+    /// The controller's parameters.
+    pub params: ControllerParams,
+    /// The marker grid and the beacons, as the map gives them.
+    pub floor: FloorLayout,
+}
 
-/// The variable table of AgvController, in value-reference order.
-pub static ROWS: &[ControllerRow] = &[
+impl Deref for ControllerSetup {
+    type Target = ControllerParams;
+    fn deref(&self) -> &ControllerParams {
+        &self.params
+    }
+}
+
+impl DerefMut for ControllerSetup {
+    fn deref_mut(&mut self) -> &mut ControllerParams {
+        &mut self.params
+    }
+}
+
+impl ControllerSetup {
+    /// The controller's parameters with the floor as its map. Refuses a bad floor by its key.
+    pub fn controller_params(&self) -> Result<ControllerParams, ParamError> {
+        self.floor.validate().map_err(|e| e.under("floor"))?;
+        Ok(ControllerParams {
+            marker_map: self.floor.markers(),
+            beacon_map: self.floor.beacons(),
+            ..self.params.clone()
+        })
+    }
+}
+
+/// An Integer input row of a count held as `u32` or `i32` at a dotted path of the readings.
+macro_rules! count_input {
+    ($name:literal, $head:ident $(. $tail:ident)*, $description:literal) => {
+        Row::input(
+            $name,
+            VarType::Integer,
+            "",
+            $description,
+            &|c| Value::Integer(c.$head $(.$tail)* as i32),
+            &|c, v| c.$head $(.$tail)* = v.integer() as _,
+        )
+    };
+}
+
+/// A Real input row at a dotted path of the readings.
+macro_rules! real_input {
+    ($name:literal, $unit:literal, $head:ident $(. $tail:ident)*, $description:literal) => {
+        Row::input(
+            $name,
+            VarType::Real,
+            $unit,
+            $description,
+            &|c| Value::Real(c.$head $(.$tail)*),
+            &|c, v| c.$head $(.$tail)* = v.real(),
+        )
+    };
+}
+
+/// The input row of beacon `$slot`'s range (from 0): 0 for none.
+macro_rules! range_input {
+    ($name:literal, $slot:literal) => {
+        Row::input(
+            $name,
+            VarType::Real,
+            "m",
+            concat!("The range to beacon ", $slot, " + 1 at the latest epoch, 0 for none: AgvPlant's of that name"),
+            &|c| Value::Real(if c.beacons.ranges[$slot].is_nan() { 0.0 } else { c.beacons.ranges[$slot] }),
+            &|c, v| c.beacons.ranges[$slot] = if v.real() == 0.0 { f64::NAN } else { v.real() },
+        )
+    };
+}
+
+/// A row of AgvController's table.
+type ControllerRow = Row<ControllerSetup, Measurements, ControlOutput>;
+
+/// The variable table of AgvController, in value-reference order: the rows of earlier releases, the floor's
+/// (its map), then the fixes'.
+pub static ROWS: LazyLock<Vec<ControllerRow>> = LazyLock::new(|| [&TABLE[..], &FLOOR[..], &FIXES[..]].concat());
+
+/// The floor's markers and beacons, written once for both models.
+static FLOOR: [ControllerRow; FLOOR_ROW_COUNT] = floor_rows!();
+
+/// The absolute fixes and the measuring wheels: their readings and the EKF's model of them.
+static FIXES: &[ControllerRow] = &[
+    count_input!("markerCount", marker.count, "Marker readings so far, AgvPlant's: a new count is a new reading"),
+    count_input!("markerId", marker.id, "The id of the latest marker read (on the map: markerGrid*)"),
+    real_input!("markerX", "m", marker.relative.x, "The reader's x in the latest marker's frame"),
+    real_input!("markerY", "m", marker.relative.y, "The reader's y in the latest marker's frame"),
+    real_input!("markerTheta", "rad", marker.relative.theta, "The reader's heading in the latest marker's frame"),
+    real_input!("markerCapturedAt", "s", marker.captured_at, "When the latest marker reading was taken"),
+    count_input!("beaconEpoch", beacons.count, "Beacon epochs so far, AgvPlant's: a new count is a new epoch"),
+    real_input!("beaconCapturedAt", "s", beacons.captured_at, "When the latest epoch's pulses were sent"),
+    range_input!("beaconRange1", 0),
+    range_input!("beaconRange2", 1),
+    range_input!("beaconRange3", 2),
+    range_input!("beaconRange4", 3),
+    range_input!("beaconRange5", 4),
+    range_input!("beaconRange6", 5),
+    range_input!("beaconRange7", 6),
+    range_input!("beaconRange8", 7),
+    count_input!("measuringLeft", measuring.left, "Cumulative left measuring-wheel encoder count (wraps around)"),
+    count_input!("measuringRight", measuring.right, "Cumulative right measuring-wheel encoder count (wraps around)"),
+    option_parameter!(
+        "odometrySource",
+        odometry_source,
+        OdometrySource,
+        "0 or 1",
+        "Encoders the odometry reads: 0 the drive wheels' (encoderLeft, encoderRight), 1 the measuring wheels' \
+        (measuringLeft, measuringRight)"
+    ),
+    real_parameter!("measuringWheelRadius", measuring_wheel_radius, "m", "Measuring wheels' radius as calibrated"),
+    real_parameter!(
+        "measuringHalfTrack",
+        measuring_half_track,
+        "m",
+        "Measuring wheels' distance from C along the axle"
+    ),
+    count_parameter!(
+        "measuringCountsPerRev",
+        measuring_counts_per_rev,
+        u32,
+        "> 0",
+        "Measuring wheels' encoder counts per revolution"
+    ),
+    optional_parameter!(
+        "ekfMarkerPositionSigma",
+        ekf_marker_position_sigma,
+        "m",
+        |p| p.fix_noise().position,
+        "EKF: standard deviation of each position coordinate of a marker fix (the reader's and the survey's)",
+    ),
+    optional_parameter!(
+        "ekfMarkerAngleSigma",
+        ekf_marker_angle_sigma,
+        "rad",
+        |p| p.fix_noise().angle,
+        "EKF: standard deviation of a marker fix's heading",
+    ),
+    real_parameter!(
+        "ekfMarkerGate",
+        ekf_marker_gate,
+        "",
+        "EKF: NIS above which a marker fix is rejected as an outlier (11.34: chi-square(3)'s 99 % point)"
+    ),
+    optional_parameter!(
+        "ekfBeaconRangeSigma",
+        ekf_beacon_range_sigma,
+        "m",
+        |p| p.range_noise().sigma,
+        "EKF: standard deviation of a beacon range",
+    ),
+    real_parameter!(
+        "ekfBeaconGate",
+        ekf_beacon_gate,
+        "",
+        "EKF: NIS above which a beacon range is rejected as an echo (6.63: chi-square(1)'s 99 % point)"
+    ),
+];
+
+/// The rows of earlier releases, whose value references stay.
+static TABLE: &[ControllerRow] = &[
     real_parameter!("k1", k1, "1/s", "Gain k1 of the control law (eq. 10): tangential error to speed"),
     real_parameter!("k2", k2, "1/m2", "Gain k2 of the control law (eq. 10): lateral error times vr to turn rate"),
     real_parameter!("k3", k3, "1/s", "Gain k3 of the control law (eq. 10): heading error to turn rate"),
@@ -430,7 +619,7 @@ pub static ROWS: &[ControllerRow] = &[
         "gyroInnovation",
         Discrete,
         "rad",
-        FEEDTHROUGH,
+        GYRO_FEEDTHROUGH,
         innovation.value,
         "EKF: the gyro's angle over the sample minus the predicted one (0 for the other estimators)"
     ),
@@ -438,7 +627,7 @@ pub static ROWS: &[ControllerRow] = &[
         "gyroInnovationVariance",
         Discrete,
         "rad2",
-        FEEDTHROUGH,
+        GYRO_FEEDTHROUGH,
         innovation.variance,
         "EKF: the variance the filter expects of gyroInnovation; their NIS is gyroInnovation^2 / gyroInnovationVariance"
     ),
@@ -485,7 +674,7 @@ pub static ROWS: &[ControllerRow] = &[
         VarType::Boolean,
         Variability::Discrete,
         "",
-        FEEDTHROUGH,
+        GYRO_FEEDTHROUGH,
         "EKF: true when the sample's innovation failed the slip gate",
         &|o| Value::Boolean(o.innovation.slip_gated),
         Some(&|o, v| o.innovation.slip_gated = v.boolean()),
@@ -526,6 +715,58 @@ pub struct ControllerModel {
     last: ControlOutput,
     /// Time of sample 0 (s): the experiment's start time.
     start_time: f64,
+    /// Readings the EKF cannot use, to tell the importer.
+    unread: UnreadFix,
+}
+
+/// The marker readings and beacon epochs that the EKF cannot use (an id not on its map, a negative range),
+/// each told to the importer once, as a warning after the step that took it.
+#[derive(Debug, Default)]
+struct UnreadFix {
+    /// The marker count last looked at.
+    marker_count: u32,
+    /// The beacon epoch last looked at.
+    beacon_count: u32,
+    /// What to tell.
+    note: Option<String>,
+}
+
+impl UnreadFix {
+    /// Looks at the readings `counts` once each; notes one the EKF of `params` cannot use.
+    fn look(&mut self, params: &ControllerParams, counts: &Measurements) {
+        if params.estimator != Estimator::Ekf {
+            return;
+        }
+        let (marker, beacons) = (&counts.marker, &counts.beacons);
+        if marker.count != self.marker_count {
+            self.marker_count = marker.count;
+            if marker.count != 0 && !params.marker_map.iter().any(|m| m.id == marker.id) {
+                self.note = Some(format!(
+                    "markerId {} (reading {}) is not on the map of {} markers (markerGrid*): the reading is ignored",
+                    marker.id as i32,
+                    marker.count,
+                    params.marker_map.len()
+                ));
+            }
+        }
+        if beacons.count != self.beacon_count {
+            self.beacon_count = beacons.count;
+            if let Some(slot) = beacons.ranges.iter().position(|r| *r < 0.0) {
+                self.note = Some(format!(
+                    "beaconRange{} is {} m (epoch {}): a range is not negative, the range is rejected",
+                    slot + 1,
+                    beacons.ranges[slot],
+                    beacons.count
+                ));
+            } else if beacons.count != 0 && beacons.ranges.iter().skip(params.beacon_map.len()).any(|r| !r.is_nan()) {
+                self.note = Some(format!(
+                    "epoch {} has ranges beyond the map's {} beacons (beaconCount): they are ignored",
+                    beacons.count,
+                    params.beacon_map.len()
+                ));
+            }
+        }
+    }
 }
 
 impl ControllerModel {
@@ -570,7 +811,7 @@ pub enum ControllerModelError {
 
 impl Model for ControllerModel {
     const NAME: &'static str = "AgvController";
-    type Params = ControllerParams;
+    type Params = ControllerSetup;
     type Inputs = Measurements;
     type Outputs = ControlOutput;
     type Error = ControllerModelError;
@@ -580,13 +821,14 @@ impl Model for ControllerModel {
     }
 
     fn rows() -> &'static [ControllerRow] {
-        ROWS
+        &ROWS
     }
 
-    fn build(params: ControllerParams, start_time: f64) -> Result<Self, ParamError> {
+    fn build(setup: ControllerSetup, start_time: f64) -> Result<Self, ParamError> {
+        let params = setup.controller_params()?;
         check_clock(&params, start_time)?;
         let controller = SampledController::new(params)?;
-        Ok(ControllerModel { controller, last: ControlOutput::default(), start_time })
+        Ok(ControllerModel { controller, last: ControlOutput::default(), start_time, unread: UnreadFix::default() })
     }
 
     fn check_stop_time(&self, start_time: f64, stop_time: f64) -> Result<(), ParamError> {
@@ -608,10 +850,15 @@ impl Model for ControllerModel {
         let due = end - self.next_sample_time();
         StepTooLong::check(due, sample_time, MAX_SAMPLES_PER_STEP, "samples", "sampleTime")?;
         let tolerance = self.tolerance(end);
+        self.unread.look(self.controller.params(), counts);
         while self.next_sample_time() < end - tolerance {
             self.last = self.controller.sample(*counts);
         }
         Ok(())
+    }
+
+    fn warning(&mut self) -> Option<String> {
+        self.unread.note.take()
     }
 
     fn save(&self) -> Vec<u8> {
@@ -632,13 +879,13 @@ mod tests {
 
     fn refusal(name: &str, value: f64) -> String {
         let vr = INFO.vr(name).unwrap() as usize;
-        let mut params = ControllerParams::default();
+        let mut params = ControllerSetup::default();
         let agv_fmi::row::Binding::Parameter { set, key, .. } = &ROWS[vr].binding else {
             panic!("{name} is not a parameter")
         };
         set(&mut params, Value::Real(value)).unwrap();
         let e = ControllerModel::build(params, 0.0).err().unwrap_or_else(|| panic!("{key} = {value} was accepted"));
-        agv_fmi::naming::refusal(ROWS, &e.name, &e.reason)
+        agv_fmi::naming::refusal(&ROWS, &e.name, &e.reason)
     }
 
     #[test]
@@ -663,11 +910,11 @@ mod tests {
         assert!(refusal("startCurvature", 1e308).starts_with("startCurvature: "));
         assert!(refusal("goalX", -1e308).starts_with("goalX: "));
         assert!(refusal("sampleTime", 5e-324).starts_with("sampleTime: "));
-        let mut params = ControllerParams::default();
+        let mut params = ControllerSetup::default();
         params.goal = params.start;
         let e = ControllerModel::build(params, 0.0).err().unwrap();
-        assert!(agv_fmi::naming::refusal(ROWS, &e.name, &e.reason).starts_with("goalX, goalY"));
-        let e = ControllerModel::build(ControllerParams::default(), 1e15).err().unwrap();
-        assert!(agv_fmi::naming::refusal(ROWS, &e.name, &e.reason).starts_with("sampleTime: "));
+        assert!(agv_fmi::naming::refusal(&ROWS, &e.name, &e.reason).starts_with("goalX, goalY"));
+        let e = ControllerModel::build(ControllerSetup::default(), 1e15).err().unwrap();
+        assert!(agv_fmi::naming::refusal(&ROWS, &e.name, &e.reason).starts_with("sampleTime: "));
     }
 }

@@ -1,16 +1,20 @@
 //! AgvPlant: the physics plant (`agv_plant::PhysicsPlant`) as a Co-Simulation model. Inputs: wheel-speed
-//! setpoints (held over each step, as the slave controllers hold the main CPU's). Outputs: encoder counts and
-//! the ground truth. No output depends directly on an input: the setpoints act through the speed loops.
+//! setpoints (held over each step, as the slave controllers hold the main CPU's). Outputs: encoder counts, the
+//! gyro's, the marker reader's and the beacon receiver's readings, the measuring wheels' counts and the ground
+//! truth. No output depends directly on an input: the setpoints act through the speed loops.
 
 use agv_core::kinematics::WheelSpeeds;
+use agv_core::marker::{BeaconReading, MarkerReading};
 use agv_core::ParamError;
 use agv_fmi::model::{Model, ModelInfo, StepTooLong};
 use agv_fmi::row::Row;
 use agv_fmi::variable::{Value, VarType, Variability};
 use agv_fmi::{count_parameter, option_parameter, optional_parameter, real_output, real_parameter};
+use agv_fmu_floor::{floor_rows, FloorLayout, FLOOR_ROW_COUNT};
 use agv_plant::physics::params::{FrictionZone, TireModel, ZoneShape};
 use agv_plant::physics::{GroundTruth, StateError};
 use agv_plant::{PhysicsParams, PhysicsPlant, Plant};
+use std::ops::{Deref, DerefMut};
 use std::sync::LazyLock;
 
 /// An output of one drive wheel: field `$field` of `wheels.$wheel` (`right` or `left`).
@@ -84,11 +88,205 @@ macro_rules! gyro {
     };
 }
 
-/// A row of AgvPlant's table.
-type PlantRow = Row<PhysicsParams, WheelSpeeds, GroundTruth>;
+/// AgvPlant's parameters: the physics plant's, the floor's markers and beacons, and the markers' survey
+/// error. It reads as the physics plant's parameters.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct PlantSetup {
+    /// The physics plant's parameters.
+    pub physics: PhysicsParams,
+    /// The marker grid and the beacons, as the map gives them.
+    pub floor: FloorLayout,
+    /// Standard deviation of each position coordinate of a marker's true place against the map's (m). Default 0.
+    pub survey_position_error: f64,
+    /// Standard deviation of a marker's true heading against the map's (rad). Default 0.
+    pub survey_angle_error: f64,
+}
 
-/// The variable table of AgvPlant, in value-reference order.
-pub static ROWS: &[PlantRow] = &[
+impl Deref for PlantSetup {
+    type Target = PhysicsParams;
+    fn deref(&self) -> &PhysicsParams {
+        &self.physics
+    }
+}
+
+impl DerefMut for PlantSetup {
+    fn deref_mut(&mut self) -> &mut PhysicsParams {
+        &mut self.physics
+    }
+}
+
+impl PlantSetup {
+    /// The physics plant's parameters with the floor's markers (moved by the survey's error, drawn from the
+    /// reader's seed, as a scenario's are) and beacons. Refuses a bad floor or survey by its key.
+    pub fn physics_params(&self) -> Result<PhysicsParams, ParamError> {
+        self.floor.validate().map_err(|e| e.under("floor"))?;
+        agv_core::param::within("survey_position_error", self.survey_position_error, 0.0, 1.0)?;
+        agv_core::param::within("survey_angle_error", self.survey_angle_error, 0.0, 1.0)?;
+        let mut params = without_empty_zone(self.physics.clone());
+        let (position, angle, seed) = (self.survey_position_error, self.survey_angle_error, params.marker_reader.seed);
+        params.markers = agv_plant::marker_reader::surveyed(&self.floor.markers(), position, angle, seed);
+        params.beacons = self.floor.beacons();
+        Ok(params)
+    }
+}
+
+/// What AgvPlant shows at a communication point: the ground truth (which it reads as) and the readings of the
+/// marker reader and the beacon receiver.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PlantOutputs {
+    /// The ground truth, with the encoders', the gyro's and the measuring wheels' counts.
+    pub truth: GroundTruth,
+    /// The marker reader's latest reading.
+    pub marker: MarkerReading,
+    /// The beacon receiver's latest ranges.
+    pub beacons: BeaconReading,
+}
+
+impl Deref for PlantOutputs {
+    type Target = GroundTruth;
+    fn deref(&self) -> &GroundTruth {
+        &self.truth
+    }
+}
+
+impl DerefMut for PlantOutputs {
+    fn deref_mut(&mut self) -> &mut GroundTruth {
+        &mut self.truth
+    }
+}
+
+/// A Boolean parameter row of the field at a dotted path.
+macro_rules! flag_parameter {
+    ($name:literal, $head:ident $(. $tail:ident)*, $description:literal) => {
+        Row::parameter(
+            $name,
+            VarType::Boolean,
+            "",
+            $description,
+            concat!(stringify!($head) $(, ".", stringify!($tail))*),
+            &|p| Value::Boolean(p.$head $(.$tail)*),
+            &|p, v| {
+                p.$head $(.$tail)* = v.boolean();
+                Ok(())
+            },
+        )
+    };
+}
+
+/// A discrete output row of an Integer count held as `u32` or `i32` at a dotted path of the outputs.
+macro_rules! count_output {
+    ($name:literal, $head:ident $(. $tail:ident)*, $description:literal) => {
+        Row::output(
+            $name,
+            VarType::Integer,
+            Variability::Discrete,
+            "",
+            &[],
+            $description,
+            &|o| Value::Integer(o.$head $(.$tail)* as i32),
+            Some(&|o, v| o.$head $(.$tail)* = v.integer() as _),
+        )
+    };
+}
+
+/// The output row of beacon `$slot`'s range (from 0): 0 where the epoch has none.
+macro_rules! range_output {
+    ($name:literal, $slot:literal) => {
+        Row::output(
+            $name,
+            VarType::Real,
+            Variability::Discrete,
+            "m",
+            &[],
+            concat!(
+                "The beacon receiver's range to beacon ",
+                $slot,
+                " + 1 at its latest epoch; 0 where none came (a dropout, out of range, no such beacon)"
+            ),
+            &|o| Value::Real(range_or_zero(o.beacons.ranges[$slot])),
+            Some(&|o, v| o.beacons.ranges[$slot] = zero_as_none(v.real())),
+        )
+    };
+}
+
+/// A range as an output: 0 for none (NaN in the plant), as FMI outputs stay finite.
+pub fn range_or_zero(range: f64) -> f64 {
+    if range.is_nan() {
+        0.0
+    } else {
+        range
+    }
+}
+
+/// An output's or input's range: none (NaN) for 0.
+pub fn zero_as_none(range: f64) -> f64 {
+    if range == 0.0 {
+        f64::NAN
+    } else {
+        range
+    }
+}
+
+/// A row of AgvPlant's table.
+type PlantRow = Row<PlantSetup, WheelSpeeds, PlantOutputs>;
+
+/// The variable table of AgvPlant, in value-reference order: the rows of earlier releases, the floor's, then
+/// the readers'.
+pub static ROWS: LazyLock<Vec<PlantRow>> = LazyLock::new(|| [&TABLE[..], &FLOOR[..], &SENSORS[..]].concat());
+
+/// The floor's markers and beacons, written once for both models.
+static FLOOR: [PlantRow; FLOOR_ROW_COUNT] = floor_rows!();
+
+/// The marker reader, the beacon receiver and the measuring wheels: their parameters and outputs.
+static SENSORS: &[PlantRow] = &[
+    real_parameter!("markerSurveyPositionError", survey_position_error, "m", "Floor markers: standard deviation of each position coordinate of a marker's true place against the grid's (drawn from markerReaderSeed)"),
+    real_parameter!("markerSurveyAngleError", survey_angle_error, "rad", "Floor markers: standard deviation of a marker's true heading against the grid's"),
+    flag_parameter!("markerReaderEnabled", marker_reader.enabled, "The robot carries a downward marker reader (camera or transponder antenna) at C"),
+    real_parameter!("markerReaderWindow", marker_reader.window, "m", "Marker reader: side of the square window in which a marker's centre is read"),
+    real_parameter!("markerReaderPositionNoise", marker_reader.position_noise, "m", "Marker reader: standard deviation of each position coordinate read"),
+    real_parameter!("markerReaderAngleNoise", marker_reader.angle_noise, "rad", "Marker reader: standard deviation of the angle read"),
+    real_parameter!("markerReaderLatency", marker_reader.latency, "s", "Marker reader: time from a frame to its reading"),
+    real_parameter!("markerReaderMissProbability", marker_reader.miss_probability, "", "Marker reader: probability that a pass over a marker gives no reading"),
+    real_parameter!("markerReaderFrameRate", marker_reader.frame_rate, "Hz", "Marker reader: frames a second"),
+    count_parameter!("markerReaderSeed", marker_reader.seed, u64, ">= 0", "Marker reader: seed of its noise, its misses and the survey's error"),
+    flag_parameter!("beaconReceiverEnabled", beacon_receiver.enabled, "The robot carries an ultrasonic receiver ranging the beacons (Kim et al., the paper's reference [1])"),
+    real_parameter!("beaconReceiverRate", beacon_receiver.rate, "Hz", "Beacon receiver: epochs a second"),
+    real_parameter!("beaconReceiverNoise", beacon_receiver.noise, "m", "Beacon receiver: standard deviation of a range"),
+    real_parameter!("beaconReceiverMaxRange", beacon_receiver.max_range, "m", "Beacon receiver: farthest range measured"),
+    real_parameter!("beaconReceiverDropoutProbability", beacon_receiver.dropout_probability, "", "Beacon receiver: probability that a range is lost"),
+    real_parameter!("beaconReceiverOutlierProbability", beacon_receiver.outlier_probability, "", "Beacon receiver: probability that a range comes by an echo (multipath)"),
+    real_parameter!("beaconReceiverOutlierExtra", beacon_receiver.outlier_extra, "m", "Beacon receiver: longest extra path of an echo"),
+    real_parameter!("beaconReceiverLatency", beacon_receiver.latency, "s", "Beacon receiver: time from an epoch to its ranges"),
+    count_parameter!("beaconReceiverSeed", beacon_receiver.seed, u64, ">= 0", "Beacon receiver: seed of its noise, dropouts and echoes"),
+    flag_parameter!("measuringWheelsEnabled", measuring_wheels.enabled, "The robot carries two spring-loaded, free-rolling measuring wheels with their own encoders"),
+    real_parameter!("measuringWheelRadius", measuring_wheels.radius, "m", "Measuring wheels: radius"),
+    real_parameter!("measuringHalfTrack", measuring_wheels.half_track, "m", "Measuring wheels: distance of each from C along the axle"),
+    count_parameter!("measuringCountsPerRev", measuring_wheels.counts_per_rev, u32, "> 0", "Measuring wheels: encoder counts per wheel revolution (x4 decoding)"),
+    real_parameter!("measuringPreload", measuring_wheels.preload, "N", "Measuring wheels: the spring's preload on each"),
+    real_parameter!("measuringInertia", measuring_wheels.inertia, "kg.m2", "Measuring wheels: each wheel's spin inertia"),
+    real_parameter!("measuringBearingTorque", measuring_wheels.bearing_torque, "N.m", "Measuring wheels: each wheel's bearing drag torque"),
+    count_output!("markerCount", marker.count, "Marker readings so far: each new reading counts one up (0 before the first)"),
+    count_output!("markerId", marker.id, "The id of the latest marker read"),
+    real_output!("markerX", Discrete, "m", &[], marker.relative.x, "The reader's x in the latest marker's frame"),
+    real_output!("markerY", Discrete, "m", &[], marker.relative.y, "The reader's y in the latest marker's frame"),
+    real_output!("markerTheta", Discrete, "rad", &[], marker.relative.theta, "The reader's heading in the latest marker's frame"),
+    real_output!("markerCapturedAt", Discrete, "s", &[], marker.captured_at, "When the latest marker reading was taken (it arrives markerReaderLatency later)"),
+    count_output!("beaconEpoch", beacons.count, "Beacon epochs so far: each new epoch counts one up (0 before the first)"),
+    real_output!("beaconCapturedAt", Discrete, "s", &[], beacons.captured_at, "When the latest epoch's pulses were sent"),
+    range_output!("beaconRange1", 0),
+    range_output!("beaconRange2", 1),
+    range_output!("beaconRange3", 2),
+    range_output!("beaconRange4", 3),
+    range_output!("beaconRange5", 4),
+    range_output!("beaconRange6", 5),
+    range_output!("beaconRange7", 6),
+    range_output!("beaconRange8", 7),
+    count_output!("measuringLeft", measuring.left, "Cumulative left measuring-wheel encoder count (wraps around)"),
+    count_output!("measuringRight", measuring.right, "Cumulative right measuring-wheel encoder count (wraps around)"),
+];
+
+/// The rows of earlier releases, whose value references stay.
+static TABLE: &[PlantRow] = &[
     real_parameter!("physicsStep", physics_step, "s", "Physics step; halving it changes a 10 s turn by < 0.05 mm"),
     real_parameter!(
         "wheelRadiusRight",
@@ -380,6 +578,11 @@ pub fn without_empty_zone(mut params: PhysicsParams) -> PhysicsParams {
     params
 }
 
+/// What `plant` shows now.
+pub fn outputs_of(plant: &PhysicsPlant) -> PlantOutputs {
+    PlantOutputs { truth: *plant.truth(), marker: plant.marker_reading(), beacons: plant.beacon_reading() }
+}
+
 /// The physics plant.
 pub struct PlantModel {
     plant: PhysicsPlant,
@@ -407,9 +610,9 @@ pub enum PlantModelError {
 
 impl Model for PlantModel {
     const NAME: &'static str = "AgvPlant";
-    type Params = PhysicsParams;
+    type Params = PlantSetup;
     type Inputs = WheelSpeeds;
-    type Outputs = GroundTruth;
+    type Outputs = PlantOutputs;
     type Error = PlantModelError;
 
     fn info() -> &'static ModelInfo {
@@ -417,15 +620,15 @@ impl Model for PlantModel {
     }
 
     fn rows() -> &'static [PlantRow] {
-        ROWS
+        &ROWS
     }
 
-    fn build(params: PhysicsParams, _start_time: f64) -> Result<Self, ParamError> {
-        Ok(PlantModel { plant: PhysicsPlant::new(without_empty_zone(params))? })
+    fn build(setup: PlantSetup, _start_time: f64) -> Result<Self, ParamError> {
+        Ok(PlantModel { plant: PhysicsPlant::new(setup.physics_params()?)? })
     }
 
-    fn outputs(&mut self, _time: f64, _setpoints: &WheelSpeeds) -> GroundTruth {
-        *self.plant.truth()
+    fn outputs(&mut self, _time: f64, _setpoints: &WheelSpeeds) -> PlantOutputs {
+        outputs_of(&self.plant)
     }
 
     fn do_step(&mut self, _time: f64, step: f64, setpoints: &WheelSpeeds) -> Result<(), PlantModelError> {
@@ -451,10 +654,10 @@ mod tests {
     fn refusal(name: &str, value: f64) -> String {
         let row = &ROWS[INFO.vr(name).unwrap() as usize];
         let agv_fmi::row::Binding::Parameter { set, .. } = &row.binding else { panic!("{name} is not a parameter") };
-        let mut params = PhysicsParams::default();
+        let mut params = PlantSetup::default();
         set(&mut params, Value::Real(value)).unwrap();
         let e = PlantModel::build(params, 0.0).err().unwrap_or_else(|| panic!("{name} = {value} was accepted"));
-        agv_fmi::naming::refusal(ROWS, &e.name, &e.reason)
+        agv_fmi::naming::refusal(&ROWS, &e.name, &e.reason)
     }
 
     #[test]
@@ -499,10 +702,10 @@ mod tests {
         // The controller's counts per wheel revolution are the plant's.
         assert_eq!(d.counts_per_wheel_rev(), agv_controller::ControllerParams::default().encoder_counts_per_rev as f64);
         // The start values build the default plant, without a zone.
-        let mut params = PhysicsParams::default();
-        for row in ROWS {
+        let mut params = PlantSetup::default();
+        for row in ROWS.iter() {
             if let agv_fmi::row::Binding::Parameter { set, get, .. } = &row.binding {
-                set(&mut params, get(&PhysicsParams::default())).unwrap();
+                set(&mut params, get(&PlantSetup::default())).unwrap();
             }
         }
         let plant = PlantModel::build(params, 0.0).ok().unwrap();
@@ -521,11 +724,11 @@ mod tests {
         assert!(refusal("zoneRadius", -1.0).starts_with("zoneRadius: "));
         let slide = refusal("slidingFrictionCoefficient", 0.9);
         assert!(slide.starts_with("slidingFrictionCoefficient: must be <= frictionCoefficient (0.8)"), "{slide}");
-        let mut params = PhysicsParams::default();
+        let mut params = PlantSetup::default();
         params.body.payload_mass = 80.0;
         params.body.payload_x = 1.0;
         let e = PlantModel::build(params, 0.0).err().unwrap();
-        let tip = agv_fmi::naming::refusal(ROWS, &e.name, &e.reason);
+        let tip = agv_fmi::naming::refusal(&ROWS, &e.name, &e.reason);
         assert!(tip.contains("payloadMass") && tip.contains("tip"), "{tip}");
     }
 }

@@ -10,10 +10,10 @@ use agv_core::param::ParamError;
 use agv_fmi::model::{Model, ModelInfo, StepTooLong};
 use agv_fmi::row::{Binding, Get, Put, Row};
 use agv_fmi::variable::{Value, VarType, Variability};
-use agv_fmu_controller_model::{check_clock, ControllerModel, ROWS as CONTROLLER_ROWS};
-use agv_fmu_plant_model::{check_physics_steps, without_empty_zone, ROWS as PLANT_ROWS};
-use agv_plant::physics::{GroundTruth, StateError};
-use agv_plant::{PhysicsParams, PhysicsPlant, Plant};
+use agv_fmu_controller_model::{check_clock, ControllerModel, ControllerSetup, ROWS as CONTROLLER_ROWS};
+use agv_fmu_plant_model::{check_physics_steps, outputs_of, PlantOutputs, PlantSetup, ROWS as PLANT_ROWS};
+use agv_plant::physics::StateError;
+use agv_plant::{PhysicsPlant, Plant};
 use agv_sim::{metrics, ClosedLoop, Coupling, Sample, StepError};
 use serde::{Deserialize, Serialize};
 use std::sync::LazyLock;
@@ -21,10 +21,10 @@ use std::sync::LazyLock;
 /// The parameters of both parts.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct SystemParams {
-    /// The controller's.
-    pub controller: ControllerParams,
-    /// The physics plant's.
-    pub plant: PhysicsParams,
+    /// The controller's, with its map.
+    pub controller: ControllerSetup,
+    /// The physics plant's, with its floor.
+    pub plant: PlantSetup,
 }
 
 /// What the closed loop shows at a communication point.
@@ -32,8 +32,8 @@ pub struct SystemParams {
 pub struct SystemOutputs {
     /// The controller's sample at this instant.
     pub control: ControlOutput,
-    /// The plant's ground truth now.
-    pub truth: GroundTruth,
+    /// The plant's ground truth and readings now.
+    pub plant: PlantOutputs,
     /// Tracking error (eq. 6) of the true pose against the reference.
     pub true_error: TrackingError,
     /// Distance between the true pose and the odometry estimate (m).
@@ -103,7 +103,7 @@ fn part<P: 'static, I: 'static, O: 'static>(
 /// The table: the controller's rows, the plant's, then the loop's own outputs.
 static ROWS: LazyLock<Vec<SystemRow>> = LazyLock::new(|| {
     let mut rows = part(
-        CONTROLLER_ROWS,
+        &CONTROLLER_ROWS,
         "controller",
         "controller",
         |s| &s.controller,
@@ -112,13 +112,13 @@ static ROWS: LazyLock<Vec<SystemRow>> = LazyLock::new(|| {
         |o| &mut o.control,
     );
     rows.extend(part(
-        PLANT_ROWS,
+        &PLANT_ROWS,
         "plant",
         "physics_plant",
         |s| &s.plant,
         |s| &mut s.plant,
-        |o| &o.truth,
-        |o| &mut o.truth,
+        |o| &o.plant,
+        |o| &mut o.plant,
     ));
     let own = |name, unit, description, get: Get<SystemOutputs>| {
         Row::output(name, VarType::Real, Variability::Discrete, unit, &[], description, get, None)
@@ -221,9 +221,11 @@ impl Model for SystemModel {
     }
 
     fn build(params: SystemParams, start_time: f64) -> Result<Self, ParamError> {
-        check_clock(&params.controller, start_time).map_err(|e| e.under("controller"))?;
-        let controller = SampledController::new(params.controller).map_err(|e| e.under("controller"))?;
-        let plant = PhysicsPlant::new(without_empty_zone(params.plant)).map_err(|e| e.under("physics_plant"))?;
+        let controller_params = params.controller.controller_params().map_err(|e| e.under("controller"))?;
+        check_clock(&controller_params, start_time).map_err(|e| e.under("controller"))?;
+        let controller = SampledController::new(controller_params).map_err(|e| e.under("controller"))?;
+        let plant_params = params.plant.physics_params().map_err(|e| e.under("physics_plant"))?;
+        let plant = PhysicsPlant::new(plant_params).map_err(|e| e.under("physics_plant"))?;
         let closed = ClosedLoop::new(controller, plant, Coupling::GaussSeidel);
         Ok(SystemModel { closed, last: ControlOutput::default(), start_time })
     }
@@ -237,13 +239,14 @@ impl Model for SystemModel {
         let due = self.next_sample_time() <= time + self.tolerance(time);
         let measured = plant.measurements();
         let control = if due { controller.preview(measured).0 } else { self.last };
-        let truth = *plant.truth();
+        let shown = outputs_of(plant);
+        let truth = &shown.truth;
         SystemOutputs {
             control,
-            truth,
             true_error: metrics::true_error(&truth.pose, &control.reference.pose),
             drift: metrics::position_drift(&truth.pose, &control.estimate),
             heading_drift: metrics::heading_drift(&truth.pose, &control.estimate),
+            plant: shown,
         }
     }
 
@@ -302,7 +305,13 @@ mod tests {
         assert!(!named("controller.encoderLeft") && !named("plant.wheelSpeedRightCmd"));
         assert_eq!(info.variables[info.vr("controller.k2").unwrap() as usize].start, 4000.0);
         let e = SystemModel::build(
-            SystemParams { plant: PhysicsParams { physics_step: 5e-324, ..Default::default() }, ..Default::default() },
+            SystemParams {
+                plant: PlantSetup {
+                    physics: agv_plant::PhysicsParams { physics_step: 5e-324, ..Default::default() },
+                    ..Default::default()
+                },
+                ..Default::default()
+            },
             0.0,
         )
         .err()
