@@ -64,6 +64,11 @@ pub fn ranges(
         if range.is_nan() {
             continue;
         }
+        // A negative range is no echo the gate should weigh: a broken reading, refused outright.
+        if range < 0.0 {
+            outcome.rejected += 1;
+            continue;
+        }
         let at_capture = state.odometry.pose.compose(&back);
         let one = (beacon, range, &at_capture);
         if fuse_range(&mut state.odometry.pose, &mut state.gyro.filter, one, &params.range_noise()).fused {

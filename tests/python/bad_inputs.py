@@ -61,6 +61,14 @@ NAMES = {
             ("ekfGyroScaleSigma", 0.9, "ekfGyroScaleSigma: must be in"),
             ("ekfRadiusRatioSigma", -0.001, "ekfRadiusRatioSigma: must be in"),
             ("ekfSlipGate", 0.0, "ekfSlipGate: must be in"),
+            ("markerGridSpacing", -0.5, "markerGridSpacing: must be in"),
+            ("markerGridColumns", -1, "markerGridColumns: must be >= 0"),
+            ("beaconCount", 9, "beaconCount: must be at most 8"),
+            ("beacon3Height", 1e9, "beacon3Height: must be in"),
+            ("ekfMarkerGate", 0.5, "ekfMarkerGate: must be in"),
+            ("ekfBeaconRangeSigma", -0.01, "ekfBeaconRangeSigma: must be in"),
+            ("odometrySource", 2, "odometrySource: must be 0 or 1"),
+            ("measuringWheelRadius", -0.03, "measuringWheelRadius: must be in"),
         ],
     },
     "AgvPlant": {
@@ -83,6 +91,13 @@ NAMES = {
             ("gyroBiasCorrelationTime", 0.0, "gyroBiasCorrelationTime: must be in"),
             ("gyroNoiseDensity", -0.01, "gyroNoiseDensity: must be in"),
             ("gyroBiasInstability", -1.0, "gyroBiasInstability: must be in"),
+            ("markerReaderWindow", -0.1, "markerReaderWindow: must be in"),
+            ("markerReaderMissProbability", 1.5, "markerReaderMissProbability: must be in"),
+            ("markerSurveyPositionError", -0.001, "markerSurveyPositionError: must be in"),
+            ("markerGridSpacing", -0.5, "markerGridSpacing: must be in"),
+            ("beaconReceiverRate", 0.0, "beaconReceiverRate: must be in"),
+            ("beacon8X", 1e300, "beacon8X: must be in"),
+            ("measuringPreload", -1.0, "measuringPreload: must be in"),
         ],
     },
 }[model]
@@ -103,7 +118,7 @@ expect_error(f, "doStep before initialization", f.fmu.doStep, 0.0, 0.1, keyword=
 expect_error(f, "exit before enter", f.fmu.exitInitializationMode, keyword="not allowed in mode Instantiated")
 
 # How many checks this script makes for this model, so that the caller sees none was skipped.
-print(f"checks: {7 + len(NAMES['invalid']) + 6 + 3 * (model == 'AgvController')}")
+print(f"checks: {7 + len(NAMES['invalid']) + 6 + 5 * (model == 'AgvController')}")
 
 for name, value, keyword in NAMES["invalid"]:  # each refused at exitInitializationMode, naming the field
     params = {name: value}
@@ -113,6 +128,8 @@ for name, value, keyword in NAMES["invalid"]:  # each refused at exitInitializat
         params["payloadMass"] = 50.0
     if name == "maxJerk" and value == 0.001:
         params["speedProfile"] = 1
+    if name == "markerGridColumns":
+        params["markerGridSpacing"] = 1.0
     g = fresh(**params)
     if version == 2:
         g.call(g.fmu.enterInitializationMode)
@@ -178,3 +195,23 @@ if model == "AgvController":
     long.call(long.fmu.exitInitializationMode)
     long.step(0.0, 0.1)
     print("ok: the limited profile within stopTime initializes and steps")
+
+    # A marker reading the EKF cannot use (an id not on its map, a negative range) is a warning of the step that
+    # took it, with a message, once; the controller goes on.
+    def warned(what, keyword, **inputs):
+        g = Loaded(path, version)
+        g.init(estimator=2, standstillTime=0.0, markerGridSpacing=1.0, markerGridColumns=3, beaconCount=1)
+        g.step(0.0, 0.1)
+        g.set(**inputs)
+        before = len(g.messages)
+        status = g.step(0.1, 0.1)
+        new = g.messages[before:]
+        if not any(keyword in m for m in new):
+            fail(f"{what}: no message with {keyword!r}; got {new} (status {status})")
+        g.step(0.2, 0.1)
+        if len(g.messages) != before + len(new):
+            fail(f"{what}: told again at the next step: {g.messages[before:]}")
+        print(f"ok: {what}: {new[-1]}")
+
+    warned("marker id not on the map", "markerId 99 (reading 1) is not on the map of 3 markers", markerCount=1, markerId=99, markerCapturedAt=0.1)
+    warned("negative beacon range", "beaconRange1 is -2 m (epoch 1): a range cannot be negative", beaconEpoch=1, beaconRange1=-2.0, beaconCapturedAt=0.1)

@@ -221,3 +221,66 @@ fn fmpy_simulate_of_the_system_fmu_is_the_native_closed_loop() {
         println!("FMI {version}: final odometry drift on mu = 0.3: {:.1} mm", last * 1e3);
     }
 }
+
+/// The absolute fixes through the FMUs: `fmpy simulate AgvSystem.fmu` with the EKF and a floor of markers 0.1 m
+/// apart (a grid on both parts, a reader on the plant) is the native loop over the same markers to the bit, and
+/// the fixes hold its drift under the encoders' alone.
+#[test]
+fn fmpy_simulate_of_the_system_fmu_with_floor_markers_is_the_native_loop() {
+    let dir = temp_dir("fmpy-markers");
+    let grid = agv_fmu_floor::FloorGrid { spacing: 0.1, columns: 16, rows: 16, x: 0.0, y: 0.0 };
+    let mut scenario = agv_sim::Scenario::default();
+    scenario.physics_plant.tire.mu_adhesion = 0.3;
+    scenario.physics_plant.tire.mu_slide = 0.22;
+    scenario.controller.estimator = agv_controller::estimator::Estimator::Ekf;
+    let without = agv_sim::run(&scenario).unwrap();
+    scenario.physics_plant.marker_reader.enabled = true;
+    scenario.markers = grid.markers();
+    let native = agv_sim::run(&scenario).unwrap();
+    let fused = native.rows.iter().filter(|r| r.control.fix.fused).count();
+    assert!(fused > 10, "the native run fused {fused} fixes");
+    let stop = native.rows.last().unwrap().control.time;
+    let mut start_values: Vec<(String, &str)> = [
+        ("controller.estimator", "2"),
+        ("plant.markerReaderEnabled", "true"),
+        ("plant.frictionCoefficient", "0.3"),
+        ("plant.slidingFrictionCoefficient", "0.22"),
+    ]
+    .map(|(name, value)| (name.to_string(), value))
+    .into();
+    for part in ["controller", "plant"] {
+        for (name, value) in [("markerGridSpacing", "0.1"), ("markerGridColumns", "16"), ("markerGridRows", "16")] {
+            start_values.push((format!("{part}.{name}"), value));
+        }
+    }
+    for version in ["2.0", "3.0"] {
+        let csv = dir.join(format!("system-{version}.csv"));
+        let path = fmu(version, "AgvSystem");
+        let stop = format!("{stop}");
+        let mut args = vec!["simulate", path.to_str().unwrap(), "--start-values"];
+        for (name, value) in &start_values {
+            args.extend([name.as_str(), value]);
+        }
+        args.extend(["--stop-time", &stop, "--output-interval", "0.1", "--output-variables"]);
+        args.extend(["plant.x", "plant.y", "plant.markerCount", "controller.xEst", "drift"]);
+        args.extend(["--output-file", csv.to_str().unwrap()]);
+        let out = fmpy(&args);
+        assert!(out.status.success(), "FMI {version}: {}", String::from_utf8_lossy(&out.stderr));
+        let (header, rows) = read_csv(&csv);
+        let column = |name: &str| header.iter().position(|h| h == name).unwrap();
+        let (x, y, x_est, drift) = (column("plant.x"), column("plant.y"), column("controller.xEst"), column("drift"));
+        assert_eq!(rows.len(), native.rows.len(), "FMI {version}: rows");
+        for (k, (row, n)) in rows.iter().zip(&native.rows).enumerate() {
+            assert_eq!(
+                [row[x], row[y], row[x_est]].map(f64::to_bits),
+                [n.truth.x, n.truth.y, n.control.estimate.x].map(f64::to_bits),
+                "FMI {version}, row {k}"
+            );
+        }
+        let readings = rows.last().unwrap()[column("plant.markerCount")];
+        assert!(readings > fused as f64 * 0.9, "FMI {version}: {readings} readings, {fused} fixes natively");
+        let (with_fixes, alone) = (rows.last().unwrap()[drift], agv_sim::Metrics::of(&without).final_position_drift);
+        assert!(with_fixes < alone, "FMI {version}: drift {with_fixes} m with markers, {alone} m without");
+        println!("FMI {version}: final drift {:.2} mm with markers, {:.2} mm without", with_fixes * 1e3, alone * 1e3);
+    }
+}

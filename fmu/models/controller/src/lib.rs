@@ -753,7 +753,7 @@ impl UnreadFix {
             self.beacon_count = beacons.count;
             if let Some(slot) = beacons.ranges.iter().position(|r| *r < 0.0) {
                 self.note = Some(format!(
-                    "beaconRange{} is {} m (epoch {}): a range is not negative, the range is rejected",
+                    "beaconRange{} is {} m (epoch {}): a range cannot be negative, it is rejected",
                     slot + 1,
                     beacons.ranges[slot],
                     beacons.count
