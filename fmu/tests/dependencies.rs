@@ -169,7 +169,8 @@ fn the_controller_reads_the_counts_its_commands_list_and_nothing_else() {
         beacons.push(("ekfBeaconRangeSigma", Value::Real(0.05)));
         beacons
     };
-    let (true_ranges, unexplained): (fn(f64) -> f64, fn(f64) -> f64) = (|at| at, |_| 1.0);
+    let true_ranges: fn(f64) -> f64 = |at| at;
+    let unexplained: fn(f64) -> f64 = |_| 1.0;
     // Gates that take everything, and fixes that the pose follows: a nudge then moves it far enough for the
     // limits to act, or, from a reading half a metre off, takes that jump away.
     let lenient = vec![

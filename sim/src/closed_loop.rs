@@ -109,7 +109,7 @@ impl<C: LoopController, P: LoopPlant> ClosedLoop<C, P> {
         let control = self.controller.sample(measured)?;
         self.held = measured;
         self.commands = stale.map_or(control.wheel_commands, |s| s.wheel_commands);
-        Ok(Sample { control, truth, detail })
+        Ok(Sample { control, truth, detail, measured })
     }
 
     /// Advances the plant by `dt` (s) with the setpoints of the last exchange held.

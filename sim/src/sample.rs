@@ -2,6 +2,7 @@
 //! at that instant. A run is a list of them; the metrics, the summary and the trajectory log read them.
 
 use agv_controller::ControlOutput;
+use agv_core::counts::Measurements;
 use agv_core::Pose;
 use agv_plant::physics::GroundTruth;
 
@@ -14,4 +15,7 @@ pub struct Sample {
     pub truth: Pose,
     /// The physics plant's ground truth at the sample instant.
     pub detail: Option<GroundTruth>,
+    /// The readings the controller took at this sample: the encoders', the gyro's, the marker reader's, the
+    /// beacon receiver's and the measuring wheels'.
+    pub measured: Measurements,
 }

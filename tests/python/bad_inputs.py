@@ -213,5 +213,7 @@ if model == "AgvController":
             fail(f"{what}: told again at the next step: {g.messages[before:]}")
         print(f"ok: {what}: {new[-1]}")
 
-    warned("marker id not on the map", "markerId 99 (reading 1) is not on the map of 3 markers", markerCount=1, markerId=99, markerCapturedAt=0.1)
-    warned("negative beacon range", "beaconRange1 is -2 m (epoch 1): a range cannot be negative", beaconEpoch=1, beaconRange1=-2.0, beaconCapturedAt=0.1)
+    off_map = "markerId 99 (reading 1) is not on the map of 3 markers"
+    warned("marker id not on the map", off_map, markerCount=1, markerId=99, markerCapturedAt=0.1)
+    negative = "beaconRange1 is -2 m (epoch 1): a range cannot be negative"
+    warned("negative beacon range", negative, beaconEpoch=1, beaconRange1=-2.0, beaconCapturedAt=0.1)

@@ -225,15 +225,23 @@ fn fmi3_null_pointers_are_refused() {
             .is_null());
         let mut n = 0usize;
         assert_eq!(lib.fmi3GetNumberOfVariableDependencies(i, vr3("vCmd"), &mut n), 0);
-        assert_eq!(n, 3);
-        let (mut element, mut independents, mut elements) = ([9usize; 3], [0u32; 3], [9usize; 3]);
-        let mut kinds = [9; 3];
+        // The sensors it reads at a sample: the encoders, the gyro, the marker reader, the beacon receiver and the
+        // measuring wheels, by their FMI 3 references.
+        let mut sensors: Vec<u32> = INFO
+            .variables
+            .iter()
+            .filter(|v| v.causality == agv_fmi::variable::Causality::Input)
+            .map(|v| vr3(v.name))
+            .collect();
+        assert_eq!(n, sensors.len());
+        assert_eq!(n, 21);
+        let (mut element, mut independents, mut elements) = (vec![9usize; n], vec![0u32; n], vec![9usize; n]);
+        let mut kinds = vec![9; n];
         let (a, b, c, d) = (element.as_mut_ptr(), independents.as_mut_ptr(), elements.as_mut_ptr(), kinds.as_mut_ptr());
-        assert_eq!(lib.fmi3GetVariableDependencies(i, vr3("vCmd"), a, b, c, d, 3), 0);
-        let mut sensors = [vr3("encoderLeft"), vr3("encoderRight"), vr3("gyroCounts")];
+        assert_eq!(lib.fmi3GetVariableDependencies(i, vr3("vCmd"), a, b, c, d, n), 0);
         sensors.sort_unstable();
         independents.sort_unstable();
-        assert_eq!(independents, sensors, "vCmd depends on the encoders and the gyro, by their FMI 3 references");
+        assert_eq!(independents, sensors, "vCmd depends on every sensor input, by their FMI 3 references");
         assert_eq!(lib.fmi3GetNumberOfVariableDependencies(i, vr3("refX"), &mut n), 0);
         assert_eq!(n, 0);
         assert_eq!(lib.fmi3GetNumberOfVariableDependencies(i, 1, &mut n), 3, "time is not an output");

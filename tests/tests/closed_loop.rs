@@ -4,6 +4,7 @@
 
 use agv_controller::profile::SpeedProfile;
 use agv_controller::ControlOutput;
+use agv_core::counts::Measurements;
 use agv_fmi::variable::{Causality, VarType};
 use agv_fmi::ModelInfo;
 use agv_fmu_controller_model as controller;
@@ -58,9 +59,46 @@ fn controller_expected(c: &ControlOutput) -> Vec<(&'static str, f64)> {
     ]
 }
 
-/// Every output of AgvPlant, by name, from the native run's ground truth (right wheel first in `wheels`).
-fn plant_expected(d: &GroundTruth) -> Vec<(&'static str, f64)> {
+/// Every output of AgvPlant, by name, from the native run's ground truth (right wheel first in `wheels`) and the
+/// readings the controller took (a range of none is 0 through the FMU).
+fn plant_expected(d: &GroundTruth, measured: &Measurements) -> Vec<(&'static str, f64)> {
     let (r, l) = (&d.wheels.right, &d.wheels.left);
+    let (marker, beacons) = (&measured.marker, &measured.beacons);
+    let range = |k: usize| if beacons.ranges[k].is_nan() { 0.0 } else { beacons.ranges[k] };
+    let names = [
+        "beaconRange1",
+        "beaconRange2",
+        "beaconRange3",
+        "beaconRange4",
+        "beaconRange5",
+        "beaconRange6",
+        "beaconRange7",
+        "beaconRange8",
+    ];
+    let ranges = names.into_iter().enumerate().map(|(k, name)| (name, range(k)));
+    ranges
+        .chain([
+            ("markerCount", marker.count as f64),
+            ("markerId", marker.id as f64),
+            ("markerX", marker.relative.x),
+            ("markerY", marker.relative.y),
+            ("markerTheta", marker.relative.theta),
+            ("markerCapturedAt", marker.captured_at),
+            ("beaconEpoch", beacons.count as f64),
+            ("beaconCapturedAt", beacons.captured_at),
+            ("measuringLeft", d.measuring.left as f64),
+            ("measuringRight", d.measuring.right as f64),
+        ])
+        .chain(truth_expected(d, r, l))
+        .collect()
+}
+
+/// AgvPlant's outputs of the ground truth.
+fn truth_expected(
+    d: &GroundTruth,
+    r: &agv_plant::physics::WheelTruth,
+    l: &agv_plant::physics::WheelTruth,
+) -> Vec<(&'static str, f64)> {
     vec![
         ("encoderLeft", d.encoders.left as f64),
         ("encoderRight", d.encoders.right as f64),
@@ -135,7 +173,12 @@ fn fmi_crate_co_simulation_of_both_fmus_matches_native_to_the_bit_in_every_outpu
     let (cv, pv) = (|n: &str| controller::INFO.vr(n).unwrap(), |n: &str| plant::INFO.vr(n).unwrap());
     for (k, row) in native.rows.iter().enumerate() {
         // Gauss-Seidel: plant outputs -> controller inputs -> controller outputs -> plant inputs -> both step.
-        assert_outputs(k, "AgvPlant", outputs(&mut p, &plant::INFO), plant_expected(&row.detail.unwrap()));
+        assert_outputs(
+            k,
+            "AgvPlant",
+            outputs(&mut p, &plant::INFO),
+            plant_expected(&row.detail.unwrap(), &row.measured),
+        );
         let mut counts = [0; 3];
         p.get_integer(&[pv("encoderLeft"), pv("encoderRight"), pv("gyroCounts")], &mut counts).unwrap();
         c.set_integer(&[cv("encoderLeft"), cv("encoderRight"), cv("gyroCounts")], &counts).unwrap();
@@ -157,7 +200,7 @@ fn system_expected(row: &agv_sim::Sample) -> Vec<(&'static str, f64)> {
         list.into_iter().map(|(n, v)| (&*Box::leak(format!("{prefix}.{n}").into_boxed_str()), v)).collect::<Vec<_>>()
     };
     let mut all = prefixed("controller", controller_expected(c));
-    all.extend(prefixed("plant", plant_expected(&row.detail.unwrap())));
+    all.extend(prefixed("plant", plant_expected(&row.detail.unwrap(), &row.measured)));
     all.extend([
         ("e1True", e.tangential),
         ("e2True", e.lateral),
@@ -332,4 +375,99 @@ fn the_shipped_ssp_runs_in_fmpy_and_libcosim_as_the_native_loop() {
     let printed =
         python_script("ssp_closed_loop.py", &[ssp.to_str().unwrap(), "paper", &format!("{stop}"), "libcosim"]);
     assert_poses("libcosim", "paper", &printed, &native);
+}
+
+/// Sets `values` (by name) on an instantiated FMI 2 instance of the model `info`, initialises it.
+fn initialized_with(
+    import: &Fmi2Import,
+    info: &ModelInfo,
+    values: &[(&str, agv_fmi::variable::Value)],
+) -> fmi::fmi2::instance::InstanceCS {
+    use agv_fmi::variable::Value;
+    let mut instance = import.instantiate_cs(info.name, false, true).unwrap();
+    instance.setup_experiment(None, 0.0, None).unwrap();
+    for (name, value) in values {
+        let vr = [info.vr(name).unwrap_or_else(|| panic!("{} has no {name}", info.name))];
+        match *value {
+            Value::Real(v) => instance.set_real(&vr, &[v]).unwrap(),
+            Value::Integer(v) => instance.set_integer(&vr, &[v]).unwrap(),
+            Value::Boolean(v) => instance.set_boolean(&vr, &[v as i32]).unwrap(),
+        };
+    }
+    instance.enter_initialization_mode().unwrap();
+    instance.exit_initialization_mode().unwrap();
+    instance
+}
+
+/// The absolute fixes between the two FMUs: a marker floor, three ceiling beacons and the measuring wheels on
+/// both sides, every connection of the SSP and OSP structures exchanged Gauss-Seidel through the `fmi` crate,
+/// give the native loop's every output to the bit, and the readings do reach the controller.
+#[test]
+fn the_fixes_pass_between_the_fmus_as_in_the_native_loop() {
+    use agv_fmi::variable::Value;
+    let grid = agv_fmu_floor::FloorGrid { spacing: 0.1, columns: 16, rows: 16, x: 0.0, y: 0.0 };
+    let beacons = [(0.0, 2.0), (2.0, 0.0), (2.0, 2.0)].map(|(x, y)| agv_core::marker::Beacon { x, y, height: 2.5 });
+    let mut scenario = Scenario::default();
+    scenario.controller.estimator = agv_controller::estimator::Estimator::Ekf;
+    scenario.controller.odometry_source = agv_controller::estimator::OdometrySource::Measuring;
+    scenario.physics_plant.marker_reader.enabled = true;
+    scenario.physics_plant.beacon_receiver.enabled = true;
+    scenario.physics_plant.measuring_wheels.enabled = true;
+    scenario.markers = grid.markers();
+    scenario.beacons = beacons.to_vec();
+    let native = native_run(&scenario).unwrap();
+    let last = native.rows.last().unwrap().measured;
+    assert!(last.marker.count > 10 && last.beacons.count > 10 && last.measuring.right > 1000, "{last:?}");
+    let mut floor = vec![
+        ("markerGridSpacing", Value::Real(grid.spacing)),
+        ("markerGridColumns", Value::Integer(16)),
+        ("markerGridRows", Value::Integer(16)),
+        ("beaconCount", Value::Integer(3)),
+    ];
+    let slots = [("beacon1X", "beacon1Y", "beacon1Height"), ("beacon2X", "beacon2Y", "beacon2Height")];
+    let slots = slots.into_iter().chain([("beacon3X", "beacon3Y", "beacon3Height")]);
+    for ((x, y, height), b) in slots.zip(beacons) {
+        floor.extend([(x, Value::Real(b.x)), (y, Value::Real(b.y)), (height, Value::Real(b.height))]);
+    }
+    let controller_values = [("estimator", Value::Integer(2)), ("odometrySource", Value::Integer(1))];
+    let plant_values = [
+        ("markerReaderEnabled", Value::Boolean(true)),
+        ("beaconReceiverEnabled", Value::Boolean(true)),
+        ("measuringWheelsEnabled", Value::Boolean(true)),
+    ];
+    let c_import: Fmi2Import = fmi::import::from_path(fmu("2.0", "AgvController")).unwrap();
+    let p_import: Fmi2Import = fmi::import::from_path(fmu("2.0", "AgvPlant")).unwrap();
+    let mut c = initialized_with(&c_import, &controller::INFO, &[&floor[..], &controller_values].concat());
+    let mut p = initialized_with(&p_import, &plant::INFO, &[&floor[..], &plant_values].concat());
+    let connections = agv_fmu::ssp::connections();
+    let exchange = |from: &mut fmi::fmi2::instance::InstanceCS, to: &mut fmi::fmi2::instance::InstanceCS, side| {
+        let (from_info, to_info) =
+            if side == "plant" { (&*plant::INFO, &*controller::INFO) } else { (&*controller::INFO, &*plant::INFO) };
+        for (_, _, name) in connections.iter().filter(|(f, _, _)| *f == side) {
+            let (a, b) = ([from_info.vr(name).unwrap()], [to_info.vr(name).unwrap()]);
+            match from_info.variables[a[0] as usize].ty {
+                VarType::Real => {
+                    let mut v = [0.0];
+                    from.get_real(&a, &mut v).unwrap();
+                    to.set_real(&b, &v).unwrap();
+                }
+                VarType::Integer => {
+                    let mut v = [0];
+                    from.get_integer(&a, &mut v).unwrap();
+                    to.set_integer(&b, &v).unwrap();
+                }
+                VarType::Boolean => unreachable!("no Boolean signal between the FMUs"),
+            }
+        }
+    };
+    for (k, row) in native.rows.iter().enumerate() {
+        let expected = plant_expected(&row.detail.unwrap(), &row.measured);
+        assert_outputs(k, "AgvPlant", outputs(&mut p, &plant::INFO), expected);
+        exchange(&mut p, &mut c, "plant");
+        assert_outputs(k, "AgvController", outputs(&mut c, &controller::INFO), controller_expected(&row.control));
+        exchange(&mut c, &mut p, "controller");
+        let t = k as f64 * TS;
+        c.do_step(t, TS, true).unwrap();
+        p.do_step(t, TS, true).unwrap();
+    }
 }

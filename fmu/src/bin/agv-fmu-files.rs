@@ -1,8 +1,8 @@
 //! `agv-fmu-files DIR`: writes every model's FMI 2 and 3 model description and documentation page into DIR,
 //! the book's reference page of each (`NAME.md`, as `book/src/fmus/reference/` holds it), with `models.tsv`
-//! (library package, model name per line), OspSystemStructure.xml, and the text files of AgvClosedLoop.ssp into DIR/ssp. `cargo xtask
-//! fmu` runs it after making sure libclang is there, so that xtask itself builds without it (this crate's
-//! fmi-sys runs bindgen).
+//! (library package, model name per line) and OspSystemStructure.xml, and the text files of AgvClosedLoop.ssp
+//! into DIR/ssp. `cargo xtask fmu` runs it after making sure libclang is there, so that xtask itself builds
+//! without it (this crate's fmi-sys runs bindgen).
 
 use agv_fmi::description::{self, FmiVersion};
 use std::path::PathBuf;

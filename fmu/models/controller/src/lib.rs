@@ -177,7 +177,7 @@ type ControllerRow = Row<ControllerSetup, Measurements, ControlOutput>;
 
 /// The variable table of AgvController, in value-reference order: the rows of earlier releases, the floor's
 /// (its map), then the fixes'.
-pub static ROWS: LazyLock<Vec<ControllerRow>> = LazyLock::new(|| [&TABLE[..], &FLOOR[..], &FIXES[..]].concat());
+pub static ROWS: LazyLock<Vec<ControllerRow>> = LazyLock::new(|| [TABLE, &FLOOR[..], FIXES].concat());
 
 /// The floor's markers and beacons, written once for both models.
 static FLOOR: [ControllerRow; FLOOR_ROW_COUNT] = floor_rows!();

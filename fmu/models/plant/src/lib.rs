@@ -232,47 +232,192 @@ type PlantRow = Row<PlantSetup, WheelSpeeds, PlantOutputs>;
 
 /// The variable table of AgvPlant, in value-reference order: the rows of earlier releases, the floor's, then
 /// the readers'.
-pub static ROWS: LazyLock<Vec<PlantRow>> = LazyLock::new(|| [&TABLE[..], &FLOOR[..], &SENSORS[..]].concat());
+pub static ROWS: LazyLock<Vec<PlantRow>> = LazyLock::new(|| [TABLE, &FLOOR[..], SENSORS].concat());
 
 /// The floor's markers and beacons, written once for both models.
 static FLOOR: [PlantRow; FLOOR_ROW_COUNT] = floor_rows!();
 
 /// The marker reader, the beacon receiver and the measuring wheels: their parameters and outputs.
 static SENSORS: &[PlantRow] = &[
-    real_parameter!("markerSurveyPositionError", survey_position_error, "m", "Floor markers: standard deviation of each position coordinate of a marker's true place against the grid's (drawn from markerReaderSeed)"),
-    real_parameter!("markerSurveyAngleError", survey_angle_error, "rad", "Floor markers: standard deviation of a marker's true heading against the grid's"),
-    flag_parameter!("markerReaderEnabled", marker_reader.enabled, "The robot carries a downward marker reader (camera or transponder antenna) at C"),
-    real_parameter!("markerReaderWindow", marker_reader.window, "m", "Marker reader: side of the square window in which a marker's centre is read"),
-    real_parameter!("markerReaderPositionNoise", marker_reader.position_noise, "m", "Marker reader: standard deviation of each position coordinate read"),
-    real_parameter!("markerReaderAngleNoise", marker_reader.angle_noise, "rad", "Marker reader: standard deviation of the angle read"),
-    real_parameter!("markerReaderLatency", marker_reader.latency, "s", "Marker reader: time from a frame to its reading"),
-    real_parameter!("markerReaderMissProbability", marker_reader.miss_probability, "", "Marker reader: probability that a pass over a marker gives no reading"),
+    real_parameter!(
+        "markerSurveyPositionError",
+        survey_position_error,
+        "m",
+        "Floor markers: standard deviation of each position coordinate of a marker's true place against the grid's \
+        (drawn from markerReaderSeed)"
+    ),
+    real_parameter!(
+        "markerSurveyAngleError",
+        survey_angle_error,
+        "rad",
+        "Floor markers: standard deviation of a marker's true heading against the grid's"
+    ),
+    flag_parameter!(
+        "markerReaderEnabled",
+        marker_reader.enabled,
+        "The robot carries a downward marker reader (camera or transponder antenna) at C"
+    ),
+    real_parameter!(
+        "markerReaderWindow",
+        marker_reader.window,
+        "m",
+        "Marker reader: side of the square window in which a marker's centre is read"
+    ),
+    real_parameter!(
+        "markerReaderPositionNoise",
+        marker_reader.position_noise,
+        "m",
+        "Marker reader: standard deviation of each position coordinate read"
+    ),
+    real_parameter!(
+        "markerReaderAngleNoise",
+        marker_reader.angle_noise,
+        "rad",
+        "Marker reader: standard deviation of the angle read"
+    ),
+    real_parameter!(
+        "markerReaderLatency",
+        marker_reader.latency,
+        "s",
+        "Marker reader: time from a frame to its reading"
+    ),
+    real_parameter!(
+        "markerReaderMissProbability",
+        marker_reader.miss_probability,
+        "",
+        "Marker reader: probability that a pass over a marker gives no reading"
+    ),
     real_parameter!("markerReaderFrameRate", marker_reader.frame_rate, "Hz", "Marker reader: frames a second"),
-    count_parameter!("markerReaderSeed", marker_reader.seed, u64, ">= 0", "Marker reader: seed of its noise, its misses and the survey's error"),
-    flag_parameter!("beaconReceiverEnabled", beacon_receiver.enabled, "The robot carries an ultrasonic receiver ranging the beacons (Kim et al., the paper's reference [1])"),
+    count_parameter!(
+        "markerReaderSeed",
+        marker_reader.seed,
+        u64,
+        ">= 0",
+        "Marker reader: seed of its noise, its misses and the survey's error"
+    ),
+    flag_parameter!(
+        "beaconReceiverEnabled",
+        beacon_receiver.enabled,
+        "The robot carries an ultrasonic receiver ranging the beacons (Kim et al., the paper's reference [1])"
+    ),
     real_parameter!("beaconReceiverRate", beacon_receiver.rate, "Hz", "Beacon receiver: epochs a second"),
-    real_parameter!("beaconReceiverNoise", beacon_receiver.noise, "m", "Beacon receiver: standard deviation of a range"),
-    real_parameter!("beaconReceiverMaxRange", beacon_receiver.max_range, "m", "Beacon receiver: farthest range measured"),
-    real_parameter!("beaconReceiverDropoutProbability", beacon_receiver.dropout_probability, "", "Beacon receiver: probability that a range is lost"),
-    real_parameter!("beaconReceiverOutlierProbability", beacon_receiver.outlier_probability, "", "Beacon receiver: probability that a range comes by an echo (multipath)"),
-    real_parameter!("beaconReceiverOutlierExtra", beacon_receiver.outlier_extra, "m", "Beacon receiver: longest extra path of an echo"),
-    real_parameter!("beaconReceiverLatency", beacon_receiver.latency, "s", "Beacon receiver: time from an epoch to its ranges"),
-    count_parameter!("beaconReceiverSeed", beacon_receiver.seed, u64, ">= 0", "Beacon receiver: seed of its noise, dropouts and echoes"),
-    flag_parameter!("measuringWheelsEnabled", measuring_wheels.enabled, "The robot carries two spring-loaded, free-rolling measuring wheels with their own encoders"),
+    real_parameter!(
+        "beaconReceiverNoise",
+        beacon_receiver.noise,
+        "m",
+        "Beacon receiver: standard deviation of a range"
+    ),
+    real_parameter!(
+        "beaconReceiverMaxRange",
+        beacon_receiver.max_range,
+        "m",
+        "Beacon receiver: farthest range measured"
+    ),
+    real_parameter!(
+        "beaconReceiverDropoutProbability",
+        beacon_receiver.dropout_probability,
+        "",
+        "Beacon receiver: probability that a range is lost"
+    ),
+    real_parameter!(
+        "beaconReceiverOutlierProbability",
+        beacon_receiver.outlier_probability,
+        "",
+        "Beacon receiver: probability that a range comes by an echo (multipath)"
+    ),
+    real_parameter!(
+        "beaconReceiverOutlierExtra",
+        beacon_receiver.outlier_extra,
+        "m",
+        "Beacon receiver: longest extra path of an echo"
+    ),
+    real_parameter!(
+        "beaconReceiverLatency",
+        beacon_receiver.latency,
+        "s",
+        "Beacon receiver: time from an epoch to its ranges"
+    ),
+    count_parameter!(
+        "beaconReceiverSeed",
+        beacon_receiver.seed,
+        u64,
+        ">= 0",
+        "Beacon receiver: seed of its noise, dropouts and echoes"
+    ),
+    flag_parameter!(
+        "measuringWheelsEnabled",
+        measuring_wheels.enabled,
+        "The robot carries two spring-loaded, free-rolling measuring wheels with their own encoders"
+    ),
     real_parameter!("measuringWheelRadius", measuring_wheels.radius, "m", "Measuring wheels: radius"),
-    real_parameter!("measuringHalfTrack", measuring_wheels.half_track, "m", "Measuring wheels: distance of each from C along the axle"),
-    count_parameter!("measuringCountsPerRev", measuring_wheels.counts_per_rev, u32, "> 0", "Measuring wheels: encoder counts per wheel revolution (x4 decoding)"),
-    real_parameter!("measuringPreload", measuring_wheels.preload, "N", "Measuring wheels: the spring's preload on each"),
-    real_parameter!("measuringInertia", measuring_wheels.inertia, "kg.m2", "Measuring wheels: each wheel's spin inertia"),
-    real_parameter!("measuringBearingTorque", measuring_wheels.bearing_torque, "N.m", "Measuring wheels: each wheel's bearing drag torque"),
-    count_output!("markerCount", marker.count, "Marker readings so far: each new reading counts one up (0 before the first)"),
+    real_parameter!(
+        "measuringHalfTrack",
+        measuring_wheels.half_track,
+        "m",
+        "Measuring wheels: distance of each from C along the axle"
+    ),
+    count_parameter!(
+        "measuringCountsPerRev",
+        measuring_wheels.counts_per_rev,
+        u32,
+        "> 0",
+        "Measuring wheels: encoder counts per wheel revolution (x4 decoding)"
+    ),
+    real_parameter!(
+        "measuringPreload",
+        measuring_wheels.preload,
+        "N",
+        "Measuring wheels: the spring's preload on each"
+    ),
+    real_parameter!(
+        "measuringInertia",
+        measuring_wheels.inertia,
+        "kg.m2",
+        "Measuring wheels: each wheel's spin inertia"
+    ),
+    real_parameter!(
+        "measuringBearingTorque",
+        measuring_wheels.bearing_torque,
+        "N.m",
+        "Measuring wheels: each wheel's bearing drag torque"
+    ),
+    count_output!(
+        "markerCount",
+        marker.count,
+        "Marker readings so far: each new reading counts one up (0 before the first)"
+    ),
     count_output!("markerId", marker.id, "The id of the latest marker read"),
     real_output!("markerX", Discrete, "m", &[], marker.relative.x, "The reader's x in the latest marker's frame"),
     real_output!("markerY", Discrete, "m", &[], marker.relative.y, "The reader's y in the latest marker's frame"),
-    real_output!("markerTheta", Discrete, "rad", &[], marker.relative.theta, "The reader's heading in the latest marker's frame"),
-    real_output!("markerCapturedAt", Discrete, "s", &[], marker.captured_at, "When the latest marker reading was taken (it arrives markerReaderLatency later)"),
-    count_output!("beaconEpoch", beacons.count, "Beacon epochs so far: each new epoch counts one up (0 before the first)"),
-    real_output!("beaconCapturedAt", Discrete, "s", &[], beacons.captured_at, "When the latest epoch's pulses were sent"),
+    real_output!(
+        "markerTheta",
+        Discrete,
+        "rad",
+        &[],
+        marker.relative.theta,
+        "The reader's heading in the latest marker's frame"
+    ),
+    real_output!(
+        "markerCapturedAt",
+        Discrete,
+        "s",
+        &[],
+        marker.captured_at,
+        "When the latest marker reading was taken (it arrives markerReaderLatency later)"
+    ),
+    count_output!(
+        "beaconEpoch",
+        beacons.count,
+        "Beacon epochs so far: each new epoch counts one up (0 before the first)"
+    ),
+    real_output!(
+        "beaconCapturedAt",
+        Discrete,
+        "s",
+        &[],
+        beacons.captured_at,
+        "When the latest epoch's pulses were sent"
+    ),
     range_output!("beaconRange1", 0),
     range_output!("beaconRange2", 1),
     range_output!("beaconRange3", 2),
