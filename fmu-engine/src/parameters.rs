@@ -67,8 +67,8 @@ pub fn controller(params: &ControllerParams) -> Result<Vec<(&'static str, Value)
     if !params.beacon_map.is_empty() {
         return Err(not_carried("beacons", "AgvController"));
     }
-    // The FMU always carries eta, the gyro's scale and noises and both wheel radii; the native controller's
-    // `None` means their defaults.
+    // The FMU always carries eta, the gyro's scale and noises, both wheel radii and the fixes' noises; the
+    // native controller's `None` means their defaults.
     let (lsb_per_dps, output_rate) = params.gyro_scale();
     let geometry = params.geometry();
     let gyro_noise = params.ekf_gyro_noise();
@@ -81,6 +81,9 @@ pub fn controller(params: &ControllerParams) -> Result<Vec<(&'static str, Value)
         gyro_output_rate: Some(output_rate),
         wheel_radius_right: Some(geometry.radius_right),
         wheel_radius_left: Some(geometry.radius_left),
+        ekf_marker_position_sigma: Some(params.fix_noise().position),
+        ekf_marker_angle_sigma: Some(params.fix_noise().angle),
+        ekf_beacon_range_sigma: Some(params.range_noise().sigma),
         ..params.clone()
     };
     if params.odometry_source != agv_controller::estimator::OdometrySource::Drive {

@@ -698,15 +698,19 @@ pub static INFO: LazyLock<ModelInfo> = LazyLock::new(|| {
 
 /// Paragraphs of the documentation page.
 const DOCUMENTATION: &[&str] = &[
-    "Inputs: cumulative encoder counts of both wheels and the gyro's running sum of output words. Outputs: \
-            wheel-speed commands (eq. 4) and the controller's internals.",
+    "Inputs: cumulative encoder counts of both wheels and the gyro's running sum of output words; with the EKF, \
+            the marker reader's and the beacon receiver's readings and the measuring wheels' counts, as AgvPlant \
+            outputs them under the same names. Outputs: wheel-speed commands (eq. 4) and the controller's internals.",
+    "The map: the floor's marker grid (markerGridSpacing, 0 for none, markerGridColumns, markerGridRows, \
+            markerGridX, markerGridY) and beacons (beaconCount, beacon1X to beacon8Height), as AgvPlant's. A reading \
+            of an id not on the map, or a negative range, is ignored, and the step returns Warning with a message.",
     "The controller samples at startTime + k sampleTime. At a communication point that is a sample instant, the \
             outputs are computed from the encoder counts set at that point (direct feedthrough): a Gauss-Seidel master \
             sees no delay, a Jacobi master one communication step. Between sample instants the outputs hold. Choose \
             the communication step equal to sampleTime (or a divisor of it) so that every sample sees fresh counts.",
     "Parameters are fixed: set them before exitInitializationMode, where they are checked.",
-    "Integer codes: odometryMethod 0 Euler (eq. 13), 1 midpoint, 2 exact arc; limitMode 0 clip, 1 scale. eta1 and \
-            eta2 start at |AB| of the default poses: set them when you move the start or goal.",
+    "Integer codes: odometryMethod 0 Euler (eq. 13), 1 midpoint, 2 exact arc; limitMode 0 clip, 1 scale; \
+            odometrySource 0 drive wheels, 1 measuring wheels. eta1 and eta2 start at |AB| of the default poses: set them when you move the start or goal.",
 ];
 
 /// AgvController's state: the sampled controller, the output of its last sample and where its clock starts.

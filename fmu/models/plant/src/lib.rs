@@ -703,7 +703,12 @@ pub static INFO: LazyLock<ModelInfo> = LazyLock::new(|| {
 const DOCUMENTATION: &[&str] = &[
     "Inputs: wheel-speed setpoints (rad/s), held over each step as the paper's slave controllers hold them. \
             Outputs: cumulative encoder counts on the motor shafts, the yaw-rate gyro's running sum of output words, \
-            and the ground truth the controller cannot see.",
+            the marker reader's and the beacon receiver's latest readings, the measuring wheels' counts, and the \
+            ground truth the controller cannot see.",
+    "The floor: a rectangular grid of markers (markerGridSpacing, 0 for none, markerGridColumns, markerGridRows, \
+            markerGridX, markerGridY; ids row by row from 1, all heading along +x) and up to eight beacons \
+            (beaconCount, beacon1X to beacon8Height). Give AgvController the same values: they are its map. Each \
+            new marker reading counts markerCount up, each new epoch beaconEpoch; a beacon range of 0 is none.",
     "The gyro's parameters start at the ideal grade (no error but quantisation: 1000 LSB per deg/s at 1 kHz). An \
             MPU-6050-class part: gyroNoiseDensity 0.005, gyroTurnOnBias 1, gyroBiasInstability 0.002, \
             gyroBiasCorrelationTime 30, gyroScaleError 0.01, gyroRange 250, gyroLsbPerDps 131, gyroOutputRate 1000; an \
@@ -808,7 +813,7 @@ mod tests {
     #[test]
     fn the_documented_gyro_grades_are_the_plant_s() {
         use agv_plant::gyro::GyroGrade;
-        let text = DOCUMENTATION[1];
+        let text = DOCUMENTATION.iter().find(|p| p.contains("An MPU-6050-class part:")).unwrap();
         let numbers = |after: &str, until: &str| -> Vec<f64> {
             let start = text.find(after).unwrap() + after.len();
             let part = &text[start..start + text[start..].find(until).unwrap()];
