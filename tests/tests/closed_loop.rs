@@ -65,17 +65,8 @@ fn plant_expected(d: &GroundTruth, measured: &Measurements) -> Vec<(&'static str
     let (r, l) = (&d.wheels.right, &d.wheels.left);
     let (marker, beacons) = (&measured.marker, &measured.beacons);
     let range = |k: usize| if beacons.ranges[k].is_nan() { 0.0 } else { beacons.ranges[k] };
-    let names = [
-        "beaconRange1",
-        "beaconRange2",
-        "beaconRange3",
-        "beaconRange4",
-        "beaconRange5",
-        "beaconRange6",
-        "beaconRange7",
-        "beaconRange8",
-    ];
-    let ranges = names.into_iter().enumerate().map(|(k, name)| (name, range(k)));
+    let name = |k: usize| &*Box::leak(format!("beaconRange{}", k + 1).into_boxed_str());
+    let ranges = (0..8).map(|k| (name(k), range(k)));
     ranges
         .chain([
             ("markerCount", marker.count as f64),

@@ -202,14 +202,9 @@ fn fmpy_simulate_of_the_system_fmu_is_the_native_closed_loop() {
         let column = |name: &str| {
             header.iter().position(|h| h == name).unwrap_or_else(|| panic!("no column {name} in {header:?}"))
         };
-        let (x, y, x_est, drift) = (column("plant.x"), column("plant.y"), column("controller.xEst"), column("drift"));
-        assert_eq!(rows.len(), native.rows.len(), "FMI {version}: rows");
+        let drift = column("drift");
+        assert_native_rows(&header, &rows, &native, version);
         for (k, (row, n)) in rows.iter().zip(&native.rows).enumerate() {
-            assert_eq!(
-                [row[x], row[y], row[x_est]].map(f64::to_bits),
-                [n.truth.x, n.truth.y, n.control.estimate.x].map(f64::to_bits),
-                "FMI {version}, row {k}"
-            );
             assert_eq!(
                 row[drift].to_bits(),
                 n.truth.distance(&n.control.estimate).to_bits(),
@@ -268,19 +263,26 @@ fn fmpy_simulate_of_the_system_fmu_with_floor_markers_is_the_native_loop() {
         assert!(out.status.success(), "FMI {version}: {}", String::from_utf8_lossy(&out.stderr));
         let (header, rows) = read_csv(&csv);
         let column = |name: &str| header.iter().position(|h| h == name).unwrap();
-        let (x, y, x_est, drift) = (column("plant.x"), column("plant.y"), column("controller.xEst"), column("drift"));
-        assert_eq!(rows.len(), native.rows.len(), "FMI {version}: rows");
-        for (k, (row, n)) in rows.iter().zip(&native.rows).enumerate() {
-            assert_eq!(
-                [row[x], row[y], row[x_est]].map(f64::to_bits),
-                [n.truth.x, n.truth.y, n.control.estimate.x].map(f64::to_bits),
-                "FMI {version}, row {k}"
-            );
-        }
+        let drift = column("drift");
+        assert_native_rows(&header, &rows, &native, version);
         let readings = rows.last().unwrap()[column("plant.markerCount")];
         assert!(readings > fused as f64 * 0.9, "FMI {version}: {readings} readings, {fused} fixes natively");
         let (with_fixes, alone) = (rows.last().unwrap()[drift], agv_sim::Metrics::of(&without).final_position_drift);
         assert!(with_fixes < alone, "FMI {version}: drift {with_fixes} m with markers, {alone} m without");
         println!("FMI {version}: final drift {:.2} mm with markers, {:.2} mm without", with_fixes * 1e3, alone * 1e3);
+    }
+}
+
+/// AgvSystem's rows through fmpy (`plant.x`, `plant.y`, `controller.xEst`) are the native run's, to the bit.
+fn assert_native_rows(header: &[String], rows: &[Vec<f64>], native: &agv_sim::Run, version: &str) {
+    let column = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let (x, y, x_est) = (column("plant.x"), column("plant.y"), column("controller.xEst"));
+    assert_eq!(rows.len(), native.rows.len(), "FMI {version}: rows");
+    for (k, (row, n)) in rows.iter().zip(&native.rows).enumerate() {
+        assert_eq!(
+            [row[x], row[y], row[x_est]].map(f64::to_bits),
+            [n.truth.x, n.truth.y, n.control.estimate.x].map(f64::to_bits),
+            "FMI {version}, row {k}"
+        );
     }
 }
