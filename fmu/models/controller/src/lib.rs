@@ -710,7 +710,8 @@ const DOCUMENTATION: &[&str] = &[
             the communication step equal to sampleTime (or a divisor of it) so that every sample sees fresh counts.",
     "Parameters are fixed: set them before exitInitializationMode, where they are checked.",
     "Integer codes: odometryMethod 0 Euler (eq. 13), 1 midpoint, 2 exact arc; limitMode 0 clip, 1 scale; \
-            odometrySource 0 drive wheels, 1 measuring wheels. eta1 and eta2 start at |AB| of the default poses: set them when you move the start or goal.",
+            odometrySource 0 drive wheels, 1 measuring wheels. eta1 and eta2 start at |AB| of the default poses: set \
+            them when you move the start or goal.",
 ];
 
 /// AgvController's state: the sampled controller, the output of its last sample and where its clock starts.
