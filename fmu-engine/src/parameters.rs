@@ -3,9 +3,11 @@
 //! that sets a field the FMU does not expose is refused rather than run with the FMU's default.
 
 use agv_controller::ControllerParams;
+use agv_core::marker::MAX_BEACONS;
 use agv_core::ParamError;
 use agv_fmi::row::{Binding, Row};
 use agv_fmi::variable::Value;
+use agv_fmu_floor::FloorLayout;
 use agv_plant::gyro::{GyroGrade, GyroParams};
 use agv_plant::PhysicsParams;
 use serde::Serialize;
@@ -62,10 +64,7 @@ pub fn controller(params: &ControllerParams) -> Result<Vec<(&'static str, Value)
         return Err(not_carried("mission", "AgvController"));
     }
     if !params.marker_map.is_empty() {
-        return Err(not_carried("markers", "AgvController"));
-    }
-    if !params.beacon_map.is_empty() {
-        return Err(not_carried("beacons", "AgvController"));
+        return Err(markers_not_carried());
     }
     // The FMU always carries eta, the gyro's scale and noises, both wheel radii and the fixes' noises; the
     // native controller's `None` means their defaults.
@@ -86,20 +85,28 @@ pub fn controller(params: &ControllerParams) -> Result<Vec<(&'static str, Value)
         ekf_beacon_range_sigma: Some(params.range_noise().sigma),
         ..params.clone()
     };
-    if params.odometry_source != agv_controller::estimator::OdometrySource::Drive {
-        return Err(not_passed("controller.odometry_source"));
-    }
-    let setup = agv_fmu_controller_model::ControllerSetup { params: params.clone(), ..Default::default() };
+    let setup = agv_fmu_controller_model::ControllerSetup { params: params.clone(), floor: floor(&params.beacon_map)? };
     values(&agv_fmu_controller_model::ROWS, &setup, &expected, |s| s.params, "controller", "AgvController")
 }
 
-/// The refusal of a scenario's `key` that the fmu engine does not carry between the FMUs: the readings of
-/// the markers, the beacons and the measuring wheels, which the FMUs have but the engine does not pass yet.
-fn not_passed(key: &str) -> ParamError {
+/// The floor both FMUs take for the scenario's `beacons` (markers go as a list or along the route, which the
+/// FMUs' grid cannot hold, and are refused before).
+fn floor(beacons: &[agv_core::marker::Beacon]) -> Result<FloorLayout, ParamError> {
+    let mut floor = FloorLayout { beacon_count: beacons.len() as u32, ..FloorLayout::default() };
+    let slots = floor
+        .beacons
+        .get_mut(..beacons.len())
+        .ok_or_else(|| ParamError::new("beacons", format!("at most {MAX_BEACONS} beacons go through the FMUs")))?;
+    slots.copy_from_slice(beacons);
+    Ok(floor)
+}
+
+/// The refusal of a scenario's markers: the FMUs take a rectangular grid, not a list or a route's grid.
+fn markers_not_carried() -> ParamError {
     ParamError::new(
-        key,
-        "the fmu engine (--engine fmu) does not pass the marker, beacon and measuring-wheel readings between the \
-        FMUs yet: run it natively, or co-simulate AgvSystem or the SSP",
+        "markers",
+        "a list of markers or a grid along the route cannot go through the FMUs (--engine fmu), which take a \
+        rectangular floor grid (markerGrid*): run it natively",
     )
 }
 
@@ -130,19 +137,14 @@ fn gyro_as_carried(gyro: &GyroParams) -> GyroParams {
 pub fn plant(params: &PhysicsParams) -> Result<Vec<(&'static str, Value)>, ParamError> {
     use agv_fmu_plant_model::{without_empty_zone, ROWS};
     if !params.markers.is_empty() {
-        return Err(not_carried("markers", "AgvPlant"));
-    }
-    for (enabled, key) in [
-        (params.marker_reader.enabled, "physics_plant.marker_reader.enabled"),
-        (params.beacon_receiver.enabled, "physics_plant.beacon_receiver.enabled"),
-        (params.measuring_wheels.enabled, "physics_plant.measuring_wheels.enabled"),
-    ] {
-        if enabled {
-            return Err(not_passed(key));
-        }
+        return Err(markers_not_carried());
     }
     let expected = PhysicsParams { gyro: gyro_as_carried(&params.gyro), ..params.clone() };
-    let setup = agv_fmu_plant_model::PlantSetup { physics: params.clone(), ..Default::default() };
+    let setup = agv_fmu_plant_model::PlantSetup {
+        physics: params.clone(),
+        floor: floor(&params.beacons)?,
+        ..Default::default()
+    };
     values(&ROWS, &setup, &expected, |s| without_empty_zone(s.physics), "physics_plant", "AgvPlant")
 }
 
@@ -164,17 +166,18 @@ mod tests {
         assert_eq!(controller(&ControllerParams { mission, ..Default::default() }).unwrap_err().name, "mission");
         let marker_map = vec![agv_core::marker::Marker::default()];
         assert_eq!(controller(&ControllerParams { marker_map, ..Default::default() }).unwrap_err().name, "markers");
-        let mut p = PhysicsParams::default();
-        p.marker_reader.enabled = true;
-        assert_eq!(plant(&p).unwrap_err().name, "physics_plant.marker_reader.enabled");
+        // Beacons travel as the floor's slots, the readers' and wheels' parameters as themselves.
         let mut p = PhysicsParams::default();
         p.measuring_wheels.enabled = true;
-        assert!(plant(&p).unwrap_err().reason.contains("does not pass"));
-        let c = ControllerParams {
-            odometry_source: agv_controller::estimator::OdometrySource::Measuring,
-            ..Default::default()
-        };
-        assert_eq!(controller(&c).unwrap_err().name, "controller.odometry_source");
+        p.beacon_receiver.enabled = true;
+        p.beacons = vec![agv_core::marker::Beacon { x: 1.0, y: 2.0, height: 2.5 }];
+        let values = plant(&p).unwrap();
+        assert!(
+            values.contains(&("beaconCount", Value::Integer(1))) && values.contains(&("beacon1Y", Value::Real(2.0)))
+        );
+        assert!(values.contains(&("measuringWheelsEnabled", Value::Boolean(true))));
+        p.beacons = vec![agv_core::marker::Beacon::default(); 9];
+        assert_eq!(plant(&p).unwrap_err().name, "beacons");
         let mut p = PhysicsParams::default();
         p.body.mass = 31.0;
         let values = plant(&p).unwrap();

@@ -12,9 +12,8 @@ use agv_controller::{ControlOutput, SampledController};
 use agv_core::counts::Measurements;
 use agv_core::kinematics::WheelSpeeds;
 use agv_fmi::row::{Binding, Row};
-use agv_fmi::variable::Value;
+use agv_fmi::variable::{Value, VarType};
 use agv_fmu_plant_model::PlantOutputs;
-use agv_plant::physics::GroundTruth;
 use agv_sim::closed_loop::{LoopController, LoopPlant, Observation, StepError};
 
 /// The outputs of `rows` that the FMU has, with the kind it has them in, and their setters.
@@ -87,14 +86,34 @@ pub fn find(variables: &Variables, name: &str, kind: Kind, model: &str) -> Resul
     }
 }
 
+/// The controller FMU's inputs that AgvController's table reads from the readings, where the FMU has them with
+/// the type of the table (another controller FMU may have only the encoders, or the gyro too).
+fn sensor_inputs(variables: &Variables) -> Vec<(u32, Kind, agv_fmi::row::Get<Measurements>)> {
+    agv_fmu_controller_model::ROWS
+        .iter()
+        .filter_map(|row| {
+            let Binding::Input { get, .. } = row.binding else { return None };
+            let kind = match row.ty {
+                VarType::Real => Kind::Real,
+                VarType::Integer => Kind::Integer,
+                VarType::Boolean => Kind::Boolean,
+            };
+            match variables.get(row.name) {
+                Some(&(vr, k)) if k == kind => Some((vr, kind, get)),
+                _ => None,
+            }
+        })
+        .collect()
+}
+
 /// A controller FMU in the closed loop.
 pub struct FmuController {
     slave: Slave,
     observer: SampledController,
     readback: Readback<ControlOutput>,
-    counts: [u32; 2],
-    /// The gyro input, if the FMU has one.
-    gyro: Option<u32>,
+    /// The readings' inputs beyond the encoders' the FMU has, by AgvController's rows: value reference, kind,
+    /// and how the row reads the value from the readings.
+    sensors: Vec<(u32, Kind, agv_fmi::row::Get<Measurements>)>,
     /// The FMU outputs its limit flag.
     tells_limits: bool,
     /// The FMU outputs its speed and turn rate.
@@ -106,10 +125,10 @@ impl FmuController {
     /// Wraps an initialised `slave`; `observer` is this project's controller with the scenario's parameters.
     pub fn new(slave: Slave, observer: SampledController, variables: &Variables) -> Result<Self, FmuError> {
         let model = "controller FMU";
-        let counts = [
-            find(variables, "encoderLeft", Kind::Integer, model)?,
-            find(variables, "encoderRight", Kind::Integer, model)?,
-        ];
+        for name in ["encoderLeft", "encoderRight"] {
+            find(variables, name, Kind::Integer, model)?;
+        }
+        let sensors = sensor_inputs(variables);
         for name in ["wheelSpeedRightCmd", "wheelSpeedLeftCmd"] {
             find(variables, name, Kind::Real, model)?;
         }
@@ -117,16 +136,18 @@ impl FmuController {
         let present = |name: &str| variables.get(name).is_some_and(|(vr, _)| readback.has(*vr));
         let (tells_limits, tells_velocity) = (present("limitActive"), present("vCmd") && present("wCmd"));
         let time = observer.next_sample_time();
-        let gyro = find(variables, "gyroCounts", Kind::Integer, model).ok();
-        Ok(FmuController { slave, observer, readback, counts, gyro, tells_limits, tells_velocity, time })
+        Ok(FmuController { slave, observer, readback, sensors, tells_limits, tells_velocity, time })
     }
 
     /// The FMU's outputs for `measured` on top of what the observer computes.
     fn outputs(&mut self, measured: Measurements, observed: ControlOutput) -> Result<ControlOutput, FmuError> {
-        let counts = measured.encoders;
-        self.slave.set_integer(&self.counts, &[counts.left, counts.right])?;
-        if let Some(gyro) = self.gyro {
-            self.slave.set_integer(&[gyro], &[measured.gyro])?;
+        for (vr, kind, get) in &self.sensors {
+            match (kind, get(&measured)) {
+                (Kind::Integer, Value::Integer(v)) => self.slave.set_integer(&[*vr], &[v])?,
+                (Kind::Real, Value::Real(v)) => self.slave.set_real(&[*vr], &[v])?,
+                (Kind::Boolean, Value::Boolean(v)) => self.slave.set_boolean(&[*vr], &[v])?,
+                _ => unreachable!("sensor_inputs keeps the inputs of the rows' own type"),
+            }
         }
         let mut out = observed;
         if !self.tells_limits {
@@ -187,10 +208,10 @@ impl FmuPlant {
 }
 
 impl FmuPlant {
-    fn read_truth(&mut self) -> Result<GroundTruth, FmuError> {
+    fn read_shown(&mut self) -> Result<PlantOutputs, FmuError> {
         let mut shown = PlantOutputs::default();
         self.readback.read(&mut self.slave, &mut shown)?;
-        Ok(shown.truth)
+        Ok(shown)
     }
 
     fn step(&mut self, dt: f64, commands: WheelSpeeds) -> Result<(), FmuError> {
@@ -203,8 +224,16 @@ impl FmuPlant {
 
 impl LoopPlant for FmuPlant {
     fn observe(&mut self) -> Result<Observation, StepError> {
-        let truth = self.read_truth().map_err(|e| StepError::Plant(e.into()))?;
-        Ok((truth.pose, Measurements { encoders: truth.encoders, gyro: truth.gyro, ..Default::default() }, Some(truth)))
+        let shown = self.read_shown().map_err(|e| StepError::Plant(e.into()))?;
+        let truth = shown.truth;
+        let measured = Measurements {
+            encoders: truth.encoders,
+            gyro: truth.gyro,
+            marker: shown.marker,
+            beacons: shown.beacons,
+            measuring: truth.measuring,
+        };
+        Ok((truth.pose, measured, Some(truth)))
     }
 
     fn advance(&mut self, dt: f64, commands: WheelSpeeds) -> Result<(), StepError> {

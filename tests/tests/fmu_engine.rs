@@ -119,6 +119,39 @@ fn the_fmu_engine_runs_the_speed_profile_the_ramp_and_the_brush_tyre_as_native()
     }
 }
 
+/// The EKF on the measuring wheels with two ceiling beacons: the readings pass between the FMUs as natively.
+const FIXES_SPEC: &str = r#"
+[base]
+plant = "physics"
+stop_time = 20.0
+controller.estimator = "ekf"
+controller.odometry_source = "measuring"
+physics_plant.measuring_wheels.enabled = true
+physics_plant.beacon_receiver.enabled = true
+beacons = [{ x = 0.0, y = 2.0, height = 2.5 }, { x = 2.0, y = 0.0, height = 2.5 }]
+[axes]
+"physics_plant.body.payload_mass" = { values = [0.0, 30.0] }
+"#;
+
+#[test]
+fn the_fmu_engine_passes_the_beacons_and_the_measuring_wheels_as_native() {
+    let native = cases_without_hashes(&matrix("engine-fixes-native", FIXES_SPEC, EngineChoice::Native).unwrap());
+    assert_eq!(native.len(), 3, "{native:?}");
+    let header: Vec<&str> = native[0].split(',').collect();
+    let ranges = header.iter().position(|h| *h == "range_updates").unwrap();
+    for line in &native[1..] {
+        assert!(line.contains(",ok,"), "{line}");
+        let fused: f64 = line.split(',').nth(ranges).unwrap().parse().unwrap();
+        assert!(fused > 50.0, "{fused} range updates: {line}");
+    }
+    for version in [2, 3] {
+        let fmu = cases_without_hashes(
+            &matrix(&format!("engine-fixes-fmu{version}"), FIXES_SPEC, fmu(version, None)).unwrap(),
+        );
+        assert_eq!(fmu, native, "FMI {version}");
+    }
+}
+
 #[test]
 fn the_fmu_engine_logs_the_ekf_consistency_as_native() {
     // The EKF's innovation and its whole pose covariance are FMU outputs: the kept trajectory, with its NIS and
