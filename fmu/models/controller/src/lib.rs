@@ -19,7 +19,7 @@ use agv_fmi::model::{Model, ModelInfo, StepTooLong};
 use agv_fmi::row::Row;
 use agv_fmi::variable::{Value, VarType, Variability};
 use agv_fmi::{count_parameter, option_parameter, optional_parameter, real_output, real_parameter};
-use agv_fmu_floor::{floor_rows, FloorLayout, FLOOR_ROW_COUNT};
+use agv_fmu_floor::{floor_rows, range_or_zero, zero_as_none, FloorLayout, FLOOR_ROW_COUNT};
 use std::ops::{Deref, DerefMut};
 use std::sync::LazyLock;
 
@@ -166,8 +166,8 @@ macro_rules! range_input {
             VarType::Real,
             "m",
             concat!("The range to beacon ", $slot, " + 1 at the latest epoch, 0 for none: AgvPlant's of that name"),
-            &|c| Value::Real(if c.beacons.ranges[$slot].is_nan() { 0.0 } else { c.beacons.ranges[$slot] }),
-            &|c, v| c.beacons.ranges[$slot] = if v.real() == 0.0 { f64::NAN } else { v.real() },
+            &|c| Value::Real(range_or_zero(c.beacons.ranges[$slot])),
+            &|c, v| c.beacons.ranges[$slot] = zero_as_none(v.real()),
         )
     };
 }

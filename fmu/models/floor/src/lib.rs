@@ -103,6 +103,25 @@ impl FloorLayout {
     }
 }
 
+/// A beacon range as the FMUs carry it: 0 for none (NaN in the plant and the controller), as FMI outputs stay
+/// finite.
+pub fn range_or_zero(range: f64) -> f64 {
+    if range.is_nan() {
+        0.0
+    } else {
+        range
+    }
+}
+
+/// A beacon range as the FMUs carry it, back: none (NaN) for 0.
+pub fn zero_as_none(range: f64) -> f64 {
+    if range == 0.0 {
+        f64::NAN
+    } else {
+        range
+    }
+}
+
 /// A Real parameter of beacon slot `$slot` (from 0), field `$field`, in a table whose parameters have a
 /// `floor: FloorLayout`.
 #[doc(hidden)]

@@ -10,7 +10,7 @@ use agv_fmi::model::{Model, ModelInfo, StepTooLong};
 use agv_fmi::row::Row;
 use agv_fmi::variable::{Value, VarType, Variability};
 use agv_fmi::{count_parameter, option_parameter, optional_parameter, real_output, real_parameter};
-use agv_fmu_floor::{floor_rows, FloorLayout, FLOOR_ROW_COUNT};
+use agv_fmu_floor::{floor_rows, range_or_zero, zero_as_none, FloorLayout, FLOOR_ROW_COUNT};
 use agv_plant::physics::params::{FrictionZone, TireModel, ZoneShape};
 use agv_plant::physics::{GroundTruth, StateError};
 use agv_plant::{PhysicsParams, PhysicsPlant, Plant};
@@ -207,24 +207,6 @@ macro_rules! range_output {
             Some(&|o, v| o.beacons.ranges[$slot] = zero_as_none(v.real())),
         )
     };
-}
-
-/// A range as an output: 0 for none (NaN in the plant), as FMI outputs stay finite.
-pub fn range_or_zero(range: f64) -> f64 {
-    if range.is_nan() {
-        0.0
-    } else {
-        range
-    }
-}
-
-/// An output's or input's range: none (NaN) for 0.
-pub fn zero_as_none(range: f64) -> f64 {
-    if range == 0.0 {
-        f64::NAN
-    } else {
-        range
-    }
 }
 
 /// A row of AgvPlant's table.
