@@ -5,6 +5,7 @@ use crate::exit::Failure;
 use crate::matrix::load_engine;
 use agv_matrix::remote::LineSource;
 use agv_tune::search::Workers;
+use agv_tune::summary::Progress;
 use agv_tune::{files, Evaluation, TuneError, TuneSpec};
 
 /// Reads the spec, tunes, writes tune.json, tuned.toml, report.html and convergence.png.
@@ -13,13 +14,8 @@ pub fn tune(args: &TuneArgs) -> Result<(), Failure> {
     let mut spec = TuneSpec::from_toml(&text).map_err(|e| Failure::input(format!("{}: {e}", args.spec.display())))?;
     spec.budget = args.budget.map_or(spec.budget, |b| b as usize);
     let engine = load_engine(&args.engine, &spec.matrix.controller_fmu)?;
-    let mut best = f64::INFINITY;
-    let mut count = 0;
-    let mut on_evaluation = |e: &Evaluation| {
-        count += 1;
-        best = best.min(e.objective);
-        eprintln!("{}", e.progress_line(count, spec.budget, best));
-    };
+    let mut progress = Progress::new(spec.budget);
+    let mut on_evaluation = |e: &Evaluation| eprintln!("{}", progress.line(e));
     let failed = |e: TuneError| if e.is_input() { Failure::input(e.to_string()) } else { Failure::run(e.to_string()) };
     let remote = args.remote.then(|| LineSource::new(std::io::stdout(), std::io::BufReader::new(std::io::stdin())));
     let workers = Workers { engine: engine.as_ref(), jobs: args.jobs, remote: remote.as_ref().map(|r| r as _) };

@@ -83,6 +83,8 @@ pub struct MarkerReader {
     next_frame: u64,
     /// The marker in view at the last frame, if any (index into `markers`).
     in_view: Option<usize>,
+    /// When the frame that began the current (or last) pass was taken (s).
+    pass_start: f64,
     /// Readings taken but not yet delivered: (time it reaches the controller, reading).
     pending: VecDeque<(f64, MarkerReading)>,
     /// The latest delivered reading.
@@ -98,6 +100,7 @@ impl MarkerReader {
             rng: ChaCha8Rng::seed_from_u64(params.seed),
             next_frame: 0,
             in_view: None,
+            pass_start: f64::NEG_INFINITY,
             pending: VecDeque::new(),
             latest: MarkerReading::default(),
         }
@@ -106,6 +109,13 @@ impl MarkerReader {
     /// The latest reading delivered.
     pub fn reading(&self) -> MarkerReading {
         self.latest
+    }
+
+    /// Whether the latest reading is of the marker in the window now, as a reader's "code valid" bit: true from
+    /// the reading's delivery until the last frame that sees the marker, false while a pass's reading is on its
+    /// way, for a missed pass, and between markers (the latest reading is then held).
+    pub fn valid(&self) -> bool {
+        self.in_view.is_some() && self.latest.count > 0 && self.latest.captured_at >= self.pass_start
     }
 
     /// Takes every frame due by `time` (s) with the reader at `pose` (its pose at the step's end: a frame is
@@ -137,6 +147,9 @@ impl MarkerReader {
         });
         let new_pass = seen.is_some() && seen != self.in_view;
         self.in_view = seen;
+        if new_pass {
+            self.pass_start = time;
+        }
         let Some(index) = seen.filter(|_| new_pass) else { return };
         // Every pass draws the miss and the three noises, so each seed gives one sequence whatever the settings.
         let missed = self.rng.random::<f64>() < self.params.miss_probability;
@@ -212,6 +225,32 @@ mod tests {
         // A reader that misses every pass reads nothing; a disabled one neither.
         assert!(drive(&mut reader(MarkerReaderParams { miss_probability: 1.0, ..exact })).is_empty());
         assert!(drive(&mut reader(MarkerReaderParams::default())).is_empty());
+    }
+
+    /// Valid from the reading's delivery while the marker stays in the window (0.95 to 1.05 m at 0.2 m/s),
+    /// never for a missed pass.
+    #[test]
+    fn the_reading_is_valid_while_its_marker_is_in_view() {
+        let valid_span = |params: MarkerReaderParams| {
+            let mut r = reader(params);
+            let valid: Vec<f64> = (1..=10_000)
+                .map(|k| k as f64 * 1e-3)
+                .filter(|&t| {
+                    r.advance(t, &Pose::new(0.2 * t, 0.003, 0.0));
+                    r.valid()
+                })
+                .collect();
+            (valid.first().copied(), valid.last().copied(), valid.len())
+        };
+        let read = MarkerReaderParams { enabled: true, ..Default::default() };
+        let (first, last, count) = valid_span(read.clone());
+        let (first, last) = (first.unwrap(), last.unwrap());
+        // The first frame in view is within a frame period after 4.75 s, then 20 ms of latency; the last frame
+        // in view is within a period before 5.25 s, and the flag holds until the frame after it.
+        assert!(first > 4.75 + 0.02 - 1e-9 && first < 4.75 + 0.02 + 1.0 / 30.0 + 1e-3, "valid from {first}");
+        assert!(last > 5.25 - 1.0 / 30.0 && last < 5.25 + 1.0 / 30.0, "valid until {last}");
+        assert_eq!(count as f64, ((last - first) / 1e-3).round() + 1.0, "valid throughout");
+        assert_eq!(valid_span(MarkerReaderParams { miss_probability: 1.0, ..read }), (None, None, 0));
     }
 
     #[test]

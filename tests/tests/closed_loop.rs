@@ -113,6 +113,7 @@ fn truth_expected(
         ("voltageLeft", l.voltage),
         ("castorAngle", d.castor_angle),
         ("gyroCounts", d.gyro as f64),
+        ("markerValid", d.marker_valid as u8 as f64),
     ]
 }
 

@@ -257,7 +257,8 @@ fn fmpy_simulate_of_the_system_fmu_with_floor_markers_is_the_native_loop() {
             args.extend([name.as_str(), value]);
         }
         args.extend(["--stop-time", &stop, "--output-interval", "0.1", "--output-variables"]);
-        args.extend(["plant.x", "plant.y", "plant.markerCount", "controller.xEst", "drift"]);
+        args.extend(["plant.x", "plant.y", "plant.markerCount", "plant.markerId", "plant.markerValid"]);
+        args.extend(["controller.xEst", "drift"]);
         args.extend(["--output-file", csv.to_str().unwrap()]);
         let out = fmpy(&args);
         assert!(out.status.success(), "FMI {version}: {}", String::from_utf8_lossy(&out.stderr));
@@ -267,10 +268,30 @@ fn fmpy_simulate_of_the_system_fmu_with_floor_markers_is_the_native_loop() {
         assert_native_rows(&header, &rows, &native, version);
         let readings = rows.last().unwrap()[column("plant.markerCount")];
         assert!(readings > fused as f64 * 0.9, "FMI {version}: {readings} readings, {fused} fixes natively");
+        assert_valid_in_view(&header, &rows, &grid, version);
         let (with_fixes, alone) = (rows.last().unwrap()[drift], agv_sim::Metrics::of(&without).final_position_drift);
         assert!(with_fixes < alone, "FMI {version}: drift {with_fixes} m with markers, {alone} m without");
         println!("FMI {version}: final drift {:.2} mm with markers, {:.2} mm without", with_fixes * 1e3, alone * 1e3);
     }
+}
+
+/// Where `markerValid` is set, the marker of the latest reading (`markerId` on `grid`) lies in the reader's
+/// 0.1 m window about the robot's true position; and it is set on most rows of a floor of markers 0.1 m apart.
+fn assert_valid_in_view(header: &[String], rows: &[Vec<f64>], grid: &agv_fmu_floor::FloorGrid, version: &str) {
+    let column = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let (x, y, id, valid) =
+        (column("plant.x"), column("plant.y"), column("plant.markerId"), column("plant.markerValid"));
+    let markers = grid.markers();
+    let mut set = 0;
+    for row in rows.iter().filter(|row| row[valid] == 1.0) {
+        set += 1;
+        let marker = markers.iter().find(|m| f64::from(m.id) == row[id]).expect("a marker of the grid");
+        // Half the window's diagonal, and 2 mm more: the flag falls at the first frame (30 a second) without the
+        // marker, up to 1.7 mm further at 0.05 m/s.
+        let off = (marker.x - row[x]).hypot(marker.y - row[y]);
+        assert!(off <= 0.05 * 2f64.sqrt() + 2e-3, "FMI {version}: valid {off} m from marker {}", row[id]);
+    }
+    assert!(set * 2 > rows.len(), "FMI {version}: markerValid on {set} of {} rows", rows.len());
 }
 
 /// AgvSystem's rows through fmpy (`plant.x`, `plant.y`, `controller.xEst`) are the native run's, to the bit.

@@ -2,6 +2,31 @@
 
 use crate::search::{Evaluation, TuneReport};
 
+/// A search's progress as `agv tune` tells it: a line per evaluation, with the best objective so far among the
+/// evaluations of every case (a raced point's objective is the bound that dropped it, not a result).
+#[derive(Debug)]
+pub struct Progress {
+    count: usize,
+    budget: usize,
+    best: f64,
+}
+
+impl Progress {
+    /// Before the first of `budget` evaluations.
+    pub fn new(budget: usize) -> Self {
+        Progress { count: 0, budget, best: f64::INFINITY }
+    }
+
+    /// Counts `evaluation`, and gives its line.
+    pub fn line(&mut self, evaluation: &Evaluation) -> String {
+        self.count += 1;
+        if !evaluation.raced {
+            self.best = self.best.min(evaluation.objective);
+        }
+        evaluation.progress_line(self.count, self.budget, self.best)
+    }
+}
+
 impl Evaluation {
     /// The progress line of evaluation `count` of `budget`, with the best objective so far.
     pub fn progress_line(&self, count: usize, budget: usize, best: f64) -> String {
@@ -35,5 +60,33 @@ impl TuneReport {
             ));
         }
         lines
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn evaluation(objective: f64, raced: bool) -> Evaluation {
+        Evaluation {
+            point: vec![("controller.k2".to_string(), 100.0)],
+            cases: if raced { 13 } else { 100 },
+            pass_rate: 1.0 - objective,
+            worst_final_goal_distance: 0.01,
+            worst_mission_time: 44.1,
+            objective,
+            raced,
+        }
+    }
+
+    /// A raced point's bound, lower than every full evaluation's objective, is not shown as the best.
+    #[test]
+    fn the_best_so_far_is_of_full_evaluations_only() {
+        let mut progress = Progress::new(3);
+        assert!(progress.line(&evaluation(0.05, false)).ends_with("best objective 0.050000"));
+        let raced = progress.line(&evaluation(0.03, true));
+        assert!(raced.starts_with("agv tune: evaluation 2/3: pass 97.0 %"), "{raced}");
+        assert!(raced.ends_with("best objective 0.050000"), "{raced}");
+        assert!(progress.line(&evaluation(0.04, false)).ends_with("best objective 0.040000"));
     }
 }

@@ -70,9 +70,42 @@ fn shipped(path: &str, generated: &[u8], mode: Shipped) -> Result<Option<PathBuf
     if mode == Shipped::Check {
         return Ok(Some(path));
     }
+    if let Ok(old) = std::fs::read_to_string(&path) {
+        let moved = moved_references(&old, &String::from_utf8_lossy(generated));
+        if !moved.is_empty() {
+            return Err(format!(
+                "{}: the table moves or drops value references, which would rewire every SSP file, OSP structure and \
+                 script that names them: {}; append new rows at the end of their table instead (to renumber on \
+                 purpose, delete the file and bless again)",
+                path.display(),
+                moved.join(", ")
+            ));
+        }
+    }
     std::fs::write(&path, generated).map_err(|e| format!("{}: {e}", path.display()))?;
     eprintln!("xtask: blessed {} (commit it)", path.display());
     Ok(None)
+}
+
+/// The variables of model description `old` whose value reference `new` changes or lacks, as "name: 12 -> 13"
+/// (or "name: 12 -> none"). Other files have no variables, so nothing moves in them.
+fn moved_references(old: &str, new: &str) -> Vec<String> {
+    let references = |xml: &str| -> Vec<(String, String)> {
+        xml.split(" name=\"")
+            .skip(1)
+            .filter_map(|rest| {
+                let (name, rest) = rest.split_once('"')?;
+                let vr = rest.strip_prefix(" valueReference=\"")?.split_once('"')?.0;
+                Some((name.to_string(), vr.to_string()))
+            })
+            .collect()
+    };
+    let now: std::collections::HashMap<String, String> = references(new).into_iter().collect();
+    references(old)
+        .into_iter()
+        .filter(|(name, vr)| now.get(name) != Some(vr))
+        .map(|(name, vr)| format!("{name}: {vr} -> {}", now.get(&name).map_or("none", String::as_str)))
+        .collect()
 }
 
 /// The target triple with the glibc version cargo-zigbuild links against.
@@ -183,4 +216,21 @@ fn write_ssp(target: &Path, files: &Path) -> Result<(), String> {
     write_fmu(&ssp, &entries)?;
     eprintln!("xtask: wrote {}", ssp.display());
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::moved_references;
+
+    #[test]
+    fn a_bless_may_append_variables_but_not_move_them() {
+        let old = r#"<ScalarVariable name="a" valueReference="0" causality="output"/>
+            <Float64 name="b" valueReference="1"/><Unit name="m">"#;
+        let appended = format!("{old}<Boolean name=\"c\" valueReference=\"2\"/>");
+        assert!(moved_references(old, &appended).is_empty());
+        let inserted = r#"<ScalarVariable name="c" valueReference="0"/><ScalarVariable name="a" valueReference="1"/>
+            <Float64 name="b" valueReference="2"/>"#;
+        assert_eq!(moved_references(old, inserted), vec!["a: 0 -> 1", "b: 1 -> 2"]);
+        assert_eq!(moved_references(old, r#"<Float64 name="b" valueReference="1"/>"#), vec!["a: 0 -> none"]);
+    }
 }

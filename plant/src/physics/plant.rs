@@ -570,6 +570,7 @@ impl PhysicsPlant {
             self.measuring.advance(wheels, (&self.params.tire, floor), motion, dt);
             self.truth.measuring = self.measuring.counts(wheels);
         }
+        self.truth.marker_valid = self.marker_reader.valid();
     }
 
     /// True wheel radii (m).

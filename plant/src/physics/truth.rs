@@ -74,4 +74,8 @@ pub struct GroundTruth {
     /// The measuring wheels' cumulative encoder counts (zero without them).
     #[serde(default)]
     pub measuring: EncoderCounts,
+    /// The marker reader's "code valid" bit: its latest reading is of the marker in its window now (false
+    /// without a reader; see [`crate::marker_reader::MarkerReader::valid`]).
+    #[serde(default)]
+    pub marker_valid: bool,
 }

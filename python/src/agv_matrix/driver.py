@@ -64,9 +64,26 @@ def worker_version():
         return f"no working agv ({e})"
 
 
+_VERSIONS = {}
+
+
+def known_worker_version():
+    """`worker_version()`, asked once per binary: remembered by the file's path, size and modification time, so
+    that a chunk's check costs a stat rather than a process while the same `agv` stays installed."""
+    try:
+        path = agv_path()
+        stat = os.stat(path)
+    except (DriverError, OSError):
+        return worker_version()
+    key = (path, stat.st_size, stat.st_mtime_ns)
+    if key not in _VERSIONS:
+        _VERSIONS[key] = worker_version()
+    return _VERSIONS[key]
+
+
 def run_chunk(lines, expected_version):
     """Runs case lines through `agv matrix run` on a worker; returns its ledger lines."""
-    found = worker_version()
+    found = known_worker_version()
     if found != expected_version:
         raise DriverError(f"this worker runs {found}, the driver {expected_version}", 2)
     done = subprocess.run(

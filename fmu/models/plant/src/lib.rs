@@ -410,6 +410,17 @@ static SENSORS: &[PlantRow] = &[
     range_output!("beaconRange8", 7),
     count_output!("measuringLeft", measuring.left, "Cumulative left measuring-wheel encoder count (wraps around)"),
     count_output!("measuringRight", measuring.right, "Cumulative right measuring-wheel encoder count (wraps around)"),
+    Row::output(
+        "markerValid",
+        VarType::Boolean,
+        Variability::Discrete,
+        "",
+        &[],
+        "The reader's code-valid bit: true while the marker of the latest reading is in the window (from the \
+        reading's arrival), false for a missed pass and between markers, where the latest reading is held",
+        &|o| Value::Boolean(o.marker_valid),
+        None,
+    ),
 ];
 
 /// The rows of earlier releases, whose value references stay.

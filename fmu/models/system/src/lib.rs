@@ -100,10 +100,17 @@ fn part<P: 'static, I: 'static, O: 'static>(
         .collect()
 }
 
-/// The table: the controller's rows, the plant's, then the loop's own outputs.
-static ROWS: LazyLock<Vec<SystemRow>> = LazyLock::new(|| {
+/// The parts' table lengths (AgvController's rows, AgvPlant's) at each release that grew them. AgvSystem's table
+/// is the first release's rows of both parts, the loop's own outputs, then each later release's new rows: so its
+/// value references are only ever appended as its parts grow, as theirs are. Rows past the last entry go at the
+/// end, the controller's before the plant's; record the lengths here when a part has grown, before the other
+/// does (`cargo xtask fmu --bless` refuses a description that moves a variable).
+const RELEASES: &[(usize, usize)] = &[(149, 152)];
+
+/// The rows `controller` of AgvController's table and `plant` of AgvPlant's, as AgvSystem's.
+fn parts(controller: std::ops::Range<usize>, plant: std::ops::Range<usize>) -> Vec<SystemRow> {
     let mut rows = part(
-        &CONTROLLER_ROWS,
+        &CONTROLLER_ROWS[controller],
         "controller",
         "controller",
         |s| &s.controller,
@@ -112,7 +119,7 @@ static ROWS: LazyLock<Vec<SystemRow>> = LazyLock::new(|| {
         |o| &mut o.control,
     );
     rows.extend(part(
-        &PLANT_ROWS,
+        &PLANT_ROWS[plant],
         "plant",
         "physics_plant",
         |s| &s.plant,
@@ -120,10 +127,28 @@ static ROWS: LazyLock<Vec<SystemRow>> = LazyLock::new(|| {
         |o| &o.plant,
         |o| &mut o.plant,
     ));
+    rows
+}
+
+/// The table: the parts' rows of the first release, the loop's own outputs, then the parts' rows of each
+/// later release ([`RELEASES`]).
+static ROWS: LazyLock<Vec<SystemRow>> = LazyLock::new(|| {
+    let (controller, plant) = RELEASES[0];
+    let mut rows = parts(0..controller, 0..plant);
+    rows.extend(own_outputs());
+    let ends = RELEASES.iter().copied().chain([(CONTROLLER_ROWS.len(), PLANT_ROWS.len())]);
+    for ((c0, p0), (c1, p1)) in RELEASES.iter().copied().zip(ends.skip(1)) {
+        rows.extend(parts(c0..c1, p0..p1));
+    }
+    rows
+});
+
+/// The loop's own outputs: the true tracking errors and the odometry drift.
+fn own_outputs() -> Vec<SystemRow> {
     let own = |name, unit, description, get: Get<SystemOutputs>| {
         Row::output(name, VarType::Real, Variability::Discrete, unit, &[], description, get, None)
     };
-    rows.extend([
+    vec![
         own("e1True", "m", "Tangential error of the true pose against the reference (eq. 6 with the truth)", &|o| {
             Value::Real(o.true_error.tangential)
         }),
@@ -140,9 +165,8 @@ static ROWS: LazyLock<Vec<SystemRow>> = LazyLock::new(|| {
         own("headingDrift", "rad", "Odometry heading drift: true minus estimated heading, wrapped", &|o| {
             Value::Real(o.heading_drift)
         }),
-    ]);
-    rows
-});
+    ]
+}
 
 fn default_experiment() -> (f64, f64, f64) {
     let (start, stop, _) = (ControllerModel::info().default_experiment)();
