@@ -71,6 +71,7 @@ pub fn controller(params: &ControllerParams) -> Result<Vec<(&'static str, Value)
     let (lsb_per_dps, output_rate) = params.gyro_scale();
     let geometry = params.geometry();
     let gyro_noise = params.ekf_gyro_noise();
+    let fix_noise = params.fix_noise();
     let expected = ControllerParams {
         ekf_gyro_noise_density: Some(gyro_noise.noise_density),
         ekf_bias_random_walk: Some(gyro_noise.bias_random_walk),
@@ -80,8 +81,8 @@ pub fn controller(params: &ControllerParams) -> Result<Vec<(&'static str, Value)
         gyro_output_rate: Some(output_rate),
         wheel_radius_right: Some(geometry.radius_right),
         wheel_radius_left: Some(geometry.radius_left),
-        ekf_marker_position_sigma: Some(params.fix_noise().position),
-        ekf_marker_angle_sigma: Some(params.fix_noise().angle),
+        ekf_marker_position_sigma: Some(fix_noise.position),
+        ekf_marker_angle_sigma: Some(fix_noise.angle),
         ekf_beacon_range_sigma: Some(params.range_noise().sigma),
         ..params.clone()
     };

@@ -64,14 +64,15 @@ pub enum Shipped {
 /// generates; returns the file's path when it differs and is left as it is.
 fn shipped(path: &str, generated: &[u8], mode: Shipped) -> Result<Option<PathBuf>, String> {
     let path = root().join(path);
-    if std::fs::read(&path).ok().as_deref() == Some(generated) {
+    let old = std::fs::read(&path).ok();
+    if old.as_deref() == Some(generated) {
         return Ok(None);
     }
     if mode == Shipped::Check {
         return Ok(Some(path));
     }
-    if let Ok(old) = std::fs::read_to_string(&path) {
-        let moved = moved_references(&old, &String::from_utf8_lossy(generated));
+    if let Some(old) = old {
+        let moved = moved_references(&String::from_utf8_lossy(&old), &String::from_utf8_lossy(generated));
         if !moved.is_empty() {
             return Err(format!(
                 "{}: the table moves or drops value references, which would rewire every SSP file, OSP structure and \
