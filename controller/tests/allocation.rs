@@ -14,7 +14,13 @@ use agv_core::Pose;
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
-#[test]
+/// Without libtest's harness (`harness = false`): the count is the whole process's, and libtest's own thread
+/// may allocate while a test runs; once in a clean-clone CI run it added 4 allocations to the count.
+fn main() {
+    sampling_allocates_nothing_with_any_estimator_and_profile();
+    println!("sampling_allocates_nothing_with_any_estimator_and_profile: ok");
+}
+
 fn sampling_allocates_nothing_with_any_estimator_and_profile() {
     let estimators = [Estimator::Encoders, Estimator::Gyrodometry, Estimator::Ekf];
     for (estimator, speed_profile) in

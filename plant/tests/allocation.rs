@@ -12,6 +12,13 @@ use rapier2d_f64::prelude::*;
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
+/// Without libtest's harness (`harness = false`): the count is the whole process's, and libtest's own thread
+/// may allocate while a test runs; once in a clean-clone CI run it added 4 allocations to the count.
+fn main() {
+    the_plant_adds_no_allocation_to_rapiers_step_over_a_whole_case();
+    println!("the_plant_adds_no_allocation_to_rapiers_step_over_a_whole_case: ok");
+}
+
 /// Allocations of `steps` calls of `step`, after `warm_up` calls not counted.
 fn count(warm_up: usize, steps: usize, mut step: impl FnMut(usize)) -> usize {
     for k in 0..warm_up {
@@ -40,7 +47,6 @@ fn rapier_per_step(plant: &PhysicsPlant, steps: usize) -> f64 {
         / steps as f64
 }
 
-#[test]
 fn the_plant_adds_no_allocation_to_rapiers_step_over_a_whole_case() {
     let params = PhysicsParams::default();
     let physics_steps_per_sample = (0.1 / params.physics_step).round() as usize;
