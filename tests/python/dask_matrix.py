@@ -1,8 +1,10 @@
 """The Dask driver (python -m agv_matrix) against a local `agv matrix` run, on the loopback interface only:
 a LocalCluster of 2 worker processes gives byte-identical files; a worker killed mid-run, or the driver killed
-mid-run and started again, still gives every case exactly once and the same files; a worker with another agv is
-refused. Every wait is bounded. Usage: dask_matrix.py WORKDIR"""
+mid-run and started again, still gives every case exactly once and the same files; a worker's long-lived
+`agv matrix run` that dies fails its chunk and is replaced; a worker with another agv is refused. Every wait is
+bounded. Usage: dask_matrix.py WORKDIR"""
 
+import json
 import os
 import subprocess
 import sys
@@ -87,7 +89,11 @@ def main():
         client.close()
         cluster.close()
 
-    # 4. A worker whose agv differs in version is refused before any case runs.
+    # 4. The long-lived `agv matrix run` of a worker's thread: the same lines as a process of its own; dead, it
+    #    is replaced; dying on a chunk, it fails the chunk (for Dask to retry) with its message.
+    check_case_runner(reference)
+
+    # 5. A worker whose agv differs in version is refused before any case runs.
     fake = WORK / "fake-agv"
     fake.write_text("#!/bin/sh\necho 'agv 9.9.9'\n")
     fake.chmod(0o755)
@@ -111,6 +117,48 @@ def main():
         if ledger_lines(out):
             fail("cases ran on a worker with another agv")
         print(f"ok: a worker with another agv refused: {err.strip().splitlines()[-1]}")
+
+
+def check_case_runner(reference):
+    import threading
+
+    from agv_matrix import driver as dask_driver
+
+    plan = subprocess.run(
+        [str(BIN / "agv"), "matrix", "plan", str(SPEC)], env=ENV, capture_output=True, text=True, timeout=LIMIT
+    )
+    lines = plan.stdout.splitlines()[:3]
+    if plan.returncode != 0 or len(lines) != 3:
+        fail(f"agv matrix plan: {plan.stderr}")
+    alone = subprocess.run(
+        [str(BIN / "agv"), "matrix", "run", "--jobs", "1"],
+        input="".join(line + "\n" for line in lines),
+        env=ENV,
+        capture_output=True,
+        text=True,
+        timeout=LIMIT,
+    ).stdout.splitlines()
+    version = dask_driver.version()
+    # Wall time is the one field that differs from run to run.
+    strip = lambda records: [{**json.loads(r), "wall_time": 0} for r in records]  # noqa: E731
+    if strip(dask_driver.run_chunk(lines[:2], version)) != strip(alone[:2]):
+        fail("the case runner's ledger lines differ from `agv matrix run`'s")
+    # One found dead between chunks is replaced before it is used.
+    runner = dask_driver._RUNNERS[(dask_driver.agv_path(), threading.get_ident())]
+    runner.process.kill()
+    runner.process.wait()
+    if strip(dask_driver.run_chunk(lines[2:], version)) != strip(alone[2:]):
+        fail("the runner started after its predecessor died gives other ledger lines")
+    # One that dies on a chunk (here refusing a line that is no case) fails it with its message.
+    try:
+        dask_driver.run_chunk(["not a case line"], version)
+        fail("a chunk on which agv matrix run died did not fail")
+    except RuntimeError as e:
+        if "agv matrix run failed" not in str(e) or "line 1" not in str(e):
+            fail(f"the failed chunk says {e}")
+    if strip(dask_driver.run_chunk(lines[:1], version)) != strip(alone[:1]):
+        fail("the runner after a failed chunk gives other ledger lines")
+    print("ok: the case runner gives agv matrix run's lines, is replaced when dead, and fails a chunk it dies on")
 
 
 if __name__ == "__main__":

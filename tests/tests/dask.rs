@@ -1,7 +1,7 @@
 //! The matrix on Dask distributed (`python -m agv_matrix`, from the agv-matrix wheel that `cargo xtask test`
 //! installs into the venv), on the loopback interface, with two replicates a cell: byte-identical to `agv matrix`
-//! (cells.csv too), a worker killed, the driver killed and resumed, a worker with another agv refused
-//! (tests/python/dask_matrix.py).
+//! (cells.csv too), a worker killed, the driver killed and resumed, a worker's long-lived `agv matrix run` dead
+//! or dying on a chunk, a worker with another agv refused (tests/python/dask_matrix.py).
 
 use agv_tests::{python, python_script, temp_dir};
 
@@ -15,7 +15,7 @@ fn the_dask_driver_gives_the_local_matrix_files_through_failures() {
     );
     let work = temp_dir("dask");
     let out = python_script("dask_matrix.py", &[work.to_str().unwrap()]);
-    assert_eq!(out.matches("ok:").count(), 4, "{out}");
+    assert_eq!(out.matches("ok:").count(), 5, "{out}");
     let _ = std::fs::remove_dir_all(&work);
 }
 

@@ -2,7 +2,7 @@
 
 Round by round, `agv matrix plan SPEC --out DIR` lists the cases the ledger DIR/results.jsonl lacks (the design's,
 then the boundary search's next step in every cell); they go to the workers in chunks (`Client.map`,
-`pure=False`), each chunk through `agv matrix run` on the worker; the result lines stream back (`as_completed`)
+`pure=False`), each chunk through the worker's long-lived `agv matrix run`; the result lines stream back (`as_completed`)
 and go to `agv matrix record DIR`, which appends them to the ledger, each case once: the ledger has one
 implementation, `agv`'s. When `plan` prints nothing,
 `agv matrix report DIR` writes the same files as a local `agv matrix` run. Run the same command again and only
@@ -81,20 +81,64 @@ def known_worker_version():
     return _VERSIONS[key]
 
 
+class CaseRunner:
+    """One `agv matrix run --jobs 1` that lives as long as the worker and runs the case lines it is given, one at
+    a time: a fresh process a chunk cost some 11 ms of CPU more (measured over a tune's 3,191 cases), an eighth
+    of a case. Its stderr goes to a file, read back when it fails."""
+
+    def __init__(self, path):
+        import tempfile
+
+        self.errors = tempfile.TemporaryFile(mode="w+")
+        self.process = subprocess.Popen(
+            [path, "matrix", "run", "--jobs", "1"],
+            stdin=subprocess.PIPE,
+            stdout=subprocess.PIPE,
+            stderr=self.errors,
+            text=True,
+            bufsize=1,
+        )
+
+    def run(self, lines):
+        """The ledger lines of the case lines `lines`, one each, in their order (`--jobs 1`)."""
+        try:
+            self.process.stdin.write("".join(line + "\n" for line in lines))
+            self.process.stdin.flush()
+            results = [self.process.stdout.readline() for _ in lines]
+        except (BrokenPipeError, OSError):
+            results = [""]
+        if not all(result.endswith("\n") for result in results):
+            self.process.kill()
+            code = self.process.wait()
+            self.errors.seek(0)
+            raise RuntimeError(f"agv matrix run failed ({code}): {self.errors.read().strip()}")
+        return [result.rstrip("\n") for result in results]
+
+    def alive(self):
+        """Whether its process still runs."""
+        return self.process.poll() is None
+
+
+_RUNNERS = {}
+
+
 def run_chunk(lines, expected_version):
-    """Runs case lines through `agv matrix run` on a worker; returns its ledger lines."""
+    """Runs case lines on a worker, through a `CaseRunner` of the worker's thread (a new one after a failure,
+    which Dask then retries); returns their ledger lines."""
+    import threading
+
     found = known_worker_version()
     if found != expected_version:
         raise DriverError(f"this worker runs {found}, the driver {expected_version}", 2)
-    done = subprocess.run(
-        [agv_path(), "matrix", "run", "--jobs", "1"],
-        input="".join(line + "\n" for line in lines),
-        capture_output=True,
-        text=True,
-    )
-    if done.returncode != 0:
-        raise RuntimeError(f"agv matrix run failed ({done.returncode}): {done.stderr.strip()}")
-    return done.stdout.splitlines()
+    key = (agv_path(), threading.get_ident())
+    runner = _RUNNERS.get(key)
+    if runner is None or not runner.alive():
+        runner = _RUNNERS[key] = CaseRunner(key[0])
+    try:
+        return runner.run(lines)
+    except RuntimeError:
+        del _RUNNERS[key]
+        raise
 
 
 def record(out, lines):
@@ -145,7 +189,10 @@ def run_matrix(client, spec, out, chunk, force, retries, log):
 def run_tune(client, spec, out, jobs, retries, budget, log):
     """`agv tune SPEC --remote`: the search runs here, each case it needs runs on a worker (`agv matrix run`, as
     in a matrix), and its ledger line goes back to the search, which appends it to its ledger and writes the
-    tune's files. The search is the local one, so tune.json is a local tune's, byte for byte."""
+    tune's files. The search is the local one, so tune.json is a local tune's, byte for byte.
+
+    One case a task: tasks of 2 and 4 cases (gathered as the search wrote them) saved the driver some 10 ms of
+    CPU a task, but the tune took no less time (book/src/tuning.md)."""
     import threading
 
     expected = version()
@@ -165,7 +212,7 @@ def run_tune(client, spec, out, jobs, retries, budget, log):
     failures = []
 
     def answer(future):
-        # Runs on the client's thread as each case finishes; a case lost for good ends the search.
+        # Runs on the client's thread as each task finishes; a case lost for good ends the search.
         try:
             lines = future.result()
         except Exception as e:  # noqa: BLE001 - any worker failure ends the tune, with its message
@@ -182,8 +229,9 @@ def run_tune(client, spec, out, jobs, retries, budget, log):
     futures = []
     for line in search.stdout:
         if line.strip():
-            case = [line.rstrip("\n")]
-            future = client.submit(run_chunk, case, expected_version=expected, pure=False, retries=retries)
+            future = client.submit(
+                run_chunk, [line.rstrip("\n")], expected_version=expected, pure=False, retries=retries
+            )
             future.add_done_callback(answer)
             futures.append(future)
     code = search.wait()
@@ -224,26 +272,48 @@ def tune_main(argv):
     )
 
 
+# Dask's housekeeping at its default rates costs an idle 2-worker LocalCluster about 16 % of one core (measured on
+# this project's 2-core machine: 4.7 s of CPU in 30 s, 0.6 s with these), which on 2 cores is time taken from
+# the cases. Each rate feeds only the dashboard or a watchdog, which this driver does not start or can do
+# with at a second's resolution.
+QUIET_DASK = {
+    # The event loop's responsiveness probe (default 20 ms): the warning of a blocked loop.
+    "distributed.admin.tick.interval": "1s",
+    # The worker's statistical profiler (default a sample every 10 ms): the dashboard's profile plot.
+    "distributed.worker.profile.enabled": False,
+    # CPU, memory and network counters (default 500 ms): the dashboard's system plots.
+    "distributed.admin.system-monitor.interval": "2s",
+    # The nanny's memory limit check (default 100 ms).
+    "distributed.worker.memory.monitor-interval": "1s",
+    # Tasks go to the workers as they are submitted (default 1.1: held on the scheduler until a thread is free),
+    # so that a worker's next case is there when its last one ends, not a round trip later.
+    "distributed.scheduler.worker-saturation": float("inf"),
+}
+
+
 def with_client(args, body):
-    """Runs `body(client, log)` on the cluster that `args` names; the exit code."""
+    """Runs `body(client, log)` on the cluster that `args` names (a LocalCluster with `QUIET_DASK`'s rates; a
+    running scheduler's workers keep their own); the exit code."""
     log = lambda message: print(message, file=sys.stderr, flush=True)  # noqa: E731
     try:
+        import dask
         from dask.distributed import Client, LocalCluster
 
-        if args.local_workers is not None:
-            if args.local_workers < 1:
-                raise DriverError("--local-workers must be >= 1", 2)
-            with LocalCluster(
-                n_workers=args.local_workers,
-                threads_per_worker=1,
-                processes=True,
-                host="127.0.0.1",
-                dashboard_address=None,
-            ) as cluster, Client(cluster) as client:
-                body(client, log)
-        else:
-            with Client(args.scheduler, timeout="30s") as client:
-                body(client, log)
+        with dask.config.set(QUIET_DASK):
+            if args.local_workers is not None:
+                if args.local_workers < 1:
+                    raise DriverError("--local-workers must be >= 1", 2)
+                with LocalCluster(
+                    n_workers=args.local_workers,
+                    threads_per_worker=1,
+                    processes=True,
+                    host="127.0.0.1",
+                    dashboard_address=None,
+                ) as cluster, Client(cluster) as client:
+                    body(client, log)
+            else:
+                with Client(args.scheduler, timeout="30s") as client:
+                    body(client, log)
     except DriverError as e:
         log(f"agv-matrix: error: {e}")
         return e.code
