@@ -2,8 +2,8 @@
 
 Round by round, `agv matrix plan SPEC --out DIR` lists the cases the ledger DIR/results.jsonl lacks (the design's,
 then the boundary search's next step in every cell); they go to the workers in chunks (`Client.map`,
-`pure=False`), each chunk through the worker's long-lived `agv matrix run`; the result lines stream back (`as_completed`)
-and go to `agv matrix record DIR`, which appends them to the ledger, each case once: the ledger has one
+`pure=False`), each chunk through the worker's long-lived `agv matrix run`; the result lines stream back
+(`as_completed`) and go to `agv matrix record DIR`, which appends them to the ledger, each case once: the ledger has one
 implementation, `agv`'s. When `plan` prints nothing,
 `agv matrix report DIR` writes the same files as a local `agv matrix` run. Run the same command again and only
 the missing cases go out.
