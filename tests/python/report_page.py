@@ -3,8 +3,7 @@
 usage: report_page.py REPORT_HTML SCREENSHOT_DIR CHROMIUM
 
 Opens the page from disk and fails on any console error, page error or request that is not the file itself.
-A matrix's page: checks that the heatmaps the page sums from the report's cells are the report's own sums (both
-counted in Rust), hovers a heatmap cell and checks the tooltip's counts against them, counts
+A matrix's page: hovers a heatmap cell and checks the tooltip's case count against the page's own data, counts
 the scatter's traces and points by colour, sorts and filters the case table, opens a case's detail with its
 trajectory plots. A tune's or a calibration's page:
 counts the points its plot draws against its data. Screenshots are kept in SCREENSHOT_DIR.
@@ -53,25 +52,10 @@ def cell_centre(page, ix, iy):
     )
 
 
-def report_grid(data, a, b):
-    """The report's heatmap of axes (a, b), `grid[ix][iy]`, as the matrix wrote it."""
-    return next(h["cells"] for h in data["heatmaps"] if (h["x"], h["y"]) == (a, b))
-
-
-def check_heatmap_sums(page, data):
-    """The page's unsliced heatmaps (its sums of the report's cells) are the report's `heatmaps`, cell by cell:
-    the counts, the ids and the heatmap metric's worst value."""
-    fields = ("cases", "passed", "unfinished", "ids")
-    metric = [m["name"] for m in data["metrics"]].index(data["heatmap_metric"])
-    for a, b in data["pairs"]:
-        drawn = page.evaluate(f"heatCells({a}, {b})")
-        for ix, column in enumerate(report_grid(data, a, b)):
-            for iy, cell in enumerate(column):
-                shown = {f: drawn[iy][ix][f] for f in fields} | {"worst": drawn[iy][ix]["worst"][metric]}
-                wanted = {f: cell[f] for f in fields + ("worst",)}
-                where = f"heatmap ({a}, {b}) cell ({ix}, {iy})"
-                check(shown == wanted, f"{where}: the page sums {shown}, the report {wanted}")
-    return len(data["pairs"])
+def cases_in_cell(data, a, b, ix, iy):
+    return [
+        r for r in data["rows"] if not r[COL["boundary"]] and r[COL["levels"]][a] == ix and r[COL["levels"]][b] == iy
+    ]
 
 
 def table_ids(page):
@@ -187,12 +171,10 @@ def check_matrix(page, data, shots):
     page.wait_for_selector("#heatmap .hm, #heatmap .heatmaplayer", state="attached", timeout=20000)
     page.screenshot(path=str(shots / "report.png"), full_page=False)
 
-    check(check_heatmap_sums(page, data) > 0, "the matrix has no heatmap")
     # The first heatmap's axes, and a cell with cases in it.
     a, b = page.evaluate("heatPairs()[0]")
     ix, iy = 1, 1
-    cell = report_grid(data, a, b)[ix][iy]
-    expected = cell["cases"]
+    expected = len(cases_in_cell(data, a, b, ix, iy))
     check(expected > 0, f"cell ({ix}, {iy}) of axes {a}, {b} holds no case")
     page.locator("#heatmap").scroll_into_view_if_needed()
     x, y = cell_centre(page, ix, iy)
@@ -203,11 +185,9 @@ def check_matrix(page, data, shots):
         ".hoverlayer .hovertext",
         "e => Array.from(e.querySelectorAll('tspan.line')).map(t => t.textContent).join('\\n') || e.textContent",
     )
-    shown = re.search(r"^(\d+) cases, (\d+) pass", tooltip, re.MULTILINE)
+    shown = re.search(r"^(\d+) cases", tooltip, re.MULTILINE)
     check(shown is not None, f"no case count in the tooltip: {tooltip!r}")
-    said = (int(shown.group(1)), int(shown.group(2)))
-    wanted = (expected, cell["passed"])
-    check(said == wanted, f"tooltip says {said} (cases, passes), the report {wanted}: {tooltip!r}")
+    check(int(shown.group(1)) == expected, f"tooltip says {shown.group(1)} cases, the data {expected}: {tooltip!r}")
     page.screenshot(path=str(shots / "heatmap-hover.png"), clip=page.locator("#heatmaps").bounding_box())
 
     # With replicates, the cells' pass share is a pass probability, and the colour picker says so.

@@ -1,61 +1,20 @@
-//! The heatmap files of a full design, from the design's cells, with the boundary drawn on them; and the same
-//! sums for report.html.
+//! The heatmap files of a full design, from the cells the tally kept, with the boundary drawn on them.
 
-use super::design_cells::{CellCount, DesignCells};
 use crate::boundary::{Bracket, CellBoundary};
-use crate::spec::{Axis, Design, Spec};
+use crate::spec::{Axis, Spec};
 use crate::MatrixError;
 use agv_report::heatmap::{self, Cell, Grid, HeatmapAxis};
 use std::path::Path;
 
-/// The sums of `cells` over each pair of axes with a heatmap: `(a, b, grid[ix][iy])`.
-fn grids(spec: &Spec, cells: &DesignCells) -> Vec<(usize, usize, Vec<Vec<CellCount>>)> {
-    let levels = |axis: usize| super::tally::level_count(spec, &spec.axes[axis]);
-    super::tally::axis_pairs(spec)
-        .into_iter()
-        .map(|(a, b)| (a, b, cells.grid((a, b), (levels(a), levels(b)))))
-        .collect()
-}
-
-/// For report.html: every heatmap's cells summed over the other axes, `{x, y, cells}` with `cells[ix][iy]` =
-/// `{cases, passed, unfinished, ids, worst}` (`worst` of the heatmap metric only, six digits); the page's
-/// unsliced view must show these (its test checks it).
-pub(super) fn page_grids(spec: &Spec, cells: &DesignCells) -> Vec<serde_json::Value> {
-    let metric = heatmap_metric(spec);
-    let cell = |c: &CellCount| {
-        let worst = metric.and_then(|m| c.worst[m]).map(super::explorer::six_digits);
-        let (cases, passed, unfinished) = (c.cases, c.passed, c.unfinished);
-        serde_json::json!({ "cases": cases, "passed": passed, "unfinished": unfinished, "ids": c.ids, "worst": worst })
-    };
-    grids(spec, cells)
-        .into_iter()
-        .map(|(a, b, grid)| {
-            let cells: Vec<Vec<_>> = grid.iter().map(|column| column.iter().map(cell).collect()).collect();
-            serde_json::json!({ "x": a, "y": b, "cells": cells })
-        })
-        .collect()
-}
-
-/// The heatmap metric's index in `Metrics::names()`.
-fn heatmap_metric(spec: &Spec) -> Option<usize> {
-    agv_sim::Metrics::names().iter().position(|n| *n == spec.heatmap_metric)
-}
-
-/// Draws one heatmap PNG per pair of axes into `dir`, for a full design; returns the file names.
+/// Draws one heatmap per `(a, b, cells)` of `grids` into `dir`; returns the file names.
 pub(super) fn write(
     dir: &Path,
     spec: &Spec,
-    design_cells: &DesignCells,
+    grids: Vec<(usize, usize, Vec<Vec<Cell>>)>,
     boundary: &[CellBoundary],
 ) -> Result<Vec<String>, MatrixError> {
     let mut files = Vec::new();
-    if spec.design != Design::Full {
-        return Ok(files);
-    }
-    let metric = heatmap_metric(spec);
-    for (a, b, grid) in grids(spec, design_cells) {
-        let cell = |c: &CellCount| Cell { worst: metric.and_then(|m| c.worst[m]), passed: c.passed, cases: c.cases };
-        let cells = grid.iter().map(|column| column.iter().map(cell).collect()).collect();
+    for (a, b, cells) in grids {
         let (x, y) = (&spec.axes[a], &spec.axes[b]);
         let name = format!("heatmap_{}__{}.png", file_stem(&x.name()), file_stem(&y.name()));
         let (x_axis, y_axis) = (labelled(x), labelled(y));

@@ -1,7 +1,6 @@
 //! Writing the report: one pass over the design's cases and then the boundary's, in id order.
 
 use super::cells::CellTable;
-use super::design_cells::DesignCells;
 use super::explorer::Explorer;
 use super::summary::{BoundaryRow, Summary};
 use super::tally::Tally;
@@ -41,7 +40,6 @@ pub fn write(
     let mut failing = BufWriter::new(File::create(&failing_path).map_err(failed)?);
     let mut failing_count = 0;
     let mut tally = Tally::new(spec);
-    let mut design_cells = DesignCells::new(Metrics::names().len());
     let mut explorer = Explorer::new(dir, spec, &keys, page_rows).map_err(failed)?;
     let mut cells = CellTable::create(dir, spec, &keys)?;
     for (index, case) in design.enumerate() {
@@ -53,7 +51,6 @@ pub fn write(
             cells.add(&line, index % spec.replicates.count == 0)?;
         }
         explorer.add(&line, false).map_err(failed)?;
-        design_cells.add(super::tally::case_levels(spec, &case), &line);
         if !line.failed.is_empty() {
             scenario_file(dir, &case)?;
             failing.write_all(markdown::failing_line(&case.id, &line.failed).as_bytes()).map_err(failed)?;
@@ -77,8 +74,8 @@ pub fn write(
     summary.replicates = cells.map(CellTable::finish).transpose()?;
     let json = serde_json::to_string_pretty(&summary).map_err(failed)? + "\n";
     std::fs::write(dir.join("summary.json"), json).map_err(failed)?;
-    explorer.finish(&summary, boundary, &design_cells).map_err(failed)?;
-    let heatmaps = heatmaps::write(dir, spec, &design_cells, boundary)?;
+    explorer.finish(&summary, boundary).map_err(failed)?;
+    let heatmaps = heatmaps::write(dir, spec, std::mem::take(&mut tally.grids), boundary)?;
     let mut report = BufWriter::new(File::create(dir.join("report.md")).map_err(failed)?);
     report.write_all(markdown::head(&summary, failing_count).as_bytes()).map_err(failed)?;
     std::io::copy(&mut File::open(&failing_path).map_err(failed)?, &mut report).map_err(failed)?;

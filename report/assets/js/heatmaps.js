@@ -10,60 +10,52 @@ function heatPairs() {
   return DATA.pairs;
 }
 
-/// An empty sum of cells, as the report's `cells` count them.
-function emptyCount() {
-  return { cases: 0, passed: 0, unfinished: 0, ids: [], worst: DATA.metrics.map(() => null) };
-}
-
-/// `total` plus the counts of one of the report's cells.
-function addCount(total, cell) {
-  total.cases += cell.cases;
-  total.passed += cell.passed;
-  total.unfinished += cell.unfinished;
-  total.ids.push(...cell.ids.slice(0, Math.max(0, 8 - total.ids.length)));
-  cell.worst.forEach((v, m) => {
-    if (v !== null && (total.worst[m] === null || v > total.worst[m])) total.worst[m] = v;
-  });
-}
-
-/// Per cell (ix, iy) of axes (a, b): the sum of the report's cells (counted in Rust, one per design point) at
-/// those levels that match the slice of the other axes. Unsliced, it is the report's `heatmaps` grid.
+/// Per cell (ix, iy) of axes (a, b): the design's cases in it that match the slice of the other axes.
 function heatCells(a, b) {
   const nx = DATA.axes[a].levels.length,
     ny = DATA.axes[b].levels.length;
-  const cells = Array.from({ length: ny }, () => Array.from({ length: nx }, emptyCount));
-  for (const cell of DATA.cells) {
-    const lv = cell.levels;
-    if (lv[a] !== null && lv[b] !== null && inSlice(lv)) addCount(cells[lv[b]][lv[a]], cell);
+  const cells = Array.from({ length: ny }, () => Array.from({ length: nx }, () => []));
+  for (const row of DATA.rows) {
+    if (row[ROW.boundary]) continue;
+    const lv = row[ROW.levels];
+    if (lv[a] === null || lv[b] === null) continue;
+    let inSlice = true;
+    for (const [axis, level] of Object.entries(heat.slice))
+      if (level !== "" && lv[axis] !== Number(level)) inSlice = false;
+    if (inSlice) cells[lv[b]][lv[a]].push(row);
   }
   return cells;
 }
 
-/// Whether the levels `lv` (one per axis) match the slice of the other axes that the heatmap shows.
-function inSlice(lv) {
-  return Object.entries(heat.slice).every(([axis, level]) => level === "" || lv[axis] === Number(level));
-}
-
 /// A cell's colour: its pass rate, or the worst (largest) value of the metric over its cases.
-function cellValue(count, metric) {
-  if (count.cases === 0) return null;
-  if (metric === PASS_RATE) return count.passed / count.cases;
-  return count.worst[metricIndex(metric)];
+function cellValue(rows, metric) {
+  if (rows.length === 0) return null;
+  if (metric === PASS_RATE) return rows.filter(passes).length / rows.length;
+  let worst = null;
+  for (const r of rows) {
+    const v = metricOf(r, metric);
+    if (v !== null && (worst === null || v > worst)) worst = v;
+  }
+  return worst;
 }
 
-function cellText(a, b, ix, iy, count, metric) {
-  const more = count.cases - count.ids.length;
-  const ids = count.ids.join(", ") + (more > 0 ? `, … (+${more})` : "");
-  const value = cellValue(count, metric);
+function cellText(a, b, ix, iy, rows, metric) {
+  const passed = rows.filter(passes).length;
+  const ids =
+    rows
+      .slice(0, 8)
+      .map((r) => r[ROW.id])
+      .join(", ") + (rows.length > 8 ? `, … (+${rows.length - 8})` : "");
+  const value = cellValue(rows, metric);
   const shown =
     metric === PASS_RATE
       ? `${PASS_LABEL}: ` + (value === null ? "-" : percent(value))
       : `worst ${metricLabel(metric)}: ${number(value)}`;
+  const unfinished = rows.filter((r) => r[ROW.status] !== "ok").length;
   return [
     `${DATA.axes[a].name} = ${DATA.axes[a].levels[ix]}`,
     `${DATA.axes[b].name} = ${DATA.axes[b].levels[iy]}`,
-    `<b>${count.cases} cases</b>, ${count.passed} pass` +
-      (count.unfinished ? `, ${count.unfinished} did not finish` : ""),
+    `<b>${rows.length} cases</b>, ${passed} pass` + (unfinished ? `, ${unfinished} did not finish` : ""),
     shown,
     ids,
   ].join("<br>");
@@ -109,8 +101,8 @@ function drawHeatmap() {
   const [a, b] = pairs[heat.pair];
   const cells = heatCells(a, b);
   const metric = heat.metric;
-  const z = cells.map((line) => line.map((count) => cellValue(count, metric)));
-  const text = cells.map((line, iy) => line.map((count, ix) => cellText(a, b, ix, iy, count, metric)));
+  const z = cells.map((line) => line.map((rows) => cellValue(rows, metric)));
+  const text = cells.map((line, iy) => line.map((rows, ix) => cellText(a, b, ix, iy, rows, metric)));
   const xs = DATA.axes[a].levels.map((_, i) => i),
     ys = DATA.axes[b].levels.map((_, i) => i);
   const traces = [
