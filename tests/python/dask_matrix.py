@@ -91,7 +91,7 @@ def main():
 
     # 4. The long-lived `agv matrix run` of a worker's thread: the same lines as a process of its own; dead, it
     #    is replaced; dying on a chunk, it fails the chunk (for Dask to retry) with its message.
-    check_case_runner(reference)
+    check_case_runner()
 
     # 5. A worker whose agv differs in version is refused before any case runs.
     fake = WORK / "fake-agv"
@@ -119,7 +119,7 @@ def main():
         print(f"ok: a worker with another agv refused: {err.strip().splitlines()[-1]}")
 
 
-def check_case_runner(reference):
+def check_case_runner():
     import threading
 
     from agv_matrix import driver as dask_driver

@@ -275,7 +275,7 @@ def tune_main(argv):
 # Dask's housekeeping at its default rates costs an idle 2-worker LocalCluster about 16 % of one core (measured on
 # this project's 2-core machine: 4.7 s of CPU in 30 s, 0.6 s with these), which on 2 cores is time taken from
 # the cases. Each rate feeds only the dashboard or a watchdog, which this driver does not start or can do
-# with at a second's resolution.
+# with at a second's resolution. The last entry is no rate but the scheduler's hand-out of tasks.
 QUIET_DASK = {
     # The event loop's responsiveness probe (default 20 ms): the warning of a blocked loop.
     "distributed.admin.tick.interval": "1s",
