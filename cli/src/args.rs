@@ -186,6 +186,10 @@ pub enum MatrixStep {
     Report {
         /// The matrix folder.
         dir: PathBuf,
+        /// The most cases report.html holds (its table, scatter and sliced heatmaps); a larger matrix gets a
+        /// page of its summary and its heatmaps over all of the other axes.
+        #[arg(long, default_value_t = agv_matrix::report::PAGE_ROWS)]
+        page_rows: usize,
     },
     /// Solution verification: run the spec (default: the built-in one) at its physics step and at a half and a
     /// quarter of it, into OUT/step-1, OUT/step-2 and OUT/step-4, and compare each case's criteria metrics and

@@ -99,8 +99,8 @@ fn step(step: &MatrixStep) -> Result<(), Failure> {
             eprintln!("agv matrix: recorded {appended} cases in {}", dir.join("results.jsonl").display());
             Ok(())
         }
-        MatrixStep::Report { dir } => {
-            steps::report_dir(dir)?;
+        MatrixStep::Report { dir, page_rows } => {
+            steps::report_dir(dir, *page_rows)?;
             println!("wrote {}", dir.display());
             Ok(())
         }

@@ -7,7 +7,7 @@ use std::path::Path;
 use std::process::{Command, Stdio};
 
 mod common;
-use common::{agv, temp};
+use common::{agv, arg, temp};
 
 fn refusal(text: &str) -> String {
     Spec::from_toml(text).err().unwrap_or_else(|| panic!("accepted:\n{text}")).to_string()
@@ -42,7 +42,7 @@ fn bad_specs_are_refused_naming_the_axis_and_key() {
     let dir = temp("refused");
     let spec = dir.join("bad.toml");
     std::fs::write(&spec, cases[0].0).unwrap();
-    let out = agv(&["matrix", spec.to_str().unwrap(), "--out", dir.join("out").to_str().unwrap()]);
+    let out = agv(&["matrix", arg(&spec), "--out", dir.join("out").to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("mu_adhesio"));
     assert!(!dir.join("out/results.jsonl").exists());
@@ -92,21 +92,12 @@ fn a_killed_run_resumes_to_the_same_bytes_as_one_run_whatever_the_jobs() {
     let spec = root.join("spec.toml");
     std::fs::write(&spec, RESUMABLE).unwrap();
     let (whole, killed) = (root.join("whole"), root.join("killed"));
-    let out = agv(&[
-        "matrix",
-        spec.to_str().unwrap(),
-        "--out",
-        whole.to_str().unwrap(),
-        "--jobs",
-        "2",
-        "--keep-trajectories",
-        "failing",
-    ]);
+    let out = agv(&["matrix", arg(&spec), "--out", arg(&whole), "--jobs", "2", "--keep-trajectories", "failing"]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
 
     // One job, killed (SIGKILL) once the ledger holds a few cases.
     let mut child = Command::new(env!("CARGO_BIN_EXE_agv"))
-        .args(["matrix", spec.to_str().unwrap(), "--out", killed.to_str().unwrap(), "--jobs", "1"])
+        .args(["matrix", arg(&spec), "--out", arg(&killed), "--jobs", "1"])
         .args(["--keep-trajectories", "failing"])
         .stderr(Stdio::null())
         .spawn()
@@ -125,9 +116,7 @@ fn a_killed_run_resumes_to_the_same_bytes_as_one_run_whatever_the_jobs() {
     torn.extend_from_slice(b"{\"hash\":\"0123");
     std::fs::write(killed.join("results.jsonl"), torn).unwrap();
     let keep = ["--keep-trajectories", "failing"];
-    let out =
-        agv(&[&["matrix", spec.to_str().unwrap(), "--out", killed.to_str().unwrap(), "--jobs", "1"], &keep[..]]
-            .concat());
+    let out = agv(&[&["matrix", arg(&spec), "--out", arg(&killed), "--jobs", "1"], &keep[..]].concat());
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
 
     // report.html embeds the kept trajectories, which both runs keep.
@@ -146,13 +135,13 @@ fn a_killed_run_resumes_to_the_same_bytes_as_one_run_whatever_the_jobs() {
     assert_eq!(total, ledger_lines(&whole).len());
 
     // A third run finds everything in the ledger and runs nothing.
-    let out = agv(&["matrix", spec.to_str().unwrap(), "--out", killed.to_str().unwrap()]);
+    let out = agv(&["matrix", arg(&spec), "--out", arg(&killed)]);
     assert!(String::from_utf8_lossy(&out.stderr).contains("0 to run"));
     assert_eq!(ledger_lines(&killed).len(), total);
     // Another spec in the same folder is refused, unless forced.
     let other = root.join("other.toml");
     std::fs::write(&other, RESUMABLE.replace("stop_time = 6.0", "stop_time = 5.0")).unwrap();
-    let out = agv(&["matrix", other.to_str().unwrap(), "--out", killed.to_str().unwrap()]);
+    let out = agv(&["matrix", arg(&other), "--out", arg(&killed)]);
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--force"));
 
@@ -224,7 +213,7 @@ fn check_report(dir: &Path) {
     let sim = dir.join("repro");
     let out = Command::new(env!("CARGO_BIN_EXE_agv"))
         .current_dir(dir)
-        .args(["simulate", "--scenario", &format!("cases/{id}.toml"), "--out", sim.to_str().unwrap(), "--no-plots"])
+        .args(["simulate", "--scenario", &format!("cases/{id}.toml"), "--out", arg(&sim), "--no-plots"])
         .output()
         .unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
@@ -242,20 +231,19 @@ fn check_report(dir: &Path) {
 fn check_case_command(dir: &Path, rows: &[Vec<&str>], col: &dyn Fn(&str) -> usize) {
     let passing = rows.iter().rev().find(|r| r[col("status")] == "ok" && r[0].starts_with('c')).expect("an ok case");
     let _ = std::fs::remove_file(dir.join(format!("cases/{}.toml", passing[0])));
-    let out = agv(&["matrix", "case", dir.to_str().unwrap(), passing[0]]);
+    let out = agv(&["matrix", "case", arg(dir), passing[0]]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let scenario = dir.join("passing.toml");
     std::fs::write(&scenario, &out.stdout).unwrap();
     let sim = dir.join("repro-passing");
-    let out =
-        agv(&["simulate", "--scenario", scenario.to_str().unwrap(), "--out", sim.to_str().unwrap(), "--no-plots"]);
+    let out = agv(&["simulate", "--scenario", arg(&scenario), "--out", arg(&sim), "--no-plots"]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let simulated: serde_json::Value = serde_json::from_slice(&read(&sim, "summary.json")).unwrap();
     assert_eq!(
         simulated["final_goal_distance"].as_f64().unwrap().to_string(),
         passing[col("final_goal_distance")].parse::<f64>().unwrap().to_string()
     );
-    let out = agv(&["matrix", "case", dir.to_str().unwrap(), "c9999"]);
+    let out = agv(&["matrix", "case", arg(dir), "c9999"]);
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("no case c9999"));
 }
@@ -289,7 +277,7 @@ mean_nees = 1e9
     let spec = dir.join("spec.toml");
     std::fs::write(&spec, text).unwrap();
     let out = dir.join("out");
-    let run = agv(&["matrix", spec.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    let run = agv(&["matrix", arg(&spec), "--out", arg(&out)]);
     assert!(run.status.success(), "{}", common::stderr(&run));
     let mut reader = csv::Reader::from_path(out.join("cases.csv")).unwrap();
     let header = reader.headers().unwrap().clone();
@@ -312,7 +300,7 @@ mean_nees = 1e9
     }
     // The ledger keeps it as null and reads it back: a resume runs nothing again and writes the same table.
     let before = std::fs::read(out.join("cases.csv")).unwrap();
-    let again = agv(&["matrix", spec.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    let again = agv(&["matrix", arg(&spec), "--out", arg(&out)]);
     assert!(again.status.success(), "{}", common::stderr(&again));
     assert_eq!(std::fs::read(out.join("cases.csv")).unwrap(), before);
 }

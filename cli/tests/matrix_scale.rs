@@ -2,7 +2,7 @@
 //! plan and run, a ledger with bad lines in it, results recorded through `agv matrix record`.
 
 mod common;
-use common::{agv, agv_with, stderr, temp};
+use common::{agv, agv_ok, agv_with, arg, stderr, temp};
 
 /// 3 x 3 ideal-plant cases of 2 s.
 const SMALL: &str = "[base]\nplant = \"ideal\"\nstop_time = 2.0\n[axes]\n\"controller.k1\" = { values = [5.0, 9.0, \
@@ -15,7 +15,7 @@ fn a_design_above_the_limit_is_refused_before_it_is_made() {
     let huge = dir.join("huge.toml");
     std::fs::write(&huge, "[axes]\n\"controller.k2\" = { range = { start = 1.0, stop = 2.0, num = 100000000 } }\n")
         .unwrap();
-    let out = agv(&["matrix", "plan", huge.to_str().unwrap()]);
+    let out = agv(&["matrix", "plan", arg(&huge)]);
     assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
     assert!(stderr(&out).contains("controller.k2") && stderr(&out).contains("num = 100000000"), "{}", stderr(&out));
     // 1000^3 = 1e9 cases from axes that are each allowed: refused by count, naming the limit and the option.
@@ -26,16 +26,15 @@ fn a_design_above_the_limit_is_refused_before_it_is_made() {
         format!("[axes]\n{}{}{}", axis("controller.k1"), axis("controller.k2"), axis("controller.k3")),
     )
     .unwrap();
-    let out = agv(&["matrix", cube.to_str().unwrap(), "--out", dir.join("cube").to_str().unwrap()]);
+    let out = agv(&["matrix", arg(&cube), "--out", dir.join("cube").to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
     assert!(stderr(&out).contains("1000000000 cases") && stderr(&out).contains("--max-cases"), "{}", stderr(&out));
     // The limit is the option's: 9 cases pass at 9, not at 8.
     let small = dir.join("small.toml");
     std::fs::write(&small, SMALL).unwrap();
-    let out = agv(&["matrix", "plan", small.to_str().unwrap(), "--max-cases", "8"]);
+    let out = agv(&["matrix", "plan", arg(&small), "--max-cases", "8"]);
     assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
-    let out = agv(&["matrix", "plan", small.to_str().unwrap(), "--max-cases", "9"]);
-    assert!(out.status.success(), "{}", stderr(&out));
+    let out = agv_ok(&["matrix", "plan", arg(&small), "--max-cases", "9"]);
     assert_eq!(String::from_utf8_lossy(&out.stdout).lines().count(), 9);
 }
 
@@ -44,8 +43,7 @@ fn the_matrix_says_its_size_and_an_estimate_before_it_runs() {
     let dir = temp("estimate");
     let spec = dir.join("spec.toml");
     std::fs::write(&spec, SMALL).unwrap();
-    let out = agv(&["matrix", spec.to_str().unwrap(), "--out", dir.join("m").to_str().unwrap(), "--jobs", "2"]);
-    assert!(out.status.success(), "{}", stderr(&out));
+    let out = agv_ok(&["matrix", arg(&spec), "--out", dir.join("m").to_str().unwrap(), "--jobs", "2"]);
     assert!(stderr(&out).contains("9 cases, 9 to run (about 0 s on 2 threads)"), "{}", stderr(&out));
 }
 
@@ -54,8 +52,7 @@ fn planned_and_run(dir: &std::path::Path) -> (Vec<u8>, Vec<u8>) {
     let spec = dir.join("spec-in.toml");
     std::fs::write(&spec, SMALL).unwrap();
     let folder = dir.join("m");
-    let plan = agv(&["matrix", "plan", spec.to_str().unwrap(), "--out", folder.to_str().unwrap()]);
-    assert!(plan.status.success(), "{}", stderr(&plan));
+    let plan = agv_ok(&["matrix", "plan", arg(&spec), "--out", arg(&folder)]);
     let run = agv_with(&["matrix", "run", "--jobs", "2"], &plan.stdout);
     assert!(run.status.success(), "{}", stderr(&run));
     (plan.stdout, run.stdout)
@@ -67,7 +64,7 @@ fn results_are_recorded_by_agv_each_case_once() {
     let (plan, results) = planned_and_run(&dir);
     assert_eq!(String::from_utf8_lossy(&results).lines().count(), 9);
     let folder = dir.join("m");
-    let f = folder.to_str().unwrap();
+    let f = arg(&folder);
     // Twice the same lines: each case is recorded once.
     let twice = [results.clone(), results.clone()].concat();
     let out = agv_with(&["matrix", "record", f], &twice);
@@ -108,8 +105,7 @@ fn bad_ledger_lines_are_skipped_with_a_warning_and_valid_ones_kept() {
     ledger.extend_from_slice(b"{\"hash\":\"\xc3");
     std::fs::write(folder.join("results.jsonl"), &ledger).unwrap();
     let spec = folder.join("spec.toml");
-    let out = agv(&["matrix", "plan", spec.to_str().unwrap(), "--out", folder.to_str().unwrap()]);
-    assert!(out.status.success(), "{}", stderr(&out));
+    let out = agv_ok(&["matrix", "plan", arg(&spec), "--out", arg(&folder)]);
     let warnings = stderr(&out);
     assert!(warnings.contains("line 2: not a ledger line"), "{warnings}");
     assert!(warnings.contains("line 4: not UTF-8"), "{warnings}");

@@ -3,7 +3,7 @@
 //! one message per sample, rising timestamps and every value equal. Without `$AGV_PYTHON` it says it is skipped.
 
 mod common;
-use common::{agv, stderr, temp};
+use common::{agv_ok, arg, stderr, temp};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -48,15 +48,13 @@ fn simulate_writes_an_mcap_log_equal_to_its_csv() {
     let scenario = dir.join("scenario.toml");
     std::fs::write(&scenario, SCENARIO).unwrap();
     let (out, mcap) = (dir.join("out"), dir.join("run.mcap"));
-    let args = ["simulate", "--scenario", scenario.to_str().unwrap(), "--no-plots", "--out", out.to_str().unwrap()];
-    let run = agv(&[&args[..], &["--mcap", mcap.to_str().unwrap()]].concat());
-    assert!(run.status.success(), "{}", stderr(&run));
+    let args = ["simulate", "--scenario", arg(&scenario), "--no-plots", "--out", arg(&out)];
+    agv_ok(&[&args[..], &["--mcap", arg(&mcap)]].concat());
     let report = check(&python, &mcap, &out.join("trajectory.csv"), &["physics", "estimator", "ekf"]);
     assert!(report.contains("/ekf 121 messages"), "{report}");
     // The same run gives the same bytes.
     let again = dir.join("again.mcap");
-    let run = agv(&[&args[..], &["--mcap", again.to_str().unwrap()]].concat());
-    assert!(run.status.success(), "{}", stderr(&run));
+    agv_ok(&[&args[..], &["--mcap", arg(&again)]].concat());
     assert!(std::fs::read(&mcap).unwrap() == std::fs::read(&again).unwrap(), "two runs, two MCAP files");
 }
 
@@ -68,9 +66,8 @@ fn a_matrix_keeps_its_trajectories_as_mcap() {
     std::fs::write(&spec, "[base]\nplant = \"ideal\"\n[axes]\n\"controller.k2\" = { values = [1000.0, 4000.0] }\n")
         .unwrap();
     let out = dir.join("m");
-    let args = ["matrix", spec.to_str().unwrap(), "--out", out.to_str().unwrap(), "--keep-trajectories", "all"];
-    let run = agv(&[&args[..], &["--mcap"]].concat());
-    assert!(run.status.success(), "{}", stderr(&run));
+    let args = ["matrix", arg(&spec), "--out", arg(&out), "--keep-trajectories", "all"];
+    agv_ok(&[&args[..], &["--mcap"]].concat());
     let kept = out.join("trajectories");
     let mut checked = 0;
     for entry in std::fs::read_dir(&kept).unwrap() {

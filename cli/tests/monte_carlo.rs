@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{agv, stderr, temp};
+use common::{agv, arg, stderr, temp};
 
 const EKF: &str = "plant = \"physics\"\nstop_time = 12.0\n[controller]\nestimator = \"ekf\"\n\
                    [physics_plant.gyro]\ngrade = \"adis16448\"\n";
@@ -12,7 +12,7 @@ fn monte_carlo(dir: &std::path::Path, scenario: &str, draws: &str) -> std::proce
     let file = dir.join("scenario.toml");
     std::fs::write(&file, scenario).unwrap();
     let out = dir.join("out");
-    agv(&["simulate", "--scenario", file.to_str().unwrap(), "--monte-carlo", draws, "--out", out.to_str().unwrap()])
+    agv(&["simulate", "--scenario", arg(&file), "--monte-carlo", draws, "--out", arg(&out)])
 }
 
 #[test]
@@ -71,8 +71,7 @@ fn bad_estimator_and_gyro_values_are_refused_by_name() {
     ] {
         let file = dir.join("bad.toml");
         std::fs::write(&file, toml).unwrap();
-        let out =
-            agv(&["simulate", "--no-plots", "--out", dir.to_str().unwrap(), "--scenario", file.to_str().unwrap()]);
+        let out = agv(&["simulate", "--no-plots", "--out", arg(&dir), "--scenario", arg(&file)]);
         assert_eq!(out.status.code(), Some(2), "{toml}: {}", stderr(&out));
         assert!(stderr(&out).contains(expected), "{toml}: {}", stderr(&out));
     }

@@ -35,12 +35,12 @@ fn csv_has_the_documented_leading_columns() {
 }
 
 mod common;
-use common::{agv, temp};
+use common::{agv, arg, temp};
 
 #[test]
 fn simulate_writes_csv_json_and_plots() {
     let dir = temp("simulate");
-    let out = agv(&["simulate", "--plant", "ideal", "--out", dir.to_str().unwrap()]);
+    let out = agv(&["simulate", "--plant", "ideal", "--out", arg(&dir)]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(stdout.contains("final distance to goal"), "{stdout}");
@@ -80,17 +80,16 @@ fn bad_values_get_a_message_and_a_non_zero_exit() {
     for (i, (toml, expected)) in cases.iter().enumerate() {
         let file = dir.join(format!("bad{i}.toml"));
         std::fs::write(&file, toml).unwrap();
-        let out =
-            agv(&["simulate", "--no-plots", "--out", dir.to_str().unwrap(), "--scenario", file.to_str().unwrap()]);
+        let out = agv(&["simulate", "--no-plots", "--out", arg(&dir), "--scenario", arg(&file)]);
         let stderr = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "{toml}: {stderr}");
         assert!(stderr.contains(expected), "{toml}: {stderr}");
         assert!(!stderr.contains("panicked"), "{stderr}");
     }
-    let out = agv(&["simulate", "--no-plots", "--out", dir.to_str().unwrap(), "--vr", "NaN"]);
+    let out = agv(&["simulate", "--no-plots", "--out", arg(&dir), "--vr", "NaN"]);
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("reference_speed"));
-    let out = agv(&["simulate", "--no-plots", "--out", dir.to_str().unwrap(), "--initial-pose", "0,0"]);
+    let out = agv(&["simulate", "--no-plots", "--out", arg(&dir), "--initial-pose", "0,0"]);
     assert_eq!(out.status.code(), Some(2));
     let _ = std::fs::remove_dir_all(&dir);
 }

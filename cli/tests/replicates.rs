@@ -6,7 +6,7 @@ use agv_matrix::{plan, Spec};
 use std::path::Path;
 
 mod common;
-use common::{agv, stderr, temp};
+use common::{agv, agv_ok, arg, stderr, temp};
 
 /// The rows of a CSV file as maps from column name to text.
 fn rows(path: &Path) -> Vec<std::collections::HashMap<String, String>> {
@@ -52,8 +52,7 @@ fn each_cell_runs_its_replicates_and_reports_its_pass_probability() {
     let spec_file = dir.join("spec.toml");
     std::fs::write(&spec_file, SPEC).unwrap();
     let out = dir.join("out");
-    let run = agv(&["matrix", spec_file.to_str().unwrap(), "--out", out.to_str().unwrap(), "--jobs", "2"]);
-    assert!(run.status.success(), "{}", stderr(&run));
+    agv_ok(&["matrix", arg(&spec_file), "--out", arg(&out), "--jobs", "2"]);
     let case_rows = rows(&out.join("cases.csv"));
     let cell_rows = rows(&out.join("cells.csv"));
     assert_eq!((case_rows.len(), cell_rows.len()), (8, 2));
@@ -78,7 +77,7 @@ fn each_cell_runs_its_replicates_and_reports_its_pass_probability() {
     assert!(mixed >= 1, "the offset of up to 1 mm splits a cell's verdicts: {cell_rows:?}");
     // Run again: everything is in the ledger, and the report is the same to the byte.
     let before = std::fs::read(out.join("cells.csv")).unwrap();
-    let again = agv(&["matrix", spec_file.to_str().unwrap(), "--out", out.to_str().unwrap(), "--jobs", "1"]);
+    let again = agv(&["matrix", arg(&spec_file), "--out", arg(&out), "--jobs", "1"]);
     assert!(stderr(&again).contains("0 to run"), "{}", stderr(&again));
     assert_eq!(std::fs::read(out.join("cells.csv")).unwrap(), before);
 }
@@ -114,8 +113,7 @@ fn the_boundary_search_passes_a_value_on_its_share_of_replicates() {
         let spec_file = dir.join(format!("spec-{p}.toml"));
         std::fs::write(&spec_file, text(p)).unwrap();
         let out = dir.join(format!("out-{p}"));
-        let run = agv(&["matrix", spec_file.to_str().unwrap(), "--out", out.to_str().unwrap()]);
-        assert!(run.status.success(), "{}", stderr(&run));
+        agv_ok(&["matrix", arg(&spec_file), "--out", arg(&out)]);
         let summary: serde_json::Value =
             serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
         found.push(summary["boundary"][0]["bracket"].clone());
@@ -140,8 +138,7 @@ stop_time = 4.0
     let spec_file = dir.join("spec.toml");
     std::fs::write(&spec_file, text).unwrap();
     let out = dir.join("out");
-    let run = agv(&["matrix", "verify", spec_file.to_str().unwrap(), "--out", out.to_str().unwrap()]);
-    assert!(run.status.success(), "{}", stderr(&run));
+    let run = agv_ok(&["matrix", "verify", arg(&spec_file), "--out", arg(&out)]);
     let printed = String::from_utf8_lossy(&run.stdout);
     assert!(printed.contains("# Solution verification") && printed.contains("verdicts unlike h/4"), "{printed}");
     assert!(printed.contains("decided verdicts unlike h/4"), "{printed}");

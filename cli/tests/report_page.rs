@@ -5,34 +5,13 @@
 //! `cargo xtask test` makes it) and `$AGV_CHROMIUM`, the test says it is skipped.
 
 mod common;
-use common::{agv, stderr, temp};
+use common::{agv_ok, arg, stderr, temp};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// Twenty-four ideal-plant cells over estimator, k2, the plant's wheel radius and the floor (a linked axis with a long
-/// name, which the ideal plant does not feel), with a boundary search on the radius: some fail, so trajectories are
-/// kept.
-const SPEC: &str = r#"
-replicates = 2
-[base]
-plant = "ideal"
-[axes]
-"controller.estimator" = { values = ["encoders", "ekf"] }
-"controller.k2" = { values = [500.0, 4000.0] }
-"ideal_plant.wheel_radius" = { values = [0.051, 0.0512, 0.0515] }
-# A linked axis's name is long: its pass-rate table must still fit its column.
-[[linked]]
-keys = ["physics_plant.tire.mu_adhesion", "physics_plant.tire.mu_slide"]
-values = [[0.8, 0.6], [0.3, 0.22]]
-[criteria]
-final_goal_distance = 0.01
-final_position_drift = 0.01
-[boundary]
-axis = "ideal_plant.wheel_radius"
-lo = 0.051
-hi = 0.053
-tolerance = 0.0002
-"#;
+/// The matrix whose page is worked: 24 ideal-plant cells, 2 replicates each, with a boundary search (the file says
+/// why each axis).
+const SPEC: &str = include_str!("specs/report_page.toml");
 
 const TUNE: &str = r#"
 [base]
@@ -80,30 +59,21 @@ fn the_reports_work_in_headless_chromium() {
     let spec = root.join("spec.toml");
     std::fs::write(&spec, SPEC).unwrap();
     let matrix = root.join("matrix");
-    let out =
-        agv(&["matrix", spec.to_str().unwrap(), "--out", matrix.to_str().unwrap(), "--keep-trajectories", "failing"]);
-    assert!(out.status.success(), "{}", stderr(&out));
+    agv_ok(&["matrix", arg(&spec), "--out", arg(&matrix), "--keep-trajectories", "failing"]);
     check_in_browser(&python, &chromium, &matrix.join("report.html"), "matrix");
+    // The same matrix on a page of 10 cases: its summary and heatmaps only (48 cases in 24 design cells).
+    agv_ok(&["matrix", "report", arg(&matrix), "--page-rows", "10"]);
+    check_in_browser(&python, &chromium, &matrix.join("report.html"), "matrix-summary");
 
     std::fs::write(&spec, TUNE).unwrap();
     let tune = root.join("tune");
-    let out = agv(&["tune", spec.to_str().unwrap(), "--out", tune.to_str().unwrap()]);
-    assert!(out.status.success(), "{}", stderr(&out));
+    agv_ok(&["tune", arg(&spec), "--out", arg(&tune)]);
     check_in_browser(&python, &chromium, &tune.join("report.html"), "tune");
 
     let scenario = root.join("scenario.toml");
     std::fs::write(&scenario, "plant = \"ideal\"\n[controller]\nhalf_track = 0.118\n").unwrap();
     let calibration = root.join("calibration");
-    let out = agv(&[
-        "calibrate",
-        "--scenario",
-        scenario.to_str().unwrap(),
-        "--out",
-        calibration.to_str().unwrap(),
-        "--runs",
-        "2",
-    ]);
-    assert!(out.status.success(), "{}", stderr(&out));
+    agv_ok(&["calibrate", "--scenario", arg(&scenario), "--out", arg(&calibration), "--runs", "2"]);
     check_in_browser(&python, &chromium, &calibration.join("report.html"), "calibration");
     std::fs::remove_dir_all(&root).unwrap();
 }

@@ -6,7 +6,7 @@ mod common;
 use agv_controller::params::GainSchedule;
 use agv_controller::profile::SpeedProfile;
 use agv_sim::{run, Scenario};
-use common::{agv, stderr, temp};
+use common::{agv, arg, stderr, temp};
 
 #[test]
 fn bad_profile_values_are_refused_by_name_with_exit_code_2() {
@@ -33,8 +33,7 @@ fn bad_profile_values_are_refused_by_name_with_exit_code_2() {
     for (i, (toml, expected)) in cases.iter().enumerate() {
         let file = dir.join(format!("bad{i}.toml"));
         std::fs::write(&file, toml).unwrap();
-        let out =
-            agv(&["simulate", "--no-plots", "--out", dir.to_str().unwrap(), "--scenario", file.to_str().unwrap()]);
+        let out = agv(&["simulate", "--no-plots", "--out", arg(&dir), "--scenario", arg(&file)]);
         let stderr = stderr(&out);
         assert_eq!(out.status.code(), Some(2), "{toml}: {stderr}");
         assert!(stderr.contains(expected), "{toml}: {stderr}");

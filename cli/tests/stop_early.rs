@@ -2,7 +2,7 @@
 //! `stopped` and never passes; the cases that pass are those that pass without it; `plan` refuses it.
 
 mod common;
-use common::{agv, stderr, temp};
+use common::{agv, agv_ok, arg, stderr, temp};
 
 /// Six short ideal-plant cases from 3 cm off the path; some swing wider than 3.05 cm, some do not.
 const SPEC: &str = r#"
@@ -39,8 +39,7 @@ fn stopped_cases_never_pass_and_the_passing_ones_are_unchanged() {
     std::fs::write(&whole_spec, SPEC).unwrap();
     std::fs::write(&early_spec, format!("stop_early = true\n{SPEC}")).unwrap();
     for (spec, out) in [(&whole_spec, "whole"), (&early_spec, "early")] {
-        let result = agv(&["matrix", spec.to_str().unwrap(), "--out", root.join(out).to_str().unwrap()]);
-        assert!(result.status.success(), "{}", stderr(&result));
+        agv_ok(&["matrix", arg(spec), "--out", root.join(out).to_str().unwrap()]);
     }
     let (whole, early) = (outcomes(&root.join("whole")), outcomes(&root.join("early")));
     let stopped: Vec<_> = early.iter().filter(|(_, s, _)| s == "stopped").collect();
@@ -54,7 +53,7 @@ fn stopped_cases_never_pass_and_the_passing_ones_are_unchanged() {
     let summary: serde_json::Value =
         serde_json::from_slice(&std::fs::read(root.join("whole/summary.json")).unwrap()).unwrap();
     assert!(summary.get("stopped").is_none(), "no stopped key without the option");
-    let plan = agv(&["matrix", "plan", early_spec.to_str().unwrap()]);
+    let plan = agv(&["matrix", "plan", arg(&early_spec)]);
     assert_eq!(plan.status.code(), Some(2), "{}", stderr(&plan));
     assert!(stderr(&plan).contains("stop_early"));
 }

@@ -3,7 +3,7 @@
 //! as well as the given ones, the held-out matrix is reported, and bad bounds are refused with exit code 2.
 
 mod common;
-use common::{agv, stderr, temp};
+use common::{agv, agv_ok, arg, stderr, temp};
 
 /// Six short ideal-plant cases from 2 cm off the path, with a held-out matrix at other speeds.
 const SPEC: &str = r#"
@@ -37,10 +37,9 @@ fn a_seeded_tune_repeats_and_a_killed_one_resumes_to_the_same_result() {
     std::fs::write(&spec, SPEC).unwrap();
     let (whole, short) = (root.join("whole"), root.join("short"));
     let run = |out: &std::path::Path, extra: &[&str]| {
-        let mut args = vec!["tune", spec.to_str().unwrap(), "--out", out.to_str().unwrap(), "--jobs", "2"];
+        let mut args = vec!["tune", arg(&spec), "--out", arg(out), "--jobs", "2"];
         args.extend_from_slice(extra);
-        let result = agv(&args);
-        assert!(result.status.success(), "{}", stderr(&result));
+        agv_ok(&args);
     };
     run(&whole, &[]);
     let report: serde_json::Value = serde_json::from_slice(&std::fs::read(whole.join("tune.json")).unwrap()).unwrap();
@@ -78,7 +77,7 @@ fn bounds_that_break_the_lyapunov_conditions_or_name_no_field_are_refused() {
         let text = SPEC.replace(r#"{ "controller.k2" = [100.0, 10000.0], "controller.k3" = [0.5, 10.0] }"#, bounds);
         let spec = root.join("bad.toml");
         std::fs::write(&spec, text).unwrap();
-        let out = agv(&["tune", spec.to_str().unwrap(), "--out", root.join("out").to_str().unwrap()]);
+        let out = agv(&["tune", arg(&spec), "--out", root.join("out").to_str().unwrap()]);
         assert_eq!(out.status.code(), Some(2), "{bounds}: {}", stderr(&out));
         assert!(stderr(&out).contains(says), "{bounds}: {}", stderr(&out));
     }
@@ -90,16 +89,7 @@ fn calibrate_writes_its_files_and_refuses_a_bad_scenario() {
     let scenario = root.join("s.toml");
     std::fs::write(&scenario, "plant = \"ideal\"\n[controller]\nhalf_track = 0.118\n").unwrap();
     let out_dir = root.join("out");
-    let out = agv(&[
-        "calibrate",
-        "--scenario",
-        scenario.to_str().unwrap(),
-        "--out",
-        out_dir.to_str().unwrap(),
-        "--runs",
-        "1",
-    ]);
-    assert!(out.status.success(), "{}", stderr(&out));
+    agv_ok(&["calibrate", "--scenario", arg(&scenario), "--out", arg(&out_dir), "--runs", "1"]);
     let report: serde_json::Value =
         serde_json::from_slice(&std::fs::read(out_dir.join("calibration.json")).unwrap()).unwrap();
     // The ideal plant's half track is 0.12 m: the controller's 0.118 is corrected towards it.
@@ -110,7 +100,7 @@ fn calibrate_writes_its_files_and_refuses_a_bad_scenario() {
         assert!(out_dir.join(file).exists(), "{file}");
     }
     std::fs::write(&scenario, "[controller]\nwheel_radius = -1.0\n").unwrap();
-    let out = agv(&["calibrate", "--scenario", scenario.to_str().unwrap(), "--out", out_dir.to_str().unwrap()]);
+    let out = agv(&["calibrate", "--scenario", arg(&scenario), "--out", arg(&out_dir)]);
     assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
     assert!(stderr(&out).contains("wheel_radius"), "{}", stderr(&out));
 }
@@ -140,8 +130,7 @@ fn the_duration_objective_finds_a_quicker_mission_that_still_passes() {
     let spec = root.join("spec.toml");
     std::fs::write(&spec, DURATION_SPEC).unwrap();
     let out = root.join("out");
-    let result = agv(&["tune", spec.to_str().unwrap(), "--out", out.to_str().unwrap(), "--jobs", "2"]);
-    assert!(result.status.success(), "{}", stderr(&result));
+    agv_ok(&["tune", arg(&spec), "--out", arg(&out), "--jobs", "2"]);
     let report: serde_json::Value = serde_json::from_slice(&std::fs::read(out.join("tune.json")).unwrap()).unwrap();
     assert_eq!(report["objective"], "duration");
     let mission = |e: &serde_json::Value| e["worst_mission_time"].as_f64().unwrap();
@@ -178,8 +167,7 @@ fn a_raced_tune_runs_fewer_cases_and_repeats_to_the_byte() {
     std::fs::write(&plain_spec, spec_text.replace("race = true", "")).unwrap();
     let run = |spec: &std::path::Path, out: &str, jobs: &str| {
         let out = root.join(out);
-        let result = agv(&["tune", spec.to_str().unwrap(), "--out", out.to_str().unwrap(), "--jobs", jobs]);
-        assert!(result.status.success(), "{}", stderr(&result));
+        agv_ok(&["tune", arg(spec), "--out", arg(&out), "--jobs", jobs]);
         out
     };
     let (one, two, plain) =

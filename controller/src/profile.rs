@@ -429,14 +429,19 @@ mod tests {
         assert!((plan.at(3.0).0 - plan.samples().nth((3.0 / plan.step()).round() as usize).unwrap().1).abs() < 1e-9);
     }
 
-    #[test]
-    fn a_curve_is_taken_within_the_lateral_bound() {
-        // A quarter turn of about 0.5 m radius: at 0.2 m/s the lateral acceleration would be 0.08 m/s^2.
+    /// A quarter turn from (0, 0) heading east to (1, 1) heading north.
+    fn quarter_turn() -> Path {
         let ends = [
             SplineEnd::straight(Pose::new(0.0, 0.0, 0.0)),
             SplineEnd::straight(Pose::new(1.0, 1.0, std::f64::consts::FRAC_PI_2)),
         ];
-        let path = Path::through(&ends, None).unwrap();
+        Path::through(&ends, None).unwrap()
+    }
+
+    #[test]
+    fn a_curve_is_taken_within_the_lateral_bound() {
+        // A quarter turn of about 0.5 m radius: at 0.2 m/s the lateral acceleration would be 0.08 m/s^2.
+        let path = quarter_turn();
         let bound = 0.02;
         let plan = SpeedPlan::new(&path, &ProfileLimits { max_lateral_acceleration: bound, ..limits() }).unwrap();
         let worst = plan.samples().map(|(_, s, v)| v * v * path.at(s).curvature.abs()).fold(0.0, f64::max);
@@ -446,11 +451,7 @@ mod tests {
 
     #[test]
     fn the_friction_circle_shares_the_grip_between_turning_and_speeding_up() {
-        let ends = [
-            SplineEnd::straight(Pose::new(0.0, 0.0, 0.0)),
-            SplineEnd::straight(Pose::new(1.0, 1.0, std::f64::consts::FRAC_PI_2)),
-        ];
-        let path = Path::through(&ends, None).unwrap();
+        let path = quarter_turn();
         let radius = 0.1;
         let free = ProfileLimits { cruise_speed: 0.3, max_lateral_acceleration: 10.0, max_jerk: 100.0, ..limits() };
         let plan = SpeedPlan::new(&path, &ProfileLimits { friction_limit: Some(radius), ..free }).unwrap();

@@ -271,14 +271,15 @@ impl Finished {
     }
 }
 
-/// Writes the report of the matrix in `dir` from its `spec.toml` and `results.jsonl`; refuses when the ledger
-/// still lacks cases (run `plan` and `run` until `plan` prints nothing).
-pub fn report_dir(dir: &Path) -> Result<(), MatrixError> {
+/// Writes the report of the matrix in `dir` from its `spec.toml` and `results.jsonl`, report.html holding at most
+/// `page_rows` cases ([`report::PAGE_ROWS`] by default); refuses when the ledger still lacks cases (run `plan`
+/// and `run` until `plan` prints nothing).
+pub fn report_dir(dir: &Path, page_rows: usize) -> Result<(), MatrixError> {
     let finished = Finished::open(dir)?;
     let lookup = |case: &Case| finished.record(case);
     let boundary = finished.boundary(&lookup)?;
     let cases = cases_of(&finished.spec, finished.design.as_deref())?;
-    report::write(dir, &finished.spec, &finished.text, cases, &boundary, &lookup, report::PAGE_ROWS)
+    report::write(dir, &finished.spec, &finished.text, cases, &boundary, &lookup, page_rows)
 }
 
 /// The scenario file (TOML, with the command that runs it) of case `id` of the finished matrix in `dir`, a

@@ -52,28 +52,7 @@ fn designs_expand_as_specified() {
 
 #[test]
 fn the_issue_spec_and_the_default_spec_plan() {
-    let issue = r#"
-design = "full"
-[base]
-plant = "physics"
-[axes]
-"controller.reference_speed" = { range = { start = 0.05, stop = 0.2, num = 4 } }
-[[linked]]
-keys = ["physics_plant.tire.mu_adhesion", "physics_plant.tire.mu_slide"]
-values = [[0.15, 0.11], [0.3, 0.22], [0.8, 0.6]]
-[[linked]]
-keys = ["physics_plant.body.payload_mass", "physics_plant.body.payload_y"]
-values = [[0.0, 0.0], [20.0, 0.1]]
-[criteria]
-final_goal_distance = 0.02
-max_lateral_error = 0.05
-[boundary]
-axis = "physics_plant.tire.mu_adhesion"
-follow = { "physics_plant.tire.mu_slide" = 0.75 }
-lo = 0.05
-hi = 1.0
-tolerance = 0.01
-"#;
+    let issue = include_str!("specs/boundary_on_linked_floor.toml");
     let spec = Spec::from_toml(issue).unwrap();
     let cases = plan(&spec).unwrap();
     assert_eq!(cases.len(), 24);

@@ -3,9 +3,11 @@ bounded waits on a driver process."""
 
 import json
 import os
+import shutil
 import subprocess
 import sys
 import time
+from contextlib import contextmanager
 from pathlib import Path
 
 from helpers import fail
@@ -16,6 +18,32 @@ BIN = Path(sys.executable).parent
 ENV = {k: v for k, v in os.environ.items() if k != "VIRTUAL_ENV"}
 ENV["PATH"] = os.pathsep.join(p for p in os.environ.get("PATH", "").split(os.pathsep) if p and Path(p) != BIN)
 LIMIT = 300  # s, for any one run
+SPECS = Path(__file__).parent / "specs"
+
+
+def run_agv(*args, **kwargs):
+    """`agv ARGS` as that user runs it ($AGV, or the one beside the interpreter), to the end; fails on an error."""
+    agv = os.environ.get("AGV") or str(BIN / "agv")
+    done = subprocess.run([agv, *args], env=ENV, capture_output=True, text=True, timeout=LIMIT, **kwargs)
+    if done.returncode != 0:
+        fail(f"agv {' '.join(args[:2])}: {done.stderr}")
+    return done
+
+
+@contextmanager
+def local_cluster(n_workers=2, **kwargs):
+    """A LocalCluster of worker processes (one thread each) on the loopback interface, and its client."""
+    from dask.distributed import Client, LocalCluster
+
+    cluster = LocalCluster(
+        n_workers=n_workers, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None, **kwargs
+    )
+    client = Client(cluster)
+    try:
+        yield cluster, client
+    finally:
+        client.close()
+        cluster.close()
 
 
 def ledger_lines(out):
@@ -92,3 +120,30 @@ def check_files(reference, out, files, what, total, tool):
         if not filecmp.cmp(reference / name, out / name, shallow=False):
             fail(f"{what}: {name} differs from {tool}'s")
     print(f"ok: {what}: {total} cases, each once; {', '.join(files)} byte-identical to {tool}")
+
+
+class Comparison:
+    """The Dask driver's runs of `specs/SPEC_NAME` against the `agv TOOL` run of it: each case once in the ledger
+    and `files` byte-identical to the local run's."""
+
+    def __init__(self, work, spec_name, tool, files):
+        self.spec = work / spec_name
+        shutil.copy(SPECS / spec_name, self.spec)
+        # The driver's subcommand: none for the matrix.
+        self.command = [] if tool == "matrix" else [tool]
+        self.tool, self.files = tool, files
+        self.reference = work / "local"
+        run_agv(tool, str(self.spec), "--out", str(self.reference), "--jobs", "2")
+        self.total = len(ledger_lines(self.reference))
+
+    def driver(self, out, *args):
+        """`python -m agv_matrix [tune] SPEC --out OUT ARGS`, started."""
+        return driver(*self.command, str(self.spec), "--out", str(out), *args)
+
+    def check(self, out, what):
+        check_files(self.reference, out, self.files, what, self.total, f"agv {self.tool}")
+
+    def on_local_workers(self, out):
+        """A LocalCluster of 2 worker processes started by the driver."""
+        finish(self.driver(out, "--local-workers", "2"), "--local-workers 2")
+        self.check(out, f"the {self.tool} on a LocalCluster of 2 workers")

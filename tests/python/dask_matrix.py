@@ -5,108 +5,54 @@ mid-run and started again, still gives every case exactly once and the same file
 bounded. Usage: dask_matrix.py WORKDIR"""
 
 import json
-import os
 import subprocess
 import sys
 from pathlib import Path
 
-from dask.distributed import Client, LocalCluster
-from dask_helpers import BIN, ENV, LIMIT, check_files, finish, kill_a_worker, kill_the_driver, ledger_lines
-from dask_helpers import driver as python_m
+from dask_helpers import LIMIT, Comparison, finish, kill_a_worker, kill_the_driver, ledger_lines, local_cluster
+from dask_helpers import run_agv
 from helpers import fail
 
 WORK = Path(sys.argv[1]) if len(sys.argv) > 1 else Path(".")
-SPEC = WORK / "spec.toml"
-SPEC_TEXT = """replicates = 2
-[base]
-plant = "physics"
-[axes]
-"physics_plant.body.payload_mass" = { values = [0.0, 10.0, 20.0, 30.0] }
-"controller.k1" = { values = [5.0, 9.0] }
-[[linked]]
-keys = ["physics_plant.tire.mu_adhesion", "physics_plant.tire.mu_slide"]
-values = [[0.3, 0.22], [0.5, 0.37], [0.8, 0.6], [1.0, 0.75]]
-"""
-FILES = ["cases.csv", "cells.csv", "summary.json", "report.md", "report.html"]
-
-
-def local():
-    out = WORK / "local"
-    done = subprocess.run(
-        [str(BIN / "agv"), "matrix", str(SPEC), "--out", str(out), "--jobs", "2"],
-        env=ENV,
-        capture_output=True,
-        text=True,
-        timeout=LIMIT,
-    )
-    if done.returncode != 0:
-        fail(f"agv matrix: {done.stderr}")
-    return out
-
-
-def driver(out, *args):
-    return python_m(str(SPEC), "--out", str(out), *args)
-
-
-def check(out, what, total):
-    check_files(reference, out, FILES, what, total, "agv matrix")
 
 
 def main():
-    global reference
-    # The clusters started here have their workers find agv where the driver does.
-    os.environ["PATH"] = ENV["PATH"]
-    SPEC.write_text(SPEC_TEXT)
-    reference = local()
-    total = len(ledger_lines(reference))
-
+    files = ["cases.csv", "cells.csv", "summary.json", "report.md", "report.html"]
+    runs = Comparison(WORK, "dask_matrix.toml", "matrix", files)
+    total = runs.total
     # 1. A LocalCluster of 2 worker processes started by the driver.
-    out = WORK / "local-workers"
-    finish(driver(out, "--local-workers", "2"), "--local-workers 2")
-    check(out, "LocalCluster of 2 workers", total)
+    runs.on_local_workers(WORK / "local-workers")
 
-    cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None)
-    client = Client(cluster)
-    try:
+    with local_cluster() as (cluster, client):
         # 2. One worker process killed (SIGKILL) while cases are out.
         out = WORK / "worker-killed"
-        process = driver(out, "--scheduler", cluster.scheduler_address, "--chunk", "1")
+        process = runs.driver(out, "--scheduler", cluster.scheduler_address, "--chunk", "1")
         at_kill = kill_a_worker(client, out, process, 3, total)
         finish(process, "worker killed")
-        check(out, f"a worker killed after {at_kill} of {total} cases", total)
+        runs.check(out, f"a worker killed after {at_kill} of {total} cases")
         client.wait_for_workers(2, timeout=60)
 
         # 3. The driver killed mid-run and started again: it resumes.
         out = WORK / "driver-killed"
-        process = driver(out, "--scheduler", cluster.scheduler_address, "--chunk", "1")
+        process = runs.driver(out, "--scheduler", cluster.scheduler_address, "--chunk", "1")
         kept = kill_the_driver(out, process, 4, total)
-        err = finish(driver(out, "--scheduler", cluster.scheduler_address, "--chunk", "1"), "driver restarted")
+        err = finish(runs.driver(out, "--scheduler", cluster.scheduler_address, "--chunk", "1"), "driver restarted")
         sent = [int(line.split(": ")[2].split()[0]) for line in err.splitlines() if ": round 1: " in line]
         if not sent or sent[0] > total - kept:
             fail(f"the restarted driver sent {sent} cases, the ledger already held {kept} of {total}: {err}")
-        check(out, f"the driver killed after {kept} cases and restarted (it sent the other {sent[0]})", total)
-    finally:
-        client.close()
-        cluster.close()
+        runs.check(out, f"the driver killed after {kept} cases and restarted (it sent the other {sent[0]})")
 
     # 4. The long-lived `agv matrix run` of a worker's thread: the same lines as a process of its own; dead, it
     #    is replaced; dying on a chunk, it fails the chunk (for Dask to retry) with its message.
-    check_case_runner()
+    check_case_runner(runs.spec)
 
     # 5. A worker whose agv differs in version is refused before any case runs.
     fake = WORK / "fake-agv"
     fake.write_text("#!/bin/sh\necho 'agv 9.9.9'\n")
     fake.chmod(0o755)
-    with LocalCluster(
-        n_workers=1,
-        threads_per_worker=1,
-        processes=True,
-        host="127.0.0.1",
-        dashboard_address=None,
-        env={"AGV": str(fake)},
-    ) as other, Client(other):
+    with local_cluster(n_workers=1, env={"AGV": str(fake)}) as (other, _):
         out = WORK / "mismatch"
-        process = driver(out, "--scheduler", other.scheduler_address)
+        process = runs.driver(out, "--scheduler", other.scheduler_address)
         try:
             _, err = process.communicate(timeout=LIMIT)
         except subprocess.TimeoutExpired:
@@ -119,25 +65,15 @@ def main():
         print(f"ok: a worker with another agv refused: {err.strip().splitlines()[-1]}")
 
 
-def check_case_runner():
+def check_case_runner(spec):
     import threading
 
     from agv_matrix import driver as dask_driver
 
-    plan = subprocess.run(
-        [str(BIN / "agv"), "matrix", "plan", str(SPEC)], env=ENV, capture_output=True, text=True, timeout=LIMIT
-    )
-    lines = plan.stdout.splitlines()[:3]
-    if plan.returncode != 0 or len(lines) != 3:
-        fail(f"agv matrix plan: {plan.stderr}")
-    alone = subprocess.run(
-        [str(BIN / "agv"), "matrix", "run", "--jobs", "1"],
-        input="".join(line + "\n" for line in lines),
-        env=ENV,
-        capture_output=True,
-        text=True,
-        timeout=LIMIT,
-    ).stdout.splitlines()
+    lines = run_agv("matrix", "plan", str(spec)).stdout.splitlines()[:3]
+    if len(lines) != 3:
+        fail(f"agv matrix plan gave {len(lines)} of the 3 case lines wanted")
+    alone = run_agv("matrix", "run", "--jobs", "1", input="".join(line + "\n" for line in lines)).stdout.splitlines()
     version = dask_driver.version()
     # Wall time is the one field that differs from run to run.
     strip = lambda records: [{**json.loads(r), "wall_time": 0} for r in records]  # noqa: E731

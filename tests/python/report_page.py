@@ -3,7 +3,8 @@
 usage: report_page.py REPORT_HTML SCREENSHOT_DIR CHROMIUM
 
 Opens the page from disk and fails on any console error, page error or request that is not the file itself.
-A matrix's page: hovers a heatmap cell and checks the tooltip's case count against the page's own data, counts
+A matrix's page: checks that the heatmaps the page sums from the report's cells are the report's own sums (both
+counted in Rust), hovers a heatmap cell and checks the tooltip's counts against them, counts
 the scatter's traces and points by colour, sorts and filters the case table, opens a case's detail with its
 trajectory plots. A tune's or a calibration's page:
 counts the points its plot draws against its data. Screenshots are kept in SCREENSHOT_DIR.
@@ -52,10 +53,26 @@ def cell_centre(page, ix, iy):
     )
 
 
-def cases_in_cell(data, a, b, ix, iy):
-    return [
-        r for r in data["rows"] if not r[COL["boundary"]] and r[COL["levels"]][a] == ix and r[COL["levels"]][b] == iy
-    ]
+def report_grid(data, a, b):
+    """The report's heatmap of axes (a, b), `grid[ix][iy]`, as the matrix wrote it."""
+    return next(h["cells"] for h in data["heatmaps"] if (h["x"], h["y"]) == (a, b))
+
+
+def check_heatmap_sums(page, data):
+    """The page's unsliced heatmaps (its sums of the report's cells) are the report's `heatmaps`, cell by cell:
+    the counts, the ids and every metric's worst value."""
+    fields = ("cases", "passed", "unfinished", "ids", "worst")
+    if not data["rows_left_out"]:
+        check(data["cells"] is not None, "the report kept no design cells: the page would only copy its grids")
+    for a, b in data["pairs"]:
+        drawn = page.evaluate(f"heatCells({a}, {b})")
+        for ix, column in enumerate(report_grid(data, a, b)):
+            for iy, cell in enumerate(column):
+                shown = {f: drawn[iy][ix][f] for f in fields}
+                wanted = {f: cell[f] for f in fields}
+                where = f"heatmap ({a}, {b}) cell ({ix}, {iy})"
+                check(shown == wanted, f"{where}: the page sums {shown}, the report {wanted}")
+    return len(data["pairs"])
 
 
 def table_ids(page):
@@ -170,11 +187,30 @@ def check_matrix(page, data, shots):
     COL.update({name: i for i, name in enumerate(data["row_columns"])})
     page.wait_for_selector("#heatmap .hm, #heatmap .heatmaplayer", state="attached", timeout=20000)
     page.screenshot(path=str(shots / "report.png"), full_page=False)
+    check(check_heatmap_sums(page, data) > 0, "the matrix has no heatmap")
+    hovered = check_heatmap_hover(page, data, shots)
+    if data["rows_left_out"]:
+        return check_summary_only(page, data, hovered)
+    return check_cases(page, data, shots, hovered)
 
+
+def check_summary_only(page, data, hovered):
+    """A matrix larger than a page: its summary and unsliced heatmaps, no table, and a note that says so."""
+    check(data["rows"] == [] and data["cells"] is None, "a page past its rows still holds rows or design cells")
+    note = page.inner_text("#rows-left-out")
+    check(str(data["rows_left_out"]) in note, f"the note does not say how many cases were left out: {note!r}")
+    check(page.query_selector("#cases-table") is None, "a page past its rows draws a case table")
+    check(page.query_selector("#heat-slice select") is None, "a page without design cells offers slices")
+    return f"hovered a cell of {hovered} cases on a page of the summary and heatmaps"
+
+
+def check_heatmap_hover(page, data, shots):
+    """Hovers cell (1, 1) of the first heatmap: its tooltip's cases and passes are the report's."""
     # The first heatmap's axes, and a cell with cases in it.
     a, b = page.evaluate("heatPairs()[0]")
     ix, iy = 1, 1
-    expected = len(cases_in_cell(data, a, b, ix, iy))
+    cell = report_grid(data, a, b)[ix][iy]
+    expected = cell["cases"]
     check(expected > 0, f"cell ({ix}, {iy}) of axes {a}, {b} holds no case")
     page.locator("#heatmap").scroll_into_view_if_needed()
     x, y = cell_centre(page, ix, iy)
@@ -185,11 +221,17 @@ def check_matrix(page, data, shots):
         ".hoverlayer .hovertext",
         "e => Array.from(e.querySelectorAll('tspan.line')).map(t => t.textContent).join('\\n') || e.textContent",
     )
-    shown = re.search(r"^(\d+) cases", tooltip, re.MULTILINE)
+    shown = re.search(r"^(\d+) cases, (\d+) pass", tooltip, re.MULTILINE)
     check(shown is not None, f"no case count in the tooltip: {tooltip!r}")
-    check(int(shown.group(1)) == expected, f"tooltip says {shown.group(1)} cases, the data {expected}: {tooltip!r}")
+    said = (int(shown.group(1)), int(shown.group(2)))
+    wanted = (expected, cell["passed"])
+    check(said == wanted, f"tooltip says {said} (cases, passes), the report {wanted}: {tooltip!r}")
     page.screenshot(path=str(shots / "heatmap-hover.png"), clip=page.locator("#heatmaps").bounding_box())
+    return expected
 
+
+def check_cases(page, data, shots, hovered):
+    """The colour picker, the scatter, the table (sorted and filtered) and a case's detail."""
     # With replicates, the cells' pass share is a pass probability, and the colour picker says so.
     first = page.eval_on_selector("#heat-metric", "s => s.options[0].textContent")
     wanted = "P(pass)" if data["summary"].get("replicates") else "pass rate"
@@ -257,7 +299,7 @@ def check_matrix(page, data, shots):
     for plot in ("path", "errors", "drift"):
         page.wait_for_selector(f"#trajectory-{plot} .scatterlayer .trace", state="attached", timeout=10000)
     page.screenshot(path=str(shots / "case-detail.png"), clip=page.locator("#detail").bounding_box())
-    return f"hovered a cell of {expected} cases, sorted, filtered, opened {case}"
+    return f"hovered a cell of {hovered} cases, sorted, filtered, opened {case}"
 
 
 if __name__ == "__main__":

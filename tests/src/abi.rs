@@ -26,6 +26,38 @@ pub fn fmu_binary(version: &str, model: &str) -> PathBuf {
     path
 }
 
+/// `fmi3InstantiateCoSimulation` of `lib` with `token` and `logger`, no resources and no event mode, early return or
+/// intermediate update.
+///
+/// # Safety
+/// `lib` must be an FMI 3 Co-Simulation library.
+pub unsafe fn instantiate_fmi3(
+    lib: &Fmi3Binding,
+    name: &CStr,
+    token: &CStr,
+    logger: fmi_sys::fmi3::fmi3LogMessageCallback,
+) -> *mut c_void {
+    let (visible, logging_on, event_mode_used, early_return_allowed) = (false, false, false, false);
+    let (required_intermediate, n_required_intermediate, environment) = (std::ptr::null(), 0, std::ptr::null_mut());
+    // SAFETY: every pointer is NULL or a live C string; the caller vouches for the library.
+    unsafe {
+        lib.fmi3InstantiateCoSimulation(
+            name.as_ptr(),
+            token.as_ptr(),
+            std::ptr::null(),
+            visible,
+            logging_on,
+            event_mode_used,
+            early_return_allowed,
+            required_intermediate,
+            n_required_intermediate,
+            environment,
+            logger,
+            None,
+        )
+    }
+}
+
 thread_local! {
     /// Messages the FMU logged on this thread: the loggers are called synchronously, on the caller's thread.
     static LOGGED: Cell<usize> = const { Cell::new(0) };
@@ -272,22 +304,7 @@ impl Fmi3 {
 // SAFETY (all methods): as for [`Fmi2`].
 impl Api for Fmi3 {
     fn instantiate(&self, name: &CStr) -> Ptr {
-        unsafe {
-            self.lib.fmi3InstantiateCoSimulation(
-                name.as_ptr(),
-                self.token.as_ptr(),
-                std::ptr::null(),
-                false,
-                false,
-                false,
-                false,
-                std::ptr::null(),
-                0,
-                std::ptr::null_mut(),
-                Some(logger3),
-                None,
-            )
-        }
+        unsafe { instantiate_fmi3(&self.lib, name, &self.token, Some(logger3)) }
     }
     fn free(&self, i: Ptr) {
         unsafe { self.lib.fmi3FreeInstance(i) }

@@ -3,7 +3,7 @@
 
 use agv_fmi::numbering::Numbering;
 use agv_fmu_controller_model::INFO;
-use agv_tests::abi::fmu_binary;
+use agv_tests::abi::{fmu_binary, instantiate_fmi3};
 use fmi_sys::fmi2::*;
 use fmi_sys::fmi3::Fmi3Binding;
 use std::ffi::{c_char, CStr, CString};
@@ -177,20 +177,7 @@ fn fmi3_null_pointers_are_refused() {
     let lib = unsafe { Fmi3Binding::new(fmu_binary("3.0", "AgvController")) }.unwrap();
     let token = CString::new(INFO.token()).unwrap();
     unsafe {
-        let i = lib.fmi3InstantiateCoSimulation(
-            c"i".as_ptr(),
-            token.as_ptr(),
-            std::ptr::null(),
-            false,
-            false,
-            false,
-            false,
-            std::ptr::null(),
-            0,
-            std::ptr::null_mut(),
-            None,
-            None,
-        );
+        let i = instantiate_fmi3(&lib, c"i", &token, None);
         assert!(!i.is_null(), "a NULL logger is allowed in FMI 3");
         // doStep with NULL out-pointers: Error (3), for a NULL instance and for a real one.
         let (no, time) = (std::ptr::null_mut(), std::ptr::null_mut());

@@ -3,12 +3,19 @@
 #![allow(dead_code)] // each test file uses some of these
 
 use std::io::Write;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 
 /// `agv ARGS`, run to the end.
 pub fn agv(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_agv")).args(args).output().unwrap()
+}
+
+/// `agv ARGS`, run to the end, which must succeed: the test fails with its stderr otherwise.
+pub fn agv_ok(args: &[&str]) -> Output {
+    let out = agv(args);
+    assert!(out.status.success(), "agv {}: {}", args.join(" "), stderr(&out));
+    out
 }
 
 /// `agv ARGS` with `input` on stdin.
@@ -34,6 +41,11 @@ mod scratch;
 
 #[path = "../../../tests/src/required.rs"]
 pub mod required;
+
+/// A path as a command-line argument (the tests' paths are UTF-8).
+pub fn arg(path: &Path) -> &str {
+    path.to_str().expect("a UTF-8 path")
+}
 
 /// What the process wrote to stderr.
 pub fn stderr(out: &Output) -> String {

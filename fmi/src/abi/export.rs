@@ -96,17 +96,6 @@ macro_rules! export_fmu {
             }
             $crate::forward_generic! { $crate::abi::fmi3; Exported;
                 fmi3GetVersion: fmi3GetVersionTYPE () -> *const c_char;
-                fmi3InstantiateModelExchange: fmi3InstantiateModelExchangeTYPE (
-                    name: fmi3String, token: fmi3String, resource_path: fmi3String, visible: fmi3Boolean,
-                    logging_on: fmi3Boolean, environment: fmi3InstanceEnvironment,
-                    log_message: fmi3LogMessageCallback
-                ) -> fmi3Instance;
-                fmi3InstantiateScheduledExecution: fmi3InstantiateScheduledExecutionTYPE (
-                    name: fmi3String, token: fmi3String, resource_path: fmi3String, visible: fmi3Boolean,
-                    logging_on: fmi3Boolean, environment: fmi3InstanceEnvironment,
-                    log_message: fmi3LogMessageCallback, clock_update: fmi3ClockUpdateCallback,
-                    lock: fmi3LockPreemptionCallback, unlock: fmi3UnlockPreemptionCallback
-                ) -> fmi3Instance;
                 fmi3InstantiateCoSimulation: fmi3InstantiateCoSimulationTYPE (
                     instance_name: fmi3String, token: fmi3String, resource_path: fmi3String, visible: fmi3Boolean,
                     logging_on: fmi3Boolean, event_mode_used: fmi3Boolean, early_return_allowed: fmi3Boolean,
@@ -174,6 +163,19 @@ macro_rules! export_fmu {
                 fmi3DeserializeFMUState: fmi3DeserializeFMUStateTYPE (
                     instance: fmi3Instance, bytes: *const fmi3Byte, size: usize, state: *mut fmi3FMUState
                 ) -> fmi3Status;
+            }
+            $crate::forward_co_simulation_only! { Exported;
+                fmi3InstantiateModelExchange: fmi3InstantiateModelExchangeTYPE (
+                    name: fmi3String, token: fmi3String, resource_path: fmi3String, visible: fmi3Boolean,
+                    logging_on: fmi3Boolean, environment: fmi3InstanceEnvironment,
+                    log_message: fmi3LogMessageCallback
+                ) => (log_message, environment);
+                fmi3InstantiateScheduledExecution: fmi3InstantiateScheduledExecutionTYPE (
+                    name: fmi3String, token: fmi3String, resource_path: fmi3String, visible: fmi3Boolean,
+                    logging_on: fmi3Boolean, environment: fmi3InstanceEnvironment,
+                    log_message: fmi3LogMessageCallback, clock_update: fmi3ClockUpdateCallback,
+                    lock: fmi3LockPreemptionCallback, unlock: fmi3UnlockPreemptionCallback
+                ) => (log_message, environment);
             }
             $crate::forward_absent_type! { Exported;
                 fmi3GetFloat32: fmi3GetFloat32TYPE, "Float32" (values: *mut fmi3Float32, n: usize);
@@ -297,6 +299,23 @@ macro_rules! forward_generic {
         pub unsafe extern "C" fn $name($($arg: $argty),*) -> $ret {
             use $path as abi;
             unsafe { abi::$name::<$model>($($arg),*) }
+        }
+        const _: $ty = Some($name);
+    )*};
+}
+
+/// FMI 3 instantiations of interfaces other than Co-Simulation: [`crate::abi::fmi3::co_simulation_only`], with
+/// the importer's logger and environment named after `=>`.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! forward_co_simulation_only {
+    ($model:ty; $($name:ident : $ty:ident ($($arg:ident : $argty:ty),*) => ($log:ident, $env:ident);)*) => {$(
+        /// # Safety
+        /// Pointers as the FMI standard requires of an importer.
+        #[no_mangle]
+        pub unsafe extern "C" fn $name($($arg: $argty),*) -> fmi3Instance {
+            $(let _ = $arg;)*
+            $crate::abi::fmi3::co_simulation_only($log, $env, stringify!($name))
         }
         const _: $ty = Some($name);
     )*};

@@ -68,8 +68,9 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
     })
 }
 
-/// An instantiation of an interface other than Co-Simulation (`function`): logged, and NULL.
-fn co_simulation_only(
+/// An instantiation of an interface other than Co-Simulation (`function`): logged, and NULL. The export macro
+/// gives `fmi3InstantiateModelExchange` and `fmi3InstantiateScheduledExecution` this body.
+pub fn co_simulation_only(
     log_message: fmi3LogMessageCallback,
     environment: fmi3InstanceEnvironment,
     function: &str,
@@ -79,41 +80,6 @@ fn co_simulation_only(
         sink(log_message, environment)(Status::Error, "logStatusError", &message);
         std::ptr::null_mut()
     })
-}
-
-/// Model Exchange is not provided: logs and returns NULL.
-///
-/// # Safety
-/// Pointers as the standard requires.
-pub unsafe fn fmi3InstantiateModelExchange<M: Model>(
-    _name: fmi3String,
-    _token: fmi3String,
-    _resource_path: fmi3String,
-    _visible: fmi3Boolean,
-    _logging_on: fmi3Boolean,
-    environment: fmi3InstanceEnvironment,
-    log_message: fmi3LogMessageCallback,
-) -> fmi3Instance {
-    co_simulation_only(log_message, environment, "fmi3InstantiateModelExchange")
-}
-
-/// Scheduled Execution is not provided: logs and returns NULL.
-///
-/// # Safety
-/// Pointers as the standard requires.
-pub unsafe fn fmi3InstantiateScheduledExecution<M: Model>(
-    _name: fmi3String,
-    _token: fmi3String,
-    _resource_path: fmi3String,
-    _visible: fmi3Boolean,
-    _logging_on: fmi3Boolean,
-    environment: fmi3InstanceEnvironment,
-    log_message: fmi3LogMessageCallback,
-    _clock_update: fmi3ClockUpdateCallback,
-    _lock: fmi3LockPreemptionCallback,
-    _unlock: fmi3UnlockPreemptionCallback,
-) -> fmi3Instance {
-    co_simulation_only(log_message, environment, "fmi3InstantiateScheduledExecution")
 }
 
 /// # Safety

@@ -2,8 +2,8 @@
 //! written to a temporary file as it comes; what is kept in memory is the ids of the few cases whose
 //! trajectories the page embeds.
 
+use super::design_cells::DesignCells;
 use super::summary::Summary;
-use super::tally::level_index;
 use super::write::Line;
 use crate::boundary::CellBoundary;
 use crate::spec::{Design, Spec};
@@ -116,7 +116,7 @@ impl<'a> Explorer<'a> {
             self.rows_left_out += 1;
             return Ok(());
         }
-        let levels: Vec<Option<usize>> = self.spec.axes.iter().map(|a| level_index(self.spec, a, case)).collect();
+        let levels = super::tally::case_levels(self.spec, case);
         let row = PageRow {
             id: &case.id,
             hash: &case.hash,
@@ -143,15 +143,15 @@ impl<'a> Explorer<'a> {
         Ok(())
     }
 
-    /// Writes `report.html` with the summary, the boundary and the rows written so far.
-    pub fn finish(mut self, summary: &Summary, boundary: &[CellBoundary]) -> std::io::Result<()> {
+    /// Writes `report.html` with the summary, the boundary, the design's cells and the rows written so far.
+    pub fn finish(mut self, summary: &Summary, boundary: &[CellBoundary], cells: &DesignCells) -> std::io::Result<()> {
         self.rows.flush()?;
         if self.rows_left_out > 0 {
             // Only the summary: the rows written so far are dropped.
             self.rows = BufWriter::new(File::create(&self.rows_path)?);
             self.trajectories.clear();
         }
-        let head = self.head(summary, boundary)?;
+        let head = self.head(summary, boundary, cells)?;
         let head = serde_json::to_string(&head)?;
         let rows_path = self.rows_path.clone();
         let title = format!("agv matrix report: {} cases, {:.1} % pass", summary.cases, 100.0 * summary.pass_rate);
@@ -166,7 +166,7 @@ impl<'a> Explorer<'a> {
     }
 
     /// Everything but the rows.
-    fn head(&self, summary: &Summary, boundary: &[CellBoundary]) -> std::io::Result<Value> {
+    fn head(&self, summary: &Summary, boundary: &[CellBoundary], cells: &DesignCells) -> std::io::Result<Value> {
         let spec = self.spec;
         let axes: Vec<Value> = spec
             .axes
@@ -191,6 +191,8 @@ impl<'a> Explorer<'a> {
             "keys": self.keys,
             "axes": axes,
             "pairs": super::tally::axis_pairs(spec),
+            "cells": cells.cells(),
+            "heatmaps": cells.grids(),
             "boundary_axis": spec.boundary.as_ref().map(|b| b.axis.clone()),
             "boundary_lines": super::heatmaps::boundary_lines(spec, boundary),
             "base": toml::to_string(&spec.base).unwrap_or_default(),
@@ -225,7 +227,8 @@ fn trajectory(path: &Path) -> std::io::Result<Value> {
     Ok(json!(columns))
 }
 
-fn six_digits(v: f64) -> f64 {
+/// `v` to six significant digits.
+pub(super) fn six_digits(v: f64) -> f64 {
     format!("{v:.5e}").parse().unwrap_or(v)
 }
 

@@ -1,20 +1,34 @@
-//! The heatmap files of a full design, from the cells the tally kept, with the boundary drawn on them.
+//! The heatmap files of a full design, from the grids that [`super::design_cells`] counted, with the boundary
+//! drawn on them.
 
+use super::design_cells::{CellCount, DesignCells};
 use crate::boundary::{Bracket, CellBoundary};
-use crate::spec::{Axis, Spec};
+use crate::spec::{Axis, Design, Spec};
 use crate::MatrixError;
 use agv_report::heatmap::{self, Cell, Grid, HeatmapAxis};
 use std::path::Path;
 
-/// Draws one heatmap per `(a, b, cells)` of `grids` into `dir`; returns the file names.
+/// The heatmap metric's index in `Metrics::names()`.
+fn heatmap_metric(spec: &Spec) -> Option<usize> {
+    agv_sim::Metrics::names().iter().position(|n| *n == spec.heatmap_metric)
+}
+
+/// Draws one heatmap PNG per pair of axes into `dir`, for a full design; returns the file names.
 pub(super) fn write(
     dir: &Path,
     spec: &Spec,
-    grids: Vec<(usize, usize, Vec<Vec<Cell>>)>,
+    design_cells: &DesignCells,
     boundary: &[CellBoundary],
 ) -> Result<Vec<String>, MatrixError> {
     let mut files = Vec::new();
-    for (a, b, cells) in grids {
+    if spec.design != Design::Full {
+        return Ok(files);
+    }
+    let metric = heatmap_metric(spec);
+    for grid in design_cells.grids() {
+        let (a, b) = (grid.x, grid.y);
+        let cell = |c: &CellCount| Cell { worst: metric.and_then(|m| c.worst[m]), passed: c.passed, cases: c.cases };
+        let cells = grid.cells.iter().map(|column| column.iter().map(cell).collect()).collect();
         let (x, y) = (&spec.axes[a], &spec.axes[b]);
         let name = format!("heatmap_{}__{}.png", file_stem(&x.name()), file_stem(&y.name()));
         let (x_axis, y_axis) = (labelled(x), labelled(y));

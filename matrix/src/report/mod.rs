@@ -6,6 +6,7 @@
 //! worst cases and the heatmap cells stay in memory, so a report of ten million cases fits as one of a hundred.
 
 mod cells;
+mod design_cells;
 mod explorer;
 mod heatmaps;
 mod markdown;

@@ -1,12 +1,11 @@
-//! What the report keeps of the design's cases as they stream past: counts, pass rates per axis value, the
-//! few worst cases and the heatmap cells.
+//! What the report keeps of the design's cases as they stream past: counts, pass rates per axis value and the
+//! few worst cases (the heatmaps' cells are [`super::design_cells`]); and how a case's levels are numbered.
 
 use super::summary::{AxisRate, LevelRate, Worst};
 use crate::case::Case;
 use crate::keys;
 use crate::ledger::{Record, Status};
 use crate::spec::{Axis, Design, Spec};
-use agv_report::heatmap::Cell;
 use std::cmp::Reverse;
 use std::collections::HashMap;
 
@@ -35,20 +34,11 @@ pub(super) struct Tally<'a> {
     pub passed: usize,
     levels: Vec<Levels>,
     worst: Vec<(WorstKey, Worst)>,
-    /// Per heatmap (axis a, axis b): `cells[ix][iy]`.
-    pub grids: Vec<(usize, usize, Vec<Vec<Cell>>)>,
 }
 
 impl<'a> Tally<'a> {
-    /// Nothing counted yet; a heatmap for every pair of axes with more than one level, for a full design.
+    /// Nothing counted yet.
     pub fn new(spec: &'a Spec) -> Self {
-        let mut grids = Vec::new();
-        if spec.design == Design::Full {
-            for (a, b) in axis_pairs(spec) {
-                let cells = vec![vec![Cell::default(); spec.axes[b].levels.len()]; spec.axes[a].levels.len()];
-                grids.push((a, b, cells));
-            }
-        }
         Tally {
             spec,
             cases: 0,
@@ -59,7 +49,6 @@ impl<'a> Tally<'a> {
             passed: 0,
             levels: spec.axes.iter().map(|_| Levels::default()).collect(),
             worst: Vec::new(),
-            grids,
         }
     }
 
@@ -89,18 +78,6 @@ impl<'a> Tally<'a> {
         }
         let value = record.metrics.as_ref().and_then(|m| m.get(&self.spec.heatmap_metric));
         self.add_worst(case, record, failed, value);
-        for (a, b, cells) in &mut self.grids {
-            let (Some(ix), Some(iy)) = (level_of(&self.spec.axes[*a], case), level_of(&self.spec.axes[*b], case))
-            else {
-                continue;
-            };
-            let cell = &mut cells[ix][iy];
-            if let Some(v) = value {
-                cell.worst = Some(cell.worst.map_or(v, |w| w.max(v)));
-            }
-            cell.cases += 1;
-            cell.passed += usize::from(pass);
-        }
     }
 
     /// Keeps the case if it is among the [`WORST`] so far.
@@ -161,7 +138,7 @@ fn bin_label((lo, hi): (f64, f64), bin: usize) -> String {
 }
 
 /// How many levels of `axis` the report counts: its values, or for a sampled interval its bins.
-fn level_count(spec: &Spec, axis: &Axis) -> usize {
+pub(super) fn level_count(spec: &Spec, axis: &Axis) -> usize {
     match sampled_interval(spec, axis) {
         Some(_) => BINS,
         None => axis.levels.len(),
@@ -189,6 +166,11 @@ pub(super) fn level_labels(spec: &Spec, axis: &Axis) -> Vec<String> {
         Some(interval) => (0..BINS).map(|bin| bin_label(interval, bin)).collect(),
         None => axis.levels.iter().map(|l| l.iter().map(keys::display).collect::<Vec<_>>().join(", ")).collect(),
     }
+}
+
+/// The level index of every axis that `case` is counted under, in the spec's axis order.
+pub(super) fn case_levels(spec: &Spec, case: &Case) -> Vec<Option<usize>> {
+    spec.axes.iter().map(|axis| level_index(spec, axis, case)).collect()
 }
 
 /// The index of the level (or, for a sampled interval, the bin) of `axis` that `case` is counted under.

@@ -1,6 +1,7 @@
 //! Writing the report: one pass over the design's cases and then the boundary's, in id order.
 
 use super::cells::CellTable;
+use super::design_cells::{DesignCells, Outcome};
 use super::explorer::Explorer;
 use super::summary::{BoundaryRow, Summary};
 use super::tally::Tally;
@@ -19,6 +20,13 @@ use std::path::Path;
 /// A failure to write the report's files, as the matrix reports it.
 fn failed<E: Into<Box<dyn std::error::Error + Send + Sync>>>(e: E) -> MatrixError {
     MatrixError::io("writing the report")(e)
+}
+
+/// The heatmaps' tally: a grid per pair of axes with more than one level, and the design's cells while there are
+/// no more than the page's rows.
+fn design_cells(spec: &Spec, page_rows: usize) -> DesignCells {
+    let levels = |axis: usize| super::tally::level_count(spec, &spec.axes[axis]);
+    DesignCells::new(&super::tally::axis_pairs(spec), levels, Metrics::names().len(), page_rows)
 }
 
 /// Writes every output file of the matrix into `dir`: the design's cases as `design` yields them (in id order),
@@ -40,6 +48,7 @@ pub fn write(
     let mut failing = BufWriter::new(File::create(&failing_path).map_err(failed)?);
     let mut failing_count = 0;
     let mut tally = Tally::new(spec);
+    let mut design_cells = design_cells(spec, page_rows);
     let mut explorer = Explorer::new(dir, spec, &keys, page_rows).map_err(failed)?;
     let mut cells = CellTable::create(dir, spec, &keys)?;
     for (index, case) in design.enumerate() {
@@ -51,6 +60,7 @@ pub fn write(
             cells.add(&line, index % spec.replicates.count == 0)?;
         }
         explorer.add(&line, false).map_err(failed)?;
+        design_cells.add(&super::tally::case_levels(spec, &case), Outcome::of(&line));
         if !line.failed.is_empty() {
             scenario_file(dir, &case)?;
             failing.write_all(markdown::failing_line(&case.id, &line.failed).as_bytes()).map_err(failed)?;
@@ -74,8 +84,8 @@ pub fn write(
     summary.replicates = cells.map(CellTable::finish).transpose()?;
     let json = serde_json::to_string_pretty(&summary).map_err(failed)? + "\n";
     std::fs::write(dir.join("summary.json"), json).map_err(failed)?;
-    explorer.finish(&summary, boundary).map_err(failed)?;
-    let heatmaps = heatmaps::write(dir, spec, std::mem::take(&mut tally.grids), boundary)?;
+    explorer.finish(&summary, boundary, &design_cells).map_err(failed)?;
+    let heatmaps = heatmaps::write(dir, spec, &design_cells, boundary)?;
     let mut report = BufWriter::new(File::create(dir.join("report.md")).map_err(failed)?);
     report.write_all(markdown::head(&summary, failing_count).as_bytes()).map_err(failed)?;
     std::io::copy(&mut File::open(&failing_path).map_err(failed)?, &mut report).map_err(failed)?;
@@ -200,31 +210,40 @@ mod tests {
     use super::*;
     use crate::ledger::Status;
 
-    /// The rows of the page of `dir`'s report.html, and how many cases it says it left out.
-    fn page_rows(dir: &Path) -> (usize, u64) {
+    /// The data of the page of `dir`'s report.html.
+    fn page_data(dir: &Path) -> serde_json::Value {
         let page = std::fs::read_to_string(dir.join("report.html")).unwrap();
         let marker = r#"<script type="application/json" id="agv-data">"#;
         let start = page.find(marker).unwrap() + marker.len();
         let end = start + page[start..].find("</script>").unwrap();
-        let data: serde_json::Value = serde_json::from_str(&page[start..end]).unwrap();
-        (data["rows"].as_array().unwrap().len(), data["rows_left_out"].as_u64().unwrap())
+        serde_json::from_str(&page[start..end]).unwrap()
     }
 
     #[test]
-    fn a_matrix_larger_than_a_page_gets_a_page_of_its_summary_only() {
-        let text = "[axes]\n\"controller.k1\" = { values = [1.0, 2.0, 3.0, 4.0, 5.0] }";
+    fn a_matrix_larger_than_a_page_gets_a_page_of_its_summary_and_heatmaps_only() {
+        let text = "[axes]\n\"controller.k1\" = { values = [1.0, 2.0, 3.0, 4.0, 5.0] }\n\
+                    \"controller.k3\" = { values = [1.0, 2.0] }";
         let spec = Spec::from_toml(text).unwrap();
         let cases = crate::plan(&spec).unwrap();
         let refused = |case: &Case| {
             Ok(Record::new(case.hash.clone(), case.id.clone(), Status::Refused, "test".into(), None, 0.0))
         };
         let dir = std::env::temp_dir().join(format!("agv-report-limit-{}", std::process::id()));
-        for (limit, rows, left_out) in [(5, 5, 0), (3, 0, 5)] {
+        for (limit, rows, left_out, cells) in [(10, 10, 0, Some(10)), (3, 0, 10, None)] {
             let _ = std::fs::remove_dir_all(&dir);
             std::fs::create_dir_all(&dir).unwrap();
             write(&dir, &spec, text, cases.iter().cloned().map(Ok), &[], &refused, limit).unwrap();
-            assert_eq!(page_rows(&dir), (rows, left_out), "a page of at most {limit} rows");
-            assert_eq!(std::fs::read_to_string(dir.join("cases.csv")).unwrap().lines().count(), 6);
+            let data = page_data(&dir);
+            let counted = (data["rows"].as_array().unwrap().len(), data["rows_left_out"].as_u64().unwrap());
+            assert_eq!(counted, (rows, left_out), "a page of at most {limit} rows");
+            assert_eq!(data["cells"].as_array().map(Vec::len), cells, "design cells within {limit}");
+            // The heatmap's grid is kept whatever the size: every case in it, none finished.
+            let grid = data["heatmaps"][0]["cells"].as_array().unwrap();
+            let sum = |field: &str| -> u64 {
+                grid.iter().flat_map(|column| column.as_array().unwrap()).map(|c| c[field].as_u64().unwrap()).sum()
+            };
+            assert_eq!((grid.len(), sum("cases"), sum("unfinished")), (5, 10, 10));
+            assert_eq!(std::fs::read_to_string(dir.join("cases.csv")).unwrap().lines().count(), 11);
         }
         std::fs::remove_dir_all(&dir).unwrap();
     }

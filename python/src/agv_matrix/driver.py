@@ -251,16 +251,26 @@ def add_cluster_arguments(parser):
     )
 
 
-def tune_main(argv):
-    parser = argparse.ArgumentParser(
-        prog="python -m agv_matrix tune",
-        description="Run `agv tune SPEC` with its cases on Dask distributed: the same tune.json as a local tune.",
-    )
-    parser.add_argument("spec", help="the tune spec (TOML)")
-    parser.add_argument("--out", required=True, help="the tune folder (its ledger resumes a killed tune)")
+def driver_parser(prog, description, what, folder, task):
+    """The arguments the matrix's and the tune's drivers share: the `what` spec, its `folder`, where the cases
+    run and how often a `task` whose worker failed reruns."""
+    parser = argparse.ArgumentParser(prog=prog, description=description)
+    parser.add_argument("spec", help=f"the {what} spec (TOML)")
+    parser.add_argument("--out", required=True, help=folder)
     add_cluster_arguments(parser)
+    parser.add_argument("--retries", type=int, default=3, help=f"reruns of a {task} whose worker failed (default 3)")
+    return parser
+
+
+def tune_main(argv):
+    parser = driver_parser(
+        "python -m agv_matrix tune",
+        "Run `agv tune SPEC` with its cases on Dask distributed: the same tune.json as a local tune.",
+        "tune",
+        "the tune folder (its ledger resumes a killed tune)",
+        "case",
+    )
     parser.add_argument("--jobs", type=int, default=0, help="cases in flight (default: twice the workers)")
-    parser.add_argument("--retries", type=int, default=3, help="reruns of a case whose worker failed (default 3)")
     parser.add_argument("--budget", type=int, help="evaluations, overriding the spec's [tune] budget")
     args = parser.parse_args(argv)
     if args.jobs < 0:
@@ -327,15 +337,14 @@ def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     if argv[:1] == ["tune"]:
         return tune_main(argv[1:])
-    parser = argparse.ArgumentParser(
-        prog="python -m agv_matrix",
-        description="Run an agv matrix spec on Dask distributed, with the files of a local `agv matrix` run.",
+    parser = driver_parser(
+        "python -m agv_matrix",
+        "Run an agv matrix spec on Dask distributed, with the files of a local `agv matrix` run.",
+        "matrix",
+        "the matrix folder (resumed if it holds this spec's ledger)",
+        "chunk",
     )
-    parser.add_argument("spec", help="the matrix spec (TOML)")
-    parser.add_argument("--out", required=True, help="the matrix folder (resumed if it holds this spec's ledger)")
-    add_cluster_arguments(parser)
     parser.add_argument("--chunk", type=int, default=4, help="cases per task (default 4)")
-    parser.add_argument("--retries", type=int, default=3, help="reruns of a chunk whose worker failed (default 3)")
     parser.add_argument("--force", action="store_true", help="use a folder that holds another spec's results")
     args = parser.parse_args(argv)
     if args.chunk < 1:

@@ -160,8 +160,12 @@ function sortBy(label) {
   drawTable();
 }
 
+/// The table filtered to the design's cases in heatmap cell (ix, iy) of axes (a, b), in the slice shown.
 function filterToCell(a, b, ix, iy) {
-  const rows = heatCells(a, b)[iy][ix];
+  const rows = DATA.rows.filter((r) => {
+    const lv = r[ROW.levels];
+    return !r[ROW.boundary] && lv[a] === ix && lv[b] === iy && inSlice(lv);
+  });
   const label = `${DATA.axes[a].name} = ${DATA.axes[a].levels[ix]}, ${DATA.axes[b].name} = ${DATA.axes[b].levels[iy]}`;
   table.cell = { label, ids: new Set(rows.map((r) => r[ROW.id])) };
   table.page = 0;

@@ -20,6 +20,12 @@ function el(tag, attrs, ...children) {
   return node;
 }
 
+/// A table of one header row `head` (th cells) and `rows` (each a list of td cells).
+function headedTable(attrs, head, rows) {
+  const body = rows.map((cells) => el("tr", {}, ...cells));
+  return el("table", attrs, el("thead", {}, el("tr", {}, ...head)), el("tbody", {}, body));
+}
+
 function number(v) {
   if (v === null || v === undefined || v === "") return "";
   if (typeof v !== "number") return String(v);

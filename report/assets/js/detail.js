@@ -79,39 +79,22 @@ function trajectoryPlots(id) {
   }
   const col = Object.fromEntries(DATA.trajectory_columns.map((c, i) => [c, t[i]]));
   const box = el("div", { class: "grid2", id: "detail-trajectory" });
+  // Each plot: its name, its lines [label, x, y], its axes' titles and whether x and y share a scale.
+  const overTime = (name, yTitle, lines) => {
+    return [name, lines.map(([label, y]) => [label, col.t, y]), "t (s)", yTitle, false];
+  };
+  const path = [
+    ["reference", col.x_ref, col.y_ref],
+    ["true", col.x, col.y],
+    ["estimate", col.x_est, col.y_est],
+  ];
   const plots = [
-    [
-      "path",
-      [
-        ["reference", col.x_ref, col.y_ref],
-        ["true", col.x, col.y],
-        ["estimate", col.x_est, col.y_est],
-      ],
-      "x (m)",
-      "y (m)",
-      true,
-    ],
-    [
-      "errors",
-      [
-        ["e1", col.t, col.e1],
-        ["e2", col.t, col.e2],
-        ["e3 (rad)", col.t, col.e3],
-      ],
-      "t (s)",
-      "e1, e2 (m); e3 (rad)",
-      false,
-    ],
-    [
-      "drift",
-      [
-        ["position drift (m)", col.t, col.position_drift],
-        ["heading drift (rad)", col.t, col.heading_drift],
-      ],
-      "t (s)",
-      "drift",
-      false,
-    ],
+    ["path", path, "x (m)", "y (m)", true],
+    overTime("errors", "e1, e2 (m); e3 (rad)", [["e1", col.e1], ["e2", col.e2], ["e3 (rad)", col.e3]]),
+    overTime("drift", "drift", [
+      ["position drift (m)", col.position_drift],
+      ["heading drift (rad)", col.heading_drift],
+    ]),
   ];
   // Drawn once the boxes are in the page, so that plotly can measure them.
   requestAnimationFrame(() => {

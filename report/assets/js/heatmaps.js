@@ -10,52 +10,66 @@ function heatPairs() {
   return DATA.pairs;
 }
 
-/// Per cell (ix, iy) of axes (a, b): the design's cases in it that match the slice of the other axes.
+/// An empty sum of cells, as the report's `cells` count them.
+function emptyCount() {
+  return { cases: 0, passed: 0, unfinished: 0, ids: [], worst: DATA.metrics.map(() => null) };
+}
+
+/// `total` plus the counts of one of the report's cells.
+function addCount(total, cell) {
+  total.cases += cell.cases;
+  total.passed += cell.passed;
+  total.unfinished += cell.unfinished;
+  total.ids.push(...cell.ids.slice(0, Math.max(0, 8 - total.ids.length)));
+  cell.worst.forEach((v, m) => {
+    if (v !== null && (total.worst[m] === null || v > total.worst[m])) total.worst[m] = v;
+  });
+}
+
+/// Per cell (ix, iy) of axes (a, b), `cells[iy][ix]`: the sum of the report's design cells (counted in Rust, one
+/// per design point) at those levels that match the slice of the other axes. Unsliced, it is the report's
+/// `heatmaps` grid; a report too large to keep its design cells has only the grids, and no slice.
 function heatCells(a, b) {
   const nx = DATA.axes[a].levels.length,
     ny = DATA.axes[b].levels.length;
-  const cells = Array.from({ length: ny }, () => Array.from({ length: nx }, () => []));
-  for (const row of DATA.rows) {
-    if (row[ROW.boundary]) continue;
-    const lv = row[ROW.levels];
-    if (lv[a] === null || lv[b] === null) continue;
-    let inSlice = true;
-    for (const [axis, level] of Object.entries(heat.slice))
-      if (level !== "" && lv[axis] !== Number(level)) inSlice = false;
-    if (inSlice) cells[lv[b]][lv[a]].push(row);
+  const cells = Array.from({ length: ny }, () => Array.from({ length: nx }, emptyCount));
+  if (DATA.cells === null) {
+    const grid = DATA.heatmaps.find((h) => h.x === a && h.y === b).cells;
+    grid.forEach((column, ix) => column.forEach((cell, iy) => addCount(cells[iy][ix], cell)));
+    return cells;
+  }
+  for (const cell of DATA.cells) {
+    const lv = cell.levels;
+    if (lv[a] !== null && lv[b] !== null && inSlice(lv)) addCount(cells[lv[b]][lv[a]], cell);
   }
   return cells;
 }
 
-/// A cell's colour: its pass rate, or the worst (largest) value of the metric over its cases.
-function cellValue(rows, metric) {
-  if (rows.length === 0) return null;
-  if (metric === PASS_RATE) return rows.filter(passes).length / rows.length;
-  let worst = null;
-  for (const r of rows) {
-    const v = metricOf(r, metric);
-    if (v !== null && (worst === null || v > worst)) worst = v;
-  }
-  return worst;
+/// Whether the levels `lv` (one per axis) match the slice of the other axes that the heatmap shows.
+function inSlice(lv) {
+  return Object.entries(heat.slice).every(([axis, level]) => level === "" || lv[axis] === Number(level));
 }
 
-function cellText(a, b, ix, iy, rows, metric) {
-  const passed = rows.filter(passes).length;
-  const ids =
-    rows
-      .slice(0, 8)
-      .map((r) => r[ROW.id])
-      .join(", ") + (rows.length > 8 ? `, … (+${rows.length - 8})` : "");
-  const value = cellValue(rows, metric);
+/// A cell's colour: its pass rate, or the worst (largest) value of the metric over its cases.
+function cellValue(count, metric) {
+  if (count.cases === 0) return null;
+  if (metric === PASS_RATE) return count.passed / count.cases;
+  return count.worst[metricIndex(metric)];
+}
+
+function cellText(a, b, ix, iy, count, metric) {
+  const more = count.cases - count.ids.length;
+  const ids = count.ids.join(", ") + (more > 0 ? `, … (+${more})` : "");
+  const value = cellValue(count, metric);
   const shown =
     metric === PASS_RATE
       ? `${PASS_LABEL}: ` + (value === null ? "-" : percent(value))
       : `worst ${metricLabel(metric)}: ${number(value)}`;
-  const unfinished = rows.filter((r) => r[ROW.status] !== "ok").length;
   return [
     `${DATA.axes[a].name} = ${DATA.axes[a].levels[ix]}`,
     `${DATA.axes[b].name} = ${DATA.axes[b].levels[iy]}`,
-    `<b>${rows.length} cases</b>, ${passed} pass` + (unfinished ? `, ${unfinished} did not finish` : ""),
+    `<b>${count.cases} cases</b>, ${count.passed} pass` +
+      (count.unfinished ? `, ${count.unfinished} did not finish` : ""),
     shown,
     ids,
   ].join("<br>");
@@ -101,8 +115,8 @@ function drawHeatmap() {
   const [a, b] = pairs[heat.pair];
   const cells = heatCells(a, b);
   const metric = heat.metric;
-  const z = cells.map((line) => line.map((rows) => cellValue(rows, metric)));
-  const text = cells.map((line, iy) => line.map((rows, ix) => cellText(a, b, ix, iy, rows, metric)));
+  const z = cells.map((line) => line.map((count) => cellValue(count, metric)));
+  const text = cells.map((line, iy) => line.map((count, ix) => cellText(a, b, ix, iy, count, metric)));
   const xs = DATA.axes[a].levels.map((_, i) => i),
     ys = DATA.axes[b].levels.map((_, i) => i);
   const traces = [
@@ -155,16 +169,23 @@ function drawHeatmap() {
   const div = document.getElementById("heatmap");
   Plotly.react(div, traces, layout, PLOT_CONFIG);
   div.removeAllListeners && div.removeAllListeners("plotly_click");
-  div.on("plotly_click", (event) => {
-    const p = event.points.find((q) => q.curveNumber === 0);
-    if (p) filterToCell(a, b, p.x, p.y);
-  });
+  // A page past its rows has no table to list a cell's cases in.
+  if (DATA.rows_left_out === 0) {
+    div.on("plotly_click", (event) => {
+      const p = event.points.find((q) => q.curveNumber === 0);
+      if (p) filterToCell(a, b, p.x, p.y);
+    });
+  }
   drawSliceControls(a, b);
 }
 
 function drawSliceControls(a, b) {
   const box = document.getElementById("heat-slice");
   box.replaceChildren();
+  if (DATA.cells === null) {
+    box.append(el("span", { class: "note" }, "The design has too many cells for slices: each cell is over all."));
+    return;
+  }
   DATA.axes.forEach((axis, i) => {
     if (i === a || i === b || axis.levels.length < 2) return;
     const options = [["", "worst over all"], ...axis.levels.map((l, k) => [String(k), l])];
@@ -213,7 +234,7 @@ function heatmapSection() {
     "p",
     { class: "note" },
     "Each cell: the worst value over the cases in it (over every value of the other axes, or the slice picked). " +
-      "Hover for its cases, click to list them in the table." +
+      (DATA.rows_left_out ? "Hover for its cases." : "Hover for its cases, click to list them in the table.") +
       (DATA.sampled ? " A sampled design's values are counted in five equal bins." : ""),
   );
   return section("heatmaps", "Heatmaps", controls, note, el("div", { id: "heatmap", class: "plot" }));

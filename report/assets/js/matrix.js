@@ -44,77 +44,28 @@ function matrixSummary() {
     card(s.stopped || 0, "stopped early"),
     card(s.boundary_cases, "boundary cases"),
   );
-  const criteria = el(
-    "table",
+  const num = (v) => el("td", { class: "num" }, v);
+  const criteria = headedTable(
     { id: "criteria" },
-    el("thead", {}, el("tr", {}, el("th", {}, "criterion"), el("th", {}, "bound"))),
-    el(
-      "tbody",
-      {},
-      DATA.criteria.map(([n, b]) =>
-        el("tr", {}, el("td", {}, metricLabel(n)), el("td", { class: "num" }, "≤ " + number(b))),
-      ),
-    ),
+    [el("th", {}, "criterion"), el("th", {}, "bound")],
+    DATA.criteria.map(([n, b]) => [el("td", {}, metricLabel(n)), num("≤ " + number(b))]),
   );
   const perAxis = s.per_axis.map((axis) =>
-    el(
-      "table",
+    headedTable(
       {},
-      el(
-        "thead",
-        {},
-        el(
-          "tr",
-          {},
-          el("th", { class: "axis", title: axis.axis }, axis.axis),
-          el("th", {}, "cases"),
-          el("th", {}, "pass rate"),
-        ),
-      ),
-      el(
-        "tbody",
-        {},
-        axis.levels.map((l) =>
-          el(
-            "tr",
-            {},
-            el("td", {}, l.value),
-            el("td", { class: "num" }, l.cases),
-            el("td", { class: "num" }, percent(l.pass_rate)),
-          ),
-        ),
-      ),
+      [el("th", { class: "axis", title: axis.axis }, axis.axis), el("th", {}, "cases"), el("th", {}, "pass rate")],
+      axis.levels.map((l) => [el("td", {}, l.value), num(l.cases), num(percent(l.pass_rate))]),
     ),
   );
-  const worst = el(
-    "table",
+  const worst = headedTable(
     {},
-    el(
-      "thead",
-      {},
-      el(
-        "tr",
-        {},
-        el("th", {}, "worst cases"),
-        el("th", {}, metricLabel(DATA.heatmap_metric)),
-        el("th", {}, "status"),
-        el("th", {}, "failed"),
-      ),
-    ),
-    el(
-      "tbody",
-      {},
-      s.worst.map((w) =>
-        el(
-          "tr",
-          {},
-          el("td", {}, caseLink(w.id)),
-          el("td", { class: "num" }, number(w.value)),
-          el("td", {}, w.status),
-          el("td", {}, w.failed_criteria.join(", ")),
-        ),
-      ),
-    ),
+    ["worst cases", metricLabel(DATA.heatmap_metric), "status", "failed"].map((h) => el("th", {}, h)),
+    s.worst.map((w) => [
+      el("td", {}, caseLink(w.id)),
+      num(number(w.value)),
+      el("td", {}, w.status),
+      el("td", {}, w.failed_criteria.join(", ")),
+    ]),
   );
   return section(
     "summary",
@@ -157,9 +108,12 @@ function shortName(i) {
 function matrixPage(app) {
   if (DATA.rows_left_out > 0) {
     const note =
-      `This matrix has ${DATA.rows_left_out} cases, more than the ${DATA.max_rows} a page holds: its heatmaps and ` +
-      "case table are left out. cases.csv, report.md and the heatmap PNGs have them all.";
-    app.append(matrixSummary(), section("cases", "Cases", el("p", { class: "note", id: "rows-left-out" }, note)));
+      `This matrix has ${DATA.rows_left_out} cases, more than the ${DATA.max_rows} a page holds: its case ` +
+      "table, scatter and details are left out, and its heatmaps are over all of the other axes. cases.csv and " +
+      "report.md have every case.";
+    const cases = section("cases", "Cases", el("p", { class: "note", id: "rows-left-out" }, note));
+    app.append(matrixSummary(), heatmapSection(), cases);
+    if (heatPairs().length) drawHeatmap();
     return;
   }
   app.append(matrixSummary(), heatmapSection(), scatterSection(), casesSection(), detailSection());

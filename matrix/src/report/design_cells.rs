@@ -1,0 +1,222 @@
+//! The heatmaps' tally, counted once as the design's cases stream past: per heatmap (each pair of axes with more
+//! than one level) its grid of cells, and, while the design has at most a page's worth of them, one cell per
+//! design point (its level of every axis, replicates together), which the page sums over the slice it shows.
+//! A cell holds the cases, how many pass, how many did not run to the end, the first ids and each metric's worst
+//! value. The heatmap PNGs and report.html's `heatmaps` are the grids; the page's test checks that its sums of
+//! the design's cells are the grids.
+//!
+//! Memory: the grids are bounded by the axes' levels; the design's cells by the limit (about 0.7 kB each), so
+//! that a report of ten million cases needs no more than one of a hundred thousand.
+
+use super::write::Line;
+use serde::Serialize;
+use std::collections::BTreeMap;
+
+/// Ids a cell keeps for the page's tooltip; the rest are counted.
+pub const CELL_IDS: usize = 8;
+
+/// One case as a cell counts it.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Outcome<'a> {
+    /// Its id.
+    pub id: &'a str,
+    /// Whether it passes every criterion.
+    pub passed: bool,
+    /// Whether it ran to the end (not refused, diverged or stopped).
+    pub finished: bool,
+    /// Its metrics in `Metrics::names()` order, when it ran to the end.
+    pub metrics: Option<&'a [f64]>,
+}
+
+impl<'a> Outcome<'a> {
+    /// The outcome of a report line.
+    pub fn of(line: &'a Line) -> Self {
+        Outcome {
+            id: &line.case.id,
+            passed: line.failed.is_empty(),
+            finished: line.record.status.as_str() == "ok",
+            metrics: line.metrics.as_deref(),
+        }
+    }
+}
+
+/// One cell's counts, or a sum of cells.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct CellCount {
+    /// Cases in the cell.
+    pub cases: usize,
+    /// Cases that pass every criterion.
+    pub passed: usize,
+    /// Cases that did not run to the end (refused, diverged or stopped).
+    pub unfinished: usize,
+    /// The first [`CELL_IDS`] case ids, in the report's order.
+    pub ids: Vec<String>,
+    /// Per metric (in `Metrics::names()` order), its largest value over the cases that ran to the end and have
+    /// it (not NaN); `None` when none does. The page gets six significant digits (as its trajectories): its
+    /// sums of cells are then the rounded sums, since rounding keeps the order.
+    #[serde(serialize_with = "six_digits")]
+    pub worst: Vec<Option<f64>>,
+}
+
+impl CellCount {
+    fn new(metrics: usize) -> Self {
+        CellCount { worst: vec![None; metrics], ..CellCount::default() }
+    }
+
+    /// Adds one case.
+    fn add(&mut self, case: Outcome) {
+        self.cases += 1;
+        self.passed += usize::from(case.passed);
+        self.unfinished += usize::from(!case.finished);
+        if self.ids.len() < CELL_IDS {
+            self.ids.push(case.id.to_owned());
+        }
+        for (worst, &value) in self.worst.iter_mut().zip(case.metrics.into_iter().flatten()) {
+            if !value.is_nan() {
+                *worst = Some(worst.map_or(value, |w| w.max(value)));
+            }
+        }
+    }
+}
+
+fn six_digits<S: serde::Serializer>(worst: &[Option<f64>], serializer: S) -> Result<S::Ok, S::Error> {
+    use serde::ser::SerializeSeq;
+    let mut seq = serializer.serialize_seq(Some(worst.len()))?;
+    for value in worst {
+        seq.serialize_element(&value.map(super::explorer::six_digits))?;
+    }
+    seq.end()
+}
+
+/// A cell of the design: its level of each axis (`None` where a case's value is none of the axis's levels).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct DesignCell {
+    /// The level index of each axis, in the spec's axis order.
+    pub levels: Vec<Option<usize>>,
+    /// Its cases' counts.
+    #[serde(flatten)]
+    pub count: CellCount,
+}
+
+/// One heatmap's cells: axes `x` and `y` (indices in the spec's axis order), `cells[ix][iy]`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Grid {
+    /// The axis along x.
+    pub x: usize,
+    /// The axis along y.
+    pub y: usize,
+    /// `cells[ix][iy]`: the cases at level ix of x and iy of y, over every level of the other axes.
+    pub cells: Vec<Vec<CellCount>>,
+}
+
+/// The grids and the design's cells, gathered as the cases stream past.
+pub(super) struct DesignCells {
+    metrics: usize,
+    /// Design cells kept at most; past that, none are.
+    limit: usize,
+    cells: Option<BTreeMap<Vec<Option<usize>>, CellCount>>,
+    grids: Vec<Grid>,
+}
+
+impl DesignCells {
+    /// Nothing counted yet: a grid for each of `pairs` of axes `(x, y)`, axis `i` having `levels(i)` levels;
+    /// `metrics` values a case; at most `limit` design cells.
+    pub fn new(pairs: &[(usize, usize)], levels: impl Fn(usize) -> usize, metrics: usize, limit: usize) -> Self {
+        let grid =
+            |&(x, y): &(usize, usize)| Grid { x, y, cells: vec![vec![CellCount::new(metrics); levels(y)]; levels(x)] };
+        DesignCells { metrics, limit, cells: Some(BTreeMap::new()), grids: pairs.iter().map(grid).collect() }
+    }
+
+    /// Counts one design case at its `levels` (one per axis).
+    pub fn add(&mut self, levels: &[Option<usize>], case: Outcome) {
+        for grid in &mut self.grids {
+            if let (Some(ix), Some(iy)) = (levels[grid.x], levels[grid.y]) {
+                grid.cells[ix][iy].add(case);
+            }
+        }
+        if let Some(cells) = &mut self.cells {
+            cells.entry(levels.to_vec()).or_insert_with(|| CellCount::new(self.metrics)).add(case);
+            if cells.len() > self.limit {
+                self.cells = None;
+            }
+        }
+    }
+
+    /// The design's cells in the order of their levels; `None` when there were more than the limit.
+    pub fn cells(&self) -> Option<Vec<DesignCell>> {
+        let cells = self.cells.as_ref()?;
+        Some(cells.iter().map(|(levels, count)| DesignCell { levels: levels.clone(), count: count.clone() }).collect())
+    }
+
+    /// The heatmaps' grids, in the order of the pairs given.
+    pub fn grids(&self) -> &[Grid] {
+        &self.grids
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn case(id: &'static str, passed: bool, metrics: Option<&'static [f64]>) -> Outcome<'static> {
+        Outcome { id, passed, finished: metrics.is_some(), metrics }
+    }
+
+    /// Three axes of two levels; the grids of axes (0, 1) and (1, 2).
+    fn counted(limit: usize) -> DesignCells {
+        let mut cells = DesignCells::new(&[(0, 1), (1, 2)], |_| 2, 2, limit);
+        cells.add(&[Some(0), Some(1), Some(0)], case("a", true, Some(&[0.5, 1.0])));
+        cells.add(&[Some(0), Some(1), Some(0)], case("b", false, Some(&[0.2, f64::NAN])));
+        cells.add(&[Some(0), Some(1), Some(1)], case("c", true, Some(&[0.7, 2.0])));
+        cells.add(&[Some(1), Some(1), Some(1)], case("d", false, None));
+        cells.add(&[None, Some(0), Some(1)], case("e", true, Some(&[9.0, 9.0])));
+        cells
+    }
+
+    #[test]
+    fn a_grid_counts_the_cases_over_the_other_axes() {
+        let cells = counted(10);
+        let grid = &cells.grids()[0].cells;
+        let c = &grid[0][1];
+        assert_eq!((c.cases, c.passed, c.unfinished), (3, 2, 0));
+        assert_eq!(
+            (c.ids.clone(), c.worst.clone()),
+            (vec!["a".into(), "b".into(), "c".into()], vec![Some(0.7), Some(2.0)])
+        );
+        // A case that did not finish counts, with no value; a case off an axis's levels is in no cell of it.
+        assert_eq!((grid[1][1].cases, grid[1][1].unfinished, grid[1][1].worst.clone()), (1, 1, vec![None, None]));
+        assert_eq!(grid[0][0].cases + grid[1][0].cases, 0);
+        // Over axes 1 and 2 the case off axis 0's levels counts.
+        assert_eq!(cells.grids()[1].cells[0][1].cases, 1);
+    }
+
+    #[test]
+    fn the_grids_are_the_sums_of_the_design_cells() {
+        let cells = counted(10);
+        let design = cells.cells().expect("within the limit");
+        assert_eq!(design.len(), 4);
+        for grid in cells.grids() {
+            for (ix, column) in grid.cells.iter().enumerate() {
+                for (iy, cell) in column.iter().enumerate() {
+                    let inside = design.iter().filter(|d| d.levels[grid.x] == Some(ix) && d.levels[grid.y] == Some(iy));
+                    let cases: usize = inside.clone().map(|d| d.count.cases).sum();
+                    let passed: usize = inside.map(|d| d.count.passed).sum();
+                    assert_eq!(
+                        (cell.cases, cell.passed),
+                        (cases, passed),
+                        "grid ({}, {}) cell ({ix}, {iy})",
+                        grid.x,
+                        grid.y
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn past_the_limit_only_the_grids_are_kept() {
+        let cells = counted(3);
+        assert_eq!(cells.cells(), None);
+        assert_eq!(cells.grids()[0].cells[0][1].cases, 3);
+    }
+}
