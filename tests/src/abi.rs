@@ -139,6 +139,26 @@ pub trait Api: Sync {
     fn debug_logging(&self, i: Ptr, on: bool, categories: &[&CStr]) -> u32;
 }
 
+/// [`Api`] methods that pass their arguments on to one entry point of the library, after the instance.
+macro_rules! forwarding {
+    ($($method:ident($($arg:ident: $ty:ty),*) => $entry:ident;)*) => {$(
+        fn $method(&self, i: Ptr $(, $arg: $ty)*) -> u32 {
+            unsafe { self.lib.$entry(i $(, $arg)*) }
+        }
+    )*};
+}
+
+/// The serialized state: its size from `size`, then its bytes from `write`; the first status that is not OK.
+fn serialized(size: impl FnOnce(&mut usize) -> u32, write: impl FnOnce(&mut [u8]) -> u32) -> (u32, Vec<u8>) {
+    let mut length = 0usize;
+    let status = size(&mut length);
+    if status != 0 {
+        return (status, Vec::new());
+    }
+    let mut bytes = vec![0u8; length];
+    (write(&mut bytes), bytes)
+}
+
 /// An FMU binary loaded for FMI 2.
 pub struct Fmi2 {
     lib: Fmi2Binding,
@@ -233,29 +253,19 @@ impl Api for Fmi2 {
     fn do_step(&self, i: Ptr, t: f64, h: f64) -> u32 {
         unsafe { self.lib.fmi2DoStep(i, t, h, 1) }
     }
-    fn terminate(&self, i: Ptr) -> u32 {
-        unsafe { self.lib.fmi2Terminate(i) }
-    }
-    fn reset(&self, i: Ptr) -> u32 {
-        unsafe { self.lib.fmi2Reset(i) }
-    }
-    fn get_state(&self, i: Ptr, state: &mut Ptr) -> u32 {
-        unsafe { self.lib.fmi2GetFMUstate(i, state) }
-    }
-    fn set_state(&self, i: Ptr, state: Ptr) -> u32 {
-        unsafe { self.lib.fmi2SetFMUstate(i, state) }
-    }
-    fn free_state(&self, i: Ptr, state: &mut Ptr) -> u32 {
-        unsafe { self.lib.fmi2FreeFMUstate(i, state) }
+    forwarding! {
+        terminate() => fmi2Terminate;
+        reset() => fmi2Reset;
+        get_state(state: &mut Ptr) => fmi2GetFMUstate;
+        set_state(state: Ptr) => fmi2SetFMUstate;
+        free_state(state: &mut Ptr) => fmi2FreeFMUstate;
     }
     fn serialize(&self, i: Ptr, state: Ptr) -> (u32, Vec<u8>) {
-        let mut size = 0usize;
-        let status = unsafe { self.lib.fmi2SerializedFMUstateSize(i, state, &mut size) };
-        if status != 0 {
-            return (status, Vec::new());
-        }
-        let mut bytes = vec![0u8; size];
-        (unsafe { self.lib.fmi2SerializeFMUstate(i, state, bytes.as_mut_ptr() as *mut fmi2::fmi2Byte, size) }, bytes)
+        // SAFETY: `size` and `bytes` are live and as long as said.
+        serialized(
+            |size| unsafe { self.lib.fmi2SerializedFMUstateSize(i, state, size) },
+            |bytes| unsafe { self.lib.fmi2SerializeFMUstate(i, state, bytes.as_mut_ptr().cast(), bytes.len()) },
+        )
     }
     fn deserialize(&self, i: Ptr, bytes: &[u8], state: &mut Ptr) -> u32 {
         unsafe { self.lib.fmi2DeSerializeFMUstate(i, bytes.as_ptr() as *const fmi2::fmi2Byte, bytes.len(), state) }
@@ -344,29 +354,19 @@ impl Api for Fmi3 {
         let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);
         unsafe { self.lib.fmi3DoStep(i, t, h, false, &mut event, &mut terminate, &mut early, &mut last) }
     }
-    fn terminate(&self, i: Ptr) -> u32 {
-        unsafe { self.lib.fmi3Terminate(i) }
-    }
-    fn reset(&self, i: Ptr) -> u32 {
-        unsafe { self.lib.fmi3Reset(i) }
-    }
-    fn get_state(&self, i: Ptr, state: &mut Ptr) -> u32 {
-        unsafe { self.lib.fmi3GetFMUState(i, state) }
-    }
-    fn set_state(&self, i: Ptr, state: Ptr) -> u32 {
-        unsafe { self.lib.fmi3SetFMUState(i, state) }
-    }
-    fn free_state(&self, i: Ptr, state: &mut Ptr) -> u32 {
-        unsafe { self.lib.fmi3FreeFMUState(i, state) }
+    forwarding! {
+        terminate() => fmi3Terminate;
+        reset() => fmi3Reset;
+        get_state(state: &mut Ptr) => fmi3GetFMUState;
+        set_state(state: Ptr) => fmi3SetFMUState;
+        free_state(state: &mut Ptr) => fmi3FreeFMUState;
     }
     fn serialize(&self, i: Ptr, state: Ptr) -> (u32, Vec<u8>) {
-        let mut size = 0usize;
-        let status = unsafe { self.lib.fmi3SerializedFMUStateSize(i, state, &mut size) };
-        if status != 0 {
-            return (status, Vec::new());
-        }
-        let mut bytes = vec![0u8; size];
-        (unsafe { self.lib.fmi3SerializeFMUState(i, state, bytes.as_mut_ptr(), size) }, bytes)
+        // SAFETY: `size` and `bytes` are live and as long as said.
+        serialized(
+            |size| unsafe { self.lib.fmi3SerializedFMUStateSize(i, state, size) },
+            |bytes| unsafe { self.lib.fmi3SerializeFMUState(i, state, bytes.as_mut_ptr(), bytes.len()) },
+        )
     }
     fn deserialize(&self, i: Ptr, bytes: &[u8], state: &mut Ptr) -> u32 {
         unsafe { self.lib.fmi3DeserializeFMUState(i, bytes.as_ptr(), bytes.len(), state) }

@@ -23,10 +23,13 @@ fn failed<E: Into<Box<dyn std::error::Error + Send + Sync>>>(e: E) -> MatrixErro
 }
 
 /// The heatmaps' tally: a grid per pair of axes with more than one level, and the design's cells while there are
-/// no more than the page's rows.
+/// no more than the page's rows. The page slices a heatmap by the cells, so they are kept only when a third axis
+/// has more than one level: with two, they would be the one grid again.
 fn design_cells(spec: &Spec, page_rows: usize) -> DesignCells {
     let levels = |axis: usize| super::tally::level_count(spec, &spec.axes[axis]);
-    DesignCells::new(&super::tally::axis_pairs(spec), levels, Metrics::names().len(), page_rows)
+    let sliced = (0..spec.axes.len()).filter(|&axis| levels(axis) > 1).count() > 2;
+    let limit = if sliced { page_rows } else { 0 };
+    DesignCells::new(&super::tally::axis_pairs(spec), levels, Metrics::names().len(), limit)
 }
 
 /// Writes every output file of the matrix into `dir`: the design's cases as `design` yields them (in id order),
@@ -222,14 +225,14 @@ mod tests {
     #[test]
     fn a_matrix_larger_than_a_page_gets_a_page_of_its_summary_and_heatmaps_only() {
         let text = "[axes]\n\"controller.k1\" = { values = [1.0, 2.0, 3.0, 4.0, 5.0] }\n\
-                    \"controller.k3\" = { values = [1.0, 2.0] }";
+                    \"controller.k3\" = { values = [1.0, 2.0] }\n\"controller.k2\" = { values = [1.0, 2.0] }";
         let spec = Spec::from_toml(text).unwrap();
         let cases = crate::plan(&spec).unwrap();
         let refused = |case: &Case| {
             Ok(Record::new(case.hash.clone(), case.id.clone(), Status::Refused, "test".into(), None, 0.0))
         };
         let dir = std::env::temp_dir().join(format!("agv-report-limit-{}", std::process::id()));
-        for (limit, rows, left_out, cells) in [(10, 10, 0, Some(10)), (3, 0, 10, None)] {
+        for (limit, rows, left_out, cells) in [(20, 20, 0, Some(20)), (3, 0, 20, None)] {
             let _ = std::fs::remove_dir_all(&dir);
             std::fs::create_dir_all(&dir).unwrap();
             write(&dir, &spec, text, cases.iter().cloned().map(Ok), &[], &refused, limit).unwrap();
@@ -242,9 +245,27 @@ mod tests {
             let sum = |field: &str| -> u64 {
                 grid.iter().flat_map(|column| column.as_array().unwrap()).map(|c| c[field].as_u64().unwrap()).sum()
             };
-            assert_eq!((grid.len(), sum("cases"), sum("unfinished")), (5, 10, 10));
-            assert_eq!(std::fs::read_to_string(dir.join("cases.csv")).unwrap().lines().count(), 11);
+            assert_eq!((grid.len(), sum("cases"), sum("unfinished")), (5, 20, 20));
+            assert_eq!(std::fs::read_to_string(dir.join("cases.csv")).unwrap().lines().count(), 21);
         }
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn a_design_of_two_axes_keeps_no_design_cells_the_grid_would_repeat() {
+        let text = "[axes]\n\"controller.k1\" = { values = [1.0, 2.0] }\n\"controller.k3\" = { values = [1.0, 2.0] }";
+        let spec = Spec::from_toml(text).unwrap();
+        let cases = crate::plan(&spec).unwrap();
+        let refused = |case: &Case| {
+            Ok(Record::new(case.hash.clone(), case.id.clone(), Status::Refused, "test".into(), None, 0.0))
+        };
+        let dir = std::env::temp_dir().join(format!("agv-report-two-axes-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        write(&dir, &spec, text, cases.iter().cloned().map(Ok), &[], &refused, 100).unwrap();
+        let data = page_data(&dir);
+        assert_eq!((data["rows"].as_array().unwrap().len(), data["cells"].is_null()), (4, true));
+        assert_eq!(data["heatmaps"][0]["cells"][1][1]["cases"], 1);
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }

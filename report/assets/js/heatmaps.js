@@ -182,12 +182,14 @@ function drawHeatmap() {
 function drawSliceControls(a, b) {
   const box = document.getElementById("heat-slice");
   box.replaceChildren();
-  if (DATA.cells === null) {
+  const others = DATA.axes
+    .map((axis, i) => [axis, i])
+    .filter(([axis, i]) => i !== a && i !== b && axis.levels.length > 1);
+  if (others.length > 0 && DATA.cells === null) {
     box.append(el("span", { class: "note" }, "The design has too many cells for slices: each cell is over all."));
     return;
   }
-  DATA.axes.forEach((axis, i) => {
-    if (i === a || i === b || axis.levels.length < 2) return;
+  for (const [axis, i] of others) {
     const options = [["", "worst over all"], ...axis.levels.map((l, k) => [String(k), l])];
     box.append(
       el("label", {}, axis.name + " "),
@@ -196,7 +198,7 @@ function drawSliceControls(a, b) {
         drawHeatmap();
       }),
     );
-  });
+  }
 }
 
 function heatmapSection() {
