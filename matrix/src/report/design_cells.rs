@@ -5,7 +5,7 @@
 //! value. The heatmap PNGs and report.html's `heatmaps` are the grids; the page's test checks that its sums of
 //! the design's cells are the grids.
 //!
-//! Memory: the grids are bounded by the axes' levels; the design's cells by the limit (about 0.7 kB each), so
+//! Memory: the grids are bounded by the axes' levels; the design's cells by the limit (about 0.8 kB each), so
 //! that a report of ten million cases needs no more than one of a hundred thousand.
 
 use super::write::Line;
@@ -88,14 +88,27 @@ fn six_digits<S: serde::Serializer>(worst: &[Option<f64>], serializer: S) -> Res
     seq.end()
 }
 
-/// A cell of the design: its level of each axis (`None` where a case's value is none of the axis's levels).
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct DesignCell {
-    /// The level index of each axis, in the spec's axis order.
-    pub levels: Vec<Option<usize>>,
-    /// Its cases' counts.
+/// A cell of the design as the page gets it: its level of each axis (`None` where a case's value is none of the
+/// axis's levels) and its counts.
+#[derive(Serialize)]
+struct DesignCell<'a> {
+    levels: &'a [Option<usize>],
     #[serde(flatten)]
-    pub count: CellCount,
+    count: &'a CellCount,
+}
+
+/// The design's cells, serialised as they are kept (no copy): `[{levels, cases, passed, ...}, ...]`, or `null`
+/// past the limit.
+pub(super) struct PageCells<'a>(Option<&'a BTreeMap<Vec<Option<usize>>, CellCount>>);
+
+impl Serialize for PageCells<'_> {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        match self.0 {
+            Some(cells) => serializer
+                .collect_seq(cells.iter().map(|(levels, count)| DesignCell { levels: levels.as_slice(), count })),
+            None => serializer.serialize_none(),
+        }
+    }
 }
 
 /// One heatmap's cells: axes `x` and `y` (indices in the spec's axis order), `cells[ix][iy]`.
@@ -142,10 +155,9 @@ impl DesignCells {
         }
     }
 
-    /// The design's cells in the order of their levels; `None` when there were more than the limit.
-    pub fn cells(&self) -> Option<Vec<DesignCell>> {
-        let cells = self.cells.as_ref()?;
-        Some(cells.iter().map(|(levels, count)| DesignCell { levels: levels.clone(), count: count.clone() }).collect())
+    /// The design's cells for the page.
+    pub fn page_cells(&self) -> PageCells<'_> {
+        PageCells(self.cells.as_ref())
     }
 
     /// The heatmaps' grids, in the order of the pairs given.
@@ -193,14 +205,14 @@ mod tests {
     #[test]
     fn the_grids_are_the_sums_of_the_design_cells() {
         let cells = counted(10);
-        let design = cells.cells().expect("within the limit");
+        let design: Vec<_> = cells.cells.as_ref().expect("within the limit").iter().collect();
         assert_eq!(design.len(), 4);
         for grid in cells.grids() {
             for (ix, column) in grid.cells.iter().enumerate() {
                 for (iy, cell) in column.iter().enumerate() {
-                    let inside = design.iter().filter(|d| d.levels[grid.x] == Some(ix) && d.levels[grid.y] == Some(iy));
-                    let cases: usize = inside.clone().map(|d| d.count.cases).sum();
-                    let passed: usize = inside.map(|d| d.count.passed).sum();
+                    let inside = design.iter().filter(|d| d.0[grid.x] == Some(ix) && d.0[grid.y] == Some(iy));
+                    let cases: usize = inside.clone().map(|d| d.1.cases).sum();
+                    let passed: usize = inside.map(|d| d.1.passed).sum();
                     assert_eq!(
                         (cell.cases, cell.passed),
                         (cases, passed),
@@ -216,7 +228,8 @@ mod tests {
     #[test]
     fn past_the_limit_only_the_grids_are_kept() {
         let cells = counted(3);
-        assert_eq!(cells.cells(), None);
+        assert!(cells.cells.is_none());
+        assert_eq!(serde_json::to_string(&cells.page_cells()).unwrap(), "null");
         assert_eq!(cells.grids()[0].cells[0][1].cases, 3);
     }
 }

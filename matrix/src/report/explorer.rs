@@ -151,13 +151,18 @@ impl<'a> Explorer<'a> {
             self.rows = BufWriter::new(File::create(&self.rows_path)?);
             self.trajectories.clear();
         }
-        let head = self.head(summary, boundary, cells)?;
+        let head = self.head(summary, boundary)?;
         let head = serde_json::to_string(&head)?;
         let rows_path = self.rows_path.clone();
         let title = format!("agv matrix report: {} cases, {:.1} % pass", summary.cases, 100.0 * summary.pass_rate);
         page::write(&self.dir.join("report.html"), Kind::Matrix, &title, |out| {
-            // The head object, reopened to append the rows that streamed to the file.
+            // The head object, reopened to append the heatmaps' cells (written from where they are kept: as a
+            // value tree they would take some 2 kB a cell) and the rows that streamed to the file.
             out.write_all(&head.as_bytes()[..head.len() - 1])?;
+            out.write_all(b",\"cells\":")?;
+            serde_json::to_writer(&mut *out, &cells.page_cells())?;
+            out.write_all(b",\"heatmaps\":")?;
+            serde_json::to_writer(&mut *out, cells.grids())?;
             out.write_all(b",\"rows\":[\n")?;
             std::io::copy(&mut File::open(&rows_path)?, out)?;
             out.write_all(b"]}")
@@ -165,8 +170,8 @@ impl<'a> Explorer<'a> {
         std::fs::remove_file(&self.rows_path)
     }
 
-    /// Everything but the rows.
-    fn head(&self, summary: &Summary, boundary: &[CellBoundary], cells: &DesignCells) -> std::io::Result<Value> {
+    /// Everything but the heatmaps' cells and the rows.
+    fn head(&self, summary: &Summary, boundary: &[CellBoundary]) -> std::io::Result<Value> {
         let spec = self.spec;
         let axes: Vec<Value> = spec
             .axes
@@ -191,8 +196,6 @@ impl<'a> Explorer<'a> {
             "keys": self.keys,
             "axes": axes,
             "pairs": super::tally::axis_pairs(spec),
-            "cells": cells.cells(),
-            "heatmaps": cells.grids(),
             "boundary_axis": spec.boundary.as_ref().map(|b| b.axis.clone()),
             "boundary_lines": super::heatmaps::boundary_lines(spec, boundary),
             "base": toml::to_string(&spec.base).unwrap_or_default(),
