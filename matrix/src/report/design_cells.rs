@@ -24,7 +24,7 @@ pub(super) struct Outcome<'a> {
     pub passed: bool,
     /// Whether it ran to the end (not refused, diverged or stopped).
     pub finished: bool,
-    /// Its metrics in `Metrics::names()` order, when it ran to the end.
+    /// Its metrics in `Metrics::names()` order, when its record has them.
     pub metrics: Option<&'a [f64]>,
 }
 
@@ -51,8 +51,8 @@ pub struct CellCount {
     pub unfinished: usize,
     /// The first [`CELL_IDS`] case ids, in the report's order.
     pub ids: Vec<String>,
-    /// Per metric (in `Metrics::names()` order), its largest value over the cases that ran to the end and have
-    /// it (not NaN); `None` when none does. The page gets six significant digits (as its trajectories): its
+    /// Per metric (in `Metrics::names()` order), its largest value over the cases that have it (a record with
+    /// metrics, the value not NaN); `None` when none does. The page gets six significant digits (as its trajectories): its
     /// sums of cells are then the rounded sums, since rounding keeps the order.
     #[serde(serialize_with = "six_digits")]
     pub worst: Vec<Option<f64>>,
