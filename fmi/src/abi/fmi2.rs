@@ -12,7 +12,7 @@ use crate::instance::{Instance, Outcome, Status};
 use crate::model::Model;
 use crate::variable::{Value, VarType};
 use fmi_sys::fmi2::*;
-use std::ffi::{c_char, CString};
+use std::ffi::{c_char, c_void, CString};
 
 const OK: fmi2Status = fmi2Status_fmi2OK;
 
@@ -262,55 +262,12 @@ pub unsafe fn fmi2SetString<M: Model>(
     with_instance::<M>(c, "fmi2SetString", |_| no_strings(vr, n))
 }
 
-/// # Safety
-/// `state` writable; `*state` NULL or a state of this library.
-pub unsafe fn fmi2GetFMUstate<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    with_instance::<M>(c, "fmi2GetFMUstate", |live| state::get(live, state))
-}
-
-/// # Safety
-/// `state` a state of this library.
-pub unsafe fn fmi2SetFMUstate<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    with_instance::<M>(c, "fmi2SetFMUstate", |live| state::set(live, state))
-}
-
-/// # Safety
-/// `state` writable; `*state` a state of this library or NULL.
-pub unsafe fn fmi2FreeFMUstate<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    with_instance::<M>(c, "fmi2FreeFMUstate", |live| state::free(live, state))
-}
-
-/// # Safety
-/// `size` writable.
-pub unsafe fn fmi2SerializedFMUstateSize<M: Model>(
-    c: fmi2Component,
-    state: fmi2FMUstate,
-    size: *mut usize,
-) -> fmi2Status {
-    with_instance::<M>(c, "fmi2SerializedFMUstateSize", |live| state::size(live, state, size))
-}
-
-/// # Safety
-/// `bytes` writable for `size` bytes.
-pub unsafe fn fmi2SerializeFMUstate<M: Model>(
-    c: fmi2Component,
-    state: fmi2FMUstate,
-    bytes: *mut fmi2Byte,
-    size: usize,
-) -> fmi2Status {
-    with_instance::<M>(c, "fmi2SerializeFMUstate", |live| state::serialize(live, state, bytes as *mut u8, size))
-}
-
-/// # Safety
-/// `bytes` readable for `size` bytes, `state` writable.
-pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(
-    c: fmi2Component,
-    bytes: *const fmi2Byte,
-    size: usize,
-    state: *mut fmi2FMUstate,
-) -> fmi2Status {
-    with_instance::<M>(c, "fmi2DeSerializeFMUstate", |live| state::deserialize(live, bytes as *const u8, size, state))
-}
+// The FMU-state functions: one body for both versions (state.rs).
+super::state::entry_points!(
+    fmi2Byte;
+    fmi2GetFMUstate, fmi2SetFMUstate, fmi2FreeFMUstate,
+    fmi2SerializedFMUstateSize, fmi2SerializeFMUstate, fmi2DeSerializeFMUstate
+);
 
 /// # Safety
 /// `c` from fmi2Instantiate.

@@ -15,7 +15,7 @@ use crate::model::Model;
 use crate::numbering::{Numbering, Reference};
 use crate::variable::{Causality, Value, VarType};
 use fmi_sys::fmi3::*;
-use std::ffi::{c_char, CString};
+use std::ffi::{c_char, c_void, CString};
 
 pub fn fmi3GetVersion<M: Model>() -> *const c_char {
     c"3.0".as_ptr()
@@ -353,52 +353,9 @@ pub unsafe fn fmi3GetVariableDependencies<M: Model>(
     })
 }
 
-/// # Safety
-/// `state` writable; `*state` NULL or a state of this library.
-pub unsafe fn fmi3GetFMUState<M: Model>(instance: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
-    with_instance::<M>(instance, "fmi3GetFMUState", |live| state::get(live, state))
-}
-
-/// # Safety
-/// `state` a state of this library.
-pub unsafe fn fmi3SetFMUState<M: Model>(instance: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
-    with_instance::<M>(instance, "fmi3SetFMUState", |live| state::set(live, state))
-}
-
-/// # Safety
-/// `state` writable; `*state` a state of this library or NULL.
-pub unsafe fn fmi3FreeFMUState<M: Model>(instance: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
-    with_instance::<M>(instance, "fmi3FreeFMUState", |live| state::free(live, state))
-}
-
-/// # Safety
-/// `size` writable.
-pub unsafe fn fmi3SerializedFMUStateSize<M: Model>(
-    instance: fmi3Instance,
-    state: fmi3FMUState,
-    size: *mut usize,
-) -> fmi3Status {
-    with_instance::<M>(instance, "fmi3SerializedFMUStateSize", |live| state::size(live, state, size))
-}
-
-/// # Safety
-/// `bytes` writable for `size` bytes.
-pub unsafe fn fmi3SerializeFMUState<M: Model>(
-    instance: fmi3Instance,
-    state: fmi3FMUState,
-    bytes: *mut fmi3Byte,
-    size: usize,
-) -> fmi3Status {
-    with_instance::<M>(instance, "fmi3SerializeFMUState", |live| state::serialize(live, state, bytes, size))
-}
-
-/// # Safety
-/// `bytes` readable for `size` bytes, `state` writable.
-pub unsafe fn fmi3DeserializeFMUState<M: Model>(
-    instance: fmi3Instance,
-    bytes: *const fmi3Byte,
-    size: usize,
-    state: *mut fmi3FMUState,
-) -> fmi3Status {
-    with_instance::<M>(instance, "fmi3DeserializeFMUState", |live| state::deserialize(live, bytes, size, state))
-}
+// The FMU-state functions: one body for both versions (state.rs).
+super::state::entry_points!(
+    fmi3Byte;
+    fmi3GetFMUState, fmi3SetFMUState, fmi3FreeFMUState,
+    fmi3SerializedFMUStateSize, fmi3SerializeFMUState, fmi3DeserializeFMUState
+);

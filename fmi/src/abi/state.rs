@@ -112,3 +112,61 @@ pub(crate) unsafe fn deserialize<M: Model>(
     live.check_snapshot(&data)?;
     store(live, state, data)
 }
+
+/// The six FMU-state entry points of one FMI version, under its names (FMI 2 writes `FMUstate`, FMI 3
+/// `FMUState`) and with its byte type: the same bodies for both. The caller's module has `Model`, `c_void`,
+/// `with_instance` and this module as `state` in scope.
+macro_rules! entry_points {
+    ($byte:ty; $get:ident, $set:ident, $free:ident, $size:ident, $serialize:ident, $deserialize:ident) => {
+        /// # Safety
+        /// `state` writable; `*state` NULL or a state of this library.
+        pub unsafe fn $get<M: Model>(instance: *mut c_void, state: *mut *mut c_void) -> u32 {
+            with_instance::<M>(instance, stringify!($get), |live| state::get(live, state))
+        }
+
+        /// # Safety
+        /// `state` a state of this library.
+        pub unsafe fn $set<M: Model>(instance: *mut c_void, state: *mut c_void) -> u32 {
+            with_instance::<M>(instance, stringify!($set), |live| state::set(live, state))
+        }
+
+        /// # Safety
+        /// `state` writable; `*state` a state of this library or NULL.
+        pub unsafe fn $free<M: Model>(instance: *mut c_void, state: *mut *mut c_void) -> u32 {
+            with_instance::<M>(instance, stringify!($free), |live| state::free(live, state))
+        }
+
+        /// # Safety
+        /// `size` writable.
+        pub unsafe fn $size<M: Model>(instance: *mut c_void, state: *mut c_void, size: *mut usize) -> u32 {
+            with_instance::<M>(instance, stringify!($size), |live| state::size(live, state, size))
+        }
+
+        /// # Safety
+        /// `bytes` writable for `size` bytes.
+        pub unsafe fn $serialize<M: Model>(
+            instance: *mut c_void,
+            state: *mut c_void,
+            bytes: *mut $byte,
+            size: usize,
+        ) -> u32 {
+            with_instance::<M>(instance, stringify!($serialize), |live| {
+                state::serialize(live, state, bytes.cast(), size)
+            })
+        }
+
+        /// # Safety
+        /// `bytes` readable for `size` bytes, `state` writable.
+        pub unsafe fn $deserialize<M: Model>(
+            instance: *mut c_void,
+            bytes: *const $byte,
+            size: usize,
+            state: *mut *mut c_void,
+        ) -> u32 {
+            with_instance::<M>(instance, stringify!($deserialize), |live| {
+                state::deserialize(live, bytes.cast(), size, state)
+            })
+        }
+    };
+}
+pub(super) use entry_points;

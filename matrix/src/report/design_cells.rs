@@ -52,8 +52,8 @@ pub struct CellCount {
     /// The first [`CELL_IDS`] case ids, in the report's order.
     pub ids: Vec<String>,
     /// Per metric (in `Metrics::names()` order), its largest value over the cases that have it (a record with
-    /// metrics, the value not NaN); `None` when none does. The page gets six significant digits (as its trajectories): its
-    /// sums of cells are then the rounded sums, since rounding keeps the order.
+    /// metrics, the value not NaN); `None` when none does. The page gets six significant digits (as its
+    /// trajectories): its sums of cells are then the rounded sums, since rounding keeps the order.
     #[serde(serialize_with = "six_digits")]
     pub worst: Vec<Option<f64>>,
 }
