@@ -201,6 +201,9 @@ def check_summary_only(page, data, hovered):
     check(str(data["rows_left_out"]) in note, f"the note does not say how many cases were left out: {note!r}")
     check(page.query_selector("#cases-table") is None, "a page past its rows draws a case table")
     check(page.query_selector("#heat-slice select") is None, "a page without design cells offers slices")
+    # Its worst cases are named, not linked to details it does not have.
+    links = page.eval_on_selector_all('a[href^="#case="]', "a => a.length")
+    check(links == 0, f"a page past its rows links {links} cases to details it does not have")
     return f"hovered a cell of {hovered} cases on a page of the summary and heatmaps"
 
 

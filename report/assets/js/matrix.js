@@ -85,7 +85,9 @@ function matrixSummary() {
   );
 }
 
+/// A case's id that opens its detail; plain text on a page past its rows, which has no details.
 function caseLink(id) {
+  if (DATA.rows_left_out > 0) return el("span", {}, id);
   return el(
     "a",
     {
