@@ -5,7 +5,7 @@
 //! value. The heatmap PNGs and report.html's `heatmaps` are the grids; the page's test checks that its sums of
 //! the design's cells are the grids.
 //!
-//! Memory: the grids are bounded by the axes' levels; the design's cells by the limit (about 0.8 kB each), so
+//! Memory: the grids are bounded by the axes' levels; the design's cells by the limit (about 0.6 kB each), so
 //! that a report of ten million cases needs no more than one of a hundred thousand.
 
 use super::write::Line;
@@ -52,15 +52,16 @@ pub struct CellCount {
     /// The first [`CELL_IDS`] case ids, in the report's order.
     pub ids: Vec<String>,
     /// Per metric (in `Metrics::names()` order), its largest value over the cases that have it (a record with
-    /// metrics, the value not NaN); `None` when none does. The page gets six significant digits (as its
-    /// trajectories): its sums of cells are then the rounded sums, since rounding keeps the order.
+    /// metrics, the value not NaN); NaN when none does (8 bytes a metric where an `Option` takes 16: a heatmap
+    /// may have tens of thousands of cells). The page gets six significant digits (as its trajectories), and
+    /// `null` for NaN: its sums of cells are then the rounded sums, since rounding keeps the order.
     #[serde(serialize_with = "six_digits")]
-    pub worst: Vec<Option<f64>>,
+    pub worst: Box<[f64]>,
 }
 
 impl CellCount {
     fn new(metrics: usize) -> Self {
-        CellCount { worst: vec![None; metrics], ..CellCount::default() }
+        CellCount { worst: vec![f64::NAN; metrics].into(), ..CellCount::default() }
     }
 
     /// Adds one case.
@@ -72,18 +73,17 @@ impl CellCount {
             self.ids.push(case.id.to_owned());
         }
         for (worst, &value) in self.worst.iter_mut().zip(case.metrics.into_iter().flatten()) {
-            if !value.is_nan() {
-                *worst = Some(worst.map_or(value, |w| w.max(value)));
-            }
+            // f64::max keeps the number of a NaN and a number.
+            *worst = worst.max(value);
         }
     }
 }
 
-fn six_digits<S: serde::Serializer>(worst: &[Option<f64>], serializer: S) -> Result<S::Ok, S::Error> {
+fn six_digits<S: serde::Serializer>(worst: &[f64], serializer: S) -> Result<S::Ok, S::Error> {
     use serde::ser::SerializeSeq;
     let mut seq = serializer.serialize_seq(Some(worst.len()))?;
-    for value in worst {
-        seq.serialize_element(&value.map(super::explorer::six_digits))?;
+    for &value in worst {
+        seq.serialize_element(&Some(value).filter(|v| !v.is_nan()).map(super::explorer::six_digits))?;
     }
     seq.end()
 }
@@ -174,6 +174,11 @@ mod tests {
         Outcome { id, passed, finished: metrics.is_some(), metrics }
     }
 
+    /// A cell's worst values, `None` for none.
+    fn worst(cell: &CellCount) -> Vec<Option<f64>> {
+        cell.worst.iter().map(|&v| Some(v).filter(|v| !v.is_nan())).collect()
+    }
+
     /// Three axes of two levels; the grids of axes (0, 1) and (1, 2).
     fn counted(limit: usize) -> DesignCells {
         let mut cells = DesignCells::new(&[(0, 1), (1, 2)], |_| 2, 2, limit);
@@ -191,12 +196,9 @@ mod tests {
         let grid = &cells.grids()[0].cells;
         let c = &grid[0][1];
         assert_eq!((c.cases, c.passed, c.unfinished), (3, 2, 0));
-        assert_eq!(
-            (c.ids.clone(), c.worst.clone()),
-            (vec!["a".into(), "b".into(), "c".into()], vec![Some(0.7), Some(2.0)])
-        );
+        assert_eq!((c.ids.clone(), worst(c)), (vec!["a".into(), "b".into(), "c".into()], vec![Some(0.7), Some(2.0)]));
         // A case that did not finish counts, with no value; a case off an axis's levels is in no cell of it.
-        assert_eq!((grid[1][1].cases, grid[1][1].unfinished, grid[1][1].worst.clone()), (1, 1, vec![None, None]));
+        assert_eq!((grid[1][1].cases, grid[1][1].unfinished, worst(&grid[1][1])), (1, 1, vec![None, None]));
         assert_eq!(grid[0][0].cases + grid[1][0].cases, 0);
         // Over axes 1 and 2 the case off axis 0's levels counts.
         assert_eq!(cells.grids()[1].cells[0][1].cases, 1);

@@ -27,7 +27,8 @@ pub(super) fn write(
     let metric = heatmap_metric(spec);
     for grid in design_cells.grids() {
         let (a, b) = (grid.x, grid.y);
-        let cell = |c: &CellCount| Cell { worst: metric.and_then(|m| c.worst[m]), passed: c.passed, cases: c.cases };
+        let worst = |c: &CellCount| metric.map(|m| c.worst[m]).filter(|v| !v.is_nan());
+        let cell = |c: &CellCount| Cell { worst: worst(c), passed: c.passed, cases: c.cases };
         let cells = grid.cells.iter().map(|column| column.iter().map(cell).collect()).collect();
         let (x, y) = (&spec.axes[a], &spec.axes[b]);
         let name = format!("heatmap_{}__{}.png", file_stem(&x.name()), file_stem(&y.name()));
