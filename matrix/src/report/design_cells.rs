@@ -9,6 +9,7 @@
 //! that a report of ten million cases needs no more than one of a hundred thousand.
 
 use super::write::Line;
+use crate::ledger::Status;
 use serde::Serialize;
 use std::collections::BTreeMap;
 
@@ -34,14 +35,14 @@ impl<'a> Outcome<'a> {
         Outcome {
             id: &line.case.id,
             passed: line.failed.is_empty(),
-            finished: line.record.status.as_str() == "ok",
+            finished: line.record.status == Status::Ok,
             metrics: line.metrics.as_deref(),
         }
     }
 }
 
 /// One cell's counts, or a sum of cells.
-#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[derive(Clone, Debug, Default, Serialize)]
 pub struct CellCount {
     /// Cases in the cell.
     pub cases: usize,
@@ -112,7 +113,7 @@ impl Serialize for PageCells<'_> {
 }
 
 /// One heatmap's cells: axes `x` and `y` (indices in the spec's axis order), `cells[ix][iy]`.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, Serialize)]
 pub struct Grid {
     /// The axis along x.
     pub x: usize,

@@ -34,7 +34,7 @@ struct PageRow<'a> {
     /// A case of the boundary search rather than of the design.
     boundary: bool,
     /// The level of each axis, by index (none for a boundary case between levels).
-    levels: Vec<Option<usize>>,
+    levels: &'a [Option<usize>],
     /// Its values at the report's keys, as cases.csv writes them.
     values: &'a [String],
     /// Its metrics in `metrics` order, when it ran to the end.
@@ -116,12 +116,11 @@ impl<'a> Explorer<'a> {
             self.rows_left_out += 1;
             return Ok(());
         }
-        let levels = super::tally::case_levels(self.spec, case);
         let row = PageRow {
             id: &case.id,
             hash: &case.hash,
             boundary,
-            levels,
+            levels: &line.levels,
             values: &line.values,
             metrics: line.metrics.as_deref(),
             status: line.record.status.as_str(),
@@ -196,6 +195,7 @@ impl<'a> Explorer<'a> {
             "keys": self.keys,
             "axes": axes,
             "pairs": super::tally::axis_pairs(spec),
+            "cell_ids": super::design_cells::CELL_IDS,
             "boundary_axis": spec.boundary.as_ref().map(|b| b.axis.clone()),
             "boundary_lines": super::heatmaps::boundary_lines(spec, boundary),
             "base": toml::to_string(&spec.base).unwrap_or_default(),
@@ -246,7 +246,7 @@ mod tests {
             id: "c0003",
             hash: "ab12",
             boundary: true,
-            levels: vec![Some(2), None],
+            levels: &[Some(2), None],
             values: &values,
             metrics: Some(&metrics),
             status: "ok",

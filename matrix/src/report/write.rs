@@ -63,7 +63,7 @@ pub fn write(
             cells.add(&line, index % spec.replicates.count == 0)?;
         }
         explorer.add(&line, false).map_err(failed)?;
-        design_cells.add(&super::tally::case_levels(spec, &case), Outcome::of(&line));
+        design_cells.add(&line.levels, Outcome::of(&line));
         if !line.failed.is_empty() {
             scenario_file(dir, &case)?;
             failing.write_all(markdown::failing_line(&case.id, &line.failed).as_bytes()).map_err(failed)?;
@@ -128,6 +128,8 @@ pub(super) struct Line<'c> {
     pub values: Vec<String>,
     /// Its metrics in column order, when it ran to the end.
     pub metrics: Option<Vec<f64>>,
+    /// The level (or bin) of each axis it is counted under, in the spec's axis order.
+    pub levels: Vec<Option<usize>>,
 }
 
 impl<'c> Line<'c> {
@@ -138,6 +140,7 @@ impl<'c> Line<'c> {
             failed: failed_criteria(spec, record),
             values: case.values_text(keys),
             metrics: record.metrics.as_ref().map(|m| m.values().into_iter().map(|(_, v)| v).collect()),
+            levels: super::tally::case_levels(spec, case),
         }
     }
 }
@@ -222,21 +225,27 @@ mod tests {
         serde_json::from_str(&page[start..end]).unwrap()
     }
 
-    #[test]
-    fn a_matrix_larger_than_a_page_gets_a_page_of_its_summary_and_heatmaps_only() {
-        let text = "[axes]\n\"controller.k1\" = { values = [1.0, 2.0, 3.0, 4.0, 5.0] }\n\
-                    \"controller.k3\" = { values = [1.0, 2.0] }\n\"controller.k2\" = { values = [1.0, 2.0] }";
+    /// Writes the report of `text`'s design, every case refused, into `dir` with a page of `page_rows`; the
+    /// page's data.
+    fn refused_report(dir: &Path, text: &str, page_rows: usize) -> serde_json::Value {
         let spec = Spec::from_toml(text).unwrap();
         let cases = crate::plan(&spec).unwrap();
         let refused = |case: &Case| {
             Ok(Record::new(case.hash.clone(), case.id.clone(), Status::Refused, "test".into(), None, 0.0))
         };
+        let _ = std::fs::remove_dir_all(dir);
+        std::fs::create_dir_all(dir).unwrap();
+        write(dir, &spec, text, cases.into_iter().map(Ok), &[], &refused, page_rows).unwrap();
+        page_data(dir)
+    }
+
+    #[test]
+    fn a_matrix_larger_than_a_page_gets_a_page_of_its_summary_and_heatmaps_only() {
+        let text = "[axes]\n\"controller.k1\" = { values = [1.0, 2.0, 3.0, 4.0, 5.0] }\n\
+                    \"controller.k3\" = { values = [1.0, 2.0] }\n\"controller.k2\" = { values = [1.0, 2.0] }";
         let dir = std::env::temp_dir().join(format!("agv-report-limit-{}", std::process::id()));
         for (limit, rows, left_out, cells) in [(20, 20, 0, Some(20)), (3, 0, 20, None)] {
-            let _ = std::fs::remove_dir_all(&dir);
-            std::fs::create_dir_all(&dir).unwrap();
-            write(&dir, &spec, text, cases.iter().cloned().map(Ok), &[], &refused, limit).unwrap();
-            let data = page_data(&dir);
+            let data = refused_report(&dir, text, limit);
             let counted = (data["rows"].as_array().unwrap().len(), data["rows_left_out"].as_u64().unwrap());
             assert_eq!(counted, (rows, left_out), "a page of at most {limit} rows");
             assert_eq!(data["cells"].as_array().map(Vec::len), cells, "design cells within {limit}");
@@ -254,16 +263,8 @@ mod tests {
     #[test]
     fn a_design_of_two_axes_keeps_no_design_cells_the_grid_would_repeat() {
         let text = "[axes]\n\"controller.k1\" = { values = [1.0, 2.0] }\n\"controller.k3\" = { values = [1.0, 2.0] }";
-        let spec = Spec::from_toml(text).unwrap();
-        let cases = crate::plan(&spec).unwrap();
-        let refused = |case: &Case| {
-            Ok(Record::new(case.hash.clone(), case.id.clone(), Status::Refused, "test".into(), None, 0.0))
-        };
         let dir = std::env::temp_dir().join(format!("agv-report-two-axes-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&dir);
-        std::fs::create_dir_all(&dir).unwrap();
-        write(&dir, &spec, text, cases.iter().cloned().map(Ok), &[], &refused, 100).unwrap();
-        let data = page_data(&dir);
+        let data = refused_report(&dir, text, 100);
         assert_eq!((data["rows"].as_array().unwrap().len(), data["cells"].is_null()), (4, true));
         assert_eq!(data["heatmaps"][0]["cells"][1][1]["cases"], 1);
         std::fs::remove_dir_all(&dir).unwrap();

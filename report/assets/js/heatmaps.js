@@ -20,7 +20,7 @@ function addCount(total, cell) {
   total.cases += cell.cases;
   total.passed += cell.passed;
   total.unfinished += cell.unfinished;
-  total.ids.push(...cell.ids.slice(0, Math.max(0, 8 - total.ids.length)));
+  total.ids.push(...cell.ids.slice(0, Math.max(0, DATA.cell_ids - total.ids.length)));
   cell.worst.forEach((v, m) => {
     if (v !== null && (total.worst[m] === null || v > total.worst[m])) total.worst[m] = v;
   });
