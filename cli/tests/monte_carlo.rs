@@ -65,6 +65,8 @@ fn bad_estimator_and_gyro_values_are_refused_by_name() {
         ("[controller]\nestimator = \"ekf\"\nekf_gyro_scale_sigma = 0.9\n", "ekf_gyro_scale_sigma"),
         ("[controller]\nestimator = \"ekf\"\nekf_radius_ratio_sigma = -0.1\n", "ekf_radius_ratio_sigma"),
         ("[controller]\nestimator = \"ekf\"\nekf_slip_gate = 0.5\n", "ekf_slip_gate"),
+        ("[controller]\nestimator = \"ekf\"\nekf_along_slip_noise = -1e-6\n", "ekf_along_slip_noise"),
+        ("[controller]\nestimator = \"ekf\"\nekf_lateral_slip_noise = inf\n", "ekf_lateral_slip_noise"),
         // The plant's gyro is checked before the controller's defaults are derived from it.
         ("[physics_plant.gyro]\nbias_correlation_time = 0.0\n", "gyro.bias_correlation_time"),
         ("[physics_plant.gyro]\nnoise_density = -0.01\n", "gyro.noise_density"),

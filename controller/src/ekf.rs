@@ -75,6 +75,10 @@ type Augmented = SMatrix<f64, { STATES + 1 }, { STATES + 1 }>;
 pub struct EkfNoise {
     /// Slip: variance of a wheel's ground travel against its encoder's, per metre travelled (m^2 per m).
     pub encoder_noise: f64,
+    /// Along-track slip common to both wheels: variance of C's travel per metre (m^2 per m).
+    pub along_slip_noise: f64,
+    /// Lateral slip: variance of C's sideways travel per metre (m^2 per m).
+    pub lateral_slip_noise: f64,
     /// One encoder count's travel c (m): its reading's quantisation has variance c^2 / 12.
     pub count_travel: f64,
     /// Gyro angle random walk N (rad/s/sqrt(Hz), rad/sqrt(s)).
@@ -161,7 +165,7 @@ pub fn step(
     let turn = (travel[0] - travel[1]) / (2.0 * geometry.half_track);
     let prior = SMatrix::from_fn(|i, j| filter.covariance[i][j]);
     let transition = transition(pose.theta, ds, turn, geometry.half_track, ratio, measured[0]);
-    let slip = slip_noise(&transition, measured, noise);
+    let slip = slip_noise(&transition, measured, pose.theta + 0.5 * turn, noise);
     let other = other_noise(&transition, noise);
     // The heading before the prediction, cloned: the gyro measures the change.
     let cloned = clone_heading(&prior);
@@ -235,14 +239,24 @@ fn travel_jacobian(sin: f64, cos: f64, ds: f64, half_track: f64) -> [[f64; 2]; 3
 }
 
 /// The slip's process noise: each wheel's, `encoder_noise` |d| (m^2), through the travel Jacobian, which is
-/// the transition's column on that wheel's quantisation.
-fn slip_noise(a: &Full, measured: [f64; 2], noise: &EkfNoise) -> Full {
+/// the transition's column on that wheel's quantisation; and C's along-track and lateral slip, per metre of
+/// the wheels' mean travel, along and across the midpoint `heading`: they reach x and y only.
+fn slip_noise(a: &Full, measured: [f64; 2], heading: f64, noise: &EkfNoise) -> Full {
     let mut q = Full::zeros();
     for (wheel, column) in [QUANTISATION_RIGHT, QUANTISATION_LEFT].into_iter().enumerate() {
         let variance = noise.encoder_noise * measured[wheel].abs();
         for i in 0..3 {
             for j in 0..3 {
                 q[(i, j)] += a[(i, column)] * variance * a[(j, column)];
+            }
+        }
+    }
+    let travel = 0.5 * (measured[0].abs() + measured[1].abs());
+    let (sin, cos) = heading.sin_cos();
+    for (direction, per_metre) in [([cos, sin], noise.along_slip_noise), ([-sin, cos], noise.lateral_slip_noise)] {
+        for i in 0..2 {
+            for j in 0..2 {
+                q[(i, j)] += direction[i] * per_metre * travel * direction[j];
             }
         }
     }

@@ -89,6 +89,15 @@ pub struct ControllerParams {
     /// (book/src/estimators.md, "Is the EKF consistent?"). The counts' quantisation is the filter's own state
     /// (see [`crate::ekf`]).
     pub ekf_encoder_noise: f64,
+    /// The EKF's along-track slip: variance of C's ground travel against the encoders' mean, common to both
+    /// wheels, per metre travelled (m^2/m). It moves the position only, which the gyro cannot see: it widens the
+    /// position's covariance and changes no estimate (but a marker's or beacon's fix, which it weighs).
+    /// Default 0.
+    pub ekf_along_slip_noise: f64,
+    /// The EKF's lateral slip: variance of C's sideways travel (the tyres' slip angles, the castor's side
+    /// force), per metre travelled (m^2/m); the encoders do not see it. Like the along-track slip it moves the
+    /// position only. Default 0.
+    pub ekf_lateral_slip_noise: f64,
     /// The EKF's gyro angle random walk (deg/s/sqrt(Hz)); `None`: the gyro's, as the scenario's plant gives it,
     /// else 0 (the ideal grade's).
     pub ekf_gyro_noise_density: Option<f64>,
@@ -274,6 +283,8 @@ impl Default for ControllerParams {
             gyrodometry_threshold: 0.01,
             standstill_time: 5.0,
             ekf_encoder_noise: 1e-5,
+            ekf_along_slip_noise: 0.0,
+            ekf_lateral_slip_noise: 0.0,
             ekf_gyro_noise_density: None,
             ekf_bias_random_walk: None,
             ekf_gyro_scale_sigma: None,
@@ -460,6 +471,8 @@ impl ControllerParams {
             ("gyrodometry_threshold", self.gyrodometry_threshold, 0.0, 1e3),
             ("standstill_time", self.standstill_time, 0.0, 1e4),
             ("ekf_encoder_noise", self.ekf_encoder_noise, 0.0, 1.0),
+            ("ekf_along_slip_noise", self.ekf_along_slip_noise, 0.0, 1.0),
+            ("ekf_lateral_slip_noise", self.ekf_lateral_slip_noise, 0.0, 1.0),
             ("ekf_gyro_noise_density", self.ekf_gyro_noise().noise_density, 0.0, 10.0),
             ("ekf_bias_random_walk", self.ekf_gyro_noise().bias_random_walk, 0.0, 10.0),
             ("ekf_gyro_scale_sigma", self.ekf_gyro_noise().scale_sigma, 0.0, 0.5),

@@ -312,6 +312,8 @@ fn ekf_noise(params: &ControllerParams, (geometry, counts_per_rev): &(DriveGeome
     let gyro = params.ekf_gyro_noise();
     ekf::EkfNoise {
         encoder_noise: params.ekf_encoder_noise,
+        along_slip_noise: params.ekf_along_slip_noise,
+        lateral_slip_noise: params.ekf_lateral_slip_noise,
         // One encoder count's travel (m), at the mean radius.
         count_travel: std::f64::consts::TAU * geometry.mean_radius() / f64::from(*counts_per_rev),
         gyro_noise_density: gyro.noise_density.to_radians(),

@@ -6,6 +6,8 @@ use rand_distr::{Distribution, StandardNormal};
 fn noise() -> EkfNoise {
     EkfNoise {
         encoder_noise: 1e-6,
+        along_slip_noise: 0.0,
+        lateral_slip_noise: 0.0,
         count_travel: 1e-4,
         gyro_noise_density: 2e-4,
         gyro_word_angle: 1e-7,
@@ -77,6 +79,41 @@ fn a_slipping_sample_fails_the_gate_and_the_gyro_carries_it() {
     step(&mut ungated_pose, &mut ungated, WheelSpeeds { right: 0.15, left: 0.1 }, &geometry, 0.0, &plain);
     assert!(slip.slip_gated && (slip.nis().unwrap() - 1.0).abs() < 1e-9, "{slip:?}");
     assert!(pose.theta.abs() < 0.1 * ungated_pose.theta.abs(), "{} against {}", pose.theta, ungated_pose.theta);
+}
+
+#[test]
+fn the_along_track_and_lateral_slip_widen_the_position_alone() {
+    // They reach x and y only, which the gyro does not measure: every estimate and every covariance entry off
+    // the position block stay to the bit, also through the slip gate, and the position's variance grows by
+    // the two noises times the travel (the trace, whatever the heading).
+    let geometry = DriveGeometry::symmetric(0.05, 0.1);
+    let widened = EkfNoise { along_slip_noise: 4e-6, lateral_slip_noise: 1e-6, slip_gate: 6.63, ..noise() };
+    let plain = EkfNoise { slip_gate: 6.63, ..noise() };
+    let run = |noise: &EkfNoise, disagree: f64| {
+        let (mut pose, mut filter, mut log) = (Pose::default(), start(), Vec::new());
+        for k in 0..200 {
+            // A left turn, then straight; a gyro that now and then disagrees by `disagree` (rad).
+            let (right, left) = if k < 100 { (0.12, 0.08) } else { (0.1, 0.1) };
+            let increments = WheelSpeeds { right, left };
+            let gyro = geometry.body_velocity(increments).1 + if k % 37 == 0 { disagree } else { 0.0 };
+            log.push((step(&mut pose, &mut filter, increments, &geometry, gyro, noise), pose));
+        }
+        (log, filter.covariance)
+    };
+    let ((plain_log, p), (wide_log, w)) = (run(&plain, 0.01), run(&widened, 0.01));
+    assert!(plain_log.iter().any(|(innovation, _)| innovation.slip_gated));
+    assert_eq!(plain_log, wide_log);
+    for i in 0..STATES {
+        for j in 0..STATES {
+            if i > Y || j > Y {
+                assert_eq!(p[i][j], w[i][j], "entry {i}, {j}");
+            }
+        }
+    }
+    let ((_, p), (_, w)) = (run(&plain, 0.0), run(&widened, 0.0));
+    let travel = 0.05 * (100.0 * 0.1 + 100.0 * 0.1);
+    let (extra, expected) = ((w[X][X] + w[Y][Y]) - (p[X][X] + p[Y][Y]), (4e-6 + 1e-6) * travel);
+    assert!((extra - expected).abs() < 1e-9 * expected, "{extra} against {expected}");
 }
 
 /// The filter against its own model: true wheel angles read by encoders that count (quantisation as it is),

@@ -257,6 +257,19 @@ static FIXES: &[ControllerRow] = &[
         "",
         "EKF: NIS above which a beacon range is rejected as an echo (6.63: chi-square(1)'s 99 % point)"
     ),
+    // C's slip that the encoders do not see: after every earlier row, whose value references stay.
+    real_parameter!(
+        "ekfAlongSlipNoise",
+        ekf_along_slip_noise,
+        "m",
+        "EKF: along-track slip common to both wheels, the variance of C's travel per metre travelled (m2/m)"
+    ),
+    real_parameter!(
+        "ekfLateralSlipNoise",
+        ekf_lateral_slip_noise,
+        "m",
+        "EKF: lateral slip, the variance of C's sideways travel per metre travelled (m2/m)"
+    ),
 ];
 
 /// The rows of earlier releases, whose value references stay.

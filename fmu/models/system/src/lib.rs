@@ -105,7 +105,7 @@ fn part<P: 'static, I: 'static, O: 'static>(
 /// value references are only ever appended as its parts grow, as theirs are. Rows past the last entry go at the
 /// end, the controller's before the plant's; record the lengths here when a part has grown, before the other
 /// does (`cargo xtask fmu --bless` refuses a description that moves a variable).
-const RELEASES: &[(usize, usize)] = &[(149, 152)];
+const RELEASES: &[(usize, usize)] = &[(149, 152), (149, 153)];
 
 /// The rows `controller` of AgvController's table and `plant` of AgvPlant's, as AgvSystem's.
 fn parts(controller: std::ops::Range<usize>, plant: std::ops::Range<usize>) -> Vec<SystemRow> {
