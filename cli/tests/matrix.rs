@@ -7,7 +7,7 @@ use std::path::Path;
 use std::process::{Command, Stdio};
 
 mod common;
-use common::{agv, arg, temp};
+use common::{agv, arg, temp, with_spec};
 
 fn refusal(text: &str) -> String {
     Spec::from_toml(text).err().unwrap_or_else(|| panic!("accepted:\n{text}")).to_string()
@@ -88,9 +88,7 @@ fn ledger_lines(dir: &Path) -> Vec<String> {
 
 #[test]
 fn a_killed_run_resumes_to_the_same_bytes_as_one_run_whatever_the_jobs() {
-    let root = temp("resume");
-    let spec = root.join("spec.toml");
-    std::fs::write(&spec, RESUMABLE).unwrap();
+    let (root, spec) = with_spec("resume", RESUMABLE);
     let (whole, killed) = (root.join("whole"), root.join("killed"));
     let out = agv(&["matrix", arg(&spec), "--out", arg(&whole), "--jobs", "2", "--keep-trajectories", "failing"]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
@@ -273,9 +271,7 @@ stop_time = 12.0
 [criteria]
 mean_nees = 1e9
 "#;
-    let dir = temp("consistency_metric");
-    let spec = dir.join("spec.toml");
-    std::fs::write(&spec, text).unwrap();
+    let (dir, spec) = with_spec("consistency_metric", text);
     let out = dir.join("out");
     let run = agv(&["matrix", arg(&spec), "--out", arg(&out)]);
     assert!(run.status.success(), "{}", common::stderr(&run));

@@ -2,7 +2,7 @@
 //! plan and run, a ledger with bad lines in it, results recorded through `agv matrix record`.
 
 mod common;
-use common::{agv, agv_ok, agv_with, arg, stderr, temp};
+use common::{agv, agv_ok, agv_with, arg, stderr, temp, with_spec};
 
 /// 3 x 3 ideal-plant cases of 2 s.
 const SMALL: &str = "[base]\nplant = \"ideal\"\nstop_time = 2.0\n[axes]\n\"controller.k1\" = { values = [5.0, 9.0, \
@@ -40,9 +40,7 @@ fn a_design_above_the_limit_is_refused_before_it_is_made() {
 
 #[test]
 fn the_matrix_says_its_size_and_an_estimate_before_it_runs() {
-    let dir = temp("estimate");
-    let spec = dir.join("spec.toml");
-    std::fs::write(&spec, SMALL).unwrap();
+    let (dir, spec) = with_spec("estimate", SMALL);
     let out = agv_ok(&["matrix", arg(&spec), "--out", dir.join("m").to_str().unwrap(), "--jobs", "2"]);
     assert!(stderr(&out).contains("9 cases, 9 to run (about 0 s on 2 threads)"), "{}", stderr(&out));
 }

@@ -6,7 +6,7 @@ use agv_matrix::{plan, Spec};
 use std::path::Path;
 
 mod common;
-use common::{agv, agv_ok, arg, stderr, temp};
+use common::{agv, agv_ok, arg, stderr, temp, with_spec};
 
 /// The rows of a CSV file as maps from column name to text.
 fn rows(path: &Path) -> Vec<std::collections::HashMap<String, String>> {
@@ -48,9 +48,7 @@ fn each_cell_runs_its_replicates_and_reports_its_pass_probability() {
     // The same replicate draws alike in both cells (common random numbers).
     assert_eq!(cases[1].scenario.ideal_plant.initial_pose, cases[5].scenario.ideal_plant.initial_pose);
 
-    let dir = temp("replicates");
-    let spec_file = dir.join("spec.toml");
-    std::fs::write(&spec_file, SPEC).unwrap();
+    let (dir, spec_file) = with_spec("replicates", SPEC);
     let out = dir.join("out");
     agv_ok(&["matrix", arg(&spec_file), "--out", arg(&out), "--jobs", "2"]);
     let case_rows = rows(&out.join("cases.csv"));
@@ -134,9 +132,7 @@ stop_time = 4.0
 [axes]
 "physics_plant.tire.mu_adhesion" = { values = [0.8] }
 "#;
-    let dir = temp("verify");
-    let spec_file = dir.join("spec.toml");
-    std::fs::write(&spec_file, text).unwrap();
+    let (dir, spec_file) = with_spec("verify", text);
     let out = dir.join("out");
     let run = agv_ok(&["matrix", "verify", arg(&spec_file), "--out", arg(&out)]);
     let printed = String::from_utf8_lossy(&run.stdout);

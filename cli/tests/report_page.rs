@@ -5,7 +5,7 @@
 //! `cargo xtask test` makes it) and `$AGV_CHROMIUM`, the test says it is skipped.
 
 mod common;
-use common::{agv_ok, arg, stderr, temp};
+use common::{agv_ok, arg, stderr, with_spec};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -55,9 +55,7 @@ fn check_in_browser(python: &Path, chromium: &Path, page: &Path, name: &str) {
 #[test]
 fn the_reports_work_in_headless_chromium() {
     let Some((python, chromium)) = browser() else { return };
-    let root = temp("report-page");
-    let spec = root.join("spec.toml");
-    std::fs::write(&spec, SPEC).unwrap();
+    let (root, spec) = with_spec("report-page", SPEC);
     let matrix = root.join("matrix");
     agv_ok(&["matrix", arg(&spec), "--out", arg(&matrix), "--keep-trajectories", "failing"]);
     check_in_browser(&python, &chromium, &matrix.join("report.html"), "matrix");

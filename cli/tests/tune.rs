@@ -3,7 +3,7 @@
 //! as well as the given ones, the held-out matrix is reported, and bad bounds are refused with exit code 2.
 
 mod common;
-use common::{agv, agv_ok, arg, stderr, temp};
+use common::{agv, agv_ok, arg, stderr, temp, with_spec};
 
 /// Six short ideal-plant cases from 2 cm off the path, with a held-out matrix at other speeds.
 const SPEC: &str = r#"
@@ -32,9 +32,7 @@ fn lines(path: &std::path::Path) -> usize {
 
 #[test]
 fn a_seeded_tune_repeats_and_a_killed_one_resumes_to_the_same_result() {
-    let root = temp("tune");
-    let spec = root.join("spec.toml");
-    std::fs::write(&spec, SPEC).unwrap();
+    let (root, spec) = with_spec("tune", SPEC);
     let (whole, short) = (root.join("whole"), root.join("short"));
     let run = |out: &std::path::Path, extra: &[&str]| {
         let mut args = vec!["tune", arg(&spec), "--out", arg(out), "--jobs", "2"];
@@ -126,9 +124,7 @@ budget = 10
 
 #[test]
 fn the_duration_objective_finds_a_quicker_mission_that_still_passes() {
-    let root = temp("tune-duration");
-    let spec = root.join("spec.toml");
-    std::fs::write(&spec, DURATION_SPEC).unwrap();
+    let (root, spec) = with_spec("tune-duration", DURATION_SPEC);
     let out = root.join("out");
     agv_ok(&["tune", arg(&spec), "--out", arg(&out), "--jobs", "2"]);
     let report: serde_json::Value = serde_json::from_slice(&std::fs::read(out.join("tune.json")).unwrap()).unwrap();

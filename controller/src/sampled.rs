@@ -283,8 +283,10 @@ impl SampledController {
                     gyro_turn,
                     &self.ekf_noise,
                 );
-                state.gyro.fix = fixes::marker(p, state, &measured.marker, (time, &before));
-                state.gyro.ranges = fixes::ranges(p, state, &measured.beacons, (time, &before));
+                let mut at = fixes::FixSample { params: p, state, time, before };
+                let fix = fixes::marker(&mut at, &measured.marker);
+                let ranges = fixes::ranges(&mut at, &measured.beacons);
+                (state.gyro.fix, state.gyro.ranges) = (fix, ranges);
                 increments
             }
         }

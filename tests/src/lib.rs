@@ -52,6 +52,14 @@ pub fn fmpy(args: &[&str]) -> Output {
     run(Command::new(fmpy).args(args))
 }
 
+/// `fmpy simulate FMU OPTIONS --output-file CSV`, asserted to succeed; the CSV's header and rows.
+pub fn fmpy_simulate(fmu: &Path, options: &[&str], csv: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let (fmu_arg, csv_arg) = (fmu.to_str().unwrap(), csv.to_str().unwrap());
+    let out = fmpy(&[&["simulate", fmu_arg], options, &["--output-file", csv_arg]].concat());
+    assert!(out.status.success(), "fmpy simulate {fmu_arg}: {}", String::from_utf8_lossy(&out.stderr));
+    read_csv(csv)
+}
+
 /// Runs one of the scripts in tests/python with the venv's python; asserts that it succeeded.
 pub fn python_script(script: &str, args: &[&str]) -> String {
     let path = root().join("tests/python").join(script);
@@ -83,4 +91,44 @@ pub fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
         })
         .collect();
     (header, rows)
+}
+
+/// Every output of AgvController, by name, as the native run has it: written here independently of the FMU's
+/// table, so that a swapped or misbound row fails.
+pub fn controller_expected(c: &agv_controller::ControlOutput) -> Vec<(&'static str, f64)> {
+    vec![
+        ("wheelSpeedRightCmd", c.wheel_commands.right),
+        ("wheelSpeedLeftCmd", c.wheel_commands.left),
+        ("vCmd", c.speed),
+        ("wCmd", c.turn_rate),
+        ("xEst", c.estimate.x),
+        ("yEst", c.estimate.y),
+        ("thetaEst", c.estimate.theta),
+        ("refX", c.reference.pose.x),
+        ("refY", c.reference.pose.y),
+        ("refTheta", c.reference.pose.theta),
+        ("refV", c.reference.speed),
+        ("refW", c.reference.turn_rate),
+        ("e1", c.error.tangential),
+        ("e2", c.error.lateral),
+        ("e3", c.error.heading),
+        ("lyapunov", c.lyapunov),
+        ("limitActive", c.limits.any() as u8 as f64),
+        ("finished", c.reference.finished as u8 as f64),
+        ("gyroBias", c.bias),
+        ("varianceX", c.covariance[0][0]),
+        ("varianceY", c.covariance[1][1]),
+        ("varianceTheta", c.covariance[2][2]),
+        ("varianceBias", c.covariance[3][3]),
+        ("covarianceXY", c.covariance[0][1]),
+        ("covarianceXTheta", c.covariance[0][2]),
+        ("covarianceYTheta", c.covariance[1][2]),
+        ("gyroInnovation", c.innovation.value),
+        ("gyroInnovationVariance", c.innovation.variance),
+        ("gyroScaleError", c.scale),
+        ("varianceScale", c.covariance[4][4]),
+        ("radiusRatioError", c.radius_ratio),
+        ("varianceRadiusRatio", c.covariance[5][5]),
+        ("slipGated", c.innovation.slip_gated as u8 as f64),
+    ]
 }

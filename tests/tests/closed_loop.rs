@@ -3,7 +3,6 @@
 //! shipped OspSystemStructure.xml (Jacobi, against the native loop run with Jacobi coupling).
 
 use agv_controller::profile::SpeedProfile;
-use agv_controller::ControlOutput;
 use agv_core::counts::Measurements;
 use agv_fmi::variable::{Causality, VarType};
 use agv_fmi::ModelInfo;
@@ -13,51 +12,11 @@ use agv_fmu_system_model as system;
 use agv_plant::physics::GroundTruth;
 use agv_sim::Coupling;
 use agv_sim::{run as native_run, Scenario};
-use agv_tests::{fmu, initialized_fmi2, python_script};
+use agv_tests::{controller_expected, fmu, initialized_fmi2, python_script};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation as _, Common as _};
 
 const TS: f64 = 0.1;
-
-/// Every output of AgvController, by name, as the native run has it: written here independently of the FMU's
-/// table, so that a swapped or misbound row fails.
-fn controller_expected(c: &ControlOutput) -> Vec<(&'static str, f64)> {
-    vec![
-        ("wheelSpeedRightCmd", c.wheel_commands.right),
-        ("wheelSpeedLeftCmd", c.wheel_commands.left),
-        ("vCmd", c.speed),
-        ("wCmd", c.turn_rate),
-        ("xEst", c.estimate.x),
-        ("yEst", c.estimate.y),
-        ("thetaEst", c.estimate.theta),
-        ("refX", c.reference.pose.x),
-        ("refY", c.reference.pose.y),
-        ("refTheta", c.reference.pose.theta),
-        ("refV", c.reference.speed),
-        ("refW", c.reference.turn_rate),
-        ("e1", c.error.tangential),
-        ("e2", c.error.lateral),
-        ("e3", c.error.heading),
-        ("lyapunov", c.lyapunov),
-        ("limitActive", c.limits.any() as u8 as f64),
-        ("finished", c.reference.finished as u8 as f64),
-        ("gyroBias", c.bias),
-        ("varianceX", c.covariance[0][0]),
-        ("varianceY", c.covariance[1][1]),
-        ("varianceTheta", c.covariance[2][2]),
-        ("varianceBias", c.covariance[3][3]),
-        ("covarianceXY", c.covariance[0][1]),
-        ("covarianceXTheta", c.covariance[0][2]),
-        ("covarianceYTheta", c.covariance[1][2]),
-        ("gyroInnovation", c.innovation.value),
-        ("gyroInnovationVariance", c.innovation.variance),
-        ("gyroScaleError", c.scale),
-        ("varianceScale", c.covariance[4][4]),
-        ("radiusRatioError", c.radius_ratio),
-        ("varianceRadiusRatio", c.covariance[5][5]),
-        ("slipGated", c.innovation.slip_gated as u8 as f64),
-    ]
-}
 
 /// Every output of AgvPlant, by name, from the native run's ground truth (right wheel first in `wheels`) and the
 /// readings the controller took (a range of none is 0 through the FMU).

@@ -2,7 +2,7 @@
 //! `--input-file`, FMU states, and every bad input.
 
 use agv_sim::{run as native_run, Scenario};
-use agv_tests::{fmpy, fmu, python_script, read_csv, temp_dir};
+use agv_tests::{controller_expected, fmpy, fmpy_simulate, fmu, python_script, temp_dir};
 
 const MODELS: [&str; 2] = ["AgvController", "AgvPlant"];
 /// Every FMU, for the checks that need no model-specific names.
@@ -26,21 +26,8 @@ fn fmpy_simulate_drives_the_plant_in_a_circle() {
     let dir = temp_dir("fmpy-plant");
     for version in ["2.0", "3.0"] {
         let csv = dir.join(format!("plant{version}.csv"));
-        let out = fmpy(&[
-            "simulate",
-            fmu(version, "AgvPlant").to_str().unwrap(),
-            "--start-values",
-            "wheelSpeedRightCmd",
-            "2.0",
-            "wheelSpeedLeftCmd",
-            "1.0",
-            "--stop-time",
-            "60",
-            "--output-file",
-            csv.to_str().unwrap(),
-        ]);
-        assert!(out.status.success());
-        let (header, rows) = read_csv(&csv);
+        let start = ["--start-values", "wheelSpeedRightCmd", "2.0", "wheelSpeedLeftCmd", "1.0", "--stop-time", "60"];
+        let (header, rows) = fmpy_simulate(&fmu(version, "AgvPlant"), &start, &csv);
         let col = |n: &str| header.iter().position(|h| h == n).unwrap();
         let (x, y): (Vec<f64>, Vec<f64>) = rows.iter().skip(100).map(|r| (r[col("x")], r[col("y")])).unzip();
         // Centre and radius of the circle from the extreme points after the start-up.
@@ -59,9 +46,7 @@ fn fmpy_simulate_runs_the_default_experiment() {
     for version in ["2.0", "3.0"] {
         let path = fmu(version, "AgvController");
         let csv = dir.join(format!("out{version}.csv"));
-        let out = fmpy(&["simulate", path.to_str().unwrap(), "--output-file", csv.to_str().unwrap()]);
-        assert!(out.status.success(), "fmpy simulate failed for FMI {version}");
-        let (header, rows) = read_csv(&csv);
+        let (header, rows) = fmpy_simulate(&path, &[], &csv);
         let col = |n: &str| header.iter().position(|h| h == n).unwrap();
         let last = rows.last().unwrap();
         // Default experiment: the trajectory (44.04 s) plus 5 s, at Ts.
@@ -95,37 +80,17 @@ fn input_file_reproduces_the_native_commands_bit_for_bit() {
         let output = dir.join(format!("out{version}.csv"));
         // fmpy sets inputs before each doStep and records after it: with steps of Ts/2 the rows at k Ts + Ts/2
         // hold the outputs of sample k, computed from the counts set at k Ts.
-        let out = fmpy(&[
-            "simulate",
-            fmu(version, "AgvController").to_str().unwrap(),
-            "--input-file",
-            input.to_str().unwrap(),
-            "--output-interval",
-            "0.05",
-            "--stop-time",
-            &stop,
-            "--output-file",
-            output.to_str().unwrap(),
-        ]);
-        assert!(out.status.success());
-        let (header, rows) = read_csv(&output);
+        let options = ["--input-file", input.to_str().unwrap(), "--output-interval", "0.05", "--stop-time", &stop];
+        let (header, rows) = fmpy_simulate(&fmu(version, "AgvController"), &options, &output);
         let col = |n: &str| header.iter().position(|h| h == n).unwrap();
         let mut compared = 0;
         for (k, row) in native.rows.iter().enumerate() {
             let Some(fmu_row) = rows.get(2 * k + 1) else { break };
             assert!((fmu_row[0] - (k as f64 + 0.5) * ts).abs() < 1e-9, "row time {}", fmu_row[0]);
             let c = &row.control;
-            let pairs = [
-                ("wheelSpeedRightCmd", c.wheel_commands.right),
-                ("wheelSpeedLeftCmd", c.wheel_commands.left),
-                ("vCmd", c.speed),
-                ("wCmd", c.turn_rate),
-                ("xEst", c.estimate.x),
-                ("thetaEst", c.estimate.theta),
-                ("e2", c.error.lateral),
-                ("lyapunov", c.lyapunov),
-            ];
-            for (name, value) in pairs {
+            let names =
+                ["wheelSpeedRightCmd", "wheelSpeedLeftCmd", "vCmd", "wCmd", "xEst", "thetaEst", "e2", "lyapunov"];
+            for (name, value) in controller_expected(c).into_iter().filter(|(name, _)| names.contains(name)) {
                 assert_eq!(
                     fmu_row[col(name)].to_bits(),
                     value.to_bits(),
@@ -177,28 +142,11 @@ fn fmpy_simulate_of_the_system_fmu_is_the_native_closed_loop() {
     let stop = native.rows.last().unwrap().control.time;
     for version in ["2.0", "3.0"] {
         let csv = dir.join(format!("system-{version}.csv"));
-        let out = fmpy(&[
-            "simulate",
-            fmu(version, "AgvSystem").to_str().unwrap(),
-            "--start-values",
-            "plant.frictionCoefficient",
-            "0.3",
-            "plant.slidingFrictionCoefficient",
-            "0.22",
-            "--stop-time",
-            &format!("{stop}"),
-            "--output-interval",
-            "0.1",
-            "--output-variables",
-            "plant.x",
-            "plant.y",
-            "controller.xEst",
-            "drift",
-            "--output-file",
-            csv.to_str().unwrap(),
-        ]);
-        assert!(out.status.success(), "FMI {version}: {}", String::from_utf8_lossy(&out.stderr));
-        let (header, rows) = read_csv(&csv);
+        let wet = ["--start-values", "plant.frictionCoefficient", "0.3", "plant.slidingFrictionCoefficient", "0.22"];
+        let stop = format!("{stop}");
+        let timing = ["--stop-time", &stop, "--output-interval", "0.1"];
+        let outputs = ["--output-variables", "plant.x", "plant.y", "controller.xEst", "drift"];
+        let (header, rows) = fmpy_simulate(&fmu(version, "AgvSystem"), &[&wet[..], &timing, &outputs].concat(), &csv);
         let column = |name: &str| {
             header.iter().position(|h| h == name).unwrap_or_else(|| panic!("no column {name} in {header:?}"))
         };
@@ -252,17 +200,14 @@ fn fmpy_simulate_of_the_system_fmu_with_floor_markers_is_the_native_loop() {
         let csv = dir.join(format!("system-{version}.csv"));
         let path = fmu(version, "AgvSystem");
         let stop = format!("{stop}");
-        let mut args = vec!["simulate", path.to_str().unwrap(), "--start-values"];
+        let mut options = vec!["--start-values"];
         for (name, value) in &start_values {
-            args.extend([name.as_str(), value]);
+            options.extend([name.as_str(), value]);
         }
-        args.extend(["--stop-time", &stop, "--output-interval", "0.1", "--output-variables"]);
-        args.extend(["plant.x", "plant.y", "plant.markerCount", "plant.markerId", "plant.markerValid"]);
-        args.extend(["controller.xEst", "drift"]);
-        args.extend(["--output-file", csv.to_str().unwrap()]);
-        let out = fmpy(&args);
-        assert!(out.status.success(), "FMI {version}: {}", String::from_utf8_lossy(&out.stderr));
-        let (header, rows) = read_csv(&csv);
+        options.extend(["--stop-time", &stop, "--output-interval", "0.1", "--output-variables"]);
+        options.extend(["plant.x", "plant.y", "plant.markerCount", "plant.markerId", "plant.markerValid"]);
+        options.extend(["controller.xEst", "drift"]);
+        let (header, rows) = fmpy_simulate(&path, &options, &csv);
         let column = |name: &str| header.iter().position(|h| h == name).unwrap();
         let drift = column("drift");
         assert_native_rows(&header, &rows, &native, version);

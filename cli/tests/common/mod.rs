@@ -36,6 +36,14 @@ pub fn temp(name: &str) -> PathBuf {
     scratch::scratch_dir(name)
 }
 
+/// A fresh folder `name` (as [`temp`]) with its `spec.toml` holding `text`: the folder and the spec's path.
+pub fn with_spec(name: &str, text: &str) -> (PathBuf, PathBuf) {
+    let dir = temp(name);
+    let spec = dir.join("spec.toml");
+    std::fs::write(&spec, text).unwrap();
+    (dir, spec)
+}
+
 #[path = "../../../tests/src/scratch.rs"]
 mod scratch;
 

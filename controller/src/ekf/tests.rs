@@ -188,18 +188,27 @@ fn the_filter_is_consistent_with_its_own_noise_model() {
     }
 }
 
-#[test]
-fn the_gyro_teaches_the_filter_a_wheel_radius_error() {
-    // The right wheel 0.5 % larger than the controller thinks, on a straight line: the encoders say straight,
-    // the gyro sees the turn it makes. The filter learns rho = 0.005.
+/// 300 samples of the paper's robot whose right wheel is 0.5 % larger than the controller thinks, the wheels
+/// turning `path`(sample) (rad, right and left), read by a gyro of scale 1 + `gyro_scale_error`; the filter's
+/// scale prior `scale_variance`. Returns what the filter learnt.
+fn learn(path: impl Fn(usize) -> (f64, f64), gyro_scale_error: f64, scale_variance: f64) -> FilterState {
     let geometry = DriveGeometry::symmetric(0.051, 0.12);
     let n = EkfNoise { encoder_noise: 1e-9, bias_random_walk: 0.0, ..noise() };
-    let (mut pose, mut filter) = (Pose::default(), FilterState::start(0.0, 1e-14, 1e-6, 1e-4, n.count_travel));
-    for _ in 0..300 {
-        let increments = WheelSpeeds { right: 0.1, left: 0.1 };
-        let true_turn = 0.051 * 0.1 * 0.005 / (2.0 * 0.12);
-        step(&mut pose, &mut filter, increments, &geometry, true_turn, &n);
+    let (mut pose, mut filter) =
+        (Pose::default(), FilterState::start(0.0, 1e-14, scale_variance, 1e-4, n.count_travel));
+    for k in 0..300 {
+        let (right, left) = path(k);
+        let true_turn = 0.051 * (right * 1.005 - left) / (2.0 * 0.12);
+        step(&mut pose, &mut filter, WheelSpeeds { right, left }, &geometry, true_turn * (1.0 + gyro_scale_error), &n);
     }
+    filter
+}
+
+#[test]
+fn the_gyro_teaches_the_filter_a_wheel_radius_error() {
+    // On a straight line the encoders say straight and the gyro sees the turn the larger wheel makes: the
+    // filter learns rho = 0.005.
+    let filter = learn(|_| (0.1, 0.1), 0.0, 1e-6);
     assert!((filter.radius_ratio - 0.005).abs() < 2e-4, "{}", filter.radius_ratio);
 }
 
@@ -207,14 +216,7 @@ fn the_gyro_teaches_the_filter_a_wheel_radius_error() {
 fn on_turns_the_gyro_tells_its_scale_error_from_a_radius_error() {
     // The radius error turns the heading with the distance, the scale error with the turn: an S-curve (the two
     // turns of opposite sense) separates them.
-    let geometry = DriveGeometry::symmetric(0.051, 0.12);
-    let n = EkfNoise { encoder_noise: 1e-9, bias_random_walk: 0.0, ..noise() };
-    let (mut pose, mut filter) = (Pose::default(), FilterState::start(0.0, 1e-14, 1e-4, 1e-4, n.count_travel));
-    for k in 0..300 {
-        let (right, left) = if k < 150 { (0.1, 0.08) } else { (0.08, 0.1) };
-        let true_turn = 0.051 * (right * 1.005 - left) / (2.0 * 0.12);
-        step(&mut pose, &mut filter, WheelSpeeds { right, left }, &geometry, true_turn * 1.01, &n);
-    }
+    let filter = learn(|k| if k < 150 { (0.1, 0.08) } else { (0.08, 0.1) }, 0.01, 1e-4);
     assert!((filter.radius_ratio - 0.005).abs() < 2e-4, "rho {}", filter.radius_ratio);
     assert!((filter.scale - 0.01).abs() < 5e-4, "eps {}", filter.scale);
 }
