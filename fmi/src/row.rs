@@ -201,14 +201,8 @@ macro_rules! real_parameter {
 /// `optional_parameter!("gyroOutputRate", gyro_output_rate, "Hz", |p| p.gyro_output_rate.unwrap_or(1000.0), "...")`.
 #[macro_export]
 macro_rules! optional_parameter {
-    (
-        $name:literal,
-        $head:ident $(. $tail:ident)*,
-        $unit:literal,
-        |$p:ident| $read:expr,
-        $description:literal $(,)?
-    ) => {
-        $crate::real_field_parameter!($name, $head $(. $tail)*, $unit, |$p| $read, |x| Some(x), $description)
+    ($name:literal, $head:ident $(. $tail:ident)*, $unit:literal, |$p:ident| $read:expr, $doc:literal $(,)?) => {
+        $crate::real_field_parameter!($name, $head $(. $tail)*, $unit, |$p| $read, |x| Some(x), $doc)
     };
 }
 
@@ -250,14 +244,8 @@ macro_rules! integer_parameter {
 #[macro_export]
 macro_rules! option_parameter {
     ($name:literal, $head:ident $(. $tail:ident)*, $option:ty, $allowed:literal, $description:literal) => {
-        $crate::integer_parameter!(
-            $name,
-            $head $(. $tail)*,
-            |f| f.code(),
-            |i| <$option>::from_code(i),
-            $allowed,
-            $description
-        )
+        $crate::integer_parameter!($name, $head $(. $tail)*, |f| f.code(), |i| <$option>::from_code(i), $allowed,
+            $description)
     };
 }
 
@@ -267,14 +255,8 @@ macro_rules! option_parameter {
 #[macro_export]
 macro_rules! count_parameter {
     ($name:literal, $head:ident $(. $tail:ident)*, $int:ty, $allowed:literal, $description:literal) => {
-        $crate::integer_parameter!(
-            $name,
-            $head $(. $tail)*,
-            |f| *f as i32,
-            |i| <$int>::try_from(i).ok(),
-            $allowed,
-            $description
-        )
+        $crate::integer_parameter!($name, $head $(. $tail)*, |f| *f as i32, |i| <$int>::try_from(i).ok(), $allowed,
+            $description)
     };
 }
 

@@ -139,13 +139,43 @@ pub trait Api: Sync {
     fn debug_logging(&self, i: Ptr, on: bool, categories: &[&CStr]) -> u32;
 }
 
-/// [`Api`] methods that pass their arguments on to one entry point of the library, after the instance.
-macro_rules! forwarding {
-    ($($method:ident($($arg:ident: $ty:ty),*) => $entry:ident;)*) => {$(
-        fn $method(&self, i: Ptr $(, $arg: $ty)*) -> u32 {
-            unsafe { self.lib.$entry(i $(, $arg)*) }
+/// The [`Api`] methods that are the same in both versions but for the names of their entry points: the end of
+/// an instance's life, its FMU states and its logging, in the order of the [`Api`]'s declarations.
+macro_rules! lifecycle_methods {
+    (
+        $terminate:ident, $reset:ident, $get:ident, $set:ident, $free:ident,
+        $size:ident, $serialize:ident, $deserialize:ident, $logging:ident
+    ) => {
+        fn terminate(&self, i: Ptr) -> u32 {
+            unsafe { self.lib.$terminate(i) }
         }
-    )*};
+        fn reset(&self, i: Ptr) -> u32 {
+            unsafe { self.lib.$reset(i) }
+        }
+        fn get_state(&self, i: Ptr, state: &mut Ptr) -> u32 {
+            unsafe { self.lib.$get(i, state) }
+        }
+        fn set_state(&self, i: Ptr, state: Ptr) -> u32 {
+            unsafe { self.lib.$set(i, state) }
+        }
+        fn free_state(&self, i: Ptr, state: &mut Ptr) -> u32 {
+            unsafe { self.lib.$free(i, state) }
+        }
+        fn serialize(&self, i: Ptr, state: Ptr) -> (u32, Vec<u8>) {
+            // SAFETY: `size` and `bytes` are live and as long as said.
+            serialized(
+                |size| unsafe { self.lib.$size(i, state, size) },
+                |bytes| unsafe { self.lib.$serialize(i, state, bytes.as_mut_ptr().cast(), bytes.len()) },
+            )
+        }
+        fn deserialize(&self, i: Ptr, bytes: &[u8], state: &mut Ptr) -> u32 {
+            unsafe { self.lib.$deserialize(i, bytes.as_ptr().cast(), bytes.len(), state) }
+        }
+        fn debug_logging(&self, i: Ptr, on: bool, categories: &[&CStr]) -> u32 {
+            let pointers: Vec<*const c_char> = categories.iter().map(|c| c.as_ptr()).collect();
+            unsafe { self.lib.$logging(i, on.into(), pointers.len(), pointers.as_ptr()) }
+        }
+    };
 }
 
 /// The serialized state: its size from `size`, then its bytes from `write`; the first status that is not OK.
@@ -253,27 +283,17 @@ impl Api for Fmi2 {
     fn do_step(&self, i: Ptr, t: f64, h: f64) -> u32 {
         unsafe { self.lib.fmi2DoStep(i, t, h, 1) }
     }
-    forwarding! {
-        terminate() => fmi2Terminate;
-        reset() => fmi2Reset;
-        get_state(state: &mut Ptr) => fmi2GetFMUstate;
-        set_state(state: Ptr) => fmi2SetFMUstate;
-        free_state(state: &mut Ptr) => fmi2FreeFMUstate;
-    }
-    fn serialize(&self, i: Ptr, state: Ptr) -> (u32, Vec<u8>) {
-        // SAFETY: `size` and `bytes` are live and as long as said.
-        serialized(
-            |size| unsafe { self.lib.fmi2SerializedFMUstateSize(i, state, size) },
-            |bytes| unsafe { self.lib.fmi2SerializeFMUstate(i, state, bytes.as_mut_ptr().cast(), bytes.len()) },
-        )
-    }
-    fn deserialize(&self, i: Ptr, bytes: &[u8], state: &mut Ptr) -> u32 {
-        unsafe { self.lib.fmi2DeSerializeFMUstate(i, bytes.as_ptr() as *const fmi2::fmi2Byte, bytes.len(), state) }
-    }
-    fn debug_logging(&self, i: Ptr, on: bool, categories: &[&CStr]) -> u32 {
-        let pointers: Vec<*const c_char> = categories.iter().map(|c| c.as_ptr()).collect();
-        unsafe { self.lib.fmi2SetDebugLogging(i, on as i32, pointers.len(), pointers.as_ptr()) }
-    }
+    lifecycle_methods!(
+        fmi2Terminate,
+        fmi2Reset,
+        fmi2GetFMUstate,
+        fmi2SetFMUstate,
+        fmi2FreeFMUstate,
+        fmi2SerializedFMUstateSize,
+        fmi2SerializeFMUstate,
+        fmi2DeSerializeFMUstate,
+        fmi2SetDebugLogging
+    );
 }
 
 /// An FMU binary loaded for FMI 3.
@@ -354,25 +374,15 @@ impl Api for Fmi3 {
         let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);
         unsafe { self.lib.fmi3DoStep(i, t, h, false, &mut event, &mut terminate, &mut early, &mut last) }
     }
-    forwarding! {
-        terminate() => fmi3Terminate;
-        reset() => fmi3Reset;
-        get_state(state: &mut Ptr) => fmi3GetFMUState;
-        set_state(state: Ptr) => fmi3SetFMUState;
-        free_state(state: &mut Ptr) => fmi3FreeFMUState;
-    }
-    fn serialize(&self, i: Ptr, state: Ptr) -> (u32, Vec<u8>) {
-        // SAFETY: `size` and `bytes` are live and as long as said.
-        serialized(
-            |size| unsafe { self.lib.fmi3SerializedFMUStateSize(i, state, size) },
-            |bytes| unsafe { self.lib.fmi3SerializeFMUState(i, state, bytes.as_mut_ptr(), bytes.len()) },
-        )
-    }
-    fn deserialize(&self, i: Ptr, bytes: &[u8], state: &mut Ptr) -> u32 {
-        unsafe { self.lib.fmi3DeserializeFMUState(i, bytes.as_ptr(), bytes.len(), state) }
-    }
-    fn debug_logging(&self, i: Ptr, on: bool, categories: &[&CStr]) -> u32 {
-        let pointers: Vec<*const c_char> = categories.iter().map(|c| c.as_ptr()).collect();
-        unsafe { self.lib.fmi3SetDebugLogging(i, on, pointers.len(), pointers.as_ptr()) }
-    }
+    lifecycle_methods!(
+        fmi3Terminate,
+        fmi3Reset,
+        fmi3GetFMUState,
+        fmi3SetFMUState,
+        fmi3FreeFMUState,
+        fmi3SerializedFMUStateSize,
+        fmi3SerializeFMUState,
+        fmi3DeserializeFMUState,
+        fmi3SetDebugLogging
+    );
 }
