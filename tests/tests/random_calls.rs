@@ -76,15 +76,15 @@ struct Sequence<'a> {
 /// The extremes every Real parameter is tried with, one sequence each.
 const EXTREMES: [f64; 8] = [1e308, -1e308, 1e-300, -1e-300, 5e-324, 0.0, 1e6, -1e6];
 
+/// The value references of the model's Real variables of `causality`.
+fn real_references(info: &ModelInfo, causality: Causality) -> Vec<u32> {
+    let real = |v: &&agv_fmi::variable::Variable| v.causality == causality && v.ty == VarType::Real;
+    info.variables.iter().enumerate().filter(|(_, v)| real(v)).map(|(vr, _)| vr as u32).collect()
+}
+
 /// The `k`-th (parameter, extreme) pair, for the first sequences of a run; `None` after all were tried.
 fn extreme(info: &ModelInfo, k: u64) -> Option<(u32, f64)> {
-    let parameters: Vec<u32> = info
-        .variables
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == Causality::Parameter && v.ty == VarType::Real)
-        .map(|(vr, _)| vr as u32)
-        .collect();
+    let parameters = real_references(info, Causality::Parameter);
     let k = k as usize;
     (k < parameters.len() * EXTREMES.len()).then(|| (parameters[k % parameters.len()], EXTREMES[k / parameters.len()]))
 }
@@ -127,6 +127,12 @@ impl Sequence<'_> {
 
     fn announce(&self, call: &str) {
         *self.current.lock().unwrap() = format!("{} seed {}: {call}", self.info.name, self.seed);
+    }
+
+    /// [`Self::announce`]s `call` and gives it back.
+    fn announced(&self, call: String) -> String {
+        self.announce(&call);
+        call
     }
 
     /// A value reference: mostly the table's, sometimes `time`, one past the end or far out.
@@ -200,36 +206,25 @@ impl Sequence<'_> {
         let vrs: Vec<u32> = (0..n).map(|_| self.vr()).collect();
         let ty = [VarType::Real, VarType::Integer, VarType::Boolean][self.rng.random_range(0..3)];
         let before = logged();
+        let starts: Vec<f64> = vrs.iter().map(|&vr| start_of(self.info, vr)).collect();
         let (status, must_fail, call) = match ty {
             VarType::Real => {
-                let values: Vec<f64> = vrs
-                    .iter()
-                    .map(|&vr| start_of(self.info, vr))
-                    .collect::<Vec<_>>()
-                    .into_iter()
-                    .map(|s| self.real_value(s))
-                    .collect();
+                let values: Vec<f64> = starts.into_iter().map(|s| self.real_value(s)).collect();
                 let must_fail = vrs.iter().zip(&values).any(|(&vr, v)| self.set_must_fail(vr, ty, v.is_finite()));
-                self.announce(&format!("setReal {vrs:?} {values:?}"));
-                (self.api.set_real(self.i, &vrs, &values), must_fail, format!("setReal {vrs:?} {values:?}"))
+                let call = self.announced(format!("setReal {vrs:?} {values:?}"));
+                (self.api.set_real(self.i, &vrs, &values), must_fail, call)
             }
             VarType::Integer => {
-                let values: Vec<i32> = vrs
-                    .iter()
-                    .map(|&vr| start_of(self.info, vr))
-                    .collect::<Vec<_>>()
-                    .into_iter()
-                    .map(|s| self.integer_value(s))
-                    .collect();
+                let values: Vec<i32> = starts.into_iter().map(|s| self.integer_value(s)).collect();
                 let must_fail = vrs.iter().any(|&vr| self.set_must_fail(vr, ty, true));
-                self.announce(&format!("setInteger {vrs:?} {values:?}"));
-                (self.api.set_integer(self.i, &vrs, &values), must_fail, format!("setInteger {vrs:?} {values:?}"))
+                let call = self.announced(format!("setInteger {vrs:?} {values:?}"));
+                (self.api.set_integer(self.i, &vrs, &values), must_fail, call)
             }
             VarType::Boolean => {
                 let values: Vec<bool> = vrs.iter().map(|_| self.rng.random()).collect();
                 let must_fail = vrs.iter().any(|&vr| self.set_must_fail(vr, ty, true));
-                self.announce(&format!("setBoolean {vrs:?} {values:?}"));
-                (self.api.set_boolean(self.i, &vrs, &values), must_fail, format!("setBoolean {vrs:?} {values:?}"))
+                let call = self.announced(format!("setBoolean {vrs:?} {values:?}"));
+                (self.api.set_boolean(self.i, &vrs, &values), must_fail, call)
             }
         };
         self.check(call, before, status, must_fail, false);
@@ -259,14 +254,7 @@ impl Sequence<'_> {
 
     /// After an OK step every Real output is finite.
     fn check_outputs(&mut self) {
-        let vrs: Vec<u32> = self
-            .info
-            .variables
-            .iter()
-            .enumerate()
-            .filter(|(_, v)| v.causality == Causality::Output && v.ty == VarType::Real)
-            .map(|(vr, _)| vr as u32)
-            .collect();
+        let vrs = real_references(self.info, Causality::Output);
         let mut values = vec![0.0; vrs.len()];
         let before = logged();
         let status = self.api.get_real(self.i, &vrs, &mut values);
@@ -703,32 +691,25 @@ fn harness(version: &'static str, model: &'static str, other: &'static str) {
     }
 }
 
-#[test]
-fn random_calls_to_the_controller_fmi2() {
-    harness("2.0", "AgvController", "AgvPlant");
+/// A module of two tests per FMU, `fmi2` and `fmi3` (`random_calls_to_the_plant::fmi3`), each run with the other
+/// FMU the harness loads beside it in that version.
+macro_rules! random_calls_to {
+    ($($module:ident: $model:literal beside $fmi2_other:literal, $fmi3_other:literal;)*) => {$(
+        mod $module {
+            #[test]
+            fn fmi2() {
+                super::harness("2.0", $model, $fmi2_other);
+            }
+            #[test]
+            fn fmi3() {
+                super::harness("3.0", $model, $fmi3_other);
+            }
+        }
+    )*};
 }
 
-#[test]
-fn random_calls_to_the_controller_fmi3() {
-    harness("3.0", "AgvController", "AgvPlant");
-}
-
-#[test]
-fn random_calls_to_the_plant_fmi2() {
-    harness("2.0", "AgvPlant", "AgvController");
-}
-
-#[test]
-fn random_calls_to_the_plant_fmi3() {
-    harness("3.0", "AgvPlant", "AgvController");
-}
-
-#[test]
-fn random_calls_to_the_system_fmi2() {
-    harness("2.0", "AgvSystem", "AgvController");
-}
-
-#[test]
-fn random_calls_to_the_system_fmi3() {
-    harness("3.0", "AgvSystem", "AgvPlant");
+random_calls_to! {
+    random_calls_to_the_controller: "AgvController" beside "AgvPlant", "AgvPlant";
+    random_calls_to_the_plant: "AgvPlant" beside "AgvController", "AgvController";
+    random_calls_to_the_system: "AgvSystem" beside "AgvController", "AgvPlant";
 }
