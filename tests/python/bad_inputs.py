@@ -33,7 +33,8 @@ print("ok: wrong token refused")
 f = fresh()
 vr = f.vr
 model = f.md.modelName
-# Names of this model's variables for each kind of bad input.
+# Names of this model's variables for each kind of bad input; an invalid value's entry is (name, value) when it
+# is refused as out of its range ("name: must be in ..."), else (name, value, what the refusal says).
 NAMES = {
     "AgvController": {
         "integer": "encoderLeft",
@@ -41,34 +42,36 @@ NAMES = {
         "output": "vCmd",
         "invalid": [
             ("wheelRadius", -0.05, "wheelRadius: must be in [0.001, 10]"),
-            ("sampleTime", 0.0, "sampleTime: must be in"),
-            ("sampleTime", 5e-324, "sampleTime: must be in"),
-            ("eta1", 0.0, "eta1: must be in"),
-            ("eta3", 1e308, "eta3: must be in"),
-            ("startCurvature", 1e308, "startCurvature: must be in"),
-            ("goalX", -1e308, "goalX: must be in"),
+            ("sampleTime", 0.0),
+            ("sampleTime", 5e-324),
+            ("eta1", 0.0),
+            ("eta3", 1e308),
+            ("startCurvature", 1e308),
+            ("goalX", -1e308),
             ("goalX", 0.0, "must differ from the start"),  # with goalY = 0
             ("odometryMethod", 7, "odometryMethod: must be 0, 1 or 2"),
-            ("encoderCountsPerRev", 0, "encoderCountsPerRev: must be in"),
+            ("encoderCountsPerRev", 0),
             ("speedProfile", 2, "speedProfile: must be 0 or 1"),
-            ("maxAcceleration", -0.1, "maxAcceleration: must be in"),
-            ("frictionMargin", 1.5, "frictionMargin: must be in"),
+            ("maxAcceleration", -0.1),
+            ("frictionMargin", 1.5),
             # With the limited profile: an S-curve longer than the path (150 s of ramp at 0.05 m/s).
             ("maxJerk", 0.001, "maxJerk: with maxJerk the profile needs"),
-            ("ekfEncoderNoise", -1e-5, "ekfEncoderNoise: must be in"),
-            ("ekfGyroNoiseDensity", -0.01, "ekfGyroNoiseDensity: must be in"),
-            ("ekfBiasRandomWalk", -1.0, "ekfBiasRandomWalk: must be in"),
-            ("ekfGyroScaleSigma", 0.9, "ekfGyroScaleSigma: must be in"),
-            ("ekfRadiusRatioSigma", -0.001, "ekfRadiusRatioSigma: must be in"),
-            ("ekfSlipGate", 0.0, "ekfSlipGate: must be in"),
-            ("markerGridSpacing", -0.5, "markerGridSpacing: must be in"),
+            ("ekfEncoderNoise", -1e-5),
+            ("ekfAlongSlipNoise", -1e-6),
+            ("ekfLateralSlipNoise", 2.0),
+            ("ekfGyroNoiseDensity", -0.01),
+            ("ekfBiasRandomWalk", -1.0),
+            ("ekfGyroScaleSigma", 0.9),
+            ("ekfRadiusRatioSigma", -0.001),
+            ("ekfSlipGate", 0.0),
+            ("markerGridSpacing", -0.5),
             ("markerGridColumns", -1, "markerGridColumns: must be >= 0"),
             ("beaconCount", 9, "beaconCount: must be at most 8"),
-            ("beacon3Height", 1e9, "beacon3Height: must be in"),
-            ("ekfMarkerGate", 0.5, "ekfMarkerGate: must be in"),
-            ("ekfBeaconRangeSigma", -0.01, "ekfBeaconRangeSigma: must be in"),
+            ("beacon3Height", 1e9),
+            ("ekfMarkerGate", 0.5),
+            ("ekfBeaconRangeSigma", -0.01),
             ("odometrySource", 2, "odometrySource: must be 0 or 1"),
-            ("measuringWheelRadius", -0.03, "measuringWheelRadius: must be in"),
+            ("measuringWheelRadius", -0.03),
         ],
     },
     "AgvPlant": {
@@ -76,28 +79,28 @@ NAMES = {
         "real_parameter": "chassisMass",
         "output": "x",
         "invalid": [
-            ("wheelRadiusLeft", -0.05, "wheelRadiusLeft: must be in"),
-            ("physicsStep", 0.0, "physicsStep: must be in"),
-            ("physicsStep", 5e-324, "physicsStep: must be in"),
-            ("chassisMass", 1e308, "chassisMass: must be in"),
-            ("motorResistance", 1e-300, "motorResistance: must be in"),
-            ("frictionCoefficient", -1.0, "frictionCoefficient: must be in"),
+            ("wheelRadiusLeft", -0.05),
+            ("physicsStep", 0.0),
+            ("physicsStep", 5e-324),
+            ("chassisMass", 1e308),
+            ("motorResistance", 1e-300),
+            ("frictionCoefficient", -1.0),
             ("frictionCoefficient", 0.12, "slidingFrictionCoefficient: must be <= frictionCoefficient (0.12)"),
-            ("zoneRadius", -1.0, "zoneRadius: must be in"),
+            ("zoneRadius", -1.0),
             ("encoderCountsPerRev", 0, "encoderCountsPerRev: must be a whole number"),
             ("payloadX", 2.0, "would tip"),
-            ("setpointRamp", -5.0, "setpointRamp: must be in"),
+            ("setpointRamp", -5.0),
             ("tireModel", 2, "tireModel: must be 0 or 1"),
-            ("gyroBiasCorrelationTime", 0.0, "gyroBiasCorrelationTime: must be in"),
-            ("gyroNoiseDensity", -0.01, "gyroNoiseDensity: must be in"),
-            ("gyroBiasInstability", -1.0, "gyroBiasInstability: must be in"),
-            ("markerReaderWindow", -0.1, "markerReaderWindow: must be in"),
-            ("markerReaderMissProbability", 1.5, "markerReaderMissProbability: must be in"),
-            ("markerSurveyPositionError", -0.001, "markerSurveyPositionError: must be in"),
-            ("markerGridSpacing", -0.5, "markerGridSpacing: must be in"),
-            ("beaconReceiverRate", 0.0, "beaconReceiverRate: must be in"),
-            ("beacon8X", 1e300, "beacon8X: must be in"),
-            ("measuringPreload", -1.0, "measuringPreload: must be in"),
+            ("gyroBiasCorrelationTime", 0.0),
+            ("gyroNoiseDensity", -0.01),
+            ("gyroBiasInstability", -1.0),
+            ("markerReaderWindow", -0.1),
+            ("markerReaderMissProbability", 1.5),
+            ("markerSurveyPositionError", -0.001),
+            ("markerGridSpacing", -0.5),
+            ("beaconReceiverRate", 0.0),
+            ("beacon8X", 1e300),
+            ("measuringPreload", -1.0),
         ],
     },
 }[model]
@@ -120,7 +123,8 @@ expect_error(f, "exit before enter", f.fmu.exitInitializationMode, keyword="not 
 # How many checks this script makes for this model, so that the caller sees none was skipped.
 print(f"checks: {7 + len(NAMES['invalid']) + 6 + 5 * (model == 'AgvController')}")
 
-for name, value, keyword in NAMES["invalid"]:  # each refused at exitInitializationMode, naming the field
+for name, value, *message in NAMES["invalid"]:  # each refused at exitInitializationMode, naming the field
+    keyword = message[0] if message else f"{name}: must be in"  # a range's refusal unless the entry says
     params = {name: value}
     if name == "goalX" and value == 0.0:
         params["goalY"] = 0.0
