@@ -19,6 +19,19 @@ pub(crate) fn code(status: Status) -> u32 {
     }
 }
 
+/// Entry points that run one transition of the instance's state machine and nothing else: `$name => $method`
+/// is `$name(instance)`, running `$method` through [`with_instance`]; `$made_by` names the function that makes
+/// the instance.
+macro_rules! transitions {
+    ($instance:ty, $status:ty, $made_by:literal; $($name:ident => $method:ident;)*) => {$(
+        #[doc = concat!("# Safety\n`instance` from ", $made_by, ".")]
+        pub unsafe fn $name<M: Model>(instance: $instance) -> $status {
+            with_instance::<M>(instance, stringify!($name), |inst| inst.$method())
+        }
+    )*};
+}
+pub(crate) use transitions;
+
 /// Runs `f` on the instance behind `ptr`. NULL or foreign pointers get Error; problems are logged. A panic is
 /// caught and logged through the importer's logger, and leaves the instance broken: this and every later call
 /// but freeInstance answer Fatal.

@@ -5,7 +5,9 @@
 // macro treats them alike, those that need no model too.
 #![allow(clippy::too_many_arguments, clippy::extra_unused_type_parameters)]
 
-use super::call::{code, guard, read_values, refuse, slice, slice_mut, text, with_instance, write_out, write_values};
+use super::call::{
+    code, guard, read_values, refuse, slice, slice_mut, text, transitions, with_instance, write_out, write_values,
+};
 use super::handle::Handle;
 use super::state;
 use crate::instance::{Instance, Outcome, Status};
@@ -116,28 +118,11 @@ pub unsafe fn fmi2SetupExperiment<M: Model>(
     with_instance::<M>(c, "fmi2SetupExperiment", |inst| inst.setup_experiment(start_time, stop_time))
 }
 
-/// # Safety
-/// `c` from fmi2Instantiate.
-pub unsafe fn fmi2EnterInitializationMode<M: Model>(c: fmi2Component) -> fmi2Status {
-    with_instance::<M>(c, "fmi2EnterInitializationMode", |inst| inst.enter_initialization())
-}
-
-/// # Safety
-/// `c` from fmi2Instantiate.
-pub unsafe fn fmi2ExitInitializationMode<M: Model>(c: fmi2Component) -> fmi2Status {
-    with_instance::<M>(c, "fmi2ExitInitializationMode", |inst| inst.exit_initialization())
-}
-
-/// # Safety
-/// `c` from fmi2Instantiate.
-pub unsafe fn fmi2Terminate<M: Model>(c: fmi2Component) -> fmi2Status {
-    with_instance::<M>(c, "fmi2Terminate", |inst| inst.terminate())
-}
-
-/// # Safety
-/// `c` from fmi2Instantiate.
-pub unsafe fn fmi2Reset<M: Model>(c: fmi2Component) -> fmi2Status {
-    with_instance::<M>(c, "fmi2Reset", |inst| inst.reset())
+transitions! { fmi2Component, fmi2Status, "fmi2Instantiate";
+    fmi2EnterInitializationMode => enter_initialization;
+    fmi2ExitInitializationMode => exit_initialization;
+    fmi2Terminate => terminate;
+    fmi2Reset => reset;
 }
 
 /// Gets `n` values of type `ty` converted by `convert`.

@@ -7,7 +7,9 @@
 // macro treats them alike, those that need no model too.
 #![allow(clippy::too_many_arguments, clippy::extra_unused_type_parameters)]
 
-use super::call::{code, guard, read_values, refuse, slice, slice_mut, text, with_instance, write_out, write_values};
+use super::call::{
+    code, guard, read_values, refuse, slice, slice_mut, text, transitions, with_instance, write_out, write_values,
+};
 use super::handle::Handle;
 use super::state;
 use crate::instance::{Instance, Outcome, Status};
@@ -120,22 +122,10 @@ pub unsafe fn fmi3EnterInitializationMode<M: Model>(
     })
 }
 
-/// # Safety
-/// `instance` from fmi3InstantiateCoSimulation.
-pub unsafe fn fmi3ExitInitializationMode<M: Model>(instance: fmi3Instance) -> fmi3Status {
-    with_instance::<M>(instance, "fmi3ExitInitializationMode", |inst| inst.exit_initialization())
-}
-
-/// # Safety
-/// `instance` from fmi3InstantiateCoSimulation.
-pub unsafe fn fmi3Terminate<M: Model>(instance: fmi3Instance) -> fmi3Status {
-    with_instance::<M>(instance, "fmi3Terminate", |inst| inst.terminate())
-}
-
-/// # Safety
-/// `instance` from fmi3InstantiateCoSimulation.
-pub unsafe fn fmi3Reset<M: Model>(instance: fmi3Instance) -> fmi3Status {
-    with_instance::<M>(instance, "fmi3Reset", |inst| inst.reset())
+transitions! { fmi3Instance, fmi3Status, "fmi3InstantiateCoSimulation";
+    fmi3ExitInitializationMode => exit_initialization;
+    fmi3Terminate => terminate;
+    fmi3Reset => reset;
 }
 
 /// Checks that as many values as value references are passed (FMI 3 passes both counts).
