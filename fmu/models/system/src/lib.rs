@@ -109,24 +109,15 @@ const RELEASES: &[(usize, usize)] = &[(149, 152), (149, 153)];
 
 /// The rows `controller` of AgvController's table and `plant` of AgvPlant's, as AgvSystem's.
 fn parts(controller: std::ops::Range<usize>, plant: std::ops::Range<usize>) -> Vec<SystemRow> {
-    let mut rows = part(
-        &CONTROLLER_ROWS[controller],
-        "controller",
-        "controller",
-        |s| &s.controller,
-        |s| &mut s.controller,
-        |o| &o.control,
-        |o| &mut o.control,
-    );
-    rows.extend(part(
-        &PLANT_ROWS[plant],
-        "plant",
-        "physics_plant",
-        |s| &s.plant,
-        |s| &mut s.plant,
-        |o| &o.plant,
-        |o| &mut o.plant,
-    ));
+    // A part's rows, prefixed and keyed as named, bound to the field `$params` of the parameters and `$outputs`
+    // of the outputs.
+    macro_rules! part {
+        ($rows:expr, $prefix:literal, $key:literal, $params:ident, $outputs:ident) => {
+            part($rows, $prefix, $key, |s| &s.$params, |s| &mut s.$params, |o| &o.$outputs, |o| &mut o.$outputs)
+        };
+    }
+    let mut rows = part!(&CONTROLLER_ROWS[controller], "controller", "controller", controller, control);
+    rows.extend(part!(&PLANT_ROWS[plant], "plant", "physics_plant", plant, plant));
     rows
 }
 
