@@ -78,3 +78,23 @@ fn bad_estimator_and_gyro_values_are_refused_by_name() {
         assert!(stderr(&out).contains(expected), "{toml}: {}", stderr(&out));
     }
 }
+
+/// The side slip that the encoders cannot see is what kept the EKF's mean NEES far out of its band on the physics
+/// plant: with `ekf_lateral_slip_noise` the brush law's dry floor (ADIS16448 class, 50 draws) comes into the 95 %
+/// band of a 50-run mean, [2.36, 3.72]; without it, it is ten times the band (book/src/estimators.md).
+#[test]
+fn the_side_slip_noise_brings_the_mean_nees_into_its_band() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
+    let scenario = std::fs::read_to_string(root.join("docs/consistency/brush_dry_adis16448.toml")).unwrap();
+    assert!(scenario.contains("ekf_lateral_slip_noise = 3e-6"), "the scenario's side slip moved");
+    for (noise, band) in [("3e-6", 2.36..=3.72), ("0.0", 20.0..=40.0)] {
+        let dir = temp(&format!("monte-carlo-side-slip-{noise}"));
+        let text = scenario.replace("ekf_lateral_slip_noise = 3e-6", &format!("ekf_lateral_slip_noise = {noise}"));
+        let out = monte_carlo(&dir, &text, "50");
+        assert!(out.status.success(), "{}", stderr(&out));
+        let json: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(dir.join("out/consistency.json")).unwrap()).unwrap();
+        let nees = json["mean_nees"].as_f64().unwrap();
+        assert!(band.contains(&nees), "side slip {noise}: mean NEES {nees} outside {band:?}");
+    }
+}
