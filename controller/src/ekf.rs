@@ -164,8 +164,10 @@ pub fn step(
     let ds = 0.5 * (travel[0] + travel[1]);
     let turn = (travel[0] - travel[1]) / (2.0 * geometry.half_track);
     let prior = SMatrix::from_fn(|i, j| filter.covariance[i][j]);
-    let transition = transition(pose.theta, ds, turn, geometry.half_track, ratio, measured[0]);
-    let slip = slip_noise(&transition, measured, pose.theta + 0.5 * turn, noise);
+    // The midpoint heading's sine and cosine: the prediction, its transition and the slip's directions.
+    let (sin, cos) = (pose.theta + 0.5 * turn).sin_cos();
+    let transition = transition((sin, cos), ds, geometry.half_track, ratio, measured[0]);
+    let slip = slip_noise(&transition, measured, (sin, cos), noise);
     let other = other_noise(&transition, noise);
     // The heading before the prediction, cloned: the gyro measures the change.
     let cloned = clone_heading(&prior);
@@ -191,7 +193,6 @@ pub fn step(
     }
     let gain = p * h / variance;
     let correction = gain * value;
-    let (sin, cos) = (pose.theta + 0.5 * turn).sin_cos();
     *pose = Pose::new(
         pose.x + ds * cos + correction[X],
         pose.y + ds * sin + correction[Y],
@@ -209,12 +210,11 @@ pub fn step(
     Innovation { value, variance, slip_gated }
 }
 
-/// The error's transition over a sample: the pose's on heading (F), the pose's on the radius ratio (through
+/// The error's transition over a sample at the midpoint heading (sin, cos): the pose's on heading (F), the pose's on the radius ratio (through
 /// the right wheel's measured travel `right_travel`, m) and on the last quantisation errors (the travel they
 /// correct, the right's times `ratio` = 1 + rho), bias, scale and ratio held, new quantisation errors
 /// independent of the old.
-fn transition(theta: f64, ds: f64, turn: f64, half_track: f64, ratio: f64, right_travel: f64) -> Full {
-    let (sin, cos) = (theta + 0.5 * turn).sin_cos();
+fn transition((sin, cos): (f64, f64), ds: f64, half_track: f64, ratio: f64, right_travel: f64) -> Full {
     let g = travel_jacobian(sin, cos, ds, half_track);
     let mut a = Full::identity();
     a[(X, THETA)] = -ds * sin;
@@ -240,8 +240,8 @@ fn travel_jacobian(sin: f64, cos: f64, ds: f64, half_track: f64) -> [[f64; 2]; 3
 
 /// The slip's process noise: each wheel's, `encoder_noise` |d| (m^2), through the travel Jacobian, which is
 /// the transition's column on that wheel's quantisation; and C's along-track and lateral slip, per metre of
-/// the wheels' mean travel, along and across the midpoint `heading`: they reach x and y only.
-fn slip_noise(a: &Full, measured: [f64; 2], heading: f64, noise: &EkfNoise) -> Full {
+/// the wheels' mean travel, along and across the midpoint heading (sin, cos): they reach x and y only.
+fn slip_noise(a: &Full, measured: [f64; 2], (sin, cos): (f64, f64), noise: &EkfNoise) -> Full {
     let mut q = Full::zeros();
     for (wheel, column) in [QUANTISATION_RIGHT, QUANTISATION_LEFT].into_iter().enumerate() {
         let variance = noise.encoder_noise * measured[wheel].abs();
@@ -252,7 +252,6 @@ fn slip_noise(a: &Full, measured: [f64; 2], heading: f64, noise: &EkfNoise) -> F
         }
     }
     let travel = 0.5 * (measured[0].abs() + measured[1].abs());
-    let (sin, cos) = heading.sin_cos();
     for (direction, per_metre) in [([cos, sin], noise.along_slip_noise), ([-sin, cos], noise.lateral_slip_noise)] {
         for i in 0..2 {
             for j in 0..2 {
