@@ -210,10 +210,10 @@ pub fn step(
     Innovation { value, variance, slip_gated }
 }
 
-/// The error's transition over a sample at the midpoint heading (sin, cos): the pose's on heading (F), the pose's on the radius ratio (through
-/// the right wheel's measured travel `right_travel`, m) and on the last quantisation errors (the travel they
-/// correct, the right's times `ratio` = 1 + rho), bias, scale and ratio held, new quantisation errors
-/// independent of the old.
+/// The error's transition over a sample at the midpoint heading (sin, cos): the pose's on heading (F), the
+/// pose's on the radius ratio (through the right wheel's measured travel `right_travel`, m) and on the last
+/// quantisation errors (the travel they correct, the right's times `ratio` = 1 + rho), bias, scale and ratio
+/// held, new quantisation errors independent of the old.
 fn transition((sin, cos): (f64, f64), ds: f64, half_track: f64, ratio: f64, right_travel: f64) -> Full {
     let g = travel_jacobian(sin, cos, ds, half_track);
     let mut a = Full::identity();
