@@ -14,6 +14,7 @@ pub mod naming;
 pub mod numbering;
 pub mod row;
 pub mod variable;
+pub mod wrapper;
 pub mod xml;
 
 pub use instance::{Instance, Status};

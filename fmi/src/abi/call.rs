@@ -75,6 +75,14 @@ pub(crate) unsafe fn text(ptr: *const c_char) -> Option<String> {
     (!ptr.is_null()).then(|| CStr::from_ptr(ptr).to_string_lossy().into_owned())
 }
 
+/// The log categories an importer names in setDebugLogging (FMI 2 and 3 alike).
+///
+/// # Safety
+/// `ptr` must be NULL or point to `n` NULL or NUL-terminated strings.
+pub(crate) unsafe fn log_categories(ptr: *const *const c_char, n: usize) -> Outcome<Vec<String>> {
+    Ok(slice(ptr, n, "categories")?.iter().map(|&c| text(c).unwrap_or_default()).collect())
+}
+
 /// An importer's array as a slice; NULL is allowed only for an empty array.
 ///
 /// # Safety

@@ -8,7 +8,8 @@
 #![allow(clippy::too_many_arguments, clippy::extra_unused_type_parameters)]
 
 use super::call::{
-    code, guard, read_values, refuse, slice, slice_mut, text, transitions, with_instance, write_out, write_values,
+    code, guard, log_categories, read_values, refuse, slice, slice_mut, text, transitions, with_instance, write_out,
+    write_values,
 };
 use super::handle::Handle;
 use super::state;
@@ -99,9 +100,7 @@ pub unsafe fn fmi3SetDebugLogging<M: Model>(
     categories: *const fmi3String,
 ) -> fmi3Status {
     with_instance::<M>(instance, "fmi3SetDebugLogging", |inst| {
-        let names: Vec<String> =
-            slice(categories, n, "categories")?.iter().map(|&c| text(c).unwrap_or_default()).collect();
-        inst.set_debug_logging(logging_on, &names)
+        inst.set_debug_logging(logging_on, &log_categories(categories, n)?)
     })
 }
 

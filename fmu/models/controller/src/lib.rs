@@ -20,7 +20,6 @@ use agv_fmi::row::Row;
 use agv_fmi::variable::{Value, VarType, Variability};
 use agv_fmi::{count_parameter, option_parameter, optional_parameter, real_output, real_parameter};
 use agv_fmu_floor::{floor_rows, range_or_zero, zero_as_none, FloorLayout, FLOOR_ROW_COUNT};
-use std::ops::{Deref, DerefMut};
 use std::sync::LazyLock;
 
 /// What the EKF's gyro innovation is computed from at a sample instant: the odometry's and the gyro's
@@ -105,18 +104,7 @@ pub struct ControllerSetup {
     pub floor: FloorLayout,
 }
 
-impl Deref for ControllerSetup {
-    type Target = ControllerParams;
-    fn deref(&self) -> &ControllerParams {
-        &self.params
-    }
-}
-
-impl DerefMut for ControllerSetup {
-    fn deref_mut(&mut self) -> &mut ControllerParams {
-        &mut self.params
-    }
-}
+agv_fmi::reads_as!(ControllerSetup => params: ControllerParams);
 
 impl ControllerSetup {
     /// The controller's parameters with the floor as its map. Refuses a bad floor by its key.

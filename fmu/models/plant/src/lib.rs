@@ -14,7 +14,6 @@ use agv_fmu_floor::{floor_rows, range_or_zero, zero_as_none, FloorLayout, FLOOR_
 use agv_plant::physics::params::{FrictionZone, TireModel, ZoneShape};
 use agv_plant::physics::{GroundTruth, StateError};
 use agv_plant::{PhysicsParams, PhysicsPlant, Plant};
-use std::ops::{Deref, DerefMut};
 use std::sync::LazyLock;
 
 /// An output of one drive wheel: field `$field` of `wheels.$wheel` (`right` or `left`).
@@ -102,18 +101,7 @@ pub struct PlantSetup {
     pub survey_angle_error: f64,
 }
 
-impl Deref for PlantSetup {
-    type Target = PhysicsParams;
-    fn deref(&self) -> &PhysicsParams {
-        &self.physics
-    }
-}
-
-impl DerefMut for PlantSetup {
-    fn deref_mut(&mut self) -> &mut PhysicsParams {
-        &mut self.physics
-    }
-}
+agv_fmi::reads_as!(PlantSetup => physics: PhysicsParams);
 
 impl PlantSetup {
     /// The physics plant's parameters with the floor's markers (moved by the survey's error, drawn from the
@@ -142,18 +130,7 @@ pub struct PlantOutputs {
     pub beacons: BeaconReading,
 }
 
-impl Deref for PlantOutputs {
-    type Target = GroundTruth;
-    fn deref(&self) -> &GroundTruth {
-        &self.truth
-    }
-}
-
-impl DerefMut for PlantOutputs {
-    fn deref_mut(&mut self) -> &mut GroundTruth {
-        &mut self.truth
-    }
-}
+agv_fmi::reads_as!(PlantOutputs => truth: GroundTruth);
 
 /// A Boolean parameter row of the field at a dotted path.
 macro_rules! flag_parameter {
