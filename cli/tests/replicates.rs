@@ -155,4 +155,18 @@ stop_time = 4.0
         assert_ne!(h, fine, "a finer step is another run");
     }
     assert_eq!(rows(&out.join("verify-cells.csv")).len(), 1);
+    // The cell's median change, resolved against 2 %: of the two replicates' medians (their means).
+    let medians = rows(&out.join("verify-medians.csv"));
+    let goal: Vec<_> = medians.iter().filter(|r| r["metric"] == "final_goal_distance").collect();
+    assert_eq!(goal.len(), 2, "{medians:?}");
+    let median_at = |step: &str| -> f64 {
+        compared.iter().map(|r| r[&format!("final_goal_distance_{step}")].parse::<f64>().unwrap()).sum::<f64>() / 2.0
+    };
+    let expected = (median_at("step1") - median_at("step4")) / median_at("step4");
+    let h = goal.iter().find(|r| r["step_divisor"] == "1").unwrap();
+    let (change, low, high): (f64, f64, f64) =
+        (h["median_change"].parse().unwrap(), h["change_low"].parse().unwrap(), h["change_high"].parse().unwrap());
+    assert!((change - expected).abs() < 1e-12 && low <= high, "{h:?} against {expected}");
+    assert!(["converged", "changed", "unresolved"].contains(&h["resolution"].as_str()), "{h:?}");
+    assert!(printed.contains("final_goal_distance: converged / changed / unresolved"), "{printed}");
 }

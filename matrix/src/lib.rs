@@ -12,6 +12,7 @@ pub mod engine;
 pub mod error;
 pub mod keys;
 pub mod ledger;
+pub mod median_change;
 pub mod planning;
 pub mod progress;
 pub mod remote;

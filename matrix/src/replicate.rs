@@ -88,6 +88,14 @@ pub fn id(id: &str, r: usize, count: usize) -> String {
     format!("{id}r{r:0width$}")
 }
 
+/// The design case whose replicate `id` is: the inverse of [`id`] (`c0012r07` -> `c0012`; `c0012` itself).
+pub fn cell_of(id: &str) -> &str {
+    match id.rfind('r') {
+        Some(at) if at > 0 && id[at + 1..].bytes().all(|b| b.is_ascii_digit()) && at + 1 < id.len() => &id[..at],
+        _ => id,
+    }
+}
+
 /// The Wilson score interval (lo, hi) of a pass probability from `passed` of `n`, at the normal quantile `z`
 /// (1.96 for 95 %): unlike the normal approximation it stays in [0, 1] and is not empty at 0 or n passes.
 pub fn wilson(passed: usize, n: usize, z: f64) -> (f64, f64) {
@@ -114,6 +122,15 @@ mod tests {
         assert!(hi == 1.0 && lo > 0.8 && lo < 0.85, "{lo} {hi}");
         let (lo, hi) = wilson(0, 20, 1.96);
         assert!(lo == 0.0 && hi > 0.15 && hi < 0.2, "{lo} {hi}");
+    }
+
+    #[test]
+    fn a_replicate_s_id_leads_back_to_its_cell() {
+        for (r, count) in [(0, 1), (7, 20), (123, 200)] {
+            assert_eq!(cell_of(&id("c0012", r, count)), "c0012");
+        }
+        assert_eq!(cell_of("b0003"), "b0003");
+        assert_eq!(cell_of("cr"), "cr");
     }
 
     #[test]

@@ -10,6 +10,8 @@
 use crate::driver::{run_matrix, Options};
 use crate::engine::Engine;
 use crate::error::{MatrixError, SpecError};
+use crate::median_change::{median_change, MedianChange, Resolution};
+use crate::replicate::cell_of;
 use crate::spec::Spec;
 use agv_sim::statistics::quantile;
 use std::collections::HashMap;
@@ -18,6 +20,10 @@ use std::path::Path;
 
 /// The physics-step divisors run, the last the reference.
 pub const DIVISORS: [u32; 3] = [1, 2, 4];
+
+/// The tolerance (fraction) against which each cell's median change is resolved: the 2 % to which a default-step
+/// ensemble median is to match the converged one.
+pub const MEDIAN_TOLERANCE: f64 = 0.02;
 
 /// The spec's text with `physics_step_divisor` set to `divisor` (comments are not kept).
 fn with_divisor(text: &str, divisor: u32) -> Result<String, SpecError> {
@@ -154,7 +160,10 @@ pub fn verify(spec: &Spec, text: &str, options: &Options, engine: &dyn Engine) -
         comparison.decided = Some(decided_flips(&cells, level)?);
         let file = options.out.join("verify-cells.csv");
         std::fs::write(&file, table).map_err(MatrixError::io(file.display()))?;
-        Some(comparison)
+        let medians = median_changes(&cases, &criteria)?;
+        let file = options.out.join("verify-medians.csv");
+        std::fs::write(&file, medians_csv(&medians)).map_err(MatrixError::io(file.display()))?;
+        Some((comparison, medians))
     } else {
         None
     };
@@ -162,6 +171,70 @@ pub fn verify(spec: &Spec, text: &str, options: &Options, engine: &dyn Engine) -
     let file = options.out.join("verify.md");
     std::fs::write(&file, &md).map_err(MatrixError::io(file.display()))?;
     Ok(md)
+}
+
+/// One criterion metric's median changes: per divisor but the finest, each design cell's (by id, in id order).
+struct MedianChanges {
+    metric: String,
+    per_divisor: Vec<Vec<(String, MedianChange)>>,
+}
+
+/// Each cell's median change of each criterion metric at each coarser step against the finest, from the
+/// replicates' metrics in the cases tables (one per divisor); replicates with a non-finite metric at either step
+/// are left out of that cell's pairs.
+fn median_changes(cases: &[Table], criteria: &[String]) -> Result<Vec<MedianChanges>, MatrixError> {
+    let finest = cases.len() - 1;
+    let mut all = Vec::new();
+    for (m, metric) in criteria.iter().enumerate() {
+        let values: Vec<HashMap<&str, f64>> = cases
+            .iter()
+            .map(|t| t.column(metric).map(|c| t.numbers(c)).ok_or_else(|| MatrixError::MissingColumn(metric.clone())))
+            .collect::<Result<_, _>>()?;
+        let mut replicates: Vec<(&str, &str)> = cases[finest]
+            .rows
+            .iter()
+            .filter(|(id, _)| id.starts_with('c'))
+            .map(|(id, _)| (cell_of(id), id.as_str()))
+            .collect();
+        replicates.sort();
+        let per_divisor = (0..finest)
+            .map(|k| {
+                let mut changes = Vec::new();
+                for (c, group) in replicates.chunk_by(|a, b| a.0 == b.0).enumerate() {
+                    let pairs: Vec<(f64, f64)> = group
+                        .iter()
+                        .filter_map(|(_, id)| Some((*values[k].get(id)?, *values[finest].get(id)?)))
+                        .filter(|(a, b)| a.is_finite() && b.is_finite())
+                        .collect();
+                    let seed = ((m as u64) << 40) ^ ((k as u64) << 32) ^ c as u64;
+                    if let Some(change) = median_change(&pairs, seed) {
+                        changes.push((group[0].0.to_string(), change));
+                    }
+                }
+                changes
+            })
+            .collect();
+        all.push(MedianChanges { metric: metric.clone(), per_divisor });
+    }
+    Ok(all)
+}
+
+/// verify-medians.csv: one row per cell, metric and coarser step.
+fn medians_csv(medians: &[MedianChanges]) -> String {
+    let mut out = String::from("cell,metric,step_divisor,median_change,change_low,change_high,resolution\n");
+    for m in medians {
+        for (k, changes) in m.per_divisor.iter().enumerate() {
+            for (cell, c) in changes {
+                let resolution = format!("{:?}", c.resolution(MEDIAN_TOLERANCE)).to_lowercase();
+                let _ = writeln!(
+                    out,
+                    "{cell},{},{},{:?},{:?},{:?},{resolution}",
+                    m.metric, DIVISORS[k], c.change, c.low, c.high
+                );
+            }
+        }
+    }
+    out
 }
 
 /// Compares the rows of the tables (one per divisor, the same design) on the verdict column `verdict` and on
@@ -253,7 +326,7 @@ fn compare(
 }
 
 /// verify.md: the tables of the comparison.
-fn markdown(spec: &Spec, cases: &Comparison, cells: Option<&Comparison>) -> String {
+fn markdown(spec: &Spec, cases: &Comparison, cells: Option<&(Comparison, Vec<MedianChanges>)>) -> String {
     let step = spec.base.get("physics_plant").and_then(|p| p.get("physics_step")).and_then(toml::Value::as_float);
     let step = step.unwrap_or(agv_plant::PhysicsParams::default().physics_step);
     let mut md = format!(
@@ -269,9 +342,53 @@ fn markdown(spec: &Spec, cases: &Comparison, cells: Option<&Comparison>) -> Stri
              interval of P(pass) lies on one side of {level}; the metrics are the cells' medians.\n\n",
             spec.replicates.count
         ));
-        section(&mut md, "Cells", "mean P(pass)", cells);
+        section(&mut md, "Cells", "mean P(pass)", &cells.0);
+        medians_section(&mut md, &cells.1);
     }
     md
+}
+
+/// The cells' median changes resolved against [`MEDIAN_TOLERANCE`], and their mean over the cells.
+fn medians_section(md: &mut String, medians: &[MedianChanges]) {
+    let tolerance = 100.0 * MEDIAN_TOLERANCE;
+    let _ = writeln!(
+        md,
+        "\nEach cell's median change with a 95 % paired-bootstrap interval ({} resamples of the replicates, \
+         verify-medians.csv): *converged* when the interval lies within +-{tolerance} %, *changed* when it lies \
+         beyond, else *unresolved* by the replicates. The mean change over the cells, with its 95 % interval \
+         (+-1.96 standard errors), is the step's bias across the matrix.\n",
+        crate::median_change::RESAMPLES
+    );
+    let _ = writeln!(md, "| cells' medians | h | h/2 |\n| --- | --- | --- |");
+    for m in medians {
+        let count = |changes: &[(String, MedianChange)], r: Resolution| {
+            changes.iter().filter(|(_, c)| c.resolution(MEDIAN_TOLERANCE) == r).count()
+        };
+        let tally: Vec<String> = m
+            .per_divisor
+            .iter()
+            .map(|c| {
+                let (yes, no, open) =
+                    (count(c, Resolution::Converged), count(c, Resolution::Changed), count(c, Resolution::Unresolved));
+                format!("{yes} / {no} / {open}")
+            })
+            .collect();
+        let bias: Vec<String> = m.per_divisor.iter().map(|c| mean_with_interval(c)).collect();
+        let _ = writeln!(md, "| {}: converged / changed / unresolved | {} |", m.metric, tally.join(" | "));
+        let _ = writeln!(md, "| {}: mean change [95 %] | {} |", m.metric, bias.join(" | "));
+    }
+}
+
+/// The mean of the cells' median changes with +-1.96 standard errors, in per cent.
+fn mean_with_interval(changes: &[(String, MedianChange)]) -> String {
+    let n = changes.len() as f64;
+    if changes.len() < 2 {
+        return "-".into();
+    }
+    let mean = changes.iter().map(|(_, c)| c.change).sum::<f64>() / n;
+    let variance = changes.iter().map(|(_, c)| (c.change - mean).powi(2)).sum::<f64>() / (n - 1.0);
+    let half = 1.96 * (variance / n).sqrt();
+    format!("{:.1} % [{:.1}, {:.1}]", 100.0 * mean, 100.0 * (mean - half), 100.0 * (mean + half))
 }
 
 fn section(md: &mut String, title: &str, pass: &str, c: &Comparison) {
