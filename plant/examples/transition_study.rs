@@ -2,7 +2,9 @@
 //! the paper's, the reverse turn, and straight again, each 0.1 s command held. It prints the heading the
 //! encoders miss (true heading less the wheel angles') against a 1/64 ms step, in mrad, after the first 0.1 s,
 //! after 0.5 s and at the end of each phase, at 1 ms and 0.25 ms:
-//! `cargo run --release -p agv-plant --example transition_study [A]` (default 0.3).
+//! `cargo run --release -p agv-plant --example transition_study [A]` (default 0.3). Variables change one part at a
+//! time: STOP=1 ends at standstill instead of straight; ROTOR=F scales the rotor inertia by F; KP=K sets the
+//! speed loop's gain; VADH=V the tyre's adhesion slip velocity (its sliding one 3 V); ETA=E the gear efficiency.
 
 use agv_core::kinematics::WheelSpeeds;
 use agv_plant::Plant;
@@ -19,10 +21,25 @@ fn drift(plant: &PhysicsPlant, p: &PhysicsParams) -> f64 {
 
 /// The missed heading at the reporting points of a run at step `dt` (s) with turn amplitude `a`.
 fn run(dt: f64, a: f64) -> Vec<f64> {
-    let p = PhysicsParams { physics_step: dt, ..PhysicsParams::default() };
+    let mut p = PhysicsParams { physics_step: dt, ..PhysicsParams::default() };
+    if let Ok(j) = std::env::var("ROTOR") {
+        p.drive.rotor_inertia *= j.parse::<f64>().unwrap();
+    }
+    if let Ok(k) = std::env::var("KP") {
+        p.speed_loop.kp = k.parse().unwrap();
+    }
+    if let Ok(v) = std::env::var("VADH") {
+        p.tire.v_adhesion_min = v.parse().unwrap();
+        p.tire.v_slide_min = 3.0 * p.tire.v_adhesion_min;
+    }
+    if let Ok(e) = std::env::var("ETA") {
+        p.drive.gear_efficiency = e.parse().unwrap();
+    }
     let mut plant = PhysicsPlant::new(p.clone()).unwrap();
     let w = 0.05 / 0.051;
-    let phases = [(2.0, w, w), (5.0, (1.0 + a) * w, (1.0 - a) * w), (3.0, (1.0 - a) * w, (1.0 + a) * w), (2.0, w, w)];
+    let last = if std::env::var("STOP").is_ok() { 0.0 } else { w };
+    let (outer, inner) = ((1.0 + a) * w, (1.0 - a) * w);
+    let phases = [(2.0, w, w), (5.0, outer, inner), (3.0, inner, outer), (2.0, last, last)];
     let mut out = Vec::new();
     for (dur, r, l) in phases {
         for k in 0..(dur / 0.1_f64).round() as usize {
