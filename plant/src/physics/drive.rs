@@ -67,7 +67,7 @@ impl DriveState {
     /// (N) at wheel radius `radius`; `braked` holds the wheel.
     pub fn finish_step(&mut self, drive: &Drive, gear_torque: f64, fx: f64, radius: f64, dt: f64, braked: bool) {
         let (j_wheel, j_gear) = (drive.wheel_inertia, Self::gear_inertia(drive));
-        let (wheel_before, gear_before) = (self.wheel_speed, self.gear_speed);
+        let gear_before = self.gear_speed;
         let half = 0.5 * drive.backlash;
         if self.is_engaged(drive) {
             self.wheel_speed += dt * (gear_torque - radius * fx) / (j_wheel + j_gear);
@@ -87,7 +87,7 @@ impl DriveState {
                 self.wheel_speed = 0.0;
             }
             self.gear_speed += dt * gear_torque / j_gear;
-            self.gap += 0.5 * dt * ((gear_before + self.gear_speed) - (wheel_before + self.wheel_speed));
+            self.gap += dt * (self.gear_speed - self.wheel_speed);
             if self.gap.abs() >= half {
                 // The teeth meet: an inelastic impact that keeps the angular momentum.
                 self.gap = self.gap.clamp(-half, half);
@@ -97,7 +97,11 @@ impl DriveState {
                 self.engaged = true;
             }
         }
-        self.wheel_angle += 0.5 * dt * (wheel_before + self.wheel_speed);
+        // Semi-implicit Euler, as rapier moves the chassis (by the step's end velocity): the encoders then count
+        // the motion the chassis makes. The trapezoid here lagged the chassis by half a step of every change of
+        // speed, Delta omega dt / 2 of heading at a turn's start: the step's first-order error while moving
+        // (`plant/examples/transition_study.rs`, book/src/physics/verification.md).
+        self.wheel_angle += dt * self.wheel_speed;
     }
 
     /// One PI update toward the wheel-speed `command` (rad/s), ramped by at most `ramp` (rad/s^2, 0: none), from
