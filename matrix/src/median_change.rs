@@ -49,16 +49,10 @@ impl MedianChange {
     }
 }
 
-/// The median of `values`, reordering them.
+/// The median of `values`, sorting them: the project's quantile, as cells.csv's medians are.
 fn median(values: &mut [f64]) -> f64 {
-    let n = values.len();
-    let (_, &mut upper, _) = values.select_nth_unstable_by(n / 2, f64::total_cmp);
-    if n % 2 == 1 {
-        upper
-    } else {
-        let lower = values[..n / 2].iter().copied().fold(f64::NEG_INFINITY, f64::max);
-        0.5 * (lower + upper)
-    }
+    values.sort_by(f64::total_cmp);
+    agv_sim::statistics::quantile(values, 0.5).unwrap_or(f64::NAN)
 }
 
 /// The relative change of the median of `pairs` (coarse, fine): one pair per replicate, both finite. `None` with

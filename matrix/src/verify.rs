@@ -184,19 +184,20 @@ struct MedianChanges {
 /// are left out of that cell's pairs.
 fn median_changes(cases: &[Table], criteria: &[String]) -> Result<Vec<MedianChanges>, MatrixError> {
     let finest = cases.len() - 1;
+    // The design's replicates, (cell, case), grouped by cell.
+    let mut replicates: Vec<(&str, &str)> = cases[finest]
+        .rows
+        .iter()
+        .filter(|(id, _)| id.starts_with('c'))
+        .map(|(id, _)| (cell_of(id), id.as_str()))
+        .collect();
+    replicates.sort();
     let mut all = Vec::new();
     for (m, metric) in criteria.iter().enumerate() {
         let values: Vec<HashMap<&str, f64>> = cases
             .iter()
             .map(|t| t.column(metric).map(|c| t.numbers(c)).ok_or_else(|| MatrixError::MissingColumn(metric.clone())))
             .collect::<Result<_, _>>()?;
-        let mut replicates: Vec<(&str, &str)> = cases[finest]
-            .rows
-            .iter()
-            .filter(|(id, _)| id.starts_with('c'))
-            .map(|(id, _)| (cell_of(id), id.as_str()))
-            .collect();
-        replicates.sort();
         let per_divisor = (0..finest)
             .map(|k| {
                 let mut changes = Vec::new();

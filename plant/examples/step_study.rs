@@ -22,9 +22,8 @@ fn run(dt: f64, mutate: &dyn Fn(&mut PhysicsParams)) -> (f64, f64, f64, f64) {
     let n = p.drive.gear_ratio;
     let ar = t.wheels.right.motor_angle / n;
     let al = t.wheels.left.motor_angle / n;
-    let odo_heading = (p.wheel_radius_right * ar - p.wheel_radius_left * al) / (2.0 * p.half_track);
     let dist = 0.5 * (p.wheel_radius_right * ar + p.wheel_radius_left * al);
-    (t.pose.theta - odo_heading, t.pose.x, t.pose.y, dist)
+    (plant.missed_heading(), t.pose.x, t.pose.y, dist)
 }
 
 fn main() {

@@ -10,15 +10,6 @@ use agv_core::kinematics::WheelSpeeds;
 use agv_plant::Plant;
 use agv_plant::{PhysicsParams, PhysicsPlant};
 
-/// The heading the encoders miss (rad).
-fn drift(plant: &PhysicsPlant, p: &PhysicsParams) -> f64 {
-    let t = plant.truth();
-    let n = p.drive.gear_ratio;
-    let ar = t.wheels.right.motor_angle / n;
-    let al = t.wheels.left.motor_angle / n;
-    t.pose.theta - (p.wheel_radius_right * ar - p.wheel_radius_left * al) / (2.0 * p.half_track)
-}
-
 /// The missed heading at the reporting points of a run at step `dt` (s) with turn amplitude `a`.
 fn run(dt: f64, a: f64) -> Vec<f64> {
     let mut p = PhysicsParams { physics_step: dt, ..PhysicsParams::default() };
@@ -35,7 +26,7 @@ fn run(dt: f64, a: f64) -> Vec<f64> {
     if let Ok(e) = std::env::var("ETA") {
         p.drive.gear_efficiency = e.parse().unwrap();
     }
-    let mut plant = PhysicsPlant::new(p.clone()).unwrap();
+    let mut plant = PhysicsPlant::new(p).unwrap();
     let w = 0.05 / 0.051;
     let last = if std::env::var("STOP").is_ok() { 0.0 } else { w };
     let (outer, inner) = ((1.0 + a) * w, (1.0 - a) * w);
@@ -45,10 +36,10 @@ fn run(dt: f64, a: f64) -> Vec<f64> {
         for k in 0..(dur / 0.1_f64).round() as usize {
             plant.step(0.1, WheelSpeeds { right: r, left: l });
             if k == 0 || k == 4 {
-                out.push(drift(&plant, &p));
+                out.push(plant.missed_heading());
             }
         }
-        out.push(drift(&plant, &p));
+        out.push(plant.missed_heading());
     }
     out
 }

@@ -280,14 +280,6 @@ fn halving_the_physics_step_changes_a_turn_by_less_than_0_05_mm() {
     }
 }
 
-/// The heading the encoders miss now (rad): the true heading less the wheel angles'.
-fn missed_heading_of(plant: &PhysicsPlant, p: &PhysicsParams) -> f64 {
-    let t = plant.truth();
-    let (n, b) = (p.drive.gear_ratio, p.half_track);
-    let (ar, al) = (t.wheels.right.motor_angle / n, t.wheels.left.motor_angle / n);
-    t.pose.theta - (p.wheel_radius_right * ar - p.wheel_radius_left * al) / (2.0 * b)
-}
-
 #[test]
 fn the_encoders_count_the_chassis_s_motion_through_a_change_of_speed_at_any_step() {
     // Straight for 2 s, then a turn of wheel speeds 1.3 and 0.7 times the paper's; 0.1 s into the turn. When the
@@ -295,13 +287,13 @@ fn the_encoders_count_the_chassis_s_motion_through_a_change_of_speed_at_any_step
     // lagged by half a step of the turn-rate change: 0.062 mrad at 1 ms, 0.015 at 0.25 ms, against 1/64 ms.
     let missed = |dt: f64| {
         let p = PhysicsParams { physics_step: dt, ..PhysicsParams::default() };
-        let mut plant = PhysicsPlant::new(p.clone()).unwrap();
+        let mut plant = PhysicsPlant::new(p).unwrap();
         let w = 0.05 / 0.051;
         for k in 0..21 {
             let (right, left) = if k < 20 { (w, w) } else { (1.3 * w, 0.7 * w) };
             plant.step(0.1, WheelSpeeds { right, left });
         }
-        missed_heading_of(&plant, &p)
+        plant.missed_heading()
     };
     let reference = missed(1e-3 / 16.0);
     for dt in [1e-3, 2.5e-4] {
@@ -406,7 +398,7 @@ fn missed_heading(physics_step: f64) -> f64 {
             plant.step(0.1, WheelSpeeds { right, left });
         }
     }
-    missed_heading_of(&plant, &p)
+    plant.missed_heading()
 }
 
 #[test]

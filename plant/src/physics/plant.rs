@@ -190,6 +190,18 @@ impl PhysicsPlant {
         &self.truth
     }
 
+    /// The heading the encoders miss (rad): the turn of the chassis since the start less the one its wheel
+    /// angles give, (r_R a_R - r_L a_L) / 2b with the plant's own radii and track. Only slip (and backlash, whose
+    /// gap the motor-side encoders count) makes it non-zero: the step studies measure the physics step by it.
+    pub fn missed_heading(&self) -> f64 {
+        let p = &self.params;
+        let wheels = &self.truth.wheels;
+        let (right, left) =
+            (wheels.right.motor_angle / p.drive.gear_ratio, wheels.left.motor_angle / p.drive.gear_ratio);
+        (self.truth.pose.theta - p.initial_pose.theta)
+            - (p.wheel_radius_right * right - p.wheel_radius_left * left) / (2.0 * p.half_track)
+    }
+
     /// The gyro.
     pub fn gyro(&self) -> &Gyro {
         &self.gyro
