@@ -303,6 +303,35 @@ fn the_encoders_count_the_chassis_s_motion_through_a_change_of_speed_at_any_step
 }
 
 #[test]
+fn a_hard_stop_skids_the_same_at_any_physics_step() {
+    // 40 kg at 0.2 m/s on mu 0.5 / 0.375, told to stop at once: the drives brake at the supply's limit, the
+    // wheels slip into the slide and the chassis skids on, 5.66 mm further than the wheels roll (start and stop).
+    // With the law linearised once about the step's start slip, its stiffness held at half the secant past the
+    // peak kept the wheels near the peak too long, and the skid was 0.65 mm short at 1 ms against 1/16 ms, 0.15
+    // at 0.25 ms; solved to convergence (Newton), 0.008 and 0.001 mm (`plant/examples/stop_study.rs`).
+    let skid = |dt: f64| {
+        let mut p = PhysicsParams { physics_step: dt, ..PhysicsParams::default() };
+        p.body.payload_mass = 40.0;
+        (p.tire.mu_adhesion, p.tire.mu_slide) = (0.5, 0.375);
+        let mut plant = PhysicsPlant::new(p.clone()).unwrap();
+        let w = 0.2 / p.wheel_radius_right;
+        for k in 0..23 {
+            let speed = if k < 20 { w } else { 0.0 };
+            plant.step(0.1, WheelSpeeds { right: speed, left: speed });
+        }
+        let t = plant.truth();
+        let (right, left) = (t.wheels.right.motor_angle, t.wheels.left.motor_angle);
+        t.pose.x - (p.wheel_radius_right * right + p.wheel_radius_left * left) / (2.0 * p.drive.gear_ratio)
+    };
+    let reference = skid(1e-3 / 16.0);
+    assert!(reference > 5e-3, "the chassis skids {reference} m past the wheels");
+    for dt in [1e-3, 2.5e-4] {
+        let error = skid(dt) - reference;
+        assert!(error.abs() < 5e-5, "{dt} s: {error} m against the 1/16 ms step");
+    }
+}
+
+#[test]
 fn backlash_makes_the_encoders_count_a_reversal_the_wheels_never_made() {
     let beta = 2f64.to_radians();
     // Odometry minus truth along x, while moving forward (after 2 s) and then backward (after 2 s more).

@@ -4,7 +4,8 @@
 //! friction sticks or slides).
 //!
 //! Each direction j has a force F_j = -k_j s_j(t + dt) - p_j, the tyre law linearised about the current slip
-//! (`tire::linearised`: its tangent stiffness k_j and the preload p_j that keeps its force there). The slip
+//! (`tire::linearised`: its tangent stiffness k_j and the preload p_j that keeps its force there; the plant
+//! solves again about each solve's end slip until the law holds there, Newton's method on the step). The slip
 //! at the end of the step is s_j = s0_j + dt sum_i A_ji F_i (+ dt A_jT T), with s0 the slip without these forces,
 //! A = J M^-1 J^T the mobility (slip acceleration per unit force) and T the swivel friction torque on the castor
 //! (-T on the chassis). So (I + dt K A) F = -K s0 - p. At steady state this is the law's force whatever dt; an

@@ -28,6 +28,17 @@ use serde::{Deserialize, Serialize};
 /// Rolling speed (m/s) below which the castor's rolling resistance is smoothed (tanh).
 const ROLLING_SMOOTHING: f64 = 0.005;
 
+/// The regularised law's step is solved until the law's force at the slip the solve ends with differs from the
+/// solve's force by less than this share of the contact's peak force mu N.
+const NEWTON_TOLERANCE: f64 = 1e-4;
+
+/// Most solves of one step's contacts (the first included): the iteration stops there if not converged.
+const MAX_NEWTON_SOLVES: usize = 8;
+
+/// The contacts under the regularised law, by their directions in the solve: (along, across) at each wheel,
+/// the castor's across alone (its rolling resistance along is no slip law).
+const REGULARISED_CONTACTS: [(Option<usize>, usize); 3] = [(Some(0), 1), (Some(2), 3), (None, 5)];
+
 /// Why a saved state does not restore.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum StateError {
@@ -339,6 +350,7 @@ impl PhysicsPlant {
         let mut torques = Wheels::new(0.0, 0.0);
         let mut grips = [Grip { mu_adhesion: 0.0, mu_slide: 0.0 }; 3];
         let mut wheel_velocity = Wheels::new((0.0, 0.0), (0.0, 0.0));
+        let mut rolling = [0.0; 3];
         let mut brush_secants = [0.0; contact::DIRECTIONS];
         for i in 0..2 {
             let (r, y) = (radii[i], sides[i]);
@@ -348,11 +360,11 @@ impl PhysicsPlant {
             let (vx, vy) = frame.to_body(body.velocity_at_point(point));
             wheel_velocity[i] = (vx, vy);
             grips[i] = tire::load_adjusted(tire, floor.grip_at(point.x, point.y), loads[i]);
+            rolling[i] = (r * drive.wheel_speed).abs();
             let ((kx, px), (ky, py), secants) = match tire.model {
                 TireModel::Regularised => {
                     let slip = (vx - r * drive.wheel_speed, vy);
-                    let [along, across] =
-                        tire::linearised(tire, grips[i], slip, (r * drive.wheel_speed).abs(), loads[i]);
+                    let [along, across] = tire::linearised(tire, grips[i], slip, rolling[i], loads[i]);
                     (along, across, (0.0, 0.0))
                 }
                 TireModel::Brush => {
@@ -399,13 +411,14 @@ impl PhysicsPlant {
         let contact = (castor_contact_world.x, castor_contact_world.y);
         grips[2] = tire::load_adjusted(tire, floor.grip_at(contact.0, contact.1), loads[2]);
         let resistance = c.rolling_resistance * loads[2];
+        rolling[2] = v_long.abs();
         let k_long = if v_long.abs() > 1e-12 {
             resistance * (v_long.abs() / ROLLING_SMOOTHING).tanh() / v_long.abs()
         } else {
             resistance / ROLLING_SMOOTHING
         };
         let (k_lat, lateral_preload) = match tire.model {
-            TireModel::Regularised => tire::linearised(tire, grips[2], (0.0, v_lat), v_long.abs(), loads[2])[1],
+            TireModel::Regularised => tire::linearised(tire, grips[2], (0.0, v_lat), rolling[2], loads[2])[1],
             TireModel::Brush => {
                 let (tread, length) = (self.treads[2].across, tire.brush.relaxation_length);
                 let (_, sy) = tire.brush.secant((0.0, tread / length), grips[2].mu_adhesion, loads[2]);
@@ -442,6 +455,7 @@ impl PhysicsPlant {
             torques,
             grips,
             loads,
+            rolling,
             wheel_velocity,
             swivel,
             brush_secants,
@@ -451,12 +465,17 @@ impl PhysicsPlant {
         }
     }
 
-    /// The contact forces of the step (body frame, N), from the linearly implicit solve, each limited to what
+    /// The contact forces of the step (body frame, N), from the implicit solve, each limited to what
     /// friction allows: the friction circle of the peak coefficient at the wheels, the rolling resistance and
     /// the lateral grip at the castor.
     fn solve_and_clamp(&self, contacts: &Contacts, dt: f64) -> ContactForces {
-        let chassis = contact::Chassis { mass: self.mass, inertia: self.inertia };
-        let solution = contact::solve(&contacts.directions, chassis, contacts.swivel, dt);
+        let solution = match self.params.tire.model {
+            TireModel::Regularised => self.solve_regularised(contacts, dt),
+            TireModel::Brush => {
+                let chassis = contact::Chassis { mass: self.mass, inertia: self.inertia };
+                contact::solve(&contacts.directions, chassis, contacts.swivel, dt)
+            }
+        };
         let f = solution.forces;
         let (grips, loads) = (&contacts.grips, &contacts.loads);
         let mut wheels = Wheels::new((0.0, 0.0), (0.0, 0.0));
@@ -477,6 +496,53 @@ impl PhysicsPlant {
             castor_longitudinal: f[4].clamp(-resistance, resistance),
             swivel_torque: solution.swivel_torque,
         }
+    }
+
+    /// The step's contact forces under the regularised law, solved to convergence: Newton's method on the
+    /// backward-Euler step. Each solve is linear in the forces, with the law linearised about a slip; the next
+    /// is linearised about the slip the last one ended with (F = -k s - p gives it: s = -(F + p) / k), until
+    /// the law's force there is the solve's within [`NEWTON_TOLERANCE`]. One linearisation about the slip the
+    /// step starts from is not enough in a hard stop: past the law's peak its stiffness is held at half the
+    /// secant (`tire::linearised`), so the wheel's slip ran into the slide too slowly, and the skid of a stop
+    /// from 0.2 m/s (40 kg, mu 0.5) was 12 % short at the 1 ms step, 0.70 mm against a 1/64 ms step; converged,
+    /// 0.008 mm (`plant/examples/stop_study.rs`).
+    fn solve_regularised(&self, contacts: &Contacts, dt: f64) -> contact::Solution {
+        let chassis = contact::Chassis { mass: self.mass, inertia: self.inertia };
+        let mut directions = contacts.directions;
+        let mut solution = contact::solve(&directions, chassis, contacts.swivel, dt);
+        for _ in 1..MAX_NEWTON_SOLVES {
+            let slips = REGULARISED_CONTACTS.map(|(along, across)| {
+                let end = |j: usize| -(solution.forces[j] + directions[j].preload) / directions[j].stiffness;
+                (along.map_or(0.0, end), end(across))
+            });
+            if self.law_holds(contacts, &solution, &slips) {
+                break;
+            }
+            for (contact, ((along, across), slip)) in REGULARISED_CONTACTS.iter().zip(slips).enumerate() {
+                let (grip, load, rolling) =
+                    (contacts.grips[contact], contacts.loads[contact], contacts.rolling[contact]);
+                let [(kx, px), (ky, py)] = tire::linearised(&self.params.tire, grip, slip, rolling, load);
+                if let Some(along) = along {
+                    (directions[*along].stiffness, directions[*along].preload) = (kx, px);
+                }
+                (directions[*across].stiffness, directions[*across].preload) = (ky, py);
+            }
+            solution = contact::solve(&directions, chassis, contacts.swivel, dt);
+        }
+        solution
+    }
+
+    /// True when the regularised law's force at each contact's end `slips` (m/s, along and across) is the
+    /// `solution`'s, as a vector, within [`NEWTON_TOLERANCE`] of its peak.
+    fn law_holds(&self, contacts: &Contacts, solution: &contact::Solution, slips: &[(f64, f64); 3]) -> bool {
+        REGULARISED_CONTACTS.iter().zip(slips).enumerate().all(|(contact, ((along, across), slip))| {
+            let (grip, load, rolling) = (contacts.grips[contact], contacts.loads[contact], contacts.rolling[contact]);
+            let solved = (along.map_or(0.0, |j| solution.forces[j]), solution.forces[*across]);
+            // The law's force is the secant's: -mu(|s|) N s / |s|.
+            let secant = tire::secant_stiffness(&self.params.tire, grip, slip.0.hypot(slip.1), rolling, load);
+            let mismatch = (solved.0 + secant * slip.0).hypot(solved.1 + secant * slip.1);
+            mismatch <= NEWTON_TOLERANCE * grip.mu_adhesion * load
+        })
     }
 
     /// Ends the drives' step under their tire forces, and puts the forces on the rapier bodies.
@@ -646,6 +712,8 @@ struct Contacts {
     grips: [Grip; 3],
     /// Normal loads at the right, left and castor contacts (N).
     loads: [f64; 3],
+    /// Rolling speeds (m/s) the tyre law is taken at: |r w| of each wheel, the castor's speed along its wheel.
+    rolling: [f64; 3],
     /// Contact velocities of the wheels in the body frame (m/s).
     wheel_velocity: Wheels<(f64, f64)>,
     /// The castor's swivel over the step.

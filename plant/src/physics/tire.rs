@@ -60,7 +60,8 @@ pub fn friction_slope(tire: &Tire, grip: Grip, slip: f64, rolling: f64) -> f64 {
 
 /// The least stiffness of [`linearised`], as a share of the secant: past the law's peak the tangent is 0 or
 /// negative, and an explicit force there lets a wheel's slip (its own mode, tau ~ 0.24 ms) run through zero in
-/// one step when it grips again.
+/// one step when it grips again. The floor slows a Newton iteration past the peak, but not where it ends: the
+/// plant iterates until the law's force holds at the step's end slip (`PhysicsPlant`'s `solve_regularised`).
 const SECANT_FLOOR: f64 = 0.5;
 
 /// The force law linearised about the slip `slip` (m/s, body frame: along, across the wheel) for a linearly
@@ -71,7 +72,7 @@ const SECANT_FLOOR: f64 = 0.5;
 /// Why the tangent, not the secant k = mu Fz / |s|: with the secant the step's slip is a fixed-point iteration
 /// s <- F / k(s) that converges at the rate x / (2 - x), x = |s| / v_adh, so in a hard start or stop
 /// (x ~ 0.9) the slip lagged the force for tens of steps, and the drift depended on the physics step. The
-/// tangent is a Newton step.
+/// tangent is a Newton step. The plant repeats it about the slip each solve ends with until the step converges.
 pub fn linearised(tire: &Tire, grip: Grip, slip: (f64, f64), rolling: f64, normal_load: f64) -> [(f64, f64); 2] {
     let magnitude = slip.0.hypot(slip.1);
     let secant = secant_stiffness(tire, grip, magnitude, rolling, normal_load);
