@@ -1,8 +1,9 @@
 //! The physics step's convergence through a hard stop, open loop: 40 kg of payload at 0.2 m/s on a floor of
 //! mu 0.5 / 0.375, told to stop at once. The drives brake at the supply's limit, the wheels slip into the slide
-//! and the chassis skids on past them; the skid (the chassis' travel less the wheels' r a) is what the
-//! encoders miss. `cargo run --release -p agv-plant --example stop_study` prints its error at 1 ms down to
-//! 1/16 ms against 1/64 ms; with the argument `trace`, the first 60 ms of the stop at 1 ms and at 1/32 ms.
+//! and the chassis skids on past them; the skid (`PhysicsPlant::missed_travel`: the chassis' travel less the
+//! wheels' r a) is what the encoders miss. `cargo run --release -p agv-plant --example stop_study` prints its
+//! error at 1 ms down to 1/16 ms against 1/64 ms; with the argument `trace`, the first 60 ms of the stop at 1 ms
+//! and at 1/32 ms.
 
 use agv_core::kinematics::WheelSpeeds;
 use agv_plant::Plant;
@@ -11,7 +12,7 @@ use agv_plant::{PhysicsParams, PhysicsPlant};
 /// Seconds at 0.2 m/s before the stop.
 const CRUISE: f64 = 2.0;
 
-fn stopping_plant(physics_step: f64) -> (PhysicsPlant, PhysicsParams) {
+fn stopping_plant(physics_step: f64) -> PhysicsPlant {
     let mut p = PhysicsParams { physics_step, ..PhysicsParams::default() };
     p.body.payload_mass = 40.0;
     (p.tire.mu_adhesion, p.tire.mu_slide) = (0.5, 0.375);
@@ -20,25 +21,18 @@ fn stopping_plant(physics_step: f64) -> (PhysicsPlant, PhysicsParams) {
     for _ in 0..(CRUISE / 0.1).round() as usize {
         plant.step(0.1, WheelSpeeds { right: w, left: w });
     }
-    (plant, p)
-}
-
-/// The chassis' travel less the wheels' rolled distance (m).
-fn skid(plant: &PhysicsPlant, p: &PhysicsParams) -> f64 {
-    let t = plant.truth();
-    let (right, left) = (t.wheels.right.motor_angle, t.wheels.left.motor_angle);
-    t.pose.x - (p.wheel_radius_right * right + p.wheel_radius_left * left) / (2.0 * p.drive.gear_ratio)
+    plant
 }
 
 fn skid_after_stop(physics_step: f64) -> f64 {
-    let (mut plant, p) = stopping_plant(physics_step);
+    let mut plant = stopping_plant(physics_step);
     plant.step(1.0, WheelSpeeds { right: 0.0, left: 0.0 });
-    skid(&plant, &p)
+    plant.missed_travel()
 }
 
 fn trace() {
-    let (mut coarse, p) = stopping_plant(1e-3);
-    let (mut fine, _) = stopping_plant(1e-3 / 32.0);
+    let mut coarse = stopping_plant(1e-3);
+    let mut fine = stopping_plant(1e-3 / 32.0);
     println!("ms  chassis speed (m/s) 1 ms / 1/32 ms, right wheel's force (N), skid (mm)");
     for k in 1..=60 {
         for plant in [&mut coarse, &mut fine] {
@@ -51,8 +45,8 @@ fn trace() {
             b.forward_speed,
             a.wheels.right.force_longitudinal,
             b.wheels.right.force_longitudinal,
-            skid(&coarse, &p) * 1e3,
-            skid(&fine, &p) * 1e3
+            coarse.missed_travel() * 1e3,
+            fine.missed_travel() * 1e3
         );
     }
 }

@@ -313,15 +313,13 @@ fn a_hard_stop_skids_the_same_at_any_physics_step() {
         let mut p = PhysicsParams { physics_step: dt, ..PhysicsParams::default() };
         p.body.payload_mass = 40.0;
         (p.tire.mu_adhesion, p.tire.mu_slide) = (0.5, 0.375);
-        let mut plant = PhysicsPlant::new(p.clone()).unwrap();
         let w = 0.2 / p.wheel_radius_right;
+        let mut plant = PhysicsPlant::new(p).unwrap();
         for k in 0..23 {
             let speed = if k < 20 { w } else { 0.0 };
             plant.step(0.1, WheelSpeeds { right: speed, left: speed });
         }
-        let t = plant.truth();
-        let (right, left) = (t.wheels.right.motor_angle, t.wheels.left.motor_angle);
-        t.pose.x - (p.wheel_radius_right * right + p.wheel_radius_left * left) / (2.0 * p.drive.gear_ratio)
+        plant.missed_travel()
     };
     let reference = skid(1e-3 / 16.0);
     assert!(reference > 5e-3, "the chassis skids {reference} m past the wheels");

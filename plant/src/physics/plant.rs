@@ -213,6 +213,18 @@ impl PhysicsPlant {
             - (p.wheel_radius_right * right - p.wheel_radius_left * left) / (2.0 * p.half_track)
     }
 
+    /// The travel the encoders miss (m): the chassis' displacement along its start heading less the distance its
+    /// wheel angles give, (r_R a_R + r_L a_L) / 2. In a straight run it is the along-track slip: a start's
+    /// wheelspin makes it negative, a stop's skid positive (`plant/examples/stop_study.rs`).
+    pub fn missed_travel(&self) -> f64 {
+        let p = &self.params;
+        let (wheels, pose, start) = (&self.truth.wheels, &self.truth.pose, &p.initial_pose);
+        let (right, left) =
+            (wheels.right.motor_angle / p.drive.gear_ratio, wheels.left.motor_angle / p.drive.gear_ratio);
+        let travel = (pose.x - start.x) * start.theta.cos() + (pose.y - start.y) * start.theta.sin();
+        travel - 0.5 * (p.wheel_radius_right * right + p.wheel_radius_left * left)
+    }
+
     /// The gyro.
     pub fn gyro(&self) -> &Gyro {
         &self.gyro
@@ -469,12 +481,10 @@ impl PhysicsPlant {
     /// friction allows: the friction circle of the peak coefficient at the wheels, the rolling resistance and
     /// the lateral grip at the castor.
     fn solve_and_clamp(&self, contacts: &Contacts, dt: f64) -> ContactForces {
+        let chassis = contact::Chassis { mass: self.mass, inertia: self.inertia };
         let solution = match self.params.tire.model {
-            TireModel::Regularised => self.solve_regularised(contacts, dt),
-            TireModel::Brush => {
-                let chassis = contact::Chassis { mass: self.mass, inertia: self.inertia };
-                contact::solve(&contacts.directions, chassis, contacts.swivel, dt)
-            }
+            TireModel::Regularised => self.solve_regularised(contacts, chassis, dt),
+            TireModel::Brush => contact::solve(&contacts.directions, chassis, contacts.swivel, dt),
         };
         let f = solution.forces;
         let (grips, loads) = (&contacts.grips, &contacts.loads);
@@ -506,8 +516,7 @@ impl PhysicsPlant {
     /// secant (`tire::linearised`), so the wheel's slip ran into the slide too slowly, and the skid of a stop
     /// from 0.2 m/s (40 kg, mu 0.5) was 12 % short at the 1 ms step, 0.70 mm against a 1/64 ms step; converged,
     /// 0.008 mm (`plant/examples/stop_study.rs`).
-    fn solve_regularised(&self, contacts: &Contacts, dt: f64) -> contact::Solution {
-        let chassis = contact::Chassis { mass: self.mass, inertia: self.inertia };
+    fn solve_regularised(&self, contacts: &Contacts, chassis: contact::Chassis, dt: f64) -> contact::Solution {
         let mut directions = contacts.directions;
         let mut solution = contact::solve(&directions, chassis, contacts.swivel, dt);
         for _ in 1..MAX_NEWTON_SOLVES {
