@@ -45,8 +45,9 @@ use agv_core::pose::Pose;
 use nalgebra::{SMatrix, SVector};
 
 /// The number of states.
-pub const STATES: usize = 8;
-/// The covariance of the state (x m, y m, theta rad, b rad/s, eps, rho, q_r m, q_l m), row-major.
+pub const STATES: usize = 10;
+/// The covariance of the state (x m, y m, theta rad, b rad/s, eps, rho, q_r m, q_l m, kappa, lambda),
+/// row-major.
 pub type Covariance = [[f64; STATES]; STATES];
 /// Indices of the state.
 pub const X: usize = 0;
@@ -64,6 +65,10 @@ pub const RADIUS_RATIO: usize = 5;
 pub const QUANTISATION_RIGHT: usize = 6;
 /// Index of the left wheel's last quantisation error.
 pub const QUANTISATION_LEFT: usize = 7;
+/// Index of the turn's scale error kappa: the chassis turns (1 + kappa) times what the encoders' difference says.
+pub const TURN_SCALE: usize = 8;
+/// Index of the travel's scale error lambda: C travels (1 + lambda) times the encoders' mean travel.
+pub const TRAVEL_SCALE: usize = 9;
 /// The cloned heading's index in the update's augmented state.
 const CLONE: usize = STATES;
 
@@ -89,6 +94,8 @@ pub struct EkfNoise {
     pub gyro_words_per_sample: f64,
     /// Bias random walk (rad/s/sqrt(s)).
     pub bias_random_walk: f64,
+    /// The turn scale error's random walk, per radian the encoders turn (1/sqrt(rad)).
+    pub turn_scale_walk: f64,
     /// Sample time Ts (s).
     pub sample_time: f64,
     /// NIS above which a sample is taken as slip; infinite: no gating.
@@ -127,6 +134,12 @@ pub struct FilterState {
     /// The right wheel's radius error against the left's, rho (fraction).
     #[serde(default)]
     pub radius_ratio: f64,
+    /// The turn's scale error kappa (fraction): the chassis turns (1 + kappa) times the encoders' turn.
+    #[serde(default)]
+    pub turn_scale: f64,
+    /// The travel's scale error lambda (fraction): C travels (1 + lambda) times the encoders' mean travel.
+    #[serde(default)]
+    pub travel_scale: f64,
     /// The last readings' quantisation errors (m of travel), right and left.
     pub quantisation: [f64; 2],
     /// Covariance of the state.
@@ -137,15 +150,38 @@ impl FilterState {
     /// The filter at the start of the path: the pose known; the bias `bias` (rad/s) known to `bias_variance`
     /// (rad^2/s^2); the scale error unknown to `scale_variance`, the radius ratio to `radius_variance`; the
     /// readings' quantisation to `count_travel`^2 / 12 (m^2).
-    pub fn start(bias: f64, bias_variance: f64, scale_variance: f64, radius_variance: f64, count_travel: f64) -> Self {
+    pub fn start(bias: f64, bias_variance: f64, priors: Priors, count_travel: f64) -> Self {
         let mut covariance = [[0.0; STATES]; STATES];
         covariance[BIAS][BIAS] = bias_variance;
-        covariance[SCALE][SCALE] = scale_variance;
-        covariance[RADIUS_RATIO][RADIUS_RATIO] = radius_variance;
+        covariance[SCALE][SCALE] = priors.scale_variance;
+        covariance[RADIUS_RATIO][RADIUS_RATIO] = priors.radius_variance;
+        covariance[TURN_SCALE][TURN_SCALE] = priors.turn_scale_variance;
+        covariance[TRAVEL_SCALE][TRAVEL_SCALE] = priors.travel_scale_variance;
         covariance[QUANTISATION_RIGHT][QUANTISATION_RIGHT] = count_travel * count_travel / 12.0;
         covariance[QUANTISATION_LEFT][QUANTISATION_LEFT] = count_travel * count_travel / 12.0;
-        FilterState { bias, scale: 0.0, radius_ratio: 0.0, quantisation: [0.0; 2], covariance }
+        FilterState {
+            bias,
+            scale: 0.0,
+            radius_ratio: 0.0,
+            turn_scale: 0.0,
+            travel_scale: 0.0,
+            quantisation: [0.0; 2],
+            covariance,
+        }
     }
+}
+
+/// The prior variances of the filter's unknown constants, each zero when taken as known.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Priors {
+    /// The gyro's scale error eps (fraction^2).
+    pub scale_variance: f64,
+    /// The radius ratio rho (fraction^2).
+    pub radius_variance: f64,
+    /// The turn's scale error kappa (fraction^2).
+    pub turn_scale_variance: f64,
+    /// The travel's scale error lambda (fraction^2).
+    pub travel_scale_variance: f64,
 }
 
 /// One sample of the filter: `pose` and `filter` advanced by the wheel-angle `increments` (rad) through
@@ -159,16 +195,12 @@ pub fn step(
     noise: &EkfNoise,
 ) -> Innovation {
     let measured = [geometry.radius_right * increments.right, geometry.radius_left * increments.left];
-    let ratio = 1.0 + filter.radius_ratio;
-    let travel = [(measured[0] + filter.quantisation[0]) * ratio, measured[1] + filter.quantisation[1]];
-    let ds = 0.5 * (travel[0] + travel[1]);
-    let turn = (travel[0] - travel[1]) / (2.0 * geometry.half_track);
+    let motion = Motion::predicted(pose.theta, filter, measured, geometry.half_track);
+    let (ds, turn, (sin, cos)) = (motion.ds, motion.turn, motion.heading);
     let prior = SMatrix::from_fn(|i, j| filter.covariance[i][j]);
-    // The midpoint heading's sine and cosine: the prediction, its transition and the slip's directions.
-    let (sin, cos) = (pose.theta + 0.5 * turn).sin_cos();
-    let transition = transition((sin, cos), ds, geometry.half_track, ratio, measured[0]);
+    let transition = transition(&motion);
     let slip = slip_noise(&transition, measured, (sin, cos), noise);
-    let other = other_noise(&transition, noise);
+    let other = other_noise(&transition, noise, motion.encoder_turn);
     // The heading before the prediction, cloned: the gyro measures the change.
     let cloned = clone_heading(&prior);
     let a = augment_transition(&transition);
@@ -201,6 +233,8 @@ pub fn step(
     filter.bias += correction[BIAS];
     filter.scale += correction[SCALE];
     filter.radius_ratio += correction[RADIUS_RATIO];
+    filter.turn_scale += correction[TURN_SCALE];
+    filter.travel_scale += correction[TRAVEL_SCALE];
     filter.quantisation = [correction[QUANTISATION_RIGHT], correction[QUANTISATION_LEFT]];
     let keep = Augmented::identity() - gain * h.transpose();
     let posterior = keep * p * keep.transpose() + gain * gain.transpose() * r;
@@ -210,31 +244,84 @@ pub fn step(
     Innovation { value, variance, slip_gated }
 }
 
-/// The error's transition over a sample at the midpoint heading (sin, cos): the pose's on heading (F), the
-/// pose's on the radius ratio (through the right wheel's measured travel `right_travel`, m) and on the last
-/// quantisation errors (the travel they correct, the right's times `ratio` = 1 + rho), bias, scale and ratio
+/// One sample's motion as the filter predicts it.
+struct Motion {
+    /// The midpoint heading's (sin, cos).
+    heading: (f64, f64),
+    /// C's travel (m), (1 + lambda) times the encoders' mean.
+    ds: f64,
+    /// C's turn (rad), (1 + kappa) times the encoders'.
+    turn: f64,
+    /// 1 + lambda.
+    travel_factor: f64,
+    /// The encoders' mean travel (m).
+    encoder_travel: f64,
+    /// The turn the encoders' difference gives (rad), before the turn scale error.
+    encoder_turn: f64,
+    /// The turn per metre of the wheels' travel difference, (1 + kappa) / (2 b_half) (rad/m).
+    turn_per_travel: f64,
+    /// 1 + rho.
+    ratio: f64,
+    /// The right wheel's measured travel (m).
+    right_travel: f64,
+}
+
+impl Motion {
+    /// The motion from the heading `theta` (rad) by the wheels' `measured` travels (m, right and left), corrected
+    /// by the last quantisation, the radius ratio and the turn's and the travel's scale errors of `filter`.
+    fn predicted(theta: f64, filter: &FilterState, measured: [f64; 2], half_track: f64) -> Self {
+        let ratio = 1.0 + filter.radius_ratio;
+        let travel = [(measured[0] + filter.quantisation[0]) * ratio, measured[1] + filter.quantisation[1]];
+        let encoder_travel = 0.5 * (travel[0] + travel[1]);
+        let encoder_turn = (travel[0] - travel[1]) / (2.0 * half_track);
+        let turn = encoder_turn * (1.0 + filter.turn_scale);
+        Motion {
+            heading: (theta + 0.5 * turn).sin_cos(),
+            ds: encoder_travel * (1.0 + filter.travel_scale),
+            turn,
+            travel_factor: 1.0 + filter.travel_scale,
+            encoder_travel,
+            encoder_turn,
+            turn_per_travel: (1.0 + filter.turn_scale) / (2.0 * half_track),
+            ratio,
+            right_travel: measured[0],
+        }
+    }
+}
+
+/// The error's transition over a sample: the pose's on heading (F), the pose's on the radius ratio (through
+/// the right wheel's measured travel), on the turn scale error (through the encoders' turn) and on the last
+/// quantisation errors (the travel they correct, the right's times 1 + rho), bias, scale, ratio and turn scale
 /// held, new quantisation errors independent of the old.
-fn transition((sin, cos): (f64, f64), ds: f64, half_track: f64, ratio: f64, right_travel: f64) -> Full {
-    let g = travel_jacobian(sin, cos, ds, half_track);
+fn transition(m: &Motion) -> Full {
+    let (sin, cos) = m.heading;
+    let g = travel_jacobian((sin, cos), m.ds, m.travel_factor, m.turn_per_travel);
     let mut a = Full::identity();
-    a[(X, THETA)] = -ds * sin;
-    a[(Y, THETA)] = ds * cos;
+    a[(X, THETA)] = -m.ds * sin;
+    a[(Y, THETA)] = m.ds * cos;
     for (i, row) in g.iter().enumerate() {
-        a[(i, RADIUS_RATIO)] = row[0] * right_travel;
-        a[(i, QUANTISATION_RIGHT)] = row[0] * ratio;
+        a[(i, RADIUS_RATIO)] = row[0] * m.right_travel;
+        a[(i, QUANTISATION_RIGHT)] = row[0] * m.ratio;
         a[(i, QUANTISATION_LEFT)] = row[1];
     }
+    // The turn moves x and y through the midpoint heading, by half of it.
+    a[(X, TURN_SCALE)] = -0.5 * m.ds * sin * m.encoder_turn;
+    a[(Y, TURN_SCALE)] = 0.5 * m.ds * cos * m.encoder_turn;
+    a[(THETA, TURN_SCALE)] = m.encoder_turn;
+    a[(X, TRAVEL_SCALE)] = m.encoder_travel * cos;
+    a[(Y, TRAVEL_SCALE)] = m.encoder_travel * sin;
     a[(QUANTISATION_RIGHT, QUANTISATION_RIGHT)] = 0.0;
     a[(QUANTISATION_LEFT, QUANTISATION_LEFT)] = 0.0;
     a
 }
 
-/// d (x, y, theta) / d (right travel, left travel) at the midpoint heading (sin, cos).
-fn travel_jacobian(sin: f64, cos: f64, ds: f64, half_track: f64) -> [[f64; 2]; 3] {
-    // ds = (d_r + d_l) / 2, dtheta = (d_r - d_l) / (2 b); x moves by ds cos(theta + dtheta / 2).
-    let k = 1.0 / (2.0 * half_track);
-    let dx = [0.5 * cos - 0.5 * ds * sin * k, 0.5 * cos + 0.5 * ds * sin * k];
-    let dy = [0.5 * sin + 0.5 * ds * cos * k, 0.5 * sin - 0.5 * ds * cos * k];
+/// d (x, y, theta) / d (right travel, left travel) at the midpoint heading (sin, cos), C's travel `ds` (m)
+/// `factor` = 1 + lambda times the wheels' mean, the turn `k` (rad) per metre of travel difference.
+fn travel_jacobian((sin, cos): (f64, f64), ds: f64, factor: f64, k: f64) -> [[f64; 2]; 3] {
+    // ds = factor (d_r + d_l) / 2, dtheta = k (d_r - d_l); x moves by ds cos(theta + dtheta / 2).
+    let (half_cos, half_sin) = (0.5 * factor * cos, 0.5 * factor * sin);
+    let dx = [half_cos - 0.5 * ds * sin * k, half_cos + 0.5 * ds * sin * k];
+    let dy = [half_sin + 0.5 * ds * cos * k, half_sin - 0.5 * ds * cos * k];
     [dx, dy, [k, -k]]
 }
 
@@ -263,8 +350,8 @@ fn slip_noise(a: &Full, measured: [f64; 2], (sin, cos): (f64, f64), noise: &EkfN
 }
 
 /// The process noise besides slip: the new readings' quantisation e_k (which enters the pose as -e_k and is
-/// the new q state) and the bias's random walk.
-fn other_noise(a: &Full, noise: &EkfNoise) -> Full {
+/// the new q state), the bias's random walk and the turn scale's over the encoders' turn `encoder_turn` (rad).
+fn other_noise(a: &Full, noise: &EkfNoise, encoder_turn: f64) -> Full {
     let variance = noise.count_travel.powi(2) / 12.0;
     let mut q = Full::zeros();
     for column in [QUANTISATION_RIGHT, QUANTISATION_LEFT] {
@@ -277,6 +364,7 @@ fn other_noise(a: &Full, noise: &EkfNoise) -> Full {
         q += v * v.transpose() * variance;
     }
     q[(BIAS, BIAS)] += noise.bias_random_walk.powi(2) * noise.sample_time;
+    q[(TURN_SCALE, TURN_SCALE)] += noise.turn_scale_walk.powi(2) * encoder_turn.abs();
     q
 }
 

@@ -110,6 +110,16 @@ pub struct ControllerParams {
     /// The EKF's prior standard deviation of the right wheel's radius error against the left's (fraction).
     /// Default 0.005: an uncalibrated pair of polyurethane treads (estimate); after `agv calibrate`, less.
     pub ekf_radius_ratio_sigma: f64,
+    /// The EKF's prior standard deviation of the turn's scale error (fraction): the chassis turns (1 + kappa)
+    /// times what the encoders' difference says, as the tyres and the castor resist the yaw. Default 0 (not
+    /// estimated).
+    pub ekf_turn_scale_sigma: f64,
+    /// The EKF's random walk of the turn's scale error, per radian the encoders turn (1/sqrt(rad)). Default 0.
+    pub ekf_turn_scale_walk: f64,
+    /// The EKF's prior standard deviation of the travel's scale error (fraction): C travels (1 + lambda) times
+    /// the encoders' mean, as the tyres slip along the track. Encoders and gyro cannot see it; a fix can.
+    /// Default 0 (not estimated).
+    pub ekf_travel_scale_sigma: f64,
     /// The EKF's slip gate: a sample whose innovation's NIS exceeds it is taken as slip (see [`crate::ekf`]).
     /// Default 6.63, chi-square(1)'s 99 % point.
     pub ekf_slip_gate: f64,
@@ -289,6 +299,9 @@ impl Default for ControllerParams {
             ekf_bias_random_walk: None,
             ekf_gyro_scale_sigma: None,
             ekf_radius_ratio_sigma: 0.005,
+            ekf_turn_scale_sigma: 0.0,
+            ekf_turn_scale_walk: 0.0,
+            ekf_travel_scale_sigma: 0.0,
             ekf_slip_gate: 6.63,
             gain_schedule: GainSchedule::Fixed,
             natural_frequency: 2.0,
@@ -477,6 +490,9 @@ impl ControllerParams {
             ("ekf_bias_random_walk", self.ekf_gyro_noise().bias_random_walk, 0.0, 10.0),
             ("ekf_gyro_scale_sigma", self.ekf_gyro_noise().scale_sigma, 0.0, 0.5),
             ("ekf_radius_ratio_sigma", self.ekf_radius_ratio_sigma, 0.0, 0.5),
+            ("ekf_turn_scale_sigma", self.ekf_turn_scale_sigma, 0.0, 0.5),
+            ("ekf_turn_scale_walk", self.ekf_turn_scale_walk, 0.0, 1.0),
+            ("ekf_travel_scale_sigma", self.ekf_travel_scale_sigma, 0.0, 0.5),
             ("ekf_slip_gate", self.ekf_slip_gate, 1.0, 1e12),
             ("ekf_marker_position_sigma", self.fix_noise().position, 1e-6, 10.0),
             ("ekf_marker_angle_sigma", self.fix_noise().angle, 1e-6, 10.0),

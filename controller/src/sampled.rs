@@ -51,6 +51,12 @@ pub struct ControlOutput {
     /// The right wheel's radius error against the left's (fraction) the EKF holds: 0 for the other estimators.
     #[serde(default)]
     pub radius_ratio: f64,
+    /// The turn's scale error (fraction) the EKF holds: 0 for the other estimators, or when not estimated.
+    #[serde(default)]
+    pub turn_scale: f64,
+    /// The travel's scale error (fraction) the EKF holds: 0 for the other estimators, or when not estimated.
+    #[serde(default)]
+    pub travel_scale: f64,
     /// The EKF's covariance of its state (see [`ekf::Covariance`]); zero for the other estimators.
     pub covariance: ekf::Covariance,
     /// The EKF's gyro innovation of this sample (rad and rad^2); zero for the other estimators.
@@ -222,6 +228,8 @@ impl SampledController {
             bias: state.gyro.filter.bias,
             scale: state.gyro.filter.scale,
             radius_ratio: state.gyro.filter.radius_ratio,
+            turn_scale: state.gyro.filter.turn_scale,
+            travel_scale: state.gyro.filter.travel_scale,
             covariance: state.gyro.filter.covariance,
             innovation: state.gyro.innovation,
             fix: state.gyro.fix,
@@ -322,6 +330,7 @@ fn ekf_noise(params: &ControllerParams, (geometry, counts_per_rev): &(DriveGeome
         gyro_word_angle: (1.0 / (lsb_per_dps * output_rate)).to_radians(),
         gyro_words_per_sample: output_rate * params.sample_time,
         bias_random_walk: gyro.bias_random_walk.to_radians(),
+        turn_scale_walk: params.ekf_turn_scale_walk,
         sample_time: params.sample_time,
         slip_gate: params.ekf_slip_gate,
     }
@@ -330,11 +339,11 @@ fn ekf_noise(params: &ControllerParams, (geometry, counts_per_rev): &(DriveGeome
 /// The EKF at the start of the path, the bias `bias` (rad/s) known to `bias_variance` (rad^2/s^2): without a
 /// standstill, 0 and known, as the firmware has no other figure for it.
 fn ekf_start(params: &ControllerParams, noise: &ekf::EkfNoise, bias: f64, bias_variance: f64) -> ekf::FilterState {
-    ekf::FilterState::start(
-        bias,
-        bias_variance,
-        params.ekf_gyro_noise().scale_sigma.powi(2),
-        params.ekf_radius_ratio_sigma.powi(2),
-        noise.count_travel,
-    )
+    let priors = ekf::Priors {
+        scale_variance: params.ekf_gyro_noise().scale_sigma.powi(2),
+        radius_variance: params.ekf_radius_ratio_sigma.powi(2),
+        turn_scale_variance: params.ekf_turn_scale_sigma.powi(2),
+        travel_scale_variance: params.ekf_travel_scale_sigma.powi(2),
+    };
+    ekf::FilterState::start(bias, bias_variance, priors, noise.count_travel)
 }

@@ -4,8 +4,8 @@
 use crate::metrics::pose_nees;
 use crate::run::Run;
 use crate::sample::Sample;
+use agv_controller::ekf::{BIAS, RADIUS_RATIO, SCALE, THETA, TRAVEL_SCALE, TURN_SCALE, X, Y};
 use agv_controller::estimator::Estimator;
-use agv_controller::{ekf::BIAS, ekf::RADIUS_RATIO, ekf::SCALE, ekf::THETA, ekf::X, ekf::Y};
 use std::fmt::Write as _;
 
 /// The leading columns of trajectory.csv, fixed: tools downstream read them by name and position.
@@ -70,8 +70,19 @@ pub const ESTIMATOR_COLUMNS: [&str; 9] = [
 /// Columns of the EKF (after the others; only with `estimator = "ekf"`): its gyro innovation (rad) and the
 /// variance it expects of it (rad^2, after any slip inflation), their NIS (innovation^2 / variance, 0 before the
 /// path), whether the sample failed the slip gate (1) or not (0), and the pose's NEES against the ground truth
-/// ([`crate::metrics::pose_nees`]; NaN where the covariance is singular).
-pub const EKF_COLUMNS: [&str; 5] = ["innovation", "innovation_variance", "nis", "slip_gated", "nees"];
+/// ([`crate::metrics::pose_nees`]; NaN where the covariance is singular), then the turn's and the travel's
+/// scale errors it holds (fractions) and their variances, zero where not estimated.
+pub const EKF_COLUMNS: [&str; 9] = [
+    "innovation",
+    "innovation_variance",
+    "nis",
+    "slip_gated",
+    "nees",
+    "turn_scale",
+    "travel_scale",
+    "var_turn_scale",
+    "var_travel_scale",
+];
 
 /// Columns of the marker fixes (last; only with markers on the map): whether a reading reached the controller
 /// at the sample (1), whether the EKF fused it (1) or rejected it (0), and its NIS (chi-square, 3 degrees of
@@ -204,6 +215,8 @@ fn row_cells(g: Groups, row: &Sample) -> Vec<Cell> {
         let nis = i.nis().unwrap_or(0.0);
         let nees = pose_nees(&row.truth, &c.estimate, &c.covariance).unwrap_or(f64::NAN);
         out.extend([real(i.value), real(i.variance), real(nis), Cell::Flag(i.slip_gated), real(nees)]);
+        let variance = |i: usize| c.covariance[i][i];
+        out.extend([c.turn_scale, c.travel_scale, variance(TURN_SCALE), variance(TRAVEL_SCALE)].map(real));
     }
     if g.markers {
         out.extend([Cell::Flag(c.fix.read), Cell::Flag(c.fix.fused), real(c.fix.nis)]);

@@ -13,13 +13,19 @@ fn noise() -> EkfNoise {
         gyro_word_angle: 1e-7,
         gyro_words_per_sample: 100.0,
         bias_random_walk: 1e-6,
+        turn_scale_walk: 0.0,
         sample_time: 0.1,
         slip_gate: f64::INFINITY,
     }
 }
 
+/// Priors of the gyro's scale error and the radius ratio (variances), the turn and travel scales known.
+fn priors(scale_variance: f64, radius_variance: f64) -> Priors {
+    Priors { scale_variance, radius_variance, ..Priors::default() }
+}
+
 fn start() -> FilterState {
-    FilterState::start(0.0, 1e-8, 1e-4, 1e-6, noise().count_travel)
+    FilterState::start(0.0, 1e-8, priors(1e-4, 1e-6), noise().count_travel)
 }
 
 #[test]
@@ -53,7 +59,7 @@ fn the_quantisation_s_heading_error_stays_bounded_as_the_counts_make_it() {
     let geometry = DriveGeometry::symmetric(0.05, 0.1);
     let n = EkfNoise { encoder_noise: 0.0, gyro_noise_density: 1.0, ..noise() };
     // The radius ratio known: its uncertainty would turn the heading with the distance.
-    let (mut pose, mut filter) = (Pose::default(), FilterState::start(0.0, 1e-8, 1e-4, 0.0, n.count_travel));
+    let (mut pose, mut filter) = (Pose::default(), FilterState::start(0.0, 1e-8, priors(1e-4, 0.0), n.count_travel));
     for _ in 0..1000 {
         step(&mut pose, &mut filter, WheelSpeeds { right: 0.1, left: 0.1 }, &geometry, 0.0, &n);
     }
@@ -117,7 +123,8 @@ fn the_along_track_and_lateral_slip_widen_the_position_alone() {
 }
 
 /// The filter against its own model: true wheel angles read by encoders that count (quantisation as it is),
-/// slip and gyro noise drawn as it assumes, a bias that walks and a scale error drawn from its prior. Then it
+/// slip and gyro noise drawn as it assumes, a bias and a turn scale that walk, and a gyro scale error, radius
+/// ratio, turn scale and travel scale drawn from their priors. Then it
 /// is consistent (Bar-Shalom et al., 5.4): the mean NIS over all samples and the mean pose NEES (3 dof) over
 /// the runs at a few instants lie in their chi-square 95 % bands.
 #[test]
@@ -127,8 +134,11 @@ fn the_filter_is_consistent_with_its_own_noise_model() {
     let (radius, half_track, cpr) = (0.051, 0.12, 3200.0);
     let geometry = DriveGeometry::symmetric(radius, half_track);
     let count = std::f64::consts::TAU * radius / cpr;
-    let n = EkfNoise { encoder_noise: 1e-5, count_travel: count, bias_random_walk: 1e-4, ..noise() };
+    let n =
+        EkfNoise { encoder_noise: 1e-5, count_travel: count, bias_random_walk: 1e-4, turn_scale_walk: 0.01, ..noise() };
     let (bias_variance, scale_variance, radius_variance): (f64, f64, f64) = (1e-6, 1e-4, 1e-5);
+    let prior =
+        Priors { turn_scale_variance: 4e-4, travel_scale_variance: 2.5e-5, ..priors(scale_variance, radius_variance) };
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
     let mut gauss = || -> f64 { StandardNormal.sample(&mut rng) };
     let (mut nis_sum, mut nees_at) = (0.0, [0.0; 3]);
@@ -137,12 +147,13 @@ fn the_filter_is_consistent_with_its_own_noise_model() {
         let (mut truth, mut true_bias) = (Pose::default(), bias_variance.sqrt() * gauss());
         let true_scale = scale_variance.sqrt() * gauss();
         let true_ratio = 1.0 + radius_variance.sqrt() * gauss();
+        let mut true_turn_scale = prior.turn_scale_variance.sqrt() * gauss();
+        let true_travel_scale = prior.travel_scale_variance.sqrt() * gauss();
         // The wheels' true angles (rad) and the counts read of them; a start within a count.
         let mut angle = [0.37 + gauss().abs() % 1.0, 0.81];
         let read = |a: f64| (a / std::f64::consts::TAU * cpr).floor();
         let mut counts = [read(angle[0]), read(angle[1])];
-        let (mut pose, mut filter) =
-            (Pose::default(), FilterState::start(0.0, bias_variance, scale_variance, radius_variance, count));
+        let (mut pose, mut filter) = (Pose::default(), FilterState::start(0.0, bias_variance, prior, count));
         for k in 0..SAMPLES {
             // A gentle S-curve: 0.1 and 0.08 rad a sample, sides swapped half-way.
             let turning = if k < SAMPLES / 2 { [0.1, 0.08] } else { [0.08, 0.1] };
@@ -151,7 +162,11 @@ fn the_filter_is_consistent_with_its_own_noise_model() {
                 let wheel = radius * turning[w] * if w == 0 { true_ratio } else { 1.0 };
                 wheel + (n.encoder_noise * radius * turning[w]).sqrt() * gauss()
             });
-            let (ds, turn) = (0.5 * (ground[0] + ground[1]), (ground[0] - ground[1]) / (2.0 * half_track));
+            // C's travel and turn: the wheels', scaled by the travel's and the turn's scale errors.
+            let wheels_turn = (ground[0] - ground[1]) / (2.0 * half_track);
+            let (ds, turn) =
+                (0.5 * (ground[0] + ground[1]) * (1.0 + true_travel_scale), wheels_turn * (1.0 + true_turn_scale));
+            true_turn_scale += n.turn_scale_walk * wheels_turn.abs().sqrt() * gauss();
             let heading = truth.theta + 0.5 * turn;
             truth = Pose::new(truth.x + ds * heading.cos(), truth.y + ds * heading.sin(), truth.theta + turn);
             angle = [angle[0] + turning[0], angle[1] + turning[1]];
@@ -195,7 +210,7 @@ fn learn(path: impl Fn(usize) -> (f64, f64), gyro_scale_error: f64, scale_varian
     let geometry = DriveGeometry::symmetric(0.051, 0.12);
     let n = EkfNoise { encoder_noise: 1e-9, bias_random_walk: 0.0, ..noise() };
     let (mut pose, mut filter) =
-        (Pose::default(), FilterState::start(0.0, 1e-14, scale_variance, 1e-4, n.count_travel));
+        (Pose::default(), FilterState::start(0.0, 1e-14, priors(scale_variance, 1e-4), n.count_travel));
     for k in 0..300 {
         let (right, left) = path(k);
         let true_turn = 0.051 * (right * 1.005 - left) / (2.0 * 0.12);
@@ -219,4 +234,66 @@ fn on_turns_the_gyro_tells_its_scale_error_from_a_radius_error() {
     let filter = learn(|k| if k < 150 { (0.1, 0.08) } else { (0.08, 0.1) }, 0.01, 1e-4);
     assert!((filter.radius_ratio - 0.005).abs() < 2e-4, "rho {}", filter.radius_ratio);
     assert!((filter.scale - 0.01).abs() < 5e-4, "eps {}", filter.scale);
+}
+
+#[test]
+fn the_gyro_teaches_the_filter_how_much_less_the_chassis_turns_than_the_encoders_say() {
+    // The tyres and the castor resist the yaw: the chassis turns 3 % less than the wheels' difference says, so
+    // the encoders' heading runs ahead on every turn. A gyro of known scale sees the true turn, and the filter
+    // learns kappa = -0.03 on the S-curve's turns; the estimated heading then follows the chassis'.
+    let geometry = DriveGeometry::symmetric(0.051, 0.12);
+    let n = EkfNoise { encoder_noise: 1e-9, bias_random_walk: 0.0, ..noise() };
+    let prior = Priors { turn_scale_variance: 0.05f64.powi(2), ..priors(1e-10, 1e-10) };
+    let (mut pose, mut filter, mut chassis) =
+        (Pose::default(), FilterState::start(0.0, 1e-14, prior, n.count_travel), 0.0);
+    for k in 0..300 {
+        let (right, left) = if k < 150 { (0.1, 0.08) } else { (0.08, 0.1) };
+        let turn = 0.97 * 0.051 * (right - left) / (2.0 * 0.12);
+        chassis += turn;
+        step(&mut pose, &mut filter, WheelSpeeds { right, left }, &geometry, turn, &n);
+    }
+    assert!((filter.turn_scale + 0.03).abs() < 5e-4, "kappa {}", filter.turn_scale);
+    assert!((pose.theta - chassis).abs() < 1e-3, "heading {} against the chassis' {chassis}", pose.theta);
+}
+
+#[test]
+fn the_transition_is_the_prediction_s_derivative() {
+    // Central differences of the predicted pose against each state it depends on, at a turning sample with
+    // every correction non-zero: a wrong entry of the transition would show here as a wrong gain, which the
+    // estimates alone can hide when the gyro carries the heading.
+    let filter = FilterState {
+        radius_ratio: 0.004,
+        turn_scale: -0.03,
+        travel_scale: 0.01,
+        quantisation: [2e-5, -3e-5],
+        ..start()
+    };
+    let (theta, measured, half_track) = (0.7, [0.0061, 0.0042], 0.12);
+    let pose_after = |theta: f64, f: &FilterState| {
+        let m = Motion::predicted(theta, f, measured, half_track);
+        [m.ds * m.heading.1, m.ds * m.heading.0, theta + m.turn]
+    };
+    let a = transition(&Motion::predicted(theta, &filter, measured, half_track));
+    let h = 1e-7;
+    let nudged = |state: usize, by: f64| {
+        let mut f = filter;
+        match state {
+            RADIUS_RATIO => f.radius_ratio += by,
+            TURN_SCALE => f.turn_scale += by,
+            TRAVEL_SCALE => f.travel_scale += by,
+            QUANTISATION_RIGHT => f.quantisation[0] += by,
+            QUANTISATION_LEFT => f.quantisation[1] += by,
+            _ => return pose_after(theta + by, &f),
+        }
+        pose_after(theta, &f)
+    };
+    for state in [THETA, RADIUS_RATIO, QUANTISATION_RIGHT, QUANTISATION_LEFT, TURN_SCALE, TRAVEL_SCALE] {
+        let (up, down) = (nudged(state, h), nudged(state, -h));
+        for row in [X, Y, THETA] {
+            let (numeric, analytic) = ((up[row] - down[row]) / (2.0 * h), a[(row, state)]);
+            // The radius ratio's column takes the measured travel for the corrected one (q_r / d, 0.3 % here).
+            let tolerance = if state == RADIUS_RATIO { 1e-2 * numeric.abs() } else { 1e-6 };
+            assert!((numeric - analytic).abs() <= tolerance, "d{row}/d{state}: {analytic} against {numeric}");
+        }
+    }
 }

@@ -5,10 +5,10 @@
 //! instants they hold the last sample's values. A doStep takes every sample instant in [t, t + h), using the
 //! inputs set at t for instants after t.
 
+use agv_controller::ekf::{BIAS, RADIUS_RATIO, SCALE, THETA, TRAVEL_SCALE, TURN_SCALE, X, Y};
 use agv_controller::estimator::{Estimator, OdometrySource};
 use agv_controller::profile::SpeedProfile;
 use agv_controller::sampled::ControllerState;
-use agv_controller::{ekf::BIAS, ekf::RADIUS_RATIO, ekf::SCALE, ekf::THETA, ekf::X, ekf::Y};
 use agv_controller::{limits::LimitFlags, limits::LimitMode};
 use agv_controller::{params::GainSchedule, params::IDEAL_GYRO_SCALE};
 use agv_controller::{ControlOutput, ControllerParams, SampledController};
@@ -258,6 +258,43 @@ static FIXES: &[ControllerRow] = &[
         "m",
         "EKF: lateral slip, the variance of C's sideways travel per metre travelled (m2/m)"
     ),
+    // The turn's and the travel's scale errors: after every earlier row, whose value references stay.
+    real_parameter!(
+        "ekfTurnScaleSigma",
+        ekf_turn_scale_sigma,
+        "",
+        "EKF: prior standard deviation of the turn's scale error, the chassis' turn against the encoders' (fraction)"
+    ),
+    real_parameter!(
+        "ekfTurnScaleWalk",
+        ekf_turn_scale_walk,
+        "",
+        "EKF: random walk of the turn's scale error per radian the encoders turn (1/sqrt(rad))"
+    ),
+    real_parameter!(
+        "ekfTravelScaleSigma",
+        ekf_travel_scale_sigma,
+        "",
+        "EKF: prior standard deviation of the travel's scale error, C's travel against the encoders' (fraction)"
+    ),
+    real_output!(
+        "turnScaleError",
+        Discrete,
+        "",
+        FEEDTHROUGH,
+        turn_scale,
+        "EKF: the turn's scale error as estimated (the chassis turns 1 + this times the encoders' turn)"
+    ),
+    covariance!("varianceTurnScale", TURN_SCALE, TURN_SCALE, "", "EKF covariance of the turn's scale error"),
+    real_output!(
+        "travelScaleError",
+        Discrete,
+        "",
+        FEEDTHROUGH,
+        travel_scale,
+        "EKF: the travel's scale error as estimated (C travels 1 + this times the encoders' mean)"
+    ),
+    covariance!("varianceTravelScale", TRAVEL_SCALE, TRAVEL_SCALE, "", "EKF covariance of the travel's scale error"),
 ];
 
 /// The rows of earlier releases, whose value references stay.
