@@ -67,6 +67,9 @@ fn bad_estimator_and_gyro_values_are_refused_by_name() {
         ("[controller]\nestimator = \"ekf\"\nekf_slip_gate = 0.5\n", "ekf_slip_gate"),
         ("[controller]\nestimator = \"ekf\"\nekf_along_slip_noise = -1e-6\n", "ekf_along_slip_noise"),
         ("[controller]\nestimator = \"ekf\"\nekf_lateral_slip_noise = inf\n", "ekf_lateral_slip_noise"),
+        ("[controller]\nestimator = \"ekf\"\nekf_turn_scale_sigma = -0.05\n", "ekf_turn_scale_sigma"),
+        ("[controller]\nestimator = \"ekf\"\nekf_turn_scale_walk = nan\n", "ekf_turn_scale_walk"),
+        ("[controller]\nestimator = \"ekf\"\nekf_travel_scale_sigma = 0.9\n", "ekf_travel_scale_sigma"),
         // The plant's gyro is checked before the controller's defaults are derived from it.
         ("[physics_plant.gyro]\nbias_correlation_time = 0.0\n", "gyro.bias_correlation_time"),
         ("[physics_plant.gyro]\nnoise_density = -0.01\n", "gyro.noise_density"),
@@ -79,22 +82,33 @@ fn bad_estimator_and_gyro_values_are_refused_by_name() {
     }
 }
 
-/// The side slip that the encoders cannot see is what kept the EKF's mean NEES far out of its band on the physics
-/// plant: with `ekf_lateral_slip_noise` the brush law's dry floor (ADIS16448 class, 50 draws) comes into the 95 %
-/// band of a 50-run mean, [2.36, 3.72]; without it, it is ten times the band (book/src/estimators.md).
-#[test]
-fn the_side_slip_noise_brings_the_mean_nees_into_its_band() {
+/// The 50-draw mean NEES and NIS of `scenario` (docs/consistency) with `replace`'s pairs substituted.
+fn consistency(scenario: &str, replace: &[(&str, &str)]) -> (f64, f64) {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
-    let scenario = std::fs::read_to_string(root.join("docs/consistency/brush_dry_adis16448.toml")).unwrap();
-    assert!(scenario.contains("ekf_lateral_slip_noise = 3e-6"), "the scenario's side slip moved");
-    for (noise, band) in [("3e-6", 2.36..=3.72), ("0.0", 20.0..=40.0)] {
-        let dir = temp(&format!("monte-carlo-side-slip-{noise}"));
-        let text = scenario.replace("ekf_lateral_slip_noise = 3e-6", &format!("ekf_lateral_slip_noise = {noise}"));
-        let out = monte_carlo(&dir, &text, "50");
-        assert!(out.status.success(), "{}", stderr(&out));
-        let json: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(dir.join("out/consistency.json")).unwrap()).unwrap();
-        let nees = json["mean_nees"].as_f64().unwrap();
-        assert!(band.contains(&nees), "side slip {noise}: mean NEES {nees} outside {band:?}");
+    let mut text = std::fs::read_to_string(root.join(format!("docs/consistency/{scenario}.toml"))).unwrap();
+    for (from, to) in replace {
+        assert!(text.contains(from), "{scenario}: `{from}` moved");
+        text = text.replace(from, to);
     }
+    let dir = temp(&format!("monte-carlo-{scenario}-{}", replace.len()));
+    let out = monte_carlo(&dir, &text, "50");
+    assert!(out.status.success(), "{}", stderr(&out));
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("out/consistency.json")).unwrap()).unwrap();
+    (json["mean_nees"].as_f64().unwrap(), json["mean_nis"].as_f64().unwrap())
+}
+
+/// Set for its floor (book/src/estimators.md, "Is the EKF consistent?"), the EKF's mean NEES and NIS over 50
+/// draws lie in the 95 % bands of a 50-run mean, [2.36, 3.72] and [0.65, 1.43], on the dry floor with the
+/// ADIS16448 class and on the wet one with the MPU-6050 class. Without the travel's scale error, which carries
+/// the wet floor's along-track slip, the NEES is far above its band.
+#[test]
+fn the_filter_set_for_its_floor_is_consistent_on_the_physics_plant() {
+    for scenario in ["dry_adis16448", "wet_mpu6050"] {
+        let (nees, nis) = consistency(scenario, &[]);
+        assert!((2.36..=3.72).contains(&nees), "{scenario}: mean NEES {nees}");
+        assert!((0.65..=1.43).contains(&nis), "{scenario}: mean NIS {nis}");
+    }
+    let (nees, _) = consistency("wet_mpu6050", &[("ekf_travel_scale_sigma = 0.02", "ekf_travel_scale_sigma = 0")]);
+    assert!(nees > 10.0, "without the travel's scale error: mean NEES {nees}");
 }

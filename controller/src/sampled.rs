@@ -44,21 +44,9 @@ pub struct ControlOutput {
     pub limits: LimitFlags,
     /// Wheel-speed commands (rad/s) from (v, w) by eq. 4.
     pub wheel_commands: WheelSpeeds,
-    /// The gyro bias (rad/s) the estimator holds: 0 for the encoders.
-    pub bias: f64,
-    /// The gyro scale error (fraction) the EKF holds: 0 for the other estimators.
-    pub scale: f64,
-    /// The right wheel's radius error against the left's (fraction) the EKF holds: 0 for the other estimators.
-    #[serde(default)]
-    pub radius_ratio: f64,
-    /// The turn's scale error (fraction) the EKF holds: 0 for the other estimators, or when not estimated.
-    #[serde(default)]
-    pub turn_scale: f64,
-    /// The travel's scale error (fraction) the EKF holds: 0 for the other estimators, or when not estimated.
-    #[serde(default)]
-    pub travel_scale: f64,
-    /// The EKF's covariance of its state (see [`ekf::Covariance`]); zero for the other estimators.
-    pub covariance: ekf::Covariance,
+    /// What the estimator holds besides the pose (see [`ekf::FilterState`]): the gyro bias (rad/s), zero for
+    /// the encoders; the EKF's scale errors and covariance, zero for the other estimators.
+    pub filter: ekf::FilterState,
     /// The EKF's gyro innovation of this sample (rad and rad^2); zero for the other estimators.
     #[serde(default)]
     pub innovation: Innovation,
@@ -225,12 +213,7 @@ impl SampledController {
             turn_rate,
             limits,
             wheel_commands: self.geometry.wheel_speeds(speed, turn_rate),
-            bias: state.gyro.filter.bias,
-            scale: state.gyro.filter.scale,
-            radius_ratio: state.gyro.filter.radius_ratio,
-            turn_scale: state.gyro.filter.turn_scale,
-            travel_scale: state.gyro.filter.travel_scale,
-            covariance: state.gyro.filter.covariance,
+            filter: state.gyro.filter,
             innovation: state.gyro.innovation,
             fix: state.gyro.fix,
             ranges: state.gyro.ranges,

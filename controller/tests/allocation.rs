@@ -52,7 +52,7 @@ fn sampling_allocates_nothing_with_any_estimator_and_profile() {
             ranges[..2].copy_from_slice(&[5.0, 5.5]);
             let beacons = BeaconReading { count: k as u32 / 2, ranges, captured_at: 0.1 * f64::from(k) - 0.05 };
             let out = controller.sample(Measurements { encoders, gyro: 7 * k, marker, beacons, measuring: encoders });
-            assert!(out.speed.is_finite() && out.covariance[2][2].is_finite());
+            assert!(out.speed.is_finite() && out.filter.covariance[2][2].is_finite());
             fixes += usize::from(out.fix.read);
             ranges_taken += out.ranges.fused + out.ranges.rejected;
         }

@@ -130,6 +130,10 @@ fn the_controller_reads_the_counts_its_commands_list_and_nothing_else() {
         ("ekfGyroNoiseDensity", Value::Real(2.0)),
         ("ekfBiasRandomWalk", Value::Real(0.0015)),
         ("ekfGyroScaleSigma", Value::Real(0.01)),
+        // The turn's and the travel's scale errors estimated, so that their outputs move.
+        ("ekfTurnScaleSigma", Value::Real(0.05)),
+        ("ekfTurnScaleWalk", Value::Real(0.02)),
+        ("ekfTravelScaleSigma", Value::Real(0.01)),
         ("encoderRight", Value::Integer(40)),
         ("encoderLeft", Value::Integer(30)),
     ];
@@ -195,8 +199,20 @@ fn the_controller_reads_the_counts_its_commands_list_and_nothing_else() {
     let beacons_lenient = join(&[&beacons(true_ranges), &lenient]);
     let beacons_off = join(&[&beacons(unexplained), &lenient]);
     let measured = join(&[&measuring]);
-    let configurations =
-        [&[][..], ekf, markers, beacon_fixes, lenient_fixes, marker_off, beacons_lenient, beacons_off, measured];
+    // The measuring wheels' travel reaches the travel's scale error only through a fix.
+    let measured_fixes = join(&[&measuring, &marker_grid, &lenient]);
+    let configurations = [
+        &[][..],
+        ekf,
+        markers,
+        beacon_fixes,
+        lenient_fixes,
+        marker_off,
+        beacons_lenient,
+        beacons_off,
+        measured,
+        measured_fixes,
+    ];
     declared_dependencies_hold::<ControllerModel>(&configurations);
 }
 

@@ -59,7 +59,7 @@ impl Ensemble {
                 for run in runs {
                     let row = &run.rows[k];
                     let nis = row.control.innovation.nis()?;
-                    sums.0 += pose_nees(&row.truth, &row.control.estimate, &row.control.covariance)?;
+                    sums.0 += pose_nees(&row.truth, &row.control.estimate, &row.control.filter.covariance)?;
                     sums.1 += nis;
                     sums.2 += f64::from(u8::from(row.control.innovation.slip_gated));
                 }

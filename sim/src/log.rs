@@ -206,17 +206,19 @@ fn row_cells(g: Groups, row: &Sample) -> Vec<Cell> {
         out.extend(physics.map(real));
     }
     if g.estimator {
-        let variance = |i: usize| c.covariance[i][i];
+        let variance = |i: usize| c.filter.covariance[i][i];
         let variances = [X, Y, THETA, BIAS, SCALE, RADIUS_RATIO].map(variance);
-        out.extend([c.bias, c.scale, c.radius_ratio].into_iter().chain(variances).map(real));
+        out.extend([c.filter.bias, c.filter.scale, c.filter.radius_ratio].into_iter().chain(variances).map(real));
     }
     if g.ekf {
         let i = &c.innovation;
         let nis = i.nis().unwrap_or(0.0);
-        let nees = pose_nees(&row.truth, &c.estimate, &c.covariance).unwrap_or(f64::NAN);
+        let nees = pose_nees(&row.truth, &c.estimate, &c.filter.covariance).unwrap_or(f64::NAN);
         out.extend([real(i.value), real(i.variance), real(nis), Cell::Flag(i.slip_gated), real(nees)]);
-        let variance = |i: usize| c.covariance[i][i];
-        out.extend([c.turn_scale, c.travel_scale, variance(TURN_SCALE), variance(TRAVEL_SCALE)].map(real));
+        let variance = |i: usize| c.filter.covariance[i][i];
+        out.extend(
+            [c.filter.turn_scale, c.filter.travel_scale, variance(TURN_SCALE), variance(TRAVEL_SCALE)].map(real),
+        );
     }
     if g.markers {
         out.extend([Cell::Flag(c.fix.read), Cell::Flag(c.fix.fused), real(c.fix.nis)]);

@@ -117,7 +117,8 @@ pub fn ekf_consistency(run: &Run) -> Option<(f64, f64)> {
     let delay = run.scenario.controller.path_delay();
     let on_path = || run.rows.iter().filter(move |r| r.control.time > delay && r.control.innovation.nis().is_some());
     let mean = |values: Vec<f64>| values.iter().sum::<f64>() / values.len().max(1) as f64;
-    let nees = on_path().filter_map(|r| pose_nees(&r.truth, &r.control.estimate, &r.control.covariance)).collect();
+    let nees =
+        on_path().filter_map(|r| pose_nees(&r.truth, &r.control.estimate, &r.control.filter.covariance)).collect();
     let nis = on_path().filter_map(|r| r.control.innovation.nis()).collect();
     Some((mean(nees), mean(nis)))
 }

@@ -38,7 +38,7 @@ fn ekf_rows_carry_the_innovation_its_nis_and_the_pose_nees() {
         }
         let i = logged[innovation];
         assert_eq!(logged[nis].to_bits(), (i * i / logged[variance]).to_bits());
-        let (t, est, p) = (&row.truth, &row.control.estimate, &row.control.covariance);
+        let (t, est, p) = (&row.truth, &row.control.estimate, &row.control.filter.covariance);
         let e = [t.x - est.x, t.y - est.y, t.theta - est.theta];
         let block = [[p[0][0], p[0][1], p[0][2]], [p[1][0], p[1][1], p[1][2]], [p[2][0], p[2][1], p[2][2]]];
         if logged[nees].is_finite() {

@@ -361,6 +361,9 @@ fn the_fixes_pass_between_the_fmus_as_in_the_native_loop() {
     let mut scenario = Scenario::default();
     scenario.controller.estimator = agv_controller::estimator::Estimator::Ekf;
     scenario.controller.odometry_source = agv_controller::estimator::OdometrySource::Measuring;
+    // The turn's and the travel's scale errors estimated: the fixes make the travel's observable.
+    (scenario.controller.ekf_turn_scale_sigma, scenario.controller.ekf_turn_scale_walk) = (0.05, 0.02);
+    scenario.controller.ekf_travel_scale_sigma = 0.01;
     scenario.physics_plant.marker_reader.enabled = true;
     scenario.physics_plant.beacon_receiver.enabled = true;
     scenario.physics_plant.measuring_wheels.enabled = true;
@@ -369,6 +372,8 @@ fn the_fixes_pass_between_the_fmus_as_in_the_native_loop() {
     let native = native_run(&scenario).unwrap();
     let last = native.rows.last().unwrap().measured;
     assert!(last.marker.count > 10 && last.beacons.count > 10 && last.measuring.right > 1000, "{last:?}");
+    let filter = native.rows.last().unwrap().control.filter;
+    assert!(filter.turn_scale != 0.0 && filter.travel_scale != 0.0, "{filter:?}");
     let mut floor = vec![
         ("markerGridSpacing", Value::Real(grid.spacing)),
         ("markerGridColumns", Value::Integer(16)),
@@ -380,7 +385,13 @@ fn the_fixes_pass_between_the_fmus_as_in_the_native_loop() {
     for ((x, y, height), b) in slots.zip(beacons) {
         floor.extend([(x, Value::Real(b.x)), (y, Value::Real(b.y)), (height, Value::Real(b.height))]);
     }
-    let controller_values = [("estimator", Value::Integer(2)), ("odometrySource", Value::Integer(1))];
+    let controller_values = [
+        ("estimator", Value::Integer(2)),
+        ("odometrySource", Value::Integer(1)),
+        ("ekfTurnScaleSigma", Value::Real(0.05)),
+        ("ekfTurnScaleWalk", Value::Real(0.02)),
+        ("ekfTravelScaleSigma", Value::Real(0.01)),
+    ];
     let plant_values = [
         ("markerReaderEnabled", Value::Boolean(true)),
         ("beaconReceiverEnabled", Value::Boolean(true)),

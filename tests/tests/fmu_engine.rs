@@ -156,14 +156,19 @@ fn the_fmu_engine_passes_the_beacons_and_the_measuring_wheels_as_native() {
 fn the_fmu_engine_logs_the_ekf_consistency_as_native() {
     // The EKF's innovation and its whole pose covariance are FMU outputs: the kept trajectory, with its NIS and
     // NEES columns, is the native one to the byte.
-    // With a gyro that has noise, so that the bias, scale and radius states and the slip gate all act.
+    // With a gyro that has noise, so that the bias, scale, radius and turn scale states and the slip gate all act.
     let text = "[base]\nplant = \"physics\"\nstop_time = 12.0\ncontroller.estimator = \
-        \"ekf\"\nphysics_plant.gyro.grade = \"mpu6050\"\n[axes]\n\"physics_plant.body.payload_mass\" = { values = \
-            [0.0] }\n";
+        \"ekf\"\nphysics_plant.gyro.grade = \"mpu6050\"\ncontroller.ekf_turn_scale_sigma = 0.05\n\
+        controller.ekf_turn_scale_walk = 0.02\ncontroller.ekf_travel_scale_sigma = 0.01\n[axes]\n\
+        \"physics_plant.body.payload_mass\" = { values = [0.0] }\n";
     let native = matrix("engine-ekf-native", text, EngineChoice::Native).unwrap();
     let trajectory = |dir: &Path| std::fs::read_to_string(dir.join("trajectories/c0000.csv")).unwrap();
     let expected = trajectory(&native);
-    assert!(expected.lines().next().unwrap().ends_with(",nis,slip_gated,nees"), "{}", expected.lines().next().unwrap());
+    let header = expected.lines().next().unwrap();
+    assert!(
+        header.ends_with(",nis,slip_gated,nees,turn_scale,travel_scale,var_turn_scale,var_travel_scale"),
+        "{header}"
+    );
     for version in [2, 3] {
         let fmu = matrix(&format!("engine-ekf-fmu{version}"), text, fmu(version, None)).unwrap();
         assert!(trajectory(&fmu) == expected, "FMI {version}: the kept trajectory differs from the native one");

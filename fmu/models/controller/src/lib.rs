@@ -85,10 +85,10 @@ macro_rules! covariance {
             // The slip gate inflates the noise on the gyro's value: the covariance depends on all the readings.
             FEEDTHROUGH,
             $description,
-            &|o| Value::Real(o.covariance[$i][$j]),
+            &|o| Value::Real(o.filter.covariance[$i][$j]),
             Some(&|o, v| {
-                o.covariance[$i][$j] = v.real();
-                o.covariance[$j][$i] = v.real();
+                o.filter.covariance[$i][$j] = v.real();
+                o.filter.covariance[$j][$i] = v.real();
             }),
         )
     };
@@ -282,7 +282,7 @@ static FIXES: &[ControllerRow] = &[
         Discrete,
         "",
         FEEDTHROUGH,
-        turn_scale,
+        filter.turn_scale,
         "EKF: the turn's scale error as estimated (the chassis turns 1 + this times the encoders' turn)"
     ),
     covariance!("varianceTurnScale", TURN_SCALE, TURN_SCALE, "", "EKF covariance of the turn's scale error"),
@@ -291,7 +291,7 @@ static FIXES: &[ControllerRow] = &[
         Discrete,
         "",
         FEEDTHROUGH,
-        travel_scale,
+        filter.travel_scale,
         "EKF: the travel's scale error as estimated (C travels 1 + this times the encoders' mean)"
     ),
     covariance!("varianceTravelScale", TRAVEL_SCALE, TRAVEL_SCALE, "", "EKF covariance of the travel's scale error"),
@@ -569,7 +569,7 @@ static TABLE: &[ControllerRow] = &[
         Discrete,
         "rad/s",
         FEEDTHROUGH,
-        bias,
+        filter.bias,
         "The estimator's gyro bias: from the standstill, then the EKF's"
     ),
     covariance!("varianceX", X, X, "m2", "EKF covariance of x"),
@@ -688,7 +688,7 @@ static TABLE: &[ControllerRow] = &[
         Discrete,
         "",
         FEEDTHROUGH,
-        scale,
+        filter.scale,
         "EKF: the gyro's scale error as estimated (the gyro reads 1 + this times the rate)"
     ),
     covariance!("varianceScale", SCALE, SCALE, "", "EKF covariance of the gyro scale error"),
@@ -703,7 +703,7 @@ static TABLE: &[ControllerRow] = &[
         Discrete,
         "",
         FEEDTHROUGH,
-        radius_ratio,
+        filter.radius_ratio,
         "EKF: the right wheel's radius error against the left's as estimated (fraction)"
     ),
     covariance!("varianceRadiusRatio", RADIUS_RATIO, RADIUS_RATIO, "", "EKF covariance of the radius ratio error"),
