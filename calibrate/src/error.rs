@@ -17,4 +17,7 @@ pub enum CalibrateError {
         /// Why the run stopped.
         why: String,
     },
+    /// The gyro's scale could not be fitted.
+    #[error(transparent)]
+    GyroScale(#[from] crate::gyro_scale::FitError),
 }

@@ -18,6 +18,7 @@
 //! same return error on every run, so the runs of one direction agree unless the scenario varies them.
 
 use crate::error::CalibrateError;
+use crate::gyro_scale::{self, GyroNoise, GyroRun, GyroScale};
 use agv_controller::estimator::Estimator;
 use agv_controller::{presets::PathPreset, presets::UMBMARK_SIDE};
 use agv_sim::{run, Metrics, Scenario};
@@ -55,6 +56,8 @@ pub struct Benchmark {
     pub ccw: Cloud,
     /// E_max,syst (m).
     pub e_max_syst: f64,
+    /// What each run (clockwise first) gives the gyro's scale fit.
+    pub gyro: Vec<GyroRun>,
 }
 
 /// The two systematic errors UMBmark finds and the controller geometry that corrects them.
@@ -81,7 +84,12 @@ pub struct Correction {
 /// encoder odometry's systematic errors, and the correction goes into the encoder geometry. With a gyro in the
 /// heading (`gyrodometry`, `ekf`) they would measure the fused heading instead, and the correction would fix in
 /// the encoders what the gyro had already taken out.
-fn return_error(scenario: &Scenario, path: PathPreset) -> Result<(f64, f64), CalibrateError> {
+/// Also returns what the run gives the gyro's scale fit, at the controller's gyro output scale `degrees_per_count`.
+fn return_error(
+    scenario: &Scenario,
+    path: PathPreset,
+    degrees_per_count: f64,
+) -> Result<((f64, f64), GyroRun), CalibrateError> {
     let mut s = scenario.clone();
     s.controller.estimator = Estimator::Encoders;
     s.controller.path = Some(path);
@@ -90,18 +98,44 @@ fn return_error(scenario: &Scenario, path: PathPreset) -> Result<(f64, f64), Cal
     if let Some(why) = &run.diverged {
         return Err(CalibrateError::Diverged { path: format!("{path:?}"), why: why.clone() });
     }
-    let last = run.rows.last().expect("a run has its first sample");
-    Ok((last.truth.x - last.control.estimate.x, last.truth.y - last.control.estimate.y))
+    let (first, last) = (run.rows.first().expect("a run has its first sample"), run.rows.last().expect("and a last"));
+    let true_turn = run.rows.windows(2).map(|w| agv_core::angle::wrap_angle(w[1].truth.theta - w[0].truth.theta)).sum();
+    let counts = f64::from(last.measured.gyro.wrapping_sub(first.measured.gyro));
+    let gyro = GyroRun {
+        true_turn,
+        gyro_angle: (counts * degrees_per_count).to_radians(),
+        duration: last.control.time - first.control.time,
+    };
+    Ok(((last.truth.x - last.control.estimate.x, last.truth.y - last.control.estimate.y), gyro))
 }
 
 /// Runs UMBmark on `scenario` (its plant, floor, payload and controller): `runs` runs each way.
 pub fn benchmark(scenario: &Scenario, runs: usize) -> Result<Benchmark, CalibrateError> {
-    let cloud = |path| -> Result<Cloud, CalibrateError> {
-        Ok(Cloud::of((0..runs.max(1)).map(|_| return_error(scenario, path)).collect::<Result<_, _>>()?))
+    let (lsb_per_dps, output_rate) = scenario.resolved().map_err(agv_sim::SimError::from)?.controller.gyro_scale();
+    let degrees_per_count = 1.0 / (lsb_per_dps * output_rate);
+    let mut gyro = Vec::new();
+    let mut cloud = |path| -> Result<Cloud, CalibrateError> {
+        let mut errors = Vec::new();
+        for _ in 0..runs.max(1) {
+            let (error, run) = return_error(scenario, path, degrees_per_count)?;
+            errors.push(error);
+            gyro.push(run);
+        }
+        Ok(Cloud::of(errors))
     };
     let (cw, ccw) = (cloud(PathPreset::UmbmarkCw)?, cloud(PathPreset::UmbmarkCcw)?);
     let e_max_syst = cw.radius().max(ccw.radius());
-    Ok(Benchmark { cw, ccw, e_max_syst })
+    Ok(Benchmark { cw, ccw, e_max_syst, gyro })
+}
+
+/// The gyro's scale fitted to the runs of `benchmark`, with the noise of `scenario`'s model of its gyro.
+pub fn gyro_scale(scenario: &Scenario, benchmark: &Benchmark) -> Result<GyroScale, CalibrateError> {
+    let noise = scenario.resolved().map_err(agv_sim::SimError::from)?.controller.ekf_gyro_noise();
+    let noise = GyroNoise {
+        angle_random_walk: noise.noise_density.to_radians(),
+        bias_random_walk: noise.bias_random_walk.to_radians(),
+    };
+    Ok(gyro_scale::fit(&benchmark.gyro, noise)?)
 }
 
 /// The correction of `benchmark` for the controller geometry of `scenario`.
@@ -166,6 +200,10 @@ pub struct Calibration {
     pub path_drift_before: f64,
     /// The same after (m).
     pub path_drift_after: f64,
+    /// The gyro's scale error and bias fitted to the runs before the correction.
+    pub gyro_scale: GyroScale,
+    /// The controller's gyro output scale corrected by it (LSB per deg/s).
+    pub gyro_lsb_per_dps: f64,
 }
 
 /// UMBmark on `scenario`, its correction, UMBmark again with it (`passes` times: 1 is the published procedure,
@@ -181,6 +219,12 @@ pub fn calibrate(scenario: &Scenario, runs: usize, passes: usize) -> Result<(Cal
         corrections.push(pass);
     }
     let correction = *corrections.last().expect("at least one pass");
+    // The gyro's scale from the same runs: the controller reads (1 + eps) times the LSB per deg/s, and the EKF
+    // takes the fit's standard deviation for its scale prior.
+    let gyro = gyro_scale(scenario, &before)?;
+    let lsb_per_dps = scenario.resolved().map_err(agv_sim::SimError::from)?.controller.gyro_scale().0;
+    calibrated.controller.gyro_lsb_per_dps = Some(lsb_per_dps * (1.0 + gyro.scale_error));
+    calibrated.controller.ekf_gyro_scale_sigma = Some(gyro.scale_sigma);
     let drift = |s: &Scenario| -> Result<f64, CalibrateError> { Ok(Metrics::of(&run(s)?).final_position_drift) };
     let calibration = Calibration {
         e_max_syst_before: before.e_max_syst,
@@ -193,6 +237,8 @@ pub fn calibrate(scenario: &Scenario, runs: usize, passes: usize) -> Result<(Cal
         runs_per_direction: runs,
         path_drift_before: drift(scenario)?,
         path_drift_after: drift(&calibrated)?,
+        gyro_scale: gyro,
+        gyro_lsb_per_dps: lsb_per_dps * (1.0 + gyro.scale_error),
         before,
         after,
     };
@@ -210,6 +256,7 @@ mod tests {
             cw: Cloud::of(vec![cw]),
             ccw: Cloud::of(vec![ccw]),
             e_max_syst: 0.0,
+            gyro: Vec::new(),
         };
         let s = Scenario::default();
         let wheelbase = correction(&s, &b((-0.28, -0.2), (-0.28, 0.2)));

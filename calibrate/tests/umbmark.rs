@@ -63,3 +63,25 @@ fn umbmark_measures_the_encoders_whatever_the_scenario_estimates_with() {
         assert_eq!(umbmark::benchmark(&fused, 1).unwrap(), reference, "{estimator:?}");
     }
 }
+
+#[test]
+fn the_squares_measure_the_gyro_s_scale_error() {
+    // Each square turns the robot once, each way: the gyro's summed angles give its scale error apart from its
+    // bias. An MPU-6050-class part reads 1 % high with a 1 deg/s bias; a part 3 % low with none is told apart
+    // from it. The calibrated scenario reads the part at its true scale, and the EKF's prior is the fit's.
+    for (grade_error, bias) in [(None, 1.0), (Some(-0.03), 0.0)] {
+        let mut s = Scenario { plant: PlantKind::Ideal, ..Default::default() };
+        s.ideal_plant.gyro.grade = agv_plant::gyro::GyroGrade::Mpu6050;
+        s.ideal_plant.gyro.scale_error = grade_error;
+        s.ideal_plant.gyro.turn_on_bias = Some(bias);
+        let truth = grade_error.unwrap_or(0.01);
+        let benchmark = umbmark::benchmark(&s, 1).unwrap();
+        let fitted = umbmark::gyro_scale(&s, &benchmark).unwrap();
+        assert!((fitted.scale_error - truth).abs() < 2e-4, "{fitted:?} against {truth}");
+        assert!((fitted.bias - f64::to_radians(bias)).abs() < 2e-4, "{fitted:?} against {bias} deg/s");
+        assert!(fitted.scale_sigma > 0.0 && fitted.scale_sigma < 0.01, "{fitted:?}");
+        let (result, calibrated) = umbmark::calibrate(&s, 1, 1).unwrap();
+        assert_eq!(calibrated.controller.gyro_lsb_per_dps, Some(131.0 * (1.0 + result.gyro_scale.scale_error)));
+        assert_eq!(calibrated.controller.ekf_gyro_scale_sigma, Some(result.gyro_scale.scale_sigma));
+    }
+}

@@ -24,6 +24,13 @@ pub fn calibrate(args: &CalibrateArgs) -> Result<(), Failure> {
         1e3 * result.path_drift_before,
         1e3 * result.path_drift_after
     );
+    let gyro = &result.gyro_scale;
+    println!(
+        "gyro scale error {:+.3} % (sd {:.3} %): {:.3} LSB per deg/s",
+        1e2 * gyro.scale_error,
+        1e2 * gyro.scale_sigma,
+        result.gyro_lsb_per_dps
+    );
     println!("wrote {}", args.out.display());
     Ok(())
 }
