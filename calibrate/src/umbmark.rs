@@ -223,7 +223,8 @@ pub fn calibrate(scenario: &Scenario, runs: usize, passes: usize) -> Result<(Cal
     // takes the fit's standard deviation for its scale prior.
     let gyro = gyro_scale(scenario, &before)?;
     let lsb_per_dps = scenario.resolved().map_err(agv_sim::SimError::from)?.controller.gyro_scale().0;
-    calibrated.controller.gyro_lsb_per_dps = Some(lsb_per_dps * (1.0 + gyro.scale_error));
+    let gyro_lsb_per_dps = lsb_per_dps * (1.0 + gyro.scale_error);
+    calibrated.controller.gyro_lsb_per_dps = Some(gyro_lsb_per_dps);
     calibrated.controller.ekf_gyro_scale_sigma = Some(gyro.scale_sigma);
     let drift = |s: &Scenario| -> Result<f64, CalibrateError> { Ok(Metrics::of(&run(s)?).final_position_drift) };
     let calibration = Calibration {
@@ -238,7 +239,7 @@ pub fn calibrate(scenario: &Scenario, runs: usize, passes: usize) -> Result<(Cal
         path_drift_before: drift(scenario)?,
         path_drift_after: drift(&calibrated)?,
         gyro_scale: gyro,
-        gyro_lsb_per_dps: lsb_per_dps * (1.0 + gyro.scale_error),
+        gyro_lsb_per_dps,
         before,
         after,
     };

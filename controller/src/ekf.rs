@@ -171,6 +171,18 @@ impl FilterState {
     }
 }
 
+impl FilterState {
+    /// Adds a Kalman update's correction (`at`: its entry at a state's index) to the constants the filter
+    /// estimates: the bias, the gyro scale, the radius ratio and the turn's and the travel's scale errors.
+    fn correct_constants(&mut self, at: impl Fn(usize) -> f64) {
+        self.bias += at(BIAS);
+        self.scale += at(SCALE);
+        self.radius_ratio += at(RADIUS_RATIO);
+        self.turn_scale += at(TURN_SCALE);
+        self.travel_scale += at(TRAVEL_SCALE);
+    }
+}
+
 /// The prior variances of the filter's unknown constants, each zero when taken as known.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Priors {
@@ -230,11 +242,7 @@ pub fn step(
         pose.y + ds * sin + correction[Y],
         pose.theta + turn + correction[THETA],
     );
-    filter.bias += correction[BIAS];
-    filter.scale += correction[SCALE];
-    filter.radius_ratio += correction[RADIUS_RATIO];
-    filter.turn_scale += correction[TURN_SCALE];
-    filter.travel_scale += correction[TRAVEL_SCALE];
+    filter.correct_constants(|i| correction[i]);
     filter.quantisation = [correction[QUANTISATION_RIGHT], correction[QUANTISATION_LEFT]];
     let keep = Augmented::identity() - gain * h.transpose();
     let posterior = keep * p * keep.transpose() + gain * gain.transpose() * r;

@@ -205,8 +205,8 @@ fn row_cells(g: Groups, row: &Sample) -> Vec<Cell> {
         ];
         out.extend(physics.map(real));
     }
+    let variance = |i: usize| c.filter.covariance[i][i];
     if g.estimator {
-        let variance = |i: usize| c.filter.covariance[i][i];
         let variances = [X, Y, THETA, BIAS, SCALE, RADIUS_RATIO].map(variance);
         out.extend([c.filter.bias, c.filter.scale, c.filter.radius_ratio].into_iter().chain(variances).map(real));
     }
@@ -215,7 +215,6 @@ fn row_cells(g: Groups, row: &Sample) -> Vec<Cell> {
         let nis = i.nis().unwrap_or(0.0);
         let nees = pose_nees(&row.truth, &c.estimate, &c.filter.covariance).unwrap_or(f64::NAN);
         out.extend([real(i.value), real(i.variance), real(nis), Cell::Flag(i.slip_gated), real(nees)]);
-        let variance = |i: usize| c.filter.covariance[i][i];
         out.extend(
             [c.filter.turn_scale, c.filter.travel_scale, variance(TURN_SCALE), variance(TRAVEL_SCALE)].map(real),
         );

@@ -151,11 +151,7 @@ fn update<const M: usize>(pose: &mut Pose, filter: &mut FilterState, m: &Measure
     let gain = p * m.h.transpose() * s_inverse;
     let correction = gain * m.innovation;
     *pose = Pose::new(pose.x + correction[X], pose.y + correction[Y], pose.theta + correction[THETA]);
-    filter.bias += correction[super::BIAS];
-    filter.scale += correction[super::SCALE];
-    filter.radius_ratio += correction[super::RADIUS_RATIO];
-    filter.turn_scale += correction[super::TURN_SCALE];
-    filter.travel_scale += correction[super::TRAVEL_SCALE];
+    filter.correct_constants(|i| correction[i]);
     filter.quantisation[0] += correction[super::QUANTISATION_RIGHT];
     filter.quantisation[1] += correction[super::QUANTISATION_LEFT];
     let keep = SMatrix::<f64, STATES, STATES>::identity() - gain * m.h;
