@@ -47,12 +47,8 @@ fn scenario(args: &SimulateArgs) -> Result<Scenario, Failure> {
             PlantChoice::Physics => PlantKind::Physics,
         };
     }
-    if args.initial_pose.is_some() {
-        s.initial_pose = args.initial_pose;
-    }
-    if args.stop_time.is_some() {
-        s.stop_time = args.stop_time;
-    }
+    s.initial_pose = args.initial_pose.or(s.initial_pose);
+    s.stop_time = args.stop_time.or(s.stop_time);
     Ok(s)
 }
 
