@@ -169,9 +169,7 @@ impl FilterState {
             covariance,
         }
     }
-}
 
-impl FilterState {
     /// Adds a Kalman update's correction (`at`: its entry at a state's index) to the constants the filter
     /// estimates: the bias, the gyro scale, the radius ratio and the turn's and the travel's scale errors.
     fn correct_constants(&mut self, at: impl Fn(usize) -> f64) {

@@ -27,12 +27,13 @@ struct Outcome {
 /// One 10 s run at the physics step `dt` (s).
 fn run(params: &PhysicsParams, dt: f64) -> Outcome {
     let mut plant = PhysicsPlant::new(PhysicsParams { physics_step: dt, ..params.clone() }).unwrap();
-    let (v, w, half_track, radius) = (0.2, 0.785, 0.12, 0.051);
-    let fast = (v + w * half_track) / radius;
-    let slow = (v - w * half_track) / radius;
+    // The paper's v_r and +-w_max, commanded through the geometry the plant is built with (eq. 4).
+    let (v, w, half_track) = (0.2, 0.785, params.half_track);
+    let (r_right, r_left) = (params.wheel_radius_right, params.wheel_radius_left);
     let mut spins = String::new();
     for k in 0..100 {
-        let (right, left) = if k % 2 == 0 { (fast, slow) } else { (slow, fast) };
+        let turn = if k % 2 == 0 { w } else { -w };
+        let (right, left) = ((v + turn * half_track) / r_right, (v - turn * half_track) / r_left);
         let mut peak: f64 = 0.0;
         for _ in 0..100 {
             plant.step(0.001, WheelSpeeds { right, left });
