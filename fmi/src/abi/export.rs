@@ -39,60 +39,22 @@ macro_rules! export_fmu {
                 fmi2ExitInitializationMode: fmi2ExitInitializationModeTYPE (c: fmi2Component) -> fmi2Status;
                 fmi2Terminate: fmi2TerminateTYPE (c: fmi2Component) -> fmi2Status;
                 fmi2Reset: fmi2ResetTYPE (c: fmi2Component) -> fmi2Status;
-                fmi2GetReal: fmi2GetRealTYPE (
-                    c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Real
-                ) -> fmi2Status;
-                fmi2GetInteger: fmi2GetIntegerTYPE (
-                    c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Integer
-                ) -> fmi2Status;
-                fmi2GetBoolean: fmi2GetBooleanTYPE (
-                    c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Boolean
-                ) -> fmi2Status;
-                fmi2GetString: fmi2GetStringTYPE (
-                    c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2String
-                ) -> fmi2Status;
-                fmi2SetReal: fmi2SetRealTYPE (
-                    c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2Real
-                ) -> fmi2Status;
-                fmi2SetInteger: fmi2SetIntegerTYPE (
-                    c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2Integer
-                ) -> fmi2Status;
-                fmi2SetBoolean: fmi2SetBooleanTYPE (
-                    c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2Boolean
-                ) -> fmi2Status;
-                fmi2SetString: fmi2SetStringTYPE (
-                    c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2String
-                ) -> fmi2Status;
-                fmi2GetFMUstate: fmi2GetFMUstateTYPE (c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status;
-                fmi2SetFMUstate: fmi2SetFMUstateTYPE (c: fmi2Component, state: fmi2FMUstate) -> fmi2Status;
-                fmi2FreeFMUstate: fmi2FreeFMUstateTYPE (c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status;
-                fmi2SerializedFMUstateSize: fmi2SerializedFMUstateSizeTYPE (
-                    c: fmi2Component, state: fmi2FMUstate, size: *mut usize
-                ) -> fmi2Status;
-                fmi2SerializeFMUstate: fmi2SerializeFMUstateTYPE (
-                    c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize
-                ) -> fmi2Status;
-                fmi2DeSerializeFMUstate: fmi2DeSerializeFMUstateTYPE (
-                    c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate
-                ) -> fmi2Status;
                 fmi2DoStep: fmi2DoStepTYPE (
                     c: fmi2Component, current: fmi2Real, step: fmi2Real, no_set_prior: fmi2Boolean
                 ) -> fmi2Status;
-                fmi2GetStatus: fmi2GetStatusTYPE (
-                    c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Status
-                ) -> fmi2Status;
-                fmi2GetRealStatus: fmi2GetRealStatusTYPE (
-                    c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Real
-                ) -> fmi2Status;
-                fmi2GetIntegerStatus: fmi2GetIntegerStatusTYPE (
-                    c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Integer
-                ) -> fmi2Status;
-                fmi2GetBooleanStatus: fmi2GetBooleanStatusTYPE (
-                    c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean
-                ) -> fmi2Status;
-                fmi2GetStringStatus: fmi2GetStringStatusTYPE (
-                    c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2String
-                ) -> fmi2Status;
+            }
+            $crate::forward_fmi2_values! { Exported;
+                fmi2GetReal: fmi2GetRealTYPE, fmi2SetReal: fmi2SetRealTYPE, fmi2Real;
+                fmi2GetInteger: fmi2GetIntegerTYPE, fmi2SetInteger: fmi2SetIntegerTYPE, fmi2Integer;
+                fmi2GetBoolean: fmi2GetBooleanTYPE, fmi2SetBoolean: fmi2SetBooleanTYPE, fmi2Boolean;
+                fmi2GetString: fmi2GetStringTYPE, fmi2SetString: fmi2SetStringTYPE, fmi2String;
+            }
+            $crate::forward_fmi2_statuses! { Exported;
+                fmi2GetStatus: fmi2GetStatusTYPE, fmi2Status;
+                fmi2GetRealStatus: fmi2GetRealStatusTYPE, fmi2Real;
+                fmi2GetIntegerStatus: fmi2GetIntegerStatusTYPE, fmi2Integer;
+                fmi2GetBooleanStatus: fmi2GetBooleanStatusTYPE, fmi2Boolean;
+                fmi2GetStringStatus: fmi2GetStringStatusTYPE, fmi2String;
             }
             $crate::forward_generic! { $crate::abi::fmi3; Exported;
                 fmi3GetVersion: fmi3GetVersionTYPE () -> *const c_char;
@@ -114,30 +76,6 @@ macro_rules! export_fmu {
                 fmi3ExitInitializationMode: fmi3ExitInitializationModeTYPE (instance: fmi3Instance) -> fmi3Status;
                 fmi3Terminate: fmi3TerminateTYPE (instance: fmi3Instance) -> fmi3Status;
                 fmi3Reset: fmi3ResetTYPE (instance: fmi3Instance) -> fmi3Status;
-                fmi3GetFloat64: fmi3GetFloat64TYPE (
-                    instance: fmi3Instance, vr: *const fmi3ValueReference, n_vr: usize, values: *mut fmi3Float64,
-                    n_values: usize
-                ) -> fmi3Status;
-                fmi3GetInt32: fmi3GetInt32TYPE (
-                    instance: fmi3Instance, vr: *const fmi3ValueReference, n_vr: usize, values: *mut fmi3Int32,
-                    n_values: usize
-                ) -> fmi3Status;
-                fmi3GetBoolean: fmi3GetBooleanTYPE (
-                    instance: fmi3Instance, vr: *const fmi3ValueReference, n_vr: usize, values: *mut fmi3Boolean,
-                    n_values: usize
-                ) -> fmi3Status;
-                fmi3SetFloat64: fmi3SetFloat64TYPE (
-                    instance: fmi3Instance, vr: *const fmi3ValueReference, n_vr: usize, values: *const fmi3Float64,
-                    n_values: usize
-                ) -> fmi3Status;
-                fmi3SetInt32: fmi3SetInt32TYPE (
-                    instance: fmi3Instance, vr: *const fmi3ValueReference, n_vr: usize, values: *const fmi3Int32,
-                    n_values: usize
-                ) -> fmi3Status;
-                fmi3SetBoolean: fmi3SetBooleanTYPE (
-                    instance: fmi3Instance, vr: *const fmi3ValueReference, n_vr: usize, values: *const fmi3Boolean,
-                    n_values: usize
-                ) -> fmi3Status;
                 fmi3DoStep: fmi3DoStepTYPE (
                     instance: fmi3Instance, current: fmi3Float64, step: fmi3Float64, no_set_prior: fmi3Boolean,
                     event_handling_needed: *mut fmi3Boolean, terminate_simulation: *mut fmi3Boolean,
@@ -151,18 +89,23 @@ macro_rules! export_fmu {
                     independents: *mut fmi3ValueReference, element_independent: *mut usize,
                     kinds: *mut fmi3DependencyKind, n: usize
                 ) -> fmi3Status;
-                fmi3GetFMUState: fmi3GetFMUStateTYPE (instance: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status;
-                fmi3SetFMUState: fmi3SetFMUStateTYPE (instance: fmi3Instance, state: fmi3FMUState) -> fmi3Status;
-                fmi3FreeFMUState: fmi3FreeFMUStateTYPE (instance: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status;
-                fmi3SerializedFMUStateSize: fmi3SerializedFMUStateSizeTYPE (
-                    instance: fmi3Instance, state: fmi3FMUState, size: *mut usize
-                ) -> fmi3Status;
-                fmi3SerializeFMUState: fmi3SerializeFMUStateTYPE (
-                    instance: fmi3Instance, state: fmi3FMUState, bytes: *mut fmi3Byte, size: usize
-                ) -> fmi3Status;
-                fmi3DeserializeFMUState: fmi3DeserializeFMUStateTYPE (
-                    instance: fmi3Instance, bytes: *const fmi3Byte, size: usize, state: *mut fmi3FMUState
-                ) -> fmi3Status;
+            }
+            $crate::forward_fmu_state! { Exported;
+                $crate::abi::fmi2 => (fmi2Component, fmi2FMUstate, fmi2Byte, fmi2Status)
+                    fmi2GetFMUstate: fmi2GetFMUstateTYPE, fmi2SetFMUstate: fmi2SetFMUstateTYPE,
+                    fmi2FreeFMUstate: fmi2FreeFMUstateTYPE, fmi2DeSerializeFMUstate: fmi2DeSerializeFMUstateTYPE,
+                    fmi2SerializedFMUstateSize: fmi2SerializedFMUstateSizeTYPE,
+                    fmi2SerializeFMUstate: fmi2SerializeFMUstateTYPE;
+                $crate::abi::fmi3 => (fmi3Instance, fmi3FMUState, fmi3Byte, fmi3Status)
+                    fmi3GetFMUState: fmi3GetFMUStateTYPE, fmi3SetFMUState: fmi3SetFMUStateTYPE,
+                    fmi3FreeFMUState: fmi3FreeFMUStateTYPE, fmi3DeserializeFMUState: fmi3DeserializeFMUStateTYPE,
+                    fmi3SerializedFMUStateSize: fmi3SerializedFMUStateSizeTYPE,
+                    fmi3SerializeFMUState: fmi3SerializeFMUStateTYPE;
+            }
+            $crate::forward_fmi3_values! { Exported;
+                fmi3GetFloat64: fmi3GetFloat64TYPE, fmi3SetFloat64: fmi3SetFloat64TYPE, fmi3Float64;
+                fmi3GetInt32: fmi3GetInt32TYPE, fmi3SetInt32: fmi3SetInt32TYPE, fmi3Int32;
+                fmi3GetBoolean: fmi3GetBooleanTYPE, fmi3SetBoolean: fmi3SetBooleanTYPE, fmi3Boolean;
             }
             $crate::forward_co_simulation_only! { Exported;
                 fmi3InstantiateModelExchange: fmi3InstantiateModelExchangeTYPE (
@@ -243,32 +186,6 @@ macro_rules! export_fmu {
                     a: *mut fmi3Boolean, b: *mut fmi3Boolean, c: *mut fmi3Boolean, d: *mut fmi3Boolean,
                     e: *mut fmi3Boolean, t: *mut fmi3Float64
                 ) => "event mode is not supported";
-                fmi3EnterContinuousTimeMode: fmi3EnterContinuousTimeModeTYPE () => "Model Exchange is not supported";
-                fmi3CompletedIntegratorStep: fmi3CompletedIntegratorStepTYPE (
-                    n: fmi3Boolean, e: *mut fmi3Boolean, t: *mut fmi3Boolean
-                ) => "Model Exchange is not supported";
-                fmi3SetTime: fmi3SetTimeTYPE (t: fmi3Float64) => "Model Exchange is not supported";
-                fmi3SetContinuousStates: fmi3SetContinuousStatesTYPE (
-                    x: *const fmi3Float64, n: usize
-                ) => "Model Exchange is not supported";
-                fmi3GetContinuousStateDerivatives: fmi3GetContinuousStateDerivativesTYPE (
-                    x: *mut fmi3Float64, n: usize
-                ) => "Model Exchange is not supported";
-                fmi3GetEventIndicators: fmi3GetEventIndicatorsTYPE (
-                    x: *mut fmi3Float64, n: usize
-                ) => "Model Exchange is not supported";
-                fmi3GetContinuousStates: fmi3GetContinuousStatesTYPE (
-                    x: *mut fmi3Float64, n: usize
-                ) => "Model Exchange is not supported";
-                fmi3GetNominalsOfContinuousStates: fmi3GetNominalsOfContinuousStatesTYPE (
-                    x: *mut fmi3Float64, n: usize
-                ) => "Model Exchange is not supported";
-                fmi3GetNumberOfEventIndicators: fmi3GetNumberOfEventIndicatorsTYPE (
-                    n: *mut usize
-                ) => "Model Exchange is not supported";
-                fmi3GetNumberOfContinuousStates: fmi3GetNumberOfContinuousStatesTYPE (
-                    n: *mut usize
-                ) => "Model Exchange is not supported";
                 fmi3GetDirectionalDerivative: fmi3GetDirectionalDerivativeTYPE (
                     u: *const fmi3ValueReference, nu: usize, k: *const fmi3ValueReference, nk: usize,
                     s: *const fmi3Float64, ns: usize, v: *mut fmi3Float64, nv: usize
@@ -283,6 +200,24 @@ macro_rules! export_fmu {
                 fmi3ActivateModelPartition: fmi3ActivateModelPartitionTYPE (
                     c: fmi3ValueReference, t: fmi3Float64
                 ) => "Scheduled Execution is not supported";
+            }
+            $crate::forward_model_exchange! { Exported;
+                fmi3EnterContinuousTimeMode: fmi3EnterContinuousTimeModeTYPE ();
+                fmi3CompletedIntegratorStep: fmi3CompletedIntegratorStepTYPE (
+                    n: fmi3Boolean, e: *mut fmi3Boolean, t: *mut fmi3Boolean
+                );
+                fmi3SetTime: fmi3SetTimeTYPE (t: fmi3Float64);
+                fmi3SetContinuousStates: fmi3SetContinuousStatesTYPE (x: *const fmi3Float64, n: usize);
+                fmi3GetContinuousStateDerivatives: fmi3GetContinuousStateDerivativesTYPE (
+                    x: *mut fmi3Float64, n: usize
+                );
+                fmi3GetEventIndicators: fmi3GetEventIndicatorsTYPE (x: *mut fmi3Float64, n: usize);
+                fmi3GetContinuousStates: fmi3GetContinuousStatesTYPE (x: *mut fmi3Float64, n: usize);
+                fmi3GetNominalsOfContinuousStates: fmi3GetNominalsOfContinuousStatesTYPE (
+                    x: *mut fmi3Float64, n: usize
+                );
+                fmi3GetNumberOfEventIndicators: fmi3GetNumberOfEventIndicatorsTYPE (n: *mut usize);
+                fmi3GetNumberOfContinuousStates: fmi3GetNumberOfContinuousStatesTYPE (n: *mut usize);
             }
         };
     };
@@ -302,6 +237,74 @@ macro_rules! forward_generic {
         }
         const _: $ty = Some($name);
     )*};
+}
+
+/// The six FMU-state functions of each FMI version (get, set, free, size, serialise, deserialise), forwarded as
+/// [`forward_generic`] does. Both versions give them one shape over their own instance, state, byte and status
+/// types, named in brackets after the module that implements them.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! forward_fmu_state {
+    ($model:ty; $(
+        $path:path => ($instance:ty, $state:ty, $byte:ty, $status:ty)
+        $get:ident : $get_ty:ident, $set:ident : $set_ty:ident, $free:ident : $free_ty:ident,
+        $deserialize:ident : $deserialize_ty:ident, $size:ident : $size_ty:ident,
+        $serialize:ident : $serialize_ty:ident;
+    )*) => {$(
+        $crate::forward_generic! { $path; $model;
+            $get: $get_ty (c: $instance, state: *mut $state) -> $status;
+            $set: $set_ty (c: $instance, state: $state) -> $status;
+            $free: $free_ty (c: $instance, state: *mut $state) -> $status;
+            $size: $size_ty (c: $instance, state: $state, size: *mut usize) -> $status;
+            $serialize: $serialize_ty (c: $instance, state: $state, bytes: *mut $byte, size: usize) -> $status;
+            $deserialize: $deserialize_ty (c: $instance, bytes: *const $byte, size: usize, state: *mut $state)
+                -> $status;
+        }
+    )*};
+}
+
+/// FMI 2 get and set pairs of one variable type, `(c, vr, n, value)`, forwarded as [`forward_generic`] does.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! forward_fmi2_values {
+    ($model:ty; $($get:ident : $get_ty:ident, $set:ident : $set_ty:ident, $value:ty;)*) => {
+        $crate::forward_generic! { $crate::abi::fmi2; $model; $(
+            $get: $get_ty (c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut $value)
+                -> fmi2Status;
+            $set: $set_ty (c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const $value)
+                -> fmi2Status;
+        )* }
+    };
+}
+
+/// FMI 2 status queries of one value type, `(c, kind, value)`, forwarded as [`forward_generic`] does.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! forward_fmi2_statuses {
+    ($model:ty; $($name:ident : $ty:ident, $value:ty;)*) => {
+        $crate::forward_generic! { $crate::abi::fmi2; $model; $(
+            $name: $ty (c: fmi2Component, kind: fmi2StatusKind, value: *mut $value) -> fmi2Status;
+        )* }
+    };
+}
+
+/// FMI 3 get and set pairs of one variable type, `(instance, vr, n_vr, values, n_values)`, forwarded as
+/// [`forward_generic`] does.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! forward_fmi3_values {
+    ($model:ty; $($get:ident : $get_ty:ident, $set:ident : $set_ty:ident, $value:ty;)*) => {
+        $crate::forward_generic! { $crate::abi::fmi3; $model; $(
+            $get: $get_ty (
+                instance: fmi3Instance, vr: *const fmi3ValueReference, n_vr: usize, values: *mut $value,
+                n_values: usize
+            ) -> fmi3Status;
+            $set: $set_ty (
+                instance: fmi3Instance, vr: *const fmi3ValueReference, n_vr: usize, values: *const $value,
+                n_values: usize
+            ) -> fmi3Status;
+        )* }
+    };
 }
 
 /// FMI 3 instantiations of interfaces other than Co-Simulation: [`crate::abi::fmi3::co_simulation_only`], with
@@ -340,6 +343,18 @@ macro_rules! forward_absent_type {
         }
         const _: $ty = Some($name);
     )*};
+}
+
+/// FMI 3 Model Exchange functions, which a Co-Simulation-only FMU refuses: [`forward_unsupported`] with its
+/// reason given once.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! forward_model_exchange {
+    ($model:ty; $($name:ident : $ty:ident ($($arg:ident : $argty:ty),*);)*) => {
+        $crate::forward_unsupported! { $model; fmi3Instance, fmi3Status;
+            $($name: $ty ($($arg: $argty),*) => "Model Exchange is not supported";)*
+        }
+    };
 }
 
 /// Functions of interfaces the FMUs do not provide, of either version: [`crate::abi::call::unsupported`].
