@@ -26,10 +26,13 @@ fn each_error_alone_is_found_as_its_factor() {
     radius.physics_plant.half_track = 0.12;
     let c = umbmark::correction(&radius, &umbmark::benchmark(&radius, 1).unwrap());
     assert!((c.e_d / own.e_d - 1.005).abs() < 5e-4 && (c.e_b / own.e_b - 1.0).abs() < 0.01, "{c:?} over {own:?}");
+    // One run each way is one draw: the track's factor over the plant's own came out 1.0166 to 1.0260 at physics
+    // steps of 1 ms down to 1/16 ms, with and without the sub-steps near the tyre law's peak (agv 0.6.0,
+    // 2026-12-25), so it is held to 1.02 +- 0.007, which no track error (1.00) or half of it (1.01) would meet.
     let mut track = with_errors();
     track.physics_plant.wheel_radius_right = 0.051;
     let c = umbmark::correction(&track, &umbmark::benchmark(&track, 1).unwrap());
-    assert!((c.e_b / own.e_b - 1.02).abs() < 2e-3 && (c.e_d / own.e_d - 1.0).abs() < 5e-4, "{c:?} over {own:?}");
+    assert!((c.e_b / own.e_b - 1.02).abs() < 7e-3 && (c.e_d / own.e_d - 1.0).abs() < 5e-4, "{c:?} over {own:?}");
 }
 
 #[test]

@@ -54,7 +54,10 @@ fn run(params: &PhysicsParams, dt: f64) -> Outcome {
 
 fn main() {
     let overrides: Vec<String> = std::env::args().skip(1).map(|a| a.replacen('=', " = ", 1)).collect();
-    let text = format!("{CELL}{}\n", overrides.join("\n"));
+    // An argument naming one of the cell's own keys replaces that line (TOML refuses a key given twice).
+    let key = |line: &str| line.split('=').next().unwrap_or("").trim().to_string();
+    let cell = CELL.lines().filter(|line| !overrides.iter().any(|o| key(o) == key(line)));
+    let text = format!("{}\n{}\n", cell.collect::<Vec<_>>().join("\n"), overrides.join("\n"));
     let params: PhysicsParams = toml::from_str(&text).unwrap_or_else(|e| panic!("{text}: {e}"));
     let reference = run(&params, 1e-3 / 16.0);
     println!("{} (1/16 ms)", reference.spins);

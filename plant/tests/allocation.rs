@@ -48,18 +48,23 @@ fn rapier_per_step(plant: &PhysicsPlant, steps: usize) -> f64 {
 }
 
 fn the_plant_adds_no_allocation_to_rapiers_step_over_a_whole_case() {
-    let params = PhysicsParams::default();
-    let physics_steps_per_sample = (0.1 / params.physics_step).round() as usize;
-    let mut plant = PhysicsPlant::new(params).unwrap();
+    let mut plant = PhysicsPlant::new(PhysicsParams::default()).unwrap();
     // 60 s of samples at Ts = 0.1 s: start, turns both ways, a stop, as a case drives them.
     let samples = 600;
+    let mut steps = 0;
     let allocations = count(1, samples, |k| {
         let t = k as f64 * 0.1;
         let turn = 0.3 * (t / 7.0).sin();
         let speed = if t > 50.0 { 0.0 } else { 2.0 };
+        let before = plant.physics_steps();
         plant.step(0.1, WheelSpeeds { right: speed + turn, left: speed - turn });
+        if k > 0 {
+            // The first sample is count's warm-up, not counted.
+            steps += plant.physics_steps() - before;
+        }
     });
-    let per_step = allocations as f64 / (samples * physics_steps_per_sample) as f64;
+    // Per physics step taken, the sub-steps near the tyre law's peak included: each is one rapier step.
+    let per_step = allocations as f64 / steps as f64;
     let rapier = rapier_per_step(&plant, 10_000);
     assert_eq!(per_step, rapier, "the plant allocates {per_step} a physics step, rapier's own step {rapier}");
 }

@@ -233,6 +233,10 @@ fn invalid_parameters_are_refused_by_name() {
     let mut p = PhysicsParams::default();
     p.physics_step = f64::NAN;
     assert_eq!(PhysicsPlant::new(p).err().unwrap().name, "physics_step");
+    for substeps in [0, 65] {
+        let p = PhysicsParams { peak_substeps: substeps, ..PhysicsParams::default() };
+        assert_eq!(PhysicsPlant::new(p).err().unwrap().name, "peak_substeps");
+    }
     let mut p = PhysicsParams::default();
     p.body.payload_mass = 50.0;
     p.body.payload_x = 1.0;
@@ -489,4 +493,46 @@ fn the_brush_tyre_holds_a_pull_at_standstill_where_the_regularised_law_creeps() 
     // The brush deflects its tread (about F L / C = 0.13 mm a wheel) and stays.
     assert!(brush_5s > 0.0 && brush_5s < 5e-4, "{brush_5s}");
     assert!((brush_10s - brush_5s).abs() < 1e-6, "creeps: {brush_5s} -> {brush_10s}");
+}
+
+/// The default matrix's oscillating cell driven open loop as the saturated controller drives it: 40 kg payload,
+/// mu 0.3 / 0.225, the turn-rate command at +-w_max alternating every 0.1 s sample at 0.2 m/s, for `seconds`.
+/// Returns the heading the encoders miss (rad), the final position (m) and how many samples spun a drive wheel
+/// past a slip ratio of 0.3.
+fn limit_cycle(physics_step: f64, seconds: f64) -> (f64, (f64, f64), usize) {
+    let mut p = PhysicsParams { physics_step, ..PhysicsParams::default() };
+    (p.body.payload_mass, p.tire.mu_adhesion, p.tire.mu_slide) = (40.0, 0.3, 0.225);
+    let mut plant = PhysicsPlant::new(p.clone()).unwrap();
+    let (v, w) = (0.2, 0.785);
+    let mut spinning = 0;
+    for k in 0..(seconds * 10.0).round() as usize {
+        let turn = if k % 2 == 0 { w } else { -w };
+        let right = (v + turn * p.half_track) / p.wheel_radius_right;
+        let left = (v - turn * p.half_track) / p.wheel_radius_left;
+        let mut peak: f64 = 0.0;
+        for _ in 0..100 {
+            plant.step(1e-3, WheelSpeeds { right, left });
+            let wheels = plant.truth().wheels;
+            peak = peak.max(wheels.right.slip_ratio.abs()).max(wheels.left.slip_ratio.abs());
+        }
+        spinning += usize::from(peak > 0.3);
+    }
+    let pose = plant.truth().pose;
+    (plant.missed_heading(), (pose.x, pose.y), spinning)
+}
+
+#[test]
+fn a_wheel_breaking_grip_spins_the_same_at_the_default_step() {
+    // Past the regularised law's peak its force falls, so a breaking wheel's slip is unstable, on a time scale of
+    // the step; when it starts to run away decides how far the wheel spins. Every reversal of the turn spins a
+    // wheel here. In one 1 ms step near the peak the missed heading erred 13 mrad of 46 over 10 s (28 %), the
+    // position 17 mm, and the error did not fall steadily with the step; sub-stepped there
+    // (`peak_substeps`), 1.9 mrad and 1.6 mm.
+    let (default, fine) = (limit_cycle(1e-3, 10.0), limit_cycle(1e-3 / 16.0, 10.0));
+    assert!(fine.2 >= 95, "a wheel spins at the reversals: {} of 100 samples", fine.2);
+    assert!(fine.0 < -0.03, "the spins miss heading: {} rad", fine.0);
+    let heading_error = ((default.0 - fine.0) / fine.0).abs();
+    assert!(heading_error < 0.06, "1 ms missed {} rad against 1/16 ms {} rad", default.0, fine.0);
+    let position_error = (default.1 .0 - fine.1 .0).hypot(default.1 .1 - fine.1 .1);
+    assert!(position_error < 3e-3, "1 ms ends {position_error} m from 1/16 ms");
 }

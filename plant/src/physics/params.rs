@@ -264,6 +264,12 @@ pub struct FrictionZone {
 pub struct PhysicsParams {
     /// Physics step (s): 1 ms.
     pub physics_step: f64,
+    /// Sub-steps of a physics step that starts with a wheel's or the castor's slip near the regularised law's
+    /// peak ([`crate::physics::tire::near_peak`]): 4. There the slip is unstable on a time scale of the step,
+    /// and one step there took the open-loop limit cycle's missed heading 13 mrad from the converged one;
+    /// with 4, 0.1 mrad (`plant/examples/limit_cycle_study.rs`, book/src/physics/verification.md). 1: none.
+    /// The brush law has no falling branch and is not sub-stepped.
+    pub peak_substeps: u32,
     /// Right wheel radius (m): 0.051 (set apart from the controller's for a calibration error).
     pub wheel_radius_right: f64,
     /// Left wheel radius (m): 0.051.
@@ -311,6 +317,7 @@ impl Default for PhysicsParams {
     fn default() -> Self {
         PhysicsParams {
             physics_step: 1e-3,
+            peak_substeps: 4,
             wheel_radius_right: 0.051,
             wheel_radius_left: 0.051,
             half_track: 0.12,
@@ -351,6 +358,7 @@ impl PhysicsParams {
         // toy to a 10 t tugger), narrow enough that no finite value overflows the step into NaN.
         let ranges = [
             ("physics_step", self.physics_step, 1e-6, 0.01),
+            ("peak_substeps", self.peak_substeps as f64, 1.0, 64.0),
             ("wheel_radius_right", self.wheel_radius_right, 1e-3, 2.0),
             ("wheel_radius_left", self.wheel_radius_left, 1e-3, 2.0),
             ("half_track", self.half_track, 1e-2, 5.0),

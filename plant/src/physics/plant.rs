@@ -89,6 +89,12 @@ pub struct PhysicsPlant {
     treads: [Tread; 3],
     /// Test-rig pull on the chassis at C, body frame (forward, lateral; N).
     test_force: (f64, f64),
+    /// The last step ended with a contact's slip near the regularised law's peak: the next is sub-stepped.
+    #[serde(default)]
+    near_peak: bool,
+    /// Physics steps taken, each sub-step one.
+    #[serde(default)]
+    physics_steps: u64,
     /// Whether [`PhysicsPlant::keep_joint_assembly`] acts (always, but in the test that shows it changes nothing).
     #[serde(skip, default = "keep_assembly")]
     keep_assembly: bool,
@@ -161,6 +167,8 @@ impl PhysicsPlant {
             brake: false,
             treads: [Tread::default(); 3],
             test_force: (0.0, 0.0),
+            near_peak: false,
+            physics_steps: 0,
             keep_assembly: true,
             floor,
             params,
@@ -287,6 +295,11 @@ impl PhysicsPlant {
         self.setpoints = setpoints;
     }
 
+    /// Physics steps taken since t = 0, each sub-step near the tyre law's peak one: the work done.
+    pub fn physics_steps(&self) -> u64 {
+        self.physics_steps
+    }
+
     /// Advances by `duration` (s) in equal physics steps no longer than the physics step.
     pub fn advance(&mut self, duration: f64) {
         if duration.is_nan() || duration <= 0.0 {
@@ -304,15 +317,24 @@ impl PhysicsPlant {
             (steps, duration / steps as f64)
         };
         for _ in 0..steps {
-            self.physics_step(dt);
+            if self.near_peak {
+                let substeps = self.params.peak_substeps;
+                for _ in 0..substeps {
+                    self.physics_step(dt / substeps as f64);
+                }
+            } else {
+                self.physics_step(dt);
+            }
         }
     }
 
     /// One physics step of `dt` (s), in stages.
     fn physics_step(&mut self, dt: f64) {
+        self.physics_steps += 1;
         self.run_speed_loops(dt);
         let contacts = self.contacts(dt);
         let forces = self.solve_and_clamp(&contacts, dt);
+        self.near_peak = forces.near_peak;
         self.apply_forces(&contacts, &forces, dt);
         self.world.integration_parameters.dt = dt;
         self.world.step();
@@ -482,9 +504,16 @@ impl PhysicsPlant {
     /// the lateral grip at the castor.
     fn solve_and_clamp(&self, contacts: &Contacts, dt: f64) -> ContactForces {
         let chassis = contact::Chassis { mass: self.mass, inertia: self.inertia };
-        let solution = match self.params.tire.model {
-            TireModel::Regularised => self.solve_regularised(contacts, chassis, dt),
-            TireModel::Brush => contact::solve(&contacts.directions, chassis, contacts.swivel, dt),
+        let (solution, near_peak) = match self.params.tire.model {
+            TireModel::Regularised => {
+                let (solution, slips) = self.solve_regularised(contacts, chassis, dt);
+                let near = |(contact, slip): (usize, &(f64, f64))| {
+                    tire::near_peak(&self.params.tire, slip.0.hypot(slip.1), contacts.rolling[contact])
+                };
+                let near_peak = slips.iter().enumerate().any(near);
+                (solution, near_peak)
+            }
+            TireModel::Brush => (contact::solve(&contacts.directions, chassis, contacts.swivel, dt), false),
         };
         let f = solution.forces;
         let (grips, loads) = (&contacts.grips, &contacts.loads);
@@ -505,6 +534,7 @@ impl PhysicsPlant {
             castor_lateral: f[5].clamp(-grips[2].mu_adhesion * loads[2], grips[2].mu_adhesion * loads[2]),
             castor_longitudinal: f[4].clamp(-resistance, resistance),
             swivel_torque: solution.swivel_torque,
+            near_peak,
         }
     }
 
@@ -516,14 +546,17 @@ impl PhysicsPlant {
     /// secant (`tire::linearised`), so the wheel's slip ran into the slide too slowly, and the skid of a stop
     /// from 0.2 m/s (40 kg, mu 0.5) was 12 % short at the 1 ms step, 0.70 mm against a 1/64 ms step; converged,
     /// 0.008 mm (`plant/examples/stop_study.rs`).
-    fn solve_regularised(&self, contacts: &Contacts, chassis: contact::Chassis, dt: f64) -> contact::Solution {
+    /// Returns the solution and each regularised contact's slip at the step's end (m/s, along and across).
+    fn solve_regularised(
+        &self,
+        contacts: &Contacts,
+        chassis: contact::Chassis,
+        dt: f64,
+    ) -> (contact::Solution, [(f64, f64); 3]) {
         let mut directions = contacts.directions;
         let mut solution = contact::solve(&directions, chassis, contacts.swivel, dt);
+        let mut slips = end_slips(&directions, &solution);
         for _ in 1..MAX_NEWTON_SOLVES {
-            let slips = REGULARISED_CONTACTS.map(|(along, across)| {
-                let end = |j: usize| -(solution.forces[j] + directions[j].preload) / directions[j].stiffness;
-                (along.map_or(0.0, end), end(across))
-            });
             if self.law_holds(contacts, &solution, &slips) {
                 break;
             }
@@ -537,8 +570,9 @@ impl PhysicsPlant {
                 (directions[*across].stiffness, directions[*across].preload) = (ky, py);
             }
             solution = contact::solve(&directions, chassis, contacts.swivel, dt);
+            slips = end_slips(&directions, &solution);
         }
-        solution
+        (solution, slips)
     }
 
     /// True when the regularised law's force at each contact's end `slips` (m/s, along and across) is the
@@ -671,6 +705,15 @@ impl PhysicsPlant {
     }
 }
 
+/// Each regularised contact's slip (m/s, along and across) at the end of a step solved with the law linearised
+/// in `directions`: F = -k s - p gives s = -(F + p) / k.
+fn end_slips(directions: &[contact::Direction; contact::DIRECTIONS], solution: &contact::Solution) -> [(f64, f64); 3] {
+    REGULARISED_CONTACTS.map(|(along, across)| {
+        let end = |j: usize| -(solution.forces[j] + directions[j].preload) / directions[j].stiffness;
+        (along.map_or(0.0, end), end(across))
+    })
+}
+
 fn keep_assembly() -> bool {
     true
 }
@@ -747,6 +790,8 @@ struct ContactForces {
     castor_lateral: f64,
     /// The pin's friction torque on the castor (N m).
     swivel_torque: f64,
+    /// A contact's end slip is near the regularised law's peak ([`tire::near_peak`]).
+    near_peak: bool,
 }
 
 impl Plant for PhysicsPlant {

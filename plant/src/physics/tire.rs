@@ -34,6 +34,21 @@ pub fn friction_coefficient(tire: &Tire, grip: Grip, slip: f64, rolling: f64) ->
     }
 }
 
+/// Where [`near_peak`] starts, as a share of the adhesion slip v_adh.
+const NEAR_PEAK_FROM: f64 = 0.5;
+
+/// True when the slip speed `slip` (m/s, the magnitude) at rolling speed `rolling` (m/s) lies from half the
+/// adhesion slip to the start of sliding: where a wheel's grip is about to break, or breaking. Past the peak the
+/// coefficient falls from mu_a to mu_s, so there the slip is unstable: it runs away at about r^2 |dF/ds| / J
+/// (about 600 1/s at its steepest for a 60 kg cell at mu 0.3 / 0.225: the 1 ms step's order), and when it
+/// starts to run away decides how far the wheel spins. The plant sub-steps a step that starts there
+/// (`PhysicsParams::peak_substeps`); from half the adhesion slip, so that the step in which the grip breaks is
+/// one of them (the slip the step before ended with decides).
+pub fn near_peak(tire: &Tire, slip: f64, rolling: f64) -> bool {
+    let (v_adh, v_slide) = thresholds(tire, rolling);
+    (NEAR_PEAK_FROM * v_adh..=v_slide).contains(&slip)
+}
+
 /// The secant stiffness k = mu(|s|) Fz / |s| (N per m/s) of the force F = -k s, finite at |s| = 0.
 pub fn secant_stiffness(tire: &Tire, grip: Grip, slip: f64, rolling: f64, normal_load: f64) -> f64 {
     let (v_adh, _) = thresholds(tire, rolling);
