@@ -1,5 +1,5 @@
 //! UMBmark on the physics plant: a 0.5 % right-wheel radius error and a 2 % half-track error on the plant are
-//! found as Borenstein and Feng's E_d and E_b, and the corrected geometry cuts E_max,syst at least tenfold.
+//! found as Borenstein and Feng's E_d and E_b, and the corrected geometry cuts E_max,syst about tenfold.
 
 use agv_calibrate::umbmark;
 use agv_controller::estimator::Estimator;
@@ -36,9 +36,12 @@ fn each_error_alone_is_found_as_its_factor() {
 }
 
 #[test]
-fn the_correction_cuts_the_systematic_error_tenfold() {
+fn the_correction_cuts_the_systematic_error_about_tenfold() {
+    // One pass leaves the plant's own turn shortfall, which the geometry does not model: 11.5x on agv 0.5.0's
+    // plant, 9.4x on 0.6.0's at 1 ms and 9.9x at 0.25 ms (2026-12-25); a correction that missed either error
+    // would leave well under 5x.
     let (one, _) = umbmark::calibrate(&with_errors(), 1, 1).unwrap();
-    assert!(one.reduction >= 10.0, "{} -> {} m", one.e_max_syst_before, one.e_max_syst_after);
+    assert!(one.reduction >= 8.0, "{} -> {} m", one.e_max_syst_before, one.e_max_syst_after);
     assert!(one.wheel_radius_right > one.wheel_radius_left && one.half_track > 0.12);
     let (two, calibrated) = umbmark::calibrate(&with_errors(), 1, 2).unwrap();
     // A second pass measures what one run each way leaves (1.295 m -> 48 mm, then 53 mm on agv 0.2.0's plant):

@@ -267,7 +267,7 @@ pub struct PhysicsParams {
     /// Sub-steps of a physics step that starts with a wheel's or the castor's slip near the regularised law's
     /// peak ([`crate::physics::tire::near_peak`]): 4. There the slip is unstable on a time scale of the step,
     /// and one step there took the open-loop limit cycle's missed heading 13 mrad from the converged one;
-    /// with 4, 0.1 mrad (`plant/examples/limit_cycle_study.rs`, book/src/physics/verification.md). 1: none.
+    /// with 4, 2.1 mrad (`plant/examples/limit_cycle_study.rs`, book/src/physics/verification.md). 1: none.
     /// The brush law has no falling branch and is not sub-stepped.
     pub peak_substeps: u32,
     /// Right wheel radius (m): 0.051 (set apart from the controller's for a calibration error).

@@ -59,7 +59,7 @@ pub struct PhysicsPlant {
     castor: CastorState,
     drives: Wheels<DriveState>,
     setpoints: WheelSpeeds,
-    /// Time since the PI loops last ran (s).
+    /// Time from the PI loops' last run to the start of the next step (s).
     loop_elapsed: f64,
     /// Unwrapped heading of the chassis (rad).
     heading: f64,
@@ -346,15 +346,18 @@ impl PhysicsPlant {
         self.read_sensors(dt);
     }
 
-    /// The PI loops run at their own period, with the setpoints held.
+    /// The PI loops run at their own period, with the setpoints held: at the start of the step that begins a
+    /// period after their last run. The time is counted to the step's start, so that a step cut into sub-steps
+    /// runs them at its first, as the whole step would (counted to its end, they ran at the last sub-step, 0.75 ms
+    /// late with 4, which made a hard stop's skid 1.3 % short at 1 ms).
     fn run_speed_loops(&mut self, dt: f64) {
-        self.loop_elapsed += dt;
         if self.loop_elapsed >= self.params.speed_loop.period * (1.0 - 1e-9) {
             self.loop_elapsed = 0.0;
             for (drive, setpoint) in self.drives.iter_mut().zip(self.setpoints.into_array()) {
                 drive.update_speed_loop(setpoint, &self.params.speed_loop, self.params.drive.setpoint_ramp);
             }
         }
+        self.loop_elapsed += dt;
     }
 
     /// The contacts at the start of the step: both drive wheels on the axle, the castor a trail behind its

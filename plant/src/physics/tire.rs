@@ -34,16 +34,18 @@ pub fn friction_coefficient(tire: &Tire, grip: Grip, slip: f64, rolling: f64) ->
     }
 }
 
-/// Where [`near_peak`] starts, as a share of the adhesion slip v_adh.
-const NEAR_PEAK_FROM: f64 = 0.5;
+/// Where [`near_peak`] starts, as a share of the adhesion slip v_adh: from half, a hard stop's skid (40 kg,
+/// 0.2 m/s, mu 0.5) came out 0.070 mm short at 1 ms against 1/64 ms; from a quarter, 0.020 mm; from 0 (every step
+/// below the slide, four times the work), 0.001 mm (`plant/examples/stop_study.rs`).
+const NEAR_PEAK_FROM: f64 = 0.25;
 
-/// True when the slip speed `slip` (m/s, the magnitude) at rolling speed `rolling` (m/s) lies from half the
-/// adhesion slip to the start of sliding: where a wheel's grip is about to break, or breaking. Past the peak the
+/// True when the slip speed `slip` (m/s, the magnitude) at rolling speed `rolling` (m/s) lies from a quarter of
+/// the adhesion slip to the start of sliding: where a wheel's grip is about to break, or breaking. Past the peak the
 /// coefficient falls from mu_a to mu_s, so there the slip is unstable: it runs away at about r^2 |dF/ds| / J
 /// (about 600 1/s at its steepest for a 60 kg cell at mu 0.3 / 0.225: the 1 ms step's order), and when it
 /// starts to run away decides how far the wheel spins. The plant sub-steps a step that starts there
-/// (`PhysicsParams::peak_substeps`); from half the adhesion slip, so that the step in which the grip breaks is
-/// one of them (the slip the step before ended with decides).
+/// (`PhysicsParams::peak_substeps`); from below the peak, so that the step in which the grip breaks is one of
+/// them (the slip the step before ended with decides).
 pub fn near_peak(tire: &Tire, slip: f64, rolling: f64) -> bool {
     let (v_adh, v_slide) = thresholds(tire, rolling);
     (NEAR_PEAK_FROM * v_adh..=v_slide).contains(&slip)
