@@ -300,7 +300,8 @@ impl PhysicsPlant {
         self.physics_steps
     }
 
-    /// Advances by `duration` (s) in equal physics steps no longer than the physics step.
+    /// Advances by `duration` (s) in equal physics steps no longer than the physics step; a step that starts
+    /// near the tyre law's peak is cut into `peak_substeps` (see [`tire::near_peak`]).
     pub fn advance(&mut self, duration: f64) {
         if duration.is_nan() || duration <= 0.0 {
             return;
@@ -549,6 +550,7 @@ impl PhysicsPlant {
     /// secant (`tire::linearised`), so the wheel's slip ran into the slide too slowly, and the skid of a stop
     /// from 0.2 m/s (40 kg, mu 0.5) was 12 % short at the 1 ms step, 0.70 mm against a 1/64 ms step; converged,
     /// 0.008 mm (`plant/examples/stop_study.rs`).
+    ///
     /// Returns the solution and each regularised contact's slip at the step's end (m/s, along and across).
     fn solve_regularised(
         &self,
