@@ -2,7 +2,8 @@
 //! mu 0.3 / 0.225) driven as the saturated controller drives it, the turn-rate command at +-w_max and
 //! alternating every sample at 0.2 m/s, for 10 s. Prints, at 1 ms down to 1/8 ms against 1/16 ms, the heading
 //! the encoders miss, the heading's and the position's error, and a line of the 100 samples: `#` where a drive
-//! wheel's slip ratio passed 0.3, `+` 0.1, `.` neither.
+//! wheel's slip ratio passed 0.3, `+` 0.1, `.` neither; and the work, the physics steps taken (sub-steps near the
+//! tyre law's peak included) per step.
 //!
 //! `cargo run --release -p agv-plant --example limit_cycle_study [KEY=VALUE ...]`: each argument a TOML line
 //! over the cell's parameters, as a scenario's `[physics_plant]` writes it, e.g. `speed_loop.kp=15`,
@@ -22,6 +23,8 @@ struct Outcome {
     y: f64,
     theta: f64,
     spins: String,
+    /// Physics steps taken, sub-steps included, per step of `dt`.
+    work: f64,
 }
 
 /// One 10 s run at the physics step `dt` (s).
@@ -49,7 +52,14 @@ fn run(params: &PhysicsParams, dt: f64) -> Outcome {
         });
     }
     let pose = plant.truth().pose;
-    Outcome { missed: plant.missed_heading(), x: pose.x, y: pose.y, theta: pose.theta, spins }
+    Outcome {
+        missed: plant.missed_heading(),
+        x: pose.x,
+        y: pose.y,
+        theta: pose.theta,
+        spins,
+        work: plant.physics_steps() as f64 / (10.0 / dt),
+    }
 }
 
 fn main() {
@@ -65,12 +75,13 @@ fn main() {
         let dt = 1e-3 / f64::powi(2.0, k);
         let o = run(&params, dt);
         println!(
-            "dt {:6.4} ms missed {:8.4} mrad (err {:8.4}) theta err {:8.4} mrad pos err {:7.3} mm",
+            "dt {:6.4} ms missed {:8.4} mrad (err {:8.4}) theta err {:8.4} mrad pos err {:7.3} mm, work {:.3}x",
             dt * 1e3,
             o.missed * 1e3,
             (o.missed - reference.missed) * 1e3,
             (o.theta - reference.theta) * 1e3,
             (o.x - reference.x).hypot(o.y - reference.y) * 1e3,
+            o.work,
         );
         println!("{}", o.spins);
     }

@@ -89,9 +89,13 @@ pub struct PhysicsPlant {
     treads: [Tread; 3],
     /// Test-rig pull on the chassis at C, body frame (forward, lateral; N).
     test_force: (f64, f64),
-    /// The last step ended with a contact's slip near the regularised law's peak: the next is sub-stepped.
+    /// The last step ended with a contact's grip breaking, or about to ([`tire::near_peak`]): the next is
+    /// sub-stepped.
     #[serde(default)]
     near_peak: bool,
+    /// Each regularised contact's slip speed at the last step's end (m/s): right, left, castor.
+    #[serde(default)]
+    last_slips: [f64; 3],
     /// Physics steps taken, each sub-step one.
     #[serde(default)]
     physics_steps: u64,
@@ -168,6 +172,7 @@ impl PhysicsPlant {
             treads: [Tread::default(); 3],
             test_force: (0.0, 0.0),
             near_peak: false,
+            last_slips: [0.0; 3],
             physics_steps: 0,
             keep_assembly: true,
             floor,
@@ -335,7 +340,8 @@ impl PhysicsPlant {
         self.run_speed_loops(dt);
         let contacts = self.contacts(dt);
         let forces = self.solve_and_clamp(&contacts, dt);
-        self.near_peak = forces.near_peak;
+        self.near_peak = self.grip_breaking(&forces.end_slips, &contacts.rolling, dt);
+        self.last_slips = forces.end_slips;
         self.apply_forces(&contacts, &forces, dt);
         self.world.integration_parameters.dt = dt;
         self.world.step();
@@ -345,6 +351,20 @@ impl PhysicsPlant {
         self.time += dt;
         self.record_truth(&contacts.frame, forces.castor_lateral, dt);
         self.read_sensors(dt);
+    }
+
+    /// True when a regularised contact's grip is breaking at the step's end, or about to ([`tire::near_peak`]),
+    /// from its `end_slips` (m/s) against the last step's, at `rolling` speeds (m/s), the step `dt` (s) long.
+    fn grip_breaking(&self, end_slips: &[f64; 3], rolling: &[f64; 3], dt: f64) -> bool {
+        if self.params.tire.model != TireModel::Regularised {
+            return false;
+        }
+        // The rise a whole physics step, whether this step was one or a sub-step.
+        let per_step = self.params.physics_step / dt;
+        (0..3).any(|c| {
+            let rise = (end_slips[c] - self.last_slips[c]) * per_step;
+            tire::near_peak(&self.params.tire, end_slips[c], rise, rolling[c])
+        })
     }
 
     /// The PI loops run at their own period, with the setpoints held: at the start of the step that begins a
@@ -508,16 +528,12 @@ impl PhysicsPlant {
     /// the lateral grip at the castor.
     fn solve_and_clamp(&self, contacts: &Contacts, dt: f64) -> ContactForces {
         let chassis = contact::Chassis { mass: self.mass, inertia: self.inertia };
-        let (solution, near_peak) = match self.params.tire.model {
+        let (solution, end_slips) = match self.params.tire.model {
             TireModel::Regularised => {
                 let (solution, slips) = self.solve_regularised(contacts, chassis, dt);
-                let near = |(contact, slip): (usize, &(f64, f64))| {
-                    tire::near_peak(&self.params.tire, slip.0.hypot(slip.1), contacts.rolling[contact])
-                };
-                let near_peak = slips.iter().enumerate().any(near);
-                (solution, near_peak)
+                (solution, slips.map(|(along, across)| along.hypot(across)))
             }
-            TireModel::Brush => (contact::solve(&contacts.directions, chassis, contacts.swivel, dt), false),
+            TireModel::Brush => (contact::solve(&contacts.directions, chassis, contacts.swivel, dt), [0.0; 3]),
         };
         let f = solution.forces;
         let (grips, loads) = (&contacts.grips, &contacts.loads);
@@ -538,7 +554,7 @@ impl PhysicsPlant {
             castor_lateral: f[5].clamp(-grips[2].mu_adhesion * loads[2], grips[2].mu_adhesion * loads[2]),
             castor_longitudinal: f[4].clamp(-resistance, resistance),
             swivel_torque: solution.swivel_torque,
-            near_peak,
+            end_slips,
         }
     }
 
@@ -795,8 +811,8 @@ struct ContactForces {
     castor_lateral: f64,
     /// The pin's friction torque on the castor (N m).
     swivel_torque: f64,
-    /// A contact's end slip is near the regularised law's peak ([`tire::near_peak`]).
-    near_peak: bool,
+    /// Each regularised contact's slip speed at the step's end (m/s; 0 under the brush law).
+    end_slips: [f64; 3],
 }
 
 impl Plant for PhysicsPlant {

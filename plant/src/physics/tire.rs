@@ -34,21 +34,25 @@ pub fn friction_coefficient(tire: &Tire, grip: Grip, slip: f64, rolling: f64) ->
     }
 }
 
-/// Where [`near_peak`] starts, as a share of the adhesion slip v_adh: from half, a hard stop's skid (40 kg,
-/// 0.2 m/s, mu 0.5) came out 0.070 mm short at 1 ms against 1/64 ms; from a quarter, 0.020 mm; from 0 (every step
-/// below the slide, four times the work), 0.001 mm (`plant/examples/stop_study.rs`).
-const NEAR_PEAK_FROM: f64 = 0.25;
+/// How many physics steps ahead [`near_peak`] looks: a slip still below the peak counts when, rising as it rose
+/// over the last step, it would reach the peak within this many steps. A hard stop's skid (40 kg, 0.2 m/s,
+/// mu 0.5) came out 0.018 mm short at 1 ms against 1/64 ms (`plant/examples/stop_study.rs`), as with every step
+/// from a quarter of the adhesion slip sub-stepped (0.020 mm, agv 0.6.0), which costs 1.45x on the default
+/// matrix's floors of mu 0.1 and 0.15, against 1.09x.
+const NEAR_PEAK_LOOKAHEAD: f64 = 3.0;
 
-/// True when the slip speed `slip` (m/s, the magnitude) at rolling speed `rolling` (m/s) lies from a quarter of
-/// the adhesion slip to the start of sliding: where a wheel's grip is about to break, or breaking. Past the peak the
-/// coefficient falls from mu_a to mu_s, so there the slip is unstable: it runs away at about r^2 |dF/ds| / J
-/// (about 600 1/s at its steepest for a 60 kg cell at mu 0.3 / 0.225: the 1 ms step's order), and when it
-/// starts to run away decides how far the wheel spins. The plant sub-steps a step that starts there
-/// (`PhysicsParams::peak_substeps`); from below the peak, so that the step in which the grip breaks is one of
-/// them (the slip the step before ended with decides).
-pub fn near_peak(tire: &Tire, slip: f64, rolling: f64) -> bool {
+/// True when a contact's grip is breaking, or about to: its slip speed `slip` (m/s, the magnitude) at rolling
+/// speed `rolling` (m/s) lies past the peak, from the adhesion slip v_adh to the start of sliding, or below the
+/// peak and rising by `rise` (m/s a physics step) so fast that it would pass v_adh within
+/// [`NEAR_PEAK_LOOKAHEAD`] steps. Past the peak the coefficient falls from mu_a to mu_s, so there the slip is
+/// unstable: it runs away at about r^2 |dF/ds| / J (about 600 1/s at its steepest for a 60 kg cell at mu 0.3 /
+/// 0.225: the 1 ms step's order), and when it starts to run away decides how far the wheel spins. The plant
+/// sub-steps a step that starts there (`PhysicsParams::peak_substeps`), so that the step in which the grip
+/// breaks is one of them. A slip that sits below the peak (a wheel driving on a slippery floor) is stable, and
+/// its steps are not cut.
+pub fn near_peak(tire: &Tire, slip: f64, rise: f64, rolling: f64) -> bool {
     let (v_adh, v_slide) = thresholds(tire, rolling);
-    (NEAR_PEAK_FROM * v_adh..=v_slide).contains(&slip)
+    slip <= v_slide && slip + NEAR_PEAK_LOOKAHEAD * rise.max(0.0) >= v_adh
 }
 
 /// The secant stiffness k = mu(|s|) Fz / |s| (N per m/s) of the force F = -k s, finite at |s| = 0.
