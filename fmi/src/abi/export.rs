@@ -120,27 +120,20 @@ macro_rules! export_fmu {
                     lock: fmi3LockPreemptionCallback, unlock: fmi3UnlockPreemptionCallback
                 ) => (log_message, environment);
             }
+            $crate::forward_absent_arrays! { Exported;
+                fmi3GetFloat32: fmi3GetFloat32TYPE, fmi3SetFloat32: fmi3SetFloat32TYPE, "Float32", fmi3Float32;
+                fmi3GetInt8: fmi3GetInt8TYPE, fmi3SetInt8: fmi3SetInt8TYPE, "Int8", fmi3Int8;
+                fmi3GetUInt8: fmi3GetUInt8TYPE, fmi3SetUInt8: fmi3SetUInt8TYPE, "UInt8", fmi3UInt8;
+                fmi3GetInt16: fmi3GetInt16TYPE, fmi3SetInt16: fmi3SetInt16TYPE, "Int16", fmi3Int16;
+                fmi3GetUInt16: fmi3GetUInt16TYPE, fmi3SetUInt16: fmi3SetUInt16TYPE, "UInt16", fmi3UInt16;
+                fmi3GetUInt32: fmi3GetUInt32TYPE, fmi3SetUInt32: fmi3SetUInt32TYPE, "UInt32", fmi3UInt32;
+                fmi3GetInt64: fmi3GetInt64TYPE, fmi3SetInt64: fmi3SetInt64TYPE, "Int64", fmi3Int64;
+                fmi3GetUInt64: fmi3GetUInt64TYPE, fmi3SetUInt64: fmi3SetUInt64TYPE, "UInt64", fmi3UInt64;
+                fmi3GetString: fmi3GetStringTYPE, fmi3SetString: fmi3SetStringTYPE, "String", fmi3String;
+            }
             $crate::forward_absent_type! { Exported;
-                fmi3GetFloat32: fmi3GetFloat32TYPE, "Float32" (values: *mut fmi3Float32, n: usize);
-                fmi3GetInt8: fmi3GetInt8TYPE, "Int8" (values: *mut fmi3Int8, n: usize);
-                fmi3GetUInt8: fmi3GetUInt8TYPE, "UInt8" (values: *mut fmi3UInt8, n: usize);
-                fmi3GetInt16: fmi3GetInt16TYPE, "Int16" (values: *mut fmi3Int16, n: usize);
-                fmi3GetUInt16: fmi3GetUInt16TYPE, "UInt16" (values: *mut fmi3UInt16, n: usize);
-                fmi3GetUInt32: fmi3GetUInt32TYPE, "UInt32" (values: *mut fmi3UInt32, n: usize);
-                fmi3GetInt64: fmi3GetInt64TYPE, "Int64" (values: *mut fmi3Int64, n: usize);
-                fmi3GetUInt64: fmi3GetUInt64TYPE, "UInt64" (values: *mut fmi3UInt64, n: usize);
-                fmi3GetString: fmi3GetStringTYPE, "String" (values: *mut fmi3String, n: usize);
                 fmi3GetBinary: fmi3GetBinaryTYPE, "Binary" (sizes: *mut usize, values: *mut fmi3Binary, n: usize);
                 fmi3GetClock: fmi3GetClockTYPE, "Clock" (values: *mut fmi3Clock);
-                fmi3SetFloat32: fmi3SetFloat32TYPE, "Float32" (values: *const fmi3Float32, n: usize);
-                fmi3SetInt8: fmi3SetInt8TYPE, "Int8" (values: *const fmi3Int8, n: usize);
-                fmi3SetUInt8: fmi3SetUInt8TYPE, "UInt8" (values: *const fmi3UInt8, n: usize);
-                fmi3SetInt16: fmi3SetInt16TYPE, "Int16" (values: *const fmi3Int16, n: usize);
-                fmi3SetUInt16: fmi3SetUInt16TYPE, "UInt16" (values: *const fmi3UInt16, n: usize);
-                fmi3SetUInt32: fmi3SetUInt32TYPE, "UInt32" (values: *const fmi3UInt32, n: usize);
-                fmi3SetInt64: fmi3SetInt64TYPE, "Int64" (values: *const fmi3Int64, n: usize);
-                fmi3SetUInt64: fmi3SetUInt64TYPE, "UInt64" (values: *const fmi3UInt64, n: usize);
-                fmi3SetString: fmi3SetStringTYPE, "String" (values: *const fmi3String, n: usize);
                 fmi3SetBinary: fmi3SetBinaryTYPE, "Binary" (sizes: *const usize, values: *const fmi3Binary, n: usize);
                 fmi3SetClock: fmi3SetClockTYPE, "Clock" (values: *const fmi3Clock);
                 fmi3GetIntervalDecimal: fmi3GetIntervalDecimalTYPE, "Clock" (
@@ -343,6 +336,19 @@ macro_rules! forward_absent_type {
         }
         const _: $ty = Some($name);
     )*};
+}
+
+/// [`forward_absent_type`] for the array getters and setters of the types the FMUs have no variables of: each
+/// pair written once, the getter taking `*mut` values and the setter `*const`.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! forward_absent_arrays {
+    ($model:ty; $($get:ident : $get_ty:ident, $set:ident : $set_ty:ident, $what:literal, $elem:ty;)*) => {
+        $crate::forward_absent_type! { $model;
+            $($get: $get_ty, $what (values: *mut $elem, n: usize);
+              $set: $set_ty, $what (values: *const $elem, n: usize);)*
+        }
+    };
 }
 
 /// FMI 3 Model Exchange functions, which a Co-Simulation-only FMU refuses: [`forward_unsupported`] with its
