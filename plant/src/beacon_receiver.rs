@@ -1,5 +1,5 @@
 //! An ultrasonic receiver on the robot, ranging to beacons at fixed places: the indoor GPS the paper names as its
-//! next step (its reference [1], Kim et al.).
+//! next step (its reference \[1\], Kim et al.).
 //!
 //! Every 1 / `rate` s (an epoch) the receiver measures the range to each beacon within `max_range`, at the axle
 //! centre C: the true range, plus white noise (`noise`, m), lost with probability `dropout_probability`, and

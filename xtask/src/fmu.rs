@@ -1,5 +1,5 @@
 //! `cargo xtask fmu`: release binaries, model descriptions from the variable tables, and the zipped FMUs
-//! target/fmu/{2.0,3.0}/<Model>.fmu.
+//! `target/fmu/{2.0,3.0}/<Model>.fmu`.
 //!
 //! xtask does not link agv-fmu (its fmi-sys runs bindgen, which needs libclang, and xtask must build on a
 //! fresh machine to install it): the descriptions come from agv-fmu's own `agv-fmu-files` program.
@@ -50,8 +50,8 @@ fn generate_files(cargo: &str, files: &Path) -> Result<Vec<(String, String)>, St
         .collect()
 }
 
-/// What to do with the files committed beside the tables and generated from them: modelDescription/<name>.<suffix>.xml
-/// and the book's book/src/fmus/reference/<name>.md.
+/// What to do with the files committed beside the tables and generated from them:
+/// `modelDescription/<name>.<suffix>.xml` and the book's `book/src/fmus/reference/<name>.md`.
 #[derive(Clone, Copy, PartialEq)]
 pub enum Shipped {
     /// Fail when one differs from what its table generates (`cargo xtask test`, `cargo xtask fmu`).

@@ -39,7 +39,7 @@ pub fn friction_coefficient(tire: &Tire, grip: Grip, slip: f64, rolling: f64) ->
 /// mu 0.5) came out 0.018 mm short at 1 ms against 1/64 ms (`plant/examples/stop_study.rs`), as with every step
 /// from a quarter of the adhesion slip sub-stepped (0.020 mm, agv 0.6.0), which costs 1.45x on the default
 /// matrix's floors of mu 0.1 and 0.15, against 1.09x.
-const NEAR_PEAK_LOOKAHEAD: f64 = 3.0;
+pub const NEAR_PEAK_LOOKAHEAD: f64 = 3.0;
 
 /// True when a contact's grip is breaking, or about to: its slip speed `slip` (m/s, the magnitude) at rolling
 /// speed `rolling` (m/s) lies past the peak, from the adhesion slip v_adh to the start of sliding, or below the
@@ -83,7 +83,7 @@ pub fn friction_slope(tire: &Tire, grip: Grip, slip: f64, rolling: f64) -> f64 {
 /// negative, and an explicit force there lets a wheel's slip (its own mode, tau ~ 0.24 ms) run through zero in
 /// one step when it grips again. The floor slows a Newton iteration past the peak, but not where it ends: the
 /// plant iterates until the law's force holds at the step's end slip (`PhysicsPlant`'s `solve_regularised`).
-const SECANT_FLOOR: f64 = 0.5;
+pub const SECANT_FLOOR: f64 = 0.5;
 
 /// The force law linearised about the slip `slip` (m/s, body frame: along, across the wheel) for a linearly
 /// implicit step: per direction a stiffness k >= 0 (N per m/s) and a preload p (N) with F = -k s - p, equal to
