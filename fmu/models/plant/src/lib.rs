@@ -191,7 +191,7 @@ type PlantRow = Row<PlantSetup, WheelSpeeds, PlantOutputs>;
 
 /// The variable table of AgvPlant, in value-reference order: the rows of earlier releases, the floor's, then
 /// the readers'.
-pub static ROWS: LazyLock<Vec<PlantRow>> = LazyLock::new(|| [TABLE, &FLOOR[..], SENSORS].concat());
+pub static ROWS: LazyLock<Vec<PlantRow>> = LazyLock::new(|| [TABLE, &FLOOR[..], SENSORS, STEPPING].concat());
 
 /// The floor's markers and beacons, written once for both models.
 static FLOOR: [PlantRow; FLOOR_ROW_COUNT] = floor_rows!();
@@ -399,6 +399,17 @@ static SENSORS: &[PlantRow] = &[
         None,
     ),
 ];
+
+/// How the physics step is cut where a tyre's grip breaks (agv 0.7.0): after the rows above, whose value
+/// references stay.
+static STEPPING: &[PlantRow] = &[count_parameter!(
+    "peakSubsteps",
+    peak_substeps,
+    u32,
+    "1 to 64",
+    "Sub-steps of a physics step in which a wheel's or the castor's grip breaks or is about to, under the \
+    regularised tyre law (1: none; the brush law is never sub-stepped)"
+)];
 
 /// The rows of earlier releases, whose value references stay.
 static TABLE: &[PlantRow] = &[
@@ -772,11 +783,15 @@ mod tests {
     use super::*;
 
     fn refusal(name: &str, value: f64) -> String {
+        refusal_of(name, Value::Real(value))
+    }
+
+    fn refusal_of(name: &str, value: Value) -> String {
         let row = &ROWS[INFO.vr(name).unwrap() as usize];
         let agv_fmi::row::Binding::Parameter { set, .. } = &row.binding else { panic!("{name} is not a parameter") };
         let mut params = PlantSetup::default();
-        set(&mut params, Value::Real(value)).unwrap();
-        let e = PlantModel::build(params, 0.0).err().unwrap_or_else(|| panic!("{name} = {value} was accepted"));
+        set(&mut params, value.clone()).unwrap();
+        let e = PlantModel::build(params, 0.0).err().unwrap_or_else(|| panic!("{name} = {value:?} was accepted"));
         agv_fmi::naming::refusal(&ROWS, &e.name, &e.reason)
     }
 
@@ -841,6 +856,10 @@ mod tests {
         assert!(refusal("wheelRadiusLeft", -0.05).starts_with("wheelRadiusLeft: must be in"));
         assert!(refusal("chassisMass", 1e308).starts_with("chassisMass: "));
         assert!(refusal("physicsStep", 5e-324).starts_with("physicsStep: "));
+        for substeps in [0, 65] {
+            let refused = refusal_of("peakSubsteps", Value::Integer(substeps));
+            assert!(refused.starts_with("peakSubsteps: must be in [1, 64]"), "{refused}");
+        }
         assert!(refusal("zoneRadius", -1.0).starts_with("zoneRadius: "));
         let slide = refusal("slidingFrictionCoefficient", 0.9);
         assert!(slide.starts_with("slidingFrictionCoefficient: must be <= frictionCoefficient (0.8)"), "{slide}");
