@@ -790,7 +790,7 @@ mod tests {
         let row = &ROWS[INFO.vr(name).unwrap() as usize];
         let agv_fmi::row::Binding::Parameter { set, .. } = &row.binding else { panic!("{name} is not a parameter") };
         let mut params = PlantSetup::default();
-        set(&mut params, value.clone()).unwrap();
+        set(&mut params, value).unwrap();
         let e = PlantModel::build(params, 0.0).err().unwrap_or_else(|| panic!("{name} = {value:?} was accepted"));
         agv_fmi::naming::refusal(&ROWS, &e.name, &e.reason)
     }
