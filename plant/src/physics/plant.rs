@@ -300,13 +300,13 @@ impl PhysicsPlant {
         self.setpoints = setpoints;
     }
 
-    /// Physics steps taken since t = 0, each sub-step near the tyre law's peak one: the work done.
+    /// Physics steps taken since t = 0, each sub-step where a grip breaks one: the work done.
     pub fn physics_steps(&self) -> u64 {
         self.physics_steps
     }
 
     /// Advances by `duration` (s) in equal physics steps no longer than the physics step; a step that starts
-    /// near the tyre law's peak is cut into `peak_substeps` (see [`tire::near_peak`]).
+    /// with a contact's grip breaking, or about to, is cut into `peak_substeps` (see [`tire::near_peak`]).
     pub fn advance(&mut self, duration: f64) {
         if duration.is_nan() || duration <= 0.0 {
             return;

@@ -38,7 +38,9 @@ pub fn friction_coefficient(tire: &Tire, grip: Grip, slip: f64, rolling: f64) ->
 /// over the last step, it would reach the peak within this many steps. A hard stop's skid (40 kg, 0.2 m/s,
 /// mu 0.5) came out 0.018 mm short at 1 ms against 1/64 ms (`plant/examples/stop_study.rs`), as with every step
 /// from a quarter of the adhesion slip sub-stepped (0.020 mm, agv 0.6.0), which costs 1.45x on the default
-/// matrix's floors of mu 0.1 and 0.15, against 1.09x.
+/// matrix's floors of mu 0.1 and 0.15, against 1.09x. Not as good closed loop: in the default matrix's
+/// oscillating cell (40 kg, 0.2 m/s, mu 0.3) the median goal distance at 1 ms is +11 % [+2, +21] off 1/16 ms's
+/// over 1000 replicates, against +4.5 % [-3.5, +16] with 0.6.0's rule (book/src/physics/verification.md).
 pub const NEAR_PEAK_LOOKAHEAD: f64 = 3.0;
 
 /// True when a contact's grip is breaking, or about to: its slip speed `slip` (m/s, the magnitude) at rolling
