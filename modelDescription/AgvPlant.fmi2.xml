@@ -679,7 +679,7 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 154 -->
-    <ScalarVariable name="peakSubsteps" valueReference="153" causality="parameter" variability="fixed" description="Sub-steps of a physics step in which a wheel&apos;s or the castor&apos;s grip breaks or is about to, under the regularised tyre law (1: none; the brush law is never sub-stepped)">
+    <ScalarVariable name="peakSubsteps" valueReference="153" causality="parameter" variability="fixed" description="Sub-steps of a physics step in which a wheel&apos;s or the castor&apos;s grip breaks, is about to or has just come back, under the regularised tyre law (1: none; the brush law is never sub-stepped)">
       <Integer start="4"/>
     </ScalarVariable>
   </ModelVariables>

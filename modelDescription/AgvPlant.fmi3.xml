@@ -240,7 +240,7 @@
     <Int32 name="measuringLeft" valueReference="152" causality="output" variability="discrete" initial="calculated" description="Cumulative left measuring-wheel encoder count (wraps around)"/>
     <Int32 name="measuringRight" valueReference="153" causality="output" variability="discrete" initial="calculated" description="Cumulative right measuring-wheel encoder count (wraps around)"/>
     <Boolean name="markerValid" valueReference="154" causality="output" variability="discrete" initial="calculated" description="The reader&apos;s code-valid bit: true while the marker of the latest reading is in the window (from the reading&apos;s arrival), false for a missed pass and between markers, where the latest reading is held"/>
-    <Int32 name="peakSubsteps" valueReference="155" causality="parameter" variability="fixed" start="4" description="Sub-steps of a physics step in which a wheel&apos;s or the castor&apos;s grip breaks or is about to, under the regularised tyre law (1: none; the brush law is never sub-stepped)"/>
+    <Int32 name="peakSubsteps" valueReference="155" causality="parameter" variability="fixed" start="4" description="Sub-steps of a physics step in which a wheel&apos;s or the castor&apos;s grip breaks, is about to or has just come back, under the regularised tyre law (1: none; the brush law is never sub-stepped)"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="44" dependencies="" dependenciesKind=""/>

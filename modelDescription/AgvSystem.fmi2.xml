@@ -1266,7 +1266,7 @@
       <Real/>
     </ScalarVariable>
     <!-- index 294 -->
-    <ScalarVariable name="plant.peakSubsteps" valueReference="293" causality="parameter" variability="fixed" description="Sub-steps of a physics step in which a wheel&apos;s or the castor&apos;s grip breaks or is about to, under the regularised tyre law (1: none; the brush law is never sub-stepped)">
+    <ScalarVariable name="plant.peakSubsteps" valueReference="293" causality="parameter" variability="fixed" description="Sub-steps of a physics step in which a wheel&apos;s or the castor&apos;s grip breaks, is about to or has just come back, under the regularised tyre law (1: none; the brush law is never sub-stepped)">
       <Integer start="4"/>
     </ScalarVariable>
   </ModelVariables>

@@ -416,7 +416,7 @@
     <Float64 name="controller.varianceTurnScale" valueReference="292" causality="output" variability="discrete" initial="calculated" description="EKF covariance of the turn&apos;s scale error"/>
     <Float64 name="controller.travelScaleError" valueReference="293" causality="output" variability="discrete" initial="calculated" description="EKF: the travel&apos;s scale error as estimated (C travels 1 + this times the encoders&apos; mean)"/>
     <Float64 name="controller.varianceTravelScale" valueReference="294" causality="output" variability="discrete" initial="calculated" description="EKF covariance of the travel&apos;s scale error"/>
-    <Int32 name="plant.peakSubsteps" valueReference="295" causality="parameter" variability="fixed" start="4" description="Sub-steps of a physics step in which a wheel&apos;s or the castor&apos;s grip breaks or is about to, under the regularised tyre law (1: none; the brush law is never sub-stepped)"/>
+    <Int32 name="plant.peakSubsteps" valueReference="295" causality="parameter" variability="fixed" start="4" description="Sub-steps of a physics step in which a wheel&apos;s or the castor&apos;s grip breaks, is about to or has just come back, under the regularised tyre law (1: none; the brush law is never sub-stepped)"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="33" dependencies="" dependenciesKind=""/>

@@ -314,7 +314,7 @@ fn a_hard_stop_skids_the_same_at_any_physics_step() {
     // peak kept the wheels near the peak too long, and the skid was 0.65 mm short at 1 ms against 1/16 ms, 0.15
     // at 0.25 ms; solved to convergence (Newton), 0.008 and 0.001 mm (`plant/examples/stop_study.rs`); with the
     // sub-steps near the law's peak (0.6.0), 0.020 and 0.002 mm; sub-stepped where the grip breaks or is about to
-    // (0.7.0), 0.018 and 0.016 mm against 1/64 ms.
+    // (0.7.0, and where it has just come back, 0.8.0), 0.018 and 0.016 mm against 1/64 ms.
     let skid = |dt: f64| {
         let mut p = PhysicsParams { physics_step: dt, ..PhysicsParams::default() };
         p.body.payload_mass = 40.0;
@@ -530,7 +530,8 @@ fn a_wheel_breaking_grip_spins_the_same_at_the_default_step() {
     // wheel here. In one 1 ms step near the peak the missed heading erred 13 mrad of 46 over 10 s (28 %), the
     // position 17 mm, and the error did not fall steadily with the step; sub-stepped there
     // (`peak_substeps`), 2.1 mrad and 2.9 mm with 0.6.0's rule, 2.4 and 3.0 with 0.7.0's (where the grip breaks
-    // or is about to), falling in order with the step (0.5 and 0.7 at 0.5 ms).
+    // or is about to), 2.4 and 3.0 with 0.8.0's (or has just come back), falling in order with the step (0.5 and
+    // 0.5 mm at 0.5 ms).
     let (default, fine) = (limit_cycle(1e-3, 10.0), limit_cycle(1e-3 / 16.0, 10.0));
     assert!(fine.2 >= 95, "a wheel spins at the reversals: {} of 100 samples", fine.2);
     assert!(fine.0 < -0.03, "the spins miss heading: {} rad", fine.0);

@@ -264,12 +264,11 @@ pub struct FrictionZone {
 pub struct PhysicsParams {
     /// Physics step (s): 1 ms.
     pub physics_step: f64,
-    /// Sub-steps of a physics step that starts with a wheel's or the castor's grip breaking, or about to, under
-    /// the regularised law ([`crate::physics::tire::near_peak`]): 4. There the slip is unstable on a time scale
-    /// of the step, and one step there took the open-loop limit cycle's missed heading 13 mrad from the
-    /// converged one; with 4, 2.4 mrad (`plant/examples/limit_cycle_study.rs`,
-    /// book/src/physics/verification.md). 1: none.
-    /// The brush law has no falling branch and is not sub-stepped.
+    /// Sub-steps of a physics step that starts with a wheel's or the castor's grip breaking, about to, or just
+    /// regained, under the regularised law ([`crate::physics::tire::near_peak`]): 4. There the slip is unstable,
+    /// or stiff, on a time scale of the step, and one step there took the open-loop limit cycle's missed heading
+    /// 13 mrad from the converged one; with 4, 2.4 mrad (`plant/examples/limit_cycle_study.rs`,
+    /// book/src/physics/verification.md). 1: none. The brush law has no falling branch and is not sub-stepped.
     pub peak_substeps: u32,
     /// Right wheel radius (m): 0.051 (set apart from the controller's for a calibration error).
     pub wheel_radius_right: f64,

@@ -89,8 +89,8 @@ pub struct PhysicsPlant {
     treads: [Tread; 3],
     /// Test-rig pull on the chassis at C, body frame (forward, lateral; N).
     test_force: (f64, f64),
-    /// The last step ended with a contact's grip breaking, or about to ([`tire::near_peak`]): the next is
-    /// sub-stepped.
+    /// The last step ended with a contact's grip breaking, about to, or just regained ([`tire::near_peak`]): the
+    /// next is sub-stepped.
     #[serde(default)]
     near_peak: bool,
     /// Each regularised contact's slip speed at the last step's end (m/s): right, left, castor.
@@ -306,7 +306,8 @@ impl PhysicsPlant {
     }
 
     /// Advances by `duration` (s) in equal physics steps no longer than the physics step; a step that starts
-    /// with a contact's grip breaking, or about to, is cut into `peak_substeps` (see [`tire::near_peak`]).
+    /// with a contact's grip breaking, about to, or just regained, is cut into `peak_substeps` (see
+    /// [`tire::near_peak`]).
     pub fn advance(&mut self, duration: f64) {
         if duration.is_nan() || duration <= 0.0 {
             return;
@@ -353,13 +354,14 @@ impl PhysicsPlant {
         self.read_sensors(dt);
     }
 
-    /// True when a regularised contact's grip is breaking at the step's end, or about to ([`tire::near_peak`]),
-    /// from its `end_slips` (m/s) against the last step's, at `rolling` speeds (m/s), the step `dt` (s) long.
+    /// True when a regularised contact's grip is breaking at the step's end, about to, or just regained
+    /// ([`tire::near_peak`]), from its `end_slips` (m/s) against the last step's, at `rolling` speeds (m/s), the
+    /// step `dt` (s) long.
     fn grip_breaking(&self, end_slips: &[f64; 3], rolling: &[f64; 3], dt: f64) -> bool {
         if self.params.tire.model != TireModel::Regularised {
             return false;
         }
-        // The rise a whole physics step, whether this step was one or a sub-step.
+        // The slip's change over a whole physics step, whether this step was one or a sub-step.
         let per_step = self.params.physics_step / dt;
         (0..3).any(|c| {
             let rise = (end_slips[c] - self.last_slips[c]) * per_step;

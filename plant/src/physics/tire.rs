@@ -34,27 +34,30 @@ pub fn friction_coefficient(tire: &Tire, grip: Grip, slip: f64, rolling: f64) ->
     }
 }
 
-/// How many physics steps ahead [`near_peak`] looks: a slip still below the peak counts when, rising as it rose
-/// over the last step, it would reach the peak within this many steps. A hard stop's skid (40 kg, 0.2 m/s,
-/// mu 0.5) came out 0.018 mm short at 1 ms against 1/64 ms (`plant/examples/stop_study.rs`), as with every step
-/// from a quarter of the adhesion slip sub-stepped (0.020 mm, agv 0.6.0), which costs 1.45x on the default
-/// matrix's floors of mu 0.1 and 0.15, against 1.09x. Not as good closed loop: in the default matrix's
-/// oscillating cell (40 kg, 0.2 m/s, mu 0.3) the median goal distance at 1 ms is +11 % [+2, +21] off 1/16 ms's
-/// over 1000 replicates, against +4.5 % [-3.5, +16] with 0.6.0's rule (book/src/physics/verification.md).
+/// How many physics steps ahead and back [`near_peak`] looks: a slip below the peak counts when, moving as it moved
+/// over the last step, it would reach the peak within this many steps, or did that many steps ago. A hard stop's
+/// skid (40 kg, 0.2 m/s, mu 0.5) comes out 0.018 mm short at 1 ms against 1/64 ms (`plant/examples/stop_study.rs`),
+/// as with every step from a quarter of the adhesion slip sub-stepped (0.020 mm, agv 0.6.0), which costs 1.45x on
+/// the default matrix's floors of mu 0.1 and 0.15, against 1.09x. In the default matrix's oscillating cell (40 kg,
+/// 0.2 m/s, mu 0.3) the median goal distance at 1 ms is +3.5 % [-3.7, +12.3] off 1/16 ms's over 1000 replicates,
+/// against +4.5 % [-3.5, +15.8] with 0.6.0's rule and +11.2 % [+1.9, +21.2] looking ahead only (agv 0.7.0;
+/// book/src/physics/verification.md).
 pub const NEAR_PEAK_LOOKAHEAD: f64 = 3.0;
 
-/// True when a contact's grip is breaking, or about to: its slip speed `slip` (m/s, the magnitude) at rolling
-/// speed `rolling` (m/s) lies past the peak, from the adhesion slip v_adh to the start of sliding, or below the
-/// peak and rising by `rise` (m/s a physics step) so fast that it would pass v_adh within
-/// [`NEAR_PEAK_LOOKAHEAD`] steps. Past the peak the coefficient falls from mu_a to mu_s, so there the slip is
-/// unstable: it runs away at about r^2 |dF/ds| / J (about 600 1/s at its steepest for a 60 kg cell at mu 0.3 /
-/// 0.225: the 1 ms step's order), and when it starts to run away decides how far the wheel spins. The plant
-/// sub-steps a step that starts there (`PhysicsParams::peak_substeps`), so that the step in which the grip
-/// breaks is one of them. A slip that sits below the peak (a wheel driving on a slippery floor) is stable, and
-/// its steps are not cut.
+/// True when a contact's grip is breaking, or about to, or has just come back: its slip speed `slip` (m/s, the
+/// magnitude) at rolling speed `rolling` (m/s) lies past the peak, from the adhesion slip v_adh to the start of
+/// sliding, or below the peak and moving by `rise` (m/s a physics step, either sign) so fast that it passes v_adh
+/// within [`NEAR_PEAK_LOOKAHEAD`] steps either way. Past the peak the coefficient falls from mu_a to mu_s, so there
+/// the slip is unstable: it runs away at about r^2 |dF/ds| / J (about 600 1/s at its steepest for a 60 kg cell at
+/// mu 0.3 / 0.225: the 1 ms step's order), and when it starts to run away decides how far the wheel spins. On the
+/// way back from a spin the slip falls through the law's stiff rising branch (a time constant of about 0.24 ms),
+/// and when it regains the grip decides how much of the spin is lost: looking ahead only, a whole step there put the
+/// oscillating cell's median 11 % off. The plant sub-steps a step that starts in either
+/// (`PhysicsParams::peak_substeps`). A slip that sits below the peak (a wheel driving on a slippery floor) is
+/// stable, and its steps are not cut.
 pub fn near_peak(tire: &Tire, slip: f64, rise: f64, rolling: f64) -> bool {
     let (v_adh, v_slide) = thresholds(tire, rolling);
-    slip <= v_slide && slip + NEAR_PEAK_LOOKAHEAD * rise.max(0.0) >= v_adh
+    slip <= v_slide && slip + NEAR_PEAK_LOOKAHEAD * rise.abs() >= v_adh
 }
 
 /// The secant stiffness k = mu(|s|) Fz / |s| (N per m/s) of the force F = -k s, finite at |s| = 0.
@@ -139,6 +142,22 @@ mod tests {
         let k0 = secant_stiffness(&tire, grip, 0.0, 0.0, 100.0);
         let k1 = secant_stiffness(&tire, grip, 1e-7, 0.0, 100.0);
         assert!((k0 - k1).abs() / k0 < 1e-4, "{k0} vs {k1}");
+    }
+
+    #[test]
+    fn a_slip_is_near_the_peak_past_it_or_moving_through_it_either_way() {
+        let tire = Tire::default();
+        let (v_adh, v_slide) = thresholds(&tire, 0.0);
+        let near = |slip: f64, rise: f64| near_peak(&tire, slip * v_adh, rise * v_adh, 0.0);
+        // Past the peak, up to the slide, whatever it does; sliding, or sitting below the peak, not.
+        assert!(near(1.0, 0.0) && near(0.5 * (1.0 + v_slide / v_adh), -0.5));
+        assert!(!near(1.01 * v_slide / v_adh, 0.0));
+        assert!(!near(0.8, 0.0) && !near(0.99, 0.0));
+        // Below it, moving by so much a step that it passes v_adh within the lookahead's steps, up (about to break)
+        // or down (just come back from a spin); slower, not.
+        let fast = 0.21 / NEAR_PEAK_LOOKAHEAD;
+        assert!(near(0.8, fast) && near(0.8, -fast));
+        assert!(!near(0.8, 0.19 / NEAR_PEAK_LOOKAHEAD) && !near(0.8, -0.19 / NEAR_PEAK_LOOKAHEAD));
     }
 
     #[test]

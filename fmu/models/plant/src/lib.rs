@@ -400,15 +400,15 @@ static SENSORS: &[PlantRow] = &[
     ),
 ];
 
-/// How the physics step is cut where a tyre's grip breaks (agv 0.7.0): after the rows above, whose value
-/// references stay.
+/// How the physics step is cut where a tyre's grip breaks (agv 0.7.0; 0.8.0: and where it comes back): after the
+/// rows above, whose value references stay.
 static STEPPING: &[PlantRow] = &[count_parameter!(
     "peakSubsteps",
     peak_substeps,
     u32,
     "1 to 64",
-    "Sub-steps of a physics step in which a wheel's or the castor's grip breaks or is about to, under the \
-    regularised tyre law (1: none; the brush law is never sub-stepped)"
+    "Sub-steps of a physics step in which a wheel's or the castor's grip breaks, is about to or has just come \
+    back, under the regularised tyre law (1: none; the brush law is never sub-stepped)"
 )];
 
 /// The rows of earlier releases, whose value references stay.
