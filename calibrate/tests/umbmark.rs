@@ -38,8 +38,8 @@ fn each_error_alone_is_found_as_its_factor() {
 #[test]
 fn the_correction_cuts_the_systematic_error_about_tenfold() {
     // One pass leaves the plant's own turn shortfall, which the geometry does not model: 11.5x on agv 0.5.0's
-    // plant, 9.4x on 0.6.0's at 1 ms and 9.9x at 0.25 ms, 10.7x on 0.7.0's (2026-12-25); a correction that
-    // missed either error would leave well under 5x.
+    // plant, 9.4x on 0.6.0's at 1 ms and 9.9x at 0.25 ms, 10.7x on 0.7.0's, 11.2x on 0.8.0's (2026-12-25); a
+    // correction that missed either error would leave well under 5x.
     let (one, _) = umbmark::calibrate(&with_errors(), 1, 1).unwrap();
     assert!(one.reduction >= 8.0, "{} -> {} m", one.e_max_syst_before, one.e_max_syst_after);
     assert!(one.wheel_radius_right > one.wheel_radius_left && one.half_track > 0.12);
