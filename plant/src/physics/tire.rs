@@ -39,7 +39,7 @@ pub fn friction_coefficient(tire: &Tire, grip: Grip, slip: f64, rolling: f64) ->
 /// skid (40 kg, 0.2 m/s, mu 0.5) comes out 0.018 mm short at 1 ms against 1/64 ms (`plant/examples/stop_study.rs`),
 /// as with every step from a quarter of the adhesion slip sub-stepped (0.020 mm, agv 0.6.0), which costs 1.45x on
 /// the default matrix's floors of mu 0.1 and 0.15, against 1.09x. In the default matrix's oscillating cell (40 kg,
-/// 0.2 m/s, mu 0.3) the median goal distance at 1 ms is +3.5 % [-3.7, +12.3] off 1/16 ms's over 1000 replicates,
+/// 0.2 m/s, mu 0.3) the median goal distance at 1 ms is +3.5 % [-3.6, +12.4] off 1/16 ms's over 1000 replicates,
 /// against +4.5 % [-3.5, +15.8] with 0.6.0's rule and +11.2 % [+1.9, +21.2] looking ahead only (agv 0.7.0;
 /// book/src/physics/verification.md).
 pub const NEAR_PEAK_LOOKAHEAD: f64 = 3.0;
