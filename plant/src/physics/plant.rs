@@ -364,8 +364,8 @@ impl PhysicsPlant {
         // The slip's change over a whole physics step, whether this step was one or a sub-step.
         let per_step = self.params.physics_step / dt;
         (0..3).any(|c| {
-            let rise = (end_slips[c] - self.last_slips[c]) * per_step;
-            tire::near_peak(&self.params.tire, end_slips[c], rise, rolling[c])
+            let change = (end_slips[c] - self.last_slips[c]) * per_step;
+            tire::near_peak(&self.params.tire, end_slips[c], change, rolling[c])
         })
     }
 

@@ -46,7 +46,7 @@ pub const NEAR_PEAK_LOOKAHEAD: f64 = 3.0;
 
 /// True when a contact's grip is breaking, or about to, or has just come back: its slip speed `slip` (m/s, the
 /// magnitude) at rolling speed `rolling` (m/s) lies past the peak, from the adhesion slip v_adh to the start of
-/// sliding, or below the peak and moving by `rise` (m/s a physics step, either sign) so fast that it passes v_adh
+/// sliding, or below the peak and moving by `change` (m/s a physics step, either sign) so fast that it passes v_adh
 /// within [`NEAR_PEAK_LOOKAHEAD`] steps either way. Past the peak the coefficient falls from mu_a to mu_s, so there
 /// the slip is unstable: it runs away at about r^2 |dF/ds| / J (about 600 1/s at its steepest for a 60 kg cell at
 /// mu 0.3 / 0.225: the 1 ms step's order), and when it starts to run away decides how far the wheel spins. On the
@@ -55,9 +55,9 @@ pub const NEAR_PEAK_LOOKAHEAD: f64 = 3.0;
 /// oscillating cell's median 11 % off. The plant sub-steps a step that starts in either
 /// (`PhysicsParams::peak_substeps`). A slip that sits below the peak (a wheel driving on a slippery floor) is
 /// stable, and its steps are not cut.
-pub fn near_peak(tire: &Tire, slip: f64, rise: f64, rolling: f64) -> bool {
+pub fn near_peak(tire: &Tire, slip: f64, change: f64, rolling: f64) -> bool {
     let (v_adh, v_slide) = thresholds(tire, rolling);
-    slip <= v_slide && slip + NEAR_PEAK_LOOKAHEAD * rise.abs() >= v_adh
+    slip <= v_slide && slip + NEAR_PEAK_LOOKAHEAD * change.abs() >= v_adh
 }
 
 /// The secant stiffness k = mu(|s|) Fz / |s| (N per m/s) of the force F = -k s, finite at |s| = 0.
@@ -148,7 +148,7 @@ mod tests {
     fn a_slip_is_near_the_peak_past_it_or_moving_through_it_either_way() {
         let tire = Tire::default();
         let (v_adh, v_slide) = thresholds(&tire, 0.0);
-        let near = |slip: f64, rise: f64| near_peak(&tire, slip * v_adh, rise * v_adh, 0.0);
+        let near = |slip: f64, change: f64| near_peak(&tire, slip * v_adh, change * v_adh, 0.0);
         // Past the peak, up to the slide, whatever it does; sliding, or sitting below the peak, not.
         assert!(near(1.0, 0.0) && near(0.5 * (1.0 + v_slide / v_adh), -0.5));
         assert!(!near(1.01 * v_slide / v_adh, 0.0));
