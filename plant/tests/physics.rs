@@ -530,8 +530,8 @@ fn a_wheel_breaking_grip_spins_the_same_at_the_default_step() {
     // wheel here. In one 1 ms step near the peak the missed heading erred 13 mrad of 46 over 10 s (28 %), the
     // position 17 mm, and the error did not fall steadily with the step; sub-stepped there
     // (`peak_substeps`), 2.1 mrad and 2.9 mm with 0.6.0's rule, 2.4 and 3.0 with 0.7.0's (where the grip breaks
-    // or is about to), 2.4 and 3.0 with 0.8.0's (or has just come back), falling in order with the step (0.5 and
-    // 0.5 mm at 0.5 ms).
+    // or is about to), 2.4 and 3.0 with 0.8.0's (or has just come back), falling in order with the step (0.5 mrad
+    // and 0.5 mm at 0.5 ms).
     let (default, fine) = (limit_cycle(1e-3, 10.0), limit_cycle(1e-3 / 16.0, 10.0));
     assert!(fine.2 >= 95, "a wheel spins at the reversals: {} of 100 samples", fine.2);
     assert!(fine.0 < -0.03, "the spins miss heading: {} rad", fine.0);

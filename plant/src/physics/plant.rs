@@ -341,7 +341,7 @@ impl PhysicsPlant {
         self.run_speed_loops(dt);
         let contacts = self.contacts(dt);
         let forces = self.solve_and_clamp(&contacts, dt);
-        self.near_peak = self.grip_breaking(&forces.end_slips, &contacts.rolling, dt);
+        self.near_peak = self.any_contact_near_peak(&forces.end_slips, &contacts.rolling, dt);
         self.last_slips = forces.end_slips;
         self.apply_forces(&contacts, &forces, dt);
         self.world.integration_parameters.dt = dt;
@@ -357,7 +357,7 @@ impl PhysicsPlant {
     /// True when a regularised contact's grip is breaking at the step's end, about to, or just regained
     /// ([`tire::near_peak`]), from its `end_slips` (m/s) against the last step's, at `rolling` speeds (m/s), the
     /// step `dt` (s) long.
-    fn grip_breaking(&self, end_slips: &[f64; 3], rolling: &[f64; 3], dt: f64) -> bool {
+    fn any_contact_near_peak(&self, end_slips: &[f64; 3], rolling: &[f64; 3], dt: f64) -> bool {
         if self.params.tire.model != TireModel::Regularised {
             return false;
         }
