@@ -169,4 +169,12 @@ stop_time = 4.0
     assert!((change - expected).abs() < 1e-12 && low <= high, "{h:?} against {expected}");
     assert!(["converged", "changed", "unresolved"].contains(&h["resolution"].as_str()), "{h:?}");
     assert!(printed.contains("final_goal_distance: converged / changed / unresolved"), "{printed}");
+    // The distributions' Kolmogorov-Smirnov distance, and its 5 % critical value for two samples of 2.
+    let (distance, critical): (f64, f64) = (h["ks_distance"].parse().unwrap(), h["ks_critical"].parse().unwrap());
+    assert!([0.0, 0.5, 1.0].contains(&distance), "{h:?}");
+    assert!((critical - 1.358).abs() < 1e-12, "{h:?}");
+    assert!(
+        printed.contains("final_goal_distance: distributions unlike the finest (KS, 5 %) | 0 of 1 | 0 of 1 |"),
+        "{printed}"
+    );
 }

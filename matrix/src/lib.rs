@@ -7,6 +7,7 @@ pub mod boundary;
 pub mod case;
 pub mod criteria;
 pub mod design;
+pub mod distribution_change;
 pub mod driver;
 pub mod engine;
 pub mod error;

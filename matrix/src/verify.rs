@@ -7,6 +7,7 @@
 //! book/src/physics/verification.md). The spec's boundary search is left out of the three runs: it would
 //! bisect along other paths at each step.
 
+use crate::distribution_change::{distribution_change, DistributionChange};
 use crate::driver::{run_matrix, Options};
 use crate::engine::Engine;
 use crate::error::{MatrixError, SpecError};
@@ -173,10 +174,12 @@ pub fn verify(spec: &Spec, text: &str, options: &Options, engine: &dyn Engine) -
     Ok(md)
 }
 
-/// One criterion metric's median changes: per divisor but the finest, each design cell's (by id, in id order).
+/// One criterion metric's median changes: per divisor but the finest, each design cell's (by id, in id order);
+/// and the same cells' distribution changes, entry for entry.
 struct MedianChanges {
     metric: String,
     per_divisor: Vec<Vec<(String, MedianChange)>>,
+    distributions: Vec<Vec<DistributionChange>>,
 }
 
 /// Each cell's median change of each criterion metric at each coarser step against the finest, from the
@@ -198,9 +201,9 @@ fn median_changes(cases: &[Table], criteria: &[String]) -> Result<Vec<MedianChan
             .iter()
             .map(|t| t.column(metric).map(|c| t.numbers(c)).ok_or_else(|| MatrixError::MissingColumn(metric.clone())))
             .collect::<Result<_, _>>()?;
-        let per_divisor = (0..finest)
+        let (per_divisor, distributions) = (0..finest)
             .map(|k| {
-                let mut changes = Vec::new();
+                let (mut changes, mut distributions) = (Vec::new(), Vec::new());
                 for (c, group) in replicates.chunk_by(|a, b| a.0 == b.0).enumerate() {
                     let pairs: Vec<(f64, f64)> = group
                         .iter()
@@ -208,29 +211,35 @@ fn median_changes(cases: &[Table], criteria: &[String]) -> Result<Vec<MedianChan
                         .filter(|(a, b)| a.is_finite() && b.is_finite())
                         .collect();
                     let seed = ((m as u64) << 40) ^ ((k as u64) << 32) ^ c as u64;
-                    if let Some(change) = median_change(&pairs, seed) {
+                    // Both need two pairs; the median's change also a fine median other than 0.
+                    if let (Some(change), Some(distribution)) =
+                        (median_change(&pairs, seed), distribution_change(&pairs))
+                    {
                         changes.push((group[0].0.to_string(), change));
+                        distributions.push(distribution);
                     }
                 }
-                changes
+                (changes, distributions)
             })
-            .collect();
-        all.push(MedianChanges { metric: metric.clone(), per_divisor });
+            .unzip();
+        all.push(MedianChanges { metric: metric.clone(), per_divisor, distributions });
     }
     Ok(all)
 }
 
 /// verify-medians.csv: one row per cell, metric and coarser step.
 fn medians_csv(medians: &[MedianChanges]) -> String {
-    let mut out = String::from("cell,metric,step_divisor,median_change,change_low,change_high,resolution\n");
+    let mut out = String::from(
+        "cell,metric,step_divisor,median_change,change_low,change_high,resolution,ks_distance,ks_critical\n",
+    );
     for m in medians {
-        for (k, changes) in m.per_divisor.iter().enumerate() {
-            for (cell, c) in changes {
+        for (k, (changes, distributions)) in m.per_divisor.iter().zip(&m.distributions).enumerate() {
+            for ((cell, c), d) in changes.iter().zip(distributions) {
                 let resolution = format!("{:?}", c.resolution(MEDIAN_TOLERANCE)).to_lowercase();
                 let _ = writeln!(
                     out,
-                    "{cell},{},{},{:?},{:?},{:?},{resolution}",
-                    m.metric, DIVISORS[k], c.change, c.low, c.high
+                    "{cell},{},{},{:?},{:?},{:?},{resolution},{:?},{:?}",
+                    m.metric, DIVISORS[k], c.change, c.low, c.high, d.distance, d.critical
                 );
             }
         }
@@ -357,7 +366,9 @@ fn medians_section(md: &mut String, medians: &[MedianChanges]) {
         "\nEach cell's median change with a 95 % paired-bootstrap interval ({} resamples of the replicates, \
          verify-medians.csv): *converged* when the interval lies within +-{tolerance} %, *changed* when it lies \
          beyond, else *unresolved* by the replicates. The mean change over the cells, with its 95 % interval \
-         (+-1.96 standard errors), is the step's bias across the matrix.\n",
+         (+-1.96 standard errors), is the step's bias across the matrix. A cell's distribution is unlike the \
+         finest step's when a two-sample Kolmogorov-Smirnov test of its replicates rejects at 5 % \
+         (ks_distance against ks_critical; independent samples would give about 5 % of the cells by chance).\n",
         crate::median_change::RESAMPLES
     );
     let _ = writeln!(md, "| cells' medians | h | h/2 |\n| --- | --- | --- |");
@@ -375,8 +386,14 @@ fn medians_section(md: &mut String, medians: &[MedianChanges]) {
             })
             .collect();
         let bias: Vec<String> = m.per_divisor.iter().map(|c| mean_with_interval(c)).collect();
+        let unlike: Vec<String> = m
+            .distributions
+            .iter()
+            .map(|d| format!("{} of {}", d.iter().filter(|d| d.rejected()).count(), d.len()))
+            .collect();
         let _ = writeln!(md, "| {}: converged / changed / unresolved | {} |", m.metric, tally.join(" | "));
         let _ = writeln!(md, "| {}: mean change [95 %] | {} |", m.metric, bias.join(" | "));
+        let _ = writeln!(md, "| {}: distributions unlike the finest (KS, 5 %) | {} |", m.metric, unlike.join(" | "));
     }
 }
 
