@@ -7,7 +7,7 @@
 //! steps, so the two samples of a cell are paired and positively correlated where the step matters little:
 //! their empirical distributions then move together, and the test is expected to reject less often than its
 //! 5 % (conservative). Where the loop oscillates a median moves from one draw to another; a change of the
-//! whole distribution is a second, independent witness of the step.
+//! whole distribution is a second witness of the step, from the same replicates.
 
 /// The asymptotic coefficient of the two-sample critical value at a 5 % significance level.
 pub const COEFFICIENT_5_PERCENT: f64 = 1.358;
